@@ -1,0 +1,29 @@
+"""derivation: the coefficient of normal restitution of viscoelastic spheres, to any order.
+
+The package follows the argument of Schwager and Pöschel, Phys. Rev. E 57, 650
+(1998), one module per stage:
+
+1. :mod:`derivation.series` -- the sqrt(Theta) series of eta and x (exact);
+2. :mod:`derivation.values` -- the numbers x_j^(n)(Theta_c0/2);
+3. :mod:`derivation.turning_point` -- the shift delta of the maximum, x(Theta_m);
+4. :mod:`derivation.inverse_collision` -- matching with the inverse collision,
+   eps = v'/v and the collision time;
+5. :mod:`derivation.coefficients` -- C_k, T_k exact and to any precision;
+
+with :mod:`derivation.closed_forms`, :mod:`derivation.integration` (direct
+numerical integration) and :mod:`derivation.verification`.
+
+Examples
+--------
+>>> import derivation
+>>> C, T, theta = derivation.coefficients(2, 12).strings()
+>>> C
+['1.15344885810', '0.798266560945']
+"""
+
+from .coefficients import coefficients, exact_coefficients
+from .series import eta_terms, x_terms
+
+__version__ = "0.1.0"
+
+__all__ = ["coefficients", "exact_coefficients", "eta_terms", "x_terms", "__version__"]

@@ -1,0 +1,227 @@
+"""Command line: ``derivation series|coefficients|verify ...`` (see CONVENTIONS.md).
+
+Exit status 0 on success, 2 on bad usage or input (one line on standard error),
+1 on an internal failure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+__all__ = ["main"]
+
+
+class UsageError(Exception):
+    """Bad usage or bad input: reported in one line, exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2
+        raise UsageError(message)
+
+
+def _fmt_option(p, choices=("text", "json", "latex")):
+    p.add_argument("--format", choices=choices, default="text", help="output format (default: text)")
+
+
+def _parser():
+    from . import __version__
+
+    parser = _Parser(prog="derivation", description="Coefficient of restitution of viscoelastic spheres, derived to any order.")
+    parser.add_argument("--version", action="version", version=f"derivation {__version__}")
+    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
+    sub.required = True
+
+    p = sub.add_parser("series", help="sqrt(Theta) series of eta and x with exact coefficients")
+    p.add_argument("--order", required=True, help="highest power of Theta (integer or half-integer, e.g. 5.5)")
+    _fmt_option(p)
+
+    p = sub.add_parser("coefficients", help="C_1..C_K and T_1..T_K to D significant digits")
+    p.add_argument("--order", required=True, help="K, the number of coefficients")
+    p.add_argument("--digits", default="20", help="significant digits (default 20)")
+    p.add_argument("--exact", action="store_true", help="add closed forms and exact expressions")
+    _fmt_option(p)
+
+    p = sub.add_parser("verify", help="compare the series with direct integration in physical units")
+    p.add_argument("--A", dest="A", required=True, help="dissipative constant A (s)")
+    p.add_argument("--rho", required=True, help="rho (m^(-1/2) s^(-2))")
+    p.add_argument("--g", default=None, help="comma-separated impact velocities (m/s); default: a range with u <= 0.6")
+    p.add_argument("--order", default="30", help="order of the series compared (default 30)")
+    p.add_argument("--paper-fit", action="store_true", help="also redo the paper's fit at alpha = 0.05")
+    _fmt_option(p, ("text", "json"))
+    return parser
+
+
+def _number_list(text, name):
+    items = [s for s in text.split(",") if s.strip()]
+    if not items:
+        raise ValueError(f"{name} must list at least one number")
+    return items
+
+
+def _cmd_series(args, out):
+    from .formatting import terms_latex, terms_text
+    from .series import eta_terms, parse_order, x_terms
+
+    order = parse_order(args.order, "--order")
+    eta, x = eta_terms(order), x_terms(order)
+    if args.format == "json":
+        json.dump({"order": str(order), "x": [t.as_dict() for t in x], "eta": [t.as_dict() for t in eta]}, out)
+        out.write("\n")
+    elif args.format == "latex":
+        out.write(terms_latex("\\eta", eta) + "\n\n" + terms_latex("x", x) + "\n")
+    else:
+        out.write(f"# every term with power of Theta at most {order}; u = alpha v^(1/5)\n")
+        out.write(terms_text("eta", eta) + "\n\n" + terms_text("x", x) + "\n")
+
+
+def _cmd_coefficients(args, out):
+    from .coefficients import MAX_EXACT_ORDER, check_digits, check_order, coefficients, decimal, exact_coefficients
+
+    try:
+        K = check_order(_int(args.order, "--order"), name="--order")
+        D = check_digits(_int(args.digits, "--digits"), name="--digits")
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    if args.exact and K > MAX_EXACT_ORDER:
+        raise UsageError(f"--exact supports --order up to {MAX_EXACT_ORDER} (the expressions grow too large beyond)")
+    r = coefficients(K, D)
+    C, T, theta = r.strings()
+    exact = None
+    if args.exact:
+        import sympy
+
+        from .closed_forms import c1_expr, max_compression_expr, theta_c0_expr
+
+        Ce, Te, h = exact_coefficients(K)
+        exact = {
+            "h": "Theta_c0/2",
+            "Theta_c0": str(theta_c0_expr()),
+            "x_0(h)": str(max_compression_expr()),
+            "x_0''(h)": "-x_0(h)**(3/2)",
+            "C_1_closed_form": str(c1_expr()),
+            "C_2_relation": f"C_2 = {sympy.simplify(Ce[1] / Ce[0] ** 2)} * C_1**2" if K >= 2 else "",
+            "C": {str(k + 1): str(e) for k, e in enumerate(Ce)},
+            "T": {str(k + 1): str(e) for k, e in enumerate(Te)},
+        }
+        latex = {k: sympy.latex(e) for k, e in enumerate(Ce, 1)}, {k: sympy.latex(e) for k, e in enumerate(Te, 1)}
+    if args.format == "json":
+        doc = {
+            "order": K,
+            "digits": D,
+            "u": "(3/2) A rho^(2/5) g^(1/5)",
+            "Theta_c0": theta,
+            "C": {str(k + 1): c for k, c in enumerate(C)},
+            "T": {str(k + 1): t for k, t in enumerate(T)},
+        }
+        if exact:
+            doc["exact"] = exact
+        json.dump(doc, out)
+        out.write("\n")
+        return
+    if args.format == "latex":
+        out.write("u = \\tfrac{3}{2} A \\rho^{2/5} g^{1/5}, \\quad \\Theta_c^0 = " + theta + "\n")
+        for k in range(K):
+            line = f"C_{{{k + 1}}} = {C[k]}, \\quad T_{{{k + 1}}} = {T[k]}"
+            if exact:
+                line += f" \\\\ C_{{{k + 1}}} = {latex[0][k + 1]}, \\quad T_{{{k + 1}}} = {latex[1][k + 1]}"
+            out.write(line + "\n")
+        return
+    out.write("# eps(u) = 1 + sum_k (-1)^k C_k u^k,  t_c = Theta_c0 rho^(-2/5) g^(-1/5) (1 + sum_k T_k u^k)\n")
+    out.write("# u = (3/2) A rho^(2/5) g^(1/5)\n")
+    out.write(f"Theta_c0 = {theta}\n")
+    width = max(len(c) for c in C)
+    for k in range(K):
+        out.write(f"C_{k + 1:<3d}= {C[k]:<{width}}   T_{k + 1:<3d}= {T[k]}\n")
+    if exact:
+        out.write("\n# exact forms (h = Theta_c0/2; x_j^(n)(h) are the paper's x_j and derivatives at h)\n")
+        for key in ("Theta_c0", "x_0(h)", "x_0''(h)", "C_1_closed_form"):
+            out.write(f"{key} = {exact[key]}\n")
+        if exact["C_2_relation"]:
+            out.write(f"{exact['C_2_relation']}   (derived: C_2 / C_1**2 simplified exactly)\n")
+        for k in range(K):
+            out.write(f"C_{k + 1} = {exact['C'][str(k + 1)]}\n")
+        for k in range(K):
+            out.write(f"T_{k + 1} = {exact['T'][str(k + 1)]}\n")
+
+
+def _int(text, name):
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise UsageError(f"{name} must be an integer, got {text!r}") from None
+    if value != value or value in (float("inf"), float("-inf")) or value != int(value):
+        raise UsageError(f"{name} must be an integer, got {text!r}")
+    return int(value)
+
+
+def _cmd_verify(args, out):
+    from .verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
+
+    from .integration import check_physical
+
+    try:
+        A = check_physical("--A", args.A)
+        rho = check_physical("--rho", args.rho)
+        K = _int(args.order, "--order")
+        from .coefficients import check_order
+
+        K = check_order(K, name="--order")
+        gs = [check_physical("--g", s) for s in _number_list(args.g, "--g")] if args.g else default_velocities(A, rho)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    rows = compare(A, rho, gs, K)
+    fit = paper_fit() if args.paper_fit else None
+    if args.format == "json":
+        doc = {"A": A, "rho": rho, "order": K, "rows": rows}
+        if fit:
+            doc["paper_fit"] = fit
+        json.dump(doc, out)
+        out.write("\n")
+    else:
+        out.write(render_comparison(A, rho, K, rows))
+        if fit:
+            out.write("\n" + render_paper_fit(fit))
+
+
+_COMMANDS = {"series": _cmd_series, "coefficients": _cmd_coefficients, "verify": _cmd_verify}
+
+
+def main(argv=None, out=None, err=None):
+    """Run the command line; return the exit status.
+
+    Examples
+    --------
+    >>> import io
+    >>> buf = io.StringIO()
+    >>> main(["series", "--order", "2.5"], out=buf)
+    0
+    >>> print(buf.getvalue().splitlines()[1])
+    eta = - 4/15 alpha v^(1/5) Theta^(3/2) - 4/35 Theta^(5/2)
+    """
+    out = out or sys.stdout
+    err = err or sys.stderr
+    try:
+        args = _parser().parse_args(argv)
+        _COMMANDS[args.command](args, out)
+        return 0
+    except UsageError as exc:
+        err.write(f"derivation: error: {exc}\n")
+        return 2
+    except ValueError as exc:
+        err.write(f"derivation: error: {exc}\n")
+        return 2
+    except SystemExit as exc:  # --help / --version
+        return int(exc.code or 0)
+    except BrokenPipeError:  # pragma: no cover
+        return 0
+    except Exception as exc:  # pragma: no cover - internal failure
+        err.write(f"derivation: internal error: {type(exc).__name__}: {exc}\n")
+        return 1
+
+
+def main_entry():  # pragma: no cover - console script
+    """Entry point of the ``derivation`` console script."""
+    sys.exit(main())

@@ -1,0 +1,160 @@
+r"""Closed forms of the undamped collision and of ``C_1``, derived by sympy.
+
+The undamped collision ``X'' = -X^(3/2)``, ``X(0) = 0``, ``X'(0) = 1`` conserves
+``X'^2 / 2 + (2/5) X^(5/2) = 1/2``, so the maximum compression is
+``X_m = (5/4)^(2/5)`` and the duration is
+
+    Theta_c0 = 2 int_0^{X_m} dX / sqrt(1 - (4/5) X^(5/2)).
+
+To first order in ``u`` the energy lost is ``u int sqrt(X) X'^2 dTheta`` along the
+undamped path, and ``eps = 1 - u C_1 + O(u^2)`` with
+
+    C_1 = 2 int_0^{X_m} sqrt(X) sqrt(1 - (4/5) X^(5/2)) dX.
+
+This energy route is independent of the paper's series route
+(``C_1 = -(5/2) x_1(h) / x_0(h)``); the test suite checks that they agree.
+The functions :func:`derive_theta_c0` and :func:`derive_c1` let sympy do these
+integrals; :func:`theta_c0` and :func:`c1` evaluate the resulting Gamma
+expressions with mpmath.
+"""
+
+from __future__ import annotations
+
+import mpmath
+
+__all__ = [
+    "derive_theta_c0",
+    "derive_c1",
+    "theta_c0_expr",
+    "c1_expr",
+    "max_compression_expr",
+    "theta_c0",
+    "c1",
+]
+
+
+def _energy_integrals():
+    import sympy
+
+    X = sympy.Symbol("X", positive=True)
+    Xm = sympy.Rational(5, 4) ** sympy.Rational(2, 5)
+    root = sympy.sqrt(1 - sympy.Rational(4, 5) * X ** sympy.Rational(5, 2))
+    return sympy, X, Xm, root
+
+
+def derive_theta_c0():
+    """Let sympy integrate the energy relation for ``Theta_c0``.
+
+    Returns
+    -------
+    sympy expression
+        ``Theta_c0`` in Gamma functions.
+
+    Examples
+    --------
+    >>> derive_theta_c0()
+    2*2**(1/5)*5**(2/5)*sqrt(pi)*gamma(2/5)/(5*gamma(9/10))
+    """
+    sympy, X, Xm, root = _energy_integrals()
+    integral = sympy.integrate(1 / root, (X, 0, Xm))
+    return sympy.gammasimp(sympy.hyperexpand(2 * integral))
+
+
+def derive_c1():
+    """Let sympy integrate the first-order energy loss for ``C_1``.
+
+    Returns
+    -------
+    sympy expression
+        ``C_1`` in Gamma functions.
+
+    Examples
+    --------
+    >>> derive_c1()
+    10*2**(4/5)*5**(3/5)*sqrt(pi)*gamma(3/5)/(11*gamma(1/10))
+    """
+    sympy, X, Xm, root = _energy_integrals()
+    integral = sympy.integrate(sympy.sqrt(X) * root, (X, 0, Xm))
+    return sympy.gammasimp(sympy.hyperexpand(2 * integral))
+
+
+def theta_c0_expr():
+    """``Theta_c0`` as a sympy expression (the result of :func:`derive_theta_c0`).
+
+    Examples
+    --------
+    >>> theta_c0_expr().evalf(20)
+    3.2180654597190430845
+    """
+    import sympy
+
+    r = sympy.Rational
+    return 2 * 2 ** r(1, 5) * 5 ** r(2, 5) * sympy.sqrt(sympy.pi) * sympy.gamma(r(2, 5)) / (5 * sympy.gamma(r(9, 10)))
+
+
+def c1_expr():
+    """``C_1`` as a sympy expression (the result of :func:`derive_c1`).
+
+    Equivalent forms: ``sqrt(pi) Gamma(3/5) / (2^(1/5) 5^(2/5) Gamma(21/10))``.
+
+    Examples
+    --------
+    >>> c1_expr().evalf(20)
+    1.1534488580952887991
+    """
+    import sympy
+
+    r = sympy.Rational
+    return 10 * 2 ** r(4, 5) * 5 ** r(3, 5) * sympy.sqrt(sympy.pi) * sympy.gamma(r(3, 5)) / (11 * sympy.gamma(r(1, 10)))
+
+
+def max_compression_expr():
+    """``x_0(Theta_c0/2) = (5/4)^(2/5)``, the undamped maximum of ``X``.
+
+    Examples
+    --------
+    >>> max_compression_expr()
+    2**(1/5)*5**(2/5)/2
+    """
+    import sympy
+
+    return sympy.Rational(5, 4) ** sympy.Rational(2, 5)
+
+
+def theta_c0(dps=15):
+    """``Theta_c0`` evaluated with mpmath at ``dps`` digits.
+
+    Parameters
+    ----------
+    dps : int
+        Working precision in decimal digits (set locally).
+
+    Returns
+    -------
+    mpmath.mpf
+
+    Examples
+    --------
+    >>> print(mpmath.nstr(theta_c0(40), 35))
+    3.2180654597190430845359300456174804
+    """
+    with mpmath.workdps(dps + 5):
+        fifth = mpmath.mpf(1) / 5
+        value = (2 * mpmath.mpf(2) ** fifth * mpmath.mpf(5) ** (2 * fifth) * mpmath.sqrt(mpmath.pi)
+                 * mpmath.gamma(2 * fifth) / (5 * mpmath.gamma(mpmath.mpf(9) / 10)))
+    return value
+
+
+def c1(dps=15):
+    """``C_1`` evaluated with mpmath at ``dps`` digits.
+
+    Examples
+    --------
+    >>> print(mpmath.nstr(c1(40), 35))
+    1.1534488580952887991305674390989485
+    """
+    with mpmath.workdps(dps + 5):
+        value = (mpmath.sqrt(mpmath.pi) * mpmath.gamma(mpmath.mpf(3) / 5)
+                 / (mpmath.mpf(2) ** (mpmath.mpf(1) / 5) * mpmath.mpf(5) ** (mpmath.mpf(2) / 5)
+                    * mpmath.gamma(mpmath.mpf(21) / 10)))
+    return value

@@ -1,0 +1,236 @@
+r"""The coefficients ``C_k`` of ``eps(u)`` and ``T_k`` of the collision time.
+
+This module chains the stages: :mod:`derivation.values` (the numbers
+``x_j^(n)(h)``), :mod:`derivation.turning_point` (``delta``, ``x(Theta_m)``) and
+:mod:`derivation.inverse_collision` (matching, ``eps``, ``tau``), either on
+sympy symbols (:func:`exact_coefficients`) or on mpmath numbers
+(:func:`coefficients`).
+
+Conventions (CONVENTIONS.md): ``u = alpha v^(1/5) = (3/2) A rho^(2/5) g^(1/5)``,
+
+    eps(u) = 1 + sum_k (-1)^k C_k u^k,
+    t_c = Theta_c0 rho^(-2/5) g^(-1/5) (1 + sum_k T_k u^k).
+
+Every digit returned by :func:`coefficients` is checked: the whole computation
+is done twice, the second time with twice the guard digits and a longer
+Theta-series, and the results must agree to the digits requested after
+rounding; otherwise the guard is raised and the check repeated.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import mpmath
+
+from .closed_forms import theta_c0
+from .inverse_collision import duration_series, restitution_series
+from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
+from .values import derivative_table, values_at_half_time
+
+__all__ = [
+    "MAX_ORDER",
+    "MAX_DIGITS",
+    "MAX_EXACT_ORDER",
+    "Coefficients",
+    "coefficients",
+    "exact_coefficients",
+    "decimal",
+    "check_order",
+    "check_digits",
+]
+
+#: Largest K accepted by :func:`coefficients` (C_1..C_60 take about a minute).
+MAX_ORDER = 60
+#: Largest number of significant digits accepted by :func:`coefficients`.
+MAX_DIGITS = 1000
+#: Largest K for which :func:`exact_coefficients` builds expressions; beyond it
+#: they run to tens of thousands of characters and minutes of simplification.
+MAX_EXACT_ORDER = 5
+
+
+def _check_int(value, name, lo, hi):
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if not isinstance(value, int):
+        try:
+            as_float = float(value)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} must be an integer, got {value!r}") from None
+        if not math.isfinite(as_float) or as_float != int(as_float):
+            raise ValueError(f"{name} must be an integer, got {value!r}")
+        value = int(as_float)
+    if not lo <= value <= hi:
+        raise ValueError(f"{name} must be between {lo} and {hi}, got {value}")
+    return value
+
+
+def check_order(order, maximum=MAX_ORDER, name="order"):
+    """Validate an order K (an integer from 1 to ``maximum``).
+
+    Examples
+    --------
+    >>> check_order(3)
+    3
+    >>> check_order(0)
+    Traceback (most recent call last):
+    ...
+    ValueError: order must be between 1 and 60, got 0
+    """
+    return _check_int(order, name, 1, maximum)
+
+
+def check_digits(digits, name="digits"):
+    """Validate a number of significant digits (1 to MAX_DIGITS).
+
+    Examples
+    --------
+    >>> check_digits(30)
+    30
+    """
+    return _check_int(digits, name, 1, MAX_DIGITS)
+
+
+def decimal(x, digits):
+    """``x`` as a decimal string with ``digits`` significant digits, fixed notation.
+
+    Examples
+    --------
+    >>> decimal(mpmath.mpf(1) / 8, 5)
+    '0.12500'
+    >>> decimal(mpmath.mpf(-2) / 3 * 10**-6, 3)
+    '-0.000000667'
+    """
+    if x == 0:
+        return "0." + "0" * (digits - 1) if digits > 1 else "0"
+    return mpmath.libmp.to_str(x._mpf_, digits, strip_zeros=False, min_fixed=-math.inf, max_fixed=math.inf)
+
+
+@dataclass(frozen=True)
+class Coefficients:
+    """``C_1..C_K``, ``T_1..T_K`` and ``Theta_c0`` with ``digits`` correct digits.
+
+    Attributes
+    ----------
+    order, digits : int
+    C, T : tuple of mpmath.mpf
+        ``C[k - 1]`` is ``C_k``.
+    theta_c0 : mpmath.mpf
+    info : dict
+        Working precision and truncation used by the accepted computation.
+    """
+
+    order: int
+    digits: int
+    C: tuple
+    T: tuple
+    theta_c0: object
+    info: dict = field(default_factory=dict, compare=False)
+
+    def strings(self):
+        """The numbers as decimal strings: ``(C, T, theta_c0)``."""
+        d = self.digits
+        return ([decimal(c, d) for c in self.C], [decimal(t, d) for t in self.T], decimal(self.theta_c0, d))
+
+
+def _pipeline(V, order, h):
+    delta = shift_of_maximum(V, order)
+    M = value_at_maximum(V, delta, order)
+    eps = restitution_series(M, order)
+    tau = duration_series(h, delta, eps, order)
+    C = [(-1) ** k * eps[k] for k in range(1, order + 1)]
+    T = [tau[k] / (2 * h) for k in range(1, order + 1)]
+    return C, T, delta, M, eps
+
+
+def _numeric(order, dps):
+    X, dX, info = values_at_half_time(order, dps)
+    V = derivative_table(X, dX, order, dps)
+    with mpmath.workdps(dps):
+        h = theta_c0(dps) / 2
+        C, T, *_ = _pipeline(V, order, h)
+        return C, T, 2 * h, dict(info, dps=dps)
+
+
+def coefficients(order, digits=20):
+    """``C_1..C_K`` and ``T_1..T_K`` with every printed digit checked.
+
+    Parameters
+    ----------
+    order : int
+        K, from 1 to :data:`MAX_ORDER`.
+    digits : int
+        Significant digits, from 1 to :data:`MAX_DIGITS`.
+
+    Returns
+    -------
+    Coefficients
+
+    Raises
+    ------
+    ValueError
+        If ``order`` or ``digits`` is out of range.
+
+    Examples
+    --------
+    >>> r = coefficients(3, 25)
+    >>> C, T, theta = r.strings()
+    >>> C
+    ['1.153448858095288799130567', '0.7982665609447954062502613', '0.5228825680884149638984915']
+    >>> T[0], theta
+    ('0.1153448858095288799130567', '3.218065459719043084535930')
+    """
+    order = check_order(order)
+    digits = check_digits(digits)
+    guard = 10 + order // 2
+    for _ in range(6):
+        first = _numeric(order, digits + guard)
+        second = _numeric(order, digits + 2 * guard)
+        s1 = [decimal(x, digits) for x in first[0] + first[1] + [first[2]]]
+        s2 = [decimal(x, digits) for x in second[0] + second[1] + [second[2]]]
+        if s1 == s2:
+            C, T, theta, info = second
+            info = dict(info, checked_against_dps=digits + guard)
+            return Coefficients(order, digits, tuple(C), tuple(T), theta, info)
+        guard *= 2
+    raise ArithmeticError(f"could not confirm {digits} digits for order {order}")  # pragma: no cover
+
+
+def _tidy(expr):
+    import sympy
+
+    num, den = sympy.fraction(sympy.together(sympy.expand(expr)))
+    return sympy.expand(num) / sympy.factor(den)
+
+
+def exact_coefficients(order):
+    """Exact ``C_k`` and ``T_k`` in the values ``x_j^(n)(h)``, ``h = Theta_c0/2``.
+
+    Parameters
+    ----------
+    order : int
+        K, from 1 to :data:`MAX_EXACT_ORDER`.
+
+    Returns
+    -------
+    (list, list, sympy.Symbol)
+        sympy expressions ``C_1..C_K``, ``T_1..T_K`` and the symbol ``h`` they
+        contain; the other symbols are named ``x_j(h)``, ``x_j'(h)``, ...
+
+    Examples
+    --------
+    The corrected eq. (Cdef) of the paper and eq. (Thetac):
+
+    >>> C, T, h = exact_coefficients(2)
+    >>> C
+    [-5*x_1(h)/(2*x_0(h)), 15*x_1(h)**2/(4*x_0(h)**2)]
+    >>> T[0]
+    -x_1(h)/(4*x_0(h))
+    """
+    import sympy
+
+    order = check_order(order, MAX_EXACT_ORDER)
+    h = sympy.Symbol("h", positive=True)
+    C, T, *_ = _pipeline(symbolic_table(order), order, h)
+    return [_tidy(c) for c in C], [_tidy(t) for t in T], h

@@ -1,0 +1,160 @@
+r"""Direct numerical integration of the collision in physical units.
+
+The paper's first equation (xitaylor),
+
+    xi'' + rho (xi^(3/2) + (3/2) A sqrt(xi) xi') = 0,   xi(0) = 0,  xi'(0) = g,
+
+is integrated as it stands, in the user's units, independently of the series.
+Its right-hand side is not smooth at ``xi = 0`` (``sqrt(xi)``), which spoils
+the error control of a Runge-Kutta method at the start and at the end of the
+collision.  Near ``xi = 0`` the integration therefore uses ``z = sqrt(xi)`` as
+the independent variable and ``P = xi'^2`` and ``t`` as dependent ones:
+
+    dP/dz = -4 rho z^4 -/+ 6 rho A z^2 sqrt(P),   dt/dz = +/- 2 z / sqrt(P),
+
+(upper signs on the way in, ``xi' > 0``), which is smooth.  Between
+``xi = xi_s`` on the way in and on the way out (through the maximum, where
+``xi' = 0`` but ``xi > 0``) it integrates ``(xi, xi')`` in time.  ``xi_s`` is a
+fixed fraction of the undamped maximum compression.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["collide", "collide_many", "check_physical"]
+
+
+def check_physical(name, value, allow_zero=False):
+    """Return ``value`` as a float if it is finite and positive (or zero if allowed).
+
+    Raises
+    ------
+    ValueError
+        Naming the argument.
+
+    Examples
+    --------
+    >>> check_physical("g", 2)
+    2.0
+    >>> check_physical("g", -1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: g must be positive and finite, got -1.0
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    ok = math.isfinite(x) and (x > 0 or (allow_zero and x == 0))
+    if not ok:
+        kind = "non-negative" if allow_zero else "positive"
+        raise ValueError(f"{name} must be {kind} and finite, got {value!r}")
+    return x
+
+
+def collide(g, A, rho, rtol=1e-13):
+    """Integrate one collision; return ``(eps, t_c, xi_max)``.
+
+    Parameters
+    ----------
+    g : float
+        Impact velocity (m/s), positive.
+    A : float
+        Dissipative constant (s), non-negative.
+    rho : float
+        ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (m^(-1/2) s^(-2)), positive.
+    rtol : float
+        Relative tolerance of scipy's DOP853.
+
+    Returns
+    -------
+    (float, float, float)
+        Coefficient of restitution ``-xi'(t_c)/g``, duration ``t_c`` (s) and
+        maximum compression (m).
+
+    Examples
+    --------
+    The undamped collision lasts ``Theta_c0 rho^(-2/5) g^(-1/5)``:
+
+    >>> eps, tc, _ = collide(1.0, 0.0, 1.0)
+    >>> round(eps, 12), round(tc, 10)
+    (1.0, 3.2180654597)
+    """
+    from scipy.integrate import solve_ivp
+
+    g = check_physical("g", g)
+    A = check_physical("A", A, allow_zero=True)
+    rho = check_physical("rho", rho)
+    xi_m0 = (5 * g * g / (4 * rho)) ** 0.4  # undamped maximum compression
+    z_s = math.sqrt(0.25 * xi_m0)
+    t_scale = rho**-0.4 * g**-0.2
+    opts = dict(method="DOP853", rtol=rtol)
+
+    # phase 1: z from 0 to z_s on the way in; y = (P, t)
+    def inward(z, y):
+        sp = math.sqrt(max(y[0], 0.0))
+        return [-4 * rho * z**4 - 6 * rho * A * z * z * sp, 2 * z / sp]
+
+    one = solve_ivp(inward, (0.0, z_s), [g * g, 0.0], atol=[rtol * g * g * 1e-3, rtol * t_scale * 1e-3], **opts)
+    P1, t1 = one.y[0, -1], one.y[1, -1]
+    if not one.success or P1 <= 0:
+        raise ArithmeticError("integration failed on the way in")  # pragma: no cover
+
+    # phase 2: time domain from xi_s with xi' > 0 until xi = xi_s with xi' < 0
+    xi_s = z_s * z_s
+
+    def motion(t, y):
+        xi, dxi = y
+        r = math.sqrt(max(xi, 0.0))
+        return [dxi, -rho * (xi * r + 1.5 * A * r * dxi)]
+
+    def leaving(t, y):
+        return y[0] - xi_s
+
+    leaving.terminal = True
+    leaving.direction = -1
+
+    def maximum(t, y):
+        return y[1]
+
+    maximum.direction = -1
+    two = solve_ivp(
+        motion,
+        (t1, t1 + 10 * t_scale),
+        [xi_s, math.sqrt(P1)],
+        events=[leaving, maximum],
+        atol=[rtol * xi_m0 * 1e-3, rtol * g * 1e-3],
+        dense_output=True,
+        **opts,
+    )
+    if two.status != 1 or not len(two.t_events[0]):
+        raise ArithmeticError("the particles did not separate")  # pragma: no cover
+    t2 = two.t_events[0][0]
+    dxi2 = two.y_events[0][0][1]
+    xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
+
+    # phase 3: z from z_s down to 0 on the way out; xi' = -sqrt(P)
+    def outward(z, y):
+        sp = math.sqrt(max(y[0], 0.0))
+        return [-4 * rho * z**4 + 6 * rho * A * z * z * sp, -2 * z / sp]
+
+    three = solve_ivp(outward, (z_s, 0.0), [dxi2 * dxi2, t2], atol=[rtol * g * g * 1e-3, rtol * t_scale * 1e-3], **opts)
+    P3, t3 = three.y[0, -1], three.y[1, -1]
+    return math.sqrt(P3) / g, float(t3), xi_max
+
+
+def collide_many(g, A, rho, rtol=1e-13):
+    """:func:`collide` over an array of impact velocities; returns two arrays.
+
+    Examples
+    --------
+    >>> eps, tc = collide_many([1.0, 2.0], 0.0, 1.0)
+    >>> eps.round(12).tolist()
+    [1.0, 1.0]
+    """
+    g = np.atleast_1d(np.asarray(g, dtype=float))
+    out = np.array([collide(x, A, rho, rtol)[:2] for x in g])
+    return out[:, 0], out[:, 1]

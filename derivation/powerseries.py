@@ -1,0 +1,137 @@
+"""Truncated power series in one variable over any number domain.
+
+A series is a list ``[a0, a1, ..., aK]`` of coefficients.  Only ``+``, ``-``,
+``*`` between coefficients, multiplication and division by Python integers and
+division by the constant term are used, so the same code runs on sympy
+expressions (exact results) and on mpmath numbers (evaluation at the current
+working precision).  These are the algebraic steps of stages 2 and 3 of the
+derivation.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+__all__ = ["mul", "compose", "power", "inverse", "shift", "divide"]
+
+
+def _zero(a):
+    return a[0] - a[0]
+
+
+def divide(x, d):
+    """``x / d``, exact when both are Python integers or Fractions.
+
+    Examples
+    --------
+    >>> divide(1, 3)
+    Fraction(1, 3)
+    """
+    if isinstance(x, (int, Fraction)) and isinstance(d, (int, Fraction)):
+        return Fraction(x) / d
+    return x / d
+
+
+def mul(a, b, order):
+    """Product of two series, truncated after ``u**order``.
+
+    Examples
+    --------
+    >>> mul([1, 2, 3], [1, 1], 2)
+    [1, 3, 5]
+    """
+    zero = _zero(a)
+    out = []
+    for k in range(order + 1):
+        total = zero
+        for i in range(max(0, k - len(b) + 1), min(k, len(a) - 1) + 1):
+            total = total + a[i] * b[k - i]
+        out.append(total)
+    return out
+
+
+def shift(a, order):
+    """Multiply by ``u``, truncated after ``u**order``.
+
+    Examples
+    --------
+    >>> shift([1, 2], 3)
+    [0, 1, 2, 0]
+    """
+    zero = _zero(a)
+    out = [zero] + list(a)
+    out = out[: order + 1]
+    return out + [zero] * (order + 1 - len(out))
+
+
+def compose(f, g, order):
+    """``f(g(u))`` for ``g`` without constant term, truncated after ``u**order``.
+
+    Examples
+    --------
+    >>> compose([1, 1, 1], [0, 1, 1], 3)   # 1 + (u+u^2) + (u+u^2)^2
+    [1, 1, 2, 2]
+    """
+    zero = _zero(f)
+    if g and g[0] != 0:
+        raise ValueError("g must have no constant term")
+    result = [zero] * (order + 1)
+    for coeff in reversed(f[: order + 1]):
+        result = mul(result, g, order)
+        result[0] = result[0] + coeff
+    return result
+
+
+def power(a, exponent, order):
+    """``a**exponent`` for a series with ``a[0] == 1`` (J. C. P. Miller's recurrence).
+
+    Parameters
+    ----------
+    a : list
+        Series with constant term 1.
+    exponent : Fraction or int
+        Rational exponent.
+    order : int
+        Truncation order.
+
+    Examples
+    --------
+    >>> from fractions import Fraction
+    >>> power([Fraction(1), Fraction(1)], Fraction(1, 2), 3)
+    [Fraction(1, 1), Fraction(1, 2), Fraction(-1, 8), Fraction(1, 16)]
+    """
+    if a[0] != 1:
+        raise ValueError("the constant term must be 1")
+    r = Fraction(exponent)
+    p, q = r.numerator, r.denominator
+    one = a[0]
+    zero = one - one
+    coeffs = list(a) + [zero] * max(0, order + 1 - len(a))
+    out = [one]
+    for k in range(1, order + 1):
+        total = zero
+        for i in range(1, k + 1):
+            # ((r + 1) i - k) = ((p + q) i - q k) / q
+            total = total + coeffs[i] * out[k - i] * ((p + q) * i - q * k)
+        out.append(divide(total, q * k))
+    return out
+
+
+def inverse(a, order):
+    """``1 / a`` for a series with non-zero constant term.
+
+    Examples
+    --------
+    >>> from fractions import Fraction
+    >>> inverse([Fraction(1), Fraction(-1)], 3)
+    [Fraction(1, 1), Fraction(1, 1), Fraction(1, 1), Fraction(1, 1)]
+    """
+    zero = _zero(a)
+    coeffs = list(a) + [zero] * max(0, order + 1 - len(a))
+    out = [divide(1, coeffs[0])]
+    for k in range(1, order + 1):
+        total = zero
+        for i in range(1, k + 1):
+            total = total + coeffs[i] * out[k - i]
+        out.append(divide(-total, coeffs[0]))
+    return out

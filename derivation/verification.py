@@ -1,0 +1,167 @@
+r"""The series against direct numerical integration, and the paper's own fit.
+
+:func:`compare` evaluates ``eps`` and ``t_c`` from the coefficients and from
+:func:`derivation.integration.collide` in physical units.  :func:`paper_fit`
+redoes the check at the end of the paper: integrate at ``alpha = 0.05`` for a
+range of ``v``, fit ``eps = 1 - C_1 u + C_2 u^2`` (C_1, C_2 free) and
+``Theta_c = Theta_c0 (1 + C_1 u / 10)`` (C_1 free), ``u = alpha v^(1/5)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .coefficients import coefficients
+from .integration import collide
+
+__all__ = ["series_values", "compare", "default_velocities", "paper_fit", "render_comparison", "render_paper_fit"]
+
+_U_DEFAULT = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)
+
+
+def series_values(u, order, digits=20):
+    """``eps(u)`` and ``tau(u) / Theta_c0 = 1 + sum T_k u^k`` from the truncated series.
+
+    Parameters
+    ----------
+    u : float or array
+        ``(3/2) A rho^(2/5) g^(1/5)``.
+    order : int
+        Number of terms.
+    digits : int
+        Digits of the coefficients used.
+
+    Returns
+    -------
+    (ndarray, ndarray, float)
+        ``eps``, the duration factor, and ``Theta_c0``.
+
+    Examples
+    --------
+    >>> eps, f, th = series_values(0.0, 3)
+    >>> float(eps[0]), float(f[0]), round(th, 6)
+    (1.0, 1.0, 3.218065)
+    """
+    r = coefficients(order, digits)
+    u = np.atleast_1d(np.asarray(u, dtype=float))
+    C = np.array([float(c) for c in r.C])
+    T = np.array([float(t) for t in r.T])
+    k = np.arange(1, order + 1)
+    powers = u[:, None] ** k
+    return 1 + powers @ ((-1.0) ** k * C), 1 + powers @ T, float(r.theta_c0)
+
+
+def default_velocities(A, rho):
+    """Impact velocities at which ``u`` takes the values 0.01 ... 0.6.
+
+    Examples
+    --------
+    >>> [round(g, 4) for g in default_velocities(0.01, 1.0)[:2]]
+    [0.1317, 4.214]
+    """
+    return [(u / (1.5 * A * rho**0.4)) ** 5 for u in _U_DEFAULT]
+
+
+def compare(A, rho, velocities, order=30):
+    """Rows comparing the series with direct integration for each impact velocity.
+
+    Returns
+    -------
+    list of dict
+        Keys ``g, u, eps_series, eps_direct, eps_error, tc_series, tc_direct,
+        tc_relative_error``.
+
+    Examples
+    --------
+    >>> row = compare(0.01, 1.0, [1.0])[0]
+    >>> row["u"], abs(row["eps_error"]) < 1e-12
+    (0.015, True)
+    """
+    g = np.asarray(velocities, dtype=float)
+    u = 1.5 * A * rho**0.4 * g**0.2
+    eps_s, f_s, theta = series_values(u, order)
+    rows = []
+    for gi, ui, es, fs in zip(g, u, eps_s, f_s):
+        ed, td, _ = collide(gi, A, rho)
+        ts = theta * rho**-0.4 * gi**-0.2 * fs
+        rows.append(
+            {
+                "g": float(gi),
+                "u": float(ui),
+                "eps_series": float(es),
+                "eps_direct": float(ed),
+                "eps_error": float(es - ed),
+                "tc_series": float(ts),
+                "tc_direct": float(td),
+                "tc_relative_error": float(ts / td - 1),
+            }
+        )
+    return rows
+
+
+def render_comparison(A, rho, order, rows):
+    """Text table of :func:`compare` rows."""
+    lines = [
+        f"# A = {A:g} s, rho = {rho:g} m^(-1/2) s^(-2); series to u^{order} against direct integration (DOP853, rtol 1e-13)",
+        f"{'g (m/s)':>12} {'u':>8} {'eps series':>19} {'eps direct':>19} {'difference':>10} {'t_c series (s)':>15} {'rel. diff':>10}",
+    ]
+    for r in rows:
+        lines.append(
+            f"{r['g']:12.5g} {r['u']:8.4f} {r['eps_series']:19.15f} {r['eps_direct']:19.15f} "
+            f"{r['eps_error']:10.1e} {r['tc_series']:15.9g} {r['tc_relative_error']:10.1e}"
+        )
+    return "\n".join(lines) + "\n"
+
+
+PAPER_VALUES = {"C1_from_eps": 1.15356, "C2_from_eps": 0.80439, "C1_from_duration": 1.15342}
+
+
+def paper_fit(alpha=0.05, u_max_values=(0.02, 0.05, 0.1, 0.2), points=40):
+    """Redo the paper's fit of C_1, C_2 (from eps) and C_1 (from Theta_c) at ``alpha``.
+
+    The scaled equation (initial) is integrated as eq. (xitaylor) with
+    ``rho = 1`` and ``A = alpha / (3/2)``, so that ``g = v``; ``v`` runs over a
+    uniform grid up to ``(u_max / alpha)^5`` for each ``u_max``.
+
+    Returns
+    -------
+    dict
+        ``"exact"`` (C_1, C_2, C_1), ``"paper"`` and a list ``"fits"`` with the
+        fitted values for each ``u_max``.
+    """
+    r = coefficients(3, 12)
+    C1, C2 = float(r.C[0]), float(r.C[1])
+    theta = float(r.theta_c0)
+    A, rho = alpha / 1.5, 1.0
+    fits = []
+    for um in u_max_values:
+        v = np.linspace((um / alpha) ** 5 / points, (um / alpha) ** 5, points)
+        u = alpha * v**0.2
+        data = np.array([collide(x, A, rho)[:2] for x in v])
+        eps, tc = data[:, 0], data[:, 1]
+        theta_c = tc * v**0.2
+        (c1, c2), *_ = np.linalg.lstsq(np.stack([-u, u**2], 1), eps - 1, rcond=None)
+        c1t = np.linalg.lstsq((theta * u / 10)[:, None], theta_c - theta, rcond=None)[0][0]
+        fits.append({"u_max": um, "v_max": float(v[-1]), "C1_from_eps": float(c1), "C2_from_eps": float(c2), "C1_from_duration": float(c1t)})
+    return {"alpha": alpha, "exact": {"C1": C1, "C2": C2}, "paper": PAPER_VALUES, "fits": fits}
+
+
+def render_paper_fit(fit):
+    """Text report of :func:`paper_fit` with the explanation of the paper's numbers."""
+    ex, pa = fit["exact"], fit["paper"]
+    lines = [
+        f"# the paper's check: fits to direct integration at alpha = {fit['alpha']}",
+        f"{'u_max':>6} {'v_max':>10} {'C1 (eps)':>10} {'C2 (eps)':>10} {'C1 (Theta_c)':>13}",
+    ]
+    for f in fit["fits"]:
+        lines.append(f"{f['u_max']:6.3f} {f['v_max']:10.4g} {f['C1_from_eps']:10.5f} {f['C2_from_eps']:10.5f} {f['C1_from_duration']:13.5f}")
+    lines.append(f"{'paper':>17} {pa['C1_from_eps']:10.5f} {pa['C2_from_eps']:10.5f} {pa['C1_from_duration']:13.5f}")
+    lines.append(f"{'exact':>17} {ex['C1']:10.5f} {ex['C2']:10.5f} {ex['C1']:13.5f}")
+    lines += [
+        "# A two-term fit absorbs the omitted terms -C3 u^3 + ... (C3 > 0) and T2 u^2 + ... (T2 > 0):",
+        "# it always gives C1 and C2 below the exact values from eps, and C1 above it from Theta_c,",
+        "# approaching them as u_max -> 0.  The paper's values lie on the other side (C1, C2 too high",
+        "# from eps, C1 too low from Theta_c), so they are not the fit's truncation bias: they match the",
+        "# exact C1 to 1e-4 and C2 to 0.8%, as expected from integration data with errors near 1e-5 in eps.",
+    ]
+    return "\n".join(lines) + "\n"

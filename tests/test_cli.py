@@ -1,0 +1,106 @@
+"""The command line contract of CONVENTIONS.md."""
+
+import json
+from fractions import Fraction
+
+import pytest
+
+
+def test_series_json_shape(cli):
+    r = cli("series", "--order", "5.5", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["order"] == "11/2"
+    assert {"alpha": 3, "v": "7/5", "theta": "11/2", "coefficient": "-38/2475"} in doc["x"]
+    assert {"alpha": 1, "v": "1/5", "theta": "3/2", "coefficient": "-4/15"} in doc["eta"]
+    assert all(Fraction(e["theta"]) <= Fraction(11, 2) for e in doc["x"] + doc["eta"])
+    # x = v^(4/5) Theta (1 + eta): every eta term below Theta^(9/2) reappears in x
+    xs = {(e["alpha"], e["theta"]) for e in doc["x"]}
+    for e in doc["eta"]:
+        if Fraction(e["theta"]) + 1 <= Fraction(11, 2):
+            assert (e["alpha"], str(Fraction(e["theta"]) + 1)) in xs
+
+
+def test_series_text_and_latex(cli):
+    r = cli("series", "--order", "6")
+    assert r.returncode == 0
+    assert "- 38/2475 alpha^3 v^(7/5) Theta^(11/2)" in r.stdout
+    r = cli("series", "--order", "6", "--format", "latex")
+    assert r.returncode == 0
+    assert r"- \frac{38}{2475} \alpha^{3} v^{\frac{7}{5}} \Theta^{\frac{11}{2}}" in r.stdout
+
+
+@pytest.mark.parametrize("order", ["-1", "0", "abc", "1e9", "201", "0.3", "nan", "inf", ""])
+def test_series_bad_order(cli, order):
+    r = cli("series", "--order", order)
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+    assert "--order" in r.stderr or "order" in r.stderr
+
+
+def test_usage_errors_are_one_line(cli):
+    for args in (["series"], ["nonsense"], ["coefficients", "--order", "3", "--format", "xml"], []):
+        r = cli(*args)
+        assert r.returncode == 2, args
+        assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+
+
+def test_coefficients_json(cli):
+    r = cli("coefficients", "--order", "3", "--digits", "12", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["order"] == 3 and doc["digits"] == 12
+    assert doc["u"] == "(3/2) A rho^(2/5) g^(1/5)"
+    assert doc["C"]["1"] == "1.15344885810"
+    assert doc["Theta_c0"] == "3.21806545972"
+    assert doc["T"]["1"] == "0.115344885810"
+    assert set(doc["C"]) == set(doc["T"]) == {"1", "2", "3"}
+
+
+def test_coefficients_exact(cli):
+    r = cli("coefficients", "--order", "3", "--digits", "10", "--exact", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    ex = json.loads(r.stdout)["exact"]
+    assert ex["C"]["1"] == "-5*x_1(h)/(2*x_0(h))"
+    assert ex["C_2_relation"].startswith("C_2 = 3/5")
+    r = cli("coefficients", "--order", "2", "--exact", "--format", "latex")
+    assert r.returncode == 0 and "\\frac" in r.stdout
+
+
+@pytest.mark.parametrize("args", [["--order", "0"], ["--order", "-3"], ["--order", "x"], ["--order", "1000"],
+                                  ["--order", "3", "--digits", "0"], ["--order", "3", "--digits", "-5"],
+                                  ["--order", "3", "--digits", "1e6"], ["--order", "3", "--digits", "nan"],
+                                  ["--order", "2.5"], ["--order", "9", "--exact"]])
+def test_coefficients_bad_input(cli, args):
+    r = cli("coefficients", *args)
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("args", [["--A", "-1", "--rho", "1"], ["--A", "0.1", "--rho", "nan"],
+                                  ["--A", "0.1", "--rho", "1", "--g", "1,-2"], ["--A", "x", "--rho", "1"],
+                                  ["--A", "0.1", "--rho", "1", "--g", "inf"]])
+def test_verify_bad_input(cli, args):
+    r = cli("verify", *args)
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+
+
+def test_verify_small_damping(cli):
+    r = cli("verify", "--A", "0.01", "--rho", "1", "--g", "0.5,1,2", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(r.stdout)["rows"]
+    assert len(rows) == 3
+    assert all(abs(row["eps_error"]) < 1e-11 and abs(row["tc_relative_error"]) < 1e-11 for row in rows)
+
+
+def test_module_and_script_agree(cli):
+    import shutil
+    import subprocess
+
+    exe = shutil.which("derivation")
+    if exe is None:
+        pytest.skip("console script not on PATH")
+    a = subprocess.run([exe, "series", "--order", "4", "--format", "json"], capture_output=True, text=True)
+    b = cli("series", "--order", "4", "--format", "json")
+    assert a.returncode == 0 and a.stdout == b.stdout
