@@ -30,6 +30,8 @@ __all__ = [
     "max_compression_expr",
     "theta_c0",
     "c1",
+    "closed_form_basis",
+    "search_closed_form",
 ]
 
 
@@ -158,3 +160,79 @@ def c1(dps=15):
                  / (mpmath.mpf(2) ** (mpmath.mpf(1) / 5) * mpmath.mpf(5) ** (mpmath.mpf(2) / 5)
                     * mpmath.gamma(mpmath.mpf(21) / 10)))
     return value
+
+
+def closed_form_basis(dps):
+    """A basis for integer-relation searches: ``C_1^a Theta_c0^b`` (``a <= 3``, ``|b| <= 2``) and ``pi^(+-1)``.
+
+    Returns
+    -------
+    dict
+        ``{name: mpmath.mpf}``.
+    """
+    with mpmath.workdps(dps + 10):
+        a, t = c1(dps + 10), theta_c0(dps + 10)
+        basis = {}
+        for i in range(4):
+            for j in range(-2, 3):
+                name = "*".join(p for p in ((f"C_1^{i}" if i else ""), (f"Theta_c0^{j}" if j else "")) if p) or "1"
+                basis[name] = a**i * t**j
+        basis["pi"] = +mpmath.pi
+        basis["1/pi"] = 1 / mpmath.pi
+    return basis
+
+
+def search_closed_form(value, dps, maxcoeff=10**4):
+    """Look for an integer relation between ``value`` and :func:`closed_form_basis`.
+
+    The relation is searched with :func:`mpmath.pslq` at ``dps`` digits and
+    accepted only if it still holds to ``1.8 dps`` digits, which rejects the
+    spurious relations a large basis admits at limited precision; ``value``
+    must therefore be known to ``2 dps`` digits.
+
+    Parameters
+    ----------
+    value : mpmath.mpf
+        A number known to at least ``2 dps`` digits.
+    dps : int
+        Digits used by the search.
+    maxcoeff : int
+        Largest integer coefficient tried.
+
+    Returns
+    -------
+    str or None
+        ``"value = ..."`` when a relation is found and confirmed, else None.
+
+    Examples
+    --------
+    ``C_2 = 3/5 C_1^2`` and ``T_2 = 2/11 C_1 / Theta_c0`` are found; ``C_3`` has no such form:
+
+    >>> from derivation.coefficients import coefficients
+    >>> r = coefficients(3, 100)
+    >>> search_closed_form(r.C[1], 50)
+    'value = 3/5*C_1^2'
+    >>> search_closed_form(r.T[1], 50)
+    'value = 2/11*C_1^1*Theta_c0^-1'
+    >>> search_closed_form(r.C[2], 50) is None
+    True
+    """
+    from fractions import Fraction
+
+    with mpmath.workdps(dps):
+        basis = closed_form_basis(dps)
+        names = list(basis)
+        rel = mpmath.pslq([+value] + [basis[n] for n in names], maxcoeff=maxcoeff, maxsteps=20000)
+    if not rel or rel[0] == 0:
+        return None
+    with mpmath.workdps(2 * dps):
+        fine = closed_form_basis(2 * dps)
+        terms = [rel[0] * value] + [c * fine[n] for c, n in zip(rel[1:], names)]
+        residual = abs(mpmath.fsum(terms))
+        if residual > mpmath.mpf(10) ** (-int(1.8 * dps)) * max(abs(t) for t in terms):
+            return None
+    out = []
+    for coeff, name in zip(rel[1:], names):
+        if coeff:
+            out.append(f"{Fraction(-coeff, rel[0])}*{name}" if name != "1" else f"{Fraction(-coeff, rel[0])}")
+    return "value = " + " + ".join(out)

@@ -19,6 +19,7 @@ rounding; otherwise the guard is raised and the check repeated.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -181,8 +182,11 @@ def coefficients(order, digits=20):
     >>> T[0], theta
     ('0.1153448858095288799130567', '3.218065459719043084535930')
     """
-    order = check_order(order)
-    digits = check_digits(digits)
+    return _coefficients(check_order(order), check_digits(digits))
+
+
+@functools.lru_cache(maxsize=32)
+def _coefficients(order, digits):
     guard = 10 + order // 2
     for _ in range(6):
         first = _numeric(order, digits + guard)

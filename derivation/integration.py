@@ -55,7 +55,7 @@ def check_physical(name, value, allow_zero=False):
     return x
 
 
-def collide(g, A, rho, rtol=1e-13):
+def collide(g, A, rho, rtol=3e-14):
     """Integrate one collision; return ``(eps, t_c, xi_max)``.
 
     Parameters
@@ -121,32 +121,30 @@ def collide(g, A, rho, rtol=1e-13):
         return y[1]
 
     maximum.direction = -1
-    two = solve_ivp(
-        motion,
-        (t1, t1 + 10 * t_scale),
-        [xi_s, math.sqrt(P1)],
-        events=[leaving, maximum],
-        atol=[rtol * xi_m0 * 1e-3, rtol * g * 1e-3],
-        dense_output=True,
-        **opts,
-    )
+    span = (t1, t1 + 10 * t_scale)
+    atol2 = [rtol * xi_m0 * 1e-3, rtol * g * 1e-3]
+    two = solve_ivp(motion, span, [xi_s, math.sqrt(P1)], events=[leaving, maximum], atol=atol2, dense_output=True, **opts)
     if two.status != 1 or not len(two.t_events[0]):
         raise ArithmeticError("the particles did not separate")  # pragma: no cover
-    t2 = two.t_events[0][0]
-    dxi2 = two.y_events[0][0][1]
     xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
+    # the event's state comes from the dense output, which is less accurate than a step end:
+    # integrate again to the event time, so that the state there is a genuine step end
+    t2 = float(two.t_events[0][0])
+    again = solve_ivp(motion, (t1, t2), [xi_s, math.sqrt(P1)], atol=atol2, **opts)
+    xi2, dxi2 = again.y[0, -1], again.y[1, -1]
+    z2 = math.sqrt(xi2)
 
     # phase 3: z from z_s down to 0 on the way out; xi' = -sqrt(P)
     def outward(z, y):
         sp = math.sqrt(max(y[0], 0.0))
         return [-4 * rho * z**4 + 6 * rho * A * z * z * sp, -2 * z / sp]
 
-    three = solve_ivp(outward, (z_s, 0.0), [dxi2 * dxi2, t2], atol=[rtol * g * g * 1e-3, rtol * t_scale * 1e-3], **opts)
+    three = solve_ivp(outward, (z2, 0.0), [dxi2 * dxi2, t2], atol=[rtol * g * g * 1e-3, rtol * t_scale * 1e-3], **opts)
     P3, t3 = three.y[0, -1], three.y[1, -1]
     return math.sqrt(P3) / g, float(t3), xi_max
 
 
-def collide_many(g, A, rho, rtol=1e-13):
+def collide_many(g, A, rho, rtol=3e-14):
     """:func:`collide` over an array of impact velocities; returns two arrays.
 
     Examples

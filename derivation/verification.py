@@ -102,7 +102,7 @@ def compare(A, rho, velocities, order=30):
 def render_comparison(A, rho, order, rows):
     """Text table of :func:`compare` rows."""
     lines = [
-        f"# A = {A:g} s, rho = {rho:g} m^(-1/2) s^(-2); series to u^{order} against direct integration (DOP853, rtol 1e-13)",
+        f"# A = {A:g} s, rho = {rho:g} m^(-1/2) s^(-2); series to u^{order} against direct integration (DOP853, rtol 3e-14)",
         f"{'g (m/s)':>12} {'u':>8} {'eps series':>19} {'eps direct':>19} {'difference':>10} {'t_c series (s)':>15} {'rel. diff':>10}",
     ]
     for r in rows:

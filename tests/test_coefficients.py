@@ -125,11 +125,11 @@ PHYSICAL = [
 def test_against_direct_integration_physical_units(A, rho, g):
     u = 1.5 * A * rho**0.4 * g**0.2
     assert u <= 0.5
-    r = coefficients(40, 20)
+    r = coefficients(30, 20)
     with mpmath.workdps(25):
         uu = mpmath.mpf(u)
-        eps = 1 + sum((-1) ** k * r.C[k - 1] * uu**k for k in range(1, 41))
-        tc = r.theta_c0 * mpmath.mpf(rho) ** -0.4 * mpmath.mpf(g) ** -0.2 * (1 + sum(r.T[k - 1] * uu**k for k in range(1, 41)))
+        eps = 1 + sum((-1) ** k * r.C[k - 1] * uu**k for k in range(1, 31))
+        tc = r.theta_c0 * mpmath.mpf(rho) ** -0.4 * mpmath.mpf(g) ** -0.2 * (1 + sum(r.T[k - 1] * uu**k for k in range(1, 31)))
     eps_d, tc_d, _ = collide(g, A, rho)
     assert abs(float(eps) - eps_d) < 1e-10
     assert abs(float(tc) / tc_d - 1) < 1e-10
