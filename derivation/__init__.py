@@ -26,4 +26,44 @@ from .series import eta_terms, x_terms
 
 __version__ = "0.1.0"
 
-__all__ = ["coefficients", "exact_coefficients", "eta_terms", "x_terms", "__version__"]
+__all__ = ["coefficients", "exact_coefficients", "eta_terms", "x_terms", "epsilon", "collision_time", "__version__"]
+
+
+def epsilon(g, A, rho):
+    """Coefficient of restitution ``eps(g)`` for dissipative constant A and rho.
+
+    Uses the default generated module (:func:`derivation.codegen.default_module`,
+    built in memory on first use, a few seconds): certified to 1e-12 relative
+    for ``u = (3/2) A rho^(2/5) g^(1/5) <= 1``; larger u raise ValueError, so do
+    negative or non-finite inputs.
+
+    Parameters
+    ----------
+    g, A, rho : float or numpy array
+        Impact velocity, dissipative constant, and rho (consistent units).
+
+    Returns
+    -------
+    float or numpy array
+
+    Examples
+    --------
+    >>> round(epsilon(1.0, 1e-6, 6.3e11), 12)
+    0.913953289051
+    """
+    from .codegen import default_module
+
+    return default_module().epsilon(g, A, rho)
+
+
+def collision_time(g, A, rho):
+    """Duration ``t_c`` of the collision; see :func:`epsilon` for range and errors.
+
+    Examples
+    --------
+    >>> print(f"{collision_time(1.0, 1e-6, 6.3e11):.10e}")
+    6.1937831338e-05
+    """
+    from .codegen import default_module
+
+    return default_module().collision_time(g, A, rho)

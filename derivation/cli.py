@@ -1,4 +1,4 @@
-"""Command line: ``derivation series|coefficients|verify ...`` (see CONVENTIONS.md).
+"""Command line: ``derivation series|coefficients|verify|codegen ...`` (see CONVENTIONS.md).
 
 Exit status 0 on success, 2 on bad usage or input (one line on standard error),
 1 on an internal failure.
@@ -51,6 +51,13 @@ def _parser():
     p.add_argument("--order", default="30", help="order of the series compared (default 30)")
     p.add_argument("--paper-fit", action="store_true", help="also redo the paper's fit at alpha = 0.05")
     _fmt_option(p, ("text", "json"))
+
+    p = sub.add_parser("codegen", help="write a generated numeric module (numpy only, or a C header)")
+    p.add_argument("-o", "--output", default=None, help="file to write (default: standard output)")
+    p.add_argument("--target", choices=("python", "c"), default="python", help="python module or C header")
+    p.add_argument("--u-max", default=None, help="upper end of the range of u (default 1.0, at most 2.0)")
+    p.add_argument("--order", default=None, help="number of series coefficients used (default from --u-max)")
+    p.add_argument("--tol", default=None, help="design tolerance (default 1e-13)")
     return parser
 
 
@@ -186,7 +193,42 @@ def _cmd_verify(args, out):
             out.write("\n" + render_paper_fit(fit))
 
 
-_COMMANDS = {"series": _cmd_series, "coefficients": _cmd_coefficients, "verify": _cmd_verify}
+def _cmd_codegen(args, out):
+    from .codegen import generate
+
+    order = None
+    if args.order is not None:
+        from .coefficients import check_order
+
+        try:
+            order = check_order(_int(args.order, "--order"), name="--order")
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+    u_max = _float(args.u_max, "--u-max") if args.u_max is not None else None
+    tol = _float(args.tol, "--tol") if args.tol is not None else None
+    source = generate(args.target, u_max=u_max, order=order, tol=tol)
+    if args.output:
+        try:
+            with open(args.output, "w", encoding="utf-8") as fh:
+                fh.write(source)
+        except OSError as exc:
+            raise UsageError(f"cannot write {args.output}: {exc.strerror}") from None
+    else:
+        out.write(source)
+
+
+def _float(text, name):
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise UsageError(f"{name} must be a number, got {text!r}") from None
+    if value != value or value in (float("inf"), float("-inf")):
+        raise UsageError(f"{name} must be finite, got {text!r}")
+    return value
+
+
+_COMMANDS = {"series": _cmd_series, "coefficients": _cmd_coefficients, "verify": _cmd_verify,
+             "codegen": _cmd_codegen}
 
 
 def main(argv=None, out=None, err=None):

@@ -1,0 +1,183 @@
+r"""The numeric approximants behind the generated modules, and their certificate.
+
+``eps(u)`` and the duration factor ``f(u) = 1 + sum T_k u^k`` are represented on
+``0 <= u <= u_max`` by two pieces:
+
+* ``[0, u_low]`` (``u_low = min(u_max, 0.3)``): the Taylor series of order
+  ``order``, *economized*: interpolated at Chebyshev points of the interval and
+  rewritten as a polynomial in ``u`` of the lowest degree whose error against
+  the full series is below ``tol`` (about 10 instead of 20 terms at
+  ``u_low = 0.3``), which is what makes the generated code fast;
+* ``(u_low, u_max]``, where the truncated series converges too slowly (its
+  radius is about 1.39): the diagonal Padé approximant ``[m/m]`` of the series,
+  with the smallest ``m`` for which ``[m/m]`` and ``[m+2/m+2]`` agree to
+  ``tol`` on the piece.
+
+:func:`certify` then compares the approximants with direct numerical
+integration in physical units (:func:`derivation.integration.collide`) on a
+grid over the whole range; the generators write its result into the module
+header and refuse to write a module whose certified error exceeds the claim.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+
+from ..coefficients import coefficients
+
+__all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT"]
+
+#: Largest u_max accepted: beyond about 2 the Padé approximants of order <= 24
+#: built from 50 coefficients no longer agree with each other to 1e-12.
+U_MAX_LIMIT = 2.0
+_U_LOW = 0.3
+
+
+@dataclass(frozen=True)
+class Piece:
+    """``u`` in ``[lo, hi]``: ``num(u) / den(u)`` (``den = (1,)`` for a polynomial).
+
+    Coefficients are floats, highest power first (``numpy.polyval`` order).
+    """
+
+    lo: float
+    hi: float
+    num: tuple
+    den: tuple
+    kind: str  # "economized series" or "pade [m/m]"
+
+
+@dataclass(frozen=True)
+class Approximant:
+    """Pieces for ``eps(u)`` and ``f(u)`` plus what produced them."""
+
+    u_max: float
+    order: int
+    digits: int
+    tol: float
+    eps: tuple
+    duration: tuple
+    theta_c0: float
+    C: tuple
+    T: tuple
+
+    def evaluate(self, which, u):
+        """Evaluate ``"eps"`` or ``"duration"`` at ``u`` (floats, numpy)."""
+        pieces = self.eps if which == "eps" else self.duration
+        u = np.asarray(u, dtype=float)
+        out = np.empty_like(u)
+        for p in pieces:
+            mask = (u >= p.lo) & (u <= p.hi)
+            out[mask] = np.polyval(p.num, u[mask]) / np.polyval(p.den, u[mask])
+        return out
+
+
+def _series(coeffs, u):
+    return mpmath.polyval(list(reversed(coeffs)), u)
+
+
+def _economize(coeffs, hi, tol):
+    # Chebyshev interpolation on [0, hi] of (series - 1) / u, the lowest adequate degree; the polynomial
+    # 1 + u * q(u) is exactly 1 at u = 0
+    check = [mpmath.mpf(hi) * i / 400 for i in range(1, 401)]
+    exact = [_series(coeffs, u) for u in check]
+    tail = coeffs[1:]
+    for degree in range(2, len(coeffs)):
+        n = degree  # q has degree - 1
+        nodes = [mpmath.mpf(hi) / 2 * (1 - mpmath.cos(mpmath.pi * (2 * i + 1) / (2 * n))) for i in range(n)]
+        values = [_series(tail, u) for u in nodes]
+        V = mpmath.matrix([[u**k for k in range(n)] for u in nodes])
+        mono = mpmath.lu_solve(V, mpmath.matrix(values))
+        poly = [1.0] + [float(mono[k]) for k in range(n)]
+        err = max(abs(np.polyval(poly[::-1], float(u)) - float(e)) / abs(float(e)) for u, e in zip(check, exact))
+        if err < tol:
+            return Piece(0.0, float(hi), tuple(poly[::-1]), (1.0,), f"economized series, degree {degree}")
+    raise ArithmeticError("series economization did not reach the tolerance")  # pragma: no cover
+
+
+def _pade(coeffs, lo, hi, tol):
+    grid = [mpmath.mpf(lo) + (mpmath.mpf(hi) - lo) * i / 200 for i in range(201)]
+
+    def approximant(m):
+        p, q = mpmath.pade(coeffs[: 2 * m + 1], m, m)
+        return p, q, [mpmath.polyval(p[::-1], u) / mpmath.polyval(q[::-1], u) for u in grid]
+
+    for m in range(4, (len(coeffs) - 1) // 2 - 1):
+        p, q, a = approximant(m)
+        _, _, b = approximant(m + 2)
+        q_on_grid = [mpmath.polyval(q[::-1], u) for u in grid]
+        if min(q_on_grid) <= 0:
+            continue  # a pole (or sign change of the denominator) on the piece
+        err = max(abs(x - y) / abs(y) for x, y in zip(a, b))
+        if err < tol:
+            return Piece(float(lo), float(hi), tuple(float(c) for c in p[::-1]), tuple(float(c) for c in q[::-1]), f"pade [{m}/{m}]")
+    raise ArithmeticError(f"no Pade approximant reaches {tol:g} on [{lo}, {hi}]")
+
+
+def build(u_max=1.0, order=50, tol=1e-13):
+    """Build the approximants of ``eps`` and of the duration factor on ``[0, u_max]``.
+
+    Parameters
+    ----------
+    u_max : float
+        Upper end of the range of u, at most :data:`U_MAX_LIMIT`.
+    order : int
+        Number of series coefficients used.
+    tol : float
+        Design tolerance (relative) against the full series / higher Padé.
+
+    Returns
+    -------
+    Approximant
+
+    Examples
+    --------
+    >>> a = build(0.3, order=30)
+    >>> a.eps[0].kind
+    'economized series, degree 10'
+    >>> abs(float(a.evaluate("eps", [0.1])[0]) - 0.8921475872902) < 1e-12
+    True
+    """
+    u_max = float(u_max)
+    if not (0 < u_max <= U_MAX_LIMIT):
+        raise ValueError(f"u_max must be in (0, {U_MAX_LIMIT}], got {u_max}")
+    digits = 30
+    r = coefficients(order, digits)
+    with mpmath.workdps(digits):
+        e = [mpmath.mpf(1)] + [(-1) ** k * r.C[k - 1] for k in range(1, order + 1)]
+        f = [mpmath.mpf(1)] + list(r.T)
+        low = min(u_max, _U_LOW)
+        eps = [_economize(e, low, tol)]
+        dur = [_economize(f, low, tol)]
+        if u_max > low:
+            eps.append(_pade(e, low, u_max, tol))
+            dur.append(_pade(f, low, u_max, tol))
+    return Approximant(u_max, order, digits, tol, tuple(eps), tuple(dur), float(r.theta_c0),
+                       tuple(float(c) for c in r.C), tuple(float(t) for t in r.T))
+
+
+def certify(approximant, points=24, rho=1.0):
+    """Maximum relative errors of ``eps`` and ``t_c`` against direct integration.
+
+    The grid is uniform in u over ``(0, u_max]``, with ``rho = 1``, ``g = 1`` and
+    ``A = u / (3/2)``, and the integration is in physical units.
+
+    Returns
+    -------
+    dict
+        ``{"eps": float, "collision_time": float, "points": int, "u": [...]}``.
+    """
+    from ..integration import collide
+
+    us = np.linspace(approximant.u_max / points, approximant.u_max, points)
+    e_err, t_err = 0.0, 0.0
+    for u in us:
+        eps_d, tc_d, _ = collide(1.0, u / 1.5, rho)
+        eps_a = float(approximant.evaluate("eps", [u])[0])
+        tc_a = approximant.theta_c0 * rho**-0.4 * float(approximant.evaluate("duration", [u])[0])
+        e_err = max(e_err, abs(eps_a / eps_d - 1))
+        t_err = max(t_err, abs(tc_a / tc_d - 1))
+    return {"eps": e_err, "collision_time": t_err, "points": points}
