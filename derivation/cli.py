@@ -1,4 +1,4 @@
-"""Command line: ``derivation series|coefficients|verify|codegen ...`` (see CONVENTIONS.md).
+"""Command line: ``derivation series|coefficients|verify|codegen|calibrate ...`` (see CONVENTIONS.md).
 
 Exit status 0 on success, 2 on bad usage or input (one line on standard error),
 1 on an internal failure.
@@ -58,6 +58,18 @@ def _parser():
     p.add_argument("--u-max", default=None, help="upper end of the range of u (default 1.0, at most 2.0)")
     p.add_argument("--order", default=None, help="number of series coefficients used (default from --u-max)")
     p.add_argument("--tol", default=None, help="design tolerance (default 1e-13)")
+
+    p = sub.add_parser("calibrate", help="the dissipative constant A for which epsilon(G) = E")
+    p.add_argument("--eps", required=True, help="measured coefficient of restitution E, in (0, 1)")
+    p.add_argument("--g", required=True, help="impact velocity G at which E was measured (m/s)")
+    p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)); or give the material data below")
+    p.add_argument("--young", default=None, help="Young's modulus Y (Pa)")
+    p.add_argument("--poisson", default=None, help="Poisson ratio nu")
+    p.add_argument("--radius", default=None, help="sphere radius (m)")
+    p.add_argument("--density", default=None, help="material density (kg/m^3)")
+    p.add_argument("--wall", action="store_true", help="a sphere hitting a wall instead of two identical spheres")
+    p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
+    _fmt_option(p, ("text", "json"))
     return parser
 
 
@@ -102,7 +114,11 @@ def _cmd_coefficients(args, out):
 
         from .closed_forms import c1_expr, max_compression_expr, theta_c0_expr
 
+        import mpmath
+
         Ce, Te, h = exact_coefficients(K)
+        with mpmath.workdps(D + 10):
+            t2_closed = 2 * r.C[0] / (11 * r.theta_c0)
         exact = {
             "h": "Theta_c0/2",
             "Theta_c0": str(theta_c0_expr()),
@@ -110,6 +126,9 @@ def _cmd_coefficients(args, out):
             "x_0''(h)": "-x_0(h)**(3/2)",
             "C_1_closed_form": str(c1_expr()),
             "C_2_relation": f"C_2 = {sympy.simplify(Ce[1] / Ce[0] ** 2)} * C_1**2" if K >= 2 else "",
+            # found by derivation.closed_forms.search_closed_form (PSLQ), checked here to D digits
+            "T_2_relation": (f"T_2 = 2/11 * C_1 / Theta_c0 (PSLQ; agrees to {D} digits here, not proven)"
+                             if K >= 2 and decimal(r.T[1], D) == decimal(t2_closed, D) else ""),
             "C": {str(k + 1): str(e) for k, e in enumerate(Ce)},
             "T": {str(k + 1): str(e) for k, e in enumerate(Te)},
         }
@@ -148,6 +167,8 @@ def _cmd_coefficients(args, out):
             out.write(f"{key} = {exact[key]}\n")
         if exact["C_2_relation"]:
             out.write(f"{exact['C_2_relation']}   (derived: C_2 / C_1**2 simplified exactly)\n")
+        if exact["T_2_relation"]:
+            out.write(exact["T_2_relation"] + "\n")
         for k in range(K):
             out.write(f"C_{k + 1} = {exact['C'][str(k + 1)]}\n")
         for k in range(K):
@@ -217,6 +238,47 @@ def _cmd_codegen(args, out):
         out.write(source)
 
 
+def _cmd_calibrate(args, out):
+    from .calibration import calibrate
+    from .materials import rho_identical, rho_wall
+
+    material = [args.young, args.poisson, args.radius, args.density]
+    if args.rho is not None and any(x is not None for x in material):
+        raise UsageError("give either --rho or the material data (--young --poisson --radius --density), not both")
+    if args.rho is not None:
+        rho = _float(args.rho, "--rho")
+    elif all(x is not None for x in material):
+        Y, nu, R, D = (_float(x, n) for x, n in zip(material, ("--young", "--poisson", "--radius", "--density")))
+        try:
+            rho = (rho_wall if args.wall else rho_identical)(Y, nu, R, D)
+        except ValueError as exc:
+            raise UsageError("--" + str(exc).replace("Y1", "young").replace("nu1", "poisson").lstrip("-")) from None
+    else:
+        raise UsageError("give --rho, or all of --young --poisson --radius --density")
+    at = [_float(x, "--at") for x in _number_list(args.at, "--at")] if args.at else []
+    try:
+        r = calibrate(_float(args.eps, "--eps"), _float(args.g, "--g"), rho, at)
+    except ValueError as exc:
+        msg = str(exc)
+        for name in ("eps", "g", "rho", "at"):
+            if msg.startswith(name + " "):
+                msg = "--" + msg
+        raise UsageError(msg) from None
+    if args.format == "json":
+        doc = {"A": repr(r["A"]), "rho": repr(r["rho"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": repr(r["g"]),
+               "collision_time": repr(r["collision_time"]), "eps_direct_integration": repr(r["check"]),
+               "predictions": [{k: repr(v) for k, v in p.items()} for p in r["predictions"]]}
+        json.dump(doc, out)
+        out.write("\n")
+        return
+    out.write(f"A = {r['A']!r} s   (u = {r['u']:.12g} at g = {r['g']:g} m/s)\n")
+    out.write(f"rho = {r['rho']!r} m^(-1/2) s^(-2)\n")
+    out.write(f"collision time at g: {r['collision_time']:.6e} s\n")
+    out.write(f"check by direct integration: eps = {r['check']:.13f} (target {r['eps']})\n")
+    for p in r["predictions"]:
+        out.write(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s\n")
+
+
 def _float(text, name):
     try:
         value = float(text)
@@ -228,7 +290,7 @@ def _float(text, name):
 
 
 _COMMANDS = {"series": _cmd_series, "coefficients": _cmd_coefficients, "verify": _cmd_verify,
-             "codegen": _cmd_codegen}
+             "codegen": _cmd_codegen, "calibrate": _cmd_calibrate}
 
 
 def main(argv=None, out=None, err=None):

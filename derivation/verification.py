@@ -14,7 +14,7 @@ import numpy as np
 from .coefficients import coefficients
 from .integration import collide
 
-__all__ = ["series_values", "compare", "default_velocities", "paper_fit", "render_comparison", "render_paper_fit"]
+__all__ = ["series_values", "radius_of_convergence", "compare", "default_velocities", "paper_fit", "render_comparison", "render_paper_fit"]
 
 _U_DEFAULT = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)
 
@@ -49,6 +49,33 @@ def series_values(u, order, digits=20):
     k = np.arange(1, order + 1)
     powers = u[:, None] ** k
     return 1 + powers @ ((-1.0) ** k * C), 1 + powers @ T, float(r.theta_c0)
+
+
+def radius_of_convergence(order=40, digits=20):
+    """Radius of convergence of the u-series from the ratios ``C_k / C_(k+1)`` (Domb-Sykes).
+
+    The ratios approach the radius like ``R (1 + c/k)``; a straight-line fit of
+    the last ten ratios against ``1/k`` is extrapolated to ``1/k = 0``.  All
+    ``C_k`` are positive, so the nearest singularity lies on the negative u
+    axis (the energy-gaining inverse collision), at ``u = -R``.
+
+    Returns
+    -------
+    (float, float)
+        The extrapolated radius and the last ratio.
+
+    Examples
+    --------
+    >>> R, last = radius_of_convergence(30)
+    >>> 1.37 < R < 1.41 < last < 1.43
+    True
+    """
+    r = coefficients(order, digits)
+    C = np.array([float(c) for c in r.C])
+    k = np.arange(1, order)
+    ratio = C[:-1] / C[1:]
+    slope, intercept = np.polyfit(1.0 / k[-10:], ratio[-10:], 1)
+    return float(intercept), float(ratio[-1])
 
 
 def default_velocities(A, rho):
