@@ -110,11 +110,10 @@ def _cmd_coefficients(args, out):
     C, T, theta = r.strings()
     exact = None
     if args.exact:
+        import mpmath
         import sympy
 
         from .closed_forms import c1_expr, max_compression_expr, theta_c0_expr
-
-        import mpmath
 
         Ce, Te, h = exact_coefficients(K)
         with mpmath.workdps(D + 10):
@@ -176,19 +175,15 @@ def _cmd_coefficients(args, out):
 
 
 def _int(text, name):
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        raise UsageError(f"{name} must be an integer, got {text!r}") from None
-    if value != value or value in (float("inf"), float("-inf")) or value != int(value):
+    value = _float(text, name, "an integer")
+    if value != int(value):
         raise UsageError(f"{name} must be an integer, got {text!r}")
     return int(value)
 
 
 def _cmd_verify(args, out):
-    from .verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
-
     from .integration import check_physical
+    from .verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
 
     try:
         A = check_physical("--A", args.A)
@@ -279,11 +274,11 @@ def _cmd_calibrate(args, out):
         out.write(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s\n")
 
 
-def _float(text, name):
+def _float(text, name, kind="a number"):
     try:
         value = float(text)
     except (TypeError, ValueError):
-        raise UsageError(f"{name} must be a number, got {text!r}") from None
+        raise UsageError(f"{name} must be {kind}, got {text!r}") from None
     if value != value or value in (float("inf"), float("-inf")):
         raise UsageError(f"{name} must be finite, got {text!r}")
     return value

@@ -95,22 +95,22 @@ def _chunked(coeffs, x, out, power=None):
     return out
 
 
-def epsilon_u(u):
-    """Coefficient of restitution as a function of u = (3/2) A rho^(2/5) g^(1/5), 0 <= u <= U_MAX."""
+def _of_u(pieces, u):
     a = _array("u", u, True)
     if a.size:
         _range("u", float(a.max()))
-    out = _evaluate(_EPS, a)
+    out = _evaluate(pieces, a)
     return float(out) if out.ndim == 0 else out
+
+
+def epsilon_u(u):
+    """Coefficient of restitution as a function of u = (3/2) A rho^(2/5) g^(1/5), 0 <= u <= U_MAX."""
+    return _of_u(_EPS, u)
 
 
 def collision_time_u(u):
     """Duration factor 1 + sum T_k u^k: t_c = THETA_C0 rho^(-2/5) g^(-1/5) * collision_time_u(u)."""
-    a = _array("u", u, True)
-    if a.size:
-        _range("u", float(a.max()))
-    out = _evaluate(_DUR, a)
-    return float(out) if out.ndim == 0 else out
+    return _of_u(_DUR, u)
 
 
 def _prepare(g, A, rho):
