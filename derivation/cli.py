@@ -69,6 +69,8 @@ def _parser():
     p.add_argument("--density", default=None, help="material density (kg/m^3)")
     p.add_argument("--wall", action="store_true", help="a sphere hitting a wall instead of two identical spheres")
     p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
+    p.add_argument("--for", dest="code", choices=("lammps", "mercurydpm"), default=None,
+                   help="print parameters for a DEM code (needs the material data)")
     _fmt_option(p, ("text", "json"))
     return parser
 
@@ -251,6 +253,11 @@ def _cmd_calibrate(args, out):
     else:
         raise UsageError("give --rho, or all of --young --poisson --radius --density")
     at = [_float(x, "--at") for x in _number_list(args.at, "--at")] if args.at else []
+    if args.code:
+        if args.rho is not None or args.wall:
+            raise UsageError(f"--for {args.code} needs --young --poisson --radius --density (two identical spheres)")
+        _dem(args.code, _float(args.eps, "--eps"), _float(args.g, "--g"), Y, nu, R, D, at, args.format, out)
+        return
     try:
         r = calibrate(_float(args.eps, "--eps"), _float(args.g, "--g"), rho, at)
     except ValueError as exc:
@@ -272,6 +279,21 @@ def _cmd_calibrate(args, out):
     out.write(f"check by direct integration: eps = {r['check']:.13f} (target {r['eps']})\n")
     for p in r["predictions"]:
         out.write(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s\n")
+
+
+def _dem(code, eps, g, Y, nu, R, D, at, fmt, out):
+    from .dem import CODES
+
+    try:
+        p = CODES[code](eps, g, Y, nu, R, D, at)
+    except ValueError as exc:
+        msg = str(exc)
+        raise UsageError(("--" + msg) if msg.split(" ")[0] in ("eps", "g", "at") else msg) from None
+    if fmt == "json":
+        json.dump({k: (repr(v) if isinstance(v, float) else v) for k, v in p.items()}, out)
+        out.write("\n")
+    else:
+        out.write(p["snippet"] + "\n")
 
 
 def _float(text, name, kind="a number"):

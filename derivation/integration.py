@@ -55,7 +55,7 @@ def check_physical(name, value, allow_zero=False):
     return x
 
 
-def collide(g, A, rho, rtol=3e-14):
+def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
     """Integrate one collision; return ``(eps, t_c, xi_max)``.
 
     Parameters
@@ -68,6 +68,11 @@ def collide(g, A, rho, rtol=3e-14):
         ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (m^(-1/2) s^(-2)), positive.
     rtol : float
         Relative tolerance of scipy's DOP853.
+    clip_attraction : bool
+        If True the contact force is never attractive: the particles part
+        when ``xi^(3/2) + (3/2) A sqrt(xi) xi'`` reaches zero on the way out
+        (before ``xi = 0``), as in codes that clip the normal force.  The
+        default is the paper's criterion, separation at ``xi = 0``.
 
     Returns
     -------
@@ -121,12 +126,24 @@ def collide(g, A, rho, rtol=3e-14):
         return y[1]
 
     maximum.direction = -1
+
+    def unloaded(t, y):  # xi + (3/2) A xi' = 0: the force vanishes (clip_attraction only)
+        return y[0] + 1.5 * A * y[1] if y[1] < 0 else 1.0
+
+    unloaded.terminal = True
+    unloaded.direction = -1
     span = (t1, t1 + 10 * t_scale)
     atol2 = [rtol * xi_m0 * 1e-3, rtol * g * 1e-3]
-    two = solve_ivp(motion, span, [xi_s, math.sqrt(P1)], events=[leaving, maximum], atol=atol2, dense_output=True, **opts)
-    if two.status != 1 or not len(two.t_events[0]):
+    events = [leaving, maximum] + ([unloaded] if clip_attraction else [])
+    two = solve_ivp(motion, span, [xi_s, math.sqrt(P1)], events=events, atol=atol2, dense_output=True, **opts)
+    if two.status != 1:
         raise ArithmeticError("the particles did not separate")  # pragma: no cover
     xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
+    if clip_attraction and len(two.t_events[2]):
+        t_free = float(two.t_events[2][0])
+        again = solve_ivp(motion, (t1, t_free), [xi_s, math.sqrt(P1)], atol=atol2, **opts)
+        xi_f, dxi_f = again.y[0, -1], again.y[1, -1]
+        return -dxi_f / g, t_free + xi_f / -dxi_f, xi_max
     # the event's state comes from the dense output, which is less accurate than a step end:
     # integrate again to the event time, so that the state there is a genuine step end
     t2 = float(two.t_events[0][0])
@@ -139,7 +156,20 @@ def collide(g, A, rho, rtol=3e-14):
         sp = math.sqrt(max(y[0], 0.0))
         return [-4 * rho * z**4 + 6 * rho * A * z * z * sp, -2 * z / sp]
 
-    three = solve_ivp(outward, (z2, 0.0), [dxi2 * dxi2, t2], atol=[rtol * g * g * 1e-3, rtol * t_scale * 1e-3], **opts)
+    atol3 = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
+
+    def free(z, y):  # z^2 - (3/2) A sqrt(P) = 0: the force vanishes on the way out
+        return z * z - 1.5 * A * math.sqrt(max(y[0], 0.0))
+
+    free.terminal = True
+    three = solve_ivp(outward, (z2, 0.0), [dxi2 * dxi2, t2], atol=atol3, events=[free] if clip_attraction else None,
+                      **opts)
+    if clip_attraction and len(three.t_events[0]):
+        z_f = float(three.t_events[0][0])
+        last = solve_ivp(outward, (z2, z_f), [dxi2 * dxi2, t2], atol=atol3, **opts)
+        P_f, t_f = last.y[0, -1], last.y[1, -1]
+        # free flight over the remaining overlap z_f^2 at constant speed
+        return math.sqrt(P_f) / g, float(t_f + z_f * z_f / math.sqrt(P_f)), xi_max
     P3, t3 = three.y[0, -1], three.y[1, -1]
     return math.sqrt(P3) / g, float(t3), xi_max
 

@@ -1,0 +1,93 @@
+"""DEM conversions: each code's documented force law, integrated with the exported numbers, gives our eps."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from derivation.calibration import calibrate
+from derivation.dem import lammps, mercurydpm
+from derivation.materials import sphere_mass
+
+MAT = dict(Y=2.1e11, nu=0.3, radius=0.01, density=7800.0)
+
+
+def _integrate(force, m_eff, g, t_end):
+    """Independent time integration of m_eff delta'' = -force(delta, delta') from delta = 0, delta' = g."""
+    def rhs(t, y):
+        d = max(y[0], 0.0)
+        return [y[1], -force(d, y[1]) / m_eff]
+
+    def apart(t, y):
+        return y[0] if t > 0 else 1.0
+
+    apart.terminal, apart.direction = True, -1
+    sol = solve_ivp(rhs, (0, t_end), [0.0, g], method="DOP853", rtol=1e-12, atol=[1e-18, 1e-14], events=apart)
+    return -sol.y_events[0][0][1] / g
+
+
+def _lammps_force(p, Y, nu):
+    # doc/src/pair_granular.rst: hertz/material + damping viscoelastic
+    E_eff = 1 / ((1 - nu**2) / Y + (1 - nu**2) / Y)   # LAMMPS mixing of E and nu for two atoms of one type
+    R = p["R_eff"]
+
+    def force(d, dd):
+        a = math.sqrt(R * d)
+        return 4 / 3 * E_eff * math.sqrt(R) * d**1.5 + p["eta_n0"] * p["m_eff"] * a * dd
+    return force
+
+
+@pytest.mark.parametrize("eps,g,at", [(0.9, 1.0, 3.0), (0.7, 0.5, 2.0)])
+def test_lammps_law_reproduces_eps(eps, g, at):
+    p = lammps(eps, g, MAT["Y"], MAT["nu"], MAT["radius"], MAT["density"], [at])
+    m = sphere_mass(MAT["radius"], MAT["density"])
+    assert p["m_eff"] == pytest.approx(m / 2, rel=1e-15)
+    force = _lammps_force(p, MAT["Y"], MAT["nu"])
+    for v in (g, at):
+        got = _integrate(force, p["m_eff"], v, 10 * p["collision_time_min"] * (g / v) ** 0.2 + 1e-3)
+        want = calibrate(eps, g, p["rho"], [v])["predictions"][0]["eps"]
+        assert abs(got - want) < 1e-8
+    assert f"hertz/material {MAT['Y']!r} {p['eta_n0']!r} {MAT['nu']!r}" in p["snippet"]
+    assert "damping viscoelastic" in p["snippet"]
+
+
+def test_mercurydpm_law_reproduces_eps():
+    eps, g = 0.85, 2.0
+    p = mercurydpm(eps, g, MAT["Y"], MAT["nu"], MAT["radius"], MAT["density"], [0.5])
+    E, A, R = p["E_eff"], p["A"], p["R_eff"]
+
+    def force(d, dd):  # HertzianBSHPViscoelasticInteraction::computeNormalForce, clipped at zero
+        k = 4 / 3 * E * math.sqrt(R * d)
+        return max(0.0, k * d + 1.5 * A * k * dd)
+
+    got = _integrate(force, p["m_eff"], g, 1e-2)
+    assert abs(got - eps) < 1e-8
+    # the clipped law is a different law: our A would give a larger eps there
+    assert p["A"] > p["A_this_model"]
+    assert f"setDissipation({A!r})" in p["snippet"] and f"setEffectiveElasticModulus({E!r})" in p["snippet"]
+
+
+def test_cli_for_codes(cli):
+    args = ["calibrate", "--eps", "0.9", "--g", "1", "--young", "2.1e11", "--poisson", "0.3", "--radius", "0.01",
+            "--density", "7800", "--at", "10"]
+    r = cli(*args, "--for", "lammps")
+    assert r.returncode == 0, r.stderr
+    assert "pair_style granular" in r.stdout and "damping viscoelastic" in r.stdout
+    r = cli(*args, "--for", "mercurydpm", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert float(doc["A"]) > 0 and "HertzianBSHPViscoelasticNormalSpecies" in doc["snippet"]
+    r = cli("calibrate", "--eps", "0.9", "--g", "1", "--rho", "1e9", "--for", "lammps")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+
+
+def test_clipped_collision_is_slightly_more_elastic():
+    from derivation.integration import collide
+
+    for u in (0.05, 0.2, 0.5):
+        A = u / 1.5
+        plain, clipped = collide(1.0, A, 1.0)[0], collide(1.0, A, 1.0, clip_attraction=True)[0]
+        assert clipped > plain
+        assert np.isfinite(clipped)
