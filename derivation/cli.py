@@ -59,6 +59,9 @@ def _parser():
     p.add_argument("--order", default=None, help="number of series coefficients used (default from --u-max)")
     p.add_argument("--tol", default=None, help="design tolerance (default 1e-13)")
 
+    p = sub.add_parser("figures", help="write the figures (PNG) of the notebooks; needs matplotlib")
+    p.add_argument("-o", "--output", default="figures", help="directory (default: ./figures)")
+
     p = sub.add_parser("calibrate", help="the dissipative constant A for which epsilon(G) = E")
     p.add_argument("--eps", required=True, help="measured coefficient of restitution E, in (0, 1)")
     p.add_argument("--g", required=True, help="impact velocity G at which E was measured (m/s)")
@@ -281,6 +284,13 @@ def _cmd_calibrate(args, out):
         out.write(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s\n")
 
 
+def _cmd_figures(args, out):
+    from .figures import save_all
+
+    for path in save_all(args.output):
+        out.write(f"{path}\n")
+
+
 def _dem(code, eps, g, Y, nu, R, D, at, fmt, out):
     from .dem import CODES
 
@@ -307,7 +317,7 @@ def _float(text, name, kind="a number"):
 
 
 _COMMANDS = {"series": _cmd_series, "coefficients": _cmd_coefficients, "verify": _cmd_verify,
-             "codegen": _cmd_codegen, "calibrate": _cmd_calibrate}
+             "codegen": _cmd_codegen, "calibrate": _cmd_calibrate, "figures": _cmd_figures}
 
 
 def main(argv=None, out=None, err=None):

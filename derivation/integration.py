@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-__all__ = ["collide", "collide_many", "check_physical"]
+__all__ = ["collide", "collide_many", "trajectory", "check_physical"]
 
 
 def check_physical(name, value, allow_zero=False):
@@ -186,3 +186,41 @@ def collide_many(g, A, rho, rtol=3e-14):
     g = np.atleast_1d(np.asarray(g, dtype=float))
     out = np.array([collide(x, A, rho, rtol)[:2] for x in g])
     return out[:, 0], out[:, 1]
+
+
+def trajectory(g, A, rho, points=400):
+    """``(t, xi)`` along one collision, for plots (time-domain DOP853 from ``xi = 0``).
+
+    ``A`` may be negative: the inverse collision of the paper, which gains energy.
+
+    Examples
+    --------
+    >>> t, xi = trajectory(1.0, 0.0, 1.0)
+    >>> round(float(t[-1]), 6), float(xi[0])
+    (3.218065, 0.0)
+    """
+    from scipy.integrate import solve_ivp
+
+    g = check_physical("g", g)
+    rho = check_physical("rho", rho)
+    A = float(A)
+    if not math.isfinite(A):
+        raise ValueError(f"A must be finite, got {A!r}")
+    t_scale = rho**-0.4 * g**-0.2
+    xi_m0 = (5 * g * g / (4 * rho)) ** 0.4
+
+    def motion(t, y):
+        r = math.sqrt(max(y[0], 0.0))
+        return [y[1], -rho * (y[0] * r + 1.5 * A * r * y[1])]
+
+    def apart(t, y):
+        return y[0] if t > 0 else 1.0
+
+    apart.terminal, apart.direction = True, -1
+    sol = solve_ivp(motion, (0.0, 20 * t_scale), [0.0, g], method="DOP853", rtol=1e-11,
+                    atol=[1e-14 * xi_m0, 1e-14 * g], dense_output=True, events=apart)
+    t_end = float(sol.t_events[0][0])
+    t = np.linspace(0.0, t_end, points)
+    xi = np.maximum(sol.sol(t)[0], 0.0)
+    xi[0] = 0.0
+    return t, xi

@@ -43,6 +43,8 @@ __all__ = [
     "eta_expr",
     "x_expr",
     "parse_order",
+    "evaluate_x",
+    "residual_powers",
 ]
 
 #: Largest order (power of Theta) accepted by the public functions.  Order 200
@@ -425,3 +427,71 @@ def x_components(order) -> list:
         parts[t.alpha].append(sympy.Rational(t.coefficient.numerator, t.coefficient.denominator)
                               * Theta ** sympy.Rational(t.theta.numerator, t.theta.denominator))
     return [sympy.Add(*p) for p in parts]
+
+
+def evaluate_x(theta, u, order=40):
+    """``X = x / v^(4/5) = Theta (1 + eta)`` in floats from the exact series (numpy, vectorised in theta).
+
+    Parameters
+    ----------
+    theta : float or array
+        Scaled time; the series converges for ``Theta`` below about ``Theta_c0``.
+    u : float
+        ``alpha v^(1/5)``.
+    order : int or Fraction
+        Highest power of Theta kept.
+
+    Examples
+    --------
+    >>> round(float(evaluate_x(1.0, 0.0)), 12)   # undamped, Theta = 1
+    0.891223598735
+    """
+    import numpy as np
+
+    th = np.asarray(theta, dtype=float)
+    total = np.zeros_like(th)
+    for (j, n), c in sorted(eta_coefficients(order).items(), key=lambda kv: -(3 * kv[0][0] + 5 * kv[0][1])):
+        total = total + float(c) * u**j * th ** ((3 * j + 5 * n) / 2)
+    return th * (1 + total)
+
+
+def residual_powers(coefficients, order):
+    """Powers of Theta in the residual of ``Theta^2 * (etaeq)`` for a truncated series, below ``order + 3``.
+
+    An independent check of the recurrence: the series is substituted into
+    eq. (etaeq) with sympy (``sympy.series`` for the square root), not through
+    the recurrence.  For the coefficients of :func:`eta_coefficients` at
+    ``order`` the first power is above ``order``.
+
+    Parameters
+    ----------
+    coefficients : dict
+        ``{(j, n): Fraction}`` as returned by :func:`eta_coefficients`.
+    order : int or Fraction
+        The truncation order of ``coefficients``.
+
+    Returns
+    -------
+    list of Fraction
+
+    Examples
+    --------
+    >>> residual_powers(eta_coefficients(4), 4)[0]
+    Fraction(9, 2)
+    """
+    import sympy
+
+    order = Fraction(order)
+    t, u = sympy.symbols("t u", positive=True)
+    eta = sum(sympy.Rational(c.numerator, c.denominator) * u**j * t ** (3 * j + 5 * n)
+              for (j, n), c in coefficients.items())
+    N = int(2 * order) + 6
+    root = sympy.series(sympy.sqrt(1 + eta), t, 0, N).removeO()
+
+    def d(f):  # d/dTheta with Theta = t^2
+        return sympy.diff(f, t) / (2 * t)
+
+    res = (t**4 * d(d(eta)) + 2 * t**2 * d(eta) + u * t**5 * d(eta) * root
+           + (u * t**3 + t**5) * sympy.expand((1 + eta) * root))
+    poly = sympy.Poly(sympy.expand(res), t)
+    return sorted(Fraction(m, 2) for (m,), c in poly.terms() if m < N and c != 0)

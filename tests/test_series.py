@@ -6,7 +6,16 @@ import pytest
 import sympy
 
 from derivation.naive import naive_eta_terms
-from derivation.series import MAX_ORDER, eta_coefficients, eta_expr, eta_terms, parse_order, x_components, x_terms
+from derivation.series import (
+    MAX_ORDER,
+    eta_coefficients,
+    eta_expr,
+    eta_terms,
+    parse_order,
+    residual_powers,
+    x_components,
+    x_terms,
+)
 
 # every term the paper prints, eq. (firstTermseta): (power of alpha, power of v, power of Theta, coefficient)
 PAPER_ETA = [(1, F(1, 5), F(3, 2), F(-4, 15)), (0, F(0), F(5, 2), F(-4, 35)), (1, F(1, 5), F(4), F(3, 70)),
@@ -48,37 +57,19 @@ def test_against_undetermined_coefficients(order):
     assert ours == naive
 
 
-def _residual_orders(coefficients, order):
-    """Powers of t = sqrt(Theta) in the residual of eq. (etaeq) with the truncated series."""
-    t, u = sympy.symbols("t u", positive=True)
-    eta = sum(sympy.Rational(c.numerator, c.denominator) * u**j * t ** (3 * j + 5 * n)
-              for (j, n), c in coefficients.items())
-    N = int(2 * order) + 6
-    root = sympy.series(sympy.sqrt(1 + eta), t, 0, N).removeO()
-
-    def d(f):
-        return sympy.diff(f, t) / (2 * t)
-
-    # t^2 * (etaeq): Theta^2 eta'' + 2 Theta eta' + u Theta^(3/2) Theta eta' S + (u Theta^(3/2) + Theta^(5/2)) S^3
-    res = (t**4 * d(d(eta)) + 2 * t**2 * d(eta) + u * t**5 * d(eta) * root
-           + (u * t**3 + t**5) * sympy.expand((1 + eta) * root))
-    poly = sympy.Poly(sympy.expand(res), t)
-    return sorted(m for (m,), c in poly.terms() if m < N and c != 0)
-
-
 @pytest.mark.parametrize("order", [F(5, 2), 4, F(11, 2), 7])
 def test_residual_starts_after_truncation(order):
-    powers = _residual_orders(eta_coefficients(order), order)
-    # t^2 (etaeq) has no term at or below Theta^order; the first omitted power does appear
-    assert powers[0] > 2 * order
-    assert powers[0] <= 2 * order + 1
+    powers = residual_powers(eta_coefficients(order), order)
+    # Theta^2 (etaeq) has no term at or below Theta^order; the first omitted power does appear
+    assert powers[0] > order
+    assert powers[0] <= order + F(1, 2)
 
 
 def test_residual_sees_a_wrong_coefficient():
     # the residual check can fail: corrupt one coefficient and the residual starts below the order
     bad = eta_coefficients(4)
     bad[(1, 1)] += F(1, 1000)
-    assert _residual_orders(bad, 4)[0] <= 2 * 4
+    assert residual_powers(bad, 4)[0] <= 4
 
 
 def test_structure_u_and_w():

@@ -1,0 +1,187 @@
+"""The paper's figures (and the cooling figure), computed by the library; matplotlib needed.
+
+Each ``figure_*`` function returns a matplotlib Figure; :func:`save_all` writes
+them as PNG files (``derivation figures -o DIR``).  The notebooks call the same
+functions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "save_all", "STEEL"]
+
+#: steel spheres of 1 mm diameter, A = 1e-7 s (used by figures 3 and 4)
+STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
+
+
+def _plt():
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg", force=False)
+        import matplotlib.pyplot as plt
+    except ImportError as exc:  # pragma: no cover
+        raise ValueError("figures need matplotlib: pip install 'derivation[notebooks]'") from exc
+    return plt
+
+
+def figure_trajectory(u=0.3, order=60):
+    """Figure 1: damped against undamped compression ``x(Theta)``, series and direct integration.
+
+    Scaled units: ``rho = 1``, ``g = 1`` so that ``x = xi``, ``Theta = t`` and ``u = (3/2) A``.
+    The series is drawn where two truncations (``order`` and ``order - 10``) agree to 1e-6.
+    """
+    from .integration import trajectory
+    from .series import evaluate_x
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for uu, style, label in ((0.0, "--", "undamped"), (u, "-", f"damped, u = {u}")):
+        t, xi = trajectory(1.0, uu / 1.5, 1.0)
+        th = np.linspace(0, t[-1], 300)
+        a, b = evaluate_x(th, uu, order), evaluate_x(th, uu, order - 10)
+        ok = np.abs(a - b) < 1e-6
+        ax.plot(th[ok], a[ok], style, lw=2, label=f"series to $\\Theta^{{{order}}}$, {label}")
+        ax.plot(t[::12], xi[::12], "o", ms=3, label=f"direct integration, {label}")
+    ax.set_xlabel(r"scaled time $\Theta = \rho^{2/5} g^{1/5} t$")
+    ax.set_ylabel(r"scaled compression $x / v^{4/5} = \rho^{2/5} g^{-4/5} \xi$")
+    ax.set_title("Fig. 1: the collision, damped and undamped")
+    ax.legend(fontsize=7)
+    ax.set_ylim(bottom=0)
+    fig.tight_layout()
+    return fig
+
+
+def figure_inverse(u=0.5):
+    """Figure 2: the forward collision and the inverse collision meet at the maximum.
+
+    Forward: ``alpha``, ``v``; inverse: ``-alpha``, ``v' = eps v``, run backwards from the end of the
+    collision (scaled units with ``rho = 1``, ``g = 1``).
+    """
+    from .integration import collide, trajectory
+
+    plt = _plt()
+    A = u / 1.5
+    eps, tc, xi_max = collide(1.0, A, 1.0)
+    t, xi = trajectory(1.0, A, 1.0)
+    ti, xii = trajectory(eps, -A, 1.0)  # inverse collision: starts with v' = eps v, damping -alpha
+    tm = t[np.argmax(xi)]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(t, xi, lw=2, label=r"forward collision ($\alpha$, $v$)")
+    ax.plot(tc - ti, xii, "--", lw=2, label=r"inverse collision ($-\alpha$, $v'=\epsilon v$), time reversed")
+    ax.axvline(tm, color="gray", lw=0.8)
+    ax.plot([tm], [xi_max], "ko", label=f"common maximum, x = {xi_max:.5f}")
+    ax.set_xlabel(r"scaled time $\Theta$")
+    ax.set_ylabel(r"scaled compression $x / v^{4/5}$")
+    ax.set_title(f"Fig. 2: matching at the maximum (u = {u}, eps = {eps:.5f})")
+    ax.legend(fontsize=8)
+    ax.set_ylim(bottom=0)
+    fig.tight_layout()
+    return fig
+
+
+def figure_restitution(material=None, orders=(1, 2, 5, 30)):
+    """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
+    from .codegen import generate
+    from .coefficients import coefficients
+    from .cooling import rho_gas
+    from .integration import collide
+
+    plt = _plt()
+    mat = dict(STEEL, **(material or {}))
+    rho = rho_gas(mat["Y"], mat["nu"], mat["sigma"], mat["density"])
+    A = mat["A"]
+    k = 1.5 * A * rho**0.4
+    src = generate("python", u_max=1.5)
+    ns = {}
+    exec(compile(src, "<pade module>", "exec"), ns)
+    g_max = (1.5 / k) ** 5
+    g = np.geomspace(g_max * 1e-8, g_max, 300)
+    u = k * g**0.2
+    r = coefficients(max(orders), 20)
+    C = np.array([float(c) for c in r.C])
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for K in orders:
+        kk = np.arange(1, K + 1)
+        eps_K = 1 + (u[:, None] ** kk) @ ((-1.0) ** kk * C[:K])
+        ax.plot(g, eps_K, lw=1, label=f"series, {K} term{'s' if K > 1 else ''}")
+    ax.plot(g, ns["epsilon"](g, A, rho), "k", lw=2, label="generated module, u <= 1.5 (economized series + Padé)")
+    gd = np.geomspace(g_max * 1e-7, g_max * 0.999, 14)
+    ax.plot(gd, [collide(x, A, rho)[0] for x in gd], "ro", ms=4, label="direct integration")
+    ax.axvline((1.39 / k) ** 5, color="gray", lw=0.8, ls=":")
+    ax.text((1.39 / k) ** 5, 0.05, " u = 1.39\n (radius)", fontsize=7)
+    ax.set_xscale("log")
+    ax.set_ylim(0, 1.02)
+    ax.set_xlabel("impact velocity g (m/s)")
+    ax.set_ylabel(r"coefficient of restitution $\epsilon$")
+    ax.set_title(f"Fig. 3: steel, d = {mat['sigma'] * 1e3:g} mm, A = {A:g} s")
+    ax.legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    return fig
+
+
+def cooling_setup(material=None, n=1e6, T0_speed=3.0):
+    """Parameters of the cooling example: steel beads, number density ``n`` (1/m^3), thermal speed (m/s)."""
+    from .cooling import rho_gas
+    from .materials import sphere_mass
+
+    mat = dict(STEEL, **(material or {}))
+    m = sphere_mass(mat["sigma"] / 2, mat["density"])
+    return {"m": m, "sigma": mat["sigma"], "n": n, "A": mat["A"],
+            "rho": rho_gas(mat["Y"], mat["nu"], mat["sigma"], mat["density"]), "T0": m * T0_speed**2}
+
+
+def figure_cooling(N=20000, span=30.0, seed=1, module=None):
+    """Figure 4: temperature decay: Haff's law, eq. (cool), the full cooling equation and DSMC.
+
+    ``module`` is a generated module (default: :func:`derivation.codegen.default_module`);
+    the simulation and the cooling equation take ``epsilon`` from it.
+    """
+    from .codegen import default_module
+    from .cooling import dsmc, haff, solve_cooling, tau_haff, tau_prime, viscoelastic_law
+
+    plt = _plt()
+    p = cooling_setup()
+    gen = module if module is not None else default_module()
+
+    def eps(w):
+        return gen.epsilon(np.maximum(w, 1e-300), p["A"], p["rho"])
+
+    tau_v = tau_prime(p["T0"], p["n"], p["sigma"], p["m"], p["A"], p["rho"])
+    times = np.linspace(0, span * tau_v, 300)
+    full = solve_cooling(p["T0"], times, p["n"], p["sigma"], p["m"], eps)
+    ts, Ts = dsmc(N, span * tau_v, p["n"], p["sigma"], p["m"], p["T0"], eps, seed=seed)
+    eps0 = float(eps(np.array([np.sqrt(2 * p["T0"] / (p["m"] / 2))]))[0])
+    tau0 = tau_haff(eps0, p["T0"], p["n"], p["sigma"], p["m"])
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    x = 1 + times / tau_v
+    ax.loglog(x, full / p["T0"], "k", lw=2, label="cooling equation, full eps(g)")
+    ax.loglog(x, viscoelastic_law(times, p["T0"], tau_v) / p["T0"], "--", label=r"eq. (cool): $(1+t/\tau')^{-5/3}$")
+    ax.loglog(x, haff(times, p["T0"], tau0) / p["T0"], ":", label=f"Haff, constant eps = {eps0:.3f}: $(1+t/\\tau_0)^{{-2}}$")
+    pick = np.unique(np.searchsorted(ts, np.geomspace(ts[1], ts[-1], 40)))
+    ax.loglog(1 + ts[pick] / tau_v, Ts[pick] / p["T0"], "ro", ms=3, label=f"DSMC, N = {N}")
+    ax.set_xlabel(r"$1 + t/\tau'$")
+    ax.set_ylabel(r"granular temperature $T / T_0$")
+    ax.set_title(f"Fig. 4: cooling of a gas of steel beads ($\\tau'$ = {tau_v:.3g} s)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def save_all(directory):
+    """Write ``fig1_trajectory.png`` ... ``fig4_cooling.png`` into ``directory``; returns the paths."""
+    from pathlib import Path
+
+    plt = _plt()
+    out = Path(directory)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, f in (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
+                    ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling)):
+        fig = f()
+        path = out / f"{name}.png"
+        fig.savefig(path, dpi=110, metadata={"Software": None})
+        plt.close(fig)
+        paths.append(path)
+    return paths
