@@ -72,7 +72,7 @@ def _parser():
     p.add_argument("--density", default=None, help="material density (kg/m^3)")
     p.add_argument("--wall", action="store_true", help="a sphere hitting a wall instead of two identical spheres")
     p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
-    p.add_argument("--for", dest="code", choices=("lammps", "mercurydpm"), default=None,
+    p.add_argument("--for", dest="code", choices=("lammps", "mercurydpm", "yade"), default=None,
                    help="print parameters for a DEM code (needs the material data)")
     _fmt_option(p, ("text", "json"))
     return parser

@@ -25,8 +25,19 @@ is written in the form each code documents:
   integration (:func:`derivation.integration.collide` with
   ``clip_attraction=True``); the A it prints differs from this model's A.
 
-Yade is not covered yet: its Hertz-Mindlin law with ``en`` uses a
-constant-restitution viscous damping, not this law.
+* **Yade**, ``Ip2_FrictMat_FrictMat_MindlinPhys`` with ``en`` and ``vn`` and
+  ``Law2_ScGeom_MindlinPhys_Mindlin`` (pkg/dem/HertzMindlin.cpp): normal force
+  ``kno delta^(3/2) + cn delta'`` with ``kno = (4/3) E_eff sqrt(R)``,
+  ``cn = (2/3) beta (kno/m_eff)^(-2/5) (3/2) kno sqrt(delta)``, so
+  ``(3/2) A = beta rho^(-2/5)`` with ``rho = kno / m_eff``: ``beta = (3/2) A rho^(2/5)``.
+  Yade sets ``beta = v*^2 vn^(-1/5)`` where ``v*`` solves ``R(v*) = en`` for its
+  Padé fit ``R`` of the restitution function (Müller and Pöschel 2011), and it
+  clips the normal force at zero like MercuryDPM.  :func:`yade` therefore
+  calibrates A for the clipped law and prints the ``en`` for which Yade's own
+  inversion returns exactly that A (``en = R(sqrt(u))``, ``u = beta vn^(1/5)``), with
+  ``vn = g``: pasted into Yade it gives this collision, not the small error of
+  the Padé fit.  Without ``vn`` Yade uses a constant restitution (Thornton's
+  fit): a different law, not offered here.
 """
 
 from __future__ import annotations
@@ -35,7 +46,7 @@ from .calibration import calibrate
 from .integration import check_physical, collide
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 
-__all__ = ["lammps", "mercurydpm", "calibrate_clipped", "CODES"]
+__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "calibrate_clipped", "CODES"]
 
 
 def _pair(Y, nu, radius, density):
@@ -141,4 +152,53 @@ def mercurydpm(eps, g, Y, nu, radius, density, velocities=()):
             "R_eff": R_eff, "predictions": rows, "snippet": snippet}
 
 
-CODES = {"lammps": lammps, "mercurydpm": mercurydpm}
+#: Yade's Padé fit of the restitution function of v* (pkg/dem/HertzMindlin.cpp, after Müller and Pöschel 2011)
+_YADE_NUM = (1.0, 1.07232, 0.574198, 0.141552)
+_YADE_DEN = (1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.467273, 0.235585)
+
+
+def yade_restitution(v_star):
+    """Yade's ``restitutionCoefficient(v*)``, the fit it inverts to turn ``en`` into ``beta``.
+
+    Examples
+    --------
+    >>> yade_restitution(0.0)
+    1.0
+    """
+    num = sum(c * v_star**k for k, c in enumerate(_YADE_NUM))
+    den = sum(c * v_star**k for k, c in enumerate(_YADE_DEN))
+    return num / den
+
+
+def yade(eps, g, Y, nu, radius, density, velocities=()):
+    """Yade ``Ip2_FrictMat_FrictMat_MindlinPhys(en, vn)`` parameters (clipped law, see module doc).
+
+    Examples
+    --------
+    >>> p = yade(0.9, 1.0, 2.1e11, 0.3, 0.01, 7800)
+    >>> abs(p["en"] - 0.9) < 0.01, p["vn"]
+    (True, 1.0)
+    """
+    m, R_eff, m_eff, E_eff, rho = _pair(Y, nu, radius, density)
+    A = calibrate_clipped(eps, g, rho)
+    beta = 1.5 * A * rho**0.4
+    u = beta * g**0.2
+    en = yade_restitution(u**0.5)
+    rows = [{"g": v, "eps": collide(v, A, rho, clip_attraction=True)[0]} for v in map(lambda x: check_physical("at", x), velocities)]
+    tmin = min([collide(g, A, rho, clip_attraction=True)[1]] + [collide(r["g"], A, rho, clip_attraction=True)[1] for r in rows])
+    snippet = "\n".join([
+        f"# derivation calibrate: eps = {eps} at g = {g} m/s; Y = {Y}, nu = {nu}, R = {radius} m, density = {density}",
+        "# Yade clips the normal force at zero; A is calibrated for that law by direct integration:",
+        f"# A = {A!r} s, beta = (3/2) A rho^(2/5) = {beta!r}.  en below is not the measured {eps}: it is the value",
+        "# whose inversion by Yade's Pade fit (getVstar) gives exactly this beta, so the collisions are exact",
+        f"# shortest collision at the velocities given: {tmin:.4e} s",
+        f"O.materials.append(FrictMat(young={Y!r}, poisson={nu!r}, density={density!r}, frictionAngle=0))",
+        f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}), vn=MatchMaker(algo='val', val={g!r}))",
+        "law = Law2_ScGeom_MindlinPhys_Mindlin()",
+        f"O.dt = {tmin / 50:.3e}",
+    ])
+    return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": E_eff, "m_eff": m_eff,
+            "R_eff": R_eff, "predictions": rows, "snippet": snippet}
+
+
+CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}

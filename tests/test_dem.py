@@ -79,6 +79,9 @@ def test_cli_for_codes(cli):
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert float(doc["A"]) > 0 and "HertzianBSHPViscoelasticNormalSpecies" in doc["snippet"]
+    r = cli(*args, "--for", "yade")
+    assert r.returncode == 0, r.stderr
+    assert "Ip2_FrictMat_FrictMat_MindlinPhys" in r.stdout and "vn=MatchMaker" in r.stdout
     r = cli("calibrate", "--eps", "0.9", "--g", "1", "--rho", "1e9", "--for", "lammps")
     assert r.returncode == 2 and r.stderr.count("\n") == 1
 
@@ -91,3 +94,40 @@ def test_clipped_collision_is_slightly_more_elastic():
         plain, clipped = collide(1.0, A, 1.0)[0], collide(1.0, A, 1.0, clip_attraction=True)[0]
         assert clipped > plain
         assert np.isfinite(clipped)
+
+
+def _yade_vstar(en):
+    # Newton inversion of Yade's restitutionCoefficient(v*), written out as in pkg/dem/HertzMindlin.cpp
+    a = [1.0, 1.07232, 0.574198, 0.141552]
+    b = [1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.467273, 0.235585]
+    f = lambda x: sum(c * x**k for k, c in enumerate(a)) / sum(c * x**k for k, c in enumerate(b))  # noqa: E731
+    x = 0.5
+    for _ in range(200):
+        h = 1e-7
+        d = (f(x + h) - f(x - h)) / (2 * h)
+        x -= (f(x) - en) / d
+    return x
+
+
+def test_yade_law_reproduces_eps():
+    from derivation.dem import yade
+
+    eps, g = 0.8, 3.0
+    Y, nu, R1, dens = MAT["Y"], MAT["nu"], MAT["radius"], MAT["density"]
+    p = yade(eps, g, Y, nu, R1, dens, [0.3])
+    m = sphere_mass(R1, dens)
+    mbar = m / 2
+    E = Y * Y / ((1 - nu**2) * Y + (1 - nu**2) * Y)          # Ip2_FrictMat_FrictMat_MindlinPhys
+    R = R1 * R1 / (R1 + R1)
+    kno = 4 / 3 * E * math.sqrt(R)
+    vstar = _yade_vstar(p["en"])
+    beta = vstar**2 * p["vn"] ** -0.2
+    A_y = 2 * beta * (kno / mbar) ** -0.4 / 3                 # Law2_ScGeom_MindlinPhys_Mindlin
+
+    def force(d, dd):
+        kn = 1.5 * kno * math.sqrt(d)
+        return max(0.0, kno * d**1.5 + A_y * kn * dd)       # normal force clipped at zero
+
+    got = _integrate(force, mbar, g, 1e-2)
+    assert abs(got - eps) < 1e-8
+    assert f"val={p['en']!r}" in p["snippet"] and f"val={g!r}" in p["snippet"]
