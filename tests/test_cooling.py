@@ -35,7 +35,7 @@ def test_moment_against_quadrature():
     mu = m / 2
     p = lambda w: math.sqrt(mu / (2 * math.pi * T)) * math.exp(-mu * w * w / (2 * T))  # noqa: E731
     for s in (3.0, 3.2, 4.4):
-        num = quad(lambda w: p(w) * w**s, 0, np.inf, epsabs=0, epsrel=1e-12)[0]
+        num = quad(lambda w, s=s: p(w) * w**s, 0, np.inf, epsabs=0, epsrel=1e-12)[0]
         assert abs(_moment(s, T, m) / num - 1) < 1e-10
 
 
