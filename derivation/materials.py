@@ -26,7 +26,8 @@ import numpy as np
 
 from .integration import check_physical
 
-__all__ = ["effective_modulus", "rho_from_spheres", "rho_identical", "rho_wall", "rho_pairs", "sphere_mass"]
+__all__ = ["effective_modulus", "rho_from_spheres", "rho_identical", "rho_wall", "rho_pairs", "sphere_mass",
+           "dissipative_constant"]
 
 
 def _poisson(name, nu):
@@ -143,3 +144,44 @@ def rho_pairs(Y, nu, radii, density):
     R_eff = np.outer(R, R) / (R[:, None] + R[None, :])
     m_eff = np.outer(m, m) / (m[:, None] + m[None, :])
     return 4.0 * effective_modulus(Y, nu) * np.sqrt(R_eff) / (3.0 * m_eff)
+
+
+def dissipative_constant(eta1, eta2, Y, nu):
+    """``A`` from the viscous constants of the material (for users who have them).
+
+    The formula of Brilliantov, Spahn, Hertzsch and Pöschel, Phys. Rev. E 53,
+    5382 (1996), who derived the damped Hertz force of the paper from the
+    viscoelastic stress tensor with viscous constants ``eta1`` (shear) and
+    ``eta2`` (bulk), as it is quoted in the later literature:
+
+        A = (1/3) (3 eta2 - eta1)^2 / (3 eta2 + 2 eta1) * (1 - nu^2) (1 - 2 nu) / (Y nu^2).
+
+    It was not re-derived here; most users instead calibrate A from one
+    measured restitution coefficient (:mod:`derivation.calibration`).
+
+    Parameters
+    ----------
+    eta1, eta2 : float
+        Viscous constants (Pa s), non-negative.
+    Y, nu : float
+        Young's modulus (Pa) and Poisson ratio, ``0 < nu < 0.5``.
+
+    Returns
+    -------
+    float
+        A in seconds.
+
+    Examples
+    --------
+    >>> f"{dissipative_constant(1e5, 2e5, 1e9, 0.3):.4e}"
+    '4.2130e-04'
+    """
+    eta1 = check_physical("eta1", eta1, allow_zero=True)
+    eta2 = check_physical("eta2", eta2, allow_zero=True)
+    if eta1 == eta2 == 0:
+        return 0.0
+    Y = check_physical("Y", Y)
+    nu = _poisson("nu", nu)
+    if nu <= 0:
+        raise ValueError(f"nu must be positive for this formula, got {nu!r}")
+    return (3 * eta2 - eta1) ** 2 / (3 * (3 * eta2 + 2 * eta1)) * (1 - nu * nu) * (1 - 2 * nu) / (Y * nu * nu)

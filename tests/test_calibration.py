@@ -84,3 +84,16 @@ def test_cli_calibrate_bad_input(cli, args):
     r = cli("calibrate", *args)
     assert r.returncode == 2
     assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+
+
+def test_dissipative_constant_from_viscous_constants():
+    from derivation.materials import dissipative_constant
+
+    A = dissipative_constant(1e5, 2e5, 1e9, 0.3)
+    assert dissipative_constant(2e5, 4e5, 1e9, 0.3) == pytest.approx(2 * A, rel=1e-14)   # linear in the viscosities
+    assert dissipative_constant(3e5, 1e5, 1e9, 0.3) == 0.0                              # 3 eta2 = eta1
+    assert dissipative_constant(1e5, 2e5, 2e9, 0.3) == pytest.approx(A / 2, rel=1e-14)  # 1/Y
+    for bad in ({"eta1": -1.0}, {"Y": 0.0}, {"nu": 0.5}, {"nu": 0.0}):
+        args = {"eta1": 1e5, "eta2": 2e5, "Y": 1e9, "nu": 0.3, **bad}
+        with pytest.raises(ValueError, match=list(bad)[0]):
+            dissipative_constant(**args)
