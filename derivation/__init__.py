@@ -11,7 +11,11 @@ The package follows the argument of Schwager and Pöschel, Phys. Rev. E 57, 650
 5. :mod:`derivation.coefficients` -- C_k, T_k exact and to any precision;
 
 with :mod:`derivation.closed_forms`, :mod:`derivation.integration` (direct
-numerical integration) and :mod:`derivation.verification`.
+numerical integration), :mod:`derivation.verification` and
+:mod:`derivation.errata`; and for users :mod:`derivation.codegen` (standalone
+numeric modules), :mod:`derivation.materials`, :mod:`derivation.calibration`,
+:mod:`derivation.dem` (LAMMPS, MercuryDPM, Yade), :mod:`derivation.cooling`
+and :mod:`derivation.figures`.
 
 Examples
 --------
