@@ -47,11 +47,12 @@ __all__ = [
     "residual_powers",
 ]
 
-#: Largest order (power of Theta) accepted by the public functions.  Order 200
-#: holds about 5,400 terms and takes about a minute; beyond that the rational
-#: coefficients grow to thousands of digits and nothing in the derivation needs
-#: them (high-precision evaluation uses :mod:`derivation.values`).
-MAX_ORDER = Fraction(200)
+#: Largest order (power of Theta) accepted by the public functions.  Order 150
+#: holds about 3,000 terms of eta and takes about a minute (order 100: 8 s; the
+#: time grows like the fifth power of the order, as the rationals lengthen);
+#: nothing in the derivation needs more (high-precision evaluation uses
+#: :mod:`derivation.values`).
+MAX_ORDER = Fraction(150)
 
 
 @dataclass(frozen=True, order=True)
