@@ -40,6 +40,7 @@ __all__ = [
     "decimal",
     "check_order",
     "check_digits",
+    "estimated_seconds",
 ]
 
 #: Largest K accepted by :func:`coefficients` (C_1..C_60 take about a minute).
@@ -182,7 +183,28 @@ def coefficients(order, digits=20):
     >>> T[0], theta
     ('0.1153448858095288799130567', '3.218065459719043084535930')
     """
-    return _coefficients(check_order(order), check_digits(digits))
+    order, digits = check_order(order), check_digits(digits)
+    minutes = estimated_seconds(order, digits) / 60
+    if minutes > MAX_MINUTES:
+        raise ValueError(f"order = {order} with digits = {digits} would take about {minutes:.0f} minutes "
+                         f"(limit {MAX_MINUTES}); lower order or digits")
+    return _coefficients(order, digits)
+
+
+#: Requests estimated to take longer than this many minutes are refused.
+MAX_MINUTES = 10
+
+
+def estimated_seconds(order, digits):
+    """Rough run time of :func:`coefficients` on this project's 2-core machine (fit to the benchmark).
+
+    Examples
+    --------
+    >>> 1 < estimated_seconds(20, 50) < 5
+    True
+    """
+    effective = digits + 20 + order  # working digits of the confirming run
+    return 2.2 * (order / 20) ** 2.6 * (effective / 90) ** 2.8
 
 
 @functools.lru_cache(maxsize=32)

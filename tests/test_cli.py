@@ -104,3 +104,8 @@ def test_module_and_script_agree(cli):
     a = subprocess.run([exe, "series", "--order", "4", "--format", "json"], capture_output=True, text=True)
     b = cli("series", "--order", "4", "--format", "json")
     assert a.returncode == 0 and a.stdout == b.stdout
+
+
+def test_coefficients_too_expensive(cli):
+    r = cli("coefficients", "--order", "50", "--digits", "900")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "minutes" in r.stderr

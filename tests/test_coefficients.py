@@ -161,3 +161,8 @@ def test_bad_digits(bad):
 def test_exact_order_limit():
     with pytest.raises(ValueError, match="order"):
         exact_coefficients(MAX_EXACT_ORDER + 1)
+
+
+def test_absurd_sizes_are_refused():
+    with pytest.raises(ValueError, match="order = 60 with digits = 1000"):
+        coefficients(60, 1000)
