@@ -57,7 +57,7 @@ def _parser():
     p.add_argument("--target", choices=("python", "c"), default="python", help="python module or C header")
     p.add_argument("--u-max", default=None, help="upper end of the range of u (default 1.0, at most 2.0)")
     p.add_argument("--order", default=None, help="number of series coefficients used (default from --u-max)")
-    p.add_argument("--tol", default=None, help="design tolerance (default 1e-13)")
+    p.add_argument("--tol", default=None, help="design tolerance (default 3e-13)")
 
     p = sub.add_parser("figures", help="write the figures (PNG) of the notebooks; needs matplotlib")
     p.add_argument("-o", "--output", default="figures", help="directory (default: ./figures)")

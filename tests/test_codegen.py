@@ -114,12 +114,21 @@ def test_scalars_and_shapes(gen):
 
 @pytest.mark.parametrize("args,name", [((-1.0, 1e-6, 1e9), "g"), ((1.0, -1e-6, 1e9), "A"), ((1.0, 1e-6, -1.0), "rho"),
                                        ((math.nan, 1e-6, 1e9), "g"), ((1.0, math.inf, 1e9), "A"),
-                                       ((np.array([1.0, np.nan]), 1e-6, 1e9), "g"), ((0.0, 1e-6, 1e9), "g"),
-                                       ((1e9, 1e-3, 1e11), "U_MAX")])
+                                       ((np.array([1.0, np.nan]), 1e-6, 1e9), "g"), ((1e9, 1e-3, 1e11), "U_MAX"),
+                                       ((np.array([1.0, -2.0, 3.0]), 1e-6, 1e9), "g"),
+                                       ((np.full(300_000, 2.0e6), 1e-6, 6.3e11), "U_MAX")])
 def test_errors_name_the_argument(gen, args, name):
     for f in (gen.epsilon, gen.collision_time):
         with pytest.raises(ValueError, match=name):
             f(*args)
+
+
+def test_zero_velocity(gen):
+    # no impact: eps = 1 (the limit u -> 0), but no finite collision time
+    assert gen.epsilon(0.0, 1e-6, 1e9) == 1.0
+    assert np.array_equal(gen.epsilon(np.zeros(5), 1e-6, 1e9), np.ones(5))
+    with pytest.raises(ValueError, match="g"):
+        gen.collision_time(0.0, 1e-6, 1e9)
 
 
 @pytest.mark.parametrize("u", [-0.1, 1.5, math.nan, math.inf])

@@ -23,7 +23,7 @@ __all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module"]
 TARGETS = {"python": python_target.render, "c": c_target.render}
 
 #: Default options: certified to 1e-12 for u <= 1 (epsilon >= 0.37).
-DEFAULTS = {"u_max": 1.0, "order": 30, "tol": 1e-13}
+DEFAULTS = {"u_max": 1.0, "order": 30, "tol": 3e-13}
 _CLAIM = 1e-12
 
 
@@ -43,7 +43,7 @@ def generate(target="python", u_max=None, order=None, tol=None, certify_points=2
     order : int, optional
         Number of series coefficients (default from u_max: 30, 40 or 50).
     tol : float, optional
-        Design tolerance (default 1e-13).
+        Design tolerance (default 3e-13).
     certify_points : int
         Points of the certification against direct integration (0: skip;
         the header then says so).
@@ -76,7 +76,7 @@ def generate(target="python", u_max=None, order=None, tol=None, certify_points=2
     approx = _build(u_max, order, tol)
     if certify_points:
         cert = _certify(approx, certify_points)
-        claim = max(_CLAIM, 10 * tol)
+        claim = max(_CLAIM, 3 * tol)
         if cert["eps"] > claim or cert["collision_time"] > claim:
             raise ValueError(f"certification failed: errors {cert} exceed {claim:g}; lower u_max or tol")
     else:

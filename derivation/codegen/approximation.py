@@ -3,11 +3,11 @@ r"""The numeric approximants behind the generated modules, and their certificate
 ``eps(u)`` and the duration factor ``f(u) = 1 + sum T_k u^k`` are represented on
 ``0 <= u <= u_max`` by two pieces:
 
-* ``[0, u_low]`` (``u_low = min(u_max, 0.3)``): the Taylor series of order
+* ``[0, u_low]`` (``u_low = min(u_max, 0.25)``): the Taylor series of order
   ``order``, *economized*: interpolated at Chebyshev points of the interval and
   rewritten as a polynomial in ``u`` of the lowest degree whose error against
-  the full series is below ``tol`` (about 10 instead of 20 terms at
-  ``u_low = 0.3``), which is what makes the generated code fast;
+  the full series is below ``tol`` (degree 9 instead of about 20 terms at
+  ``u_low = 0.25``), which is what makes the generated code fast;
 * ``(u_low, u_max]``, where the truncated series converges too slowly (its
   radius is about 1.39): the diagonal Padé approximant ``[m/m]`` of the series,
   with the smallest ``m`` for which ``[m/m]`` and ``[m+2/m+2]`` agree to
@@ -33,7 +33,7 @@ __all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT"]
 #: Largest u_max accepted: beyond about 2 the Padé approximants of order <= 24
 #: built from 50 coefficients no longer agree with each other to 1e-12.
 U_MAX_LIMIT = 2.0
-_U_LOW = 0.3
+_U_LOW = 0.25
 
 
 @dataclass(frozen=True)

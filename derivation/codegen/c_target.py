@@ -62,9 +62,9 @@ static inline double derivation_epsilon_u(double u) {
     return derivation_eps_eval(u);
 }
 
-/* coefficient of restitution for impact velocity g, dissipative constant A, rho */
+/* coefficient of restitution for impact velocity g >= 0, dissipative constant A, rho */
 static inline double derivation_epsilon(double g, double A, double rho) {
-    if (!(g > 0.0 && isfinite(g) && A >= 0.0 && isfinite(A) && rho > 0.0 && isfinite(rho))) return derivation_fail();
+    if (!(g >= 0.0 && isfinite(g) && A >= 0.0 && isfinite(A) && rho > 0.0 && isfinite(rho))) return derivation_fail();
     return derivation_epsilon_u(1.5 * A * pow(rho, 0.4) * pow(g, 0.2));
 }
 

@@ -113,21 +113,22 @@ def collision_time_u(u):
     return _of_u(_DUR, u)
 
 
-def _prepare(g, A, rho):
-    g = _array("g", g, False)
+def _prepare(g, A, rho, g_zero_ok=False):
+    g = _array("g", g, g_zero_ok)
     A = _array("A", A, True)
     rho = _array("rho", rho, False)
     return g, A, rho
 
 
-def _fast_range(flat, out, lo, hi, scaled, g_top):
+def _fast_range(flat, out, lo, hi, scaled, x_top):
+    # one reduction per chunk: max(x) <= x_top also fails for NaN (negative g gives NaN) and inf
     buf = np.empty(min(_CHUNK, hi - lo))
-    for i in range(lo, hi, _CHUNK):
-        gs = flat[i:min(i + _CHUNK, hi)]
-        if not (gs.min() > 0 and gs.max() <= g_top):
-            return False
-        x = np.power(gs, 0.2, out=buf[: gs.size])
-        _horner(scaled, x, out[i:i + gs.size])
+    with np.errstate(invalid="ignore"):  # negative g: NaN here, then the general path raises
+        for i in range(lo, hi, _CHUNK):
+            x = np.power(flat[i:min(i + _CHUNK, hi)], 0.2, out=buf[: min(_CHUNK, hi - i)])
+            if not x.max() <= x_top:
+                return False
+            _horner(scaled, x, out[i:i + x.size])
     return True
 
 
@@ -151,19 +152,19 @@ def _workers():
 
 
 def _fast(g, k, coeffs, top):
-    # u = k g^(1/5) with every g in (0, (top/k)^5]: Horner in x = g^(1/5) with scaled
+    # u = k g^(1/5) with every g in [0, (top/k)^5]: Horner in x = g^(1/5) with scaled
     # coefficients, chunk by chunk (data stay in cache); None if any chunk needs the general path
     n = len(coeffs) - 1
     scaled = [c * k ** (n - i) for i, c in enumerate(coeffs)]
-    g_top = (top / k) ** 5 if k > 0 else np.inf
+    x_top = top / k if k > 0 else np.inf
     flat = g.reshape(-1)
     out = np.empty_like(flat)
     pool, workers = _workers() if flat.size >= 8 * _CHUNK else (None, 1)
     if pool is None:
-        ok = _fast_range(flat, out, 0, flat.size, scaled, g_top)
+        ok = _fast_range(flat, out, 0, flat.size, scaled, x_top)
     else:
         step = -(-flat.size // (workers * _CHUNK)) * _CHUNK
-        jobs = [pool.submit(_fast_range, flat, out, lo, min(lo + step, flat.size), scaled, g_top)
+        jobs = [pool.submit(_fast_range, flat, out, lo, min(lo + step, flat.size), scaled, x_top)
                 for lo in range(0, flat.size, step)]
         ok = all([j.result() for j in jobs])
     return out.reshape(g.shape) if ok else None
@@ -172,8 +173,8 @@ def _fast(g, k, coeffs, top):
 def epsilon(g, A, rho):
     """Coefficient of restitution for impact velocity g, dissipative constant A and rho.
 
-    Scalars or numpy arrays (broadcast).  Raises ValueError for negative or
-    non-finite input and when u exceeds U_MAX.
+    Scalars or numpy arrays (broadcast); g = 0 gives 1.  Raises ValueError for
+    negative or non-finite input and when u exceeds U_MAX.
     """
     if np.ndim(A) == 0 and np.ndim(rho) == 0 and isinstance(g, np.ndarray) and g.dtype == np.float64 and g.size:
         A_, rho_ = float(A), float(rho)
@@ -181,7 +182,7 @@ def epsilon(g, A, rho):
             out = _fast(np.ascontiguousarray(g), 1.5 * A_ * rho_ ** 0.4, _EPS[0][2], _EPS[0][1])
             if out is not None:
                 return out
-    g, A, rho = _prepare(g, A, rho)
+    g, A, rho = _prepare(g, A, rho, g_zero_ok=True)
     u = 1.5 * A * rho ** 0.4 * g ** 0.2
     if u.size:
         _range("g, A and rho", float(np.max(u)))
