@@ -21,22 +21,24 @@ __all__ = ["ERRATA", "check", "check_all"]
 
 
 def _cdef_sign():
-    from .coefficients import coefficients
+    # the series values x_j(h) against C_1 from the energy integral (closed_forms), an independent route
+    from .closed_forms import c1 as c1_energy
     from .values import values_at_half_time
 
     X, dX, _ = values_at_half_time(1, 20)
     paper = 2.5 * float(X[1]) / float(X[0])
-    c1 = float(coefficients(1, 15).C[0])
-    return {"x_1(h)": float(X[1]), "x_0(h)": float(X[0]), "paper (5/2) x_1/x_0": paper, "C_1 (series, matched)": c1,
-            "confirmed": paper < 0 < c1 and abs(paper + c1) < 1e-12}
+    c1 = float(c1_energy(20))
+    return {"x_1(h)": float(X[1]), "x_0(h)": float(X[0]), "paper (5/2) x_1/x_0": paper,
+            "C_1 (energy integral)": c1, "confirmed": paper < 0 < c1 and abs(paper + c1) < 1e-12}
 
 
 def _epsfinal_three_halves():
+    from .coefficients import coefficients
     from .integration import collide
 
     A, rho, g = 2e-5, 2.0e9, 0.3
     eps = collide(g, A, rho)[0]
-    C1, C2 = 1.1534488580952888, 0.7982665609447954
+    C1, C2 = (float(c) for c in coefficients(2, 17).C)
     w = A * rho**0.4 * g**0.2
     paper = 1 - C1 * w + C2 * w * w
     u = 1.5 * w

@@ -139,7 +139,7 @@ def test_paper_formula_without_three_halves_is_wrong():
     # eq. (epsfinal b) of the paper drops the 3/2 of alpha = (3/2) A: its eps is off by far more than 1e-10
     A, rho, g = 2e-5, 2.0e9, 0.3
     eps_d = collide(g, A, rho)[0]
-    C1, C2 = 1.1534488580952888, 0.7982665609447954
+    C1, C2 = (float(c) for c in coefficients(2, 17).C)
     paper = 1 - C1 * A * rho**0.4 * g**0.2 + C2 * A**2 * rho**0.8 * g**0.4
     u = 1.5 * A * rho**0.4 * g**0.2
     ours = 1 - C1 * u + C2 * u**2

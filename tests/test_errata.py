@@ -1,0 +1,11 @@
+"""Every erratum's computation supports its correction."""
+
+import pytest
+
+from derivation.errata import ERRATA, check
+
+
+@pytest.mark.parametrize("entry", ERRATA, ids=[e["id"] for e in ERRATA])
+def test_erratum_is_confirmed(entry):
+    assert {"id", "where", "paper", "corrected", "check"} <= set(entry)
+    assert check(entry)["confirmed"]
