@@ -76,7 +76,7 @@ def test_dsmc_follows_the_cooling_equation():
     assert T[-1] < 0.3 * T0
 
 
-def test_collision_frequency_matches_dsmc_count():
+def test_collision_frequency_scales_with_sqrt_T():
     assert collision_frequency(4.0, 1.0, 1.0, 1.0) == pytest.approx(2 * collision_frequency(1.0, 1.0, 1.0, 1.0))
 
 
