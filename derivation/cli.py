@@ -50,6 +50,8 @@ def _parser():
     p.add_argument("--g", default=None, help="comma-separated impact velocities (m/s); default: a range with u <= 0.6")
     p.add_argument("--order", default="30", help="order of the series compared (default 30)")
     p.add_argument("--paper-fit", action="store_true", help="also redo the paper's fit at alpha = 0.05")
+    p.add_argument("--digits", default=None,
+                   help="also compare at this many digits (16 to 40) with mpmath integration (a few s per velocity)")
     _fmt_option(p, ("text", "json"))
 
     p = sub.add_parser("codegen", help="write a generated numeric module (numpy only, or a C header)")
@@ -200,16 +202,33 @@ def _cmd_verify(args, out):
         gs = [check_physical("--g", s) for s in _number_list(args.g, "--g")] if args.g else default_velocities(A, rho)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+    digits = None
+    if args.digits is not None:
+        digits = _int(args.digits, "--digits")
+        if not 16 <= digits <= 40:
+            raise UsageError(f"--digits must be between 16 and 40, got {digits}")
+        if len(gs) > 10:
+            raise UsageError("--digits takes at most 10 velocities (give them with --g)")
     rows = compare(A, rho, gs, K)
     fit = paper_fit() if args.paper_fit else None
+    mp_rows = None
+    if digits:
+        g_text = _number_list(args.g, "--g") if args.g else [repr(g) for g in gs]
+        from .verification import compare_mp, render_comparison_mp
+
+        mp_rows = compare_mp(args.A, args.rho, [t.strip() for t in g_text], digits)
     if args.format == "json":
         doc = {"A": A, "rho": rho, "order": K, "rows": rows}
         if fit:
             doc["paper_fit"] = fit
+        if mp_rows:
+            doc["high_precision"] = {"digits": digits, "rows": mp_rows}
         json.dump(doc, out)
         out.write("\n")
     else:
         out.write(render_comparison(A, rho, K, rows))
+        if mp_rows:
+            out.write("\n" + render_comparison_mp(digits, mp_rows))
         if fit:
             out.write("\n" + render_paper_fit(fit))
 

@@ -14,7 +14,7 @@ import numpy as np
 from .coefficients import coefficients
 from .integration import collide
 
-__all__ = ["series_values", "radius_of_convergence", "compare", "default_velocities", "paper_fit", "render_comparison", "render_paper_fit"]
+__all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "render_comparison_mp", "default_velocities", "paper_fit", "render_comparison", "render_paper_fit"]
 
 _U_DEFAULT = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)
 
@@ -124,6 +124,61 @@ def compare(A, rho, velocities, order=30):
             }
         )
     return rows
+
+
+def compare_mp(A, rho, velocities, digits, order=None):
+    """The series against direct integration at ``digits`` digits (mpmath), for each velocity.
+
+    ``A``, ``rho`` and the velocities may be decimal strings, which are used
+    exactly.  The integration is :func:`derivation.integration.collide_scaled_mp`
+    at ``u = (3/2) A rho^(2/5) g^(1/5)``, with ``t_c = tau rho^(-2/5) g^(-1/5)``.
+    The series order defaults to the smallest with ``(u/1.39)^K < 10^-digits``.
+
+    Returns
+    -------
+    list of dict
+        ``g, u, eps_series, eps_direct, eps_error, tc_relative_error`` as decimal strings.
+
+    Examples
+    --------
+    >>> row = compare_mp("0.1", "1", ["1"], 20)[0]
+    >>> abs(float(row["eps_error"])) < 1e-20
+    True
+    """
+    import math
+
+    import mpmath
+
+    from .coefficients import decimal
+    from .integration import collide_scaled_mp
+
+    dps = digits + 10
+    rows = []
+    with mpmath.workdps(dps):
+        A_, rho_ = mpmath.mpf(A), mpmath.mpf(rho)
+        for g in velocities:
+            g_ = mpmath.mpf(g)
+            u = mpmath.mpf(3) / 2 * A_ * rho_ ** (mpmath.mpf(2) / 5) * g_ ** (mpmath.mpf(1) / 5)
+            K = order or min(60, max(5, math.ceil(digits / -math.log10(float(u) / 1.39)) + 5))
+            r = coefficients(K, digits + 5)
+            eps_s = 1 + sum((-1) ** k * r.C[k - 1] * u**k for k in range(1, K + 1))
+            tau_s = r.theta_c0 * (1 + sum(r.T[k - 1] * u**k for k in range(1, K + 1)))
+            eps_d, tau_d = collide_scaled_mp(u, dps)
+            rows.append({"g": str(g), "u": decimal(u, 12), "order": K, "eps_series": decimal(eps_s, digits),
+                         "eps_direct": decimal(eps_d, digits), "eps_error": mpmath.nstr(eps_s - eps_d, 3),
+                         "tc_relative_error": mpmath.nstr(tau_s / tau_d - 1, 3)})
+    return rows
+
+
+def render_comparison_mp(digits, rows):
+    """Text table of :func:`compare_mp` rows."""
+    lines = [f"# at {digits} digits: series against mpmath integration (odefun) at u = (3/2) A rho^(2/5) g^(1/5)",
+             f"{'g (m/s)':>10} {'u':>14} {'K':>3} {'eps series':>{digits + 3}} {'eps direct':>{digits + 3}} "
+             f"{'difference':>10} {'t_c rel. diff':>13}"]
+    for r in rows:
+        lines.append(f"{r['g']:>10} {r['u']:>14} {r['order']:>3} {r['eps_series']:>{digits + 3}} "
+                     f"{r['eps_direct']:>{digits + 3}} {r['eps_error']:>10} {r['tc_relative_error']:>13}")
+    return "\n".join(lines) + "\n"
 
 
 def render_comparison(A, rho, order, rows):

@@ -22,6 +22,8 @@ import time
 
 import mpmath
 
+from derivation.integration import collide_scaled_mp
+
 DPS = 40
 R = "0.08"         # half-width of the interval of u (the radius of convergence is about 1.4)
 NODES = 22
@@ -30,35 +32,8 @@ DIGITS = 14       # digits written; the test allows an error of 100 units in the
 
 
 def collide(u):
-    """(eps, tau) for X'' + u sqrt(X) X' + X^(3/2) = 0, X(0) = 0, X'(0) = 1."""
-    zs = mpmath.sqrt(mpmath.mpf(1) / 4)  # switch at X = 1/4 (the maximum is about 1.09)
-
-    def inward(z, y):
-        P, t = y
-        s = mpmath.sqrt(P)
-        return [-4 * z**4 - 4 * u * z * z * s, 2 * z / s]
-
-    P1, t1 = mpmath.odefun(inward, 0, [mpmath.mpf(1), mpmath.mpf(0)])(zs)
-
-    def motion(t, y):
-        X, dX = y
-        r = mpmath.sqrt(X)
-        return [dX, -(X * r + u * r * dX)]
-
-    sol = mpmath.odefun(motion, t1, [zs * zs, mpmath.sqrt(P1)])
-    # the undamped path returns to X = 1/4 after about 2.9 time units
-    t2 = mpmath.findroot(lambda t: sol(t)[0] - zs * zs, t1 + mpmath.mpf("2.6") * (1 + u / 10))
-    X2, dX2 = sol(t2)
-
-    def outward(z, y):
-        P, t = y
-        s = mpmath.sqrt(P)
-        return [-4 * z**4 + 4 * u * z * z * s, -2 * z / s]
-
-    # integrate in s = zs - z from 0 to zs
-    back = mpmath.odefun(lambda s, y: [-f for f in outward(zs - s, y)], 0, [dX2 * dX2, t2])
-    P3, t3 = back(zs)
-    return mpmath.sqrt(P3), t3
+    """(eps, tau) for X'' + u sqrt(X) X' + X^(3/2) = 0, X(0) = 0, X'(0) = 1 (mpmath.odefun)."""
+    return collide_scaled_mp(u, DPS)
 
 
 def main():
