@@ -57,7 +57,7 @@ def _prefactor(n, sigma, m):
 def rate(T, n, sigma, m, epsilon):
     """``dT/dt`` for the velocity-dependent ``epsilon(w)`` (a vectorised function of the normal speed).
 
-    Gauss-Laguerre-type quadrature on ``w = sqrt(2 T / mu) x`` over ``x`` in
+    Gauss-Legendre quadrature (400 nodes) on ``w = sqrt(2 T / mu) x`` over ``x`` in
     ``[0, 12]`` (the Maxwell weight beyond is below 1e-60).
 
     Examples

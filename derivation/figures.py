@@ -83,7 +83,7 @@ def figure_inverse(u=0.5):
 
 def figure_restitution(material=None, orders=(1, 2, 5, 30)):
     """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
-    from .codegen import generate
+    from .codegen import generate, load_module
     from .coefficients import coefficients
     from .cooling import rho_gas
     from .integration import collide
@@ -93,9 +93,7 @@ def figure_restitution(material=None, orders=(1, 2, 5, 30)):
     rho = rho_gas(mat["Y"], mat["nu"], mat["sigma"], mat["density"])
     A = mat["A"]
     k = 1.5 * A * rho**0.4
-    src = generate("python", u_max=1.5)
-    ns = {}
-    exec(compile(src, "<pade module>", "exec"), ns)
+    wide = load_module(generate("python", u_max=1.5), "derivation_generated_wide")
     g_max = (1.5 / k) ** 5
     g = np.geomspace(g_max * 1e-8, g_max, 300)
     u = k * g**0.2
@@ -106,7 +104,7 @@ def figure_restitution(material=None, orders=(1, 2, 5, 30)):
         kk = np.arange(1, K + 1)
         eps_K = 1 + (u[:, None] ** kk) @ ((-1.0) ** kk * C[:K])
         ax.plot(g, eps_K, lw=1, label=f"series, {K} term{'s' if K > 1 else ''}")
-    ax.plot(g, ns["epsilon"](g, A, rho), "k", lw=2, label="generated module, u <= 1.5 (economized series + Padé)")
+    ax.plot(g, wide.epsilon(g, A, rho), "k", lw=2, label="generated module, u <= 1.5 (economized series + Padé)")
     gd = np.geomspace(g_max * 1e-7, g_max * 0.999, 14)
     ax.plot(gd, [collide(x, A, rho)[0] for x in gd], "ro", ms=4, label="direct integration")
     ax.axvline((1.39 / k) ** 5, color="gray", lw=0.8, ls=":")

@@ -18,7 +18,7 @@ import functools
 from . import c_target, python_target
 from .approximation import U_MAX_LIMIT, build, certify
 
-__all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module"]
+__all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module", "load_module"]
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
 
@@ -102,9 +102,20 @@ def default_module():
     This is the code path behind :func:`derivation.epsilon` and
     :func:`derivation.collision_time`.
     """
+    return load_module(generate("python"), "derivation_generated_default")
+
+
+def load_module(source, name="derivation_generated"):
+    """Import the source of a generated Python module from memory (no file is written).
+
+    Examples
+    --------
+    >>> m = load_module("U_MAX = 1.0")
+    >>> m.U_MAX
+    1.0
+    """
     import types
 
-    source = generate("python")
-    module = types.ModuleType("derivation_generated_default")
-    exec(compile(source, "<derivation generated module>", "exec"), module.__dict__)
+    module = types.ModuleType(name)
+    exec(compile(source, f"<{name}>", "exec"), module.__dict__)
     return module

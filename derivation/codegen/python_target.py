@@ -84,14 +84,10 @@ def _evaluate(pieces, u):
     return out.reshape(shape)
 
 
-def _chunked(coeffs, x, out, power=None):
+def _chunked(coeffs, x, out):
     flat_x, flat_out = x.reshape(-1), out.reshape(-1)
-    buf = np.empty(min(_CHUNK, flat_x.size))
     for i in range(0, flat_x.size, _CHUNK):
-        xs = flat_x[i:i + _CHUNK]
-        if power is not None:
-            xs = np.power(xs, power, out=buf[: xs.size])
-        _horner(coeffs, xs, flat_out[i:i + _CHUNK])
+        _horner(coeffs, flat_x[i:i + _CHUNK], flat_out[i:i + _CHUNK])
     return out
 
 
