@@ -4,7 +4,7 @@ In one run: the default module is generated to a temporary file and timed in a
 subprocess in which ``derivation`` cannot be imported (best of seven):
 ``g ** 0.2`` alone, ``epsilon(g, A, rho)`` with the default threads and with
 ``THREADS = 1``, and ``collision_time``; then the cost per value of direct
-integration with scipy's ``solve_ivp`` (``derivation.integration.collide``).
+integration with scipy's ``solve_ivp`` (``derivation.arbiter.integration.collide``).
 Goal: epsilon <= 2x g ** 0.2 (1.5x stretch).
 
 Run:  python benchmarks/bench_codegen.py
@@ -18,8 +18,8 @@ import textwrap
 import time
 from pathlib import Path
 
+from derivation.arbiter.integration import collide
 from derivation.codegen import generate
-from derivation.integration import collide
 
 SCRIPT = """
 import sys

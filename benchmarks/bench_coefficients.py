@@ -15,7 +15,7 @@ import subprocess
 import sys
 import time
 
-from derivation.coefficients import coefficients
+from derivation.stages.coefficients import coefficients
 
 
 def cli_seconds(K, D, repeat=3):

@@ -5,7 +5,7 @@ Measures, in one run:
 2. the cold command ``derivation series --order 50 --format json`` (interpreter
    start included), best of three;
 3. the naive route (undetermined coefficients with sympy.series and
-   sympy.solve, ``derivation.naive``) at increasing orders until one takes
+   sympy.solve, ``derivation.stages.naive``) at increasing orders until one takes
    more than a minute; the highest order reached within a minute, and the
    engine at that same order (fresh process state: cache cleared).
 
@@ -17,8 +17,8 @@ import sys
 import time
 from fractions import Fraction
 
-import derivation.series as series
-from derivation.naive import naive_eta_terms
+import derivation.stages.series as series
+from derivation.stages.naive import naive_eta_terms
 
 
 def engine_seconds(order, repeat=3):

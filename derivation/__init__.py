@@ -3,19 +3,19 @@
 The package follows the argument of Schwager and Pöschel, Phys. Rev. E 57, 650
 (1998), one module per stage:
 
-1. :mod:`derivation.series` -- the sqrt(Theta) series of eta and x (exact);
-2. :mod:`derivation.values` -- the numbers x_j^(n)(Theta_c0/2);
-3. :mod:`derivation.turning_point` -- the shift delta of the maximum, x(Theta_m);
-4. :mod:`derivation.inverse_collision` -- matching with the inverse collision,
+1. :mod:`derivation.stages.series` -- the sqrt(Theta) series of eta and x (exact);
+2. :mod:`derivation.stages.values` -- the numbers x_j^(n)(Theta_c0/2);
+3. :mod:`derivation.stages.turning_point` -- the shift delta of the maximum, x(Theta_m);
+4. :mod:`derivation.stages.inverse_collision` -- matching with the inverse collision,
    eps = v'/v and the collision time;
-5. :mod:`derivation.coefficients` -- C_k, T_k exact and to any precision;
+5. :mod:`derivation.stages.coefficients` -- C_k, T_k exact and to any precision;
 
-with :mod:`derivation.closed_forms`, :mod:`derivation.integration` (direct
-numerical integration), :mod:`derivation.verification` and
-:mod:`derivation.errata`; and for users :mod:`derivation.codegen` (standalone
-numeric modules), :mod:`derivation.materials`, :mod:`derivation.calibration`,
-:mod:`derivation.dem` (LAMMPS, MercuryDPM, Yade), :mod:`derivation.cooling`
-and :mod:`derivation.figures`.
+with :mod:`derivation.stages.closed_forms`, :mod:`derivation.arbiter.integration` (direct
+numerical integration), :mod:`derivation.arbiter.verification` and
+:mod:`derivation.arbiter.errata`; and for users :mod:`derivation.codegen` (standalone
+numeric modules), :mod:`derivation.applications.materials`, :mod:`derivation.applications.calibration`,
+:mod:`derivation.applications.dem` (LAMMPS, MercuryDPM, Yade), :mod:`derivation.applications.cooling`
+and :mod:`derivation.interfaces.figures`.
 
 Examples
 --------
@@ -25,8 +25,8 @@ Examples
 ['1.15344885810', '0.798266560945']
 """
 
-from .coefficients import coefficients, exact_coefficients
-from .series import eta_terms, x_terms
+from .stages.coefficients import coefficients, exact_coefficients
+from .stages.series import eta_terms, x_terms
 
 __version__ = "0.1.0"
 

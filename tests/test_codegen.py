@@ -11,9 +11,9 @@ import textwrap
 import numpy as np
 import pytest
 
+from derivation.applications.materials import rho_pairs
+from derivation.arbiter.integration import collide
 from derivation.codegen import generate
-from derivation.integration import collide
-from derivation.materials import rho_pairs
 
 
 @pytest.fixture(scope="module")

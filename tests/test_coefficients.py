@@ -7,10 +7,10 @@ import mpmath
 import pytest
 import sympy
 
-from derivation.closed_forms import c1, c1_expr, derive_c1, derive_theta_c0, theta_c0, theta_c0_expr
-from derivation.coefficients import MAX_EXACT_ORDER, coefficients, decimal, exact_coefficients
-from derivation.integration import collide
-from derivation.values import values_at_half_time
+from derivation.arbiter.integration import collide
+from derivation.stages.closed_forms import c1, c1_expr, derive_c1, derive_theta_c0, theta_c0, theta_c0_expr
+from derivation.stages.coefficients import MAX_EXACT_ORDER, coefficients, decimal, exact_coefficients
+from derivation.stages.values import values_at_half_time
 
 REFERENCE = json.loads((pathlib.Path(__file__).parent / "cases" / "reference.json").read_text())
 
@@ -51,7 +51,7 @@ def test_paper_first_order_forms():
 
 
 def test_beta_has_the_paper_form():
-    from derivation.turning_point import shift_of_maximum, symbolic_table, value_at_maximum
+    from derivation.stages.turning_point import shift_of_maximum, symbolic_table, value_at_maximum
 
     V = symbolic_table(2)
     M = value_at_maximum(V, shift_of_maximum(V, 2), 2)
@@ -79,7 +79,7 @@ def test_digits_stable_when_raised():
 
 def test_exact_expressions_evaluate_to_the_numbers():
     # the symbolic pipeline (tidied) and the numeric pipeline give the same C_3, T_3
-    from derivation.values import derivative_table
+    from derivation.stages.values import derivative_table
 
     C, T, h = exact_coefficients(3)
     X, dX, _ = values_at_half_time(3, 40)
@@ -97,7 +97,7 @@ def test_exact_expressions_evaluate_to_the_numbers():
 
 def test_values_agree_with_exact_series():
     # fixed-point evaluation of the series at h against the exact rational coefficients
-    from derivation.series import eta_coefficients
+    from derivation.stages.series import eta_coefficients
 
     X, dX, _ = values_at_half_time(2, 30)
     with mpmath.workdps(40):

@@ -1,12 +1,11 @@
-"""derivation.cooling: rates by two routes, Haff's law, eq. (cool), and the direct simulation."""
+"""derivation.applications.cooling: rates by two routes, Haff's law, eq. (cool), and the direct simulation."""
 
 import math
 
 import numpy as np
 import pytest
 
-from derivation.codegen import default_module
-from derivation.cooling import (
+from derivation.applications.cooling import (
     _moment,
     collision_frequency,
     dsmc,
@@ -18,6 +17,7 @@ from derivation.cooling import (
     tau_prime,
     viscoelastic_law,
 )
+from derivation.codegen import default_module
 
 N_, S_, M_ = 1e6, 1e-3, 4.08e-6   # number density, diameter, mass (steel beads of 1 mm)
 RHO = 1.19e15

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from derivation.calibration import calibrate
-from derivation.dem import lammps, mercurydpm
-from derivation.materials import sphere_mass
+from derivation.applications.calibration import calibrate
+from derivation.applications.dem import lammps, mercurydpm
+from derivation.applications.materials import sphere_mass
 
 MAT = dict(Y=2.1e11, nu=0.3, radius=0.01, density=7800.0)
 
@@ -87,7 +87,7 @@ def test_cli_for_codes(cli):
 
 
 def test_clipped_collision_is_slightly_more_elastic():
-    from derivation.integration import collide
+    from derivation.arbiter.integration import collide
 
     for u in (0.05, 0.2, 0.5):
         A = u / 1.5
@@ -110,7 +110,7 @@ def _yade_vstar(en):
 
 
 def test_yade_law_reproduces_eps():
-    from derivation.dem import yade
+    from derivation.applications.dem import yade
 
     eps, g = 0.8, 3.0
     Y, nu, R1, dens = MAT["Y"], MAT["nu"], MAT["radius"], MAT["density"]

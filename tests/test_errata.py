@@ -2,7 +2,7 @@
 
 import pytest
 
-from derivation.errata import ERRATA, check
+from derivation.arbiter.errata import ERRATA, check
 
 
 @pytest.mark.parametrize("entry", ERRATA, ids=[e["id"] for e in ERRATA])

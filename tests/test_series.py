@@ -5,8 +5,8 @@ from fractions import Fraction as F
 import pytest
 import sympy
 
-from derivation.naive import naive_eta_terms
-from derivation.series import (
+from derivation.stages.naive import naive_eta_terms
+from derivation.stages.series import (
     MAX_ORDER,
     eta_coefficients,
     eta_expr,

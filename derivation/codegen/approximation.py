@@ -14,7 +14,7 @@ r"""The numeric approximants behind the generated modules, and their certificate
   ``tol`` on the piece.
 
 :func:`certify` then compares the approximants with direct numerical
-integration in physical units (:func:`derivation.integration.collide`) on a
+integration in physical units (:func:`derivation.arbiter.integration.collide`) on a
 grid over the whole range; the generators write its result into the module
 header and refuse to write a module whose certified error exceeds the claim.
 """
@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import mpmath
 import numpy as np
 
-from ..coefficients import coefficients
+from ..stages.coefficients import coefficients
 
 __all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT"]
 
@@ -170,7 +170,7 @@ def certify(approximant, points=24, rho=1.0):
     dict
         ``{"eps": float, "collision_time": float, "points": int, "u": [...]}``.
     """
-    from ..integration import collide
+    from ..arbiter.integration import collide
 
     us = np.linspace(approximant.u_max / points, approximant.u_max, points)
     e_err, t_err = 0.0, 0.0

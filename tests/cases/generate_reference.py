@@ -22,7 +22,7 @@ import time
 
 import mpmath
 
-from derivation.integration import collide_scaled_mp
+from derivation.arbiter.integration import collide_scaled_mp
 
 DPS = 40
 R = "0.08"         # half-width of the interval of u (the radius of convergence is about 1.4)

@@ -1,13 +1,13 @@
 r"""Parameters for DEM codes that implement the viscoelastic Hertz law.
 
 This model's force on each sphere, ``F = m_eff rho (xi^(3/2) + (3/2) A sqrt(xi) xi')``
-with ``m_eff rho = (4/3) E_eff sqrt(R_eff)`` (:mod:`derivation.materials`),
+with ``m_eff rho = (4/3) E_eff sqrt(R_eff)`` (:mod:`derivation.applications.materials`),
 is written in the form each code documents:
 
 * **LAMMPS**, ``pair_style granular`` with normal model ``hertz/material E eta_n0 nu``
   and ``damping viscoelastic`` (doc/src/pair_granular.rst): elastic force
   ``(4/3) E_eff R^(1/2) delta^(3/2)`` with ``E_eff`` mixed from ``E`` and ``nu`` as in
-  :func:`derivation.materials.effective_modulus`, damping force
+  :func:`derivation.applications.materials.effective_modulus`, damping force
   ``eta_n0 m_eff a delta'`` with contact radius ``a = sqrt(R delta)``.  Equal
   forces need ``eta_n0 = (3/2) A rho / sqrt(R_eff) = 2 A E_eff / m_eff``, in
   1/(time distance).  ``eta_n0`` depends on ``m_eff``: one value per pair of
@@ -22,7 +22,7 @@ is written in the form each code documents:
   force is clipped at zero: the particles separate when the force vanishes,
   before ``delta = 0`` (delayed recovery).  That changes eps at second order in
   u, so :func:`mercurydpm` calibrates A for the clipped law by direct
-  integration (:func:`derivation.integration.collide` with
+  integration (:func:`derivation.arbiter.integration.collide` with
   ``clip_attraction=True``); the A it prints differs from this model's A.
 
 * **Yade**, ``Ip2_FrictMat_FrictMat_MindlinPhys`` with ``en`` and ``vn`` and
@@ -42,8 +42,8 @@ is written in the form each code documents:
 
 from __future__ import annotations
 
+from ..arbiter.integration import check_physical, collide
 from .calibration import calibrate
-from .integration import check_physical, collide
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 
 __all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "calibrate_clipped", "CODES"]

@@ -3,7 +3,7 @@ r"""Numerical values ``x_j^(n)(Theta_c0 / 2)`` that the later stages need.
 Two steps, both at a working precision fixed locally:
 
 1. ``x_j(h)`` and ``x_j'(h)`` for ``h = Theta_c0/2`` from the sqrt(Theta)
-   series of :mod:`derivation.series`, evaluated at ``h``.  The same
+   series of :mod:`derivation.stages.series`, evaluated at ``h``.  The same
    recurrence runs in fixed-point integers on the coefficients scaled by
    ``h^p`` (so that every number is of order one).  In ``w = Theta^(5/2)`` the
    series has radius ``Theta_c0^(5/2)`` (the end of the undamped collision,
@@ -121,7 +121,7 @@ def derivative_table(X, dX, order, dps):
     Returns
     -------
     list of list
-        The table expected by :mod:`derivation.turning_point`.
+        The table expected by :mod:`derivation.stages.turning_point`.
 
     Examples
     --------

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-from .integration import check_physical, collide
+from ..arbiter.integration import check_physical, collide
 
 __all__ = ["calibrate", "predict"]
 
@@ -26,7 +26,7 @@ def calibrate(eps, g, rho, at=()):
     g : float
         Impact velocity at which it was measured (positive).
     rho : float
-        ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (see :mod:`derivation.materials`).
+        ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (see :mod:`derivation.applications.materials`).
     at : sequence of float
         Further impact velocities at which to predict ``eps`` and ``t_c``.
 
@@ -48,7 +48,7 @@ def calibrate(eps, g, rho, at=()):
     >>> f"{r['A']:.10e}", abs(r["check"] - 0.9) < 1e-11
     ('1.1725820537e-06', True)
     """
-    from .codegen import default_module
+    from ..codegen import default_module
 
     try:
         E = float(eps)
@@ -96,7 +96,7 @@ def predict(A, rho, velocities):
     >>> [round(p["eps"], 6) for p in predict(1e-6, 6.3e11, [1.0, 10.0])]
     [0.913953, 0.867653]
     """
-    from .codegen import default_module
+    from ..codegen import default_module
 
     m = default_module()
     rows = []

@@ -4,7 +4,7 @@ The inverse collision (paper eqs. (reversal), (xinv)) is the forward one with
 ``alpha -> -alpha`` and ``v -> v'``; its scaled parameter is
 ``u' = alpha v'^(1/5) = u eps^(1/5)`` with ``eps = v'/v``.  Both collisions reach
 the same maximum compression, so with ``M`` from
-:func:`derivation.turning_point.value_at_maximum` (paper eqs. (sol1), (sol2))
+:func:`derivation.stages.turning_point.value_at_maximum` (paper eqs. (sol1), (sol2))
 
     v^(4/5) M(u) = v'^(4/5) M(-u')   <=>   eps^(4/5) M(-u eps^(1/5)) = M(u).
 
@@ -80,7 +80,7 @@ def duration_series(h, delta, eps, order):
     h : number
         Half the undamped duration, ``Theta_c0 / 2``.
     delta : list
-        Shift of the maximum, :func:`derivation.turning_point.shift_of_maximum`.
+        Shift of the maximum, :func:`derivation.stages.turning_point.shift_of_maximum`.
     eps : list
         :func:`restitution_series`.
     order : int

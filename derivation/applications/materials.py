@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from .integration import check_physical
+from ..arbiter.integration import check_physical
 
 __all__ = ["effective_modulus", "rho_from_spheres", "rho_identical", "rho_wall", "rho_pairs", "sphere_mass",
            "dissipative_constant"]
@@ -157,7 +157,7 @@ def dissipative_constant(eta1, eta2, Y, nu):
         A = (1/3) (3 eta2 - eta1)^2 / (3 eta2 + 2 eta1) * (1 - nu^2) (1 - 2 nu) / (Y nu^2).
 
     It was not re-derived here; most users instead calibrate A from one
-    measured restitution coefficient (:mod:`derivation.calibration`).
+    measured restitution coefficient (:mod:`derivation.applications.calibration`).
 
     Parameters
     ----------

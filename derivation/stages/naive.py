@@ -1,6 +1,6 @@
 r"""The textbook route to the eta-series: undetermined coefficients with sympy.
 
-Slow and independent of :mod:`derivation.series`: ``eta = sum_k a_k t^k`` with
+Slow and independent of :mod:`derivation.stages.series`: ``eta = sum_k a_k t^k`` with
 ``t = sqrt(Theta)`` and unknown symbols ``a_k``, substituted into eq. (etaeq)
 with ``sympy.series`` for the square roots, and solved with ``sympy.solve``
 power by power.  It exists to check the recurrence and as the baseline of

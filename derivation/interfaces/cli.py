@@ -27,7 +27,7 @@ def _fmt_option(p, choices=("text", "json", "latex")):
 
 
 def _parser():
-    from . import __version__
+    from .. import __version__
 
     parser = _Parser(prog="derivation", description="Coefficient of restitution of viscoelastic spheres, derived to any order.")
     parser.add_argument("--version", action="version", version=f"derivation {__version__}")
@@ -88,8 +88,8 @@ def _number_list(text, name):
 
 
 def _cmd_series(args, out):
+    from ..stages.series import eta_terms, parse_order, x_terms
     from .formatting import terms_latex, terms_text
-    from .series import eta_terms, parse_order, x_terms
 
     order = parse_order(args.order, "--order")
     eta, x = eta_terms(order), x_terms(order)
@@ -104,7 +104,14 @@ def _cmd_series(args, out):
 
 
 def _cmd_coefficients(args, out):
-    from .coefficients import MAX_EXACT_ORDER, check_digits, check_order, coefficients, decimal, exact_coefficients
+    from ..stages.coefficients import (
+        MAX_EXACT_ORDER,
+        check_digits,
+        check_order,
+        coefficients,
+        decimal,
+        exact_coefficients,
+    )
 
     try:
         K = check_order(_int(args.order, "--order"), name="--order")
@@ -120,7 +127,7 @@ def _cmd_coefficients(args, out):
         import mpmath
         import sympy
 
-        from .closed_forms import c1_expr, max_compression_expr, theta_c0_expr
+        from ..stages.closed_forms import c1_expr, max_compression_expr, theta_c0_expr
 
         Ce, Te, h = exact_coefficients(K)
         with mpmath.workdps(D + 10):
@@ -132,7 +139,7 @@ def _cmd_coefficients(args, out):
             "x_0''(h)": "-x_0(h)**(3/2)",
             "C_1_closed_form": str(c1_expr()),
             "C_2_relation": f"C_2 = {sympy.simplify(Ce[1] / Ce[0] ** 2)} * C_1**2" if K >= 2 else "",
-            # found by derivation.closed_forms.search_closed_form (PSLQ), checked here to D digits
+            # found by derivation.stages.closed_forms.search_closed_form (PSLQ), checked here to D digits
             "T_2_relation": (f"T_2 = 2/11 * C_1 / Theta_c0 (PSLQ; agrees to {D} digits here, not proven)"
                              if K >= 2 and decimal(r.T[1], D) == decimal(t2_closed, D) else ""),
             "C": {str(k + 1): str(e) for k, e in enumerate(Ce)},
@@ -189,14 +196,14 @@ def _int(text, name):
 
 
 def _cmd_verify(args, out):
-    from .integration import check_physical
-    from .verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
+    from ..arbiter.integration import check_physical
+    from ..arbiter.verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
 
     try:
         A = check_physical("--A", args.A)
         rho = check_physical("--rho", args.rho)
         K = _int(args.order, "--order")
-        from .coefficients import check_order
+        from ..stages.coefficients import check_order
 
         K = check_order(K, name="--order")
         gs = [check_physical("--g", s) for s in _number_list(args.g, "--g")] if args.g else default_velocities(A, rho)
@@ -214,7 +221,7 @@ def _cmd_verify(args, out):
     mp_rows = None
     if digits:
         g_text = _number_list(args.g, "--g") if args.g else [repr(g) for g in gs]
-        from .verification import compare_mp, render_comparison_mp
+        from ..arbiter.verification import compare_mp, render_comparison_mp
 
         mp_rows = compare_mp(args.A, args.rho, [t.strip() for t in g_text], digits)
     if args.format == "json":
@@ -234,11 +241,11 @@ def _cmd_verify(args, out):
 
 
 def _cmd_codegen(args, out):
-    from .codegen import generate
+    from ..codegen import generate
 
     order = None
     if args.order is not None:
-        from .coefficients import check_order
+        from ..stages.coefficients import check_order
 
         try:
             order = check_order(_int(args.order, "--order"), name="--order")
@@ -258,8 +265,8 @@ def _cmd_codegen(args, out):
 
 
 def _cmd_calibrate(args, out):
-    from .calibration import calibrate
-    from .materials import rho_identical, rho_wall
+    from ..applications.calibration import calibrate
+    from ..applications.materials import rho_identical, rho_wall
 
     material = [args.young, args.poisson, args.radius, args.density]
     if args.rho is not None and any(x is not None for x in material):
@@ -311,7 +318,7 @@ def _cmd_figures(args, out):
 
 
 def _dem(code, eps, g, Y, nu, R, D, at, fmt, out):
-    from .dem import CODES
+    from ..applications.dem import CODES
 
     try:
         p = CODES[code](eps, g, Y, nu, R, D, at)

@@ -1,8 +1,8 @@
 r"""The coefficients ``C_k`` of ``eps(u)`` and ``T_k`` of the collision time.
 
-This module chains the stages: :mod:`derivation.values` (the numbers
-``x_j^(n)(h)``), :mod:`derivation.turning_point` (``delta``, ``x(Theta_m)``) and
-:mod:`derivation.inverse_collision` (matching, ``eps``, ``tau``), either on
+This module chains the stages: :mod:`derivation.stages.values` (the numbers
+``x_j^(n)(h)``), :mod:`derivation.stages.turning_point` (``delta``, ``x(Theta_m)``) and
+:mod:`derivation.stages.inverse_collision` (matching, ``eps``, ``tau``), either on
 sympy symbols (:func:`exact_coefficients`) or on mpmath numbers
 (:func:`coefficients`).
 

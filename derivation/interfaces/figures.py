@@ -32,8 +32,8 @@ def figure_trajectory(u=0.3, order=60):
     Scaled units: ``rho = 1``, ``g = 1`` so that ``x = xi``, ``Theta = t`` and ``u = (3/2) A``.
     The series is drawn where two truncations (``order`` and ``order - 10``) agree to 1e-6.
     """
-    from .integration import trajectory
-    from .series import evaluate_x
+    from ..arbiter.integration import trajectory
+    from ..stages.series import evaluate_x
 
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
@@ -59,7 +59,7 @@ def figure_inverse(u=0.5):
     Forward: ``alpha``, ``v``; inverse: ``-alpha``, ``v' = eps v``, run backwards from the end of the
     collision (scaled units with ``rho = 1``, ``g = 1``).
     """
-    from .integration import collide, trajectory
+    from ..arbiter.integration import collide, trajectory
 
     plt = _plt()
     A = u / 1.5
@@ -83,10 +83,10 @@ def figure_inverse(u=0.5):
 
 def figure_restitution(material=None, orders=(1, 2, 5, 30)):
     """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
-    from .codegen import generate, load_module
-    from .coefficients import coefficients
-    from .cooling import rho_gas
-    from .integration import collide
+    from ..applications.cooling import rho_gas
+    from ..arbiter.integration import collide
+    from ..codegen import generate, load_module
+    from ..stages.coefficients import coefficients
 
     plt = _plt()
     mat = dict(STEEL, **(material or {}))
@@ -121,8 +121,8 @@ def figure_restitution(material=None, orders=(1, 2, 5, 30)):
 
 def cooling_setup(material=None, n=1e6, T0_speed=3.0):
     """Parameters of the cooling example: steel beads, number density ``n`` (1/m^3), thermal speed (m/s)."""
-    from .cooling import rho_gas
-    from .materials import sphere_mass
+    from ..applications.cooling import rho_gas
+    from ..applications.materials import sphere_mass
 
     mat = dict(STEEL, **(material or {}))
     m = sphere_mass(mat["sigma"] / 2, mat["density"])
@@ -136,8 +136,8 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
     ``module`` is a generated module (default: :func:`derivation.codegen.default_module`);
     the simulation and the cooling equation take ``epsilon`` from it.
     """
-    from .codegen import default_module
-    from .cooling import dsmc, haff, solve_cooling, tau_haff, tau_prime, viscoelastic_law
+    from ..applications.cooling import dsmc, haff, solve_cooling, tau_haff, tau_prime, viscoelastic_law
+    from ..codegen import default_module
 
     plt = _plt()
     p = cooling_setup()

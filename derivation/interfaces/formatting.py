@@ -30,7 +30,7 @@ def term_text(t, first=False):
 
     Examples
     --------
-    >>> from derivation.series import Term
+    >>> from derivation.stages.series import Term
     >>> term_text(Term(Fraction(5, 2), 1, Fraction(1), Fraction(-4, 15)))
     '- 4/15 alpha v Theta^(5/2)'
     """
@@ -48,7 +48,7 @@ def terms_text(name, terms, per_line=4):
 
     Examples
     --------
-    >>> from derivation.series import x_terms
+    >>> from derivation.stages.series import x_terms
     >>> print(terms_text("x", x_terms(4)))
     x = v^(4/5) Theta - 4/15 alpha v Theta^(5/2) - 4/35 v^(4/5) Theta^(7/2) + 1/15 alpha^2 v^(6/5) Theta^4
     """
@@ -67,7 +67,7 @@ def terms_latex(name, terms):
 
     Examples
     --------
-    >>> from derivation.series import eta_terms
+    >>> from derivation.stages.series import eta_terms
     >>> print(terms_latex(r"\eta", eta_terms(2.5)))
     \eta = -\frac{4}{15} \alpha v^{\frac{1}{5}} \Theta^{\frac{3}{2}} - \frac{4}{35} \Theta^{\frac{5}{2}}
     """

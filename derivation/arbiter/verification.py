@@ -1,7 +1,7 @@
 r"""The series against direct numerical integration, and the paper's own fit.
 
 :func:`compare` evaluates ``eps`` and ``t_c`` from the coefficients and from
-:func:`derivation.integration.collide` in physical units.  :func:`paper_fit`
+:func:`derivation.arbiter.integration.collide` in physical units.  :func:`paper_fit`
 redoes the check at the end of the paper: integrate at ``alpha = 0.05`` for a
 range of ``v``, fit ``eps = 1 - C_1 u + C_2 u^2`` (C_1, C_2 free) and
 ``Theta_c = Theta_c0 (1 + C_1 u / 10)`` (C_1 free), ``u = alpha v^(1/5)``.
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .coefficients import coefficients
+from ..stages.coefficients import coefficients
 from .integration import collide
 
 __all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "render_comparison_mp", "default_velocities", "paper_fit", "render_comparison", "render_paper_fit"]
@@ -130,7 +130,7 @@ def compare_mp(A, rho, velocities, digits, order=None):
     """The series against direct integration at ``digits`` digits (mpmath), for each velocity.
 
     ``A``, ``rho`` and the velocities may be decimal strings, which are used
-    exactly.  The integration is :func:`derivation.integration.collide_scaled_mp`
+    exactly.  The integration is :func:`derivation.arbiter.integration.collide_scaled_mp`
     at ``u = (3/2) A rho^(2/5) g^(1/5)``, with ``t_c = tau rho^(-2/5) g^(-1/5)``.
     The series order defaults to the smallest with ``(u/1.39)^K < 10^-digits``.
 
@@ -149,7 +149,7 @@ def compare_mp(A, rho, velocities, digits, order=None):
 
     import mpmath
 
-    from .coefficients import decimal
+    from ..stages.coefficients import decimal
     from .integration import collide_scaled_mp
 
     dps = digits + 10

@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from .integration import check_physical
+from ..arbiter.integration import check_physical
 
 __all__ = ["rate", "rate_series", "haff", "tau_haff", "tau_prime", "viscoelastic_law", "solve_cooling", "dsmc",
            "collision_frequency", "rho_gas"]
@@ -95,7 +95,7 @@ def rate_series(T, n, sigma, m, A, rho, order=6, digits=20):
     >>> bool(abs(rate_series(T, n, s, m, A, rho, order=8) / full - 1) < 1e-6)
     True
     """
-    from .coefficients import coefficients
+    from ..stages.coefficients import coefficients
 
     r = coefficients(order, digits)
     e = [1.0] + [(-1) ** k * float(r.C[k - 1]) for k in range(1, order + 1)]

@@ -208,7 +208,7 @@ def search_closed_form(value, dps, maxcoeff=10**4):
     --------
     ``C_2 = 3/5 C_1^2`` and ``T_2 = 2/11 C_1 / Theta_c0`` are found; ``C_3`` has no such form:
 
-    >>> from derivation.coefficients import coefficients
+    >>> from derivation.stages.coefficients import coefficients
     >>> r = coefficients(3, 100)
     >>> search_closed_form(r.C[1], 50)
     'value = 3/5*C_1^2'

@@ -22,8 +22,8 @@ __all__ = ["ERRATA", "check", "check_all"]
 
 def _cdef_sign():
     # the series values x_j(h) against C_1 from the energy integral (closed_forms), an independent route
-    from .closed_forms import c1 as c1_energy
-    from .values import values_at_half_time
+    from ..stages.closed_forms import c1 as c1_energy
+    from ..stages.values import values_at_half_time
 
     X, dX, _ = values_at_half_time(1, 20)
     paper = 2.5 * float(X[1]) / float(X[0])
@@ -33,7 +33,7 @@ def _cdef_sign():
 
 
 def _epsfinal_three_halves():
-    from .coefficients import coefficients
+    from ..stages.coefficients import coefficients
     from .integration import collide
 
     A, rho, g = 2e-5, 2.0e9, 0.3
@@ -79,7 +79,7 @@ def _third_derivative():
 def _c2_relation():
     import sympy
 
-    from .coefficients import exact_coefficients
+    from ..stages.coefficients import exact_coefficients
 
     C, _, _ = exact_coefficients(2)
     ratio = sympy.simplify(C[1] / C[0] ** 2)
@@ -87,7 +87,7 @@ def _c2_relation():
 
 
 def _rounding():
-    from .coefficients import coefficients
+    from ..stages.coefficients import coefficients
 
     r = coefficients(2, 12)
     c1, c2 = float(r.C[0]), float(r.C[1])

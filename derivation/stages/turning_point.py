@@ -74,7 +74,7 @@ def shift_of_maximum(V, order):
     --------
     The paper's eq. (delta), ``delta_1 = -x_1'(h) / x_0''(h)``:
 
-    >>> from derivation.turning_point import symbolic_table
+    >>> from derivation.stages.turning_point import symbolic_table
     >>> shift_of_maximum(symbolic_table(1), 1)[1]
     -x_1'(h)/x_0''(h)
     """
@@ -110,7 +110,7 @@ def value_at_maximum(V, delta, order):
     The paper's ``beta`` is ``M_2``:
 
     >>> import sympy
-    >>> from derivation.turning_point import symbolic_table
+    >>> from derivation.stages.turning_point import symbolic_table
     >>> V = symbolic_table(2)
     >>> sympy.simplify(value_at_maximum(V, shift_of_maximum(V, 2), 2)[2])
     x_2(h) - x_1'(h)**2/(2*x_0''(h))

@@ -18,7 +18,7 @@ ordinary power series in ``s = u Theta^(3/2)`` and ``w = Theta^(5/2)``.  Putting
 where products are Cauchy products in ``(s, w)`` and ``sum'`` leaves out the two
 terms that contain ``S[j, n]``.  It is carried out over any down-closed set of
 indices with exact rationals (:class:`fractions.Fraction`); the same kernel runs in
-fixed-point integers for high-precision evaluation (:mod:`derivation.values`).
+fixed-point integers for high-precision evaluation (:mod:`derivation.stages.values`).
 
 Exact arithmetic with Python's rationals was chosen over sympy's polynomial
 rings: the recurrence is a structured double convolution, not a generic ring
@@ -51,7 +51,7 @@ __all__ = [
 #: holds about 3,000 terms of eta and takes about a minute (order 100: 8 s; the
 #: time grows like the fifth power of the order, as the rationals lengthen);
 #: nothing in the derivation needs more (high-precision evaluation uses
-#: :mod:`derivation.values`).
+#: :mod:`derivation.stages.values`).
 MAX_ORDER = Fraction(150)
 
 
