@@ -1,8 +1,6 @@
 """``python -m derivation``: the command line."""
 
-import sys
-
-from .interfaces.cli import main
+from .interfaces.cli import main_entry
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main_entry()

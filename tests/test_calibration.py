@@ -30,7 +30,7 @@ def test_round_trip_and_predictions():
     assert abs(p[8.0]["collision_time"] / collide(8.0, r["A"], 1e10)[1] - 1) < 1e-12
 
 
-@pytest.mark.parametrize("kwargs,name", [({"eps": 1.0}, "eps"), ({"eps": 0.0}, "eps"), ({"eps": math.nan}, "eps"),
+@pytest.mark.parametrize("kwargs,name", [({"eps": 1.5}, "eps"), ({"eps": 0.0}, "eps"), ({"eps": math.nan}, "eps"),
                                          ({"eps": 0.05}, "eps"), ({"g": -1.0}, "g"), ({"rho": math.inf}, "rho"),
                                          ({"at": [1.0, 0.0]}, "at")])
 def test_bad_input(kwargs, name):

@@ -91,7 +91,9 @@ def test_verify_small_damping(cli):
     assert r.returncode == 0, r.stderr
     rows = json.loads(r.stdout)["rows"]
     assert len(rows) == 3
-    assert all(abs(row["eps_error"]) < 1e-11 and abs(row["tc_relative_error"]) < 1e-11 for row in rows)
+    # the JSON number rule: reals are decimal strings
+    assert all(isinstance(row["eps_error"], str) and isinstance(row["beyond_radius"], bool) for row in rows)
+    assert all(abs(float(row["eps_error"])) < 1e-11 and abs(float(row["tc_relative_error"])) < 1e-11 for row in rows)
 
 
 def test_module_and_script_agree(cli):

@@ -9,11 +9,10 @@ direct integration of the collision with the A found.
 
 from __future__ import annotations
 
-import math
+from ..arbiter.integration import collide
+from ..checks import positive
 
-from ..arbiter.integration import check_physical, collide
-
-__all__ = ["calibrate", "predict"]
+__all__ = ["calibrate", "calibrate_clipped", "predict", "solve_u"]
 
 
 def calibrate(eps, g, rho, at=()):
@@ -22,7 +21,7 @@ def calibrate(eps, g, rho, at=()):
     Parameters
     ----------
     eps : float
-        Measured coefficient of restitution, in (0, 1).
+        Measured coefficient of restitution, in (0, 1] (down to the end of the shipped module, 0.095).
     g : float
         Impact velocity at which it was measured (positive).
     rho : float
@@ -48,33 +47,24 @@ def calibrate(eps, g, rho, at=()):
     >>> f"{r['A']:.10e}", abs(r["check"] - 0.9) < 1e-11
     ('1.1725820537e-06', True)
     """
+    from ..checks import interval
     from ..codegen import default_module
 
-    try:
-        E = float(eps)
-    except (TypeError, ValueError):
-        raise ValueError(f"eps must be a number, got {eps!r}") from None
-    if not (math.isfinite(E) and 0 < E < 1):
-        raise ValueError(f"eps must lie in (0, 1), got {eps!r}")
-    g = check_physical("g", g)
-    rho = check_physical("rho", rho)
-    at = [check_physical("at", v) for v in at]
+    E = interval(eps, "eps", 0, 1, lo_open=True)
+    g = positive(g, "g")
+    rho = positive(rho, "rho")
+    at = [positive(v, "at") for v in at]
     m = default_module()
     lowest = m.epsilon_u(m.U_MAX)
     if E < lowest:
         raise ValueError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {m.U_MAX}), the end of the certified range")
-    lo, hi = 0.0, m.U_MAX
-    for _ in range(200):  # bisection to the last bit
-        mid = 0.5 * (lo + hi)
-        if mid in (lo, hi):
-            break
-        if m.epsilon_u(mid) > E:
-            lo = mid
-        else:
-            hi = mid
-    u = 0.5 * (lo + hi)
+    u = solve_u(m.epsilon_u, E, m.U_MAX)
     k = 1.5 * rho**0.4 * g**0.2
     A = u / k
+    try:  # the check integrates in physical units where double precision allows it
+        check, route = collide(g, A, rho)[0], "physical units"
+    except ValueError:  # e.g. g = 1e-300: the same collision in scaled units (rho = g = 1, A = u / (3/2))
+        check, route = collide(1.0, u / 1.5, 1.0)[0], "scaled units, rho = g = 1"
     out = {
         "A": A,
         "rho": rho,
@@ -82,10 +72,60 @@ def calibrate(eps, g, rho, at=()):
         "eps": E,
         "g": g,
         "collision_time": m.collision_time(g, A, rho),
-        "check": collide(g, A, rho)[0],
+        "check": check,
+        "check_route": route,
         "predictions": predict(A, rho, at),
     }
     return out
+
+
+def solve_u(epsilon_u, eps, u_max):
+    """The ``u`` in ``[0, u_max]`` with ``epsilon_u(u) = eps`` (``epsilon_u`` decreasing), bisected to the last bit.
+
+    Examples
+    --------
+    >>> round(solve_u(lambda u: 1 - u, 0.25, 1.0), 12)
+    0.75
+    """
+    lo, hi = 0.0, float(u_max)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        if epsilon_u(mid) > eps:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def calibrate_clipped(eps, g, rho):
+    """``A`` for which the law with the force clipped at zero gives ``eps`` at ``g`` (direct integration).
+
+    Examples
+    --------
+    >>> A = calibrate_clipped(0.9, 1.0, 6.3e11)
+    >>> abs(collide(1.0, A, 6.3e11, clip_attraction=True)[0] - 0.9) < 1e-12
+    True
+    """
+    start = calibrate(eps, g, rho)["A"]
+    lo, hi = start * 0.5, start * 2.0
+    f = lambda A: collide(g, A, rho, clip_attraction=True)[0] - eps  # noqa: E731
+    flo, fhi = f(lo), f(hi)
+    if not (flo > 0 > fhi):
+        raise ValueError(f"eps = {eps} cannot be reached by the clipped law near A = {start:g}")
+    for _ in range(80):  # secant-bisection on a monotone function
+        mid = hi - fhi * (hi - lo) / (fhi - flo)
+        if not lo < mid < hi:
+            mid = 0.5 * (lo + hi)
+        fm = f(mid)
+        if fm > 0:
+            lo, flo = mid, fm
+        else:
+            hi, fhi = mid, fm
+        if abs(fm) < 1e-14 or hi - lo < 1e-15 * hi:
+            return mid
+    return mid
 
 
 def predict(A, rho, velocities):
@@ -101,7 +141,7 @@ def predict(A, rho, velocities):
     m = default_module()
     rows = []
     for v in velocities:
-        v = check_physical("at", v)
+        v = positive(v, "at")
         rows.append({"g": v, "u": 1.5 * A * rho**0.4 * v**0.2, "eps": m.epsilon(v, A, rho),
                      "collision_time": m.collision_time(v, A, rho)})
     return rows

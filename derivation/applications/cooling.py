@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from ..arbiter.integration import check_physical
+from ..checks import positive
 
 __all__ = ["rate", "rate_series", "haff", "tau_haff", "tau_prime", "viscoelastic_law", "solve_cooling", "dsmc",
            "collision_frequency", "rho_gas"]
@@ -69,7 +69,7 @@ def rate(T, n, sigma, m, epsilon):
     >>> abs(rate(T, n, s, m, lambda w: 0.9 + 0 * w) / haff_rate - 1) < 1e-12
     True
     """
-    T = check_physical("T", T)
+    T = positive(T, "T")
     mu = m / 2
     scale = math.sqrt(2 * T / mu)
     x, wts = np.polynomial.legendre.leggauss(400)

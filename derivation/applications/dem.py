@@ -42,85 +42,121 @@ is written in the form each code documents:
 
 from __future__ import annotations
 
-from ..arbiter.integration import check_physical, collide
-from .calibration import calibrate
+import math
+
+from ..arbiter.integration import collide
+from ..checks import positive
+from ..codegen import default_module
+from .calibration import calibrate, calibrate_clipped
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 
-__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "calibrate_clipped", "CODES"]
+__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES"]
 
 
-def _pair(Y, nu, radius, density):
-    m = sphere_mass(radius, density)
-    R_eff, m_eff = radius / 2, m / 2
+def _types(Y, nu, radii, density, wall):
+    """Particle types (one per radius), the measured pair and every pair's ``m_eff``, ``R_eff``, ``rho``."""
+    radii = [positive(r, "radius") for r in (radii if isinstance(radii, (list, tuple)) else [radii])]
+    if not radii:
+        raise ValueError("radius must list at least one radius")
     E_eff = effective_modulus(Y, nu)
-    return m, R_eff, m_eff, E_eff, rho_from_spheres(Y, nu, radius, m, radius, m)
+    masses = [sphere_mass(r, density) for r in radii]
+    pairs = []
+    for i in range(len(radii)):
+        for j in range(i, len(radii)):
+            ri, rj, mi, mj = radii[i], radii[j], masses[i], masses[j]
+            pairs.append({"i": i + 1, "j": j + 1, "R_eff": ri * rj / (ri + rj), "m_eff": mi * mj / (mi + mj),
+                          "rho": rho_from_spheres(Y, nu, ri, mi, rj, mj)})
+    walls = [{"i": i + 1, "R_eff": r, "m_eff": m, "rho": rho_from_spheres(Y, nu, r, m)}
+             for i, (r, m) in enumerate(zip(radii, masses, strict=True))] if wall else []
+    measured = walls[0] if wall else pairs[0]
+    return radii, masses, E_eff, pairs, walls, measured
 
 
-def lammps(eps, g, Y, nu, radius, density, velocities=()):
-    """LAMMPS ``pair_style granular`` parameters for two identical spheres.
+def _timestep(times):
+    tmin = min(times)
+    return tmin, tmin / 50
+
+
+def _friction_text(friction, comment):
+    if friction is None:
+        return f"{comment} friction: none given (--friction MU), so the contacts are frictionless (mu = 0)"
+    return f"{comment} friction coefficient mu = {friction!r} (--friction)"
+
+
+def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
+    """LAMMPS ``pair_style granular`` input for spheres of one material, one atom type per radius.
+
+    A is calibrated from ``eps`` at ``g`` for the measured pair: two spheres of
+    the first radius, or with ``wall`` one sphere of the first radius on a
+    wall.  Every type pair gets its own ``pair_coeff i j`` with
+    ``eta_n0 = 2 A E_eff / m_eff`` from that pair's effective mass (LAMMPS's
+    default mixing of ``eta_n0`` between types is a geometric mean, which is
+    wrong when the masses differ); with ``wall`` one ``fix wall/gran`` per
+    type, ``m_eff`` = the sphere's mass.
 
     Returns
     -------
     dict
-        ``A``, ``rho``, ``eta_n0`` and the ``snippet`` to paste (SI units).
+        ``A``, ``rho`` (measured pair), ``pairs`` (``eta_n0`` per pair), ``snippet``.
 
     Examples
     --------
-    >>> p = lammps(0.9, 1.0, 2.1e11, 0.3, 0.01, 7800)
-    >>> print(p["snippet"].splitlines()[-2])  # doctest: +ELLIPSIS
-    pair_coeff * * hertz/material 210000000000.0 ... 0.3 tangential linear_nohistory 1.0 0.0 damping viscoelastic
+    >>> p = lammps(0.9, 1.0, 2.1e11, 0.3, [0.01, 0.02], 7800)
+    >>> [line.split()[:3] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1'], ['pair_coeff', '1', '2'], ['pair_coeff', '2', '2']]
     """
-    m, R_eff, m_eff, E_eff, rho = _pair(Y, nu, radius, density)
-    cal = calibrate(eps, g, rho, velocities)
+    radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
+    cal = calibrate(eps, g, measured["rho"], velocities)
     A = cal["A"]
-    eta = 2 * A * E_eff / m_eff
-    tmin = min([cal["collision_time"]] + [p["collision_time"] for p in cal["predictions"]])
-    snippet = "\n".join([
-        f"# derivation calibrate: eps = {eps} at g = {g} m/s; Y = {Y}, nu = {nu}, R = {radius} m, density = {density}",
-        f"# dissipative constant A = {A!r} s, rho = {rho!r}; eta_n0 = 2 A E_eff / m_eff (identical spheres, m_eff = m/2)",
-        f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep at most about {tmin / 50:.2e} s",
-        "# keep the default (no limit_damping): the contact then ends at zero overlap, as in this model,",
-        "# and the law is this model's at every impact velocity (eps(g) as derivation predicts)",
-        "units si",
+    m = default_module()
+    speeds = [g] + [p["g"] for p in cal["predictions"]]
+    tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
+                  else f"tangential mindlin NULL 1.0 {friction!r}")
+    for p in pairs + walls:
+        p["eta_n0"] = 2 * A * E_eff / p["m_eff"]
+    tmin, dt = _timestep([m.collision_time(v, A, p["rho"]) for v in speeds for p in pairs + walls])
+    what = "one sphere of radius" if wall else "two spheres of radius"
+    lines = [
+        f"# derivation calibrate: eps = {eps} at g = {g} m/s for {what} {radii[0]} m; Y = {Y}, nu = {nu}, "
+        f"density = {density}",
+        f"# dissipative constant A = {A!r} s (measured pair: rho = {measured['rho']!r}); eta_n0 = 2 A E_eff / m_eff "
+        "for each pair of types",
+        f"# E_eff = Y / (2 (1 - nu^2)) = {E_eff!r} Pa; types: " +
+        ", ".join(f"{k + 1}: R = {r!r} m, m = {mk:.6g} kg" for k, (r, mk) in enumerate(zip(radii, masses, strict=True))),
+        "# LAMMPS mixes eta_n0 between types geometrically, which is wrong when the masses differ: every pair is",
+        "# therefore given explicitly.  Keep the default (no limit_damping): the contact then ends at zero overlap,",
+        "# as in this model, and eps(g) is the one derivation predicts at every impact velocity.",
+        _friction_text(friction, "#"),
+        f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep {dt:.3e} s (1/50 of it)",
+        "# needs LAMMPS with the GRANULAR package: pair_style granular (since 2019), damping viscoelastic",
+        "units si               # before the box is created",
+        "atom_style sphere",
+        "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
+        "# ... create the box and the atoms here (one atom type per radius) ...",
         "pair_style granular",
-        f"pair_coeff * * hertz/material {Y!r} {eta!r} {nu!r} tangential linear_nohistory 1.0 0.0 damping viscoelastic",
-        f"timestep {tmin / 50:.3e}",
-    ])
-    return {"code": "lammps", "A": A, "rho": rho, "eta_n0": eta, "E_eff": E_eff, "m_eff": m_eff, "R_eff": R_eff,
-            "collision_time_min": tmin, "snippet": snippet}
+    ]
+    for p in pairs:
+        lines.append(f"pair_coeff {p['i']} {p['j']} hertz/material {Y!r} {p['eta_n0']!r} {nu!r} {tangential} "
+                     "damping viscoelastic")
+    for w in walls:
+        lines += [f"group type{w['i']} type {w['i']}",
+                  f"fix wall{w['i']} type{w['i']} wall/gran granular hertz/material {Y!r} {w['eta_n0']!r} {nu!r} "
+                  f"{tangential} damping viscoelastic zplane 0.0 NULL   # the wall's plane: adapt"]
+    if walls:
+        lines.append("# the wall has the spheres' material (E_eff as above); see LAMMPS issue 4141 on moduli in fix "
+                     "wall/gran")
+    lines.append(f"timestep {dt:.3e}")
+    return {"code": "lammps", "A": A, "rho": measured["rho"], "eta_n0": measured["eta_n0"], "E_eff": E_eff,
+            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
+            "pairs": pairs, "walls": walls, "collision_time_min": tmin, "snippet": "\n".join(lines)}
 
 
-def calibrate_clipped(eps, g, rho):
-    """``A`` for which the law with the force clipped at zero gives ``eps`` at ``g`` (direct integration).
-
-    Examples
-    --------
-    >>> A = calibrate_clipped(0.9, 1.0, 6.3e11)
-    >>> abs(collide(1.0, A, 6.3e11, clip_attraction=True)[0] - 0.9) < 1e-12
-    True
-    """
-    start = calibrate(eps, g, rho)["A"]
-    lo, hi = start * 0.5, start * 2.0
-    f = lambda A: collide(g, A, rho, clip_attraction=True)[0] - eps  # noqa: E731
-    flo, fhi = f(lo), f(hi)
-    if not (flo > 0 > fhi):
-        raise ValueError(f"eps = {eps} cannot be reached by the clipped law near A = {start:g}")
-    for _ in range(80):  # secant-bisection on a monotone function
-        mid = hi - fhi * (hi - lo) / (fhi - flo)
-        if not lo < mid < hi:
-            mid = 0.5 * (lo + hi)
-        fm = f(mid)
-        if fm > 0:
-            lo, flo = mid, fm
-        else:
-            hi, fhi = mid, fm
-        if abs(fm) < 1e-14 or hi - lo < 1e-15 * hi:
-            return mid
-    return mid
-
-
-def mercurydpm(eps, g, Y, nu, radius, density, velocities=()):
+def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
     """MercuryDPM ``HertzianBSHPViscoelasticNormalSpecies`` parameters (clipped law, see module doc).
+
+    The species holds the material (``E*`` and the dissipation ``A``); MercuryDPM
+    forms each pair's effective mass itself, so one species serves every size
+    and the walls (infinite mass) exactly.
 
     Examples
     --------
@@ -128,28 +164,44 @@ def mercurydpm(eps, g, Y, nu, radius, density, velocities=()):
     >>> p["A"] > p["A_this_model"]
     True
     """
-    m, R_eff, m_eff, E_eff, rho = _pair(Y, nu, radius, density)
+    radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
+    rho = measured["rho"]
     A_model = calibrate(eps, g, rho)["A"]
     A = calibrate_clipped(eps, g, rho)
     rows = []
     for v in velocities:
-        v = check_physical("at", v)
+        v = positive(v, "at")
         e_clip, t_clip, _ = collide(v, A, rho, clip_attraction=True)
         rows.append({"g": v, "eps": e_clip, "collision_time": t_clip})
-    tmin = min([collide(g, A, rho, clip_attraction=True)[1]] + [r["collision_time"] for r in rows])
-    snippet = "\n".join([
-        f"// derivation calibrate: eps = {eps} at g = {g} m/s; Y = {Y}, nu = {nu}, R = {radius} m, density = {density}",
+    m = default_module()
+    tmin, dt = _timestep([m.collision_time(v, A, p["rho"]) for v in [g] + [r["g"] for r in rows]
+                          for p in pairs + walls])
+    what = "one sphere on a wall" if wall else "two spheres"
+    lines = [
+        f"// derivation calibrate: eps = {eps} at g = {g} m/s ({what}, R = {radii[0]} m); Y = {Y}, nu = {nu}, "
+        f"density = {density}",
         "// MercuryDPM clips the normal force at zero (particles part before zero overlap), so A is calibrated",
         f"// for that law: A = {A!r} s (this model, contact ending at zero overlap: A = {A_model!r} s)",
-        f"// shortest collision at the velocities given: {tmin:.4e} s",
-        "auto species = speciesHandler.copyAndAddObject(Species<HertzianBSHPViscoelasticNormalSpecies>());",
+        "// one species for every size and for walls: MercuryDPM forms each pair's effective mass itself",
+        _friction_text(friction, "//"),
+        f"// shortest collision at the velocities given: {tmin:.4e} s -> time step {dt:.3e} s (1/50 of it)",
+        "// needs MercuryDPM with HertzianBSHPViscoelasticNormalSpecies (Kernel/Species/NormalForceSpecies)",
+        "#include \"Mercury3D.h\"",
+        "#include \"Species/HertzianBSHPViscoelasticSlidingFrictionSpecies.h\"" if friction is not None
+        else "#include \"Species/HertzianBSHPViscoelasticNormalSpecies.h\"",
+        ("auto species = speciesHandler.copyAndAddObject(HertzianBSHPViscoelasticSlidingFrictionSpecies());"
+         if friction is not None else
+         "auto species = speciesHandler.copyAndAddObject(Species<HertzianBSHPViscoelasticNormalSpecies>());"),
         f"species->setDensity({density!r});",
         f"species->setEffectiveElasticModulus({E_eff!r});  // E* = Y / (2 (1 - nu^2)) for one material",
         f"species->setDissipation({A!r});",
-        f"setTimeStep({tmin / 50:.3e});",
-    ])
-    return {"code": "mercurydpm", "A": A, "A_this_model": A_model, "rho": rho, "E_eff": E_eff, "m_eff": m_eff,
-            "R_eff": R_eff, "predictions": rows, "snippet": snippet}
+    ]
+    if friction is not None:
+        lines.append(f"species->setSlidingFrictionCoefficient({friction!r});  // set a sliding stiffness too")
+    lines.append(f"setTimeStep({dt:.3e});")
+    return {"code": "mercurydpm", "A": A, "A_this_model": A_model, "rho": rho, "E_eff": E_eff,
+            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
+            "predictions": rows, "snippet": "\n".join(lines)}
 
 
 #: Yade's Padé fit of the restitution function of v* (pkg/dem/HertzMindlin.cpp, after Müller and Pöschel 2011)
@@ -170,8 +222,12 @@ def yade_restitution(v_star):
     return num / den
 
 
-def yade(eps, g, Y, nu, radius, density, velocities=()):
+def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
     """Yade ``Ip2_FrictMat_FrictMat_MindlinPhys(en, vn)`` parameters (clipped law, see module doc).
+
+    Yade's damping ``beta`` comes from one ``en`` and ``vn`` per material pair,
+    so it is exact for the measured pair; pairs of other sizes get the same
+    ``beta`` and hence another A (the snippet says by how much).
 
     Examples
     --------
@@ -179,27 +235,45 @@ def yade(eps, g, Y, nu, radius, density, velocities=()):
     >>> abs(p["en"] - 0.9) < 0.01, p["vn"]
     (True, 1.0)
     """
-    m, R_eff, m_eff, E_eff, rho = _pair(Y, nu, radius, density)
+    radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
+    rho = measured["rho"]
     A = calibrate_clipped(eps, g, rho)
     beta = 1.5 * A * rho**0.4
     u = beta * g**0.2
     en = yade_restitution(u**0.5)
-    rows = [{"g": v, "eps": collide(v, A, rho, clip_attraction=True)[0]} for v in map(lambda x: check_physical("at", x), velocities)]
-    tmin = min([collide(g, A, rho, clip_attraction=True)[1]] + [collide(r["g"], A, rho, clip_attraction=True)[1] for r in rows])
-    snippet = "\n".join([
-        f"# derivation calibrate: eps = {eps} at g = {g} m/s; Y = {Y}, nu = {nu}, R = {radius} m, density = {density}",
+    velocities = [positive(v, "at") for v in velocities]
+    rows = [{"g": v, "eps": collide(v, A, rho, clip_attraction=True)[0]} for v in velocities]
+    tmin, dt = _timestep([collide(v, beta / (1.5 * p["rho"] ** 0.4), p["rho"], clip_attraction=True)[1]
+                          for v in [g] + velocities for p in pairs + walls])
+    mu = 0.0 if friction is None else friction
+    angle = math.atan(mu)
+    lines = [
+        f"# derivation calibrate: eps = {eps} at g = {g} m/s ({'one sphere on a wall' if wall else 'two spheres'},"
+        f" R = {radii[0]} m); Y = {Y}, nu = {nu}, density = {density}",
         "# Yade clips the normal force at zero; A is calibrated for that law by direct integration:",
         f"# A = {A!r} s, beta = (3/2) A rho^(2/5) = {beta!r}.  en below is not the measured {eps}: it is the value",
         "# whose inversion by Yade's Pade fit (getVstar) gives exactly this beta, so the collisions are exact.",
         "# Keep vn: without it Yade reads en as a constant restitution (Thornton's fit), a different law.",
-        f"# shortest collision at the velocities given: {tmin:.4e} s",
-        f"O.materials.append(FrictMat(young={Y!r}, poisson={nu!r}, density={density!r}, frictionAngle=0))",
-        f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}), vn=MatchMaker(algo='val', val={g!r}))",
+    ]
+    if len(pairs) + len(walls) > 1:
+        others = [p for p in pairs + walls if p is not measured]
+        ratio = [(measured["rho"] / p["rho"]) ** 0.4 for p in others]
+        lines.append(f"# the other pairs (sizes, walls) share beta, so their A differs from the measured pair's by a factor "
+                     f"{min(ratio):.4g} to {max(ratio):.4g} (A ~ rho^(-2/5))")
+    lines += [
+        _friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
+        f"# shortest collision at the velocities given: {tmin:.4e} s -> O.dt = {dt:.3e} s (1/50 of it)",
+        "# needs Yade 2024.02a or later (vn of Ip2_FrictMat_FrictMat_MindlinPhys)",
+        f"mat = O.materials.append(FrictMat(young={Y!r}, poisson={nu!r}, density={density!r}, frictionAngle={angle!r}))",
+        f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}), vn=MatchMaker(algo='val', "
+        f"val={g!r}))",
         "law = Law2_ScGeom_MindlinPhys_Mindlin()",
-        f"O.dt = {tmin / 50:.3e}",
-    ])
-    return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": E_eff, "m_eff": m_eff,
-            "R_eff": R_eff, "predictions": rows, "snippet": snippet}
+        "# O.engines = [..., InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [ip2], [law]), ...]",
+        f"O.dt = {dt:.3e}",
+    ]
+    return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": E_eff,
+            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
+            "predictions": rows, "snippet": "\n".join(lines)}
 
 
 CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}

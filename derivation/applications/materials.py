@@ -24,20 +24,14 @@ import math
 
 import numpy as np
 
-from ..arbiter.integration import check_physical
+from ..checks import interval, nonnegative, positive
 
 __all__ = ["effective_modulus", "rho_from_spheres", "rho_identical", "rho_wall", "rho_pairs", "sphere_mass",
            "dissipative_constant"]
 
 
 def _poisson(name, nu):
-    try:
-        x = float(nu)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {nu!r}") from None
-    if not (math.isfinite(x) and -1.0 < x < 0.5):
-        raise ValueError(f"{name} must lie in (-1, 0.5), got {nu!r}")
-    return x
+    return interval(nu, name, -1.0, 0.5, lo_open=True, hi_open=True)
 
 
 def effective_modulus(Y1, nu1, Y2=None, nu2=None):
@@ -48,9 +42,9 @@ def effective_modulus(Y1, nu1, Y2=None, nu2=None):
     >>> effective_modulus(2e11, 0.3) == 2e11 / (2 * (1 - 0.09))
     True
     """
-    Y1 = check_physical("Y1", Y1)
+    Y1 = positive(Y1, "Y1")
     nu1 = _poisson("nu1", nu1)
-    Y2 = Y1 if Y2 is None else check_physical("Y2", Y2)
+    Y2 = Y1 if Y2 is None else positive(Y2, "Y2")
     nu2 = nu1 if nu2 is None else _poisson("nu2", nu2)
     return 1.0 / ((1 - nu1 * nu1) / Y1 + (1 - nu2 * nu2) / Y2)
 
@@ -63,7 +57,7 @@ def sphere_mass(radius, density):
     >>> round(sphere_mass(0.01, 7800), 6)
     0.032673
     """
-    return 4.0 / 3.0 * math.pi * check_physical("radius", radius) ** 3 * check_physical("density", density)
+    return 4.0 / 3.0 * math.pi * positive(radius, "radius") ** 3 * positive(density, "density")
 
 
 def rho_from_spheres(Y1, nu1, R1, m1, R2=math.inf, m2=math.inf, Y2=None, nu2=None):
@@ -89,9 +83,9 @@ def rho_from_spheres(Y1, nu1, R1, m1, R2=math.inf, m2=math.inf, Y2=None, nu2=Non
     >>> f"{rho_from_spheres(2.1e11, 0.3, 0.01, m, 0.01, m):.4e}"
     '6.6591e+11'
     """
-    R1, m1 = check_physical("R1", R1), check_physical("m1", m1)
-    R2 = math.inf if R2 == math.inf else check_physical("R2", R2)
-    m2 = math.inf if m2 == math.inf else check_physical("m2", m2)
+    R1, m1 = positive(R1, "R1"), positive(m1, "m1")
+    R2 = math.inf if R2 == math.inf else positive(R2, "R2")
+    m2 = math.inf if m2 == math.inf else positive(m2, "m2")
     R_eff = R1 if math.isinf(R2) else R1 * R2 / (R1 + R2)
     m_eff = m1 if math.isinf(m2) else m1 * m2 / (m1 + m2)
     return 4.0 * effective_modulus(Y1, nu1, Y2, nu2) * math.sqrt(R_eff) / (3.0 * m_eff)
@@ -140,7 +134,7 @@ def rho_pairs(Y, nu, radii, density):
     R = np.asarray(radii, dtype=float)
     if R.ndim != 1 or not np.all(np.isfinite(R)) or np.any(R <= 0):
         raise ValueError("radii must be a 1-d array of positive finite numbers")
-    m = 4.0 / 3.0 * np.pi * R**3 * check_physical("density", density)
+    m = 4.0 / 3.0 * np.pi * R**3 * positive(density, "density")
     R_eff = np.outer(R, R) / (R[:, None] + R[None, :])
     m_eff = np.outer(m, m) / (m[:, None] + m[None, :])
     return 4.0 * effective_modulus(Y, nu) * np.sqrt(R_eff) / (3.0 * m_eff)
@@ -176,11 +170,11 @@ def dissipative_constant(eta1, eta2, Y, nu):
     >>> f"{dissipative_constant(1e5, 2e5, 1e9, 0.3):.4e}"
     '4.2130e-04'
     """
-    eta1 = check_physical("eta1", eta1, allow_zero=True)
-    eta2 = check_physical("eta2", eta2, allow_zero=True)
+    eta1 = nonnegative(eta1, "eta1")
+    eta2 = nonnegative(eta2, "eta2")
     if eta1 == eta2 == 0:
         return 0.0
-    Y = check_physical("Y", Y)
+    Y = positive(Y, "Y")
     nu = _poisson("nu", nu)
     if nu <= 0:
         raise ValueError(f"nu must be positive for this formula, got {nu!r}")

@@ -25,35 +25,32 @@ import math
 import mpmath
 import numpy as np
 
-__all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "check_physical"]
+from ..checks import nonnegative, positive
+
+__all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "U_MAX"]
+
+#: Largest u = (3/2) A rho^(2/5) g^(1/5) integrated (eps(20) = 1.6e-6 for the criterion xi; beyond it
+#: the return to xi = 0 takes ever longer and the collision is overdamped).
+U_MAX = 20.0
 
 
-def check_physical(name, value, allow_zero=False):
-    """Return ``value`` as a float if it is finite and positive (or zero if allowed).
+def _scales(g, A, rho):
+    """Checked ``g, A, rho`` and the undamped maximum compression; ValueError if outside what is integrated."""
+    g = positive(g, "g")
+    A = nonnegative(A, "A")
+    rho = positive(rho, "rho")
+    with np.errstate(all="ignore"):
+        u = 1.5 * A * rho**0.4 * g**0.2
+        xi_m0 = (5 * g * g / (4 * rho)) ** 0.4  # undamped maximum compression
+        t_scale = rho**-0.4 * g**-0.2
+    if not u <= U_MAX:
+        raise ValueError(f"g, A and rho give u = (3/2) A rho^(2/5) g^(1/5) = {u:.4g}, beyond the {U_MAX:g} up to which "
+                         f"collisions are integrated (the collision is overdamped: eps(20) = 1.6e-6)")
+    if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
+        raise ValueError(f"g and rho give a compression of {xi_m0:.3g} and a time scale of {t_scale:.3g}, outside what "
+                         "double precision integrates in physical units; rescale the units")
+    return g, A, rho, xi_m0
 
-    Raises
-    ------
-    ValueError
-        Naming the argument.
-
-    Examples
-    --------
-    >>> check_physical("g", 2)
-    2.0
-    >>> check_physical("g", -1.0)
-    Traceback (most recent call last):
-    ...
-    ValueError: g must be positive and finite, got -1.0
-    """
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    ok = math.isfinite(x) and (x > 0 or (allow_zero and x == 0))
-    if not ok:
-        kind = "non-negative" if allow_zero else "positive"
-        raise ValueError(f"{name} must be {kind} and finite, got {value!r}")
-    return x
 
 
 def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
@@ -91,10 +88,7 @@ def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
     """
     from scipy.integrate import solve_ivp
 
-    g = check_physical("g", g)
-    A = check_physical("A", A, allow_zero=True)
-    rho = check_physical("rho", rho)
-    xi_m0 = (5 * g * g / (4 * rho)) ** 0.4  # undamped maximum compression
+    g, A, rho, xi_m0 = _scales(g, A, rho)
     z_s = math.sqrt(0.25 * xi_m0)
     t_scale = rho**-0.4 * g**-0.2
     opts = dict(method="DOP853", rtol=rtol)
@@ -104,7 +98,15 @@ def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
         sp = math.sqrt(max(y[0], 0.0))
         return [-4 * rho * z**4 - 6 * rho * A * z * z * sp, 2 * z / sp]
 
-    one = solve_ivp(inward, (0.0, z_s), [g * g, 0.0], atol=[rtol * g * g * 1e-3, rtol * t_scale * 1e-3], **opts)
+    def slowed(z, y):  # strong damping: switch to the time domain once the speed has halved
+        return y[0] - 0.25 * g * g
+
+    slowed.terminal = True
+    atol1 = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
+    one = solve_ivp(inward, (0.0, z_s), [g * g, 0.0], atol=atol1, events=slowed, **opts)
+    if len(one.t_events[0]):
+        z_s = float(one.t_events[0][0])
+        one = solve_ivp(inward, (0.0, z_s), [g * g, 0.0], atol=atol1, **opts)
     P1, t1 = one.y[0, -1], one.y[1, -1]
     if not one.success or P1 <= 0:
         raise ArithmeticError("integration failed on the way in")  # pragma: no cover
@@ -133,7 +135,7 @@ def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
 
     unloaded.terminal = True
     unloaded.direction = -1
-    span = (t1, t1 + 10 * t_scale)
+    span = (t1, t1 + 40 * t_scale)
     atol2 = [rtol * xi_m0 * 1e-3, rtol * g * 1e-3]
     events = [leaving, maximum] + ([unloaded] if clip_attraction else [])
     two = solve_ivp(motion, span, [xi_s, math.sqrt(P1)], events=events, atol=atol2, dense_output=True, **opts)
@@ -202,8 +204,8 @@ def trajectory(g, A, rho, points=400):
     """
     from scipy.integrate import solve_ivp
 
-    g = check_physical("g", g)
-    rho = check_physical("rho", rho)
+    g = positive(g, "g")
+    rho = positive(rho, "rho")
     A = float(A)
     if not math.isfinite(A):
         raise ValueError(f"A must be finite, got {A!r}")

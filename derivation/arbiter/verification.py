@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..progress import bar
 from ..stages.coefficients import coefficients
 from .integration import collide
 
@@ -95,8 +96,9 @@ def compare(A, rho, velocities, order=30):
     Returns
     -------
     list of dict
-        Keys ``g, u, eps_series, eps_direct, eps_error, tc_series, tc_direct,
-        tc_relative_error``.
+        Keys ``g, u, beyond_radius, eps_series, eps_direct, eps_error, tc_series,
+        tc_direct, tc_relative_error``; the series values are None where u is at
+        or beyond the radius of convergence.
 
     Examples
     --------
@@ -107,20 +109,23 @@ def compare(A, rho, velocities, order=30):
     g = np.asarray(velocities, dtype=float)
     u = 1.5 * A * rho**0.4 * g**0.2
     eps_s, f_s, theta = series_values(u, order)
+    radius = radius_of_convergence(30)[0] if np.any(u > 1.0) else None
     rows = []
-    for gi, ui, es, fs in zip(g, u, eps_s, f_s):
+    for gi, ui, es, fs in bar(list(zip(g, u, eps_s, f_s, strict=True)), desc="direct integration"):
         ed, td, _ = collide(gi, A, rho)
+        beyond = radius is not None and ui >= radius
         ts = theta * rho**-0.4 * gi**-0.2 * fs
         rows.append(
             {
                 "g": float(gi),
                 "u": float(ui),
-                "eps_series": float(es),
+                "beyond_radius": bool(beyond),
+                "eps_series": None if beyond else float(es),
                 "eps_direct": float(ed),
-                "eps_error": float(es - ed),
-                "tc_series": float(ts),
+                "eps_error": None if beyond else float(es - ed),
+                "tc_series": None if beyond else float(ts),
                 "tc_direct": float(td),
-                "tc_relative_error": float(ts / td - 1),
+                "tc_relative_error": None if beyond else float(ts / td - 1),
             }
         )
     return rows
@@ -156,7 +161,7 @@ def compare_mp(A, rho, velocities, digits, order=None):
     rows = []
     with mpmath.workdps(dps):
         A_, rho_ = mpmath.mpf(A), mpmath.mpf(rho)
-        for g in velocities:
+        for g in bar(velocities, desc="mpmath integration"):
             g_ = mpmath.mpf(g)
             u = mpmath.mpf(3) / 2 * A_ * rho_ ** (mpmath.mpf(2) / 5) * g_ ** (mpmath.mpf(1) / 5)
             K = order or min(60, max(5, math.ceil(digits / -math.log10(float(u) / 1.39)) + 5))
@@ -188,10 +193,17 @@ def render_comparison(A, rho, order, rows):
         f"{'g (m/s)':>12} {'u':>8} {'eps series':>19} {'eps direct':>19} {'difference':>10} {'t_c series (s)':>15} {'rel. diff':>10}",
     ]
     for r in rows:
+        if r["beyond_radius"]:
+            lines.append(f"{r['g']:12.5g} {r['u']:8.4f} {'(beyond radius)':>19} {r['eps_direct']:19.15f} {'':>10} "
+                         f"{'(beyond radius)':>15}")
+            continue
         lines.append(
             f"{r['g']:12.5g} {r['u']:8.4f} {r['eps_series']:19.15f} {r['eps_direct']:19.15f} "
             f"{r['eps_error']:10.1e} {r['tc_series']:15.9g} {r['tc_relative_error']:10.1e}"
         )
+    if any(r["beyond_radius"] for r in rows):
+        lines.append("# (beyond radius): u is at or beyond the series' radius of convergence (about 1.39); the partial")
+        lines.append("# sums diverge there and are not shown")
     return "\n".join(lines) + "\n"
 
 

@@ -1,37 +1,68 @@
 """Code generation: fast standalone epsilon(g) and collision-time code.
 
-One module per target, registered in :data:`TARGETS`; each ``render`` takes an
-approximant (:mod:`derivation.codegen.approximation`) and its certificate and
-returns the source text.  Generated files are written wherever the user asks
-(``derivation codegen -o FILE``), never into the package.
+One generator per target, registered in :data:`TARGETS`; each renders an
+approximant (:mod:`derivation.codegen.approximation`) and its certificate as a
+header, a data block and a runtime copied verbatim (``runtime.py``,
+``runtime.h``).
+
+The certified default module ships inside the package as the generated file
+``derivation/codegen/restitution_default.py`` (:func:`default_module` imports
+it; a test regenerates it and compares bytes).  :func:`generate` with the
+default options returns it, or renders the C target from its data, without
+recomputing anything.
 
 Examples
 --------
 >>> sorted(TARGETS)
 ['c', 'python']
+>>> m = default_module()
+>>> m.U_MAX, round(m.epsilon_u(0.5), 12)
+(2.0, 0.573824628665)
 """
 
 from __future__ import annotations
 
 import functools
+import importlib
+from pathlib import Path
 
+from ..checks import integer, interval
 from . import c_target, python_target
-from .approximation import U_MAX_LIMIT, build, certify
+from .approximation import U_MAX_LIMIT, Approximant, Piece, build, certify
 
-__all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module", "load_module"]
+__all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module", "load_module", "DEFAULT_FILE",
+           "regenerate_command"]
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
 
-#: Default options: certified to 1e-12 for u <= 1 (epsilon >= 0.37).
-DEFAULTS = {"u_max": 1.0, "order": 30, "tol": 3e-13}
+#: Default options: certified to 1e-12 for u <= 2 (epsilon >= 0.095).
+DEFAULTS = {"u_max": 2.0, "terms": 50, "tol": 3e-13}
+#: The shipped default module (generated; regenerate with ``python -m derivation codegen -o`` this path).
+DEFAULT_FILE = Path(__file__).with_name("restitution_default.py")
 _CLAIM = 1e-12
+#: Below this design tolerance the direct integration that certifies the module cannot confirm it.
+TOL_MIN = 1e-13
+#: Series coefficients used by default for a range of u.
+MAX_SERIES_TERMS = 60
 
 
-def _order_for(u_max):
+def _terms_for(u_max):
     return 30 if u_max <= 1.0 else (40 if u_max <= 1.5 else 50)
 
 
-def generate(target="python", u_max=None, order=None, tol=None, certify_points=24):
+def _options(u_max, terms, tol):
+    u_max = DEFAULTS["u_max"] if u_max is None else interval(u_max, "u_max", 0, U_MAX_LIMIT, lo_open=True)
+    terms = _terms_for(u_max) if terms is None else integer(terms, "terms", 2, MAX_SERIES_TERMS)
+    tol = DEFAULTS["tol"] if tol is None else interval(tol, "tol", TOL_MIN, 1e-3)
+    return u_max, terms, tol
+
+
+def regenerate_command(target, u_max, terms, tol):
+    """The command line that writes the same file (recorded in every header)."""
+    return f"derivation codegen --recompute --target {target} --u-max {u_max!r} --order {terms} --tol {tol!r}"
+
+
+def generate(target="python", u_max=None, terms=None, tol=None, certify_points=24, use_shipped=True):
     """Source text of a generated module.
 
     Parameters
@@ -39,14 +70,17 @@ def generate(target="python", u_max=None, order=None, tol=None, certify_points=2
     target : str
         A key of :data:`TARGETS`.
     u_max : float, optional
-        Upper end of the range of u (default 1.0, at most 2.0).
-    order : int, optional
+        Upper end of the range of u (default 2.0, at most :data:`U_MAX_LIMIT`).
+    terms : int, optional
         Number of series coefficients (default from u_max: 30, 40 or 50).
     tol : float, optional
-        Design tolerance (default 3e-13).
+        Design tolerance (default 3e-13, at least :data:`TOL_MIN`).
     certify_points : int
         Points of the certification against direct integration (0: skip;
         the header then says so).
+    use_shipped : bool
+        With the default options, return (or render from) the shipped module
+        instead of computing it again.
 
     Returns
     -------
@@ -55,39 +89,56 @@ def generate(target="python", u_max=None, order=None, tol=None, certify_points=2
     Raises
     ------
     ValueError
-        For an unknown target or options out of range, or when the certified
-        error exceeds 1e-12.
+        For an unknown target or options out of range (naming the option),
+        too few coefficients for the range, or when the certified error
+        exceeds 1e-12.
+
+    Examples
+    --------
+    >>> generate("fortran")
+    Traceback (most recent call last):
+    ...
+    ValueError: target must be one of 'c', 'python', got 'fortran'
+    >>> generate(terms=1)
+    Traceback (most recent call last):
+    ...
+    ValueError: terms must be between 2 and 60, got 1
     """
     from .. import __version__
+    from ..checks import choice
 
-    if target not in TARGETS:
-        raise ValueError(f"target must be one of {sorted(TARGETS)}, got {target!r}")
-    u_max = DEFAULTS["u_max"] if u_max is None else u_max
+    choice(target, "target", tuple(sorted(TARGETS)))
+    u_max, terms, tol = _options(u_max, terms, tol)
+    if (u_max, terms, tol) == (DEFAULTS["u_max"], DEFAULTS["terms"], DEFAULTS["tol"]) \
+            and certify_points == 24 and use_shipped and DEFAULT_FILE.exists():
+        if target == "python":
+            return DEFAULT_FILE.read_text(encoding="utf-8")
+        variants = shipped_variants()
+    else:
+        variants = {"xi": _variant(u_max, terms, tol, certify_points)}
+    return TARGETS[target](variants, __version__, regenerate_command(target, u_max, terms, tol))
+
+
+def _variant(u_max, terms, tol, certify_points):
     try:
-        u_max = float(u_max)
-    except (TypeError, ValueError):
-        raise ValueError(f"u_max must be a number, got {u_max!r}") from None
-    if not (0 < u_max <= U_MAX_LIMIT):
-        raise ValueError(f"u_max must be in (0, {U_MAX_LIMIT}], got {u_max}")
-    order = _order_for(u_max) if order is None else order
-    tol = DEFAULTS["tol"] if tol is None else float(tol)
-    if not (1e-15 <= tol <= 1e-3):
-        raise ValueError(f"tol must be between 1e-15 and 1e-3, got {tol}")
-    approx = _build(u_max, order, tol)
+        approx = _build(u_max, terms, tol)
+    except ArithmeticError as exc:
+        raise ValueError(f"terms = {terms} series coefficients are too few for u_max = {u_max!r} at tol = {tol!r} "
+                         f"({exc}); use more terms (--order) or the default") from None
     if certify_points:
         cert = _certify(approx, certify_points)
         claim = max(_CLAIM, 3 * tol)
         if cert["eps"] > claim or cert["collision_time"] > claim:
-            raise ValueError(f"certification failed: errors {cert} exceed {claim:g}; lower u_max or tol")
+            raise ValueError(f"certification failed: errors {cert['eps']:.1e} (eps), {cert['collision_time']:.1e} "
+                             f"(t_c) exceed {claim:g}; lower u_max or tol")
     else:
         cert = {"eps": float("nan"), "collision_time": float("nan"), "points": 0}
-    command = f"derivation codegen --target {target} --u-max {u_max!r} --order {order} --tol {tol!r}"
-    return TARGETS[target](approx, cert, __version__, command)
+    return approx, cert
 
 
 @functools.lru_cache(maxsize=8)
-def _build(u_max, order, tol):
-    return build(u_max, order, tol)
+def _build(u_max, terms, tol):
+    return build(u_max, terms, tol)
 
 
 @functools.lru_cache(maxsize=8)
@@ -97,12 +148,29 @@ def _certify(approx, points):
 
 @functools.lru_cache(maxsize=1)
 def default_module():
-    """The default Python module, generated in memory and imported (cached).
+    """The shipped default module, imported (cached): certified to 1e-12 for ``u <= 2``.
 
     This is the code path behind :func:`derivation.epsilon` and
-    :func:`derivation.collision_time`.
+    :func:`derivation.collision_time`; it costs one import.
     """
-    return load_module(generate("python"), "derivation_generated_default")
+    return importlib.import_module(".restitution_default", __name__)
+
+
+def shipped_variants():
+    """``{criterion: (Approximant, certificate)}`` read back from the shipped default module's data."""
+    m = default_module()
+    out = {}
+    for c in m.CRITERIA:
+        def pieces(table, kinds):
+            return tuple(Piece(lo, hi, num, den, kind) for (lo, hi, num, den), kind in zip(table, kinds, strict=True))
+
+        o = m.OPTIONS
+        approx = Approximant(o["u_max"], o["terms"], o["digits"], o["tol"], pieces(m._EPS[c], m.METHOD[c]["epsilon"]),
+                             pieces(m._DUR[c], m.METHOD[c]["collision_time"]), m.THETA_C0, m.C, m.T)
+        cert = {"eps": m.ACCURACY[c]["epsilon"], "collision_time": m.ACCURACY[c]["collision_time"],
+                "points": m.POINTS[c]}
+        out[c] = (approx, cert)
+    return out
 
 
 def load_module(source, name="derivation_generated"):

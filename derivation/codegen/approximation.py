@@ -3,8 +3,8 @@ r"""The numeric approximants behind the generated modules, and their certificate
 ``eps(u)`` and the duration factor ``f(u) = 1 + sum T_k u^k`` are represented on
 ``0 <= u <= u_max`` by two pieces:
 
-* ``[0, u_low]`` (``u_low = min(u_max, 0.25)``): the Taylor series of order
-  ``order``, *economized*: interpolated at Chebyshev points of the interval and
+* ``[0, u_low]`` (``u_low = min(u_max, 0.25)``): the Taylor series with
+  ``terms``, *economized*: interpolated at Chebyshev points of the interval and
   rewritten as a polynomial in ``u`` of the lowest degree whose error against
   the full series is below ``tol`` (degree 9 instead of about 20 terms at
   ``u_low = 0.25``), which is what makes the generated code fast;
@@ -26,11 +26,12 @@ from dataclasses import dataclass
 import mpmath
 import numpy as np
 
+from ..progress import bar
 from ..stages.coefficients import coefficients
 
 __all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT"]
 
-#: Largest u_max accepted: beyond about 2 the Padé approximants of order <= 24
+#: Largest u_max accepted: beyond about 2 the Padé approximants of degree <= 24
 #: built from 50 coefficients no longer agree with each other to 1e-12.
 U_MAX_LIMIT = 2.0
 _U_LOW = 0.25
@@ -55,7 +56,7 @@ class Approximant:
     """Pieces for ``eps(u)`` and ``f(u)`` plus what produced them."""
 
     u_max: float
-    order: int
+    terms: int
     digits: int
     tol: float
     eps: tuple
@@ -117,14 +118,14 @@ def _pade(coeffs, lo, hi, tol):
     raise ArithmeticError(f"no Pade approximant reaches {tol:g} on [{lo}, {hi}]")
 
 
-def build(u_max=1.0, order=50, tol=1e-13):
+def build(u_max=1.0, terms=50, tol=1e-13):
     """Build the approximants of ``eps`` and of the duration factor on ``[0, u_max]``.
 
     Parameters
     ----------
     u_max : float
         Upper end of the range of u, at most :data:`U_MAX_LIMIT`.
-    order : int
+    terms : int
         Number of series coefficients used.
     tol : float
         Design tolerance (relative) against the full series / higher Padé.
@@ -135,7 +136,7 @@ def build(u_max=1.0, order=50, tol=1e-13):
 
     Examples
     --------
-    >>> a = build(0.3, order=30)
+    >>> a = build(0.3, terms=30)
     >>> a.eps[0].kind
     'economized series, degree 10'
     >>> abs(float(a.evaluate("eps", [0.1])[0]) - 0.8921475872902) < 1e-12
@@ -145,9 +146,9 @@ def build(u_max=1.0, order=50, tol=1e-13):
     if not (0 < u_max <= U_MAX_LIMIT):
         raise ValueError(f"u_max must be in (0, {U_MAX_LIMIT}], got {u_max}")
     digits = 30
-    r = coefficients(order, digits)
+    r = coefficients(terms, digits)
     with mpmath.workdps(digits):
-        e = [mpmath.mpf(1)] + [(-1) ** k * r.C[k - 1] for k in range(1, order + 1)]
+        e = [mpmath.mpf(1)] + [(-1) ** k * r.C[k - 1] for k in range(1, terms + 1)]
         f = [mpmath.mpf(1)] + list(r.T)
         low = min(u_max, _U_LOW)
         eps = [_economize(e, low, tol)]
@@ -155,7 +156,7 @@ def build(u_max=1.0, order=50, tol=1e-13):
         if u_max > low:
             eps.append(_pade(e, low, u_max, tol))
             dur.append(_pade(f, low, u_max, tol))
-    return Approximant(u_max, order, digits, tol, tuple(eps), tuple(dur), float(r.theta_c0),
+    return Approximant(u_max, terms, digits, tol, tuple(eps), tuple(dur), float(r.theta_c0),
                        tuple(float(c) for c in r.C), tuple(float(t) for t in r.T))
 
 
@@ -174,7 +175,7 @@ def certify(approximant, points=24, rho=1.0):
 
     us = np.linspace(approximant.u_max / points, approximant.u_max, points)
     e_err, t_err = 0.0, 0.0
-    for u in us:
+    for u in bar(us, desc="certifying against direct integration"):
         eps_d, tc_d, _ = collide(1.0, u / 1.5, rho)
         eps_a = float(approximant.evaluate("eps", [u])[0])
         tc_a = approximant.theta_c0 * rho**-0.4 * float(approximant.evaluate("duration", [u])[0])

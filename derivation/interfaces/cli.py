@@ -35,44 +35,62 @@ def _parser():
     sub.required = True
 
     p = sub.add_parser("series", help="sqrt(Theta) series of eta and x with exact coefficients")
-    p.add_argument("--order", required=True, help="highest power of Theta (integer or half-integer, e.g. 5.5)")
+    p.add_argument("--order", required=True,
+                   help="highest power of Theta: a multiple of 1/2 from 1/2 to 150, e.g. 5.5 (150 takes about a minute)")
     _fmt_option(p)
 
     p = sub.add_parser("coefficients", help="C_1..C_K and T_1..T_K to D significant digits")
-    p.add_argument("--order", required=True, help="K, the number of coefficients")
-    p.add_argument("--digits", default="20", help="significant digits (default 20)")
-    p.add_argument("--exact", action="store_true", help="add closed forms and exact expressions")
+    p.add_argument("--order", required=True,
+                   help="K, the number of coefficients, 1 to 60 (K = 20 at 50 digits: 2 s; K = 60 at 20 digits: about "
+                        "a minute)")
+    p.add_argument("--digits", default="20",
+                   help="significant digits, 1 to 1000 (default 20); requests estimated over 10 minutes are refused")
+    p.add_argument("--exact", action="store_true", help="add closed forms and exact expressions (K at most 5)")
     _fmt_option(p)
 
     p = sub.add_parser("verify", help="compare the series with direct integration in physical units")
     p.add_argument("--A", dest="A", required=True, help="dissipative constant A (s)")
     p.add_argument("--rho", required=True, help="rho (m^(-1/2) s^(-2))")
-    p.add_argument("--g", default=None, help="comma-separated impact velocities (m/s); default: a range with u <= 0.6")
-    p.add_argument("--order", default="30", help="order of the series compared (default 30)")
+    p.add_argument("--g", default=None,
+                   help="comma-separated impact velocities (m/s); default: a range with u <= 0.6.  Direct integration "
+                        "needs u <= 20; the series is shown only inside its radius u < 1.39")
+    p.add_argument("--order", default="30", help="number of series terms compared, 1 to 60 (default 30)")
     p.add_argument("--paper-fit", action="store_true", help="also redo the paper's fit at alpha = 0.05")
     p.add_argument("--digits", default=None,
-                   help="also compare at this many digits (16 to 40) with mpmath integration (a few s per velocity)")
+                   help="also compare at this many digits (16 to 40) with mpmath integration, at most 10 velocities "
+                        "(a few s per velocity)")
     _fmt_option(p, ("text", "json"))
 
     p = sub.add_parser("codegen", help="write a generated numeric module (numpy only, or a C header)")
     p.add_argument("-o", "--output", default=None, help="file to write (default: standard output)")
     p.add_argument("--target", choices=("python", "c"), default="python", help="python module or C header")
-    p.add_argument("--u-max", default=None, help="upper end of the range of u (default 1.0, at most 2.0)")
-    p.add_argument("--order", default=None, help="number of series coefficients used (default from --u-max)")
-    p.add_argument("--tol", default=None, help="design tolerance (default 3e-13)")
+    p.add_argument("--u-max", default=None, help="upper end of the range of u, in (0, 2] (default 2.0: eps >= 0.095)")
+    p.add_argument("--order", default=None,
+                   help="number of series coefficients used, 2 to 60 (default from --u-max: 30, 40 or 50)")
+    p.add_argument("--tol", default=None, help="design tolerance, 1e-13 to 1e-3 (default 3e-13)")
+    p.add_argument("--recompute", action="store_true",
+                   help="compute even the default module afresh (otherwise it is the shipped one; other options "
+                        "always recompute: 5 to 25 s)")
 
-    p = sub.add_parser("figures", help="write the figures (PNG) of the notebooks; needs matplotlib")
-    p.add_argument("-o", "--output", default="figures", help="directory (default: ./figures)")
+    p = sub.add_parser("figures", help="write the figures (PNG) of the notebooks; needs matplotlib (about 30 s)")
+    p.add_argument("-o", "--output", default="figures", help="directory, created if missing (default: ./figures)")
 
     p = sub.add_parser("calibrate", help="the dissipative constant A for which epsilon(G) = E")
-    p.add_argument("--eps", required=True, help="measured coefficient of restitution E, in (0, 1)")
+    p.add_argument("--eps", required=True,
+                   help="measured coefficient of restitution E, in (0, 1]; down to 0.0954 (u <= 2 in the shipped module)")
     p.add_argument("--g", required=True, help="impact velocity G at which E was measured (m/s)")
     p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)); or give the material data below")
     p.add_argument("--young", default=None, help="Young's modulus Y (Pa)")
     p.add_argument("--poisson", default=None, help="Poisson ratio nu")
-    p.add_argument("--radius", default=None, help="sphere radius (m)")
+    p.add_argument("--radius", default=None,
+                   help="sphere radius (m); with --for a comma-separated list gives one particle type per radius")
     p.add_argument("--density", default=None, help="material density (kg/m^3)")
-    p.add_argument("--wall", action="store_true", help="a sphere hitting a wall instead of two identical spheres")
+    p.add_argument("--wall", action="store_true",
+                   help="the measurement is of a sphere hitting a wall (needs the material data); with --for the "
+                        "snippet adds the wall")
+    p.add_argument("--friction", default=None,
+                   help="with --for: friction coefficient of the tangential model (default: none, frictionless, "
+                        "stated in the snippet)")
     p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
     p.add_argument("--for", dest="code", choices=("lammps", "mercurydpm", "yade"), default=None,
                    help="print parameters for a DEM code (needs the material data)")
@@ -80,18 +98,67 @@ def _parser():
     return parser
 
 
-def _number_list(text, name):
-    items = [s for s in text.split(",") if s.strip()]
-    if not items:
-        raise ValueError(f"{name} must list at least one number")
-    return items
+def _checked(fn, *args, rename=None):
+    """Call a check or library function; a ValueError becomes a UsageError, library names turned into flags."""
+    try:
+        return fn(*args)
+    except ValueError as exc:
+        msg = str(exc)
+        for name, flag in (rename or {}).items():
+            if msg.startswith(name + " ") or msg.startswith(name + ":"):
+                msg = flag + msg[len(name):]
+                break
+        raise UsageError(msg) from None
+
+
+def _output_file(path, flag):
+    """Check before any work that ``path`` can be written (a file in an existing, writable folder)."""
+    import os
+
+    if path is None:
+        return None
+    if not path.strip():
+        raise UsageError(f"{flag} must name a file, got an empty value")
+    if os.path.isdir(path):
+        raise UsageError(f"{flag}: {path} is a directory")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise UsageError(f"{flag}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+        raise UsageError(f"{flag}: cannot write {path}")
+    return path
+
+
+def _output_dir(path, flag):
+    """Create (if needed) and check a writable output folder before any work."""
+    import os
+
+    if not path.strip():
+        raise UsageError(f"{flag} must name a folder, got an empty value")
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise UsageError(f"{flag}: {path} exists and is not a folder")
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"{flag}: cannot create {path}: {exc.strerror}") from None
+    if not os.access(path, os.W_OK):
+        raise UsageError(f"{flag}: cannot write into {path}")
+    return path
+
+
+def _write_file(path, text, flag):
+    try:
+        with open(path, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    except OSError as exc:
+        raise UsageError(f"{flag}: cannot write {path}: {exc.strerror}") from None
 
 
 def _cmd_series(args, out):
     from ..stages.series import eta_terms, parse_order, x_terms
     from .formatting import terms_latex, terms_text
 
-    order = parse_order(args.order, "--order")
+    order = _checked(parse_order, args.order, "--order")
     eta, x = eta_terms(order), x_terms(order)
     if args.format == "json":
         json.dump({"order": str(order), "x": [t.as_dict() for t in x], "eta": [t.as_dict() for t in eta]}, out)
@@ -104,23 +171,14 @@ def _cmd_series(args, out):
 
 
 def _cmd_coefficients(args, out):
-    from ..stages.coefficients import (
-        MAX_EXACT_ORDER,
-        check_digits,
-        check_order,
-        coefficients,
-        decimal,
-        exact_coefficients,
-    )
+    from ..checks import integer
+    from ..stages.coefficients import MAX_DIGITS, MAX_EXACT_ORDER, MAX_ORDER, coefficients, decimal, exact_coefficients
 
-    try:
-        K = check_order(_int(args.order, "--order"), name="--order")
-        D = check_digits(_int(args.digits, "--digits"), name="--digits")
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
+    K = _checked(integer, args.order, "--order", 1, MAX_ORDER)
+    D = _checked(integer, args.digits, "--digits", 1, MAX_DIGITS)
     if args.exact and K > MAX_EXACT_ORDER:
         raise UsageError(f"--exact supports --order up to {MAX_EXACT_ORDER} (the expressions grow too large beyond)")
-    r = coefficients(K, D)
+    r = _checked(coefficients, K, D, rename={"order": "--order", "digits": "--digits"})
     C, T, theta = r.strings()
     exact = None
     if args.exact:
@@ -128,6 +186,7 @@ def _cmd_coefficients(args, out):
         import sympy
 
         from ..stages.closed_forms import c1_expr, max_compression_expr, theta_c0_expr
+        from .formatting import expr_latex
 
         Ce, Te, h = exact_coefficients(K)
         with mpmath.workdps(D + 10):
@@ -145,7 +204,7 @@ def _cmd_coefficients(args, out):
             "C": {str(k + 1): str(e) for k, e in enumerate(Ce)},
             "T": {str(k + 1): str(e) for k, e in enumerate(Te)},
         }
-        latex = {k: sympy.latex(e) for k, e in enumerate(Ce, 1)}, {k: sympy.latex(e) for k, e in enumerate(Te, 1)}
+        latex = {k: expr_latex(e) for k, e in enumerate(Ce, 1)}, {k: expr_latex(e) for k, e in enumerate(Te, 1)}
     if args.format == "json":
         doc = {
             "order": K,
@@ -161,12 +220,15 @@ def _cmd_coefficients(args, out):
         out.write("\n")
         return
     if args.format == "latex":
-        out.write("u = \\tfrac{3}{2} A \\rho^{2/5} g^{1/5}, \\quad \\Theta_c^0 = " + theta + "\n")
+        # one formula a line, each valid LaTeX math (no \\ line breaks, no \tfrac: mathtext parses them too)
+        out.write("u = \\frac{3}{2} A \\rho^{2/5} g^{1/5}, \\quad \\Theta_c^0 = " + theta + "\n")
         for k in range(K):
-            line = f"C_{{{k + 1}}} = {C[k]}, \\quad T_{{{k + 1}}} = {T[k]}"
-            if exact:
-                line += f" \\\\ C_{{{k + 1}}} = {latex[0][k + 1]}, \\quad T_{{{k + 1}}} = {latex[1][k + 1]}"
-            out.write(line + "\n")
+            out.write(f"C_{{{k + 1}}} = {C[k]}, \\quad T_{{{k + 1}}} = {T[k]}\n")
+        if exact:
+            for k in range(K):
+                out.write(f"C_{{{k + 1}}} = {latex[0][k + 1]}\n")
+            for k in range(K):
+                out.write(f"T_{{{k + 1}}} = {latex[1][k + 1]}\n")
         return
     out.write("# eps(u) = 1 + sum_k (-1)^k C_k u^k,  t_c = Theta_c0 rho^(-2/5) g^(-1/5) (1 + sum_k T_k u^k)\n")
     out.write("# u = (3/2) A rho^(2/5) g^(1/5)\n")
@@ -188,46 +250,41 @@ def _cmd_coefficients(args, out):
             out.write(f"T_{k + 1} = {exact['T'][str(k + 1)]}\n")
 
 
-def _int(text, name):
-    value = _float(text, name, "an integer")
-    if value != int(value):
-        raise UsageError(f"{name} must be an integer, got {text!r}")
-    return int(value)
-
-
 def _cmd_verify(args, out):
-    from ..arbiter.integration import check_physical
+    from ..arbiter.integration import U_MAX
     from ..arbiter.verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
+    from ..checks import integer, number_list, positive
+    from ..stages.coefficients import MAX_ORDER
 
-    try:
-        A = check_physical("--A", args.A)
-        rho = check_physical("--rho", args.rho)
-        K = _int(args.order, "--order")
-        from ..stages.coefficients import check_order
-
-        K = check_order(K, name="--order")
-        gs = [check_physical("--g", s) for s in _number_list(args.g, "--g")] if args.g else default_velocities(A, rho)
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
+    A = _checked(positive, args.A, "--A")
+    rho = _checked(positive, args.rho, "--rho")
+    K = _checked(integer, args.order, "--order", 1, MAX_ORDER)
+    g_text = _checked(number_list, args.g, "--g") if args.g is not None else None
+    gs = [_checked(positive, s, "--g") for s in g_text] if g_text else default_velocities(A, rho)
     digits = None
     if args.digits is not None:
-        digits = _int(args.digits, "--digits")
-        if not 16 <= digits <= 40:
-            raise UsageError(f"--digits must be between 16 and 40, got {digits}")
+        digits = _checked(integer, args.digits, "--digits", 16, 40)
         if len(gs) > 10:
             raise UsageError("--digits takes at most 10 velocities (give them with --g)")
-    rows = compare(A, rho, gs, K)
+    for g in gs:  # before any work: every velocity must be one the integrator treats
+        with _np_quiet():
+            u = 1.5 * A * rho**0.4 * g**0.2
+        if not u <= U_MAX:
+            raise UsageError(f"--g {g!r} with --A and --rho gives u = {u:.4g} > {U_MAX:g}: the collision is overdamped "
+                             f"and beyond the direct integration (and far beyond the series' radius 1.39)")
+    rows = _checked(compare, A, rho, gs, K, rename={"g and rho": "--g and --rho", "g": "--g", "A": "--A", "rho": "--rho"})
     fit = paper_fit() if args.paper_fit else None
     mp_rows = None
     if digits:
-        g_text = _number_list(args.g, "--g") if args.g else [repr(g) for g in gs]
         from ..arbiter.verification import compare_mp, render_comparison_mp
 
-        mp_rows = compare_mp(args.A, args.rho, [t.strip() for t in g_text], digits)
+        texts = g_text if g_text else [repr(g) for g in gs]
+        mp_rows = compare_mp(args.A.strip(), args.rho.strip(), texts, digits)
     if args.format == "json":
-        doc = {"A": A, "rho": rho, "order": K, "rows": rows}
+        doc = {"A": repr(A), "rho": repr(rho), "order": K,
+               "rows": [{k: (v if v is None or isinstance(v, bool) else repr(v)) for k, v in r.items()} for r in rows]}
         if fit:
-            doc["paper_fit"] = fit
+            doc["paper_fit"] = _strings(fit)
         if mp_rows:
             doc["high_precision"] = {"digits": digits, "rows": mp_rows}
         json.dump(doc, out)
@@ -240,64 +297,99 @@ def _cmd_verify(args, out):
             out.write("\n" + render_paper_fit(fit))
 
 
+def _strings(doc):
+    """The JSON number rule: reals as decimal strings, counts as integers (CONVENTIONS.md)."""
+    if isinstance(doc, dict):
+        return {k: _strings(v) for k, v in doc.items()}
+    if isinstance(doc, (list, tuple)):
+        return [_strings(v) for v in doc]
+    if isinstance(doc, float):
+        return repr(doc)
+    return doc
+
+
+class _np_quiet:
+    def __enter__(self):
+        import numpy as np
+
+        self._old = np.seterr(all="ignore")
+
+    def __exit__(self, *exc):
+        import numpy as np
+
+        np.seterr(**self._old)
+
+
 def _cmd_codegen(args, out):
-    from ..codegen import generate
+    from ..checks import choice, integer, interval
+    from ..codegen import MAX_SERIES_TERMS, TARGETS, TOL_MIN, U_MAX_LIMIT, generate
 
-    order = None
-    if args.order is not None:
-        from ..stages.coefficients import check_order
-
-        try:
-            order = check_order(_int(args.order, "--order"), name="--order")
-        except ValueError as exc:
-            raise UsageError(str(exc)) from None
-    u_max = _float(args.u_max, "--u-max") if args.u_max is not None else None
-    tol = _float(args.tol, "--tol") if args.tol is not None else None
-    source = generate(args.target, u_max=u_max, order=order, tol=tol)
-    if args.output:
-        try:
-            with open(args.output, "w", encoding="utf-8") as fh:
-                fh.write(source)
-        except OSError as exc:
-            raise UsageError(f"cannot write {args.output}: {exc.strerror}") from None
+    path = _output_file(args.output, "--output")
+    target = _checked(choice, args.target, "--target", tuple(sorted(TARGETS)))
+    u_max = _checked(lambda: interval(args.u_max, "--u-max", 0, U_MAX_LIMIT, lo_open=True)) if args.u_max is not None else None
+    terms = _checked(integer, args.order, "--order", 2, MAX_SERIES_TERMS) if args.order is not None else None
+    tol = _checked(interval, args.tol, "--tol", TOL_MIN, 1e-3) if args.tol is not None else None
+    source = _checked(lambda: generate(target, u_max=u_max, terms=terms, tol=tol, use_shipped=not args.recompute),
+                      rename={"terms": "--order", "u_max": "--u-max", "tol": "--tol"})
+    if path:
+        _write_file(path, source, "--output")
     else:
         out.write(source)
+
+
+def _material(args, several_radii=False):
+    """Checked material data from the flags, or None if none was given."""
+    from ..checks import interval, number_list, positive
+
+    given = [args.young, args.poisson, args.radius, args.density]
+    if not any(x is not None for x in given):
+        return None
+    if not all(x is not None for x in given):
+        missing = [f for f, x in zip(("--young", "--poisson", "--radius", "--density"), given, strict=True) if x is None]
+        raise UsageError(f"the material data need all of --young --poisson --radius --density (missing {' '.join(missing)})")
+    Y = _checked(positive, args.young, "--young")
+    nu = _checked(lambda: interval(args.poisson, "--poisson", -1.0, 0.5, lo_open=True, hi_open=True))
+    D = _checked(positive, args.density, "--density")
+    if several_radii:
+        radii = [_checked(positive, r, "--radius") for r in _checked(number_list, args.radius, "--radius")]
+    else:
+        radii = [_checked(positive, args.radius, "--radius")]
+    return Y, nu, radii, D
 
 
 def _cmd_calibrate(args, out):
     from ..applications.calibration import calibrate
     from ..applications.materials import rho_identical, rho_wall
+    from ..checks import interval, number_list, positive
 
-    material = [args.young, args.poisson, args.radius, args.density]
-    if args.rho is not None and any(x is not None for x in material):
+    eps = _checked(lambda: interval(args.eps, "--eps", 0, 1, lo_open=True))
+    g = _checked(positive, args.g, "--g")
+    at = [_checked(positive, x, "--at") for x in _checked(number_list, args.at, "--at")] if args.at is not None else []
+    mat = _material(args, several_radii=bool(args.code))
+    if args.rho is not None and mat is not None:
         raise UsageError("give either --rho or the material data (--young --poisson --radius --density), not both")
-    if args.rho is not None:
-        rho = _float(args.rho, "--rho")
-    elif all(x is not None for x in material):
-        Y, nu, R, D = (_float(x, n) for x, n in zip(material, ("--young", "--poisson", "--radius", "--density")))
-        try:
-            rho = (rho_wall if args.wall else rho_identical)(Y, nu, R, D)
-        except ValueError as exc:
-            raise UsageError("--" + str(exc).replace("Y1", "young").replace("nu1", "poisson").lstrip("-")) from None
-    else:
+    if args.rho is None and mat is None:
         raise UsageError("give --rho, or all of --young --poisson --radius --density")
-    at = [_float(x, "--at") for x in _number_list(args.at, "--at")] if args.at else []
+    if args.wall and mat is None:
+        raise UsageError("--wall needs the material data (--young --poisson --radius --density), not --rho")
+    if args.friction is not None and not args.code:
+        raise UsageError("--friction goes with --for (it sets the DEM code's tangential model)")
     if args.code:
-        if args.rho is not None or args.wall:
-            raise UsageError(f"--for {args.code} needs --young --poisson --radius --density (two identical spheres)")
-        _dem(args.code, _float(args.eps, "--eps"), _float(args.g, "--g"), Y, nu, R, D, at, args.format, out)
+        if mat is None:
+            raise UsageError(f"--for {args.code} needs --young --poisson --radius --density, not --rho")
+        friction = _checked(interval, args.friction, "--friction", 0, 10) if args.friction is not None else None
+        _dem(args.code, eps, g, mat, args.wall, friction, at, args.format, out)
         return
-    try:
-        r = calibrate(_float(args.eps, "--eps"), _float(args.g, "--g"), rho, at)
-    except ValueError as exc:
-        msg = str(exc)
-        for name in ("eps", "g", "rho", "at"):
-            if msg.startswith(name + " "):
-                msg = "--" + msg
-        raise UsageError(msg) from None
+    if mat is not None:
+        Y, nu, (R,), D = mat
+        rho = (rho_wall if args.wall else rho_identical)(Y, nu, R, D)
+    else:
+        rho = _checked(positive, args.rho, "--rho")
+    r = _checked(calibrate, eps, g, rho, at, rename={"eps": "--eps", "g": "--g", "rho": "--rho", "at": "--at"})
     if args.format == "json":
         doc = {"A": repr(r["A"]), "rho": repr(r["rho"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": repr(r["g"]),
                "collision_time": repr(r["collision_time"]), "eps_direct_integration": repr(r["check"]),
+               "check": r["check_route"],
                "predictions": [{k: repr(v) for k, v in p.items()} for p in r["predictions"]]}
         json.dump(doc, out)
         out.write("\n")
@@ -305,41 +397,32 @@ def _cmd_calibrate(args, out):
     out.write(f"A = {r['A']!r} s   (u = {r['u']:.12g} at g = {r['g']:g} m/s)\n")
     out.write(f"rho = {r['rho']!r} m^(-1/2) s^(-2)\n")
     out.write(f"collision time at g: {r['collision_time']:.6e} s\n")
-    out.write(f"check by direct integration: eps = {r['check']:.13f} (target {r['eps']})\n")
+    out.write(f"check by direct integration ({r['check_route']}): eps = {r['check']:.13f} (target {r['eps']})\n")
     for p in r["predictions"]:
         out.write(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s\n")
 
 
 def _cmd_figures(args, out):
-    from .figures import save_all
+    path = _output_dir(args.output, "--output")
+    try:
+        from .figures import save_all
+    except ImportError:  # pragma: no cover
+        raise UsageError("figures need matplotlib: pip install \".[notebooks]\" from the repository") from None
+    for written in save_all(path):
+        out.write(f"{written}\n")
 
-    for path in save_all(args.output):
-        out.write(f"{path}\n")
 
-
-def _dem(code, eps, g, Y, nu, R, D, at, fmt, out):
+def _dem(code, eps, g, mat, wall, friction, at, fmt, out):
     from ..applications.dem import CODES
 
-    try:
-        p = CODES[code](eps, g, Y, nu, R, D, at)
-    except ValueError as exc:
-        msg = str(exc)
-        raise UsageError(("--" + msg) if msg.split(" ")[0] in ("eps", "g", "at") else msg) from None
+    Y, nu, radii, D = mat
+    p = _checked(lambda: CODES[code](eps, g, Y, nu, radii, D, at, wall=wall, friction=friction),
+                 rename={"eps": "--eps", "g": "--g", "at": "--at"})
     if fmt == "json":
-        json.dump({k: (repr(v) if isinstance(v, float) else v) for k, v in p.items()}, out)
+        json.dump(_strings({k: v for k, v in p.items()}), out)
         out.write("\n")
     else:
         out.write(p["snippet"] + "\n")
-
-
-def _float(text, name, kind="a number"):
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        raise UsageError(f"{name} must be {kind}, got {text!r}") from None
-    if value != value or value in (float("inf"), float("-inf")):
-        raise UsageError(f"{name} must be finite, got {text!r}")
-    return value
 
 
 _COMMANDS = {"series": _cmd_series, "coefficients": _cmd_coefficients, "verify": _cmd_verify,
@@ -357,28 +440,53 @@ def main(argv=None, out=None, err=None):
     0
     >>> print(buf.getvalue().splitlines()[1])
     eta = - 4/15 alpha v^(1/5) Theta^(3/2) - 4/35 Theta^(5/2)
+    >>> main(["series", "--order", "1e1"], err=io.StringIO())
+    2
     """
     out = out or sys.stdout
     err = err or sys.stderr
     try:
         args = _parser().parse_args(argv)
         _COMMANDS[args.command](args, out)
+        out.flush()
         return 0
-    except UsageError as exc:
-        err.write(f"derivation: error: {exc}\n")
-        return 2
-    except ValueError as exc:
+    except (UsageError, ValueError) as exc:
         err.write(f"derivation: error: {exc}\n")
         return 2
     except SystemExit as exc:  # --help / --version
         return int(exc.code or 0)
-    except BrokenPipeError:  # pragma: no cover
+    except KeyboardInterrupt:
+        err.write("derivation: interrupted\n")
+        return 130
+    except BrokenPipeError:  # pragma: no cover - the reader went away (| head)
         return 0
+    except OSError as exc:  # standard output full or closed
+        err.write(f"derivation: error: cannot write the output: {exc.strerror or exc}\n")
+        return 2
     except Exception as exc:  # pragma: no cover - internal failure
         err.write(f"derivation: internal error: {type(exc).__name__}: {exc}\n")
         return 1
 
 
 def main_entry():  # pragma: no cover - console script
-    """Entry point of the ``derivation`` console script."""
-    sys.exit(main())
+    """Entry point of the ``derivation`` console script: progress bars on a terminal, clean exits."""
+    import os
+
+    from ..progress import enable
+
+    enable()
+    status = main()
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        status = 0
+    except OSError as exc:
+        sys.stderr.write(f"derivation: error: cannot write the output: {exc.strerror or exc}\n")
+        status = 2
+    # nothing left for the interpreter to flush at exit (no second error message)
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+    sys.exit(status)

@@ -17,12 +17,9 @@ STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
 
 def _plt():
     try:
-        import matplotlib
-
-        matplotlib.use("Agg", force=False)
-        import matplotlib.pyplot as plt
+        import matplotlib.pyplot as plt  # no backend is chosen here: Jupyter's inline one, the user's, or Agg
     except ImportError as exc:  # pragma: no cover
-        raise ValueError("figures need matplotlib: pip install 'derivation[notebooks]'") from exc
+        raise ValueError('figures need matplotlib: pip install ".[notebooks]" (from the repository)') from exc
     return plt
 
 
@@ -85,7 +82,7 @@ def figure_restitution(material=None, orders=(1, 2, 5, 30)):
     """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
     from ..applications.cooling import rho_gas
     from ..arbiter.integration import collide
-    from ..codegen import generate, load_module
+    from ..codegen import default_module
     from ..stages.coefficients import coefficients
 
     plt = _plt()
@@ -93,7 +90,7 @@ def figure_restitution(material=None, orders=(1, 2, 5, 30)):
     rho = rho_gas(mat["Y"], mat["nu"], mat["sigma"], mat["density"])
     A = mat["A"]
     k = 1.5 * A * rho**0.4
-    wide = load_module(generate("python", u_max=1.5), "derivation_generated_wide")
+    wide = default_module()
     g_max = (1.5 / k) ** 5
     g = np.geomspace(g_max * 1e-8, g_max, 300)
     u = k * g**0.2
@@ -104,7 +101,7 @@ def figure_restitution(material=None, orders=(1, 2, 5, 30)):
         kk = np.arange(1, K + 1)
         eps_K = 1 + (u[:, None] ** kk) @ ((-1.0) ** kk * C[:K])
         ax.plot(g, eps_K, lw=1, label=f"series, {K} term{'s' if K > 1 else ''}")
-    ax.plot(g, wide.epsilon(g, A, rho), "k", lw=2, label="generated module, u <= 1.5 (economized series + Padé)")
+    ax.plot(g, wide.epsilon(g, A, rho), "k", lw=2, label="shipped module, u <= 2 (economized series + Padé)")
     gd = np.geomspace(g_max * 1e-7, g_max * 0.999, 14)
     ax.plot(gd, [collide(x, A, rho)[0] for x in gd], "ro", ms=4, label="direct integration")
     ax.axvline((1.39 / k) ** 5, color="gray", lw=0.8, ls=":")
@@ -175,8 +172,11 @@ def save_all(directory):
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
-    for name, f in (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
-                    ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling)):
+    from ..progress import bar
+
+    todo = (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
+            ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling))
+    for name, f in bar(todo, desc="figures"):
         fig = f()
         path = out / f"{name}.png"
         fig.savefig(path, dpi=110, metadata={"Software": None})

@@ -88,3 +88,32 @@ def terms_latex(name, terms):
         else:
             out.append(f"{sign} {body}")
     return f"{name} = " + (" ".join(out) if out else "0")
+
+
+def _symbol_latex(name):
+    # "x_1''(h)" -> "x_{1}^{\prime\prime}(h)", "x_0^(5)(h)" -> "x_{0}^{(5)}(h)"; other names unchanged
+    import re
+
+    m = re.fullmatch(r"x_(\d+)('*)(?:\^\((\d+)\))?\(h\)", name)
+    if not m:
+        return None
+    j, primes, n = m.groups()
+    sup = "\\prime" * len(primes) if primes else (f"({n})" if n else "")
+    return f"x_{{{j}}}" + (f"^{{{sup}}}" if sup else "") + "(h)"
+
+
+def expr_latex(expr):
+    r"""LaTeX of an exact expression in the values ``x_j^(n)(h)``, with the derivatives as superscripts.
+
+    The result parses in matplotlib's mathtext (so in TeX too).
+
+    Examples
+    --------
+    >>> import sympy
+    >>> print(expr_latex(sympy.Symbol("x_0'''(h)") / sympy.Symbol("x_1(h)")))
+    \frac{x_{0}^{\prime\prime\prime}(h)}{x_{1}(h)}
+    """
+    import sympy
+
+    names = {s: _symbol_latex(s.name) for s in expr.free_symbols}
+    return sympy.latex(expr, symbol_names={s: n for s, n in names.items() if n})

@@ -25,6 +25,8 @@ from dataclasses import dataclass, field
 
 import mpmath
 
+from ..checks import integer
+from ..progress import bar
 from .closed_forms import theta_c0
 from .inverse_collision import duration_series, restitution_series
 from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
@@ -52,22 +54,6 @@ MAX_DIGITS = 1000
 MAX_EXACT_ORDER = 5
 
 
-def _check_int(value, name, lo, hi):
-    if isinstance(value, bool):
-        raise ValueError(f"{name} must be an integer, got {value!r}")
-    if not isinstance(value, int):
-        try:
-            as_float = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} must be an integer, got {value!r}") from None
-        if not math.isfinite(as_float) or as_float != int(as_float):
-            raise ValueError(f"{name} must be an integer, got {value!r}")
-        value = int(as_float)
-    if not lo <= value <= hi:
-        raise ValueError(f"{name} must be between {lo} and {hi}, got {value}")
-    return value
-
-
 def check_order(order, maximum=MAX_ORDER, name="order"):
     """Validate an order K (an integer from 1 to ``maximum``).
 
@@ -80,7 +66,7 @@ def check_order(order, maximum=MAX_ORDER, name="order"):
     ...
     ValueError: order must be between 1 and 60, got 0
     """
-    return _check_int(order, name, 1, maximum)
+    return integer(order, name, 1, maximum)
 
 
 def check_digits(digits, name="digits"):
@@ -91,7 +77,7 @@ def check_digits(digits, name="digits"):
     >>> check_digits(30)
     30
     """
-    return _check_int(digits, name, 1, MAX_DIGITS)
+    return integer(digits, name, 1, MAX_DIGITS)
 
 
 def decimal(x, digits):
@@ -211,8 +197,8 @@ def estimated_seconds(order, digits):
 def _coefficients(order, digits):
     guard = 10 + order // 2
     for _ in range(6):
-        first = _numeric(order, digits + guard)
-        second = _numeric(order, digits + 2 * guard)
+        runs = [_numeric(order, d) for d in bar((digits + guard, digits + 2 * guard), desc="coefficients, 2 runs")]
+        first, second = runs
         s1 = [decimal(x, digits) for x in first[0] + first[1] + [first[2]]]
         s2 = [decimal(x, digits) for x in second[0] + second[1] + [second[2]]]
         if s1 == s2:

@@ -28,10 +28,12 @@ is imported only to build expressions (:func:`eta_expr`, :func:`x_expr`).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from fractions import Fraction
 from operator import mul
+
+from ..checks import rational
+from ..progress import bar
 
 __all__ = [
     "MAX_ORDER",
@@ -121,19 +123,9 @@ def parse_order(order, name: str = "order") -> Fraction:
     ...
     ValueError: order must be positive, got 0
     """
-    if isinstance(order, bool):
-        raise ValueError(f"{name} must be a number, got {order!r}")
-    try:
-        if isinstance(order, float):
-            if not math.isfinite(order):
-                raise ValueError
-            value = Fraction(order)
-        else:
-            value = Fraction(str(order).strip())
-    except (ValueError, ZeroDivisionError):
-        raise ValueError(f"{name} must be a number such as 5 or 5.5, got {order!r}") from None
+    value = rational(order, name)
     if value <= 0:
-        raise ValueError(f"{name} must be positive, got {order}")
+        raise ValueError(f"{name} must be positive, got {value}")
     if (2 * value).denominator != 1:
         raise ValueError(f"{name} must be a multiple of 1/2, got {order}")
     if value > MAX_ORDER:
@@ -207,7 +199,7 @@ def eta_recurrence(nmax, dot=_exact_dot, scale=None, one=Fraction(1), shift_s=No
             total += dot(srow[len(srow) - 1 - n:], row[: n + 1])
         return total
 
-    for j in range(jmax + 1):
+    for j in bar(range(jmax + 1), desc="series rows"):
         for n in range(nmax[j] + 1):
             if j == 0 and n == 0:
                 continue

@@ -1,0 +1,230 @@
+"""Argument checks, one place for the library and the command line alike.
+
+Every check takes the value and the name to report (``"g"`` in the library,
+``"--g"`` from the command line) and returns the value converted, or raises
+:class:`ValueError` whose message starts with that name.  Numbers in messages
+are printed plainly (``-1.0``, not ``np.float64(-1.0)``).  Integers are parsed
+as integers: ``"1e1"`` and ``2.0`` are not orders.
+
+Examples
+--------
+>>> positive(2, "g")
+2.0
+>>> positive("-1", "--g")
+Traceback (most recent call last):
+...
+ValueError: --g must be positive and finite, got -1.0
+>>> integer("1e1", "--order", 1, 60)
+Traceback (most recent call last):
+...
+ValueError: --order must be an integer, got '1e1'
+>>> number_list("1,,2", "--g")
+Traceback (most recent call last):
+...
+ValueError: --g has an empty item: '1,,2'
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from fractions import Fraction
+
+__all__ = ["show", "real", "positive", "nonnegative", "integer", "number_list", "choice", "rational", "interval"]
+
+
+def show(value):
+    """``value`` as it should appear in a message: plain numbers, quoted strings.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> show(np.float64(-1.0)), show("x"), show(3)
+    ('-1.0', "'x'", '3')
+    """
+    if isinstance(value, bool) or value is None:
+        return repr(value)
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        return repr(float(value))
+    return repr(value)
+
+
+def real(value, name):
+    """``value`` as a finite float; strings are parsed (the command line), bool and complex refused.
+
+    Examples
+    --------
+    >>> real("2.5", "x")
+    2.5
+    >>> real(True, "x")
+    Traceback (most recent call last):
+    ...
+    ValueError: x must be a real number, got True
+    """
+    if isinstance(value, bool) or isinstance(value, complex):
+        raise ValueError(f"{name} must be a real number, got {show(value)}")
+    if isinstance(value, str):
+        text = value.strip()
+        if not text:
+            raise ValueError(f"{name} must be a number, got an empty value")
+        try:
+            x = float(text)
+        except ValueError:
+            raise ValueError(f"{name} must be a number, got {value!r}") from None
+    else:
+        try:
+            x = float(value)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} must be a real number, got {show(value)}") from None
+    if not math.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {show(value) if not isinstance(value, str) else repr(value)}")
+    return x
+
+
+def positive(value, name):
+    """A finite float ``> 0``."""
+    x = _real_or_sign_error(value, name, "positive")
+    if not x > 0:
+        raise ValueError(f"{name} must be positive and finite, got {show(x)}")
+    return x
+
+
+def nonnegative(value, name):
+    """A finite float ``>= 0``.
+
+    Examples
+    --------
+    >>> nonnegative(0, "A")
+    0.0
+    """
+    x = _real_or_sign_error(value, name, "non-negative")
+    if not x >= 0:
+        raise ValueError(f"{name} must be non-negative and finite, got {show(x)}")
+    return x
+
+
+def _real_or_sign_error(value, name, kind):
+    try:
+        return real(value, name)
+    except ValueError as exc:
+        if "finite" in str(exc):
+            raise ValueError(f"{name} must be {kind} and finite, got {str(exc).split('got ', 1)[1]}") from None
+        raise
+
+
+def interval(value, name, lo, hi, *, lo_open=False, hi_open=False):
+    """A finite float in the interval from ``lo`` to ``hi`` (closed unless said open).
+
+    Examples
+    --------
+    >>> interval("0.9", "--eps", 0, 1, lo_open=True)
+    0.9
+    >>> interval(1.5, "eps", 0, 1, lo_open=True)
+    Traceback (most recent call last):
+    ...
+    ValueError: eps must lie in (0, 1], got 1.5
+    """
+    x = real(value, name)
+    ok = (x > lo if lo_open else x >= lo) and (x < hi if hi_open else x <= hi)
+    if not ok:
+        left, right = "(" if lo_open else "[", ")" if hi_open else "]"
+        raise ValueError(f"{name} must lie in {left}{show(lo)}, {show(hi)}{right}, got {show(x)}")
+    return x
+
+
+def integer(value, name, lo, hi):
+    """An ``int`` from ``lo`` to ``hi``: ints, integral numpy integers, or strings of digits.
+
+    Examples
+    --------
+    >>> integer("12", "--digits", 1, 1000)
+    12
+    >>> integer(2.0, "order", 1, 60)
+    Traceback (most recent call last):
+    ...
+    ValueError: order must be an integer, got 2.0
+    """
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if isinstance(value, numbers.Integral):
+        n = int(value)
+    elif isinstance(value, str):
+        text = value.strip()
+        if not text:
+            raise ValueError(f"{name} must be an integer, got an empty value")
+        try:
+            n = int(text, 10)
+        except ValueError:
+            raise ValueError(f"{name} must be an integer, got {value!r}") from None
+    else:
+        raise ValueError(f"{name} must be an integer, got {show(value)}")
+    if not lo <= n <= hi:
+        raise ValueError(f"{name} must be between {lo} and {hi}, got {n}")
+    return n
+
+
+def rational(value, name):
+    """An exact :class:`~fractions.Fraction` from ``"3/2"``, ``"1.5"``, an int or a Fraction.
+
+    Examples
+    --------
+    >>> rational("5.5", "--order")
+    Fraction(11, 2)
+    >>> rational("x", "b")
+    Traceback (most recent call last):
+    ...
+    ValueError: b must be a rational number such as 3/2 or 1.5, got 'x'
+    """
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be a rational number, got {value!r}")
+    if isinstance(value, (numbers.Rational, Fraction)):
+        return Fraction(value)
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise ValueError(f"{name} must be finite, got {show(value)}")
+        return Fraction(value)
+    text = str(value).strip()
+    if not text:
+        raise ValueError(f"{name} must be a number, got an empty value")
+    try:
+        if "e" in text.lower():  # "1e1" is not how an exact order or exponent is written
+            raise ValueError
+        q = Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        raise ValueError(f"{name} must be a rational number such as 3/2 or 1.5, got {value!r}") from None
+    return q
+
+
+def number_list(text, name):
+    """The items of a comma-separated list, as strings; empty lists and empty items are errors.
+
+    Examples
+    --------
+    >>> number_list("0.1, 1,10", "--g")
+    ['0.1', '1', '10']
+    """
+    if text is None or not str(text).strip():
+        raise ValueError(f"{name} must list at least one number, got an empty value")
+    items = [s.strip() for s in str(text).split(",")]
+    if any(not s for s in items):
+        raise ValueError(f"{name} has an empty item: {text!r}")
+    return items
+
+
+def choice(value, name, choices):
+    """``value`` if it is one of ``choices``.
+
+    Examples
+    --------
+    >>> choice("xi", "criterion", ("xi",))
+    'xi'
+    >>> choice("x", "criterion", ("xi",))
+    Traceback (most recent call last):
+    ...
+    ValueError: criterion must be one of 'xi', got 'x'
+    """
+    if not isinstance(value, str) or value not in choices:
+        raise ValueError(f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {show(value)}")
+    return value
