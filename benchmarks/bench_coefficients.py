@@ -37,7 +37,7 @@ def seconds(K, D):
 def slope(xs, ys):
     lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
     mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
-    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly, strict=True)) / sum((a - mx) ** 2 for a in lx)
 
 
 def main():
@@ -45,12 +45,12 @@ def main():
     print(f"cold CLI, K = 8,  D = 30: {cli_seconds(8, 30):.2f} s (goal <= 2 s)")
     Ks = [5, 10, 20, 30, 40]
     tk = [seconds(K, 50) for K in Ks]
-    for K, t in zip(Ks, tk):
+    for K, t in zip(Ks, tk, strict=True):
         print(f"  K = {K:2d}, D = 50: {t:7.2f} s")
     print(f"  time ~ K^{slope(Ks[1:], tk[1:]):.1f} at D = 50")
     Ds = [20, 50, 100, 200]
     td = [seconds(20, D) for D in Ds]
-    for D, t in zip(Ds, td):
+    for D, t in zip(Ds, td, strict=True):
         print(f"  K = 20, D = {D:3d}: {t:7.2f} s")
     print(f"  time ~ D^{slope(Ds, td):.1f} at K = 20")
 

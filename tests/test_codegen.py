@@ -263,8 +263,8 @@ def test_c_header(tmp_path, gen):
     assert r.returncode == 0, r.stderr
     cases = CASES + [(-1.0, 1e-6, 1e9), (1e9, 1e-3, 1e11), (1.0, 0.0, 1e9)]
     stdin = "\n".join(f"{g!r} {A!r} {rho!r}" for g, A, rho in cases) + "\n"
-    out = subprocess.run([str(exe)], input=stdin, capture_output=True, text=True, check=True).stdout.split("\n")
-    for (g, A, rho), line in zip(cases, out):
+    out = subprocess.run([str(exe)], input=stdin, capture_output=True, text=True, check=True).stdout.strip().split("\n")
+    for (g, A, rho), line in zip(cases, out, strict=True):
         e, t, err1, err2 = line.split()
         try:
             ref_e, ref_t = gen.epsilon(g, A, rho), gen.collision_time(g, A, rho)

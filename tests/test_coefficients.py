@@ -73,7 +73,7 @@ def test_against_direct_high_precision_integration(k):
 def test_digits_stable_when_raised():
     low = coefficients(12, 25)
     high = coefficients(12, 55)
-    for a, b in zip(low.C + low.T, high.C + high.T):
+    for a, b in zip(low.C + low.T, high.C + high.T, strict=True):
         assert decimal(a, 25) == decimal(b, 25)
 
 

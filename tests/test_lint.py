@@ -1,15 +1,13 @@
-"""The code passes ruff (installed with the test extra)."""
+"""The code passes ruff (the version pinned in the test extra), run as ``python -m ruff``."""
 
 import pathlib
-import shutil
 import subprocess
-
-import pytest
+import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.skipif(shutil.which("ruff") is None, reason="ruff not installed")
 def test_ruff_clean():
-    r = subprocess.run(["ruff", "check", "derivation", "tests", "benchmarks"], cwd=ROOT, capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "ruff", "check", "derivation", "tests", "benchmarks"], cwd=ROOT,
+                       capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

@@ -93,7 +93,7 @@ def _economize(coeffs, hi, tol):
         V = mpmath.matrix([[u**k for k in range(n)] for u in nodes])
         mono = mpmath.lu_solve(V, mpmath.matrix(values))
         poly = [1.0] + [float(mono[k]) for k in range(n)]
-        err = max(abs(np.polyval(poly[::-1], float(u)) - float(e)) / abs(float(e)) for u, e in zip(check, exact))
+        err = max(abs(np.polyval(poly[::-1], float(u)) - float(e)) / abs(float(e)) for u, e in zip(check, exact, strict=True))
         if err < tol:
             return Piece(0.0, float(hi), tuple(poly[::-1]), (1.0,), f"economized series, degree {degree}")
     raise ArithmeticError("series economization did not reach the tolerance")  # pragma: no cover
@@ -112,7 +112,7 @@ def _pade(coeffs, lo, hi, tol):
         q_on_grid = [mpmath.polyval(q[::-1], u) for u in grid]
         if min(q_on_grid) <= 0:
             continue  # a pole (or sign change of the denominator) on the piece
-        err = max(abs(x - y) / abs(y) for x, y in zip(a, b))
+        err = max(abs(x - y) / abs(y) for x, y in zip(a, b, strict=True))
         if err < tol:
             return Piece(float(lo), float(hi), tuple(float(c) for c in p[::-1]), tuple(float(c) for c in q[::-1]), f"pade [{m}/{m}]")
     raise ArithmeticError(f"no Pade approximant reaches {tol:g} on [{lo}, {hi}]")

@@ -227,12 +227,12 @@ def search_closed_form(value, dps, maxcoeff=10**4):
         return None
     with mpmath.workdps(2 * dps):
         fine = closed_form_basis(2 * dps)
-        terms = [rel[0] * value] + [c * fine[n] for c, n in zip(rel[1:], names)]
+        terms = [rel[0] * value] + [c * fine[n] for c, n in zip(rel[1:], names, strict=True)]
         residual = abs(mpmath.fsum(terms))
         if residual > mpmath.mpf(10) ** (-int(1.8 * dps)) * max(abs(t) for t in terms):
             return None
     out = []
-    for coeff, name in zip(rel[1:], names):
+    for coeff, name in zip(rel[1:], names, strict=True):
         if coeff:
             out.append(f"{Fraction(-coeff, rel[0])}*{name}" if name != "1" else f"{Fraction(-coeff, rel[0])}")
     return "value = " + " + ".join(out)

@@ -104,4 +104,4 @@ def duration_series(h, delta, eps, order):
     theta_m = [h + delta[0]] + list(delta[1 : order + 1])
     back = ps.compose(theta_m, w, order)
     back = ps.mul(ps.inverse(root, order), back, order)
-    return [a + b for a, b in zip(theta_m, back)]
+    return [a + b for a, b in zip(theta_m, back, strict=True)]

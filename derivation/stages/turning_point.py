@@ -42,7 +42,7 @@ def _taylor(rows, delta, order):
     result = list(rows[top][: order + 1])
     for n in range(top - 1, -1, -1):
         prod = ps.mul(result, delta, order)
-        result = [r + ps.divide(p, n + 1) for r, p in zip(rows[n][: order + 1], prod)]
+        result = [r + ps.divide(p, n + 1) for r, p in zip(rows[n][: order + 1], prod, strict=True)]
     return result
 
 

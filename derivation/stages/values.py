@@ -153,11 +153,11 @@ def _derivative_table(X, dX, order):
             rx = _cauchy(R, a, k, lu)
             rdx = _cauchy(R, [[(i + 1) * c for c in a[i + 1]] for i in range(k + 1)], k, lu)
             damp = ps.shift(rdx, lu)
-            a.append([-(p + q) / ((k + 1) * (k + 2)) for p, q in zip(damp, rx)])
+            a.append([-(p + q) / ((k + 1) * (k + 2)) for p, q in zip(damp, rx, strict=True)])
         lu = top - m
         s = list(a[m][: lu + 1]) + [mpmath.mpf(0)] * max(0, lu + 1 - len(a[m]))
         for i in range(1, m):
-            s = [x - y for x, y in zip(s, ps.mul(R[i], R[m - i], lu))]
+            s = [x - y for x, y in zip(s, ps.mul(R[i], R[m - i], lu), strict=True)]
         R.append(ps.mul(s, inv2r0, lu))
     V = []
     for j in range(K + 1):
@@ -171,5 +171,5 @@ def _cauchy(A, B, k, lu):
     # sum_{i=0}^k A[i] * B[k-i] as u-series truncated at lu
     total = [mpmath.mpf(0)] * (lu + 1)
     for i in range(k + 1):
-        total = [t + p for t, p in zip(total, ps.mul(A[i], B[k - i], lu))]
+        total = [t + p for t, p in zip(total, ps.mul(A[i], B[k - i], lu), strict=True)]
     return total

@@ -1,0 +1,130 @@
+"""Every documented option's bad or extreme value: one line on standard error and exit 2, within seconds.
+
+In-process (``derivation.interfaces.cli.main``): a subprocess adds nothing here,
+except for a full standard output.
+"""
+
+import io
+import subprocess
+import sys
+import time
+
+import pytest
+
+from derivation.interfaces import cli
+
+CASES = [
+    ["verify", "--A", "1e-3", "--rho", "6.3e11", "--g", "1"],
+    ["verify", "--A", "1", "--rho", "6.3e11", "--g", "1"],
+    ["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1e-300"],
+    ["verify", "--A", "1e-6", "--rho", "1e300", "--g", "1"],
+    ["verify", "--A", "1e300", "--rho", "6.3e11", "--g", "1"],
+    ["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", ""],
+    ["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1,,2"],
+    ["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1", "--order", "1e1"],
+    ["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1", "--digits", "50"],
+    ["codegen", "--order", "1", "-o", "{tmp}/x.py"],
+    ["codegen", "--target", "c", "--u-max", "2", "--order", "5"],
+    ["codegen", "-o", ""],
+    ["codegen", "--tol", "1e-15"],
+    ["codegen", "--u-max", "3"],
+    ["codegen", "--u-max", "0"],
+    ["codegen", "-o", "{tmp}/missing/x.py"],
+    ["codegen", "-o", "{tmp}"],
+    ["figures", "-o", "/proc/x"],
+    ["figures", "-o", "{tmp}/a_file"],
+    ["figures", "-o", ""],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--at", ""],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--at", "1,,2"],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--wall"],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--friction", "0.3"],
+    ["calibrate", "--eps", "0.05", "--g", "1", "--rho", "6.3e11"],
+    ["calibrate", "--eps", "1.5", "--g", "1", "--rho", "6.3e11"],
+    ["calibrate", "--eps", "", "--g", "1", "--rho", "6.3e11"],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--young", "2e11", "--poisson", "0.3", "--radius", "0.01"],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--young", "2e11", "--poisson", "0.7", "--radius", "0.01",
+     "--density", "7800"],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--young", "1", "--poisson", "0.3", "--radius", "0", "--density", "1"],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--for", "lammps"],
+    ["calibrate", "--eps", "0.9", "--g", "1", "--young", "2e11", "--poisson", "0.3", "--radius", "0.01,", "--density",
+     "7800", "--for", "lammps"],
+    ["coefficients", "--order", "6", "--exact"],
+    ["coefficients", "--order", "2.0"],
+    ["series", "--order", "1e1"],
+]
+
+
+@pytest.mark.parametrize("argv", CASES, ids=[" ".join(a) for a in CASES])
+def test_one_line_and_exit_2(argv, tmp_path):
+    (tmp_path / "a_file").write_text("x")
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    out, err = io.StringIO(), io.StringIO()
+    start = time.perf_counter()
+    status = cli.main(argv, out=out, err=err)
+    assert status == 2, err.getvalue()
+    assert err.getvalue().count("\n") == 1 and err.getvalue().startswith("derivation: error: ")
+    assert "Traceback" not in err.getvalue() and "internal error" not in err.getvalue()
+    assert out.getvalue() == ""  # nothing partial
+    assert time.perf_counter() - start < 20
+
+
+def test_option_names_in_messages():
+    err = io.StringIO()
+    cli.main(["codegen", "--target", "c", "--u-max", "2", "--order", "5"], err=err)
+    assert "--order" in err.getvalue() and "u_max" not in err.getvalue().split(":")[1]
+    err = io.StringIO()
+    cli.main(["calibrate", "--eps", "0.9", "--g", "1", "--young", "1", "--poisson", "0.3", "--radius", "1",
+              "--density", "-1"], err=err)
+    assert "--density" in err.getvalue() and "m1" not in err.getvalue()
+
+
+def test_extreme_values_that_have_answers():
+    # g = 1e-300 cannot be integrated in physical units, but A is well defined: the check runs in scaled units
+    out = io.StringIO()
+    assert cli.main(["calibrate", "--eps", "0.9", "--g", "1e-300", "--rho", "6.3e11"], out=out) == 0
+    assert "scaled units" in out.getvalue()
+    # eps = 0.1: a real material, inside the shipped module's range (u <= 2)
+    out = io.StringIO()
+    assert cli.main(["calibrate", "--eps", "0.1", "--g", "1", "--rho", "6.3e11", "--format", "json"], out=out) == 0
+    import json
+
+    doc = json.loads(out.getvalue())
+    assert abs(float(doc["eps_direct_integration"]) - 0.1) < 1e-11
+
+
+def test_verify_marks_values_beyond_the_radius():
+    out = io.StringIO()
+    # u = 0.3 and u = 7.5: the second is beyond the radius 1.39, shown from integration only
+    assert cli.main(["verify", "--A", "0.2", "--rho", "1", "--g", "1,3.2e7"], out=out) == 0
+    lines = out.getvalue().splitlines()
+    assert "(beyond radius)" in lines[3] and "(beyond radius)" not in lines[2]
+
+
+def test_ctrl_c_exits_130(monkeypatch):
+    def interrupted(args, out):
+        raise KeyboardInterrupt
+
+    monkeypatch.setitem(cli._COMMANDS, "series", interrupted)
+    err = io.StringIO()
+    assert cli.main(["series", "--order", "2"], err=err) == 130
+    assert err.getvalue() == "derivation: interrupted\n"
+
+
+def test_full_standard_output():
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([sys.executable, "-m", "derivation", "coefficients", "--order", "3"], stdout=full,
+                           stderr=subprocess.PIPE, text=True)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "No space" in r.stderr
+
+
+def test_help_states_the_limits():
+    for command, words in (("coefficients", ("1 to 60", "1 to 1000", "10 minutes", "at most 5")),
+                           ("series", ("150",)), ("codegen", ("(0, 2]", "2 to 60", "1e-13")),
+                           ("verify", ("u <= 20", "16 to 40"))):
+        out = io.StringIO()
+        with pytest.raises(SystemExit):
+            cli._parser().parse_args([command, "--help"])
+        del out
+        text = cli._parser()._subparsers._group_actions[0].choices[command].format_help()
+        for w in words:
+            assert w in text.replace("\n", " ").replace("  ", " "), (command, w)
