@@ -1,4 +1,4 @@
-"""Command line: ``derivation series|coefficients|verify|codegen|calibrate ...`` (see CONVENTIONS.md).
+"""Command line: ``derivation series|coefficients|verify|codegen|calibrate ...`` (see CONVENTIONS.md in the repository).
 
 Exit status 0 on success, 2 on bad usage or input (one line on standard error),
 1 on an internal failure.
