@@ -35,7 +35,7 @@ def test_series_bad_order(cli, order):
     r = cli("series", "--order", order)
     assert r.returncode == 2
     assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
-    assert "--order" in r.stderr or "order" in r.stderr
+    assert "--order" in r.stderr
 
 
 def test_usage_errors_are_one_line(cli):

@@ -21,6 +21,7 @@ the gas directly.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -29,6 +30,11 @@ from ..checks import positive
 
 __all__ = ["rate", "rate_series", "haff", "tau_haff", "tau_prime", "viscoelastic_law", "solve_cooling", "dsmc",
            "collision_frequency", "rho_gas"]
+
+
+@functools.lru_cache(maxsize=4)
+def _gauss_legendre(n):
+    return np.polynomial.legendre.leggauss(n)
 
 
 def rho_gas(Y, nu, sigma, density):
@@ -72,7 +78,7 @@ def rate(T, n, sigma, m, epsilon):
     T = positive(T, "T")
     mu = m / 2
     scale = math.sqrt(2 * T / mu)
-    x, wts = np.polynomial.legendre.leggauss(400)
+    x, wts = _gauss_legendre(400)
     x = 6 * (x + 1)
     wts = 6 * wts
     w = scale * x

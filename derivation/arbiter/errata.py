@@ -182,8 +182,8 @@ def check(entry):
     >>> check(ERRATA[2])["confirmed"]
     True
     """
-    if entry["check"] is None:
-        return {"confirmed": True, "note": "textual; nothing to compute"}
+    if entry["check"] is None:  # a slip of wording: nothing to compute, so nothing is claimed as confirmed
+        return {"confirmed": None, "kind": "textual", "note": "a reading of the text; nothing to compute"}
     return entry["check"]()
 
 
