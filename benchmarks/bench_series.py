@@ -24,7 +24,7 @@ from derivation.stages.naive import naive_eta_terms
 def engine_seconds(order, repeat=3):
     best = float("inf")
     for _ in range(repeat):
-        series._CACHE.update(order=Fraction(0), coefficients={})
+        series._CACHE.update(max_power=Fraction(0), coefficients={})
         t = time.perf_counter()
         series.eta_terms(order)
         series.x_terms(order)

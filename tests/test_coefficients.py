@@ -9,7 +9,7 @@ import sympy
 
 from derivation.arbiter.integration import collide
 from derivation.stages.closed_forms import c1, c1_expr, derive_c1, derive_theta_c0, theta_c0, theta_c0_expr
-from derivation.stages.coefficients import MAX_EXACT_ORDER, coefficients, decimal, exact_coefficients
+from derivation.stages.coefficients import MAX_EXACT_TERMS, coefficients, decimal, exact_coefficients
 from derivation.stages.values import values_at_half_time
 
 REFERENCE = json.loads((pathlib.Path(__file__).parent / "cases" / "reference.json").read_text())
@@ -148,7 +148,7 @@ def test_paper_formula_without_three_halves_is_wrong():
 
 @pytest.mark.parametrize("bad", [0, -1, 61, 2.5, "x", float("nan"), None, True])
 def test_bad_order(bad):
-    with pytest.raises(ValueError, match="order"):
+    with pytest.raises(ValueError, match="terms"):
         coefficients(bad, 10)
 
 
@@ -159,10 +159,10 @@ def test_bad_digits(bad):
 
 
 def test_exact_order_limit():
-    with pytest.raises(ValueError, match="order"):
-        exact_coefficients(MAX_EXACT_ORDER + 1)
+    with pytest.raises(ValueError, match="terms"):
+        exact_coefficients(MAX_EXACT_TERMS + 1)
 
 
 def test_absurd_sizes_are_refused():
-    with pytest.raises(ValueError, match="order = 60 with digits = 1000"):
+    with pytest.raises(ValueError, match="terms = 60 with digits = 1000"):
         coefficients(60, 1000)

@@ -50,7 +50,7 @@ def test_haff_law_two_routes():
 def test_rate_series_converges_to_quadrature():
     A, T = 1e-7, 3e-5
     full = rate(T, N_, S_, M_, eps_of(A))
-    errs = [abs(rate_series(T, N_, S_, M_, A, RHO, order=k) / full - 1) for k in (2, 6, 12)]
+    errs = [abs(rate_series(T, N_, S_, M_, A, RHO, terms=k) / full - 1) for k in (2, 6, 12)]
     assert errs[0] > errs[1] > errs[2] and errs[2] < 1e-7
 
 

@@ -7,11 +7,11 @@ import sympy
 
 from derivation.stages.naive import naive_eta_terms
 from derivation.stages.series import (
-    MAX_ORDER,
+    MAX_POWER,
     eta_coefficients,
     eta_expr,
     eta_terms,
-    parse_order,
+    parse_power,
     residual_powers,
     x_components,
     x_terms,
@@ -98,7 +98,7 @@ def test_expressions_match_terms():
     assert e.coeff(Theta ** sympy.Rational(3, 2)) == -sympy.Rational(4, 15) * alpha * v ** sympy.Rational(1, 5)
 
 
-@pytest.mark.parametrize("bad", [0, -1, "x", "1/3", 0.3, float("nan"), float("inf"), True, MAX_ORDER + 1, "", None])
+@pytest.mark.parametrize("bad", [0, -1, "x", "1/3", 0.3, float("nan"), float("inf"), True, MAX_POWER + 1, "", None])
 def test_bad_orders(bad):
-    with pytest.raises(ValueError, match="order"):
-        parse_order(bad)
+    with pytest.raises(ValueError, match="max_power"):
+        parse_power(bad)

@@ -87,7 +87,7 @@ def rate(T, n, sigma, m, epsilon):
     return -_prefactor(n, sigma, m) * integral
 
 
-def rate_series(T, n, sigma, m, A, rho, order=6, digits=20):
+def rate_series(T, n, sigma, m, A, rho, terms=6, digits=20):
     """``dT/dt`` with ``1 - eps^2`` expanded in the exact series, each term averaged exactly.
 
     An asymptotic expansion in ``kappa T^(1/10)``; useful while
@@ -98,16 +98,16 @@ def rate_series(T, n, sigma, m, A, rho, order=6, digits=20):
     >>> from derivation import epsilon
     >>> T, n, s, m, A, rho = 1e-5, 1e3, 1e-3, 4e-6, 1e-6, 6.3e11
     >>> full = rate(T, n, s, m, lambda w: epsilon(w, A, rho))
-    >>> bool(abs(rate_series(T, n, s, m, A, rho, order=8) / full - 1) < 1e-6)
+    >>> bool(abs(rate_series(T, n, s, m, A, rho, terms=8) / full - 1) < 1e-6)
     True
     """
     from ..stages.coefficients import coefficients
 
-    r = coefficients(order, digits)
-    e = [1.0] + [(-1) ** k * float(r.C[k - 1]) for k in range(1, order + 1)]
-    sq = np.convolve(e, e)[: order + 1]  # eps^2 as a series in u
+    r = coefficients(terms, digits)
+    e = [1.0] + [(-1) ** k * float(r.C[k - 1]) for k in range(1, terms + 1)]
+    sq = np.convolve(e, e)[: terms + 1]  # eps^2 as a series in u
     kappa = 1.5 * A * rho**0.4
-    integral = -sum(sq[k] * kappa**k * _moment(3 + k / 5, T, m) for k in range(1, order + 1))
+    integral = -sum(sq[k] * kappa**k * _moment(3 + k / 5, T, m) for k in range(1, terms + 1))
     return -_prefactor(n, sigma, m) * integral
 
 
@@ -139,7 +139,7 @@ def tau_prime(T0, n, sigma, m, A, rho):
     >>> f"{t:.4e}"
     '1.8654e+03'
     """
-    lead = rate_series(1.0, n, sigma, m, A, rho, order=1)  # = -B' * 1^(8/5) exactly for the k = 1 term
+    lead = rate_series(1.0, n, sigma, m, A, rho, terms=1)  # = -B' * 1^(8/5) exactly for the k = 1 term
     return 5 / (3 * (-lead) * T0**0.6)
 
 

@@ -20,14 +20,14 @@ __all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "r
 _U_DEFAULT = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)
 
 
-def series_values(u, order, digits=20):
+def series_values(u, terms, digits=20):
     """``eps(u)`` and ``tau(u) / Theta_c0 = 1 + sum T_k u^k`` from the truncated series.
 
     Parameters
     ----------
     u : float or array
         ``(3/2) A rho^(2/5) g^(1/5)``.
-    order : int
+    terms : int
         Number of terms.
     digits : int
         Digits of the coefficients used.
@@ -43,16 +43,16 @@ def series_values(u, order, digits=20):
     >>> float(eps[0]), float(f[0]), round(th, 6)
     (1.0, 1.0, 3.218065)
     """
-    r = coefficients(order, digits)
+    r = coefficients(terms, digits)
     u = np.atleast_1d(np.asarray(u, dtype=float))
     C = np.array([float(c) for c in r.C])
     T = np.array([float(t) for t in r.T])
-    k = np.arange(1, order + 1)
+    k = np.arange(1, terms + 1)
     powers = u[:, None] ** k
     return 1 + powers @ ((-1.0) ** k * C), 1 + powers @ T, float(r.theta_c0)
 
 
-def radius_of_convergence(order=40, digits=20):
+def radius_of_convergence(terms=40, digits=20):
     """Radius of convergence of the u-series from the ratios ``C_k / C_(k+1)`` (Domb-Sykes).
 
     The ratios approach the radius like ``R (1 + c/k)``; a straight-line fit of
@@ -71,9 +71,9 @@ def radius_of_convergence(order=40, digits=20):
     >>> 1.37 < R < 1.41 < last < 1.43
     True
     """
-    r = coefficients(order, digits)
+    r = coefficients(terms, digits)
     C = np.array([float(c) for c in r.C])
-    k = np.arange(1, order)
+    k = np.arange(1, terms)
     ratio = C[:-1] / C[1:]
     slope, intercept = np.polyfit(1.0 / k[-10:], ratio[-10:], 1)
     return float(intercept), float(ratio[-1])
@@ -90,7 +90,7 @@ def default_velocities(A, rho):
     return [(u / (1.5 * A * rho**0.4)) ** 5 for u in _U_DEFAULT]
 
 
-def compare(A, rho, velocities, order=30):
+def compare(A, rho, velocities, terms=30):
     """Rows comparing the series with direct integration for each impact velocity.
 
     Returns
@@ -108,7 +108,7 @@ def compare(A, rho, velocities, order=30):
     """
     g = np.asarray(velocities, dtype=float)
     u = 1.5 * A * rho**0.4 * g**0.2
-    eps_s, f_s, theta = series_values(u, order)
+    eps_s, f_s, theta = series_values(u, terms)
     radius = radius_of_convergence(30)[0] if np.any(u > 1.0) else None
     rows = []
     for gi, ui, es, fs in bar(list(zip(g, u, eps_s, f_s, strict=True)), desc="direct integration"):
@@ -131,7 +131,7 @@ def compare(A, rho, velocities, order=30):
     return rows
 
 
-def compare_mp(A, rho, velocities, digits, order=None):
+def compare_mp(A, rho, velocities, digits, terms=None):
     """The series against direct integration at ``digits`` digits (mpmath), for each velocity.
 
     ``A``, ``rho`` and the velocities may be decimal strings, which are used
@@ -164,7 +164,7 @@ def compare_mp(A, rho, velocities, digits, order=None):
         for g in bar(velocities, desc="mpmath integration"):
             g_ = mpmath.mpf(g)
             u = mpmath.mpf(3) / 2 * A_ * rho_ ** (mpmath.mpf(2) / 5) * g_ ** (mpmath.mpf(1) / 5)
-            K = order or min(60, max(5, math.ceil(digits / -math.log10(float(u) / 1.39)) + 5))
+            K = terms or min(60, max(5, math.ceil(digits / -math.log10(float(u) / 1.39)) + 5))
             r = coefficients(K, digits + 5)
             eps_s = 1 + sum((-1) ** k * r.C[k - 1] * u**k for k in range(1, K + 1))
             tau_s = r.theta_c0 * (1 + sum(r.T[k - 1] * u**k for k in range(1, K + 1)))
@@ -186,10 +186,10 @@ def render_comparison_mp(digits, rows):
     return "\n".join(lines) + "\n"
 
 
-def render_comparison(A, rho, order, rows):
+def render_comparison(A, rho, terms, rows):
     """Text table of :func:`compare` rows."""
     lines = [
-        f"# A = {A:g} s, rho = {rho:g} m^(-1/2) s^(-2); series to u^{order} against direct integration (DOP853, rtol 3e-14)",
+        f"# A = {A:g} s, rho = {rho:g} m^(-1/2) s^(-2); series to u^{terms} against direct integration (DOP853, rtol 3e-14)",
         f"{'g (m/s)':>12} {'u':>8} {'eps series':>19} {'eps direct':>19} {'difference':>10} {'t_c series (s)':>15} {'rel. diff':>10}",
     ]
     for r in rows:

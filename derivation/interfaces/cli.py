@@ -155,10 +155,10 @@ def _write_file(path, text, flag):
 
 
 def _cmd_series(args, out):
-    from ..stages.series import eta_terms, parse_order, x_terms
+    from ..stages.series import eta_terms, parse_power, x_terms
     from .formatting import terms_latex, terms_text
 
-    order = _checked(parse_order, args.order, "--order")
+    order = _checked(parse_power, args.order, "--order")
     eta, x = eta_terms(order), x_terms(order)
     if args.format == "json":
         json.dump({"order": str(order), "x": [t.as_dict() for t in x], "eta": [t.as_dict() for t in eta]}, out)
@@ -172,12 +172,12 @@ def _cmd_series(args, out):
 
 def _cmd_coefficients(args, out):
     from ..checks import integer
-    from ..stages.coefficients import MAX_DIGITS, MAX_EXACT_ORDER, MAX_ORDER, coefficients, decimal, exact_coefficients
+    from ..stages.coefficients import MAX_DIGITS, MAX_EXACT_TERMS, MAX_TERMS, coefficients, decimal, exact_coefficients
 
-    K = _checked(integer, args.order, "--order", 1, MAX_ORDER)
+    K = _checked(integer, args.order, "--order", 1, MAX_TERMS)
     D = _checked(integer, args.digits, "--digits", 1, MAX_DIGITS)
-    if args.exact and K > MAX_EXACT_ORDER:
-        raise UsageError(f"--exact supports --order up to {MAX_EXACT_ORDER} (the expressions grow too large beyond)")
+    if args.exact and K > MAX_EXACT_TERMS:
+        raise UsageError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)")
     r = _checked(coefficients, K, D, rename={"order": "--order", "digits": "--digits"})
     C, T, theta = r.strings()
     exact = None
@@ -254,11 +254,11 @@ def _cmd_verify(args, out):
     from ..arbiter.integration import U_MAX
     from ..arbiter.verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
     from ..checks import integer, number_list, positive
-    from ..stages.coefficients import MAX_ORDER
+    from ..stages.coefficients import MAX_TERMS
 
     A = _checked(positive, args.A, "--A")
     rho = _checked(positive, args.rho, "--rho")
-    K = _checked(integer, args.order, "--order", 1, MAX_ORDER)
+    K = _checked(integer, args.order, "--order", 1, MAX_TERMS)
     g_text = _checked(number_list, args.g, "--g") if args.g is not None else None
     gs = [_checked(positive, s, "--g") for s in g_text] if g_text else default_velocities(A, rho)
     digits = None

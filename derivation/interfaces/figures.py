@@ -23,7 +23,7 @@ def _plt():
     return plt
 
 
-def figure_trajectory(u=0.3, order=60):
+def figure_trajectory(u=0.3, max_power=60):
     """Figure 1: damped against undamped compression ``x(Theta)``, series and direct integration.
 
     Scaled units: ``rho = 1``, ``g = 1`` so that ``x = xi``, ``Theta = t`` and ``u = (3/2) A``.
@@ -37,9 +37,9 @@ def figure_trajectory(u=0.3, order=60):
     for uu, style, label in ((0.0, "--", "undamped"), (u, "-", f"damped, u = {u}")):
         t, xi = trajectory(1.0, uu / 1.5, 1.0)
         th = np.linspace(0, t[-1], 300)
-        a, b = evaluate_x(th, uu, order), evaluate_x(th, uu, order - 10)
+        a, b = evaluate_x(th, uu, max_power), evaluate_x(th, uu, max_power - 10)
         ok = np.abs(a - b) < 1e-6
-        ax.plot(th[ok], a[ok], style, lw=2, label=f"series to $\\Theta^{{{order}}}$, {label}")
+        ax.plot(th[ok], a[ok], style, lw=2, label=f"series to $\\Theta^{{{max_power}}}$, {label}")
         ax.plot(t[::12], xi[::12], "o", ms=3, label=f"direct integration, {label}")
     ax.set_xlabel(r"scaled time $\Theta = \rho^{2/5} g^{1/5} t$")
     ax.set_ylabel(r"scaled compression $x / v^{4/5} = \rho^{2/5} g^{-4/5} \xi$")
@@ -78,7 +78,7 @@ def figure_inverse(u=0.5):
     return fig
 
 
-def figure_restitution(material=None, orders=(1, 2, 5, 30)):
+def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
     from ..applications.cooling import rho_gas
     from ..arbiter.integration import collide
@@ -94,10 +94,10 @@ def figure_restitution(material=None, orders=(1, 2, 5, 30)):
     g_max = (1.5 / k) ** 5
     g = np.geomspace(g_max * 1e-8, g_max, 300)
     u = k * g**0.2
-    r = coefficients(max(orders), 20)
+    r = coefficients(max(term_counts), 20)
     C = np.array([float(c) for c in r.C])
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    for K in orders:
+    for K in term_counts:
         kk = np.arange(1, K + 1)
         eps_K = 1 + (u[:, None] ** kk) @ ((-1.0) ** kk * C[:K])
         ax.plot(g, eps_K, lw=1, label=f"series, {K} term{'s' if K > 1 else ''}")

@@ -33,40 +33,40 @@ from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
 from .values import derivative_table, values_at_half_time
 
 __all__ = [
-    "MAX_ORDER",
+    "MAX_TERMS",
     "MAX_DIGITS",
-    "MAX_EXACT_ORDER",
+    "MAX_EXACT_TERMS",
     "Coefficients",
     "coefficients",
     "exact_coefficients",
     "decimal",
-    "check_order",
+    "check_terms",
     "check_digits",
     "estimated_seconds",
 ]
 
 #: Largest K accepted by :func:`coefficients` (C_1..C_60 take about a minute).
-MAX_ORDER = 60
+MAX_TERMS = 60
 #: Largest number of significant digits accepted by :func:`coefficients`.
 MAX_DIGITS = 1000
 #: Largest K for which :func:`exact_coefficients` builds expressions; beyond it
 #: they run to tens of thousands of characters and minutes of simplification.
-MAX_EXACT_ORDER = 5
+MAX_EXACT_TERMS = 5
 
 
-def check_order(order, maximum=MAX_ORDER, name="order"):
-    """Validate an order K (an integer from 1 to ``maximum``).
+def check_terms(terms, maximum=MAX_TERMS, name="terms"):
+    """Validate a number K of coefficients (an integer from 1 to ``maximum``).
 
     Examples
     --------
-    >>> check_order(3)
+    >>> check_terms(3)
     3
-    >>> check_order(0)
+    >>> check_terms(0)
     Traceback (most recent call last):
     ...
-    ValueError: order must be between 1 and 60, got 0
+    ValueError: terms must be between 1 and 60, got 0
     """
-    return integer(order, name, 1, maximum)
+    return integer(terms, name, 1, maximum)
 
 
 def check_digits(digits, name="digits"):
@@ -101,7 +101,7 @@ class Coefficients:
 
     Attributes
     ----------
-    order, digits : int
+    terms, digits : int
     C, T : tuple of mpmath.mpf
         ``C[k - 1]`` is ``C_k``.
     theta_c0 : mpmath.mpf
@@ -109,7 +109,7 @@ class Coefficients:
         Working precision and truncation used by the accepted computation.
     """
 
-    order: int
+    terms: int
     digits: int
     C: tuple
     T: tuple
@@ -122,32 +122,32 @@ class Coefficients:
         return ([decimal(c, d) for c in self.C], [decimal(t, d) for t in self.T], decimal(self.theta_c0, d))
 
 
-def _pipeline(V, order, h):
-    delta = shift_of_maximum(V, order)
-    M = value_at_maximum(V, delta, order)
-    eps = restitution_series(M, order)
-    tau = duration_series(h, delta, eps, order)
-    C = [(-1) ** k * eps[k] for k in range(1, order + 1)]
-    T = [tau[k] / (2 * h) for k in range(1, order + 1)]
+def _pipeline(V, terms, h):
+    delta = shift_of_maximum(V, terms)
+    M = value_at_maximum(V, delta, terms)
+    eps = restitution_series(M, terms)
+    tau = duration_series(h, delta, eps, terms)
+    C = [(-1) ** k * eps[k] for k in range(1, terms + 1)]
+    T = [tau[k] / (2 * h) for k in range(1, terms + 1)]
     return C, T, delta, M, eps
 
 
-def _numeric(order, dps):
-    X, dX, info = values_at_half_time(order, dps)
-    V = derivative_table(X, dX, order, dps)
+def _numeric(terms, dps):
+    X, dX, info = values_at_half_time(terms, dps)
+    V = derivative_table(X, dX, terms, dps)
     with mpmath.workdps(dps):
         h = theta_c0(dps) / 2
-        C, T, *_ = _pipeline(V, order, h)
+        C, T, *_ = _pipeline(V, terms, h)
         return C, T, 2 * h, dict(info, dps=dps)
 
 
-def coefficients(order, digits=20):
+def coefficients(terms, digits=20):
     """``C_1..C_K`` and ``T_1..T_K`` with every printed digit checked.
 
     Parameters
     ----------
-    order : int
-        K, from 1 to :data:`MAX_ORDER`.
+    terms : int
+        K, from 1 to :data:`MAX_TERMS`.
     digits : int
         Significant digits, from 1 to :data:`MAX_DIGITS`.
 
@@ -158,7 +158,7 @@ def coefficients(order, digits=20):
     Raises
     ------
     ValueError
-        If ``order`` or ``digits`` is out of range.
+        If ``terms`` or ``digits`` is out of range.
 
     Examples
     --------
@@ -169,19 +169,19 @@ def coefficients(order, digits=20):
     >>> T[0], theta
     ('0.1153448858095288799130567', '3.218065459719043084535930')
     """
-    order, digits = check_order(order), check_digits(digits)
-    minutes = estimated_seconds(order, digits) / 60
+    terms, digits = check_terms(terms), check_digits(digits)
+    minutes = estimated_seconds(terms, digits) / 60
     if minutes > MAX_MINUTES:
-        raise ValueError(f"order = {order} with digits = {digits} would take about {minutes:.0f} minutes "
-                         f"(limit {MAX_MINUTES}); lower order or digits")
-    return _coefficients(order, digits)
+        raise ValueError(f"terms = {terms} with digits = {digits} would take about {minutes:.0f} minutes "
+                         f"(limit {MAX_MINUTES}); lower the number of terms or the digits")
+    return _coefficients(terms, digits)
 
 
 #: Requests estimated to take longer than this many minutes are refused.
 MAX_MINUTES = 10
 
 
-def estimated_seconds(order, digits):
+def estimated_seconds(terms, digits):
     """Rough run time of :func:`coefficients` on this project's 2-core machine (fit to the benchmark).
 
     Examples
@@ -189,24 +189,24 @@ def estimated_seconds(order, digits):
     >>> 1 < estimated_seconds(20, 50) < 5
     True
     """
-    effective = digits + 20 + order  # working digits of the confirming run
-    return 2.2 * (order / 20) ** 2.6 * (effective / 90) ** 2.8
+    effective = digits + 20 + terms  # working digits of the confirming run
+    return 2.2 * (terms / 20) ** 2.6 * (effective / 90) ** 2.8
 
 
 @functools.lru_cache(maxsize=32)
-def _coefficients(order, digits):
-    guard = 10 + order // 2
+def _coefficients(terms, digits):
+    guard = 10 + terms // 2
     for _ in range(6):
-        runs = [_numeric(order, d) for d in bar((digits + guard, digits + 2 * guard), desc="coefficients, 2 runs")]
+        runs = [_numeric(terms, d) for d in bar((digits + guard, digits + 2 * guard), desc="coefficients, 2 runs")]
         first, second = runs
         s1 = [decimal(x, digits) for x in first[0] + first[1] + [first[2]]]
         s2 = [decimal(x, digits) for x in second[0] + second[1] + [second[2]]]
         if s1 == s2:
             C, T, theta, info = second
             info = dict(info, checked_against_dps=digits + guard)
-            return Coefficients(order, digits, tuple(C), tuple(T), theta, info)
+            return Coefficients(terms, digits, tuple(C), tuple(T), theta, info)
         guard *= 2
-    raise ArithmeticError(f"could not confirm {digits} digits for order {order}")  # pragma: no cover
+    raise ArithmeticError(f"could not confirm {digits} digits for {terms} terms")  # pragma: no cover
 
 
 def _tidy(expr):
@@ -216,13 +216,13 @@ def _tidy(expr):
     return sympy.expand(num) / sympy.factor(den)
 
 
-def exact_coefficients(order):
+def exact_coefficients(terms):
     """Exact ``C_k`` and ``T_k`` in the values ``x_j^(n)(h)``, ``h = Theta_c0/2``.
 
     Parameters
     ----------
-    order : int
-        K, from 1 to :data:`MAX_EXACT_ORDER`.
+    terms : int
+        K, from 1 to :data:`MAX_EXACT_TERMS`.
 
     Returns
     -------
@@ -242,7 +242,7 @@ def exact_coefficients(order):
     """
     import sympy
 
-    order = check_order(order, MAX_EXACT_ORDER)
+    terms = check_terms(terms, MAX_EXACT_TERMS)
     h = sympy.Symbol("h", positive=True)
-    C, T, *_ = _pipeline(symbolic_table(order), order, h)
+    C, T, *_ = _pipeline(symbolic_table(terms), terms, h)
     return [_tidy(c) for c in C], [_tidy(t) for t in T], h

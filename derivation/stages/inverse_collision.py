@@ -30,19 +30,19 @@ from . import powerseries as ps
 __all__ = ["restitution_series", "duration_series"]
 
 
-def _minus_u_eps5(eps, order):
-    root = ps.power(eps, Fraction(1, 5), order)
-    return root, [-c for c in ps.shift(root, order)]
+def _minus_u_eps5(eps, terms):
+    root = ps.power(eps, Fraction(1, 5), terms)
+    return root, [-c for c in ps.shift(root, terms)]
 
 
-def restitution_series(M, order):
+def restitution_series(M, terms):
     """``eps(u) = v'/v`` as a series in ``u`` from the matching condition.
 
     Parameters
     ----------
     M : list
         ``[M_0, ..., M_order]``, the maximum compression ``X(Theta_m; u)``.
-    order : int
+    terms : int
         Highest power of u.
 
     Returns
@@ -63,16 +63,16 @@ def restitution_series(M, order):
     """
     one = ps.divide(M[0], M[0])
     zero = one - one
-    eps = [one] + [zero] * order
+    eps = [one] + [zero] * terms
     denominator = ps.divide(M[0] * 4, 5)
-    for k in range(1, order + 1):
+    for k in range(1, terms + 1):
         root, w = _minus_u_eps5(eps[: k + 1], k)
         lhs = ps.mul(ps.power(eps[: k + 1], Fraction(4, 5), k), ps.compose(M[: k + 1], w, k), k)
         eps[k] = ps.divide(-(lhs[k] - M[k]), denominator)
     return eps
 
 
-def duration_series(h, delta, eps, order):
+def duration_series(h, delta, eps, terms):
     """``tau(u) = v^(1/5) t_c`` as a series in ``u``.
 
     Parameters
@@ -83,7 +83,7 @@ def duration_series(h, delta, eps, order):
         Shift of the maximum, :func:`derivation.stages.turning_point.shift_of_maximum`.
     eps : list
         :func:`restitution_series`.
-    order : int
+    terms : int
         Highest power of u.
 
     Returns
@@ -100,8 +100,8 @@ def duration_series(h, delta, eps, order):
     >>> duration_series(h, [0, d1], [1, e1], 1)
     [2*h, -e1*h/5]
     """
-    root, w = _minus_u_eps5(eps, order)
-    theta_m = [h + delta[0]] + list(delta[1 : order + 1])
-    back = ps.compose(theta_m, w, order)
-    back = ps.mul(ps.inverse(root, order), back, order)
+    root, w = _minus_u_eps5(eps, terms)
+    theta_m = [h + delta[0]] + list(delta[1 : terms + 1])
+    back = ps.compose(theta_m, w, terms)
+    back = ps.mul(ps.inverse(root, terms), back, terms)
     return [a + b for a, b in zip(theta_m, back, strict=True)]

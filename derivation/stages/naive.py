@@ -14,12 +14,12 @@ from fractions import Fraction
 __all__ = ["naive_eta_terms"]
 
 
-def naive_eta_terms(order):
-    """eta up to ``Theta**order`` by undetermined coefficients; ``{(j, theta): c}``.
+def naive_eta_terms(max_power):
+    """eta up to ``Theta**max_power`` by undetermined coefficients; ``{(j, theta): c}``.
 
     Parameters
     ----------
-    order : int or Fraction
+    max_power : int or Fraction
         Highest power of Theta (multiple of 1/2).
 
     Returns
@@ -35,7 +35,7 @@ def naive_eta_terms(order):
     import sympy
 
     t, u = sympy.symbols("t u", positive=True)
-    kmax = int(2 * Fraction(order))
+    kmax = int(2 * Fraction(max_power))
     a = sympy.symbols(f"a0:{kmax + 1}")
     known = {a[0]: 0, a[1]: 0}
     eta = sum(a[k] * t**k for k in range(kmax + 1))

@@ -32,8 +32,8 @@ def divide(x, d):
     return x / d
 
 
-def mul(a, b, order):
-    """Product of two series, truncated after ``u**order``.
+def mul(a, b, terms):
+    """Product of two series, truncated after ``u**terms``.
 
     Examples
     --------
@@ -42,7 +42,7 @@ def mul(a, b, order):
     """
     zero = _zero(a)
     out = []
-    for k in range(order + 1):
+    for k in range(terms + 1):
         total = zero
         for i in range(max(0, k - len(b) + 1), min(k, len(a) - 1) + 1):
             total = total + a[i] * b[k - i]
@@ -50,8 +50,8 @@ def mul(a, b, order):
     return out
 
 
-def shift(a, order):
-    """Multiply by ``u``, truncated after ``u**order``.
+def shift(a, terms):
+    """Multiply by ``u``, truncated after ``u**terms``.
 
     Examples
     --------
@@ -60,12 +60,12 @@ def shift(a, order):
     """
     zero = _zero(a)
     out = [zero] + list(a)
-    out = out[: order + 1]
-    return out + [zero] * (order + 1 - len(out))
+    out = out[: terms + 1]
+    return out + [zero] * (terms + 1 - len(out))
 
 
-def compose(f, g, order):
-    """``f(g(u))`` for ``g`` without constant term, truncated after ``u**order``.
+def compose(f, g, terms):
+    """``f(g(u))`` for ``g`` without constant term, truncated after ``u**terms``.
 
     Examples
     --------
@@ -75,14 +75,14 @@ def compose(f, g, order):
     zero = _zero(f)
     if g and g[0] != 0:
         raise ValueError("g must have no constant term")
-    result = [zero] * (order + 1)
-    for coeff in reversed(f[: order + 1]):
-        result = mul(result, g, order)
+    result = [zero] * (terms + 1)
+    for coeff in reversed(f[: terms + 1]):
+        result = mul(result, g, terms)
         result[0] = result[0] + coeff
     return result
 
 
-def power(a, exponent, order):
+def power(a, exponent, terms):
     """``a**exponent`` for a series with ``a[0] == 1`` (J. C. P. Miller's recurrence).
 
     Parameters
@@ -91,8 +91,8 @@ def power(a, exponent, order):
         Series with constant term 1.
     exponent : Fraction or int
         Rational exponent.
-    order : int
-        Truncation order.
+    terms : int
+        Truncation: terms up to u**terms are kept.
 
     Examples
     --------
@@ -106,9 +106,9 @@ def power(a, exponent, order):
     p, q = r.numerator, r.denominator
     one = a[0]
     zero = one - one
-    coeffs = list(a) + [zero] * max(0, order + 1 - len(a))
+    coeffs = list(a) + [zero] * max(0, terms + 1 - len(a))
     out = [one]
-    for k in range(1, order + 1):
+    for k in range(1, terms + 1):
         total = zero
         for i in range(1, k + 1):
             # ((r + 1) i - k) = ((p + q) i - q k) / q
@@ -117,7 +117,7 @@ def power(a, exponent, order):
     return out
 
 
-def inverse(a, order):
+def inverse(a, terms):
     """``1 / a`` for a series with non-zero constant term.
 
     Examples
@@ -127,9 +127,9 @@ def inverse(a, order):
     [Fraction(1, 1), Fraction(1, 1), Fraction(1, 1), Fraction(1, 1)]
     """
     zero = _zero(a)
-    coeffs = list(a) + [zero] * max(0, order + 1 - len(a))
+    coeffs = list(a) + [zero] * max(0, terms + 1 - len(a))
     out = [divide(1, coeffs[0])]
-    for k in range(1, order + 1):
+    for k in range(1, terms + 1):
         total = zero
         for i in range(1, k + 1):
             total = total + coeffs[i] * out[k - i]

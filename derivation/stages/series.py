@@ -36,7 +36,7 @@ from ..checks import rational
 from ..progress import bar
 
 __all__ = [
-    "MAX_ORDER",
+    "MAX_POWER",
     "Term",
     "eta_coefficients",
     "eta_terms",
@@ -44,7 +44,7 @@ __all__ = [
     "x_components",
     "eta_expr",
     "x_expr",
-    "parse_order",
+    "parse_power",
     "evaluate_x",
     "residual_powers",
 ]
@@ -54,7 +54,7 @@ __all__ = [
 #: time grows like the fifth power of the order, as the rationals lengthen);
 #: nothing in the derivation needs more (high-precision evaluation uses
 #: :mod:`derivation.stages.values`).
-MAX_ORDER = Fraction(150)
+MAX_POWER = Fraction(150)
 
 
 @dataclass(frozen=True, order=True)
@@ -94,14 +94,14 @@ class Term:
         }
 
 
-def parse_order(order, name: str = "order") -> Fraction:
+def parse_power(max_power, name: str = "max_power") -> Fraction:
     """Check an order (a power of Theta) and return it as an exact Fraction.
 
     Parameters
     ----------
-    order : int, Fraction or str
+    max_power : int, Fraction or str
         A positive integer or half-integer, for example ``5``, ``"11/2"`` or
-        ``"5.5"``; at most :data:`MAX_ORDER`.
+        ``"5.5"``; at most :data:`MAX_POWER`.
     name : str
         Argument name used in the error message.
 
@@ -112,24 +112,24 @@ def parse_order(order, name: str = "order") -> Fraction:
     Raises
     ------
     ValueError
-        If ``order`` is not a positive multiple of 1/2 up to MAX_ORDER.
+        If ``max_power`` is not a positive multiple of 1/2 up to MAX_POWER.
 
     Examples
     --------
-    >>> parse_order("5.5")
+    >>> parse_power("5.5")
     Fraction(11, 2)
-    >>> parse_order(0)
+    >>> parse_power(0)
     Traceback (most recent call last):
     ...
-    ValueError: order must be positive, got 0
+    ValueError: max_power must be positive, got 0
     """
-    value = rational(order, name)
+    value = rational(max_power, name)
     if value <= 0:
         raise ValueError(f"{name} must be positive, got {value}")
     if (2 * value).denominator != 1:
-        raise ValueError(f"{name} must be a multiple of 1/2, got {order}")
-    if value > MAX_ORDER:
-        raise ValueError(f"{name} must be at most {MAX_ORDER}, got {order}")
+        raise ValueError(f"{name} must be a multiple of 1/2, got {value}")
+    if value > MAX_POWER:
+        raise ValueError(f"{name} must be at most {MAX_POWER}, got {value}")
     return value
 
 
@@ -230,35 +230,35 @@ def eta_recurrence(nmax, dot=_exact_dot, scale=None, one=Fraction(1), shift_s=No
     return Q
 
 
-def _nmax_for_order(order: Fraction) -> list[int]:
-    # terms (j, n) with (3 j + 5 n) / 2 <= order
-    limit = int(2 * order)
+def _nmax_for_power(max_power: Fraction) -> list[int]:
+    # terms (j, n) with (3 j + 5 n) / 2 <= max_power
+    limit = int(2 * max_power)
     return [(limit - 3 * j) // 5 for j in range(limit // 3 + 1)]
 
 
-_CACHE: dict = {"order": Fraction(0), "coefficients": {}}
+_CACHE: dict = {"max_power": Fraction(0), "coefficients": {}}
 
 
-def _coefficients(order: Fraction) -> dict[tuple[int, int], Fraction]:
+def _coefficients(max_power: Fraction) -> dict[tuple[int, int], Fraction]:
     # the largest table computed so far is kept; smaller orders are filtered from it
-    if order > _CACHE["order"]:
-        nmax = _nmax_for_order(order)
+    if max_power > _CACHE["max_power"]:
+        nmax = _nmax_for_power(max_power)
         Q = eta_recurrence(nmax)
         _CACHE["coefficients"] = {
             (j, n): Q[j][n] for j in range(len(nmax)) for n in range(nmax[j] + 1) if (j, n) != (0, 0)
         }
-        _CACHE["order"] = order
-    limit = 2 * order
+        _CACHE["max_power"] = max_power
+    limit = 2 * max_power
     return {k: c for k, c in _CACHE["coefficients"].items() if 3 * k[0] + 5 * k[1] <= limit}
 
 
-def eta_coefficients(order) -> dict[tuple[int, int], Fraction]:
+def eta_coefficients(max_power) -> dict[tuple[int, int], Fraction]:
     """Exact coefficients of ``eta = sum c[j, n] u^j Theta^((3 j + 5 n)/2)``.
 
     Parameters
     ----------
-    order : int, Fraction or str
-        Keep every term whose power of Theta is at most ``order``.
+    max_power : int, Fraction or str
+        Keep every term whose power of Theta is at most ``max_power``.
 
     Returns
     -------
@@ -272,17 +272,17 @@ def eta_coefficients(order) -> dict[tuple[int, int], Fraction]:
     >>> c[1, 0], c[0, 1], c[2, 0], c[1, 1], c[3, 0]
     (Fraction(-4, 15), Fraction(-4, 35), Fraction(1, 15), Fraction(3, 70), Fraction(-38, 2475))
     """
-    return _coefficients(parse_order(order))
+    return _coefficients(parse_power(max_power))
 
 
-def eta_terms(order) -> list[Term]:
-    """Terms of ``eta`` with power of Theta at most ``order``, in the paper's variables.
+def eta_terms(max_power) -> list[Term]:
+    """Terms of ``eta`` with power of Theta at most ``max_power``, in the paper's variables.
 
     The power of ``u = alpha v^(1/5)`` is split into ``alpha^j v^(j/5)``.
 
     Parameters
     ----------
-    order : int, Fraction or str
+    max_power : int, Fraction or str
         Highest power of Theta kept.
 
     Returns
@@ -299,18 +299,18 @@ def eta_terms(order) -> list[Term]:
     """
     terms = [
         Term(Fraction(3 * j + 5 * n, 2), j, Fraction(j, 5), c)
-        for (j, n), c in eta_coefficients(order).items()
+        for (j, n), c in eta_coefficients(max_power).items()
         if c != 0
     ]
     return sorted(terms)
 
 
-def x_terms(order) -> list[Term]:
-    """Terms of ``x = v^(4/5) Theta (1 + eta)`` with power of Theta at most ``order``.
+def x_terms(max_power) -> list[Term]:
+    """Terms of ``x = v^(4/5) Theta (1 + eta)`` with power of Theta at most ``max_power``.
 
     Parameters
     ----------
-    order : int, Fraction or str
+    max_power : int, Fraction or str
         Highest power of Theta kept (at least 1 for a non-empty result).
 
     Returns
@@ -328,12 +328,12 @@ def x_terms(order) -> list[Term]:
     3/70 1 1 5
     -38/2475 3 7/5 11/2
     """
-    order = parse_order(order)
-    terms = [Term(Fraction(1), 0, Fraction(4, 5), Fraction(1))] if order >= 1 else []
+    max_power = parse_power(max_power)
+    terms = [Term(Fraction(1), 0, Fraction(4, 5), Fraction(1))] if max_power >= 1 else []
     terms += [
         Term(t.theta + 1, t.alpha, t.v + Fraction(4, 5), t.coefficient)
-        for t in eta_terms(order)
-        if t.theta + 1 <= order
+        for t in eta_terms(max_power)
+        if t.theta + 1 <= max_power
     ]
     return sorted(terms)
 
@@ -359,7 +359,7 @@ def _expr(terms):
     )
 
 
-def eta_expr(order):
+def eta_expr(max_power):
     """``eta`` as a sympy expression in the positive symbols ``alpha, v, Theta``.
 
     Examples
@@ -371,10 +371,10 @@ def eta_expr(order):
     ...     - sympy.Rational(4, 35) * Theta**sympy.Rational(5, 2) + u**2 * Theta**3 / 15)
     True
     """
-    return _expr(eta_terms(order))
+    return _expr(eta_terms(max_power))
 
 
-def x_expr(order):
+def x_expr(max_power):
     """``x`` as a sympy expression in the positive symbols ``alpha, v, Theta``.
 
     Examples
@@ -384,15 +384,15 @@ def x_expr(order):
     >>> sympy.expand(x_expr(4) - v**sympy.Rational(4, 5) * Theta * (1 + eta_expr(3)))
     0
     """
-    return _expr(x_terms(order))
+    return _expr(x_terms(max_power))
 
 
-def x_components(order) -> list:
+def x_components(max_power) -> list:
     """The paper's ``x_0, x_1, ...`` of eq. (xkdef), ``x = sum alpha^k v^((4+k)/5) x_k``.
 
     Parameters
     ----------
-    order : int, Fraction or str
+    max_power : int, Fraction or str
         Highest power of Theta kept.
 
     Returns
@@ -413,7 +413,7 @@ def x_components(order) -> list:
     import sympy
 
     _, _, Theta = _symbols()
-    terms = x_terms(order)
+    terms = x_terms(max_power)
     kmax = max(t.alpha for t in terms)
     parts = [[] for _ in range(kmax + 1)]
     for t in terms:
@@ -422,7 +422,7 @@ def x_components(order) -> list:
     return [sympy.Add(*p) for p in parts]
 
 
-def evaluate_x(theta, u, order=40):
+def evaluate_x(theta, u, max_power=40):
     """``X = x / v^(4/5) = Theta (1 + eta)`` in floats from the exact series (numpy, vectorised in theta).
 
     Parameters
@@ -431,7 +431,7 @@ def evaluate_x(theta, u, order=40):
         Scaled time; the series converges for ``Theta`` below about ``Theta_c0``.
     u : float
         ``alpha v^(1/5)``.
-    order : int or Fraction
+    max_power : int or Fraction
         Highest power of Theta kept.
 
     Examples
@@ -443,25 +443,25 @@ def evaluate_x(theta, u, order=40):
 
     th = np.asarray(theta, dtype=float)
     total = np.zeros_like(th)
-    for (j, n), c in sorted(eta_coefficients(order).items(), key=lambda kv: -(3 * kv[0][0] + 5 * kv[0][1])):
+    for (j, n), c in sorted(eta_coefficients(max_power).items(), key=lambda kv: -(3 * kv[0][0] + 5 * kv[0][1])):
         total = total + float(c) * u**j * th ** ((3 * j + 5 * n) / 2)
     return th * (1 + total)
 
 
-def residual_powers(coefficients, order):
-    """Powers of Theta in the residual of ``Theta^2 * (etaeq)`` for a truncated series, below ``order + 3``.
+def residual_powers(coefficients, max_power):
+    """Powers of Theta in the residual of ``Theta^2 * (etaeq)`` for a truncated series, below ``max_power + 3``.
 
     An independent check of the recurrence: the series is substituted into
     eq. (etaeq) with sympy (``sympy.series`` for the square root), not through
     the recurrence.  For the coefficients of :func:`eta_coefficients` at
-    ``order`` the first power is above ``order``.
+    ``max_power`` the first power is above ``max_power``.
 
     Parameters
     ----------
     coefficients : dict
         ``{(j, n): Fraction}`` as returned by :func:`eta_coefficients`.
-    order : int or Fraction
-        The truncation order of ``coefficients``.
+    max_power : int or Fraction
+        The highest power of Theta kept in ``coefficients``.
 
     Returns
     -------
@@ -474,11 +474,11 @@ def residual_powers(coefficients, order):
     """
     import sympy
 
-    order = Fraction(order)
+    max_power = Fraction(max_power)
     t, u = sympy.symbols("t u", positive=True)
     eta = sum(sympy.Rational(c.numerator, c.denominator) * u**j * t ** (3 * j + 5 * n)
               for (j, n), c in coefficients.items())
-    N = int(2 * order) + 6
+    N = int(2 * max_power) + 6
     root = sympy.series(sympy.sqrt(1 + eta), t, 0, N).removeO()
 
     def d(f):  # d/dTheta with Theta = t^2

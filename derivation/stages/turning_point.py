@@ -25,8 +25,8 @@ from . import powerseries as ps
 __all__ = ["shift_of_maximum", "value_at_maximum", "symbolic_table"]
 
 
-def _check_table(V, order, need):
-    for j in range(order + 1):
+def _check_table(V, terms, need):
+    for j in range(terms + 1):
         for n in range(need - j + 1):
             try:
                 V[j][n]
@@ -36,33 +36,33 @@ def _check_table(V, order, need):
         raise ValueError("V[0][1] = x_0'(h) must be exactly zero")
 
 
-def _taylor(rows, delta, order):
-    # sum_n rows[n](u) * delta(u)^n / n!, truncated after u^order (delta = O(u))
-    top = min(order, len(rows) - 1)
-    result = list(rows[top][: order + 1])
+def _taylor(rows, delta, terms):
+    # sum_n rows[n](u) * delta(u)^n / n!, truncated after u^terms (delta = O(u))
+    top = min(terms, len(rows) - 1)
+    result = list(rows[top][: terms + 1])
     for n in range(top - 1, -1, -1):
-        prod = ps.mul(result, delta, order)
-        result = [r + ps.divide(p, n + 1) for r, p in zip(rows[n][: order + 1], prod, strict=True)]
+        prod = ps.mul(result, delta, terms)
+        result = [r + ps.divide(p, n + 1) for r, p in zip(rows[n][: terms + 1], prod, strict=True)]
     return result
 
 
-def _rows(V, order, offset):
+def _rows(V, terms, offset):
     zero = V[0][0] - V[0][0]
     return [
-        [V[j][n + offset] if j + n + offset <= order + offset else zero for j in range(order + 1)]
-        for n in range(order + 1)
+        [V[j][n + offset] if j + n + offset <= terms + offset else zero for j in range(terms + 1)]
+        for n in range(terms + 1)
     ]
 
 
-def shift_of_maximum(V, order):
+def shift_of_maximum(V, terms):
     """The series ``delta(u) = sum_k delta_k u^k`` of the shift of the maximum.
 
     Parameters
     ----------
     V : table
-        ``V[j][n] = x_j^(n)(Theta_c0/2)`` for ``j + n <= order + 1``, with
+        ``V[j][n] = x_j^(n)(Theta_c0/2)`` for ``j + n <= terms + 1``, with
         ``V[0][1] == 0``; sympy expressions or mpmath numbers.
-    order : int
+    terms : int
         Highest power of u.
 
     Returns
@@ -78,17 +78,17 @@ def shift_of_maximum(V, order):
     >>> shift_of_maximum(symbolic_table(1), 1)[1]
     -x_1'(h)/x_0''(h)
     """
-    _check_table(V, order, order + 1)
+    _check_table(V, terms, terms + 1)
     zero = V[0][0] - V[0][0]
-    rows = _rows(V, order, 1)
-    delta = [zero] * (order + 1)
-    for k in range(1, order + 1):
+    rows = _rows(V, terms, 1)
+    delta = [zero] * (terms + 1)
+    for k in range(1, terms + 1):
         residual = _taylor(rows, delta, k)
         delta[k] = ps.divide(-residual[k], V[0][2])
     return delta
 
 
-def value_at_maximum(V, delta, order):
+def value_at_maximum(V, delta, terms):
     """The series ``M(u) = X(Theta_m; u)`` of the maximum compression (paper eq. (sol1)).
 
     Parameters
@@ -97,7 +97,7 @@ def value_at_maximum(V, delta, order):
         As for :func:`shift_of_maximum`.
     delta : list
         The result of :func:`shift_of_maximum`.
-    order : int
+    terms : int
         Highest power of u.
 
     Returns
@@ -115,12 +115,12 @@ def value_at_maximum(V, delta, order):
     >>> sympy.simplify(value_at_maximum(V, shift_of_maximum(V, 2), 2)[2])
     x_2(h) - x_1'(h)**2/(2*x_0''(h))
     """
-    _check_table(V, order, order)
-    return _taylor(_rows(V, order, 0), delta, order)
+    _check_table(V, terms, terms)
+    return _taylor(_rows(V, terms, 0), delta, terms)
 
 
-def symbolic_table(order):
-    """Table of sympy symbols ``x_j^(n)(h)`` for ``j + n <= order + 1``, ``x_0'(h) = 0``.
+def symbolic_table(terms):
+    """Table of sympy symbols ``x_j^(n)(h)`` for ``j + n <= terms + 1``, ``x_0'(h) = 0``.
 
     Examples
     --------
@@ -130,9 +130,9 @@ def symbolic_table(order):
     import sympy
 
     table = []
-    for j in range(order + 1):
+    for j in range(terms + 1):
         row = []
-        for n in range(order + 2 - j):
+        for n in range(terms + 2 - j):
             if j == 0 and n == 1:
                 row.append(sympy.Integer(0))
             else:

@@ -34,17 +34,17 @@ __all__ = ["values_at_half_time", "derivative_table"]
 _DIGITS_PER_TERM = 2.5 * math.log10(2.0)  # w at h over the radius: 2^(-5/2)
 
 
-def values_at_half_time(order, dps, terms=None):
-    """``x_j(h)`` and ``x_j'(h)`` for ``j <= order`` at ``dps`` digits.
+def values_at_half_time(terms, dps, truncation=None):
+    """``x_j(h)`` and ``x_j'(h)`` for ``j <= terms`` at ``dps`` digits.
 
     Parameters
     ----------
-    order : int
+    terms : int
         Highest power of u (index j).
     dps : int
         Decimal digits of the result (the absolute error is below
         ``10**-dps`` for values of order one).
-    terms : int, optional
+    truncation : int, optional
         Number of powers of ``w = Theta^(5/2)`` to sum; chosen from ``dps``
         by default.
 
@@ -52,7 +52,7 @@ def values_at_half_time(order, dps, terms=None):
     -------
     (list, list, dict)
         ``X[j] = x_j(h)``, ``dX[j] = x_j'(h)`` as mpmath numbers, and a dict with
-        the truncation used (``"terms"``) and the size of the last five terms
+        the truncation used (``"truncation"``) and the size of the last five terms
         (``"tail"``).
 
     Raises
@@ -71,9 +71,9 @@ def values_at_half_time(order, dps, terms=None):
     ...     abs(X[0] - (mpmath.mpf(5) / 4) ** (mpmath.mpf(2) / 5)) < mpmath.mpf(10) ** -30
     True
     """
-    if terms is None:
-        terms = int(math.ceil((dps + 8) / _DIGITS_PER_TERM)) + 8
-    bits = int(math.ceil((dps + 12) * math.log2(10))) + 2 * int(math.log2(terms * (order + 1) + 2)) + 16
+    if truncation is None:
+        truncation = int(math.ceil((dps + 8) / _DIGITS_PER_TERM)) + 8
+    bits = int(math.ceil((dps + 12) * math.log2(10))) + 2 * int(math.log2(truncation * (terms + 1) + 2)) + 16
     with mpmath.workdps(dps + 20):
         h = theta_c0(dps + 20) / 2
         scale = mpmath.mpf(2) ** bits
@@ -84,7 +84,7 @@ def values_at_half_time(order, dps, terms=None):
             return sum(map(mul, xs, ys)) >> bits
 
         Q = eta_recurrence(
-            [terms] * (order + 1),
+            [truncation] * (terms + 1),
             dot=dot,
             scale=lambda x, num, den: (x * num) // den,
             one=1 << bits,
@@ -95,7 +95,7 @@ def values_at_half_time(order, dps, terms=None):
         for j, row in enumerate(Q):
             value = sum(row)
             slope = sum(c * (2 + 3 * j + 5 * n) for n, c in enumerate(row))  # 2 (1 + p) c
-            last = abs(sum(c * (2 + 3 * j + 5 * n) for n, c in enumerate(row) if n > terms - 5))
+            last = abs(sum(c * (2 + 3 * j + 5 * n) for n, c in enumerate(row) if n > truncation - 5))
             tail = max(tail, last)
             X.append(h * mpmath.mpf(value) / scale)
             dX.append(mpmath.mpf(slope) / (2 * scale))
@@ -103,17 +103,17 @@ def values_at_half_time(order, dps, terms=None):
         if tail > mpmath.mpf(10) ** (-dps - 2):
             raise ArithmeticError(f"Theta-series not converged at {dps} digits with {terms} terms (tail {mpmath.nstr(tail, 3)})")
         dX[0] = mpmath.mpf(0)  # exactly: the undamped maximum lies at h
-    return X, dX, {"terms": terms, "tail": tail, "bits": bits}
+    return X, dX, {"truncation": truncation, "tail": tail, "bits": bits}
 
 
-def derivative_table(X, dX, order, dps):
-    """``V[j][n] = x_j^(n)(h)`` for ``j + n <= order + 1`` from the equation of motion.
+def derivative_table(X, dX, terms, dps):
+    """``V[j][n] = x_j^(n)(h)`` for ``j + n <= terms + 1`` from the equation of motion.
 
     Parameters
     ----------
     X, dX : list
-        ``x_j(h)`` and ``x_j'(h)`` for ``j <= order`` (mpmath numbers).
-    order : int
+        ``x_j(h)`` and ``x_j'(h)`` for ``j <= terms`` (mpmath numbers).
+    terms : int
         Highest power of u.
     dps : int
         Working precision in decimal digits (set locally).
@@ -134,11 +134,11 @@ def derivative_table(X, dX, order, dps):
     True
     """
     with mpmath.workdps(dps):
-        return _derivative_table(X, dX, order)
+        return _derivative_table(X, dX, terms)
 
 
-def _derivative_table(X, dX, order):
-    K = order
+def _derivative_table(X, dX, terms):
+    K = terms
     top = K + 1
     a = [list(X[: K + 1]), list(dX[: K + 1])]  # Taylor coefficients in tau, each a u-series
     # square root of a_0 as a u-series
