@@ -83,7 +83,8 @@ def test_exact_expressions_evaluate_to_the_numbers():
 
     C, T, h = exact_coefficients(3)
     X, dX, _ = values_at_half_time(3, 40)
-    V = derivative_table(X, dX, 3, 40)
+    with mpmath.workdps(40):
+        V = derivative_table(X, dX, 3)
     subs = {}
     for j, row in enumerate(V):
         for n, val in enumerate(row):

@@ -20,6 +20,8 @@ expressions with mpmath.
 
 from __future__ import annotations
 
+import functools
+
 import mpmath
 
 __all__ = [
@@ -123,8 +125,9 @@ def max_compression_expr():
     return sympy.Rational(5, 4) ** sympy.Rational(2, 5)
 
 
+@functools.lru_cache(maxsize=16)
 def theta_c0(dps=15):
-    """``Theta_c0`` evaluated with mpmath at ``dps`` digits.
+    """``Theta_c0`` evaluated with mpmath at ``dps`` digits (computed once per precision).
 
     Parameters
     ----------

@@ -134,8 +134,8 @@ def _pipeline(V, terms, h):
 
 def _numeric(terms, dps):
     X, dX, info = values_at_half_time(terms, dps)
-    V = derivative_table(X, dX, terms, dps)
-    with mpmath.workdps(dps):
+    with mpmath.workdps(dps):  # the entry point sets the precision; the stages use it
+        V = derivative_table(X, dX, terms)
         h = theta_c0(dps) / 2
         C, T, *_ = _pipeline(V, terms, h)
         return C, T, 2 * h, dict(info, dps=dps)

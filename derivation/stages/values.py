@@ -106,8 +106,8 @@ def values_at_half_time(terms, dps, truncation=None):
     return X, dX, {"truncation": truncation, "tail": tail, "bits": bits}
 
 
-def derivative_table(X, dX, terms, dps):
-    """``V[j][n] = x_j^(n)(h)`` for ``j + n <= terms + 1`` from the equation of motion.
+def derivative_table(X, dX, terms):
+    """``V[j][n] = x_j^(n)(h)`` for ``j + n <= terms + 1`` from the equation of motion, at the ambient precision.
 
     Parameters
     ----------
@@ -115,8 +115,6 @@ def derivative_table(X, dX, terms, dps):
         ``x_j(h)`` and ``x_j'(h)`` for ``j <= terms`` (mpmath numbers).
     terms : int
         Highest power of u.
-    dps : int
-        Working precision in decimal digits (set locally).
 
     Returns
     -------
@@ -128,13 +126,12 @@ def derivative_table(X, dX, terms, dps):
     ``x_0''(h) = -x_0(h)^(3/2)``:
 
     >>> X, dX, _ = values_at_half_time(1, 30)
-    >>> V = derivative_table(X, dX, 1, 30)
     >>> with mpmath.workdps(30):
+    ...     V = derivative_table(X, dX, 1)
     ...     abs(V[0][2] + X[0] ** mpmath.mpf(1.5)) < mpmath.mpf(10) ** -28
     True
     """
-    with mpmath.workdps(dps):
-        return _derivative_table(X, dX, terms)
+    return _derivative_table(X, dX, terms)
 
 
 def _derivative_table(X, dX, terms):
