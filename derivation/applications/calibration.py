@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from ..arbiter.integration import collide
 from ..checks import positive
+from ..model import scaled_velocity
 
 __all__ = ["calibrate", "calibrate_clipped", "predict", "solve_u"]
 
@@ -59,8 +60,7 @@ def calibrate(eps, g, rho, at=()):
     if E < lowest:
         raise ValueError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {m.U_MAX}), the end of the certified range")
     u = solve_u(m.epsilon_u, E, m.U_MAX)
-    k = 1.5 * rho**0.4 * g**0.2
-    A = u / k
+    A = u / scaled_velocity(g, 1.0, rho)
     try:  # the check integrates in physical units where double precision allows it
         check, route = collide(g, A, rho)[0], "physical units"
     except ValueError:  # e.g. g = 1e-300: the same collision in scaled units (rho = g = 1, A = u / (3/2))
@@ -142,6 +142,6 @@ def predict(A, rho, velocities):
     rows = []
     for v in velocities:
         v = positive(v, "at")
-        rows.append({"g": v, "u": 1.5 * A * rho**0.4 * v**0.2, "eps": m.epsilon(v, A, rho),
+        rows.append({"g": v, "u": scaled_velocity(v, A, rho), "eps": m.epsilon(v, A, rho),
                      "collision_time": m.collision_time(v, A, rho)})
     return rows

@@ -27,6 +27,7 @@ import math
 import numpy as np
 
 from ..checks import positive
+from ..model import scaled_velocity
 
 __all__ = ["rate", "rate_series", "haff", "tau_haff", "tau_prime", "viscoelastic_law", "solve_cooling", "dsmc",
            "collision_frequency", "rho_gas"]
@@ -106,7 +107,7 @@ def rate_series(T, n, sigma, m, A, rho, terms=6, digits=20):
     r = coefficients(terms, digits)
     e = [1.0] + [(-1) ** k * float(r.C[k - 1]) for k in range(1, terms + 1)]
     sq = np.convolve(e, e)[: terms + 1]  # eps^2 as a series in u
-    kappa = 1.5 * A * rho**0.4
+    kappa = scaled_velocity(1.0, A, rho)  # u = kappa g^(1/5)
     integral = -sum(sq[k] * kappa**k * _moment(3 + k / 5, T, m) for k in range(1, terms + 1))
     return -_prefactor(n, sigma, m) * integral
 

@@ -47,6 +47,7 @@ import math
 from ..arbiter.integration import collide
 from ..checks import positive
 from ..codegen import default_module
+from ..model import scaled_velocity
 from .calibration import calibrate, calibrate_clipped
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 
@@ -238,7 +239,7 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
     rho = measured["rho"]
     A = calibrate_clipped(eps, g, rho)
-    beta = 1.5 * A * rho**0.4
+    beta = scaled_velocity(1.0, A, rho)  # Yade's beta: u = beta vn^(1/5)
     u = beta * g**0.2
     en = yade_restitution(u**0.5)
     velocities = [positive(v, "at") for v in velocities]

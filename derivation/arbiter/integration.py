@@ -26,6 +26,7 @@ import mpmath
 import numpy as np
 
 from ..checks import nonnegative, positive
+from ..model import scaled_velocity
 
 __all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "U_MAX"]
 
@@ -40,7 +41,7 @@ def _scales(g, A, rho):
     A = nonnegative(A, "A")
     rho = positive(rho, "rho")
     with np.errstate(all="ignore"):
-        u = 1.5 * A * rho**0.4 * g**0.2
+        u = scaled_velocity(g, A, rho)
         xi_m0 = (5 * g * g / (4 * rho)) ** 0.4  # undamped maximum compression
         t_scale = rho**-0.4 * g**-0.2
     if not u <= U_MAX:

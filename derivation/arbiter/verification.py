@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..model import scaled_velocity, velocities_for
 from ..progress import bar
 from ..stages.coefficients import coefficients
 from .integration import collide
@@ -87,7 +88,7 @@ def default_velocities(A, rho):
     >>> [round(g, 4) for g in default_velocities(0.01, 1.0)[:2]]
     [0.1317, 4.214]
     """
-    return [(u / (1.5 * A * rho**0.4)) ** 5 for u in _U_DEFAULT]
+    return [velocities_for(u, A, rho) for u in _U_DEFAULT]
 
 
 def compare(A, rho, velocities, terms=30):
@@ -107,7 +108,7 @@ def compare(A, rho, velocities, terms=30):
     (0.015, True)
     """
     g = np.asarray(velocities, dtype=float)
-    u = 1.5 * A * rho**0.4 * g**0.2
+    u = scaled_velocity(g, A, rho)
     eps_s, f_s, theta = series_values(u, terms)
     radius = radius_of_convergence(30)[0] if np.any(u > 1.0) else None
     rows = []
@@ -137,7 +138,8 @@ def compare_mp(A, rho, velocities, digits, terms=None):
     ``A``, ``rho`` and the velocities may be decimal strings, which are used
     exactly.  The integration is :func:`derivation.arbiter.integration.collide_scaled_mp`
     at ``u = (3/2) A rho^(2/5) g^(1/5)``, with ``t_c = tau rho^(-2/5) g^(-1/5)``.
-    The series order defaults to the smallest with ``(u/1.39)^K < 10^-digits``.
+    The number of terms defaults to the smallest with ``(u/R)^K < 10^-digits`` (R: :func:`radius_of_convergence`);
+    u must lie below ``0.8 R``, where 60 terms still reach 40 digits.
 
     Returns
     -------
@@ -158,13 +160,17 @@ def compare_mp(A, rho, velocities, digits, terms=None):
     from .integration import collide_scaled_mp
 
     dps = digits + 10
+    radius = radius_of_convergence(30)[0]
     rows = []
     with mpmath.workdps(dps):
         A_, rho_ = mpmath.mpf(A), mpmath.mpf(rho)
         for g in bar(velocities, desc="mpmath integration"):
             g_ = mpmath.mpf(g)
-            u = mpmath.mpf(3) / 2 * A_ * rho_ ** (mpmath.mpf(2) / 5) * g_ ** (mpmath.mpf(1) / 5)
-            K = terms or min(60, max(5, math.ceil(digits / -math.log10(float(u) / 1.39)) + 5))
+            u = scaled_velocity(g_, A_, rho_)
+            if float(u) >= 0.8 * radius:
+                raise ValueError(f"g = {g} gives u = {float(u):.4g}, too close to the series' radius {radius:.3f} "
+                                 "for a comparison at this many digits (u < 0.8 R)")
+            K = terms or min(60, max(5, math.ceil(digits / -math.log10(float(u) / radius)) + 5))
             r = coefficients(K, digits + 5)
             eps_s = 1 + sum((-1) ** k * r.C[k - 1] * u**k for k in range(1, K + 1))
             tau_s = r.theta_c0 * (1 + sum(r.T[k - 1] * u**k for k in range(1, K + 1)))

@@ -254,6 +254,7 @@ def _cmd_verify(args, out):
     from ..arbiter.integration import U_MAX
     from ..arbiter.verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
     from ..checks import integer, number_list, positive
+    from ..model import scaled_velocity
     from ..stages.coefficients import MAX_TERMS
 
     A = _checked(positive, args.A, "--A")
@@ -268,7 +269,7 @@ def _cmd_verify(args, out):
             raise UsageError("--digits takes at most 10 velocities (give them with --g)")
     for g in gs:  # before any work: every velocity must be one the integrator treats
         with _np_quiet():
-            u = 1.5 * A * rho**0.4 * g**0.2
+            u = scaled_velocity(g, A, rho)
         if not u <= U_MAX:
             raise UsageError(f"--g {g!r} with --A and --rho gives u = {u:.4g} > {U_MAX:g}: the collision is overdamped "
                              f"and beyond the direct integration (and far beyond the series' radius 1.39)")

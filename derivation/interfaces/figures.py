@@ -82,14 +82,17 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
     from ..applications.cooling import rho_gas
     from ..arbiter.integration import collide
+    from ..arbiter.verification import radius_of_convergence
     from ..codegen import default_module
+    from ..model import scaled_velocity
     from ..stages.coefficients import coefficients
 
     plt = _plt()
     mat = dict(STEEL, **(material or {}))
     rho = rho_gas(mat["Y"], mat["nu"], mat["sigma"], mat["density"])
     A = mat["A"]
-    k = 1.5 * A * rho**0.4
+    k = scaled_velocity(1.0, A, rho)  # u = k g^(1/5)
+    radius = radius_of_convergence(30)[0]
     wide = default_module()
     g_max = (1.5 / k) ** 5
     g = np.geomspace(g_max * 1e-8, g_max, 300)
@@ -104,8 +107,8 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     ax.plot(g, wide.epsilon(g, A, rho), "k", lw=2, label="shipped module, u <= 2 (economized series + Padé)")
     gd = np.geomspace(g_max * 1e-7, g_max * 0.999, 14)
     ax.plot(gd, [collide(x, A, rho)[0] for x in gd], "ro", ms=4, label="direct integration")
-    ax.axvline((1.39 / k) ** 5, color="gray", lw=0.8, ls=":")
-    ax.text((1.39 / k) ** 5, 0.05, " u = 1.39\n (radius)", fontsize=7)
+    ax.axvline((radius / k) ** 5, color="gray", lw=0.8, ls=":")
+    ax.text((radius / k) ** 5, 0.05, f" u = {radius:.2f}\n (radius)", fontsize=7)
     ax.set_xscale("log")
     ax.set_ylim(0, 1.02)
     ax.set_xlabel("impact velocity g (m/s)")
