@@ -91,7 +91,7 @@ def test_clipped_collision_is_slightly_more_elastic():
 
     for u in (0.05, 0.2, 0.5):
         A = u / 1.5
-        plain, clipped = collide(1.0, A, 1.0)[0], collide(1.0, A, 1.0, clip_attraction=True)[0]
+        plain, clipped = collide(1.0, A, 1.0)[0], collide(1.0, A, 1.0, criterion="force")[0]
         assert clipped > plain
         assert np.isfinite(clipped)
 

@@ -105,12 +105,12 @@ def calibrate_clipped(eps, g, rho):
     Examples
     --------
     >>> A = calibrate_clipped(0.9, 1.0, 6.3e11)
-    >>> abs(collide(1.0, A, 6.3e11, clip_attraction=True)[0] - 0.9) < 1e-12
+    >>> abs(collide(1.0, A, 6.3e11, criterion="force")[0] - 0.9) < 1e-12
     True
     """
     start = calibrate(eps, g, rho)["A"]
     lo, hi = start * 0.5, start * 2.0
-    f = lambda A: collide(g, A, rho, clip_attraction=True)[0] - eps  # noqa: E731
+    f = lambda A: collide(g, A, rho, criterion="force")[0] - eps  # noqa: E731
     flo, fhi = f(lo), f(hi)
     if not (flo > 0 > fhi):
         raise ValueError(f"eps = {eps} cannot be reached by the clipped law near A = {start:g}")

@@ -23,7 +23,7 @@ is written in the form each code documents:
   before ``delta = 0`` (delayed recovery).  That changes eps at second order in
   u, so :func:`mercurydpm` calibrates A for the clipped law by direct
   integration (:func:`derivation.arbiter.integration.collide` with
-  ``clip_attraction=True``); the A it prints differs from this model's A.
+  ``criterion="force"``); the A it prints differs from this model's A.
 
 * **Yade**, ``Ip2_FrictMat_FrictMat_MindlinPhys`` with ``en`` and ``vn`` and
   ``Law2_ScGeom_MindlinPhys_Mindlin`` (pkg/dem/HertzMindlin.cpp): normal force
@@ -172,7 +172,7 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
     rows = []
     for v in velocities:
         v = positive(v, "at")
-        e_clip, t_clip, _ = collide(v, A, rho, clip_attraction=True)
+        e_clip, t_clip, _ = collide(v, A, rho, criterion="force")
         rows.append({"g": v, "eps": e_clip, "collision_time": t_clip})
     m = default_module()
     tmin, dt = _timestep([m.collision_time(v, A, p["rho"]) for v in [g] + [r["g"] for r in rows]
@@ -243,8 +243,8 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     u = beta * g**0.2
     en = yade_restitution(u**0.5)
     velocities = [positive(v, "at") for v in velocities]
-    rows = [{"g": v, "eps": collide(v, A, rho, clip_attraction=True)[0]} for v in velocities]
-    tmin, dt = _timestep([collide(v, beta / (1.5 * p["rho"] ** 0.4), p["rho"], clip_attraction=True)[1]
+    rows = [{"g": v, "eps": collide(v, A, rho, criterion="force")[0]} for v in velocities]
+    tmin, dt = _timestep([collide(v, beta / (1.5 * p["rho"] ** 0.4), p["rho"], criterion="force")[1]
                           for v in [g] + velocities for p in pairs + walls])
     mu = 0.0 if friction is None else friction
     angle = math.atan(mu)

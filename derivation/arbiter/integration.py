@@ -1,21 +1,33 @@
-r"""Direct numerical integration of the collision in physical units.
+r"""Direct numerical integration of the collision in physical units: the arbiter of every series.
 
 The paper's first equation (xitaylor),
 
     xi'' + rho (xi^(3/2) + (3/2) A sqrt(xi) xi') = 0,   xi(0) = 0,  xi'(0) = g,
 
-is integrated as it stands, in the user's units, independently of the series.
-Its right-hand side is not smooth at ``xi = 0`` (``sqrt(xi)``), which spoils
-the error control of a Runge-Kutta method at the start and at the end of the
-collision.  Near ``xi = 0`` the integration therefore uses ``z = sqrt(xi)`` as
-the independent variable and ``P = xi'^2`` and ``t`` as dependent ones:
+and every member ``xi'' + k xi^a + c xi^b xi' = 0`` of the family of contact
+models (:mod:`derivation.model`) is integrated as it stands, in the user's
+units, independently of the series.  The right-hand side is not smooth at
+``xi = 0`` (``xi^(1/2)``), which spoils the error control of a Runge-Kutta
+method at the start and at the end of the collision.  Near ``xi = 0`` the
+integration therefore uses ``z = xi^(1/m)`` (``m`` the common denominator of
+``a`` and ``b``; ``z = sqrt(xi)`` for the paper's law) as the independent
+variable and ``P = xi'^2`` and ``t`` as dependent ones:
 
-    dP/dz = -4 rho z^4 -/+ 6 rho A z^2 sqrt(P),   dt/dz = +/- 2 z / sqrt(P),
+    dP/dz = m z^(m-1) (-2 k z^(m a) -/+ 2 c z^(m b) sqrt(P)),   dt/dz = +/- m z^(m-1) / sqrt(P),
 
 (upper signs on the way in, ``xi' > 0``), which is smooth.  Between
 ``xi = xi_s`` on the way in and on the way out (through the maximum, where
-``xi' = 0`` but ``xi > 0``) it integrates ``(xi, xi')`` in time.  ``xi_s`` is a
-fixed fraction of the undamped maximum compression.
+``xi' = 0`` but ``xi > 0``) it integrates ``(xi, xi')`` in time.  ``xi_s`` is
+a quarter of the undamped maximum compression, or where the speed has halved
+if that comes first (strong damping).
+
+The three phases are written once (:func:`phases`), for any number type, and
+run by scipy's DOP853 (:func:`collide_model`, :func:`collide`) and by mpmath's
+Taylor integrator (:func:`collide_scaled_mp`).
+
+Two separation criteria (CONVENTIONS.md): ``"xi"``, the collision ends when
+``xi`` returns to 0 (the paper); ``"force"``, the spheres separate when the
+contact force ``k xi^a + c xi^b xi'`` first vanishes on the way out.
 """
 
 from __future__ import annotations
@@ -54,8 +66,176 @@ def _scales(g, A, rho):
 
 
 
-def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
-    """Integrate one collision; return ``(eps, t_c, xi_max)``.
+def phases(a, b, k, c, m, sqrt):
+    """Right-hand sides of the three phases of ``xi'' + k xi^a + c xi^b xi' = 0`` (any number type).
+
+    ``m`` is the integer with ``m a``, ``m b`` integers; ``sqrt`` the square root of the number type.
+    Returns ``(inward, motion, outward, force)``: ``inward(z, (P, t))`` and ``outward(z, (P, t))`` in
+    ``z = xi^(1/m)`` (``outward`` as a function of decreasing z), ``motion(t, (xi, v))`` in time, and
+    ``force(xi, v)`` the contact force divided by ``xi^b``.
+
+    Examples
+    --------
+    >>> import math
+    >>> inward, motion, outward, force = phases(1.5, 0.5, 1.0, 0.0, 2, math.sqrt)
+    >>> inward(1.0, [4.0, 0.0])   # dP/dz = 2 z (-2 z^3), dt/dz = 2 z / sqrt(P)
+    [-4.0, 1.0]
+    """
+    pa, pb = round(m * a), round(m * b)
+    ab = a - b
+
+    def inward(z, y):
+        s = sqrt(y[0]) if y[0] > 0 else 0 * y[0]
+        w = m * z ** (m - 1)
+        return [w * (-2 * k * z**pa - 2 * c * z**pb * s), w / s]
+
+    def outward(z, y):  # along decreasing z, xi' = -sqrt(P)
+        s = sqrt(y[0]) if y[0] > 0 else 0 * y[0]
+        w = m * z ** (m - 1)
+        return [w * (-2 * k * z**pa + 2 * c * z**pb * s), -w / s]
+
+    def motion(t, y):
+        xi, v = y
+        xi = xi if xi > 0 else 0 * xi
+        return [v, -k * xi**a - c * xi**b * v]
+
+    def force(xi, v):  # (k xi^a + c xi^b v) / xi^b
+        return k * xi**ab + c * v
+
+    return inward, motion, outward, force
+
+
+def _denominator(a, b):
+    from fractions import Fraction
+
+    m = 1
+    for q in (Fraction(a).limit_denominator(1000), Fraction(b).limit_denominator(1000)):
+        m = m * q.denominator // math.gcd(m, q.denominator)
+    return m
+
+
+def _switch_point(inward, g, z_quarter, atol, opts):
+    """Where phase 1 hands over to the time domain: ``z_quarter``, or earlier where the speed has halved."""
+    from scipy.integrate import solve_ivp
+
+    def slowed(z, y):
+        return y[0] - 0.25 * g * g
+
+    slowed.terminal = True
+    one = solve_ivp(inward, (0.0, z_quarter), [g * g, 0.0], atol=atol, events=slowed, **opts)
+    return float(one.t_events[0][0]) if len(one.t_events[0]) else z_quarter
+
+
+def collide_model(a, b, g, k, c, criterion="xi", rtol=3e-14):
+    """Integrate one collision of ``xi'' + k xi^a + c xi^b xi' = 0``; return ``(eps, duration, xi_max)``.
+
+    Parameters
+    ----------
+    a, b : Fraction or float
+        Exponents (``a > 0``, ``b >= 0``; rationals with denominators up to 1000).
+    g, k, c : float
+        Impact velocity (positive), stiffness (positive) and damping (non-negative), per unit mass.
+    criterion : {"xi", "force"}
+        When the collision ends: ``xi`` back at 0, or the contact force first zero.
+    rtol : float
+        Relative tolerance of scipy's DOP853.
+
+    Returns
+    -------
+    (float, float, float)
+        Coefficient of restitution (``|xi'|/g`` at separation), the duration up
+        to separation, and the maximum compression.
+
+    Raises
+    ------
+    ValueError
+        If the collision does not end (overdamped) or the numbers are outside double precision.
+
+    Examples
+    --------
+    The linear spring-dashpot with the force criterion, against its closed form
+    ``eps = exp(-u (pi - arctan(...)) ...)`` checked elsewhere; here undamped:
+
+    >>> eps, t, x = collide_model(1, 0, 1.0, 1.0, 0.0)
+    >>> round(eps, 12), round(t, 12), round(x, 12)
+    (1.0, 3.14159265359, 1.0)
+    """
+    from scipy.integrate import solve_ivp
+
+    from ..checks import choice
+
+    criterion = choice(criterion, "criterion", ("xi", "force"))
+    g, k, c = positive(g, "g"), positive(k, "k"), nonnegative(c, "c")
+    a, b = float(a), float(b)
+    m = _denominator(a, b)
+    with np.errstate(all="ignore"):
+        xi_m0 = ((a + 1) * g * g / (2 * k)) ** (1 / (a + 1))  # undamped maximum compression
+        t_scale = xi_m0 / g
+    if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
+        raise ValueError(f"g and k give a compression of {xi_m0:.3g} and a time scale of {t_scale:.3g}, outside "
+                         "what double precision integrates in physical units; rescale the units")
+    inward, motion, outward, force = phases(a, b, k, c, m, math.sqrt)
+    opts = dict(method="DOP853", rtol=rtol)
+    atol_z = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
+    atol_t = [rtol * xi_m0 * 1e-3, rtol * g * 1e-3]
+
+    # phase 1: z from 0 on the way in, to a quarter of the undamped maximum or until the speed has halved
+    z_s = _switch_point(inward, g, (0.25 * xi_m0) ** (1 / m), atol_z, opts)
+    one = solve_ivp(inward, (0.0, z_s), [g * g, 0.0], atol=atol_z, **opts)
+    P1, t1 = one.y[0, -1], one.y[1, -1]
+    if not one.success or P1 <= 0:
+        raise ArithmeticError("integration failed on the way in")  # pragma: no cover
+    xi_s = z_s**m
+
+    # phase 2: time domain from xi_s (xi' > 0) until xi = xi_s again (xi' < 0), or the force vanishes
+    def leaving(t, y):
+        return y[0] - xi_s
+
+    leaving.terminal, leaving.direction = True, -1
+
+    def maximum(t, y):
+        return y[1]
+
+    maximum.direction = -1
+
+    def unloaded(t, y):
+        return force(max(y[0], 0.0), y[1]) if y[1] < 0 else 1.0
+
+    unloaded.terminal, unloaded.direction = True, -1
+    events = [leaving, maximum] + ([unloaded] if criterion == "force" else [])
+    start = [xi_s, math.sqrt(P1)]
+    two = solve_ivp(motion, (t1, t1 + 400 * t_scale), start, events=events, atol=atol_t, dense_output=True, **opts)
+    if two.status != 1:
+        raise ValueError(f"the collision does not end within 400 time scales (u = {c * k ** (-(b + 1) / (a + 1)) * g ** ((2 * b - a + 1) / (a + 1)):.4g}): it is overdamped")
+    xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
+    # event states come from the dense output, less accurate than a step end: integrate again to the event
+    if criterion == "force" and len(two.t_events[2]):
+        t_f = float(two.t_events[2][0])
+        again = solve_ivp(motion, (t1, t_f), start, atol=atol_t, **opts)
+        return -again.y[1, -1] / g, t_f, xi_max
+    t2 = float(two.t_events[0][0])
+    again = solve_ivp(motion, (t1, t2), start, atol=atol_t, **opts)
+    xi2, v2 = again.y[0, -1], again.y[1, -1]
+    z2 = xi2 ** (1 / m)
+
+    # phase 3: z from z_s down to 0 on the way out, or until the force vanishes
+    pab = round(m * (a - b))
+
+    def free(z, y):  # force / xi^b with xi' = -sqrt(P)
+        return k * z**pab - c * math.sqrt(max(y[0], 0.0))
+
+    free.terminal = True
+    three = solve_ivp(outward, (z2, 0.0), [v2 * v2, t2], atol=atol_z, events=[free] if criterion == "force" else None,
+                      **opts)
+    if criterion == "force" and len(three.t_events[0]):
+        z_f = float(three.t_events[0][0])
+        last = solve_ivp(outward, (z2, z_f), [v2 * v2, t2], atol=atol_z, **opts)
+        return math.sqrt(last.y[0, -1]) / g, float(last.y[1, -1]), xi_max
+    return math.sqrt(three.y[0, -1]) / g, float(three.y[1, -1]), xi_max
+
+
+def collide(g, A, rho, rtol=3e-14, criterion="xi"):
+    """Integrate one collision of the paper's law; return ``(eps, t_c, xi_max)``.
 
     Parameters
     ----------
@@ -67,16 +247,16 @@ def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
         ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (m^(-1/2) s^(-2)), positive.
     rtol : float
         Relative tolerance of scipy's DOP853.
-    clip_attraction : bool
-        If True the contact force is never attractive: the particles part
-        when ``xi^(3/2) + (3/2) A sqrt(xi) xi'`` reaches zero on the way out
-        (before ``xi = 0``), as in codes that clip the normal force.  The
-        default is the paper's criterion, separation at ``xi = 0``.
+    criterion : {"xi", "force"}
+        ``"xi"`` (default, the paper): the collision ends at ``xi = 0``;
+        ``"force"``: the spheres separate when ``xi^(3/2) + (3/2) A sqrt(xi) xi'``
+        first vanishes (as in codes that clip the normal force at zero), and
+        ``t_c`` is the time until then.
 
     Returns
     -------
     (float, float, float)
-        Coefficient of restitution ``-xi'(t_c)/g``, duration ``t_c`` (s) and
+        Coefficient of restitution ``|xi'(t_c)|/g``, duration ``t_c`` (s) and
         maximum compression (m).
 
     Examples
@@ -87,95 +267,8 @@ def collide(g, A, rho, rtol=3e-14, clip_attraction=False):
     >>> round(eps, 12), round(tc, 10)
     (1.0, 3.2180654597)
     """
-    from scipy.integrate import solve_ivp
-
-    g, A, rho, xi_m0 = _scales(g, A, rho)
-    z_s = math.sqrt(0.25 * xi_m0)
-    t_scale = rho**-0.4 * g**-0.2
-    opts = dict(method="DOP853", rtol=rtol)
-
-    # phase 1: z from 0 to z_s on the way in; y = (P, t)
-    def inward(z, y):
-        sp = math.sqrt(max(y[0], 0.0))
-        return [-4 * rho * z**4 - 6 * rho * A * z * z * sp, 2 * z / sp]
-
-    def slowed(z, y):  # strong damping: switch to the time domain once the speed has halved
-        return y[0] - 0.25 * g * g
-
-    slowed.terminal = True
-    atol1 = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
-    one = solve_ivp(inward, (0.0, z_s), [g * g, 0.0], atol=atol1, events=slowed, **opts)
-    if len(one.t_events[0]):
-        z_s = float(one.t_events[0][0])
-        one = solve_ivp(inward, (0.0, z_s), [g * g, 0.0], atol=atol1, **opts)
-    P1, t1 = one.y[0, -1], one.y[1, -1]
-    if not one.success or P1 <= 0:
-        raise ArithmeticError("integration failed on the way in")  # pragma: no cover
-
-    # phase 2: time domain from xi_s with xi' > 0 until xi = xi_s with xi' < 0
-    xi_s = z_s * z_s
-
-    def motion(t, y):
-        xi, dxi = y
-        r = math.sqrt(max(xi, 0.0))
-        return [dxi, -rho * (xi * r + 1.5 * A * r * dxi)]
-
-    def leaving(t, y):
-        return y[0] - xi_s
-
-    leaving.terminal = True
-    leaving.direction = -1
-
-    def maximum(t, y):
-        return y[1]
-
-    maximum.direction = -1
-
-    def unloaded(t, y):  # xi + (3/2) A xi' = 0: the force vanishes (clip_attraction only)
-        return y[0] + 1.5 * A * y[1] if y[1] < 0 else 1.0
-
-    unloaded.terminal = True
-    unloaded.direction = -1
-    span = (t1, t1 + 40 * t_scale)
-    atol2 = [rtol * xi_m0 * 1e-3, rtol * g * 1e-3]
-    events = [leaving, maximum] + ([unloaded] if clip_attraction else [])
-    two = solve_ivp(motion, span, [xi_s, math.sqrt(P1)], events=events, atol=atol2, dense_output=True, **opts)
-    if two.status != 1:
-        raise ArithmeticError("the particles did not separate")  # pragma: no cover
-    xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
-    if clip_attraction and len(two.t_events[2]):
-        t_free = float(two.t_events[2][0])
-        again = solve_ivp(motion, (t1, t_free), [xi_s, math.sqrt(P1)], atol=atol2, **opts)
-        xi_f, dxi_f = again.y[0, -1], again.y[1, -1]
-        return -dxi_f / g, t_free + xi_f / -dxi_f, xi_max
-    # the event's state comes from the dense output, which is less accurate than a step end:
-    # integrate again to the event time, so that the state there is a genuine step end
-    t2 = float(two.t_events[0][0])
-    again = solve_ivp(motion, (t1, t2), [xi_s, math.sqrt(P1)], atol=atol2, **opts)
-    xi2, dxi2 = again.y[0, -1], again.y[1, -1]
-    z2 = math.sqrt(xi2)
-
-    # phase 3: z from z_s down to 0 on the way out; xi' = -sqrt(P)
-    def outward(z, y):
-        sp = math.sqrt(max(y[0], 0.0))
-        return [-4 * rho * z**4 + 6 * rho * A * z * z * sp, -2 * z / sp]
-
-    atol3 = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
-
-    def free(z, y):  # z^2 - (3/2) A sqrt(P) = 0: the force vanishes on the way out
-        return z * z - 1.5 * A * math.sqrt(max(y[0], 0.0))
-
-    free.terminal = True
-    three = solve_ivp(outward, (z2, 0.0), [dxi2 * dxi2, t2], atol=atol3, events=[free] if clip_attraction else None,
-                      **opts)
-    if clip_attraction and len(three.t_events[0]):
-        z_f = float(three.t_events[0][0])
-        last = solve_ivp(outward, (z2, z_f), [dxi2 * dxi2, t2], atol=atol3, **opts)
-        P_f, t_f = last.y[0, -1], last.y[1, -1]
-        # free flight over the remaining overlap z_f^2 at constant speed
-        return math.sqrt(P_f) / g, float(t_f + z_f * z_f / math.sqrt(P_f)), xi_max
-    P3, t3 = three.y[0, -1], three.y[1, -1]
-    return math.sqrt(P3) / g, float(t3), xi_max
+    g, A, rho, _ = _scales(g, A, rho)
+    return collide_model(1.5, 0.5, g, rho, 1.5 * A * rho, criterion, rtol)
 
 
 def collide_many(g, A, rho, rtol=3e-14):
@@ -230,21 +323,42 @@ def trajectory(g, A, rho, points=400):
     return t, xi
 
 
-def collide_scaled_mp(u, dps=30):
-    """Direct integration at high precision of ``X'' + u sqrt(X) X' + X^(3/2) = 0``, ``X(0) = 0``, ``X'(0) = 1``.
+def _time_domain_guesses(a, b, u, xs, t1, P1):
+    """Time of the maximum and of the return to ``X = xs`` (double precision), to start mpmath's root finding."""
+    from scipy.integrate import solve_ivp
 
-    This is eq. (xitaylor) with ``rho = 1`` and ``g = 1`` (so ``u = (3/2) A``); a
-    collision with other ``rho``, ``g`` is the same one with ``t_c`` multiplied
-    by ``rho^(-2/5) g^(-1/5)``.  mpmath's Taylor-series ODE solver (``odefun``)
-    with the three phases of :func:`collide`; ``u`` may be negative (the
-    inverse collision).  About two seconds per call at 35 digits; against the
-    series the results agree to 27 digits at ``dps = 25`` (pass ``u`` as a
-    string or mpf to keep all its digits).
+    _, motion, _, _ = phases(a, b, 1.0, u, 1, math.sqrt)
+
+    def back(t, y):
+        return y[0] - xs
+
+    back.terminal, back.direction = True, -1
+
+    def top(t, y):
+        return y[1]
+
+    top.direction = -1
+    r = solve_ivp(motion, (t1, t1 + 400.0), [xs, math.sqrt(P1)], method="DOP853", rtol=1e-10, atol=1e-13,
+                  events=[back, top])
+    return float(r.t_events[1][0]), float(r.t_events[0][0])
+
+
+def collide_scaled_mp(u, dps=30, criterion="xi", a=1.5, b=0.5):
+    """Direct integration at high precision of ``X'' + X^a + u X^b X' = 0``, ``X(0) = 0``, ``X'(0) = 1``.
+
+    For the paper's law (default exponents) this is eq. (xitaylor) with
+    ``rho = 1`` and ``g = 1`` (so ``u = (3/2) A``); a collision with other
+    ``rho``, ``g`` is the same one with ``t_c`` multiplied by
+    ``rho^(-2/5) g^(-1/5)``.  mpmath's Taylor-series ODE solver (``odefun``)
+    runs the phases of :func:`phases`; ``u`` may be negative (the inverse
+    collision).  About two seconds per call at 35 digits; against the series
+    the results agree to 27 digits at ``dps = 25`` (pass ``u`` as a string or
+    mpf to keep all its digits).
 
     Returns
     -------
     (mpf, mpf)
-        ``eps`` and the duration ``tau`` in the scaled time.
+        ``eps`` and the duration ``tau`` in the scaled time (to separation).
 
     Examples
     --------
@@ -252,29 +366,44 @@ def collide_scaled_mp(u, dps=30):
     >>> print(mpmath.nstr(tau, 16))
     3.218065459719043
     """
+    from fractions import Fraction
+
+    from ..checks import choice
+
+    criterion = choice(criterion, "criterion", ("xi", "force"))
+    a_q, b_q = Fraction(a).limit_denominator(1000), Fraction(b).limit_denominator(1000)
+    m = _denominator(a_q, b_q)
     with mpmath.workdps(dps):
         u = mpmath.mpf(u)
-        zs = mpmath.mpf(1) / 2  # switch at X = 1/4 (the undamped maximum is about 1.09)
-
-        def inward(z, y):
-            s = mpmath.sqrt(y[0])
-            return [-4 * z**4 - 4 * u * z * z * s, 2 * z / s]
-
+        a_, b_ = mpmath.mpf(a_q.numerator) / a_q.denominator, mpmath.mpf(b_q.numerator) / b_q.denominator
+        inward, motion, outward, force = phases(a_, b_, 1, u, m, mpmath.sqrt)
+        xm0 = ((a_ + 1) / 2) ** (1 / (a_ + 1))
+        inward_f = phases(float(a_), float(b_), 1.0, float(u), m, math.sqrt)[0]
+        z_q = float((xm0 / 4) ** (mpmath.mpf(1) / m))
+        zs = mpmath.mpf(_switch_point(inward_f, 1.0, z_q, [1e-16, 1e-16], dict(method="DOP853", rtol=1e-12)))
         P1, t1 = mpmath.odefun(inward, 0, [mpmath.mpf(1), mpmath.mpf(0)])(zs)
+        sol = mpmath.odefun(motion, t1, [zs**m, mpmath.sqrt(P1)])
+        # starting guesses from a double-precision run of the same phase, refined at full precision
+        t_m, t_guess = _time_domain_guesses(float(a_), float(b_), float(u), float(zs**m), float(t1), float(P1))
+        t_back = mpmath.findroot(lambda t: sol(t)[0] - zs**m, t_guess)
+        if criterion == "force":
+            f = lambda t: force(sol(t)[0], sol(t)[1])  # noqa: E731
+            if f(t_back) < 0:  # the force vanishes before X = xs: in the time domain, after the maximum
+                tf = mpmath.findroot(f, (mpmath.mpf(t_m), t_back), solver="illinois")
+                return -sol(tf)[1], tf
+        X2, dX2 = sol(t_back)
+        pab = round(m * (a_q - b_q))
 
-        def motion(t, y):
-            r = mpmath.sqrt(y[0])
-            return [y[1], -(y[0] * r + u * r * y[1])]
+        def outward_s(s, y):  # s = zs - z runs from 0 to zs
+            dP, dt = outward(zs - s, y)
+            return [-dP, -dt]
 
-        sol = mpmath.odefun(motion, t1, [zs * zs, mpmath.sqrt(P1)])
-        # back at X = 1/4 after about 2.7 time units on the undamped path
-        t2 = mpmath.findroot(lambda t: sol(t)[0] - zs * zs, t1 + mpmath.mpf("2.6") * (1 + u / 10))
-        X2, dX2 = sol(t2)
-
-        def outward(s, y):  # s = zs - z runs from 0 to zs
-            z = zs - s
-            sq = mpmath.sqrt(y[0])
-            return [4 * z**4 - 4 * u * z * z * sq, 2 * z / sq]
-
-        P3, t3 = mpmath.odefun(outward, 0, [dX2 * dX2, t2])(zs)
+        out = mpmath.odefun(outward_s, 0, [dX2 * dX2, t_back])
+        if criterion == "force":
+            g_f = lambda s: (zs - s) ** pab - u * mpmath.sqrt(out(s)[0])  # noqa: E731
+            if g_f(zs) < 0:
+                sf = mpmath.findroot(g_f, (mpmath.mpf(0), zs), solver="illinois")
+                P, t = out(sf)
+                return mpmath.sqrt(P), t
+        P3, t3 = out(zs)
         return mpmath.sqrt(P3), t3
