@@ -113,6 +113,7 @@ def test_coefficients_too_expensive(cli):
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "minutes" in r.stderr
 
 
+@pytest.mark.slow
 def test_verify_high_precision(cli):
     r = cli("verify", "--A", "0.1", "--rho", "1", "--g", "1,2", "--digits", "20", "--format", "json")
     assert r.returncode == 0, r.stderr

@@ -15,6 +15,7 @@ import pytest
 from derivation.applications.materials import rho_pairs
 from derivation.arbiter.integration import collide
 from derivation.codegen import generate
+from tests.conftest import run_cli
 
 GOLDEN = pathlib.Path(__file__).resolve().parent / "golden"
 
@@ -22,7 +23,7 @@ GOLDEN = pathlib.Path(__file__).resolve().parent / "golden"
 @pytest.fixture(scope="module")
 def module_path(tmp_path_factory):
     path = tmp_path_factory.mktemp("gen") / "restitution.py"
-    r = subprocess.run([sys.executable, "-m", "derivation", "codegen", "-o", str(path)], capture_output=True, text=True)
+    r = run_cli("codegen", "-o", str(path))
     assert r.returncode == 0, r.stderr
     return path
 
@@ -254,7 +255,7 @@ int main(void) {
 def test_c_header(tmp_path, gen):
     cc = shutil.which("cc") or shutil.which("gcc")
     header = tmp_path / "restitution.h"
-    r = subprocess.run([sys.executable, "-m", "derivation", "codegen", "--target", "c", "-o", str(header)])
+    r = run_cli("codegen", "--target", "c", "-o", str(header))
     assert r.returncode == 0
     (tmp_path / "main.c").write_text(C_PROGRAM)
     exe = tmp_path / "main"
