@@ -30,25 +30,12 @@ from ..checks import positive
 from ..model import scaled_velocity
 
 __all__ = ["rate", "rate_series", "haff", "tau_haff", "tau_prime", "viscoelastic_law", "solve_cooling", "dsmc",
-           "collision_frequency", "rho_gas"]
+           "collision_frequency"]
 
 
 @functools.lru_cache(maxsize=4)
 def _gauss_legendre(n):
     return np.polynomial.legendre.leggauss(n)
-
-
-def rho_gas(Y, nu, sigma, density):
-    """``rho`` for collisions of two identical spheres of diameter ``sigma``.
-
-    Examples
-    --------
-    >>> f"{rho_gas(2.1e11, 0.3, 0.02, 7800):.4e}"
-    '6.6591e+11'
-    """
-    from .materials import rho_identical
-
-    return rho_identical(Y, nu, sigma / 2, density)
 
 
 def _moment(s, T, m):

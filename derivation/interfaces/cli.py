@@ -185,12 +185,11 @@ def _cmd_coefficients(args, out):
         import mpmath
         import sympy
 
-        from ..stages.closed_forms import c1_expr, max_compression_expr, theta_c0_expr
+        from ..stages.closed_forms import c1_expr, max_compression_expr, t2, theta_c0_expr
         from .formatting import expr_latex
 
         Ce, Te, h = exact_coefficients(K)
-        with mpmath.workdps(D + 10):
-            t2_closed = 2 * r.C[0] / (11 * r.theta_c0)
+        t2_closed = t2(D + 10)
         exact = {
             "h": "Theta_c0/2",
             "Theta_c0": str(theta_c0_expr()),

@@ -80,7 +80,7 @@ def figure_inverse(u=0.5):
 
 def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
-    from ..applications.cooling import rho_gas
+    from ..applications.materials import rho_identical
     from ..arbiter.integration import collide
     from ..arbiter.verification import radius_of_convergence
     from ..codegen import default_module
@@ -89,7 +89,7 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
 
     plt = _plt()
     mat = dict(STEEL, **(material or {}))
-    rho = rho_gas(mat["Y"], mat["nu"], mat["sigma"], mat["density"])
+    rho = rho_identical(mat["Y"], mat["nu"], mat["sigma"] / 2, mat["density"])
     A = mat["A"]
     k = scaled_velocity(1.0, A, rho)  # u = k g^(1/5)
     radius = radius_of_convergence(30)[0]
@@ -121,13 +121,12 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
 
 def cooling_setup(material=None, n=1e6, T0_speed=3.0):
     """Parameters of the cooling example: steel beads, number density ``n`` (1/m^3), thermal speed (m/s)."""
-    from ..applications.cooling import rho_gas
-    from ..applications.materials import sphere_mass
+    from ..applications.materials import rho_identical, sphere_mass
 
     mat = dict(STEEL, **(material or {}))
     m = sphere_mass(mat["sigma"] / 2, mat["density"])
     return {"m": m, "sigma": mat["sigma"], "n": n, "A": mat["A"],
-            "rho": rho_gas(mat["Y"], mat["nu"], mat["sigma"], mat["density"]), "T0": m * T0_speed**2}
+            "rho": rho_identical(mat["Y"], mat["nu"], mat["sigma"] / 2, mat["density"]), "T0": m * T0_speed**2}
 
 
 def figure_cooling(N=20000, span=30.0, seed=1, module=None):

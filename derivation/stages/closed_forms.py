@@ -32,6 +32,7 @@ __all__ = [
     "max_compression_expr",
     "theta_c0",
     "c1",
+    "t2",
     "closed_form_basis",
     "search_closed_form",
 ]
@@ -162,6 +163,22 @@ def c1(dps=15):
         value = (mpmath.sqrt(mpmath.pi) * mpmath.gamma(mpmath.mpf(3) / 5)
                  / (mpmath.mpf(2) ** (mpmath.mpf(1) / 5) * mpmath.mpf(5) ** (mpmath.mpf(2) / 5)
                     * mpmath.gamma(mpmath.mpf(21) / 10)))
+    return value
+
+
+def t2(dps=15):
+    """``T_2 = (2/11) C_1 / Theta_c0`` at ``dps`` digits: the relation found by :func:`search_closed_form` (PSLQ).
+
+    Found, not proven: it holds to 160 digits; the command line checks it
+    against the computed ``T_2`` at the digits asked for.
+
+    Examples
+    --------
+    >>> print(mpmath.nstr(t2(30), 25))  # the computed T_2 (derivation coefficients 2 25): 0.06516895843922736350143450
+    0.0651689584392273635014345
+    """
+    with mpmath.workdps(dps + 5):
+        value = 2 * c1(dps + 5) / (11 * theta_c0(dps + 5))
     return value
 
 
