@@ -22,6 +22,12 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
+def _criterion_option(p):
+    p.add_argument("--criterion", choices=("xi", "force"), default="xi",
+                   help="how the collision ends: xi (default, the paper: the compression returns to 0) or force "
+                        "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
+
+
 def _fmt_option(p, choices=("text", "json", "latex")):
     p.add_argument("--format", choices=choices, default="text", help="output format (default: text)")
 
@@ -46,6 +52,7 @@ def _parser():
     p.add_argument("--digits", default="20",
                    help="significant digits, 1 to 1000 (default 20); requests estimated over 10 minutes are refused")
     p.add_argument("--exact", action="store_true", help="add closed forms and exact expressions (K at most 5)")
+    _criterion_option(p)
     _fmt_option(p)
 
     p = sub.add_parser("verify", help="compare the series with direct integration in physical units")
@@ -170,19 +177,32 @@ def _cmd_series(args, out):
         out.write(terms_text("eta", eta) + "\n\n" + terms_text("x", x) + "\n")
 
 
+_MODEL_JSON = {"name": "viscoelastic", "a": "3/2", "b": "1/2"}
+
+
 def _cmd_coefficients(args, out):
     from ..checks import integer
-    from ..stages.coefficients import MAX_DIGITS, MAX_EXACT_TERMS, MAX_TERMS, coefficients, decimal, exact_coefficients
+    from ..stages.coefficients import (
+        MAX_DIGITS,
+        MAX_EXACT_TERMS,
+        MAX_TERMS,
+        coefficients,
+        decimal,
+        exact_coefficients,
+        expansion,
+    )
 
     K = _checked(integer, args.order, "--order", 1, MAX_TERMS)
     D = _checked(integer, args.digits, "--digits", 1, MAX_DIGITS)
     if args.exact and K > MAX_EXACT_TERMS:
         raise UsageError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)")
+    if args.criterion == "force":
+        _coefficients_force(K, D, args, out)
+        return
     r = _checked(coefficients, K, D, rename={"order": "--order", "digits": "--digits"})
     C, T, theta = r.strings()
     exact = None
     if args.exact:
-        import mpmath
         import sympy
 
         from ..stages.closed_forms import c1_expr, max_compression_expr, t2, theta_c0_expr
@@ -205,6 +225,7 @@ def _cmd_coefficients(args, out):
         }
         latex = {k: expr_latex(e) for k, e in enumerate(Ce, 1)}, {k: expr_latex(e) for k, e in enumerate(Te, 1)}
     if args.format == "json":
+        e_terms, d_terms, T_0 = expansion(K, D).strings()
         doc = {
             "order": K,
             "digits": D,
@@ -212,6 +233,11 @@ def _cmd_coefficients(args, out):
             "Theta_c0": theta,
             "C": {str(k + 1): c for k, c in enumerate(C)},
             "T": {str(k + 1): t for k, t in enumerate(T)},
+            "model": dict(_MODEL_JSON),
+            "criterion": "xi",
+            "eps_terms": e_terms,
+            "duration_terms": d_terms,
+            "T_0": T_0,
         }
         if exact:
             doc["exact"] = exact
@@ -247,6 +273,58 @@ def _cmd_coefficients(args, out):
             out.write(f"C_{k + 1} = {exact['C'][str(k + 1)]}\n")
         for k in range(K):
             out.write(f"T_{k + 1} = {exact['T'][str(k + 1)]}\n")
+
+
+def _coefficients_force(K, D, args, out):
+    """``coefficients --criterion force``: every power p <= K of eps and of the duration."""
+    from ..stages.coefficients import exact_expansion, expansion
+
+    r = _checked(expansion, K, D, "force", rename={"max_power": "--order", "digits": "--digits"})
+    e, d, T_0 = r.strings()
+    exact = exact_expansion(K, "force") if args.exact else None
+    if args.format == "json":
+        doc = {"order": K, "digits": D, "u": "(3/2) A rho^(2/5) g^(1/5)", "model": dict(_MODEL_JSON),
+               "criterion": "force", "eps_terms": e, "duration_terms": d, "T_0": T_0}
+        if exact:
+            doc["exact"] = {"eps_terms": {k: str(v) for k, v in exact[0].items()},
+                            "duration_terms": {k: str(v) for k, v in exact[1].items()},
+                            "symbols": "C_k, T_k: the coefficients of the criterion xi; Theta_c0 = T_0"}
+        json.dump(doc, out)
+        out.write("\n")
+        return
+    if args.format == "latex":
+        import sympy
+
+        out.write("u = \\frac{3}{2} A \\rho^{2/5} g^{1/5}, \\quad T_0 = \\Theta_c^0 = " + T_0 + "\n")
+        for p in e:
+            out.write(f"e_{{{p}}} = {e[p]}" + (f", \\quad d_{{{p}}} = {d[p]}" if p in d else "") + "\n")
+        if exact:
+            for p, v in exact[0].items():
+                out.write(f"e_{{{p}}} = {sympy.latex(v)}\n")
+            for p, v in exact[1].items():
+                out.write(f"d_{{{p}}} = {sympy.latex(v)}\n")
+        return
+    out.write("# criterion force: the spheres separate when the contact force first vanishes (delayed recovery)\n")
+    out.write("# eps(u) = 1 + sum_p e_p u^p,  t = T_0 rho^(-2/5) g^(-1/5) (1 + sum_p d_p u^p),  u = (3/2) A rho^(2/5) g^(1/5)\n")
+    out.write("# powers: integers, and every half-integer from 5/2 on (eps) and from 7/2 on (duration)\n")
+    out.write(f"T_0 = {T_0}\n")
+    width = max(len(v) for v in e.values())
+    for p in sorted(set(e) | set(d), key=_fraction_key):
+        left = f"e_{p:<5}= {e[p]:<{width}}" if p in e else " " * (width + 8)
+        right = f"   d_{p:<5}= {d[p]}" if p in d else ""
+        out.write(left + right + "\n")
+    if exact:
+        out.write("\n# exact forms in C_k, T_k (criterion xi) and Theta_c0\n")
+        for p, v in exact[0].items():
+            out.write(f"e_{p} = {v}\n")
+        for p, v in exact[1].items():
+            out.write(f"d_{p} = {v}\n")
+
+
+def _fraction_key(text):
+    from fractions import Fraction
+
+    return Fraction(text)
 
 
 def _cmd_verify(args, out):

@@ -29,6 +29,7 @@ from ..checks import integer
 from ..progress import bar
 from .closed_forms import theta_c0
 from .inverse_collision import duration_series, restitution_series
+from .separation import force_series
 from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
 from .values import derivative_table, values_at_half_time
 
@@ -39,6 +40,9 @@ __all__ = [
     "Coefficients",
     "coefficients",
     "exact_coefficients",
+    "Expansion",
+    "expansion",
+    "exact_expansion",
     "decimal",
     "check_terms",
     "check_digits",
@@ -123,22 +127,51 @@ class Coefficients:
 
 
 def _pipeline(V, terms, h):
+    """Stages 2 and 3 in a row: the series ``eps(u)`` and ``tau(u)`` of the criterion ``xi`` (any number type)."""
     delta = shift_of_maximum(V, terms)
     M = value_at_maximum(V, delta, terms)
     eps = restitution_series(M, terms)
     tau = duration_series(h, delta, eps, terms)
-    C = [(-1) ** k * eps[k] for k in range(1, terms + 1)]
-    T = [tau[k] / (2 * h) for k in range(1, terms + 1)]
-    return C, T, delta, M, eps
+    return eps, tau
 
 
-def _numeric(terms, dps):
+def _C_T(eps, tau, h, terms):
+    return [(-1) ** k * eps[k] for k in range(1, terms + 1)], [tau[k] / (2 * h) for k in range(1, terms + 1)]
+
+
+def _numeric(terms, dps, criterion="xi"):
     X, dX, info = values_at_half_time(terms, dps)
     with mpmath.workdps(dps):  # the entry point sets the precision; the stages use it
         V = derivative_table(X, dX, terms)
         h = theta_c0(dps) / 2
-        C, T, *_ = _pipeline(V, terms, h)
-        return C, T, 2 * h, dict(info, dps=dps)
+        eps, tau = _pipeline(V, terms, h)
+        C, T = _C_T(eps, tau, h, terms)
+        out = {"C": C, "T": T, "theta": 2 * h, "info": dict(info, dps=dps)}
+        if criterion == "force":
+            e, d = force_series(eps, tau, terms, convert=lambda f: mpmath.mpf(f.numerator) / f.denominator)
+            out["eps_terms"] = e
+            out["duration_terms"] = {p: v / (2 * h) for p, v in d.items()}
+        return out
+
+
+def _values(run):
+    vals = run["C"] + run["T"] + [run["theta"]]
+    for key in ("eps_terms", "duration_terms"):
+        vals += list(run.get(key, {}).values())
+    return vals
+
+
+def _confirmed(terms, digits, criterion):
+    """Two full runs with different guard digits; every value must round to the same ``digits`` digits."""
+    guard = 10 + terms // 2
+    for _ in range(6):
+        first, second = (_numeric(terms, d, criterion)
+                         for d in bar((digits + guard, digits + 2 * guard), desc="coefficients, 2 runs"))
+        if [decimal(x, digits) for x in _values(first)] == [decimal(x, digits) for x in _values(second)]:
+            second["info"] = dict(second["info"], checked_against_dps=digits + guard)
+            return second
+        guard *= 2
+    raise ArithmeticError(f"could not confirm {digits} digits for {terms} terms")  # pragma: no cover
 
 
 def coefficients(terms, digits=20):
@@ -195,18 +228,137 @@ def estimated_seconds(terms, digits):
 
 @functools.lru_cache(maxsize=32)
 def _coefficients(terms, digits):
-    guard = 10 + terms // 2
-    for _ in range(6):
-        runs = [_numeric(terms, d) for d in bar((digits + guard, digits + 2 * guard), desc="coefficients, 2 runs")]
-        first, second = runs
-        s1 = [decimal(x, digits) for x in first[0] + first[1] + [first[2]]]
-        s2 = [decimal(x, digits) for x in second[0] + second[1] + [second[2]]]
-        if s1 == s2:
-            C, T, theta, info = second
-            info = dict(info, checked_against_dps=digits + guard)
-            return Coefficients(terms, digits, tuple(C), tuple(T), theta, info)
-        guard *= 2
-    raise ArithmeticError(f"could not confirm {digits} digits for {terms} terms")  # pragma: no cover
+    r = _confirmed(terms, digits, "xi")
+    return Coefficients(terms, digits, tuple(r["C"]), tuple(r["T"]), r["theta"], r["info"])
+
+
+@dataclass(frozen=True)
+class Expansion:
+    """``eps(u) = 1 + sum_p e_p u^p`` and ``duration(u) = T_0 (1 + sum_p d_p u^p)`` for a model and a criterion.
+
+    Attributes
+    ----------
+    model : derivation.model.Model
+    criterion : str
+    max_power : Fraction
+        Every power ``p <= max_power`` is present.
+    digits : int
+    eps_terms, duration_terms : dict
+        ``{p: value}`` (Fraction powers, signed mpmath values with ``digits``
+        checked digits).
+    T_0 : mpmath.mpf
+        The undamped duration in scaled time (``Theta_c0``).
+    """
+
+    model: object
+    criterion: str
+    max_power: object
+    digits: int
+    eps_terms: dict
+    duration_terms: dict
+    T_0: object
+
+    def strings(self):
+        """``(eps_terms, duration_terms, T_0)`` with exact rational keys ("5/2") and decimal strings."""
+        d = self.digits
+        return ({str(p): decimal(v, d) for p, v in self.eps_terms.items()},
+                {str(p): decimal(v, d) for p, v in self.duration_terms.items()}, decimal(self.T_0, d))
+
+
+def expansion(max_power, digits=20, criterion="xi"):
+    """The series of eps and of the duration for a separation criterion, every power ``p <= max_power``.
+
+    Parameters
+    ----------
+    max_power : int, Fraction or str
+        Highest power of u (an integer K gives every power up to u^K, half-integers included
+        for the criterion ``force``); at most :data:`MAX_TERMS`.
+    digits : int
+        Significant digits, each checked by a second run with more guard digits.
+    criterion : {"xi", "force"}
+        How the collision ends (CONVENTIONS.md).
+
+    Returns
+    -------
+    Expansion
+
+    Examples
+    --------
+    For ``xi`` the terms are ``(-1)^k C_k`` and ``T_k``; for ``force`` the fractional powers start at 5/2
+    with the exact ``4/15``:
+
+    >>> e, d, T0 = expansion(3, 12).strings()
+    >>> e["1"], d["1"]
+    ('-1.15344885810', '0.115344885810')
+    >>> e, d, T0 = expansion(3, 12, "force").strings()
+    >>> list(e), e["5/2"]
+    (['1', '2', '5/2', '3'], '0.266666666667')
+    >>> d["1"]  # T_1 - 1/Theta_c0: the spheres part about u earlier
+    '-0.195400812970'
+    """
+    from fractions import Fraction
+
+    from ..checks import choice, rational
+    from ..model import VISCOELASTIC
+
+    criterion = choice(criterion, "criterion", ("xi", "force"))
+    top = rational(max_power, "max_power")
+    if not 1 <= top <= MAX_TERMS:
+        raise ValueError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
+    digits = check_digits(digits)
+    terms = int(top)
+    minutes = estimated_seconds(terms, digits) / 60
+    if minutes > MAX_MINUTES:
+        raise ValueError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
+                         f"(limit {MAX_MINUTES}); lower max_power or digits")
+    if criterion == "xi":
+        r = coefficients(terms, digits)
+        e = {Fraction(k): (-1) ** k * c for k, c in enumerate(r.C, 1)}
+        d = {Fraction(k): t for k, t in enumerate(r.T, 1)}
+        return Expansion(VISCOELASTIC, criterion, top, digits, e, d, r.theta_c0)
+    r = _force(terms, digits)
+    e = {p: v for p, v in r["eps_terms"].items() if p <= top}
+    d = {p: v for p, v in r["duration_terms"].items() if p <= top}
+    return Expansion(VISCOELASTIC, criterion, top, digits, e, d, r["theta"])
+
+
+@functools.lru_cache(maxsize=16)
+def _force(terms, digits):
+    return _confirmed(terms, digits, "force")
+
+
+def exact_expansion(max_power, criterion="xi"):
+    """Exact ``e_p`` and ``d_p`` in the symbols ``C_k``, ``T_k`` and ``Theta_c0`` (and exact rationals).
+
+    The ``C_k``, ``T_k`` themselves have exact forms in the ``x_j^(n)(h)``
+    (:func:`exact_coefficients`); the force criterion adds only rationals (its
+    departure series, :mod:`derivation.stages.separation`).
+
+    Examples
+    --------
+    >>> e, d = exact_expansion(4, "force")
+    >>> e["5/2"], e["7/2"], d["1"]
+    (4/15, -2*C_1/5, T_1 - 1/Theta_c0)
+    """
+    from fractions import Fraction
+
+    import sympy
+
+    from ..checks import choice, rational
+
+    criterion = choice(criterion, "criterion", ("xi", "force"))
+    top = rational(max_power, "max_power")
+    terms = int(top)
+    C = sympy.symbols(f"C_1:{terms + 1}")
+    T = sympy.symbols(f"T_1:{terms + 1}")
+    theta = sympy.Symbol("Theta_c0", positive=True)
+    eps = [sympy.Integer(1)] + [(-1) ** k * C[k - 1] for k in range(1, terms + 1)]
+    tau = [theta] + [theta * t for t in T]
+    if criterion == "xi":
+        return ({str(k): eps[k] for k in range(1, terms + 1)}, {str(k): T[k - 1] for k in range(1, terms + 1)})
+    e, d = force_series(eps, tau, terms, convert=sympy.Rational)
+    return ({str(p): sympy.expand(v) for p, v in e.items() if p <= top},
+            {str(p): sympy.expand(v / theta) for p, v in d.items() if p <= top and Fraction(p) > 0})
 
 
 def _tidy(expr):
@@ -244,5 +396,6 @@ def exact_coefficients(terms):
 
     terms = check_terms(terms, MAX_EXACT_TERMS)
     h = sympy.Symbol("h", positive=True)
-    C, T, *_ = _pipeline(symbolic_table(terms), terms, h)
+    eps, tau = _pipeline(symbolic_table(terms), terms, h)
+    C, T = _C_T(eps, tau, h, terms)
     return [_tidy(c) for c in C], [_tidy(t) for t in T], h

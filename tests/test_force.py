@@ -1,0 +1,84 @@
+"""The force criterion (delayed recovery): the exact departure series and the eps/duration series, by two routes.
+
+Routes: the engine (series of the inverse collision, composition with the xi series); the energy balance over
+the attractive stretch (derivation.stages.separation.energy_estimate), derived by hand; mpmath integration
+(odefun, 30 digits) of the scaled equation; scipy integration in physical units.
+"""
+
+from fractions import Fraction
+
+import mpmath
+import pytest
+import sympy
+
+from derivation.arbiter.integration import collide, collide_scaled_mp
+from derivation.stages.coefficients import coefficients, exact_expansion, expansion
+from derivation.stages.separation import departure_series, energy_estimate
+
+
+def test_leading_fractional_terms_against_the_energy_balance():
+    e, _ = exact_expansion(5, "force")
+    C1, C2 = sympy.symbols("C_1 C_2")
+    hand = energy_estimate(C1, C2)
+    for p in (Fraction(5, 2), Fraction(7, 2), Fraction(9, 2)):
+        assert sympy.expand(e[str(p)] - hand[p]) == 0, p
+    # and what the energy estimate leaves out starts at u^5: the xi coefficient plus the next departure term
+    assert sympy.expand(e["5"] + sympy.Symbol("C_5")) != 0
+
+
+def test_powers_that_occur():
+    e, d = exact_expansion(6, "force")
+    assert list(e) == ["1", "2", "5/2", "3", "7/2", "4", "9/2", "5", "11/2", "6"]
+    assert "5/2" not in d and "7/2" in d and d["1"] == sympy.Symbol("T_1") - 1 / sympy.Symbol("Theta_c0", positive=True)
+
+
+def test_departure_series_against_integration_of_the_inverse_collision():
+    # y'' + y^(3/2) - w y^(1/2) y' = 0, y(0) = 0, y'(0) = 1: find y = w y' numerically, compare with w phi(q), F(q)
+    phi, F = departure_series(6)
+    with mpmath.workdps(30):
+        w = mpmath.mpf("0.2")
+        q = w ** mpmath.mpf(2.5)
+        # early times only: integrate in z = sqrt(y) (smooth), P = y'^2, t
+        sol = mpmath.odefun(lambda z, Y: [-4 * z**4 + 4 * w * z * z * mpmath.sqrt(Y[0]), 2 * z / mpmath.sqrt(Y[0])],
+                            0, [mpmath.mpf(1), mpmath.mpf(0)])
+        z_star = mpmath.findroot(lambda z: z * z - w * mpmath.sqrt(sol(z)[0]), mpmath.sqrt(w))
+        P, t_star = sol(z_star)
+        theta_series = w * sum(mpmath.mpf(c.numerator) / c.denominator * q**k for k, c in enumerate(phi))
+        F_series = sum(mpmath.mpf(c.numerator) / c.denominator * q**k for k, c in enumerate(F))
+        assert abs(t_star - theta_series) < mpmath.mpf(10) ** -9
+        assert abs(mpmath.sqrt(P) - F_series) < mpmath.mpf(10) ** -9
+
+
+@pytest.mark.parametrize("u", ["0.03", "0.1", "0.25"])
+def test_series_against_mpmath_integration(u):
+    r = expansion(20, 30, "force")
+    with mpmath.workdps(32):
+        uu = mpmath.mpf(u)
+        eps = 1 + sum(v * uu ** (mpmath.mpf(p.numerator) / p.denominator) for p, v in r.eps_terms.items())
+        tau = r.T_0 * (1 + sum(v * uu ** (mpmath.mpf(p.numerator) / p.denominator) for p, v in r.duration_terms.items()))
+        eps_d, tau_d = collide_scaled_mp(u, 30, "force")
+        bound = mpmath.mpf(10) ** -13 * (float(u) / 0.25) ** 20  # truncation after u^20 (1.6e-14 seen at 0.25)
+        assert abs(eps - eps_d) < bound + mpmath.mpf(10) ** -27
+        assert abs(tau / tau_d - 1) < bound + mpmath.mpf(10) ** -27
+
+
+@pytest.mark.parametrize("g,A,rho", [(1.0, 1e-6, 6.3e11), (30.0, 2e-6, 6.3e11), (0.3, 4e-5, 2e9)])
+def test_series_against_integration_in_physical_units(g, A, rho):
+    r = expansion(30, 20, "force")
+    u = 1.5 * A * rho**0.4 * g**0.2
+    eps = 1 + sum(float(v) * u ** float(p) for p, v in r.eps_terms.items())
+    t = float(r.T_0) * rho**-0.4 * g**-0.2 * (1 + sum(float(v) * u ** float(p) for p, v in r.duration_terms.items()))
+    eps_d, t_d, _ = collide(g, A, rho, criterion="force")
+    assert abs(eps / eps_d - 1) < 1e-12 and abs(t / t_d - 1) < 1e-12
+
+
+def test_xi_expansion_is_the_C_and_T():
+    r, c = expansion(4, 20), coefficients(4, 20)
+    assert [r.eps_terms[Fraction(k)] for k in range(1, 5)] == [(-1) ** k * x for k, x in enumerate(c.C, 1)]
+    assert [r.duration_terms[Fraction(k)] for k in range(1, 5)] == list(c.T)
+
+
+def test_bad_arguments():
+    for args in ((0, 10, "force"), (61, 10, "force"), (3, 10, "clip"), (3, 0, "force")):
+        with pytest.raises(ValueError):
+            expansion(*args)
