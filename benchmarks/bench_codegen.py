@@ -5,7 +5,7 @@ subprocess in which ``derivation`` cannot be imported (best of seven):
 ``g ** 0.2`` alone, ``epsilon(g, A, rho)`` with the default threads and with
 ``THREADS = 1``, and ``collision_time``; then the cost per value of direct
 integration with scipy's ``solve_ivp`` (``derivation.arbiter.integration.collide``).
-Goal: epsilon <= 2x g ** 0.2 (1.5x stretch).
+Goal: epsilon <= 2x g ** 0.2 (1.5x stretch); the criterion force at most 1.5x g ** 0.2 and 1.1x the xi path.
 
 Run:  python benchmarks/bench_codegen.py
 """
@@ -37,8 +37,10 @@ def best(f, n=7):
     return min(t)
 m.epsilon(g[:1000], A, rho)
 out = {"pow": best(lambda: g ** 0.2), "epsilon": best(lambda: m.epsilon(g, A, rho))}
+out["force"] = best(lambda: m.epsilon(g, A, rho, criterion="force"))
 m.THREADS = 1
 out["epsilon_1_thread"] = best(lambda: m.epsilon(g, A, rho))
+out["force_1_thread"] = best(lambda: m.epsilon(g, A, rho, criterion="force"))
 m.THREADS = None
 out["collision_time"] = best(lambda: m.collision_time(g, A, rho), 3)
 out["pow_again"] = best(lambda: g ** 0.2)
@@ -59,6 +61,10 @@ def main():
           "(goal <= 2, stretch 1.5)")
     print(f"epsilon(g, A, rho), THREADS = 1:     {t['epsilon_1_thread'] * 1e3:.1f} ms = "
           f"{t['epsilon_1_thread'] / base:.2f} x g**0.2")
+    print(f"criterion force, default threads:    {t['force'] * 1e3:.1f} ms = {t['force'] / base:.2f} x g**0.2, "
+          f"{t['force'] / t['epsilon']:.2f} x the xi path (goal <= 1.5 x g**0.2, <= 1.1 x xi)")
+    print(f"criterion force, THREADS = 1:        {t['force_1_thread'] * 1e3:.1f} ms = "
+          f"{t['force_1_thread'] / base:.2f} x g**0.2, {t['force_1_thread'] / t['epsilon_1_thread']:.2f} x the xi path")
     print(f"collision_time(g, A, rho):           {t['collision_time'] * 1e3:.1f} ms = "
           f"{t['collision_time'] / base:.2f} x g**0.2")
     n = 40

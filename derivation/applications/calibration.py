@@ -13,70 +13,83 @@ from ..arbiter.integration import collide
 from ..checks import positive
 from ..model import scaled_velocity
 
-__all__ = ["calibrate", "calibrate_clipped", "predict", "solve_u"]
+__all__ = ["calibrate", "predict", "solve_u"]
 
 
-def calibrate(eps, g, rho, at=()):
+def calibrate(eps, g, rho, at=(), criterion="xi"):
     """``A`` such that ``epsilon(g) = eps`` for the given ``rho``, plus predictions.
+
+    ``eps(u)`` is solved on the certified evaluator (the shipped generated
+    module), not by integrating collisions; one direct integration with the A
+    found checks the result.
 
     Parameters
     ----------
     eps : float
-        Measured coefficient of restitution, in (0, 1] (down to the end of the shipped module, 0.095).
+        Measured coefficient of restitution, in (0, 1], down to the end of the shipped module's range
+        (0.095 for the criterion ``xi``, 0.093 for ``force``).
     g : float
         Impact velocity at which it was measured (positive).
     rho : float
         ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (see :mod:`derivation.applications.materials`).
     at : sequence of float
         Further impact velocities at which to predict ``eps`` and ``t_c``.
+    criterion : {"xi", "force"}
+        How the collision ends: ``force`` for codes that clip the normal force at zero (MercuryDPM, Yade).
 
     Returns
     -------
     dict
         ``A``, ``rho``, ``u``, ``collision_time`` at ``g``, ``check`` (eps from
-        direct integration with the A found) and ``predictions``.
+        direct integration with the A found), ``check_route``, ``criterion`` and ``predictions``.
 
     Raises
     ------
     ValueError
         Naming the argument, for bad input or a target outside the certified
-        range of the model (``eps`` below ``epsilon_u(U_MAX)``).
+        range (``eps`` below ``epsilon_u(RANGES[criterion])``).
 
     Examples
     --------
     >>> r = calibrate(0.9, 1.0, 6.3e11)
     >>> f"{r['A']:.10e}", abs(r["check"] - 0.9) < 1e-11
     ('1.1725820537e-06', True)
+    >>> r = calibrate(0.9, 1.0, 6.3e11, criterion="force")
+    >>> r["A"] > 1.1725820537e-06, abs(r["check"] - 0.9) < 1e-11
+    (True, True)
     """
-    from ..checks import interval
+    from ..checks import choice, interval
     from ..codegen import default_module
 
     E = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
     rho = positive(rho, "rho")
+    criterion = choice(criterion, "criterion", ("xi", "force"))
     at = [positive(v, "at") for v in at]
     m = default_module()
-    lowest = m.epsilon_u(m.U_MAX)
+    top = m.RANGES[criterion]
+    lowest = m.epsilon_u(top, criterion)
     if E < lowest:
-        raise ValueError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {m.U_MAX}), the end of the certified range")
-    u = solve_u(m.epsilon_u, E, m.U_MAX)
+        raise ValueError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {top}), the end of the certified range "
+                         f"(criterion {criterion!r})")
+    u = solve_u(lambda x: m.epsilon_u(x, criterion), E, top)
     A = u / scaled_velocity(g, 1.0, rho)
     try:  # the check integrates in physical units where double precision allows it
-        check, route = collide(g, A, rho)[0], "physical units"
+        check, route = collide(g, A, rho, criterion=criterion)[0], "physical units"
     except ValueError:  # e.g. g = 1e-300: the same collision in scaled units (rho = g = 1, A = u / (3/2))
-        check, route = collide(1.0, u / 1.5, 1.0)[0], "scaled units, rho = g = 1"
-    out = {
+        check, route = collide(1.0, u / 1.5, 1.0, criterion=criterion)[0], "scaled units, rho = g = 1"
+    return {
         "A": A,
         "rho": rho,
         "u": u,
         "eps": E,
         "g": g,
-        "collision_time": m.collision_time(g, A, rho),
+        "criterion": criterion,
+        "collision_time": m.collision_time(g, A, rho, criterion),
         "check": check,
         "check_route": route,
-        "predictions": predict(A, rho, at),
+        "predictions": predict(A, rho, at, criterion),
     }
-    return out
 
 
 def solve_u(epsilon_u, eps, u_max):
@@ -99,36 +112,7 @@ def solve_u(epsilon_u, eps, u_max):
     return 0.5 * (lo + hi)
 
 
-def calibrate_clipped(eps, g, rho):
-    """``A`` for which the law with the force clipped at zero gives ``eps`` at ``g`` (direct integration).
-
-    Examples
-    --------
-    >>> A = calibrate_clipped(0.9, 1.0, 6.3e11)
-    >>> abs(collide(1.0, A, 6.3e11, criterion="force")[0] - 0.9) < 1e-12
-    True
-    """
-    start = calibrate(eps, g, rho)["A"]
-    lo, hi = start * 0.5, start * 2.0
-    f = lambda A: collide(g, A, rho, criterion="force")[0] - eps  # noqa: E731
-    flo, fhi = f(lo), f(hi)
-    if not (flo > 0 > fhi):
-        raise ValueError(f"eps = {eps} cannot be reached by the clipped law near A = {start:g}")
-    for _ in range(80):  # secant-bisection on a monotone function
-        mid = hi - fhi * (hi - lo) / (fhi - flo)
-        if not lo < mid < hi:
-            mid = 0.5 * (lo + hi)
-        fm = f(mid)
-        if fm > 0:
-            lo, flo = mid, fm
-        else:
-            hi, fhi = mid, fm
-        if abs(fm) < 1e-14 or hi - lo < 1e-15 * hi:
-            return mid
-    return mid
-
-
-def predict(A, rho, velocities):
+def predict(A, rho, velocities, criterion="xi"):
     """``eps`` and ``t_c`` at each velocity: list of dicts (``u`` beyond the range raises ValueError).
 
     Examples
@@ -142,6 +126,6 @@ def predict(A, rho, velocities):
     rows = []
     for v in velocities:
         v = positive(v, "at")
-        rows.append({"g": v, "u": scaled_velocity(v, A, rho), "eps": m.epsilon(v, A, rho),
-                     "collision_time": m.collision_time(v, A, rho)})
+        rows.append({"g": v, "u": scaled_velocity(v, A, rho), "eps": m.epsilon(v, A, rho, criterion),
+                     "collision_time": m.collision_time(v, A, rho, criterion)})
     return rows

@@ -20,10 +20,11 @@ is written in the form each code documents:
   ``k = (4/3) E* sqrt(R* delta)``, ``F = max(0, k delta + (3/2) A k delta')``,
   i.e. the same law with ``E* = E_eff`` and dissipation ``A``, except that the
   force is clipped at zero: the particles separate when the force vanishes,
-  before ``delta = 0`` (delayed recovery).  That changes eps at second order in
-  u, so :func:`mercurydpm` calibrates A for the clipped law by direct
-  integration (:func:`derivation.arbiter.integration.collide` with
-  ``criterion="force"``); the A it prints differs from this model's A.
+  before ``delta = 0`` (delayed recovery, the criterion ``force``).  That
+  changes eps from the term ``u^(5/2)`` on, so :func:`mercurydpm` calibrates A
+  for the force criterion, on its certified evaluator (the shipped module),
+  and checks it by direct integration; the A it prints differs from this
+  model's (criterion ``xi``) A, which it prints beside it.
 
 * **Yade**, ``Ip2_FrictMat_FrictMat_MindlinPhys`` with ``en`` and ``vn`` and
   ``Law2_ScGeom_MindlinPhys_Mindlin`` (pkg/dem/HertzMindlin.cpp): normal force
@@ -33,7 +34,7 @@ is written in the form each code documents:
   Yade sets ``beta = v*^2 vn^(-1/5)`` where ``v*`` solves ``R(v*) = en`` for its
   Padé fit ``R`` of the restitution function (Müller and Pöschel 2011), and it
   clips the normal force at zero like MercuryDPM.  :func:`yade` therefore
-  calibrates A for the clipped law and prints the ``en`` for which Yade's own
+  calibrates A for the force criterion and prints the ``en`` for which Yade's own
   inversion returns exactly that A (``en = R(sqrt(u))``, ``u = beta vn^(1/5)``), with
   ``vn = g``: pasted into Yade it gives this collision, not the small error of
   the Padé fit.  Without ``vn`` Yade uses a constant restitution (Thornton's
@@ -48,7 +49,7 @@ from ..arbiter.integration import collide
 from ..checks import positive
 from ..codegen import default_module
 from ..model import scaled_velocity
-from .calibration import calibrate, calibrate_clipped
+from .calibration import calibrate
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 
 __all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES"]
@@ -168,7 +169,7 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
     radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
     rho = measured["rho"]
     A_model = calibrate(eps, g, rho)["A"]
-    A = calibrate_clipped(eps, g, rho)
+    A = calibrate(eps, g, rho, criterion="force")["A"]
     rows = []
     for v in velocities:
         v = positive(v, "at")
@@ -181,8 +182,9 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
     lines = [
         f"// derivation calibrate: eps = {eps} at g = {g} m/s ({what}, R = {radii[0]} m); Y = {Y}, nu = {nu}, "
         f"density = {density}",
-        "// MercuryDPM clips the normal force at zero (particles part before zero overlap), so A is calibrated",
-        f"// for that law: A = {A!r} s (this model, contact ending at zero overlap: A = {A_model!r} s)",
+        "// MercuryDPM clips the normal force at zero: the particles part when the force vanishes (criterion force,",
+        "// delayed recovery), so A is calibrated for that criterion on derivation's certified evaluator:",
+        f"// A = {A!r} s (with the paper's criterion, contact ending at zero overlap: A = {A_model!r} s)",
         "// one species for every size and for walls: MercuryDPM forms each pair's effective mass itself",
         _friction_text(friction, "//"),
         f"// shortest collision at the velocities given: {tmin:.4e} s -> time step {dt:.3e} s (1/50 of it)",
@@ -238,7 +240,7 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     """
     radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
     rho = measured["rho"]
-    A = calibrate_clipped(eps, g, rho)
+    A = calibrate(eps, g, rho, criterion="force")["A"]
     beta = scaled_velocity(1.0, A, rho)  # Yade's beta: u = beta vn^(1/5)
     u = beta * g**0.2
     en = yade_restitution(u**0.5)
@@ -251,7 +253,8 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     lines = [
         f"# derivation calibrate: eps = {eps} at g = {g} m/s ({'one sphere on a wall' if wall else 'two spheres'},"
         f" R = {radii[0]} m); Y = {Y}, nu = {nu}, density = {density}",
-        "# Yade clips the normal force at zero; A is calibrated for that law by direct integration:",
+        "# Yade clips the normal force at zero: A is calibrated for the criterion force (the spheres part when the",
+        "# contact force vanishes) on derivation's certified evaluator, checked by direct integration:",
         f"# A = {A!r} s, beta = (3/2) A rho^(2/5) = {beta!r}.  en below is not the measured {eps}: it is the value",
         "# whose inversion by Yade's Pade fit (getVstar) gives exactly this beta, so the collisions are exact.",
         "# Keep vn: without it Yade reads en as a constant restitution (Thornton's fit), a different law.",

@@ -21,17 +21,18 @@ __all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "r
 _U_DEFAULT = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)
 
 
-def series_values(u, terms, digits=20):
-    """``eps(u)`` and ``tau(u) / Theta_c0 = 1 + sum T_k u^k`` from the truncated series.
+def series_values(u, terms, digits=20, criterion="xi"):
+    """``eps(u)`` and the duration factor ``1 + sum_p d_p u^p`` from the truncated series.
 
     Parameters
     ----------
     u : float or array
         ``(3/2) A rho^(2/5) g^(1/5)``.
     terms : int
-        Number of terms.
+        Every power of u up to ``terms`` is summed.
     digits : int
         Digits of the coefficients used.
+    criterion : {"xi", "force"}
 
     Returns
     -------
@@ -43,14 +44,17 @@ def series_values(u, terms, digits=20):
     >>> eps, f, th = series_values(0.0, 3)
     >>> float(eps[0]), float(f[0]), round(th, 6)
     (1.0, 1.0, 3.218065)
+    >>> eps, f, th = series_values([0.1], 20, criterion="force")
+    >>> round(float(eps[0]), 12)
+    0.892858875507
     """
-    r = coefficients(terms, digits)
+    from ..stages.coefficients import expansion
+
+    r = expansion(terms, digits, criterion)
     u = np.atleast_1d(np.asarray(u, dtype=float))
-    C = np.array([float(c) for c in r.C])
-    T = np.array([float(t) for t in r.T])
-    k = np.arange(1, terms + 1)
-    powers = u[:, None] ** k
-    return 1 + powers @ ((-1.0) ** k * C), 1 + powers @ T, float(r.theta_c0)
+    eps = 1 + sum(float(v) * u ** float(p) for p, v in r.eps_terms.items())
+    dur = 1 + sum(float(v) * u ** float(p) for p, v in r.duration_terms.items())
+    return eps, dur, float(r.T_0)
 
 
 def radius_of_convergence(terms=40, digits=20):
@@ -91,7 +95,7 @@ def default_velocities(A, rho):
     return [velocities_for(u, A, rho) for u in _U_DEFAULT]
 
 
-def compare(A, rho, velocities, terms=30):
+def compare(A, rho, velocities, terms=30, criterion="xi"):
     """Rows comparing the series with direct integration for each impact velocity.
 
     Returns
@@ -109,11 +113,11 @@ def compare(A, rho, velocities, terms=30):
     """
     g = np.asarray(velocities, dtype=float)
     u = scaled_velocity(g, A, rho)
-    eps_s, f_s, theta = series_values(u, terms)
+    eps_s, f_s, theta = series_values(u, terms, criterion=criterion)
     radius = radius_of_convergence(30)[0] if np.any(u > 1.0) else None
     rows = []
     for gi, ui, es, fs in bar(list(zip(g, u, eps_s, f_s, strict=True)), desc="direct integration"):
-        ed, td, _ = collide(gi, A, rho)
+        ed, td, _ = collide(gi, A, rho, criterion=criterion)
         beyond = radius is not None and ui >= radius
         ts = theta * rho**-0.4 * gi**-0.2 * fs
         rows.append(
@@ -132,7 +136,7 @@ def compare(A, rho, velocities, terms=30):
     return rows
 
 
-def compare_mp(A, rho, velocities, digits, terms=None):
+def compare_mp(A, rho, velocities, digits, terms=None, criterion="xi"):
     """The series against direct integration at ``digits`` digits (mpmath), for each velocity.
 
     ``A``, ``rho`` and the velocities may be decimal strings, which are used
@@ -156,7 +160,7 @@ def compare_mp(A, rho, velocities, digits, terms=None):
 
     import mpmath
 
-    from ..stages.coefficients import decimal
+    from ..stages.coefficients import decimal, expansion
     from .integration import collide_scaled_mp
 
     dps = digits + 10
@@ -171,10 +175,11 @@ def compare_mp(A, rho, velocities, digits, terms=None):
                 raise ValueError(f"g = {g} gives u = {float(u):.4g}, too close to the series' radius {radius:.3f} "
                                  "for a comparison at this many digits (u < 0.8 R)")
             K = terms or min(60, max(5, math.ceil(digits / -math.log10(float(u) / radius)) + 5))
-            r = coefficients(K, digits + 5)
-            eps_s = 1 + sum((-1) ** k * r.C[k - 1] * u**k for k in range(1, K + 1))
-            tau_s = r.theta_c0 * (1 + sum(r.T[k - 1] * u**k for k in range(1, K + 1)))
-            eps_d, tau_d = collide_scaled_mp(u, dps)
+            r = expansion(K, digits + 5, criterion)
+            eps_s = 1 + sum(v * u ** (mpmath.mpf(p.numerator) / p.denominator) for p, v in r.eps_terms.items())
+            tau_s = r.T_0 * (1 + sum(v * u ** (mpmath.mpf(p.numerator) / p.denominator)
+                                     for p, v in r.duration_terms.items()))
+            eps_d, tau_d = collide_scaled_mp(u, dps, criterion)
             rows.append({"g": str(g), "u": decimal(u, 12), "order": K, "eps_series": decimal(eps_s, digits),
                          "eps_direct": decimal(eps_d, digits), "eps_error": mpmath.nstr(eps_s - eps_d, 3),
                          "tc_relative_error": mpmath.nstr(tau_s / tau_d - 1, 3)})

@@ -35,8 +35,8 @@ __all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module", "
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
 
-#: Default options: certified to 1e-12 for u <= 2 (epsilon >= 0.095).
-DEFAULTS = {"u_max": 2.0, "terms": 50, "tol": 3e-13}
+#: Default options: certified to 1e-12 for u <= 2 (criterion xi, eps >= 0.095) and u <= 4 (force, eps >= 0.093).
+DEFAULTS = {"u_max": 2.0, "terms": 50, "tol": 3e-13, "u_max_force": 4.0, "terms_force": 40}
 #: The shipped default module (generated; regenerate with ``python -m derivation codegen -o`` this path).
 DEFAULT_FILE = Path(__file__).with_name("restitution_default.py")
 _CLAIM = 1e-12
@@ -46,23 +46,31 @@ TOL_MIN = 1e-13
 MAX_SERIES_TERMS = 60
 
 
-def _terms_for(u_max):
+def _terms_for(u_max, criterion="xi"):
+    if criterion == "force":
+        return 30 if u_max <= 2.0 else 40
     return 30 if u_max <= 1.0 else (40 if u_max <= 1.5 else 50)
 
 
-def _options(u_max, terms, tol):
-    u_max = DEFAULTS["u_max"] if u_max is None else interval(u_max, "u_max", 0, U_MAX_LIMIT, lo_open=True)
+def _options(u_max, terms, tol, u_max_force=None, terms_force=None):
+    u_max = DEFAULTS["u_max"] if u_max is None else interval(u_max, "u_max", 0, U_MAX_LIMIT["xi"], lo_open=True)
     terms = _terms_for(u_max) if terms is None else integer(terms, "terms", 2, MAX_SERIES_TERMS)
     tol = DEFAULTS["tol"] if tol is None else interval(tol, "tol", TOL_MIN, 1e-3)
-    return u_max, terms, tol
+    u_max_force = (DEFAULTS["u_max_force"] if u_max_force is None
+                   else interval(u_max_force, "u_max_force", 0, U_MAX_LIMIT["force"], lo_open=True))
+    terms_force = (_terms_for(u_max_force, "force") if terms_force is None
+                   else integer(terms_force, "terms_force", 2, MAX_SERIES_TERMS))
+    return u_max, terms, tol, u_max_force, terms_force
 
 
-def regenerate_command(target, u_max, terms, tol):
+def regenerate_command(target, u_max, terms, tol, u_max_force, terms_force):
     """The command line that writes the same file (recorded in every header)."""
-    return f"derivation codegen --recompute --target {target} --u-max {u_max!r} --order {terms} --tol {tol!r}"
+    return (f"derivation codegen --recompute --target {target} --u-max {u_max!r} --order {terms} --tol {tol!r} "
+            f"--u-max-force {u_max_force!r} --order-force {terms_force}")
 
 
-def generate(target="python", u_max=None, terms=None, tol=None, certify_points=24, use_shipped=True):
+def generate(target="python", u_max=None, terms=None, tol=None, certify_points=24, use_shipped=True,
+             u_max_force=None, terms_force=None):
     """Source text of a generated module.
 
     Parameters
@@ -70,9 +78,9 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     target : str
         A key of :data:`TARGETS`.
     u_max : float, optional
-        Upper end of the range of u (default 2.0, at most :data:`U_MAX_LIMIT`).
+        Upper end of the range of u for the criterion ``xi`` (default 2.0, at most 2).
     terms : int, optional
-        Number of series coefficients (default from u_max: 30, 40 or 50).
+        Number of series coefficients for ``xi`` (default from u_max: 30, 40 or 50).
     tol : float, optional
         Design tolerance (default 3e-13, at least :data:`TOL_MIN`).
     certify_points : int
@@ -81,6 +89,8 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     use_shipped : bool
         With the default options, return (or render from) the shipped module
         instead of computing it again.
+    u_max_force, terms_force : optional
+        The same for the criterion ``force`` (defaults 4.0 and 40; u at most 4).
 
     Returns
     -------
@@ -108,37 +118,40 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     from ..checks import choice
 
     choice(target, "target", tuple(sorted(TARGETS)))
-    u_max, terms, tol = _options(u_max, terms, tol)
-    if (u_max, terms, tol) == (DEFAULTS["u_max"], DEFAULTS["terms"], DEFAULTS["tol"]) \
-            and certify_points == 24 and use_shipped and DEFAULT_FILE.exists():
+    options = _options(u_max, terms, tol, u_max_force, terms_force)
+    u_max, terms, tol, u_max_force, terms_force = options
+    defaults = (DEFAULTS["u_max"], DEFAULTS["terms"], DEFAULTS["tol"], DEFAULTS["u_max_force"], DEFAULTS["terms_force"])
+    if options == defaults and certify_points == 24 and use_shipped and DEFAULT_FILE.exists():
         if target == "python":
             return DEFAULT_FILE.read_text(encoding="utf-8")
         variants = shipped_variants()
     else:
-        variants = {"xi": _variant(u_max, terms, tol, certify_points)}
-    return TARGETS[target](variants, __version__, regenerate_command(target, u_max, terms, tol))
+        variants = {"xi": _variant(u_max, terms, tol, certify_points, "xi"),
+                    "force": _variant(u_max_force, terms_force, tol, certify_points, "force")}
+    return TARGETS[target](variants, __version__, regenerate_command(target, *options))
 
 
-def _variant(u_max, terms, tol, certify_points):
+def _variant(u_max, terms, tol, certify_points, criterion):
     try:
-        approx = _build(u_max, terms, tol)
+        approx = _build(u_max, terms, tol, criterion)
     except ArithmeticError as exc:
-        raise ValueError(f"terms = {terms} series coefficients are too few for u_max = {u_max!r} at tol = {tol!r} "
-                         f"({exc}); use more terms (--order) or the default") from None
+        name = "terms" if criterion == "xi" else "terms_force"
+        raise ValueError(f"{name} = {terms} series coefficients are too few for u_max = {u_max!r} (criterion "
+                         f"{criterion!r}) at tol = {tol!r} ({exc}); use more terms or the default") from None
     if certify_points:
         cert = _certify(approx, certify_points)
         claim = max(_CLAIM, 3 * tol)
         if cert["eps"] > claim or cert["collision_time"] > claim:
-            raise ValueError(f"certification failed: errors {cert['eps']:.1e} (eps), {cert['collision_time']:.1e} "
-                             f"(t_c) exceed {claim:g}; lower u_max or tol")
+            raise ValueError(f"certification failed for the criterion {criterion!r}: errors {cert['eps']:.1e} (eps), "
+                             f"{cert['collision_time']:.1e} (t_c) exceed {claim:g}; lower u_max or tol")
     else:
         cert = {"eps": float("nan"), "collision_time": float("nan"), "points": 0}
     return approx, cert
 
 
 @functools.lru_cache(maxsize=8)
-def _build(u_max, terms, tol):
-    return build(u_max, terms, tol)
+def _build(u_max, terms, tol, criterion):
+    return build(u_max, terms, tol, criterion)
 
 
 @functools.lru_cache(maxsize=8)
@@ -148,7 +161,7 @@ def _certify(approx, points):
 
 @functools.lru_cache(maxsize=1)
 def default_module():
-    """The shipped default module, imported (cached): certified to 1e-12 for ``u <= 2``.
+    """The shipped default module, imported (cached): certified to 1e-12 for ``u <= 2`` (xi) and ``u <= 4`` (force).
 
     This is the code path behind :func:`derivation.epsilon` and
     :func:`derivation.collision_time`; it costs one import.
@@ -164,9 +177,10 @@ def shipped_variants():
         def pieces(table, kinds):
             return tuple(Piece(lo, hi, num, den, kind) for (lo, hi, num, den), kind in zip(table, kinds, strict=True))
 
-        o = m.OPTIONS
+        o = m.OPTIONS[c]
         approx = Approximant(o["u_max"], o["terms"], o["digits"], o["tol"], pieces(m._EPS[c], m.METHOD[c]["epsilon"]),
-                             pieces(m._DUR[c], m.METHOD[c]["collision_time"]), m.THETA_C0, m.C, m.T)
+                             pieces(m._DUR[c], m.METHOD[c]["collision_time"]), m.THETA_C0, m.C, m.T, c,
+                             m.POWER[c])
         cert = {"eps": m.ACCURACY[c]["epsilon"], "collision_time": m.ACCURACY[c]["collision_time"],
                 "points": m.POINTS[c]}
         out[c] = (approx, cert)

@@ -31,9 +31,10 @@ from ..stages.coefficients import coefficients
 
 __all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT"]
 
-#: Largest u_max accepted: beyond about 2 the Padé approximants of degree <= 24
-#: built from 50 coefficients no longer agree with each other to 1e-12.
-U_MAX_LIMIT = 2.0
+#: Largest u_max accepted per criterion: beyond about 2 (xi) the Padé approximants of degree <= 24
+#: built from 50 coefficients no longer agree with each other to 1e-12; the force criterion's series in
+#: s = u^(1/2) reaches u = 4 (eps = 0.093) with degree 31.
+U_MAX_LIMIT = {"xi": 2.0, "force": 4.0}
 _U_LOW = 0.25
 
 
@@ -53,7 +54,12 @@ class Piece:
 
 @dataclass(frozen=True)
 class Approximant:
-    """Pieces for ``eps(u)`` and ``f(u)`` plus what produced them."""
+    """Pieces for ``eps(u)`` and ``f(u)`` plus what produced them.
+
+    ``power`` is the exponent of the variable the pieces are polynomials in:
+    ``x = u`` (1.0) for the criterion ``xi``, ``x = u^(1/2)`` (0.5) for ``force``,
+    whose series has half-integer powers.  ``lo`` and ``hi`` of a piece are in u.
+    """
 
     u_max: float
     terms: int
@@ -64,6 +70,8 @@ class Approximant:
     theta_c0: float
     C: tuple
     T: tuple
+    criterion: str = "xi"
+    power: float = 1.0
 
     def evaluate(self, which, u):
         """Evaluate ``"eps"`` or ``"duration"`` at ``u`` (floats, numpy)."""
@@ -72,7 +80,8 @@ class Approximant:
         out = np.empty_like(u)
         for p in pieces:
             mask = (u >= p.lo) & (u <= p.hi)
-            out[mask] = np.polyval(p.num, u[mask]) / np.polyval(p.den, u[mask])
+            x = u[mask] ** self.power
+            out[mask] = np.polyval(p.num, x) / np.polyval(p.den, x)
         return out
 
 
@@ -118,7 +127,27 @@ def _pade(coeffs, lo, hi, tol):
     raise ArithmeticError(f"no Pade approximant reaches {tol:g} on [{lo}, {hi}]")
 
 
-def build(u_max=1.0, terms=50, tol=1e-13):
+def _series_in(criterion, terms, digits):
+    """``(e, f, power, r)``: coefficient lists of eps and of the duration factor in the variable ``u**power``."""
+    from ..stages.coefficients import expansion
+
+    if criterion == "xi":
+        r = coefficients(terms, digits)
+        e = [mpmath.mpf(1)] + [(-1) ** k * r.C[k - 1] for k in range(1, terms + 1)]
+        f = [mpmath.mpf(1)] + list(r.T)
+        return e, f, 1.0, r
+    x = expansion(terms, digits, "force")
+    n = 2 * terms
+    e, f = [mpmath.mpf(0)] * (n + 1), [mpmath.mpf(0)] * (n + 1)
+    e[0] = f[0] = mpmath.mpf(1)
+    for p, v in x.eps_terms.items():
+        e[int(2 * p)] = v
+    for p, v in x.duration_terms.items():
+        f[int(2 * p)] = v
+    return e, f, 0.5, coefficients(terms, digits)
+
+
+def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi"):
     """Build the approximants of ``eps`` and of the duration factor on ``[0, u_max]``.
 
     Parameters
@@ -129,6 +158,8 @@ def build(u_max=1.0, terms=50, tol=1e-13):
         Number of series coefficients used.
     tol : float
         Design tolerance (relative) against the full series / higher Padé.
+    criterion : {"xi", "force"}
+        Separation criterion; ``force`` approximates in ``s = u^(1/2)``.
 
     Returns
     -------
@@ -143,21 +174,29 @@ def build(u_max=1.0, terms=50, tol=1e-13):
     True
     """
     u_max = float(u_max)
-    if not (0 < u_max <= U_MAX_LIMIT):
-        raise ValueError(f"u_max must be in (0, {U_MAX_LIMIT}], got {u_max}")
+    limit = U_MAX_LIMIT[criterion]
+    if not (0 < u_max <= limit):
+        raise ValueError(f"u_max must be in (0, {limit}] for the criterion {criterion!r}, got {u_max}")
     digits = 30
-    r = coefficients(terms, digits)
     with mpmath.workdps(digits):
-        e = [mpmath.mpf(1)] + [(-1) ** k * r.C[k - 1] for k in range(1, terms + 1)]
-        f = [mpmath.mpf(1)] + list(r.T)
+        e, f, power, r = _series_in(criterion, terms, digits)
         low = min(u_max, _U_LOW)
-        eps = [_economize(e, low, tol)]
-        dur = [_economize(f, low, tol)]
+        x_low, x_max = mpmath.mpf(low) ** power, mpmath.mpf(u_max) ** power
+        eps = [_in_u(_economize(e, x_low, tol), power)]
+        dur = [_in_u(_economize(f, x_low, tol), power)]
         if u_max > low:
-            eps.append(_pade(e, low, u_max, tol))
-            dur.append(_pade(f, low, u_max, tol))
+            eps.append(_in_u(_pade(e, x_low, x_max, tol), power))
+            dur.append(_in_u(_pade(f, x_low, x_max, tol), power))
     return Approximant(u_max, terms, digits, tol, tuple(eps), tuple(dur), float(r.theta_c0),
-                       tuple(float(c) for c in r.C), tuple(float(t) for t in r.T))
+                       tuple(float(c) for c in r.C), tuple(float(t) for t in r.T), criterion, power)
+
+
+def _in_u(piece, power):
+    # a piece built in x = u**power, with its interval given back in u
+    if power == 1.0:
+        return piece
+    lo, hi = (0.0 if piece.lo == 0 else piece.lo ** (1 / power)), piece.hi ** (1 / power)
+    return Piece(lo, hi, piece.num, piece.den, piece.kind + " in s = u^(1/2)")
 
 
 def certify(approximant, points=24, rho=1.0):
@@ -175,8 +214,8 @@ def certify(approximant, points=24, rho=1.0):
 
     us = np.linspace(approximant.u_max / points, approximant.u_max, points)
     e_err, t_err = 0.0, 0.0
-    for u in bar(us, desc="certifying against direct integration"):
-        eps_d, tc_d, _ = collide(1.0, u / 1.5, rho)
+    for u in bar(us, desc=f"certifying ({approximant.criterion}) against direct integration"):
+        eps_d, tc_d, _ = collide(1.0, u / 1.5, rho, criterion=approximant.criterion)
         eps_a = float(approximant.evaluate("eps", [u])[0])
         tc_a = approximant.theta_c0 * rho**-0.4 * float(approximant.evaluate("duration", [u])[0])
         e_err = max(e_err, abs(eps_a / eps_d - 1))

@@ -33,10 +33,9 @@ class PythonGenerator:
         self.variants = variants
         self.version = version
         self.command = command
-        self.first = next(iter(variants.values()))[0]
+        self.first = variants["xi"][0] if "xi" in variants else next(iter(variants.values()))[0]
 
     def header(self):
-        a = self.first
         lines = [
             "Coefficient of normal restitution and collision time of viscoelastic spheres.",
             "",
@@ -49,23 +48,29 @@ class PythonGenerator:
             "    epsilon  = 1 - C_1 u + C_2 u^2 - ...",
             "    t_c      = Theta_c0 rho^(-2/5) g^(-1/5) (1 + T_1 u + T_2 u^2 + ...)",
             "Units: any consistent set (SI: A in s, rho in m^(-1/2) s^(-2), g in m/s, t_c in s).",
+            "Criteria (argument criterion=): 'xi', the collision ends when xi returns to 0 (the paper);",
+            "    'force', the spheres separate when the contact force first vanishes (delayed recovery, as",
+            "    in DEM codes that clip the normal force at zero); its series has half-integer powers of u",
+            "    from u^(5/2) on, so its pieces are functions of s = u^(1/2); t_c is the time to separation.",
             "",
-            f"Options: terms={a.terms} u_max={a.u_max!r} tol={a.tol!r}",
-            f"Coefficients: C_1..C_{a.terms}, T_1..T_{a.terms} computed to {a.digits} significant digits",
-            "Method:",
         ]
+        for criterion, (approx, _) in self.variants.items():
+            lines.append(f"Options, criterion {criterion!r}: terms={approx.terms} u_max={approx.u_max!r} "
+                         f"tol={approx.tol!r}; series coefficients to {approx.digits} significant digits")
+        lines.append("Method:")
         for criterion, (approx, _) in self.variants.items():
             for p in approx.eps:
                 lines.append(f"    criterion {criterion!r}: epsilon, u in [{p.lo!r}, {p.hi!r}]: {p.kind}")
             for p in approx.duration:
                 lines.append(f"    criterion {criterion!r}: t_c,     u in [{p.lo!r}, {p.hi!r}]: {p.kind}")
-        lines.append(f"Range: 0 <= u <= {a.u_max!r} (U_MAX); inputs outside it raise ValueError.")
+        ranges = ", ".join(f"{c!r}: 0 <= u <= {ap.u_max!r}" for c, (ap, _) in self.variants.items())
+        lines.append(f"Range (RANGES): {ranges}; inputs outside it raise ValueError.")
         for criterion, (approx, cert) in self.variants.items():
             lines += [
                 f"Accuracy, criterion {criterion!r}: relative error at most {cert['eps']:.1e} (epsilon) and "
                 f"{cert['collision_time']:.1e} (t_c)",
                 f"    against direct numerical integration in physical units at {cert['points']} points of "
-                "(0, U_MAX]",
+                "(0, RANGES[criterion]]",
                 f"    (design tolerance {approx.tol!r} against the {approx.terms}-term series / higher Pade).",
             ]
         lines += ["", "Inputs: real numbers or arrays of them (bool, str, complex raise ValueError); 0-d in, 0-d out."]
@@ -76,8 +81,8 @@ class PythonGenerator:
             return tuple((p.lo, p.hi, p.num, p.den) for p in ps)
 
         a = self.first
-        accuracy = {c: {"epsilon": cert["eps"], "collision_time": cert["collision_time"]}
-                    for c, (_, cert) in self.variants.items()}
+        v = self.variants
+        accuracy = {c: {"epsilon": cert["eps"], "collision_time": cert["collision_time"]} for c, (_, cert) in v.items()}
         return "".join([
             _BEGIN,
             f"U_MAX = {a.u_max!r}\n",
@@ -85,8 +90,10 @@ class PythonGenerator:
             "#: C_1.. and T_1.. (rounded to doubles; exact digits: derivation coefficients)\n",
             f"C = {a.C!r}\n",
             f"T = {a.T!r}\n",
-            f"CRITERIA = {tuple(self.variants)!r}\n",
-            f"OPTIONS = {dict(terms=a.terms, u_max=a.u_max, tol=a.tol, digits=a.digits)!r}\n",
+            f"CRITERIA = {tuple(v)!r}\n",
+            f"RANGES = {({c: ap.u_max for c, (ap, _) in v.items()})!r}\n",
+            f"POWER = {({c: ap.power for c, (ap, _) in v.items()})!r}\n",
+            f"OPTIONS = {({c: dict(terms=ap.terms, u_max=ap.u_max, tol=ap.tol, digits=ap.digits) for c, (ap, _) in v.items()})!r}\n",
             f"METHOD = {({c: dict(epsilon=tuple(p.kind for p in ap.eps), collision_time=tuple(p.kind for p in ap.duration)) for c, (ap, _) in self.variants.items()})!r}\n",
             f"POINTS = {({c: cert['points'] for c, (_, cert) in self.variants.items()})!r}\n",
             f"ACCURACY = {accuracy!r}\n",

@@ -3,9 +3,15 @@
 A generated module is this file with its docstring replaced by a generated
 header and the block between the two ``data`` marker lines replaced by the
 generated numbers (:mod:`derivation.codegen.python_target`).  Here the block
-holds a placeholder, ``eps = 1 - C_1 u`` on ``[0, 0.5]``, so that this module
-can be imported, linted and doctested as it stands; its numbers are *not*
-accurate.  Everything below the block depends on the data only through the
+holds a placeholder, ``eps = 1 - C_1 u`` on ``[0, 0.5]`` (and for the force
+criterion ``1 - C_1 s^2`` in ``s = u^(1/2)``), so that this module can be
+imported, linted and doctested as it stands; its numbers are *not* accurate.
+
+Each criterion (``"xi"``: the collision ends when the compression returns to
+0; ``"force"``: when the contact force first vanishes) has its own pieces, its
+own range ``RANGES[criterion]`` of u and its own variable: the pieces are
+rational functions of ``x = u ** POWER[criterion]`` (``u`` itself for ``xi``,
+``u^(1/2)`` for ``force``, whose series has half-integer powers).  Everything below the block depends on the data only through the
 names defined in it.
 
 Inputs must be real numbers (Python or numpy ints and floats, or arrays of
@@ -32,12 +38,12 @@ ValueError: u must be non-negative, got minimum -1.0
 >>> epsilon_u(0.1, criterion="clip")
 Traceback (most recent call last):
 ...
-ValueError: criterion must be one of 'xi', got 'clip'
+ValueError: criterion must be one of 'xi', 'force', got 'clip'
 """
 
 import numpy as np
 
-__all__ = ["epsilon", "epsilon_u", "collision_time", "collision_time_u", "U_MAX", "THETA_C0", "C", "T",
+__all__ = ["epsilon", "epsilon_u", "collision_time", "collision_time_u", "U_MAX", "RANGES", "THETA_C0", "C", "T",
            "CRITERIA", "ACCURACY", "THREADS"]
 
 # --- data: everything up to the end marker is written by the generator ---
@@ -45,14 +51,21 @@ U_MAX = 0.5
 THETA_C0 = 3.2180654597190431
 C = (1.1534488580952888,)
 T = (0.11534488580952888,)
-CRITERIA = ("xi",)
-OPTIONS = {"order": 1, "u_max": 0.5, "tol": 1.0, "digits": 17}
-METHOD = {"xi": {"epsilon": ("placeholder",), "collision_time": ("placeholder",)}}
-POINTS = {"xi": 0}
-ACCURACY = {"xi": {"epsilon": float("nan"), "collision_time": float("nan")}}
-# pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first
-_EPS = {"xi": ((0.0, 0.5, (-1.1534488580952888, 1.0), (1.0,)),)}
-_DUR = {"xi": ((0.0, 0.5, (0.11534488580952888, 1.0), (1.0,)),)}
+CRITERIA = ("xi", "force")
+RANGES = {"xi": 0.5, "force": 0.5}
+POWER = {"xi": 1.0, "force": 0.5}
+OPTIONS = {"xi": {"terms": 1, "u_max": 0.5, "tol": 1.0, "digits": 17},
+           "force": {"terms": 1, "u_max": 0.5, "tol": 1.0, "digits": 17}}
+METHOD = {"xi": {"epsilon": ("placeholder",), "collision_time": ("placeholder",)},
+          "force": {"epsilon": ("placeholder",), "collision_time": ("placeholder",)}}
+POINTS = {"xi": 0, "force": 0}
+ACCURACY = {"xi": {"epsilon": float("nan"), "collision_time": float("nan")},
+            "force": {"epsilon": float("nan"), "collision_time": float("nan")}}
+# pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first, in u ** POWER
+_EPS = {"xi": ((0.0, 0.5, (-1.1534488580952888, 1.0), (1.0,)),),
+        "force": ((0.0, 0.5, (-1.1534488580952888, 0.0, 1.0), (1.0,)),)}
+_DUR = {"xi": ((0.0, 0.5, (0.11534488580952888, 1.0), (1.0,)),),
+        "force": ((0.0, 0.5, (-0.1954008129704163, 0.0, 1.0), (1.0,)),)}
 # --- end of data ---
 
 _CHUNK = 32768
@@ -92,10 +105,10 @@ def _array(name, x, zero_ok):
     return a
 
 
-def _range(name, top):
-    if top > U_MAX:
-        raise ValueError(f"u = (3/2) A rho^(2/5) g^(1/5) reaches {float(top)!r} > U_MAX = {U_MAX!r}: outside the "
-                         f"range this module is certified for (check {name})")
+def _range(name, top, criterion):
+    if top > RANGES[criterion]:
+        raise ValueError(f"u = (3/2) A rho^(2/5) g^(1/5) reaches {float(top)!r} > {RANGES[criterion]!r}: outside the "
+                         f"range this module is certified for with criterion {criterion!r} (check {name})")
 
 
 def _result(out, *inputs):
@@ -122,15 +135,15 @@ def _chunked(coeffs, x, out):
     return out
 
 
-def _evaluate(pieces, u):
+def _evaluate(pieces, u, power=1.0):
     shape = u.shape
     u = np.ascontiguousarray(u).reshape(-1)
     out = np.empty_like(u)
     if u.size and u.max() <= pieces[0][1]:
-        return _chunked(pieces[0][2], u, out).reshape(shape)
+        return _chunked(pieces[0][2], u if power == 1.0 else np.sqrt(u), out).reshape(shape)
     for lo, hi, num, den in pieces:
         mask = (u >= lo) & (u <= hi)
-        x = u[mask]
+        x = u[mask] if power == 1.0 else np.sqrt(u[mask])
         value = np.polyval(num, x)
         if len(den) > 1:
             value /= np.polyval(den, x)
@@ -142,26 +155,29 @@ def _of_u(table, u, criterion):
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
-        _range("u", a.max())
-    return _result(_evaluate(pieces, a), u)
+        _range("u", a.max(), criterion)
+    return _result(_evaluate(pieces, a, POWER[criterion]), u)
 
 
 def epsilon_u(u, criterion="xi"):
-    """Coefficient of restitution as a function of u = (3/2) A rho^(2/5) g^(1/5), 0 <= u <= U_MAX."""
+    """Coefficient of restitution as a function of u = (3/2) A rho^(2/5) g^(1/5), 0 <= u <= RANGES[criterion]."""
     return _of_u(_EPS, u, criterion)
 
 
 def collision_time_u(u, criterion="xi"):
-    """Duration factor 1 + sum T_k u^k: t_c = THETA_C0 rho^(-2/5) g^(-1/5) * collision_time_u(u)."""
+    """Duration factor 1 + sum_p d_p u^p: t_c = THETA_C0 rho^(-2/5) g^(-1/5) * collision_time_u(u).
+
+    With ``criterion="force"`` the duration is the time until the spheres separate.
+    """
     return _of_u(_DUR, u, criterion)
 
 
-def _fast_range(flat, out, lo, hi, scaled, x_top):
+def _fast_range(flat, out, lo, hi, scaled, x_top, exponent):
     # one reduction per chunk: max(x) <= x_top also fails for NaN (negative g gives NaN) and inf
     buf = np.empty(min(_CHUNK, hi - lo))
     with np.errstate(invalid="ignore"):  # negative g: NaN here, then the general path raises
         for i in range(lo, hi, _CHUNK):
-            x = np.power(flat[i:min(i + _CHUNK, hi)], 0.2, out=buf[: min(_CHUNK, hi - i)])
+            x = np.power(flat[i:min(i + _CHUNK, hi)], exponent, out=buf[: min(_CHUNK, hi - i)])
             if not x.max() <= x_top:
                 return False
             _horner(scaled, x, out[i:i + x.size])
@@ -182,20 +198,23 @@ def _workers():
     return _POOLS[n], n
 
 
-def _fast(g, k, coeffs, top):
-    # u = k g^(1/5) with every g in [0, (top/k)^5]: Horner in x = g^(1/5) with scaled
-    # coefficients, chunk by chunk (data stay in cache); None if any chunk needs the general path
+def _fast(g, k, coeffs, top, power):
+    # u = k g^(1/5), the piece a polynomial in u^power = k^power g^(power/5) with every g below the piece's end:
+    # Horner in x = g^(power/5) with scaled coefficients, chunk by chunk (data stay in cache); None if any chunk
+    # needs the general path
     n = len(coeffs) - 1
-    scaled = [c * k ** (n - i) for i, c in enumerate(coeffs)]
-    x_top = top / k if k > 0 else np.inf
+    kp = k ** power
+    scaled = [c * kp ** (n - i) for i, c in enumerate(coeffs)]
+    x_top = top ** power / kp if k > 0 else np.inf
+    exponent = 0.2 * power
     flat = g.reshape(-1)
     out = np.empty_like(flat)
     pool, workers = _workers() if flat.size >= 8 * _CHUNK else (None, 1)
     if pool is None:
-        ok = _fast_range(flat, out, 0, flat.size, scaled, x_top)
+        ok = _fast_range(flat, out, 0, flat.size, scaled, x_top, exponent)
     else:
         step = -(-flat.size // (workers * _CHUNK)) * _CHUNK
-        jobs = [pool.submit(_fast_range, flat, out, lo, min(lo + step, flat.size), scaled, x_top)
+        jobs = [pool.submit(_fast_range, flat, out, lo, min(lo + step, flat.size), scaled, x_top, exponent)
                 for lo in range(0, flat.size, step)]
         ok = all([j.result() for j in jobs])
     return out.reshape(g.shape) if ok else None
@@ -208,30 +227,35 @@ def _physical(g, A, rho, g_zero_ok):
 def epsilon(g, A, rho, criterion="xi"):
     """Coefficient of restitution for impact velocity g, dissipative constant A and rho.
 
-    Scalars or numpy arrays (broadcast); g = 0 gives 1.  Raises ValueError for
-    negative, non-finite or non-real input and when u exceeds U_MAX.
+    Scalars or numpy arrays (broadcast); g = 0 gives 1.  ``criterion`` is "xi"
+    (the compression returns to 0) or "force" (the contact force first
+    vanishes).  Raises ValueError for negative, non-finite or non-real input
+    and when u exceeds RANGES[criterion].
     """
     pieces = _EPS[_criterion(criterion)]
     if (isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
             and isinstance(A, float) and isinstance(rho, float)):
         if np.isfinite(A) and A >= 0 and np.isfinite(rho) and rho > 0:
-            out = _fast(np.ascontiguousarray(g), 1.5 * A * rho ** 0.4, pieces[0][2], pieces[0][1])
+            out = _fast(np.ascontiguousarray(g), 1.5 * A * rho ** 0.4, pieces[0][2], pieces[0][1], POWER[criterion])
             if out is not None:
                 return out
     g_, A_, rho_ = _physical(g, A, rho, True)
     u = 1.5 * A_ * rho_ ** 0.4 * g_ ** 0.2
     if u.size:
-        _range("g, A and rho", u.max())
-    return _result(_evaluate(pieces, np.asarray(u, dtype=float)), g, A, rho)
+        _range("g, A and rho", u.max(), criterion)
+    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion]), g, A, rho)
 
 
 def collision_time(g, A, rho, criterion="xi"):
-    """Duration t_c of the collision (same units as 1/(rho^(2/5) g^(1/5))); g must be positive."""
+    """Duration t_c of the collision (same units as 1/(rho^(2/5) g^(1/5))); g must be positive.
+
+    With ``criterion="force"``, the time until the spheres separate (the contact force vanishes).
+    """
     pieces = _DUR[_criterion(criterion)]
     g_, A_, rho_ = _physical(g, A, rho, False)
     x = g_ ** 0.2
     u = 1.5 * A_ * rho_ ** 0.4 * x
     if np.size(u):
-        _range("g, A and rho", np.max(u))
-    out = THETA_C0 * rho_ ** -0.4 / x * _evaluate(pieces, np.asarray(u, dtype=float))
+        _range("g, A and rho", np.max(u), criterion)
+    out = THETA_C0 * rho_ ** -0.4 / x * _evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion])
     return _result(out, g, A, rho)

@@ -43,6 +43,7 @@ def _parser():
     p = sub.add_parser("series", help="sqrt(Theta) series of eta and x with exact coefficients")
     p.add_argument("--order", required=True,
                    help="highest power of Theta: a multiple of 1/2 from 1/2 to 150, e.g. 5.5 (150 takes about a minute)")
+    _criterion_option(p)
     _fmt_option(p)
 
     p = sub.add_parser("coefficients", help="C_1..C_K and T_1..T_K to D significant digits")
@@ -63,6 +64,7 @@ def _parser():
                         "needs u <= 20; the series is shown only inside its radius u < 1.39")
     p.add_argument("--order", default="30", help="number of series terms compared, 1 to 60 (default 30)")
     p.add_argument("--paper-fit", action="store_true", help="also redo the paper's fit at alpha = 0.05")
+    _criterion_option(p)
     p.add_argument("--digits", default=None,
                    help="also compare at this many digits (16 to 40) with mpmath integration, at most 10 velocities "
                         "(a few s per velocity)")
@@ -74,6 +76,10 @@ def _parser():
     p.add_argument("--u-max", default=None, help="upper end of the range of u, in (0, 2] (default 2.0: eps >= 0.095)")
     p.add_argument("--order", default=None,
                    help="number of series coefficients used, 2 to 60 (default from --u-max: 30, 40 or 50)")
+    p.add_argument("--u-max-force", default=None,
+                   help="upper end of the range of u for the criterion force, in (0, 4] (default 4.0: eps >= 0.093)")
+    p.add_argument("--order-force", default=None,
+                   help="number of series terms (powers of u) for the criterion force, 2 to 60 (default 30 or 40)")
     p.add_argument("--tol", default=None, help="design tolerance, 1e-13 to 1e-3 (default 3e-13)")
     p.add_argument("--recompute", action="store_true",
                    help="compute even the default module afresh (otherwise it is the shipped one; other options "
@@ -99,6 +105,7 @@ def _parser():
                    help="with --for: friction coefficient of the tangential model (default: none, frictionless, "
                         "stated in the snippet)")
     p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
+    _criterion_option(p)
     p.add_argument("--for", dest="code", choices=("lammps", "mercurydpm", "yade"), default=None,
                    help="print parameters for a DEM code (needs the material data)")
     _fmt_option(p, ("text", "json"))
@@ -167,17 +174,47 @@ def _cmd_series(args, out):
 
     order = _checked(parse_power, args.order, "--order")
     eta, x = eta_terms(order), x_terms(order)
+    departure = None
+    if args.criterion == "force":  # the trajectory is the same; the force criterion adds where it ends
+        from ..stages.separation import departure_series
+
+        phi, F = departure_series(int(2 * order // 5))
+        departure = {"q": "u^(5/2) eps^(1/2)", "phi": {str(k): str(c) for k, c in enumerate(phi)},
+                     "F": {str(k): str(c) for k, c in enumerate(F)}}
     if args.format == "json":
-        json.dump({"order": str(order), "x": [t.as_dict() for t in x], "eta": [t.as_dict() for t in eta]}, out)
+        doc = {"order": str(order), "criterion": args.criterion, "x": [t.as_dict() for t in x],
+               "eta": [t.as_dict() for t in eta]}
+        if departure:
+            doc["departure"] = departure
+        json.dump(doc, out)
         out.write("\n")
     elif args.format == "latex":
         out.write(terms_latex("\\eta", eta) + "\n\n" + terms_latex("x", x) + "\n")
+        if departure:
+            for name in ("phi", "F"):
+                body = " + ".join(_frac_latex(c) + (f" q^{{{k}}}" if k != "0" else "")
+                                  for k, c in departure[name].items())
+                symbol = "\\phi" if name == "phi" else "F"
+                out.write(f"\n{symbol}(q) = {body}\n")
     else:
         out.write(f"# every term with power of Theta at most {order}; u = alpha v^(1/5)\n")
         out.write(terms_text("eta", eta) + "\n\n" + terms_text("x", x) + "\n")
+        if departure:
+            out.write("\n# criterion force: the same trajectory, ending where the contact force vanishes, at\n"
+                      "# reversed scaled time theta* = w phi(q) with speed eps F(q); w = u eps^(1/5), q = w^(5/2)\n")
+            for name in ("phi", "F"):
+                out.write(f"{name}(q) = " + " + ".join(c + (f" q^{k}" if k != "0" else "")
+                                                      for k, c in departure[name].items()) + "\n")
 
 
 _MODEL_JSON = {"name": "viscoelastic", "a": "3/2", "b": "1/2"}
+
+
+def _frac_latex(text):
+    from fractions import Fraction
+
+    q = Fraction(text)
+    return str(q) if q.denominator == 1 else f"\\frac{{{q.numerator}}}{{{q.denominator}}}"
 
 
 def _cmd_coefficients(args, out):
@@ -350,16 +387,18 @@ def _cmd_verify(args, out):
         if not u <= U_MAX:
             raise UsageError(f"--g {g!r} with --A and --rho gives u = {u:.4g} > {U_MAX:g}: the collision is overdamped "
                              f"and beyond the direct integration (and far beyond the series' radius 1.39)")
-    rows = _checked(compare, A, rho, gs, K, rename={"g and rho": "--g and --rho", "g": "--g", "A": "--A", "rho": "--rho"})
+    rows = _checked(compare, A, rho, gs, K, args.criterion,
+                    rename={"g and rho": "--g and --rho", "g": "--g", "A": "--A", "rho": "--rho"})
     fit = paper_fit() if args.paper_fit else None
     mp_rows = None
     if digits:
         from ..arbiter.verification import compare_mp, render_comparison_mp
 
         texts = g_text if g_text else [repr(g) for g in gs]
-        mp_rows = compare_mp(args.A.strip(), args.rho.strip(), texts, digits)
+        mp_rows = _checked(compare_mp, args.A.strip(), args.rho.strip(), texts, digits, None, args.criterion,
+                           rename={"g": "--g"})
     if args.format == "json":
-        doc = {"A": repr(A), "rho": repr(rho), "order": K,
+        doc = {"A": repr(A), "rho": repr(rho), "order": K, "criterion": args.criterion,
                "rows": [{k: (v if v is None or isinstance(v, bool) else repr(v)) for k, v in r.items()} for r in rows]}
         if fit:
             doc["paper_fit"] = _strings(fit)
@@ -368,6 +407,8 @@ def _cmd_verify(args, out):
         json.dump(doc, out)
         out.write("\n")
     else:
+        if args.criterion == "force":
+            out.write("# criterion force: the spheres part when the contact force first vanishes\n")
         out.write(render_comparison(A, rho, K, rows))
         if mp_rows:
             out.write("\n" + render_comparison_mp(digits, mp_rows))
@@ -404,11 +445,18 @@ def _cmd_codegen(args, out):
 
     path = _output_file(args.output, "--output")
     target = _checked(choice, args.target, "--target", tuple(sorted(TARGETS)))
-    u_max = _checked(lambda: interval(args.u_max, "--u-max", 0, U_MAX_LIMIT, lo_open=True)) if args.u_max is not None else None
+    u_max = (_checked(lambda: interval(args.u_max, "--u-max", 0, U_MAX_LIMIT["xi"], lo_open=True))
+             if args.u_max is not None else None)
+    u_max_force = (_checked(lambda: interval(args.u_max_force, "--u-max-force", 0, U_MAX_LIMIT["force"], lo_open=True))
+                   if args.u_max_force is not None else None)
     terms = _checked(integer, args.order, "--order", 2, MAX_SERIES_TERMS) if args.order is not None else None
+    terms_force = (_checked(integer, args.order_force, "--order-force", 2, MAX_SERIES_TERMS)
+                   if args.order_force is not None else None)
     tol = _checked(interval, args.tol, "--tol", TOL_MIN, 1e-3) if args.tol is not None else None
-    source = _checked(lambda: generate(target, u_max=u_max, terms=terms, tol=tol, use_shipped=not args.recompute),
-                      rename={"terms": "--order", "u_max": "--u-max", "tol": "--tol"})
+    source = _checked(lambda: generate(target, u_max=u_max, terms=terms, tol=tol, use_shipped=not args.recompute,
+                                       u_max_force=u_max_force, terms_force=terms_force),
+                      rename={"terms_force": "--order-force", "terms": "--order", "u_max_force": "--u-max-force",
+                              "u_max": "--u-max", "tol": "--tol"})
     if path:
         _write_file(path, source, "--output")
     else:
@@ -463,15 +511,18 @@ def _cmd_calibrate(args, out):
         rho = (rho_wall if args.wall else rho_identical)(Y, nu, R, D)
     else:
         rho = _checked(positive, args.rho, "--rho")
-    r = _checked(calibrate, eps, g, rho, at, rename={"eps": "--eps", "g": "--g", "rho": "--rho", "at": "--at"})
+    r = _checked(calibrate, eps, g, rho, at, args.criterion,
+                 rename={"eps": "--eps", "g": "--g", "rho": "--rho", "at": "--at"})
     if args.format == "json":
         doc = {"A": repr(r["A"]), "rho": repr(r["rho"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": repr(r["g"]),
                "collision_time": repr(r["collision_time"]), "eps_direct_integration": repr(r["check"]),
-               "check": r["check_route"],
+               "check": r["check_route"], "criterion": r["criterion"],
                "predictions": [{k: repr(v) for k, v in p.items()} for p in r["predictions"]]}
         json.dump(doc, out)
         out.write("\n")
         return
+    if r["criterion"] == "force":
+        out.write("# criterion force: the spheres part when the contact force first vanishes (as in MercuryDPM, Yade)\n")
     out.write(f"A = {r['A']!r} s   (u = {r['u']:.12g} at g = {r['g']:g} m/s)\n")
     out.write(f"rho = {r['rho']!r} m^(-1/2) s^(-2)\n")
     out.write(f"collision time at g: {r['collision_time']:.6e} s\n")

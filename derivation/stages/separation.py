@@ -59,24 +59,25 @@ def _departure(q_terms):
     c = eta_coefficients(Fraction(5 * q_terms, 2))
     one = Fraction(1)
     phi = [one] + [Fraction(0)] * q_terms
-    for _ in range(q_terms):  # each pass fixes one more power of q
+    slope = [one]
+    for top in range(1, q_terms + 1):  # pass `top` fixes the power q^top, so it needs no higher ones
         powers = {}
-        eta = [Fraction(0)] * (q_terms + 1)
-        slope = [Fraction(0)] * (q_terms + 1)
+        eta = [Fraction(0)] * (top + 1)
+        slope = [Fraction(0)] * (top + 1)
         for (j, n), cjn in c.items():
             m = j + n
-            if m > q_terms or cjn == 0:
+            if m > top or cjn == 0:
                 continue
             p = Fraction(3 * j + 5 * n, 2)
             if p not in powers:
-                powers[p] = ps.power(phi, p, q_terms)
+                powers[p] = ps.power(phi[: top + 1], p, top - 1) if top > 1 else [one]
             sign = -1 if j % 2 else 1
-            for i, v in enumerate(powers[p][: q_terms + 1 - m]):
+            for i, v in enumerate(powers[p][: top + 1 - m]):
                 eta[i + m] += sign * cjn * v
                 slope[i + m] += sign * cjn * (p + 1) * v
         eta[0] += 1
         slope[0] += 1
-        phi = ps.mul(slope, ps.inverse(eta, q_terms), q_terms)
+        phi = ps.mul(slope, ps.inverse(eta, top), top) + phi[top + 1:]
     return tuple(phi), tuple(slope)
 
 

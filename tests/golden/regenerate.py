@@ -14,12 +14,13 @@ from derivation.codegen.approximation import build
 
 HERE = Path(__file__).resolve().parent
 CERTIFICATE = {"eps": 1e-13, "collision_time": 2e-13, "points": 0}
-VERSION, COMMAND = "GOLDEN", "derivation codegen --recompute --u-max 0.3 --order 20 --tol 1e-10"
+VERSION, COMMAND = "GOLDEN", "derivation codegen --recompute --u-max 0.3 --order 20 --tol 1e-10 --u-max-force 0.3 --order-force 20"
 
 
 def variants():
     """The fixed input of both golden files."""
-    return {"xi": (build(0.3, terms=20, tol=1e-10), CERTIFICATE)}
+    return {"xi": (build(0.3, terms=20, tol=1e-10), CERTIFICATE),
+            "force": (build(0.3, terms=20, tol=1e-10, criterion="force"), CERTIFICATE)}
 
 
 def renderings():
