@@ -82,3 +82,40 @@ def test_bad_arguments():
     for args in ((0, 10, "force"), (61, 10, "force"), (3, 10, "clip"), (3, 0, "force")):
         with pytest.raises(ValueError):
             expansion(*args)
+
+
+def test_cli_coefficients_force_contract(cli):
+    import json
+
+    r = cli("coefficients", "--criterion", "force", "--order", "4", "--digits", "15", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["criterion"] == "force" and doc["model"] == {"name": "viscoelastic", "a": "3/2", "b": "1/2"}
+    assert list(doc["eps_terms"]) == ["1", "2", "5/2", "3", "7/2", "4"]
+    assert doc["eps_terms"]["5/2"] == "0.266666666666667"  # 4/15, exact
+    assert "C" not in doc and "T" not in doc and doc["T_0"] == "3.21806545971904"
+    xi = json.loads(cli("coefficients", "--order", "3", "--digits", "12", "--format", "json").stdout)
+    assert xi["criterion"] == "xi" and xi["eps_terms"]["1"] == "-" + xi["C"]["1"] and xi["duration_terms"] == xi["T"]
+
+
+def test_cli_calibrate_force_recovers_A(cli):
+    import json
+
+    A, rho, g = 3.3e-6, 6.3e11, 2.0
+    eps = collide(g, A, rho, criterion="force")[0]
+    r = cli("calibrate", "--eps", repr(eps), "--g", repr(g), "--rho", repr(rho), "--criterion", "force", "--format",
+            "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["criterion"] == "force" and abs(float(doc["A"]) / A - 1) < 1e-8
+
+
+def test_cli_verify_and_series_take_the_criterion(cli):
+    import json
+
+    r = cli("verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1,100", "--criterion", "force", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(r.stdout)["rows"]
+    assert all(abs(float(x["eps_error"])) < 1e-12 for x in rows)
+    s = json.loads(cli("series", "--order", "5", "--criterion", "force", "--format", "json").stdout)
+    assert s["criterion"] == "force" and s["departure"]["F"]["1"] == "4/15" and s["departure"]["phi"]["1"] == "4/35"

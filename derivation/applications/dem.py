@@ -46,6 +46,7 @@ from __future__ import annotations
 import math
 
 from ..arbiter.integration import collide
+from ..arbiter.verification import YADE_PADE_3_6
 from ..checks import positive
 from ..codegen import default_module
 from ..model import scaled_velocity
@@ -208,8 +209,7 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
 
 
 #: Yade's Padé fit of the restitution function of v* (pkg/dem/HertzMindlin.cpp, after Müller and Pöschel 2011)
-_YADE_NUM = (1.0, 1.07232, 0.574198, 0.141552)
-_YADE_DEN = (1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.467273, 0.235585)
+_YADE_NUM, _YADE_DEN = YADE_PADE_3_6
 
 
 def yade_restitution(v_star):

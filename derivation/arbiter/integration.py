@@ -285,10 +285,11 @@ def collide_many(g, A, rho, rtol=3e-14):
     return out[:, 0], out[:, 1]
 
 
-def trajectory(g, A, rho, points=400):
-    """``(t, xi)`` along one collision, for plots (time-domain DOP853 from ``xi = 0``).
+def trajectory(g, A, rho, points=400, velocity=False):
+    """``(t, xi)`` along one collision (to ``xi = 0``), for plots (time-domain DOP853 from ``xi = 0``).
 
     ``A`` may be negative: the inverse collision of the paper, which gains energy.
+    With ``velocity=True`` returns ``(t, xi, xi')``.
 
     Examples
     --------
@@ -318,9 +319,10 @@ def trajectory(g, A, rho, points=400):
                     atol=[1e-14 * xi_m0, 1e-14 * g], dense_output=True, events=apart)
     t_end = float(sol.t_events[0][0])
     t = np.linspace(0.0, t_end, points)
-    xi = np.maximum(sol.sol(t)[0], 0.0)
+    state = sol.sol(t)
+    xi = np.maximum(state[0], 0.0)
     xi[0] = 0.0
-    return t, xi
+    return (t, xi, state[1]) if velocity else (t, xi)
 
 
 def _time_domain_guesses(a, b, u, xs, t1, P1):

@@ -16,7 +16,8 @@ from ..progress import bar
 from ..stages.coefficients import coefficients
 from .integration import collide
 
-__all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "render_comparison_mp", "default_velocities", "paper_fit", "render_comparison", "render_paper_fit"]
+__all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "render_comparison_mp", "default_velocities",
+           "paper_fit", "render_comparison", "render_paper_fit", "pade_of_series", "pade_anchors", "YADE_PADE_3_6"]
 
 _U_DEFAULT = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)
 
@@ -270,3 +271,71 @@ def render_paper_fit(fit):
         "# exact C1 to 1e-4 and C2 to 0.8%, as expected from integration data with errors near 1e-5 in eps.",
     ]
     return "\n".join(lines) + "\n"
+
+
+#: Yade's [3/6] Pade approximant of the restitution function of v* = u^(1/2) (Mueller and Poeschel 2011),
+#: as printed in Yade's pkg/dem/HertzMindlin.cpp, function restitutionCoefficient (coefficients of v*^0, v*^1, ...)
+YADE_PADE_3_6 = ((1.0, 1.07232, 0.574198, 0.141552), (1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.467273, 0.235585))
+
+
+def pade_of_series(L, M, digits=20):
+    """The ``[L/M]`` Padé approximant in ``v* = u^(1/2)`` of the exact force-criterion series of eps.
+
+    Returns ``(numerator, denominator)`` coefficient tuples (lowest power first), floats.
+
+    Examples
+    --------
+    Our [3/6] reproduces the coefficients Yade prints (6 digits) -- two routes to one function:
+
+    >>> num, den = pade_of_series(3, 6)
+    >>> [round(c, 5) for c in num], [round(c, 5) for c in den]
+    ([1.0, 1.07232, 0.5742, 0.14155], [1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.46727, 0.23559])
+    """
+    import mpmath
+
+    from ..stages.coefficients import expansion
+
+    n = L + M
+    r = expansion((n + 1) // 2 + 1, digits, "force")
+    with mpmath.workdps(digits + 5):
+        c = [mpmath.mpf(0)] * (n + 1)
+        c[0] = mpmath.mpf(1)
+        for p, v in r.eps_terms.items():
+            if 2 * p <= n:
+                c[int(2 * p)] = v
+        p, q = mpmath.pade(c, L, M)
+    return tuple(float(x) for x in p), tuple(float(x) for x in q)
+
+
+def rational_in_sqrt_u(coefficients, u):
+    """Evaluate ``num(v*)/den(v*)`` at ``v* = u^(1/2)`` (coefficients lowest power first)."""
+    num, den = coefficients
+    s = np.sqrt(np.asarray(u, dtype=float))
+    return np.polyval(num[::-1], s) / np.polyval(den[::-1], s)
+
+
+def pade_anchors(u_max=4.0, points=4001, ranges=(0.1, 0.5, 1.0, 2.0, 4.0)):
+    """Errors of the [3/6] (Yade's coefficients) and [1/4] Padé approximants against the exact eps (force criterion).
+
+    The exact eps is the shipped module's (certified to 1.3e-13 for u <= 4). The [1/4] is built here from
+    the exact series and rounded to 6 digits as the published approximants are.
+
+    Returns
+    -------
+    dict
+        ``{name: {"coefficients": ..., "max_abs": {u_max: ...}, "max_rel": {u_max: ...}}}``.
+    """
+    from ..codegen import default_module
+
+    m = default_module()
+    u = np.linspace(0.0, u_max, points)
+    exact = m.epsilon_u(u, "force")
+    p14 = tuple(tuple(float(f"{c:.6g}") for c in part) for part in pade_of_series(1, 4))
+    out = {}
+    for name, coeffs, source in (("[3/6]", YADE_PADE_3_6, "Yade pkg/dem/HertzMindlin.cpp (Mueller and Poeschel 2011)"),
+                                 ("[1/4]", p14, "built from the exact series, rounded to 6 digits")):
+        err = rational_in_sqrt_u(coeffs, u) - exact
+        out[name] = {"coefficients": coeffs, "source": source,
+                     "max_abs": {r: float(np.max(np.abs(err[u <= r]))) for r in ranges if r <= u_max},
+                     "max_rel": {r: float(np.max(np.abs(err[u <= r] / exact[u <= r]))) for r in ranges if r <= u_max}}
+    return out

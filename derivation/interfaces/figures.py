@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "save_all", "STEEL"]
+__all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
+           "figure_criteria", "figure_pade_anchors", "save_all", "STEEL"]
 
 #: steel spheres of 1 mm diameter, A = 1e-7 s (used by figures 3 and 4)
 STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
@@ -185,3 +186,88 @@ def save_all(directory):
         plt.close(fig)
         paths.append(path)
     return paths
+
+
+def figure_delayed_recovery(u=0.5):
+    """Delayed recovery: compression and contact force near the end of a collision, both separation points.
+
+    Scaled units (``rho = g = 1``, ``u = (3/2) A``).  The force ``X^(3/2) + u X^(1/2) X'`` turns attractive
+    before ``X`` returns to 0; the criterion ``force`` ends the collision where it vanishes.
+    """
+    from ..arbiter.integration import collide, trajectory
+
+    plt = _plt()
+    A = u / 1.5
+    t, x, v = trajectory(1.0, A, 1.0, points=800, velocity=True)
+    force = x**1.5 + u * np.sqrt(x) * v
+    eps_f, t_f, _ = collide(1.0, A, 1.0, criterion="force")
+    eps_x, t_x, _ = collide(1.0, A, 1.0)
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(6.4, 5.6), sharex=True)
+    ax1.plot(t, x, lw=2, label="compression $X$")
+    ax1.axvline(t_f, color="C3", ls="--", lw=1, label=f"force zero: part, eps = {eps_f:.4f}")
+    ax1.axvline(t_x, color="k", ls=":", lw=1, label=f"X = 0 (the paper), eps = {eps_x:.4f}")
+    ax1.set_ylabel(r"scaled compression $X = \rho^{2/5} g^{-4/5} \xi$")
+    ax1.legend(fontsize=7)
+    ax1.set_title(f"Delayed recovery at u = {u}")
+    ax2.plot(t, force, lw=2, color="C1", label=r"contact force $X^{3/2} + u X^{1/2} X'$")
+    ax2.axhline(0, color="gray", lw=0.8)
+    ax2.axvline(t_f, color="C3", ls="--", lw=1)
+    ax2.axvline(t_x, color="k", ls=":", lw=1)
+    ax2.fill_between(t, force, 0, where=(t > t_f) & (force < 0), color="C3", alpha=0.3, label="attractive (criterion xi)")
+    ax2.set_xlabel(r"scaled time $\Theta = \rho^{2/5} g^{1/5} t$")
+    ax2.set_ylabel("scaled force per unit mass")
+    ax2.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def figure_criteria(u_max=4.0):
+    """eps and the duration against u for both criteria, and their difference against (4/15) u^(5/2) eps^(3/2)."""
+    from ..codegen import default_module
+
+    plt = _plt()
+    m = default_module()
+    u = np.linspace(1e-3, min(u_max, m.RANGES["xi"]), 400)
+    uf = np.linspace(1e-3, min(u_max, m.RANGES["force"]), 400)
+    fig, (ax1, ax2, ax3) = plt.subplots(1, 3, figsize=(11.5, 3.8))
+    ax1.plot(u, m.epsilon_u(u), lw=2, label="criterion xi (paper)")
+    ax1.plot(uf, m.epsilon_u(uf, "force"), lw=2, ls="--", label="criterion force")
+    ax1.set_xlabel(r"$u = \frac{3}{2} A \rho^{2/5} g^{1/5}$")
+    ax1.set_ylabel(r"coefficient of restitution $\epsilon$")
+    ax1.legend(fontsize=8)
+    ax2.plot(u, m.collision_time_u(u), lw=2, label="xi: until X = 0")
+    ax2.plot(uf, m.collision_time_u(uf, "force"), lw=2, ls="--", label="force: until the spheres part")
+    ax2.set_xlabel("u")
+    ax2.set_ylabel(r"duration $/\,\Theta_c^0 \rho^{-2/5} g^{-1/5}$")
+    ax2.legend(fontsize=8)
+    small = np.geomspace(1e-3, 1.0, 200)
+    diff = m.epsilon_u(small, "force") - m.epsilon_u(small)
+    ax3.loglog(small, diff, lw=2, label=r"$\epsilon_{force} - \epsilon_{xi}$")
+    ax3.loglog(small, 4 / 15 * small**2.5 * m.epsilon_u(small) ** 1.5, "k:", label=r"$\frac{4}{15} u^{5/2} \epsilon^{3/2}$")
+    ax3.set_xlabel("u")
+    ax3.set_ylabel("difference of eps")
+    ax3.legend(fontsize=8)
+    fig.suptitle("The two separation criteria (shipped module, certified against direct integration)", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def figure_pade_anchors(u_max=4.0):
+    """Error of the [3/6] (Yade) and [1/4] Padé approximants in v* = u^(1/2) against the exact eps (criterion force)."""
+    from ..arbiter.verification import YADE_PADE_3_6, pade_of_series, rational_in_sqrt_u
+    from ..codegen import default_module
+
+    plt = _plt()
+    m = default_module()
+    u = np.geomspace(1e-3, u_max, 400)
+    exact = m.epsilon_u(u, "force")
+    p14 = tuple(tuple(float(f"{c:.6g}") for c in part) for part in pade_of_series(1, 4))
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for name, coeffs in (("[3/6], Yade's coefficients", YADE_PADE_3_6), ("[1/4], 6 digits", p14)):
+        ax.loglog(u, np.abs(rational_in_sqrt_u(coeffs, u) / exact - 1), lw=2, label=name)
+    ax.set_xlabel(r"$u = v^{*2}$")
+    ax.set_ylabel(r"relative error of $\epsilon$ (criterion force)")
+    ax.set_title("Mueller-Poeschel (2011) Pade approximants vs exact eps", fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
