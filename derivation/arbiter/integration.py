@@ -114,6 +114,21 @@ def _denominator(a, b):
     return m
 
 
+def _time_events(xi_s):
+    """Events of the time-domain phase: back at ``xi_s`` on the way out (terminal), and the maximum."""
+
+    def leaving(t, y):
+        return y[0] - xi_s
+
+    leaving.terminal, leaving.direction = True, -1
+
+    def maximum(t, y):
+        return y[1]
+
+    maximum.direction = -1
+    return leaving, maximum
+
+
 def _switch_point(inward, g, z_quarter, atol, opts):
     """Where phase 1 hands over to the time domain: ``z_quarter``, or earlier where the speed has halved."""
     from scipy.integrate import solve_ivp
@@ -188,15 +203,7 @@ def collide_model(a, b, g, k, c, criterion="xi", rtol=3e-14):
     xi_s = z_s**m
 
     # phase 2: time domain from xi_s (xi' > 0) until xi = xi_s again (xi' < 0), or the force vanishes
-    def leaving(t, y):
-        return y[0] - xi_s
-
-    leaving.terminal, leaving.direction = True, -1
-
-    def maximum(t, y):
-        return y[1]
-
-    maximum.direction = -1
+    leaving, maximum = _time_events(xi_s)
 
     def unloaded(t, y):
         return force(max(y[0], 0.0), y[1]) if y[1] < 0 else 1.0
@@ -330,16 +337,7 @@ def _time_domain_guesses(a, b, u, xs, t1, P1):
     from scipy.integrate import solve_ivp
 
     _, motion, _, _ = phases(a, b, 1.0, u, 1, math.sqrt)
-
-    def back(t, y):
-        return y[0] - xs
-
-    back.terminal, back.direction = True, -1
-
-    def top(t, y):
-        return y[1]
-
-    top.direction = -1
+    back, top = _time_events(xs)
     r = solve_ivp(motion, (t1, t1 + 400.0), [xs, math.sqrt(P1)], method="DOP853", rtol=1e-10, atol=1e-13,
                   events=[back, top])
     return float(r.t_events[1][0]), float(r.t_events[0][0])
