@@ -131,3 +131,50 @@ def test_yade_law_reproduces_eps():
     got = _integrate(force, mbar, g, 1e-2)
     assert abs(got - eps) < 1e-8
     assert f"val={p['en']!r}" in p["snippet"] and f"val={g!r}" in p["snippet"]
+
+
+TWO = dict(Y=[2.1e11, 7e10], nu=[0.3, 0.33], radius=[0.01, 0.005], density=[7800.0, 2700.0])
+
+
+def test_lammps_several_materials_every_pair_exact():
+    # each pair's own measured eps, reproduced by LAMMPS's law with that pair's printed pair_coeff
+    eps, g = [0.9, 0.85, 0.8], 1.0
+    p = lammps(eps, g, TWO["Y"], TWO["nu"], TWO["radius"], TWO["density"])
+    lines = [x.split() for x in p["snippet"].splitlines() if x.startswith("pair_coeff")]
+    assert [x[1:3] for x in lines] == [["1", "1"], ["1", "2"], ["2", "2"]]
+    masses = [sphere_mass(r, d) for r, d in zip(TWO["radius"], TWO["density"], strict=True)]
+    for (i, j), e, line in zip(((0, 0), (0, 1), (1, 1)), eps, lines, strict=True):
+        E, eta, nu = float(line[4]), float(line[5]), float(line[6])
+        E_lammps = E / (2 * (1 - nu**2))  # LAMMPS's E_eff of a pair_coeff with one E and nu
+        R = TWO["radius"][i] * TWO["radius"][j] / (TWO["radius"][i] + TWO["radius"][j])
+        m_eff = masses[i] * masses[j] / (masses[i] + masses[j])
+
+        def force(d, dd, E_lammps=E_lammps, R=R, m_eff=m_eff, eta=eta):
+            return 4 / 3 * E_lammps * math.sqrt(R) * d**1.5 + eta * m_eff * math.sqrt(R * d) * dd
+
+        assert abs(_integrate(force, m_eff, g, 1e-2) - e) < 1e-8, (i, j)
+    # the true effective modulus of the unlike pair
+    E12 = 1 / ((1 - 0.3**2) / 2.1e11 + (1 - 0.33**2) / 7e10)
+    assert float(lines[1][4]) / (2 * (1 - float(lines[1][6]) ** 2)) == pytest.approx(E12, rel=1e-14)
+
+
+def test_mercurydpm_several_materials_mixed_species():
+    eps, g = [0.9, 0.85, 0.8], 1.0
+    p = mercurydpm(eps, g, TWO["Y"], TWO["nu"], TWO["radius"], TWO["density"])
+    c = p["pairs"][1]  # the unlike pair, through its mixed species, with the clipped law
+    assert f"getMixedObject(s1, s2)->setDissipation({c['A']!r})" in p["snippet"]
+
+    def force(d, dd):
+        k = 4 / 3 * c["E_eff"] * math.sqrt(c["R_eff"] * d)
+        return max(0.0, k * d + 1.5 * c["A"] * k * dd)
+
+    assert abs(_integrate(force, c["m_eff"], g, 1e-2) - 0.85) < 1e-8
+
+
+def test_several_materials_need_one_eps_per_pair(cli):
+    r = cli("calibrate", "--eps", "0.9", "--g", "1", "--young", "2.1e11,7e10", "--poisson", "0.3", "--radius", "0.01",
+            "--density", "7800", "--for", "lammps")
+    assert r.returncode == 2 and "1-1, 1-2, 2-2" in r.stderr and r.stderr.count("\n") == 1
+    r = cli("calibrate", "--eps", "0.9,0.8", "--g", "1", "--young", "2.1e11,7e10", "--poisson", "0.3", "--radius",
+            "0.01", "--density", "7800", "--for", "yade")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1

@@ -56,23 +56,74 @@ from .materials import effective_modulus, rho_from_spheres, sphere_mass
 __all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES"]
 
 
-def _types(Y, nu, radii, density, wall):
-    """Particle types (one per radius), the measured pair and every pair's ``m_eff``, ``R_eff``, ``rho``."""
-    radii = [positive(r, "radius") for r in (radii if isinstance(radii, (list, tuple)) else [radii])]
-    if not radii:
-        raise ValueError("radius must list at least one radius")
-    E_eff = effective_modulus(Y, nu)
-    masses = [sphere_mass(r, density) for r in radii]
+def _listed(value, name, n=None):
+    items = list(value) if isinstance(value, (list, tuple)) else [value]
+    if not items:
+        raise ValueError(f"{name} must list at least one value")
+    if n is not None and len(items) not in (1, n):
+        raise ValueError(f"{name} must give one value or one per particle type ({n}), got {len(items)}")
+    return items * n if (n is not None and len(items) == 1) else items
+
+
+def _types(Y, nu, radii, density, wall, eps, g, criterion="xi"):
+    """Particle types, every pair's (and wall contact's) ``m_eff``, ``R_eff``, ``E_eff``, ``rho`` and calibrated ``A``.
+
+    ``Y``, ``nu``, ``radii``, ``density`` are one value or one per type (types = the longest list).  ``eps`` is
+    one value, the measurement on the first pair (type 1 with itself, or with ``wall`` type 1 on the wall), when
+    every type has the same material (A is a material constant); otherwise one value per pair in the order
+    1-1, 1-2, ..., 1-n, 2-2, ... (then with ``wall`` 1-wall, 2-wall, ...), each measured at ``g``.
+    """
+    lists = [v for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))]
+    n = max([len(v) for v in lists] + [1])
+    Ys, nus = _listed(Y, "young", n), _listed(nu, "poisson", n)
+    radii, dens = [positive(r, "radius") for r in _listed(radii, "radius", n)], _listed(density, "density", n)
+    masses = [sphere_mass(r, d) for r, d in zip(radii, dens, strict=True)]
+    kinds = [(float(y), float(v), float(d)) for y, v, d in zip(Ys, nus, dens, strict=True)]
     pairs = []
-    for i in range(len(radii)):
-        for j in range(i, len(radii)):
+    for i in range(n):
+        for j in range(i, n):
             ri, rj, mi, mj = radii[i], radii[j], masses[i], masses[j]
             pairs.append({"i": i + 1, "j": j + 1, "R_eff": ri * rj / (ri + rj), "m_eff": mi * mj / (mi + mj),
-                          "rho": rho_from_spheres(Y, nu, ri, mi, rj, mj)})
-    walls = [{"i": i + 1, "R_eff": r, "m_eff": m, "rho": rho_from_spheres(Y, nu, r, m)}
-             for i, (r, m) in enumerate(zip(radii, masses, strict=True))] if wall else []
+                          "E_eff": effective_modulus(Ys[i], nus[i], Ys[j], nus[j]),
+                          "nu": nus[i] if kinds[i] == kinds[j] else 0.5 * (nus[i] + nus[j]),
+                          "Y": Ys[i] if kinds[i] == kinds[j] else None,
+                          "rho": rho_from_spheres(Ys[i], nus[i], ri, mi, rj, mj, Ys[j], nus[j])})
+    walls = [{"i": i + 1, "R_eff": r, "m_eff": mk, "E_eff": effective_modulus(Ys[i], nus[i]), "nu": nus[i], "Y": Ys[i],
+              "rho": rho_from_spheres(Ys[i], nus[i], r, mk)}
+             for i, (r, mk) in enumerate(zip(radii, masses, strict=True))] if wall else []
+    contacts = pairs + walls
     measured = walls[0] if wall else pairs[0]
-    return radii, masses, E_eff, pairs, walls, measured
+    eps_list = list(eps) if isinstance(eps, (list, tuple)) else [eps]
+    if len(eps_list) == 1:
+        if len(set(kinds)) > 1:
+            order = ", ".join(f"{p['i']}-{p['j']}" for p in pairs) + "".join(f", {w['i']}-wall" for w in walls)
+            raise ValueError(f"eps: several materials need one measured eps per pair of types, in the order {order}")
+        cal = calibrate(eps_list[0], g, measured["rho"], criterion=criterion)
+        for c in contacts:
+            c["A"], c["eps"] = cal["A"], None
+        measured["eps"] = eps_list[0]
+    elif len(eps_list) == len(contacts):
+        for c, e in zip(contacts, eps_list, strict=True):
+            c["A"], c["eps"] = calibrate(e, g, c["rho"], criterion=criterion)["A"], e
+    else:
+        raise ValueError(f"eps must give one value or one per pair ({len(contacts)}), got {len(eps_list)}")
+    return {"n": n, "radii": radii, "masses": masses, "Y": Ys, "nu": nus, "density": dens, "kinds": kinds,
+            "pairs": pairs, "walls": walls, "measured": measured, "single": len(eps_list) == 1}
+
+
+def _type_lines(t, comment):
+    return [f"{comment} type {k + 1}: R = {t['radii'][k]!r} m, Y = {t['Y'][k]!r} Pa, nu = {t['nu'][k]!r}, "
+            f"density = {t['density'][k]!r} kg/m^3, m = {t['masses'][k]:.6g} kg" for k in range(t["n"])]
+
+
+def _measurement_lines(t, eps, g, comment, criterion):
+    what = "one sphere of type 1 on a wall" if t["walls"] and t["single"] else "two spheres of type 1"
+    if t["single"]:
+        return [f"{comment} derivation calibrate: eps = {eps} at g = {g} m/s ({what}); one material, so A is shared: "
+                f"A = {t['measured']['A']!r} s (criterion {criterion})"]
+    return [f"{comment} derivation calibrate: one measured eps per pair at g = {g} m/s, each pair its own A "
+            f"(criterion {criterion}):"] + [
+        f"{comment}   {c['i']}-{c.get('j', 'wall')}: eps = {c['eps']}, A = {c['A']!r} s" for c in t["pairs"] + t["walls"]]
 
 
 def _timestep(times):
@@ -87,15 +138,15 @@ def _friction_text(friction, comment):
 
 
 def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
-    """LAMMPS ``pair_style granular`` input for spheres of one material, one atom type per radius.
+    """LAMMPS ``pair_style granular`` input, one atom type per entry of the material lists.
 
-    A is calibrated from ``eps`` at ``g`` for the measured pair: two spheres of
-    the first radius, or with ``wall`` one sphere of the first radius on a
-    wall.  Every type pair gets its own ``pair_coeff i j`` with
-    ``eta_n0 = 2 A E_eff / m_eff`` from that pair's effective mass (LAMMPS's
-    default mixing of ``eta_n0`` between types is a geometric mean, which is
-    wrong when the masses differ); with ``wall`` one ``fix wall/gran`` per
-    type, ``m_eff`` = the sphere's mass.
+    Every type pair gets its own ``pair_coeff i j`` with ``eta_n0 = 2 A E_eff / m_eff`` from that pair's
+    effective mass, modulus and A (LAMMPS's default mixing of ``eta_n0`` between types is a geometric mean,
+    which is wrong when the masses differ).  For a pair of unlike materials the ``E`` given to
+    ``hertz/material`` is ``2 (1 - nu^2) E_eff`` with the pair's mean ``nu``, so that LAMMPS's
+    ``E / (2 (1 - nu^2))`` is the pair's true ``E_eff`` (an explicit ``pair_coeff i j`` overrides LAMMPS's
+    mixing).  With ``wall`` one ``fix wall/gran`` per type, ``m_eff`` = the sphere's mass.  ``eps``: see
+    :func:`_types`.
 
     Returns
     -------
@@ -108,58 +159,51 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     >>> [line.split()[:3] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1'], ['pair_coeff', '1', '2'], ['pair_coeff', '2', '2']]
     """
-    radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
-    cal = calibrate(eps, g, measured["rho"], velocities)
-    A = cal["A"]
+    t = _types(Y, nu, radii, density, wall, eps, g)
+    pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
     m = default_module()
-    speeds = [g] + [p["g"] for p in cal["predictions"]]
+    speeds = [g] + [positive(v, "at") for v in velocities]
     tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
                   else f"tangential mindlin NULL 1.0 {friction!r}")
-    for p in pairs + walls:
-        p["eta_n0"] = 2 * A * E_eff / p["m_eff"]
-    tmin, dt = _timestep([m.collision_time(v, A, p["rho"]) for v in speeds for p in pairs + walls])
-    what = "one sphere of radius" if wall else "two spheres of radius"
-    lines = [
-        f"# derivation calibrate: eps = {eps} at g = {g} m/s for {what} {radii[0]} m; Y = {Y}, nu = {nu}, "
-        f"density = {density}",
-        f"# dissipative constant A = {A!r} s (measured pair: rho = {measured['rho']!r}); eta_n0 = 2 A E_eff / m_eff "
-        "for each pair of types",
-        f"# E_eff = Y / (2 (1 - nu^2)) = {E_eff!r} Pa; types: " +
-        ", ".join(f"{k + 1}: R = {r!r} m, m = {mk:.6g} kg" for k, (r, mk) in enumerate(zip(radii, masses, strict=True))),
-        "# LAMMPS mixes eta_n0 between types geometrically, which is wrong when the masses differ: every pair is",
-        "# therefore given explicitly.  Keep the default (no limit_damping): the contact then ends at zero overlap,",
-        "# as in this model, and eps(g) is the one derivation predicts at every impact velocity.",
+    for c in pairs + walls:
+        c["eta_n0"] = 2 * c["A"] * c["E_eff"] / c["m_eff"]
+        c["E_lammps"] = c["Y"] if c["Y"] is not None else 2 * (1 - c["nu"] ** 2) * c["E_eff"]
+    tmin, dt = _timestep([m.collision_time(v, c["A"], c["rho"]) for v in speeds for c in pairs + walls])
+    lines = _measurement_lines(t, eps, g, "#", "xi") + _type_lines(t, "#") + [
+        "# eta_n0 = 2 A E_eff / m_eff for each pair of types.  LAMMPS mixes eta_n0 between types geometrically,",
+        "# which is wrong when the masses differ: every pair is therefore given explicitly.  Keep the default (no",
+        "# limit_damping): the contact then ends at zero overlap, as in this model (criterion xi).",
         _friction_text(friction, "#"),
         f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep {dt:.3e} s (1/50 of it)",
         "# needs LAMMPS with the GRANULAR package: pair_style granular (since 2019), damping viscoelastic",
         "units si               # before the box is created",
         "atom_style sphere",
         "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
-        "# ... create the box and the atoms here (one atom type per radius) ...",
+        "# ... create the box and the atoms here (one atom type per entry above) ...",
         "pair_style granular",
     ]
-    for p in pairs:
-        lines.append(f"pair_coeff {p['i']} {p['j']} hertz/material {Y!r} {p['eta_n0']!r} {nu!r} {tangential} "
-                     "damping viscoelastic")
+    for c in pairs:
+        lines.append(f"pair_coeff {c['i']} {c['j']} hertz/material {c['E_lammps']!r} {c['eta_n0']!r} {c['nu']!r} "
+                     f"{tangential} damping viscoelastic")
     for w in walls:
         lines += [f"group type{w['i']} type {w['i']}",
-                  f"fix wall{w['i']} type{w['i']} wall/gran granular hertz/material {Y!r} {w['eta_n0']!r} {nu!r} "
-                  f"{tangential} damping viscoelastic zplane 0.0 NULL   # the wall's plane: adapt"]
+                  f"fix wall{w['i']} type{w['i']} wall/gran granular hertz/material {w['E_lammps']!r} {w['eta_n0']!r} "
+                  f"{w['nu']!r} {tangential} damping viscoelastic zplane 0.0 NULL   # the wall's plane: adapt"]
     if walls:
-        lines.append("# the wall has the spheres' material (E_eff as above); see LAMMPS issue 4141 on moduli in fix "
-                     "wall/gran")
+        lines.append("# the wall has the material of each sphere type; see LAMMPS issue 4141 on moduli in fix wall/gran")
     lines.append(f"timestep {dt:.3e}")
-    return {"code": "lammps", "A": A, "rho": measured["rho"], "eta_n0": measured["eta_n0"], "E_eff": E_eff,
-            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
+    return {"code": "lammps", "A": measured["A"], "rho": measured["rho"], "eta_n0": measured["eta_n0"],
+            "E_eff": measured["E_eff"], "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
             "pairs": pairs, "walls": walls, "collision_time_min": tmin, "snippet": "\n".join(lines)}
 
 
 def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
-    """MercuryDPM ``HertzianBSHPViscoelasticNormalSpecies`` parameters (clipped law, see module doc).
+    """MercuryDPM ``HertzianBSHPViscoelasticNormalSpecies`` parameters (force criterion, see module doc).
 
-    The species holds the material (``E*`` and the dissipation ``A``); MercuryDPM
-    forms each pair's effective mass itself, so one species serves every size
-    and the walls (infinite mass) exactly.
+    With one material (one ``eps``) a single species serves every size and the walls: MercuryDPM forms
+    each pair's effective mass itself.  With several materials (one ``eps`` per pair) each type gets a
+    species and each unlike pair its mixed species (``speciesHandler.getMixedObject``) with that pair's
+    ``E*`` and A.
 
     Examples
     --------
@@ -167,48 +211,54 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
     >>> p["A"] > p["A_this_model"]
     True
     """
-    radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
+    t = _types(Y, nu, radii, density, wall, eps, g, criterion="force")
+    pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
     rho = measured["rho"]
-    A_model = calibrate(eps, g, rho)["A"]
-    A = calibrate(eps, g, rho, criterion="force")["A"]
+    A = measured["A"]
+    A_model = calibrate(measured["eps"] if measured["eps"] is not None else eps, g, rho)["A"]
     rows = []
     for v in velocities:
         v = positive(v, "at")
         e_clip, t_clip, _ = collide(v, A, rho, criterion="force")
         rows.append({"g": v, "eps": e_clip, "collision_time": t_clip})
     m = default_module()
-    tmin, dt = _timestep([m.collision_time(v, A, p["rho"]) for v in [g] + [r["g"] for r in rows]
-                          for p in pairs + walls])
-    what = "one sphere on a wall" if wall else "two spheres"
-    lines = [
-        f"// derivation calibrate: eps = {eps} at g = {g} m/s ({what}, R = {radii[0]} m); Y = {Y}, nu = {nu}, "
-        f"density = {density}",
+    tmin, dt = _timestep([m.collision_time(v, c["A"], c["rho"], "force") for v in [g] + [r["g"] for r in rows]
+                          for c in pairs + walls])
+    species = "HertzianBSHPViscoelasticSlidingFrictionSpecies" if friction is not None else \
+        "HertzianBSHPViscoelasticNormalSpecies"
+    lines = _measurement_lines(t, eps, g, "//", "force") + _type_lines(t, "//") + [
         "// MercuryDPM clips the normal force at zero: the particles part when the force vanishes (criterion force,",
-        "// delayed recovery), so A is calibrated for that criterion on derivation's certified evaluator:",
-        f"// A = {A!r} s (with the paper's criterion, contact ending at zero overlap: A = {A_model!r} s)",
-        "// one species for every size and for walls: MercuryDPM forms each pair's effective mass itself",
+        "// delayed recovery), so A is calibrated for that criterion on derivation's certified evaluator",
+        f"// (with the paper's criterion, contact ending at zero overlap, the first pair would have A = {A_model!r} s)",
         _friction_text(friction, "//"),
         f"// shortest collision at the velocities given: {tmin:.4e} s -> time step {dt:.3e} s (1/50 of it)",
         "// needs MercuryDPM with HertzianBSHPViscoelasticNormalSpecies (Kernel/Species/NormalForceSpecies)",
         "#include \"Mercury3D.h\"",
-        "#include \"Species/HertzianBSHPViscoelasticSlidingFrictionSpecies.h\"" if friction is not None
-        else "#include \"Species/HertzianBSHPViscoelasticNormalSpecies.h\"",
-        ("auto species = speciesHandler.copyAndAddObject(HertzianBSHPViscoelasticSlidingFrictionSpecies());"
-         if friction is not None else
-         "auto species = speciesHandler.copyAndAddObject(Species<HertzianBSHPViscoelasticNormalSpecies>());"),
-        f"species->setDensity({density!r});",
-        f"species->setEffectiveElasticModulus({E_eff!r});  // E* = Y / (2 (1 - nu^2)) for one material",
-        f"species->setDissipation({A!r});",
+        f"#include \"Species/{species}.h\"",
     ]
-    if friction is not None:
-        lines.append(f"species->setSlidingFrictionCoefficient({friction!r});  // set a sliding stiffness too")
+    n_species = 1 if t["single"] else t["n"]
+    for k in range(n_species):
+        own = next(c for c in pairs if c["i"] == k + 1 and c["j"] == k + 1)
+        lines += [f"auto s{k + 1} = speciesHandler.copyAndAddObject({species}());"
+                  + ("  // every type and the walls" if t["single"] else f"  // type {k + 1}"),
+                  f"s{k + 1}->setDensity({t['density'][k]!r});",
+                  f"s{k + 1}->setEffectiveElasticModulus({own['E_eff']!r});  // E* of like pairs: Y / (2 (1 - nu^2))",
+                  f"s{k + 1}->setDissipation({own['A']!r});"]
+        if friction is not None:
+            lines.append(f"s{k + 1}->setSlidingFrictionCoefficient({friction!r});  // set a sliding stiffness too")
+    if not t["single"]:
+        for c in pairs:
+            if c["i"] != c["j"]:
+                lines += [f"speciesHandler.getMixedObject(s{c['i']}, s{c['j']})->setEffectiveElasticModulus({c['E_eff']!r});",
+                          f"speciesHandler.getMixedObject(s{c['i']}, s{c['j']})->setDissipation({c['A']!r});"]
+        if walls:
+            lines.append("// walls: give each wall the species of the type whose wall contact was measured")
     lines.append(f"setTimeStep({dt:.3e});")
-    return {"code": "mercurydpm", "A": A, "A_this_model": A_model, "rho": rho, "E_eff": E_eff,
-            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
-            "predictions": rows, "snippet": "\n".join(lines)}
+    return {"code": "mercurydpm", "A": A, "A_this_model": A_model, "rho": rho, "E_eff": measured["E_eff"],
+            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"], "predictions": rows, "pairs": pairs,
+            "snippet": "\n".join(lines)}
 
 
-#: Yade's Padé fit of the restitution function of v* (pkg/dem/HertzMindlin.cpp, after Müller and Pöschel 2011)
 _YADE_NUM, _YADE_DEN = YADE_PADE_3_6
 
 
@@ -226,11 +276,11 @@ def yade_restitution(v_star):
 
 
 def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
-    """Yade ``Ip2_FrictMat_FrictMat_MindlinPhys(en, vn)`` parameters (clipped law, see module doc).
+    """Yade ``Ip2_FrictMat_FrictMat_MindlinPhys(en, vn)`` parameters (force criterion, see module doc).
 
-    Yade's damping ``beta`` comes from one ``en`` and ``vn`` per material pair,
-    so it is exact for the measured pair; pairs of other sizes get the same
-    ``beta`` and hence another A (the snippet says by how much).
+    Yade's damping ``beta`` comes from one ``en`` and ``vn`` per material pair (``MatchMaker``), so each
+    pair of materials is exact; sizes of one material share ``beta`` and hence get another A (the snippet
+    says by how much).  Several materials: one ``FrictMat`` per type, ``en`` per pair.
 
     Examples
     --------
@@ -238,46 +288,56 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     >>> abs(p["en"] - 0.9) < 0.01, p["vn"]
     (True, 1.0)
     """
-    radii, masses, E_eff, pairs, walls, measured = _types(Y, nu, radii, density, wall)
-    rho = measured["rho"]
-    A = calibrate(eps, g, rho, criterion="force")["A"]
-    beta = scaled_velocity(1.0, A, rho)  # Yade's beta: u = beta vn^(1/5)
-    u = beta * g**0.2
-    en = yade_restitution(u**0.5)
+    t = _types(Y, nu, radii, density, wall, eps, g, criterion="force")
+    pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
+    rho, A = measured["rho"], measured["A"]
+    for c in pairs + walls:
+        c["beta"] = scaled_velocity(1.0, c["A"], c["rho"])  # Yade's beta: u = beta vn^(1/5)
+        c["en"] = yade_restitution((c["beta"] * g**0.2) ** 0.5)
+    beta, en = measured["beta"], measured["en"]
     velocities = [positive(v, "at") for v in velocities]
     rows = [{"g": v, "eps": collide(v, A, rho, criterion="force")[0]} for v in velocities]
-    tmin, dt = _timestep([collide(v, beta / (1.5 * p["rho"] ** 0.4), p["rho"], criterion="force")[1]
-                          for v in [g] + velocities for p in pairs + walls])
+    tmin, dt = _timestep([collide(v, beta / (1.5 * c["rho"] ** 0.4), c["rho"], criterion="force")[1]
+                          for v in [g] + velocities for c in pairs + walls])
     mu = 0.0 if friction is None else friction
     angle = math.atan(mu)
-    lines = [
-        f"# derivation calibrate: eps = {eps} at g = {g} m/s ({'one sphere on a wall' if wall else 'two spheres'},"
-        f" R = {radii[0]} m); Y = {Y}, nu = {nu}, density = {density}",
+    lines = _measurement_lines(t, eps, g, "#", "force") + _type_lines(t, "#") + [
         "# Yade clips the normal force at zero: A is calibrated for the criterion force (the spheres part when the",
-        "# contact force vanishes) on derivation's certified evaluator, checked by direct integration:",
-        f"# A = {A!r} s, beta = (3/2) A rho^(2/5) = {beta!r}.  en below is not the measured {eps}: it is the value",
-        "# whose inversion by Yade's Pade fit (getVstar) gives exactly this beta, so the collisions are exact.",
+        "# contact force vanishes) on derivation's certified evaluator, checked by direct integration.",
+        "# en below is not the measured eps: it is the value whose inversion by Yade's Pade fit (getVstar) gives",
+        "# exactly the calibrated beta = (3/2) A rho^(2/5), so the collisions are exact.",
         "# Keep vn: without it Yade reads en as a constant restitution (Thornton's fit), a different law.",
     ]
-    if len(pairs) + len(walls) > 1:
-        others = [p for p in pairs + walls if p is not measured]
-        ratio = [(measured["rho"] / p["rho"]) ** 0.4 for p in others]
-        lines.append(f"# the other pairs (sizes, walls) share beta, so their A differs from the measured pair's by a factor "
-                     f"{min(ratio):.4g} to {max(ratio):.4g} (A ~ rho^(-2/5))")
+    if t["single"] and len(pairs) + len(walls) > 1:
+        others = [c for c in pairs + walls if c is not measured]
+        ratio = [(measured["rho"] / c["rho"]) ** 0.4 for c in others]
+        lines.append(f"# the other pairs (sizes, walls) share beta, so their A differs from the measured pair's by a "
+                     f"factor {min(ratio):.4g} to {max(ratio):.4g} (A ~ rho^(-2/5))")
     lines += [
         _friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
         f"# shortest collision at the velocities given: {tmin:.4e} s -> O.dt = {dt:.3e} s (1/50 of it)",
         "# needs Yade 2024.02a or later (vn of Ip2_FrictMat_FrictMat_MindlinPhys)",
-        f"mat = O.materials.append(FrictMat(young={Y!r}, poisson={nu!r}, density={density!r}, frictionAngle={angle!r}))",
-        f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}), vn=MatchMaker(algo='val', "
-        f"val={g!r}))",
-        "law = Law2_ScGeom_MindlinPhys_Mindlin()",
-        "# O.engines = [..., InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [ip2], [law]), ...]",
-        f"O.dt = {dt:.3e}",
     ]
-    return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": E_eff,
-            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
-            "predictions": rows, "snippet": "\n".join(lines)}
+    n_mat = 1 if t["single"] else t["n"]
+    for k in range(n_mat):
+        lines.append(f"mat{k + 1} = O.materials.append(FrictMat(young={t['Y'][k]!r}, poisson={t['nu'][k]!r}, "
+                     f"density={t['density'][k]!r}, frictionAngle={angle!r}))")
+    if t["single"]:
+        lines.append(f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}), "
+                     f"vn=MatchMaker(algo='val', val={g!r}))")
+    else:
+        matches = ", ".join(f"(mat{c['i']}, mat{c['j']}, {c['en']!r})" for c in pairs)
+        lines.append(f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(matches=({matches},)), "
+                     f"vn=MatchMaker(algo='val', val={g!r}))")
+        if walls:
+            lines.append("# walls: give each wall its own FrictMat and add (wall material, mat_i, en) with the en of the "
+                         "i-wall contact: " + ", ".join(f"{w['i']}-wall {w['en']!r}" for w in walls))
+    lines += ["law = Law2_ScGeom_MindlinPhys_Mindlin()",
+              "# O.engines = [..., InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [ip2], [law]), ...]",
+              f"O.dt = {dt:.3e}"]
+    return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": measured["E_eff"],
+            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"], "predictions": rows, "pairs": pairs,
+            "snippet": "\n".join(lines)}
 
 
 CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}

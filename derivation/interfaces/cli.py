@@ -90,13 +90,15 @@ def _parser():
 
     p = sub.add_parser("calibrate", help="the dissipative constant A for which epsilon(G) = E")
     p.add_argument("--eps", required=True,
-                   help="measured coefficient of restitution E, in (0, 1]; down to 0.0954 (u <= 2 in the shipped module)")
+                   help="measured coefficient of restitution E, in (0, 1]; down to 0.0954 (u <= 2 in the shipped module). "
+                        "With --for and several materials: one value per pair of types, in the order 1-1, 1-2, ..., 2-2, ...")
     p.add_argument("--g", required=True, help="impact velocity G at which E was measured (m/s)")
     p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)); or give the material data below")
     p.add_argument("--young", default=None, help="Young's modulus Y (Pa)")
     p.add_argument("--poisson", default=None, help="Poisson ratio nu")
     p.add_argument("--radius", default=None,
-                   help="sphere radius (m); with --for a comma-separated list gives one particle type per radius")
+                   help="sphere radius (m); with --for, --young --poisson --radius --density take comma-separated lists, "
+                        "one particle type per entry (one value applies to all types)")
     p.add_argument("--density", default=None, help="material density (kg/m^3)")
     p.add_argument("--wall", action="store_true",
                    help="the measurement is of a sphere hitting a wall (needs the material data); with --for the "
@@ -473,14 +475,23 @@ def _material(args, several_radii=False):
     if not all(x is not None for x in given):
         missing = [f for f, x in zip(("--young", "--poisson", "--radius", "--density"), given, strict=True) if x is None]
         raise UsageError(f"the material data need all of --young --poisson --radius --density (missing {' '.join(missing)})")
+    if several_radii:  # --for: one particle type per entry (lists of one value are broadcast)
+        def each(text, flag, check):
+            return [_checked(check, x, flag) for x in _checked(number_list, text, flag)]
+
+        Y = each(args.young, "--young", positive)
+        nu = each(args.poisson, "--poisson", lambda x, f: interval(x, f, -1.0, 0.5, lo_open=True, hi_open=True))
+        radii = each(args.radius, "--radius", positive)
+        D = each(args.density, "--density", positive)
+        n = max(len(Y), len(nu), len(radii), len(D))
+        for values, flag in ((Y, "--young"), (nu, "--poisson"), (radii, "--radius"), (D, "--density")):
+            if len(values) not in (1, n):
+                raise UsageError(f"{flag} must give one value or one per particle type ({n}), got {len(values)}")
+        return Y, nu, radii, D
     Y = _checked(positive, args.young, "--young")
     nu = _checked(lambda: interval(args.poisson, "--poisson", -1.0, 0.5, lo_open=True, hi_open=True))
     D = _checked(positive, args.density, "--density")
-    if several_radii:
-        radii = [_checked(positive, r, "--radius") for r in _checked(number_list, args.radius, "--radius")]
-    else:
-        radii = [_checked(positive, args.radius, "--radius")]
-    return Y, nu, radii, D
+    return Y, nu, [_checked(positive, args.radius, "--radius")], D
 
 
 def _cmd_calibrate(args, out):
@@ -488,7 +499,11 @@ def _cmd_calibrate(args, out):
     from ..applications.materials import rho_identical, rho_wall
     from ..checks import interval, number_list, positive
 
-    eps = _checked(lambda: interval(args.eps, "--eps", 0, 1, lo_open=True))
+    if args.code:  # one measured eps, or one per pair of particle types (several materials)
+        eps = [_checked(lambda x=x: interval(x, "--eps", 0, 1, lo_open=True)) for x in _checked(number_list, args.eps, "--eps")]
+        eps = eps[0] if len(eps) == 1 else eps
+    else:
+        eps = _checked(lambda: interval(args.eps, "--eps", 0, 1, lo_open=True))
     g = _checked(positive, args.g, "--g")
     at = [_checked(positive, x, "--at") for x in _checked(number_list, args.at, "--at")] if args.at is not None else []
     mat = _material(args, several_radii=bool(args.code))
@@ -545,8 +560,12 @@ def _dem(code, eps, g, mat, wall, friction, at, fmt, out):
     from ..applications.dem import CODES
 
     Y, nu, radii, D = mat
-    p = _checked(lambda: CODES[code](eps, g, Y, nu, radii, D, at, wall=wall, friction=friction),
-                 rename={"eps": "--eps", "g": "--g", "at": "--at"})
+    def one(v):
+        return v[0] if isinstance(v, list) and len(v) == 1 else v
+
+    p = _checked(lambda: CODES[code](eps, g, one(Y), one(nu), radii, one(D), at, wall=wall, friction=friction),
+                 rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
+                         "radius": "--radius", "density": "--density"})
     if fmt == "json":
         json.dump(_strings({k: v for k, v in p.items()}), out)
         out.write("\n")
