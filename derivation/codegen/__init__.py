@@ -126,9 +126,30 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
             return DEFAULT_FILE.read_text(encoding="utf-8")
         variants = shipped_variants()
     else:
-        variants = {"xi": _variant(u_max, terms, tol, certify_points, "xi"),
-                    "force": _variant(u_max_force, terms_force, tol, certify_points, "force")}
+        variants = _variants(((u_max, terms, tol, certify_points, "xi"),
+                              (u_max_force, terms_force, tol, certify_points, "force")))
     return TARGETS[target](variants, __version__, regenerate_command(target, *options))
+
+
+def _variants(jobs):
+    """``{criterion: (approximant, certificate)}``; the criteria are independent, so on several cores each
+    is computed in its own process (half the time of ``codegen --recompute``), else one after the other."""
+    import os
+
+    if (os.cpu_count() or 1) > 1 and len(jobs) > 1:
+        try:
+            from concurrent.futures import ProcessPoolExecutor
+
+            with ProcessPoolExecutor(len(jobs)) as pool:
+                results = list(pool.map(_variant_star, jobs))
+            return {job[-1]: r for job, r in zip(jobs, results, strict=True)}
+        except (OSError, ImportError):  # pragma: no cover - no process pool here: compute in this process
+            pass
+    return {job[-1]: _variant(*job) for job in jobs}
+
+
+def _variant_star(job):
+    return _variant(*job)
 
 
 def _variant(u_max, terms, tol, certify_points, criterion):
