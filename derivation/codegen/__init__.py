@@ -133,23 +133,30 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
 
 def _variants(jobs):
     """``{criterion: (approximant, certificate)}``; the criteria are independent, so on several cores each
-    is computed in its own process (half the time of ``codegen --recompute``), else one after the other."""
+    is computed in its own process (half the time of ``codegen --recompute``), else one after the other.
+    The first failure (an option too small for its range, say) is reported at once: the other job is stopped."""
     import os
+    import time
 
     if (os.cpu_count() or 1) > 1 and len(jobs) > 1:
         try:
-            from concurrent.futures import ProcessPoolExecutor
-
-            with ProcessPoolExecutor(len(jobs)) as pool:
-                results = list(pool.map(_variant_star, jobs))
-            return {job[-1]: r for job, r in zip(jobs, results, strict=True)}
-        except (OSError, ImportError):  # pragma: no cover - no process pool here: compute in this process
-            pass
+            import multiprocessing
+        except ImportError:  # pragma: no cover
+            multiprocessing = None
+        if multiprocessing is not None:
+            pool = multiprocessing.get_context("fork").Pool(len(jobs))
+            try:
+                pending = {job[-1]: pool.apply_async(_variant, job) for job in jobs}
+                while not all(r.ready() for r in pending.values()):
+                    for r in pending.values():
+                        if r.ready() and not r.successful():
+                            r.get()  # raises the worker's exception
+                    time.sleep(0.02)
+                return {criterion: r.get() for criterion, r in pending.items()}
+            finally:
+                pool.terminate()
+                pool.join()
     return {job[-1]: _variant(*job) for job in jobs}
-
-
-def _variant_star(job):
-    return _variant(*job)
 
 
 def _variant(u_max, terms, tol, certify_points, criterion):
