@@ -5,6 +5,8 @@ from fractions import Fraction
 
 import pytest
 
+from tests.conftest import run_cli
+
 
 def test_series_json_shape(cli):
     r = cli("series", "--order", "5.5", "--format", "json")
@@ -122,3 +124,45 @@ def test_verify_high_precision(cli):
     for bad in ("5", "41", "x"):
         r = cli("verify", "--A", "0.1", "--rho", "1", "--digits", bad)
         assert r.returncode == 2 and r.stderr.count("\n") == 1
+
+
+def test_latex_output_parses_in_mathtext():
+    # every formula line the CLI writes as LaTeX is valid math for matplotlib's mathtext parser (so for TeX)
+    import io
+
+    mathtext = pytest.importorskip("matplotlib.mathtext")
+    for args in (["coefficients", "--order", "3", "--digits", "8", "--exact", "--format", "latex"],
+                 ["coefficients", "--order", "3", "--digits", "8", "--criterion", "force", "--exact", "--format", "latex"],
+                 ["series", "--order", "4", "--format", "latex"],
+                 ["series", "--order", "5", "--criterion", "force", "--format", "latex"]):
+        r = run_cli(*args)
+        assert r.returncode == 0, r.stderr
+        lines = [x for x in r.stdout.splitlines() if x.strip()]
+        assert lines
+        for line in lines:
+            mathtext.math_to_image(f"${line}$", io.BytesIO(), format="png")
+
+
+def test_progress_bars_only_when_enabled_on_a_terminal(monkeypatch):
+    import sys
+
+    from derivation import progress
+
+    class Tty:
+        def isatty(self):
+            return True
+
+        def write(self, text):
+            pass
+
+        def flush(self):
+            pass
+
+    assert progress.bar([1, 2]) == [1, 2]  # off by default: the library stays silent
+    monkeypatch.setattr(sys, "stderr", Tty())
+    progress.enable()
+    try:
+        bar = progress.bar([1, 2], desc="work")
+        assert type(bar).__name__ == "tqdm" and list(bar) == [1, 2]
+    finally:
+        progress.enable(False)

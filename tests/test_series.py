@@ -4,6 +4,8 @@ from fractions import Fraction as F
 
 import pytest
 import sympy
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from derivation.stages.naive import naive_eta_terms
 from derivation.stages.series import (
@@ -102,3 +104,12 @@ def test_expressions_match_terms():
 def test_bad_orders(bad):
     with pytest.raises(ValueError, match="max_power"):
         parse_power(bad)
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.integers(min_value=2, max_value=24))
+def test_residual_at_random_orders(twice):
+    # hypothesis picks the truncation (a multiple of 1/2 up to 12); the residual of Theta^2 (etaeq) starts after it
+    order = F(twice, 2)
+    powers = residual_powers(eta_coefficients(order), order)
+    assert order < powers[0] <= order + F(1, 2)
