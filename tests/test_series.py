@@ -109,7 +109,9 @@ def test_bad_orders(bad):
 @settings(max_examples=12, deadline=None)
 @given(st.integers(min_value=2, max_value=24))
 def test_residual_at_random_orders(twice):
-    # hypothesis picks the truncation (a multiple of 1/2 up to 12); the residual of Theta^2 (etaeq) starts after it
+    # hypothesis picks the truncation (a multiple of 1/2 up to 12); the residual of Theta^2 (etaeq) starts exactly at
+    # the first power (3j + 5n)/2 of eta above it (7/2 is not of that form, so after order 3 it starts at 4)
     order = F(twice, 2)
     powers = residual_powers(eta_coefficients(order), order)
-    assert order < powers[0] <= order + F(1, 2)
+    attainable = sorted({F(3 * j + 5 * n, 2) for j in range(12) for n in range(8) if j + n})
+    assert powers[0] == next(p for p in attainable if p > order)
