@@ -23,7 +23,7 @@ from fractions import Fraction
 __all__ = ["Model", "VISCOELASTIC", "CRITERIA", "scaled_velocity", "velocities_for"]
 
 #: Separation criteria (CONVENTIONS.md, "Two ways a collision ends").
-CRITERIA = ("xi",)
+CRITERIA = ("xi", "force")
 
 
 @dataclass(frozen=True)

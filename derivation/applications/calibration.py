@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from ..arbiter.integration import collide
 from ..checks import positive
-from ..model import scaled_velocity
+from ..model import CRITERIA, scaled_velocity
 
 __all__ = ["calibrate", "predict", "solve_u"]
 
@@ -64,7 +64,7 @@ def calibrate(eps, g, rho, at=(), criterion="xi"):
     E = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
     rho = positive(rho, "rho")
-    criterion = choice(criterion, "criterion", ("xi", "force"))
+    criterion = choice(criterion, "criterion", CRITERIA)
     at = [positive(v, "at") for v in at]
     m = default_module()
     top = m.RANGES[criterion]

@@ -38,7 +38,7 @@ import mpmath
 import numpy as np
 
 from ..checks import nonnegative, positive
-from ..model import scaled_velocity
+from ..model import CRITERIA, scaled_velocity
 
 __all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "U_MAX"]
 
@@ -179,7 +179,7 @@ def collide_model(a, b, g, k, c, criterion="xi", rtol=3e-14):
 
     from ..checks import choice
 
-    criterion = choice(criterion, "criterion", ("xi", "force"))
+    criterion = choice(criterion, "criterion", CRITERIA)
     g, k, c = positive(g, "g"), positive(k, "k"), nonnegative(c, "c")
     a, b = float(a), float(b)
     m = _denominator(a, b)
@@ -370,7 +370,7 @@ def collide_scaled_mp(u, dps=30, criterion="xi", a=1.5, b=0.5):
 
     from ..checks import choice
 
-    criterion = choice(criterion, "criterion", ("xi", "force"))
+    criterion = choice(criterion, "criterion", CRITERIA)
     a_q, b_q = Fraction(a).limit_denominator(1000), Fraction(b).limit_denominator(1000)
     m = _denominator(a_q, b_q)
     with mpmath.workdps(dps):

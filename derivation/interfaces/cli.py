@@ -10,6 +10,8 @@ import argparse
 import json
 import sys
 
+from ..model import CRITERIA
+
 __all__ = ["main"]
 
 
@@ -23,7 +25,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _criterion_option(p):
-    p.add_argument("--criterion", choices=("xi", "force"), default="xi",
+    p.add_argument("--criterion", choices=CRITERIA, default="xi",
                    help="how the collision ends: xi (default, the paper: the compression returns to 0) or force "
                         "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
 

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import mpmath
 
 from ..checks import integer
+from ..model import CRITERIA
 from ..progress import bar
 from .closed_forms import theta_c0
 from .inverse_collision import duration_series, restitution_series
@@ -301,7 +302,7 @@ def expansion(max_power, digits=20, criterion="xi"):
     from ..checks import choice, rational
     from ..model import VISCOELASTIC
 
-    criterion = choice(criterion, "criterion", ("xi", "force"))
+    criterion = choice(criterion, "criterion", CRITERIA)
     top = rational(max_power, "max_power")
     if not 1 <= top <= MAX_TERMS:
         raise ValueError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
@@ -346,7 +347,7 @@ def exact_expansion(max_power, criterion="xi"):
 
     from ..checks import choice, rational
 
-    criterion = choice(criterion, "criterion", ("xi", "force"))
+    criterion = choice(criterion, "criterion", CRITERIA)
     top = rational(max_power, "max_power")
     terms = int(top)
     C = sympy.symbols(f"C_1:{terms + 1}")
