@@ -49,7 +49,7 @@ def test_departure_series_against_integration_of_the_inverse_collision():
         assert abs(mpmath.sqrt(P) - F_series) < mpmath.mpf(10) ** -9
 
 
-@pytest.mark.parametrize("u", ["0.03", "0.1", "0.25"])
+@pytest.mark.parametrize("u", [pytest.param("0.03", marks=pytest.mark.slow), "0.1", pytest.param("0.25", marks=pytest.mark.slow)])
 def test_series_against_mpmath_integration(u):
     r = expansion(20, 30, "force")
     with mpmath.workdps(32):

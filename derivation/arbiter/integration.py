@@ -355,6 +355,12 @@ def collide_scaled_mp(u, dps=30, criterion="xi", a=1.5, b=0.5):
     the results agree to 27 digits at ``dps = 25`` (pass ``u`` as a string or
     mpf to keep all its digits).
 
+    Every result is confirmed by a second run with 8 more digits (mpmath's
+    ``odefun`` chooses its steps heuristically and was seen to lose 9 digits in
+    one phase of a Hunt-Crossley collision at exactly 25 digits); if the two
+    disagree a third run at ``dps + 20`` decides, and it must agree with one
+    of them.
+
     Returns
     -------
     (mpf, mpf)
@@ -362,10 +368,23 @@ def collide_scaled_mp(u, dps=30, criterion="xi", a=1.5, b=0.5):
 
     Examples
     --------
-    >>> eps, tau = collide_scaled_mp(0, 30)
+    >>> eps, tau = collide_scaled_mp(0, 20)
     >>> print(mpmath.nstr(tau, 16))
     3.218065459719043
     """
+    runs = [_collide_scaled_mp_once(u, d, criterion, a, b) for d in (dps, dps + 8)]
+    with mpmath.workdps(dps):
+        close = lambda x, y: all(abs(p - q) <= abs(q) * mpmath.mpf(10) ** (3 - dps) for p, q in zip(x, y, strict=True))  # noqa: E731
+        if close(runs[0], runs[1]):
+            return runs[1]
+        third = _collide_scaled_mp_once(u, dps + 20, criterion, a, b)
+        for r in runs:
+            if close(r, third):
+                return third
+    raise ArithmeticError(f"mpmath integration did not settle at {dps} digits (u = {u})")  # pragma: no cover
+
+
+def _collide_scaled_mp_once(u, dps, criterion, a, b):
     from fractions import Fraction
 
     from ..checks import choice

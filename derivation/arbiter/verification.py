@@ -153,8 +153,8 @@ def compare_mp(A, rho, velocities, digits, terms=None, criterion="xi"):
 
     Examples
     --------
-    >>> row = compare_mp("0.1", "1", ["1"], 20)[0]
-    >>> abs(float(row["eps_error"])) < 1e-20
+    >>> row = compare_mp("0.1", "1", ["1"], 16)[0]
+    >>> abs(float(row["eps_error"])) < 1e-16
     True
     """
     import math

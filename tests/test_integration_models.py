@@ -1,0 +1,60 @@
+"""The direct integrator on other members of the family, against closed forms derived here.
+
+Linear spring-dashpot, scaled: X'' + u X' + X = 0, X(0) = 0, X'(0) = 1, so X = exp(-u t/2) sin(w t)/w with
+w = sqrt(1 - u^2/4) (u < 2).  Criterion xi: X returns to 0 at w t = pi, eps = exp(-u pi / (2 w)).
+Criterion force: X + u X' = 0 where tan(w t) = -u w / (1 - u^2/2), the root after the maximum, and
+eps = |X'(t)| there.  (Schwager and Poeschel, Granular Matter 9, 465 (2007), give these; derived again here.)
+Hunt-Crossley, X'' + X^(3/2) + u X^(3/2) X' = 0: the equation separates in X,
+  v dv/dX = -X^(3/2) (1 + u v)  =>  v - ln(1 + u v)/u = -(2/5) X^(5/2) + const,
+so with X = 0 at both ends (the force never turns attractive: it is X^(3/2)(1 + u X') > 0 for X' > -1/u)
+eps solves  -eps - ln(1 - u eps)/u = 1 - ln(1 + u)/u  (a second route, implicit and exact).
+"""
+
+import math
+
+import mpmath
+import pytest
+
+from derivation.arbiter.integration import collide_model, collide_scaled_mp
+
+
+def linear_closed_form(u, criterion):
+    w = math.sqrt(1 - u * u / 4)
+    if criterion == "xi":
+        return math.exp(-u * math.pi / (2 * w)), math.pi / w
+    phase = math.atan2(u * w, 1 - u * u / 2)  # in (0, pi) for u < 2
+    t = (math.pi - phase) / w
+    x_dot = math.exp(-u * t / 2) * (math.cos(w * t) - u / (2 * w) * math.sin(w * t))
+    return -x_dot, t
+
+
+@pytest.mark.parametrize("u", [0.05, 0.3, 0.8, 1.5])
+@pytest.mark.parametrize("criterion", ["xi", "force"])
+def test_linear_spring_dashpot(u, criterion):
+    eps, t = linear_closed_form(u, criterion)
+    # in physical units: k = 3e5 /s^2, c = u sqrt(k), g = 0.7 m/s (u does not depend on g for this model)
+    k = 3e5
+    e_d, t_d, _ = collide_model(1, 0, 0.7, k, u * math.sqrt(k), criterion)
+    assert abs(e_d / eps - 1) < 1e-11 and abs(t_d * math.sqrt(k) / t - 1) < 1e-11
+
+
+@pytest.mark.parametrize("u", [0.1, 0.5, 0.9])
+def test_hunt_crossley_implicit_relation(u):
+    with mpmath.workdps(30):
+        uu = mpmath.mpf(u)
+        rhs = 1 - mpmath.log(1 + uu) / uu
+        exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - uu * e) / uu - rhs, 0.9 - uu / 4)
+    for criterion in ("xi", "force"):  # the force stays repulsive, so both criteria agree
+        e_d, _, _ = collide_model(1.5, 1.5, 2.0, 5e4, u * 5e4 / 2.0, criterion)  # u = (c/k) g
+        assert abs(e_d / float(exact) - 1) < 1e-11
+
+
+@pytest.mark.slow
+def test_hunt_crossley_at_high_precision():
+    # the mpmath integrator (which confirms itself by a second run) against the implicit relation, 25 digits
+    with mpmath.workdps(30):
+        u = mpmath.mpf("0.5")
+        rhs = 1 - mpmath.log(1 + u) / u
+        exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - u * e) / u - rhs, 0.75)
+        e_mp, _ = collide_scaled_mp("0.5", 25, a=1.5, b=1.5)
+        assert abs(e_mp - exact) < mpmath.mpf(10) ** -22
