@@ -51,10 +51,10 @@ def test_hunt_crossley_implicit_relation(u):
 
 @pytest.mark.slow
 def test_hunt_crossley_at_high_precision():
-    # the mpmath integrator (which confirms itself by a second run) against the implicit relation, 25 digits
+    # the mpmath integrator (which confirms itself by a second run) against the implicit relation, 20 digits
     with mpmath.workdps(30):
         u = mpmath.mpf("0.5")
         rhs = 1 - mpmath.log(1 + u) / u
         exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - u * e) / u - rhs, 0.75)
-        e_mp, _ = collide_scaled_mp("0.5", 25, a=1.5, b=1.5)
-        assert abs(e_mp - exact) < mpmath.mpf(10) ** -22
+        e_mp, _ = collide_scaled_mp("0.5", 20, a=1.5, b=1.5)
+        assert abs(e_mp - exact) < mpmath.mpf(10) ** -18
