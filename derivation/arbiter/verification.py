@@ -58,8 +58,13 @@ def series_values(u, terms, digits=20, criterion="xi"):
     return eps, dur, float(r.T_0)
 
 
-def radius_of_convergence(terms=40, digits=20):
+def radius_of_convergence(terms=40, digits=20, criterion="xi"):
     """Radius of convergence of the u-series from the ratios ``C_k / C_(k+1)`` (Domb-Sykes).
+
+    For the criterion ``force`` (a series in ``u^(1/2)`` whose coefficients do not have one sign) the
+    ratios do not settle; the root test ``|e_p|^(-1/p)`` over the last ten powers is used instead, and its
+    smallest value returned (about 1.16 from 40 terms: the force series converges on a smaller disc than
+    the paper's).
 
     The ratios approach the radius like ``R (1 + c/k)``; a straight-line fit of
     the last ten ratios against ``1/k`` is extrapolated to ``1/k = 0``.  All
@@ -76,13 +81,30 @@ def radius_of_convergence(terms=40, digits=20):
     >>> R, last = radius_of_convergence(30)
     >>> 1.37 < R < 1.41 < last < 1.43
     True
+    >>> R, last = radius_of_convergence(30, criterion="force")
+    >>> 1.1 < R < 1.3
+    True
     """
+    if criterion == "force":
+        from ..stages.coefficients import expansion
+
+        e = expansion(terms, digits, "force").eps_terms
+        powers = sorted(p for p, v in e.items() if v != 0)[-10:]
+        roots = [float(abs(e[p]) ** (-1 / mpmath_fraction(p))) for p in powers]
+        return min(roots), roots[-1]
     r = coefficients(terms, digits)
     C = np.array([float(c) for c in r.C])
     k = np.arange(1, terms)
     ratio = C[:-1] / C[1:]
     slope, intercept = np.polyfit(1.0 / k[-10:], ratio[-10:], 1)
     return float(intercept), float(ratio[-1])
+
+
+def mpmath_fraction(p):
+    """A Fraction as an mpmath number (exact at the working precision)."""
+    import mpmath
+
+    return mpmath.mpf(p.numerator) / p.denominator
 
 
 def default_velocities(A, rho):
@@ -115,7 +137,7 @@ def compare(A, rho, velocities, terms=30, criterion="xi"):
     g = np.asarray(velocities, dtype=float)
     u = scaled_velocity(g, A, rho)
     eps_s, f_s, theta = series_values(u, terms, criterion=criterion)
-    radius = radius_of_convergence(30)[0] if np.any(u > 1.0) else None
+    radius = radius_of_convergence(30, criterion=criterion)[0] if np.any(u > 1.0) else None
     rows = []
     for gi, ui, es, fs in bar(list(zip(g, u, eps_s, f_s, strict=True)), desc="direct integration"):
         ed, td, _ = collide(gi, A, rho, criterion=criterion)
@@ -165,7 +187,7 @@ def compare_mp(A, rho, velocities, digits, terms=None, criterion="xi"):
     from .integration import collide_scaled_mp
 
     dps = digits + 10
-    radius = radius_of_convergence(30)[0]
+    radius = radius_of_convergence(30, criterion=criterion)[0]
     rows = []
     with mpmath.workdps(dps):
         A_, rho_ = mpmath.mpf(A), mpmath.mpf(rho)
@@ -214,7 +236,8 @@ def render_comparison(A, rho, terms, rows):
             f"{r['eps_error']:10.1e} {r['tc_series']:15.9g} {r['tc_relative_error']:10.1e}"
         )
     if any(r["beyond_radius"] for r in rows):
-        lines.append("# (beyond radius): u is at or beyond the series' radius of convergence (about 1.39); the partial")
+        lines.append("# (beyond radius): u is at or beyond the series' radius of convergence (1.39; 1.16 for the force")
+        lines.append("# criterion); the partial")
         lines.append("# sums diverge there and are not shown")
     return "\n".join(lines) + "\n"
 
