@@ -236,9 +236,8 @@ def render_comparison(A, rho, terms, rows):
             f"{r['eps_error']:10.1e} {r['tc_series']:15.9g} {r['tc_relative_error']:10.1e}"
         )
     if any(r["beyond_radius"] for r in rows):
-        lines.append("# (beyond radius): u is at or beyond the series' radius of convergence (1.39; 1.16 for the force")
-        lines.append("# criterion); the partial")
-        lines.append("# sums diverge there and are not shown")
+        lines.append("# (beyond radius): u is at or beyond the series' radius of convergence (1.39, or 1.16 for the")
+        lines.append("# force criterion); the partial sums diverge there and are not shown")
     return "\n".join(lines) + "\n"
 
 
