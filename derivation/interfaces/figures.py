@@ -168,7 +168,7 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
 
 
 def save_all(directory):
-    """Write ``fig1_trajectory.png`` ... ``fig4_cooling.png`` into ``directory``; returns the paths."""
+    """Write ``fig1_trajectory.png`` ... ``fig7_pade_anchors.png`` into ``directory``; returns the paths."""
     from pathlib import Path
 
     plt = _plt()
@@ -178,7 +178,9 @@ def save_all(directory):
     from ..progress import bar
 
     todo = (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
-            ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling))
+            ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling),
+            ("fig5_delayed_recovery", figure_delayed_recovery), ("fig6_criteria", figure_criteria),
+            ("fig7_pade_anchors", figure_pade_anchors))
     for name, f in bar(todo, desc="figures"):
         fig = f()
         path = out / f"{name}.png"
