@@ -308,7 +308,9 @@ def expansion(max_power, digits=20, criterion="xi"):
         raise ValueError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
     digits = check_digits(digits)
     terms = int(top)
-    minutes = estimated_seconds(terms, digits) / 60
+    # the force criterion adds its exact departure series (54 s for u^60 on this machine, growing like q^4.7)
+    extra = 54 * ((4 * terms // 5) / 48) ** 4.7 if criterion == "force" else 0
+    minutes = (estimated_seconds(terms, digits) + extra) / 60
     if minutes > MAX_MINUTES:
         raise ValueError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
                          f"(limit {MAX_MINUTES}); lower max_power or digits")

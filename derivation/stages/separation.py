@@ -48,6 +48,7 @@ from __future__ import annotations
 import functools
 from fractions import Fraction
 
+from ..progress import bar
 from . import powerseries as ps
 from .series import eta_coefficients
 
@@ -60,7 +61,7 @@ def _departure(q_terms):
     one = Fraction(1)
     phi = [one] + [Fraction(0)] * q_terms
     slope = [one]
-    for top in range(1, q_terms + 1):  # pass `top` fixes the power q^top, so it needs no higher ones
+    for top in bar(range(1, q_terms + 1), desc="force criterion: departure series"):  # pass `top` fixes q^top
         powers = {}
         eta = [Fraction(0)] * (top + 1)
         slope = [Fraction(0)] * (top + 1)
