@@ -1,21 +1,23 @@
 """derivation: the coefficient of normal restitution of viscoelastic spheres, to any order.
 
 The package follows the argument of Schwager and Pöschel, Phys. Rev. E 57, 650
-(1998), one module per stage:
+(1998), laid out by layer:
 
-1. :mod:`derivation.stages.series` -- the sqrt(Theta) series of eta and x (exact);
-2. :mod:`derivation.stages.values` -- the numbers x_j^(n)(Theta_c0/2);
-3. :mod:`derivation.stages.turning_point` -- the shift delta of the maximum, x(Theta_m);
-4. :mod:`derivation.stages.inverse_collision` -- matching with the inverse collision,
-   eps = v'/v and the collision time;
-5. :mod:`derivation.stages.coefficients` -- C_k, T_k exact and to any precision;
+* ``derivation.stages`` -- the derivation, one module per stage:
+  :mod:`~derivation.stages.series` (the sqrt(Theta) series of eta and x, exact),
+  :mod:`~derivation.stages.values` (the numbers x_j^(n)(Theta_c0/2)),
+  :mod:`~derivation.stages.turning_point` (the shift delta of the maximum, x(Theta_m)),
+  :mod:`~derivation.stages.inverse_collision` (matching, eps = v'/v, the duration),
+  :mod:`~derivation.stages.separation` (where the collision ends for the force criterion),
+  :mod:`~derivation.stages.coefficients` (C_k, T_k and the expansions of both criteria),
+  with :mod:`~derivation.stages.powerseries` and :mod:`~derivation.stages.closed_forms`;
+* ``derivation.arbiter`` -- direct numerical integration, the comparisons, the errata;
+* ``derivation.codegen`` -- standalone numeric modules (numpy, C) and the shipped, certified one;
+* ``derivation.applications`` -- materials, calibration, DEM parameters, cooling of a granular gas;
+* ``derivation.interfaces`` -- the command line, figures, formatting;
 
-with :mod:`derivation.stages.closed_forms`, :mod:`derivation.arbiter.integration` (direct
-numerical integration), :mod:`derivation.arbiter.verification` and
-:mod:`derivation.arbiter.errata`; and for users :mod:`derivation.codegen` (standalone
-numeric modules), :mod:`derivation.applications.materials`, :mod:`derivation.applications.calibration`,
-:mod:`derivation.applications.dem` (LAMMPS, MercuryDPM, Yade), :mod:`derivation.applications.cooling`
-and :mod:`derivation.interfaces.figures`.
+and :mod:`derivation.checks` (argument checks), :mod:`derivation.model` (the problem description),
+:mod:`derivation.progress` (progress bars).
 
 Examples
 --------
@@ -33,18 +35,20 @@ __version__ = "0.1.0"
 __all__ = ["coefficients", "exact_coefficients", "eta_terms", "x_terms", "epsilon", "collision_time", "__version__"]
 
 
-def epsilon(g, A, rho):
+def epsilon(g, A, rho, criterion="xi"):
     """Coefficient of restitution ``eps(g)`` for dissipative constant A and rho.
 
-    Uses the default generated module (:func:`derivation.codegen.default_module`,
-    built in memory on first use, a few seconds): certified to 1e-12 relative
-    for ``u = (3/2) A rho^(2/5) g^(1/5) <= 1``; larger u raise ValueError, so do
-    negative or non-finite inputs.
+    Runs the shipped, certified module (:func:`derivation.codegen.default_module`):
+    relative error below 1e-12 for ``u = (3/2) A rho^(2/5) g^(1/5) <= 2`` with the
+    criterion ``"xi"`` (the paper's) and ``u <= 4`` with ``"force"`` (the spheres
+    part when the contact force vanishes); larger u raise ValueError, so do
+    negative, non-finite or non-real inputs.
 
     Parameters
     ----------
     g, A, rho : float or numpy array
         Impact velocity, dissipative constant, and rho (consistent units).
+    criterion : {"xi", "force"}
 
     Returns
     -------
@@ -54,14 +58,16 @@ def epsilon(g, A, rho):
     --------
     >>> round(epsilon(1.0, 1e-6, 6.3e11), 12)
     0.913953289051
+    >>> round(epsilon(1.0, 1e-6, 6.3e11, criterion="force"), 11)  # direct integration: 0.914358011936433
+    0.91435801194
     """
     from .codegen import default_module
 
-    return default_module().epsilon(g, A, rho)
+    return default_module().epsilon(g, A, rho, criterion)
 
 
-def collision_time(g, A, rho):
-    """Duration ``t_c`` of the collision; see :func:`epsilon` for range and errors.
+def collision_time(g, A, rho, criterion="xi"):
+    """Duration ``t_c`` of the collision (for ``"force"``, until the spheres part); see :func:`epsilon`.
 
     Examples
     --------
@@ -70,4 +76,4 @@ def collision_time(g, A, rho):
     """
     from .codegen import default_module
 
-    return default_module().collision_time(g, A, rho)
+    return default_module().collision_time(g, A, rho, criterion)
