@@ -42,7 +42,7 @@ from ..model import CRITERIA, scaled_velocity
 
 __all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "U_MAX"]
 
-#: Largest u = (3/2) A rho^(2/5) g^(1/5) integrated (eps(20) = 1.6e-6 for the criterion xi; beyond it
+#: Largest u = (3/2) A rho^(2/5) g^(1/5) integrated (eps(20) is of order 1e-6 for the criterion xi; beyond it
 #: the return to xi = 0 takes ever longer and the collision is overdamped).
 U_MAX = 20.0
 
@@ -58,7 +58,7 @@ def _scales(g, A, rho):
         t_scale = rho**-0.4 * g**-0.2
     if not u <= U_MAX:
         raise ValueError(f"g, A and rho give u = (3/2) A rho^(2/5) g^(1/5) = {u:.4g}, beyond the {U_MAX:g} up to which "
-                         f"collisions are integrated (the collision is overdamped: eps(20) = 1.6e-6)")
+                         "collisions are integrated (the collision is overdamped there)")
     if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
         raise ValueError(f"g and rho give a compression of {xi_m0:.3g} and a time scale of {t_scale:.3g}, outside what "
                          "double precision integrates in physical units; rescale the units")
