@@ -90,7 +90,7 @@ def radius_of_convergence(terms=40, digits=20, criterion="xi"):
 
         e = expansion(terms, digits, "force").eps_terms
         powers = sorted(p for p, v in e.items() if v != 0)[-10:]
-        roots = [float(abs(e[p]) ** (-1 / mpmath_fraction(p))) for p in powers]
+        roots = [float(abs(e[p]) ** (-1 / _as_mpf(p))) for p in powers]
         return min(roots), roots[-1]
     r = coefficients(terms, digits)
     C = np.array([float(c) for c in r.C])
@@ -100,7 +100,7 @@ def radius_of_convergence(terms=40, digits=20, criterion="xi"):
     return float(intercept), float(ratio[-1])
 
 
-def mpmath_fraction(p):
+def _as_mpf(p):
     """A Fraction as an mpmath number (exact at the working precision)."""
     import mpmath
 
