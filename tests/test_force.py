@@ -73,8 +73,11 @@ def test_series_against_integration_in_physical_units(g, A, rho):
 
 
 def test_xi_expansion_is_the_C_and_T():
+    # the signs are applied without rounding: a sign flip at the ambient 15 digits used to cut e_1, e_3, ...
+    # to doubles (the JSON "eps_terms" of coefficients had wrong digits beyond the 16th)
     r, c = expansion(4, 20), coefficients(4, 20)
-    assert [r.eps_terms[Fraction(k)] for k in range(1, 5)] == [(-1) ** k * x for k, x in enumerate(c.C, 1)]
+    with mpmath.workdps(60):
+        assert [r.eps_terms[Fraction(k)] for k in range(1, 5)] == [(-1) ** k * x for k, x in enumerate(c.C, 1)]
     assert [r.duration_terms[Fraction(k)] for k in range(1, 5)] == list(c.T)
 
 

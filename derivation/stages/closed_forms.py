@@ -33,6 +33,9 @@ __all__ = [
     "theta_c0",
     "c1",
     "t2",
+    "half_duration",
+    "first_order_loss",
+    "hunt_crossley_eps",
     "closed_form_basis",
     "search_closed_form",
 ]
@@ -164,6 +167,92 @@ def c1(dps=15):
                  / (mpmath.mpf(2) ** (mpmath.mpf(1) / 5) * mpmath.mpf(5) ** (mpmath.mpf(2) / 5)
                     * mpmath.gamma(mpmath.mpf(21) / 10)))
     return value
+
+
+def _mp(fraction):
+    return mpmath.mpf(fraction.numerator) / fraction.denominator
+
+
+@functools.lru_cache(maxsize=64)
+def half_duration(model, dps=15):
+    r"""Half the undamped duration ``h`` of a contact model in scaled time, at ``dps`` digits.
+
+    ``X'' = -X^a`` conserves ``X'^2/2 + X^(a+1)/(a+1) = 1/2``: the maximum is
+    ``X_m = ((a+1)/2)^(1/(a+1))`` and, with ``X = X_m y``,
+
+        h = X_m int_0^1 dy / sqrt(1 - y^(a+1)) = X_m B(1/(a+1), 1/2) / (a+1).
+
+    For the viscoelastic law ``2 h`` is ``Theta_c0``; for the linear spring ``h = pi/2``.
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS, VISCOELASTIC
+    >>> with mpmath.workdps(30):
+    ...     abs(2 * half_duration(VISCOELASTIC, 30) - theta_c0(30)) < mpmath.mpf(10) ** -28
+    True
+    >>> print(mpmath.nstr(half_duration(MODELS["linear"], 20), 15))
+    1.5707963267949
+    """
+    with mpmath.workdps(dps + 5):
+        a1 = _mp(model.a + 1)
+        xm = (a1 / 2) ** (1 / a1)
+        value = xm * mpmath.beta(1 / a1, mpmath.mpf(1) / 2) / a1
+    return value
+
+
+def first_order_loss(model, dps=15):
+    r"""``C_1`` of a contact model from the energy lost along the undamped path (second route to ``e_1 = -C_1``).
+
+    To first order, ``eps^2 = 1 - 2 u int X^b X'^2 dTheta`` over the undamped
+    collision, so with ``X = X_m y``
+
+        C_1 = 2 X_m^(b+1) int_0^1 y^b sqrt(1 - y^(a+1)) dy = 2 X_m^(b+1) B((b+1)/(a+1), 3/2) / (a+1).
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS, VISCOELASTIC
+    >>> with mpmath.workdps(30):
+    ...     abs(first_order_loss(VISCOELASTIC, 30) - c1(30)) < mpmath.mpf(10) ** -28
+    True
+    >>> print(mpmath.nstr(first_order_loss(MODELS["linear"], 20), 15))   # eps = exp(-pi u / 2) + O(u^2)
+    1.5707963267949
+    """
+    with mpmath.workdps(dps + 5):
+        a1, b1 = _mp(model.a + 1), _mp(model.b + 1)
+        xm = (a1 / 2) ** (1 / a1)
+        value = 2 * xm**b1 * mpmath.beta(b1 / a1, mpmath.mpf(3) / 2) / a1
+    return value
+
+
+def hunt_crossley_eps(terms):
+    r"""Exact rational ``e_1..e_K`` of Hunt-Crossley's ``eps(u)`` (``X'' + X^(3/2) + u X^(3/2) X' = 0``), both criteria.
+
+    The equation separates: ``v dv/dX = -X^(3/2) (1 + u v)`` gives
+    ``v - ln(1 + u v)/u = -(2/5) X^(5/2) + const``, so with ``X = 0`` at both
+    ends ``-eps - ln(1 - u eps)/u = 1 - ln(1 + u)/u``.  Expanded in u,
+
+        sum_{k>=1} u^(k-1) eps^(k+1)/(k+1) = sum_{k>=1} (-u)^(k-1)/(k+1),
+
+    which fixes ``e_k`` order by order (the force ``X^(3/2)(1 + u X')`` stays
+    repulsive while ``u eps < 1``, so the criterion ``force`` gives the same).
+    The exponent ``a`` drops out: the same holds for every model with ``a = b``.
+
+    Examples
+    --------
+    >>> [str(e) for e in hunt_crossley_eps(4)]
+    ['-2/3', '4/9', '-44/135', '104/405']
+    """
+    from fractions import Fraction
+
+    from . import powerseries as ps
+
+    eps = [Fraction(1)] + [Fraction(0)] * terms
+    for k in range(1, terms + 1):
+        # the u^k coefficient of sum_m u^(m-1) eps^(m+1)/(m+1), m = 1..k+1, minus the right side
+        lhs = sum((ps.power(eps, m + 1, k - m + 1)[k - m + 1] / (m + 1) for m in range(1, k + 2)), Fraction(0))
+        # linear in e_k with factor 1 (from m = 1: eps^2/2), which is still 0 in lhs
+        eps[k] = Fraction((-1) ** k, k + 2) - lhs
+    return eps[1:]
 
 
 def t2(dps=15):

@@ -26,9 +26,9 @@ from dataclasses import dataclass, field
 import mpmath
 
 from ..checks import integer
-from ..model import CRITERIA
+from ..model import CRITERIA, VISCOELASTIC, model_from
 from ..progress import bar
-from .closed_forms import theta_c0
+from .closed_forms import half_duration, theta_c0
 from .inverse_collision import duration_series, restitution_series
 from .separation import force_series
 from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
@@ -127,29 +127,37 @@ class Coefficients:
         return ([decimal(c, d) for c in self.C], [decimal(t, d) for t in self.T], decimal(self.theta_c0, d))
 
 
-def _pipeline(V, terms, h):
+def _pipeline(V, terms, h, model=None):
     """Stages 2 and 3 in a row: the series ``eps(u)`` and ``tau(u)`` of the criterion ``xi`` (any number type)."""
     delta = shift_of_maximum(V, terms)
     M = value_at_maximum(V, delta, terms)
-    eps = restitution_series(M, terms)
-    tau = duration_series(h, delta, eps, terms)
+    eps = restitution_series(M, terms, model)
+    tau = duration_series(h, delta, eps, terms, model)
     return eps, tau
+
+
+def _negated(x):
+    # exactly: mpf arithmetic rounds to the ambient precision, so negate at the number's own precision
+    with mpmath.workprec(max(53, x.context.prec, len(bin(abs(x._mpf_[1]))))):
+        return -x
 
 
 def _C_T(eps, tau, h, terms):
     return [(-1) ** k * eps[k] for k in range(1, terms + 1)], [tau[k] / (2 * h) for k in range(1, terms + 1)]
 
 
-def _numeric(terms, dps, criterion="xi"):
-    X, dX, info = values_at_half_time(terms, dps)
+def _numeric(terms, dps, criterion="xi", model=None):
+    special = model is None or model == VISCOELASTIC
+    X, dX, info = values_at_half_time(terms, dps, model=None if special else model)
     with mpmath.workdps(dps):  # the entry point sets the precision; the stages use it
-        V = derivative_table(X, dX, terms)
-        h = theta_c0(dps) / 2
-        eps, tau = _pipeline(V, terms, h)
+        V = derivative_table(X, dX, terms, None if special else model)
+        h = theta_c0(dps) / 2 if special else half_duration(model, dps)
+        eps, tau = _pipeline(V, terms, h, None if special else model)
         C, T = _C_T(eps, tau, h, terms)
         out = {"C": C, "T": T, "theta": 2 * h, "info": dict(info, dps=dps)}
         if criterion == "force":
-            e, d = force_series(eps, tau, terms, convert=lambda f: mpmath.mpf(f.numerator) / f.denominator)
+            e, d = force_series(eps, tau, terms, convert=lambda f: mpmath.mpf(f.numerator) / f.denominator,
+                                model=None if special else model)
             out["eps_terms"] = e
             out["duration_terms"] = {p: v / (2 * h) for p, v in d.items()}
         return out
@@ -162,13 +170,27 @@ def _values(run):
     return vals
 
 
-def _confirmed(terms, digits, criterion):
+def _zero_noise(run, floor):
+    zero = mpmath.mpf(0)
+    for key in ("C", "T"):
+        run[key] = [zero if abs(x) < floor else x for x in run[key]]
+    for key in ("eps_terms", "duration_terms"):
+        if key in run:
+            run[key] = {p: (zero if abs(x) < floor else x) for p, x in run[key].items()}
+
+
+def _confirmed(terms, digits, criterion, model=None):
     """Two full runs with different guard digits; every value must round to the same ``digits`` digits."""
     guard = 10 + terms // 2
     for _ in range(6):
-        first, second = (_numeric(terms, d, criterion)
+        first, second = (_numeric(terms, d, criterion, model)
                          for d in bar((digits + guard, digits + 2 * guard), desc="coefficients, 2 runs"))
-        if [decimal(x, digits) for x in _values(first)] == [decimal(x, digits) for x in _values(second)]:
+        # a coefficient below the first run's absolute accuracy in both runs is zero to that accuracy
+        # (C_10 of hertz-dashpot is, to 50 digits): it is reported as 0, not as digits of noise
+        floor = mpmath.mpf(10) ** -(digits + guard - 8)
+        pairs = list(zip(_values(first), _values(second), strict=True))
+        if all(decimal(x, digits) == decimal(y, digits) or (abs(x) < floor and abs(y) < floor) for x, y in pairs):
+            _zero_noise(second, floor)
             second["info"] = dict(second["info"], checked_against_dps=digits + guard)
             return second
         guard *= 2
@@ -266,7 +288,7 @@ class Expansion:
                 {str(p): decimal(v, d) for p, v in self.duration_terms.items()}, decimal(self.T_0, d))
 
 
-def expansion(max_power, digits=20, criterion="xi"):
+def expansion(max_power, digits=20, criterion="xi", model="viscoelastic"):
     """The series of eps and of the duration for a separation criterion, every power ``p <= max_power``.
 
     Parameters
@@ -278,6 +300,8 @@ def expansion(max_power, digits=20, criterion="xi"):
         Significant digits, each checked by a second run with more guard digits.
     criterion : {"xi", "force"}
         How the collision ends (CONVENTIONS.md).
+    model : str or derivation.model.Model
+        A named contact model or ``"a=P,b=Q"`` (:func:`derivation.model.model_from`).
 
     Returns
     -------
@@ -296,13 +320,19 @@ def expansion(max_power, digits=20, criterion="xi"):
     (['1', '2', '5/2', '3'], '0.266666666667')
     >>> d["1"]  # T_1 - 1/Theta_c0: the spheres part about u earlier
     '-0.195400812970'
+
+    Hunt-Crossley's eps has rational coefficients (its relation separates), ``1 - 2u/3 + 4u^2/9 - ...``
+    (:func:`derivation.stages.closed_forms.hunt_crossley_eps`):
+
+    >>> expansion(2, 12, model="hunt-crossley").strings()[0]
+    {'1': '-0.666666666667', '2': '0.444444444444'}
     """
     from fractions import Fraction
 
     from ..checks import choice, rational
-    from ..model import VISCOELASTIC
 
     criterion = choice(criterion, "criterion", CRITERIA)
+    model = model_from(model)
     top = rational(max_power, "max_power")
     if not 1 <= top <= MAX_TERMS:
         raise ValueError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
@@ -310,13 +340,23 @@ def expansion(max_power, digits=20, criterion="xi"):
     terms = int(top)
     # the force criterion adds its exact departure series (54 s for u^60 on this machine, growing like q^4.7)
     extra = 54 * ((4 * terms // 5) / 48) ** 4.7 if criterion == "force" else 0
-    minutes = (estimated_seconds(terms, digits) + extra) / 60
+    slower = 1 if model == VISCOELASTIC else _MODEL_FACTOR
+    minutes = (estimated_seconds(terms, digits) * slower + extra) / 60
     if minutes > MAX_MINUTES:
         raise ValueError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
                          f"(limit {MAX_MINUTES}); lower max_power or digits")
+    if model != VISCOELASTIC:
+        r = _model_run(terms, digits, criterion, model)
+        if criterion == "xi":
+            e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r["C"], 1)}
+            d = {Fraction(k): t for k, t in enumerate(r["T"], 1)}
+        else:
+            e = {p: v for p, v in r["eps_terms"].items() if p <= top}
+            d = {p: v for p, v in r["duration_terms"].items() if p <= top}
+        return Expansion(model, criterion, top, digits, e, d, r["theta"])
     if criterion == "xi":
         r = coefficients(terms, digits)
-        e = {Fraction(k): (-1) ** k * c for k, c in enumerate(r.C, 1)}
+        e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r.C, 1)}
         d = {Fraction(k): t for k, t in enumerate(r.T, 1)}
         return Expansion(VISCOELASTIC, criterion, top, digits, e, d, r.theta_c0)
     r = _force(terms, digits)
@@ -328,6 +368,15 @@ def expansion(max_power, digits=20, criterion="xi"):
 @functools.lru_cache(maxsize=16)
 def _force(terms, digits):
     return _confirmed(terms, digits, "force")
+
+
+#: Other models run the general kernels (Miller powers instead of one square root): about this much slower.
+_MODEL_FACTOR = 3
+
+
+@functools.lru_cache(maxsize=32)
+def _model_run(terms, digits, criterion, model):
+    return _confirmed(terms, digits, criterion, model)
 
 
 def exact_expansion(max_power, criterion="xi"):

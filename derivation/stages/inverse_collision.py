@@ -30,12 +30,20 @@ from . import powerseries as ps
 __all__ = ["restitution_series", "duration_series"]
 
 
-def _minus_u_eps5(eps, terms):
-    root = ps.power(eps, Fraction(1, 5), terms)
-    return root, [-c for c in ps.shift(root, terms)]
+def _exponents(model):
+    # (length, velocity, time) exponents of the inverse collision: 4/5, 1/5, -1/5 for the paper's law
+    if model is None:
+        return Fraction(4, 5), Fraction(1, 5), Fraction(-1, 5)
+    return model.length_exponent, model.velocity_exponent, model.time_exponent
 
 
-def restitution_series(M, terms):
+def _minus_u_eps(eps, terms, gamma=Fraction(1, 5)):
+    # -u eps^gamma, the parameter of the inverse collision
+    root = ps.power(eps, gamma, terms)
+    return [-c for c in ps.shift(root, terms)]
+
+
+def restitution_series(M, terms, model=None):
     """``eps(u) = v'/v`` as a series in ``u`` from the matching condition.
 
     Parameters
@@ -44,6 +52,10 @@ def restitution_series(M, terms):
         ``[M_0, ..., M_order]``, the maximum compression ``X(Theta_m; u)``.
     terms : int
         Highest power of u.
+    model : derivation.model.Model, optional
+        For another member of the family the matching condition reads
+        ``eps^(2/(a+1)) M(-u eps^gamma) = M(u)``, ``gamma = (2b-a+1)/(a+1)``
+        (default: the paper's law, ``4/5`` and ``1/5``).
 
     Returns
     -------
@@ -64,15 +76,16 @@ def restitution_series(M, terms):
     one = ps.divide(M[0], M[0])
     zero = one - one
     eps = [one] + [zero] * terms
-    denominator = ps.divide(M[0] * 4, 5)
+    lam, gamma, _ = _exponents(model)
+    denominator = ps.divide(M[0] * lam.numerator, lam.denominator)
     for k in range(1, terms + 1):
-        root, w = _minus_u_eps5(eps[: k + 1], k)
-        lhs = ps.mul(ps.power(eps[: k + 1], Fraction(4, 5), k), ps.compose(M[: k + 1], w, k), k)
+        w = _minus_u_eps(eps[: k + 1], k, gamma)
+        lhs = ps.mul(ps.power(eps[: k + 1], lam, k), ps.compose(M[: k + 1], w, k), k)
         eps[k] = ps.divide(-(lhs[k] - M[k]), denominator)
     return eps
 
 
-def duration_series(h, delta, eps, terms):
+def duration_series(h, delta, eps, terms, model=None):
     """``tau(u) = v^(1/5) t_c`` as a series in ``u``.
 
     Parameters
@@ -85,6 +98,9 @@ def duration_series(h, delta, eps, terms):
         :func:`restitution_series`.
     terms : int
         Highest power of u.
+    model : derivation.model.Model, optional
+        For another member of the family the inverse collision's time unit is
+        ``eps^((1-a)/(a+1))`` times the forward one (default: ``eps^(-1/5)``).
 
     Returns
     -------
@@ -100,8 +116,9 @@ def duration_series(h, delta, eps, terms):
     >>> duration_series(h, [0, d1], [1, e1], 1)
     [2*h, -e1*h/5]
     """
-    root, w = _minus_u_eps5(eps, terms)
+    _, gamma, mu = _exponents(model)
+    w = _minus_u_eps(eps, terms, gamma)
     theta_m = [h + delta[0]] + list(delta[1 : terms + 1])
     back = ps.compose(theta_m, w, terms)
-    back = ps.mul(ps.inverse(root, terms), back, terms)
+    back = ps.mul(ps.power(eps[: terms + 1], mu, terms), back, terms)
     return [a + b for a, b in zip(theta_m, back, strict=True)]

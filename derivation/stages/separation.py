@@ -50,14 +50,16 @@ from fractions import Fraction
 
 from ..progress import bar
 from . import powerseries as ps
-from .series import eta_coefficients
+from .series import model_eta_coefficients
 
-__all__ = ["departure_series", "force_series", "energy_estimate"]
+__all__ = ["departure_series", "force_series", "force_powers", "departs", "energy_estimate"]
 
 
-@functools.lru_cache(maxsize=8)
-def _departure(q_terms):
-    c = eta_coefficients(Fraction(5 * q_terms, 2))
+@functools.lru_cache(maxsize=16)
+def _departure(q_terms, model):
+    a, b = model.a, model.b
+    kappa = 1 / (a - b)
+    c = model_eta_coefficients(model, max_order=q_terms)
     one = Fraction(1)
     phi = [one] + [Fraction(0)] * q_terms
     slope = [one]
@@ -69,7 +71,7 @@ def _departure(q_terms):
             m = j + n
             if m > top or cjn == 0:
                 continue
-            p = Fraction(3 * j + 5 * n, 2)
+            p = j * (b + 1) + n * (a + 1)
             if p not in powers:
                 powers[p] = ps.power(phi[: top + 1], p, top - 1) if top > 1 else [one]
             sign = -1 if j % 2 else 1
@@ -78,21 +80,71 @@ def _departure(q_terms):
                 slope[i + m] += sign * cjn * (p + 1) * v
         eta[0] += 1
         slope[0] += 1
-        phi = ps.mul(slope, ps.inverse(eta, top), top) + phi[top + 1:]
+        lifted = slope if kappa == 1 else ps.power(slope, kappa, top)
+        phi = ps.mul(lifted, ps.inverse(eta, top), top) + phi[top + 1:]
     return tuple(phi), tuple(slope)
 
 
-def departure_series(q_terms):
+def _model(model):
+    from ..model import VISCOELASTIC
+
+    return VISCOELASTIC if model is None else model
+
+
+def departs(model):
+    """Whether the force criterion differs from ``xi`` at small u: only when ``a > b``.
+
+    With ``a <= b`` the force ``X^b (X^(a-b) + u X')`` keeps its sign up to
+    ``X = 0`` while ``u |X'|`` stays below ``X^(a-b)`` (Hunt-Crossley: while
+    ``u eps < 1``), so both criteria end the collision at the same moment.
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> departs(MODELS["tsuji"]), departs(MODELS["hunt-crossley"])
+    (True, False)
+    """
+    model = _model(model)
+    return model.a > model.b
+
+
+def force_powers(model=None):
+    """``(r, kappa, N)``: ``q = w^r``, ``theta* = w^kappa phi(q)`` and the powers of ``eps_force`` and of the
+    duration, multiples of ``1/N`` (``r = (a+1)/(a-b)``, ``kappa = 1/(a-b)``).
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> force_powers()
+    (Fraction(5, 2), Fraction(1, 1), 2)
+    >>> force_powers(MODELS["tsuji"])
+    (Fraction(2, 1), Fraction(4, 5), 5)
+    """
+    from math import lcm
+
+    model = _model(model)
+    if not departs(model):
+        return None, None, 1
+    kappa = 1 / (model.a - model.b)
+    r = (model.a + 1) * kappa
+    return r, kappa, lcm(r.denominator, kappa.denominator)
+
+
+def departure_series(q_terms, model=None):
     """Exact ``phi(q)`` and ``F(q)`` to ``q**q_terms`` (constant terms 1).
 
-    ``theta* = w phi(q)`` is where the force vanishes on the inverse collision
-    with damping ``-w`` and ``F(q) = y'(theta*)`` the speed there
-    (``q = w^(5/2)``).
+    ``theta* = w^kappa phi(q)`` is where the force vanishes on the inverse
+    collision with damping ``-w`` and ``F(q) = y'(theta*)`` the speed there
+    (``q = w^r``, :func:`force_powers`; for the paper's law ``kappa = 1``,
+    ``r = 5/2``).  For any model ``phi`` is the solution of
+    ``phi = (1 + (theta eta)')^(1/(a-b)) / (1 + eta)`` at ``theta = w^kappa phi``.
 
     Parameters
     ----------
     q_terms : int
         Highest power of q.
+    model : derivation.model.Model, optional
+        A model with ``a > b`` (default: viscoelastic).
 
     Returns
     -------
@@ -103,23 +155,29 @@ def departure_series(q_terms):
     >>> phi, F = departure_series(1)
     >>> phi, F
     ([Fraction(1, 1), Fraction(4, 35)], [Fraction(1, 1), Fraction(4, 15)])
+    >>> from derivation.model import MODELS
+    >>> departure_series(1, MODELS["linear"])[1]      # the linear spring: F = 1 + q/2 + ...
+    [Fraction(1, 1), Fraction(1, 2)]
     """
     if isinstance(q_terms, bool) or not isinstance(q_terms, int) or q_terms < 0:
         raise ValueError(f"q_terms must be a non-negative integer, got {q_terms!r}")
-    phi, F = _departure(q_terms)
+    model = _model(model)
+    if not departs(model):
+        raise ValueError(f"model {model.name}: the force never vanishes before xi = 0 at small u (a <= b)")
+    phi, F = _departure(q_terms, model)
     return list(phi), list(F)
 
 
-def _half(series_u, n):
-    # a series in u as a series in s = sqrt(u), truncated after s**n
+def _spread(series_u, N, n):
+    # a series in u as a series in s = u^(1/N), truncated after s**n
     out = [series_u[0] - series_u[0]] * (n + 1)
     for k, c in enumerate(series_u):
-        if 2 * k <= n:
-            out[2 * k] = c
+        if N * k <= n:
+            out[N * k] = c
     return out
 
 
-def force_series(eps, tau, terms, convert=None):
+def force_series(eps, tau, terms, convert=None, model=None):
     """``eps`` and ``tau`` of the force criterion from those of the criterion ``xi``.
 
     Parameters
@@ -132,6 +190,10 @@ def force_series(eps, tau, terms, convert=None):
     convert : callable, optional
         Turns a Fraction into the number type of ``eps`` (default: left as it is,
         which suits sympy and Fractions; pass an mpmath converter for mpf).
+    model : derivation.model.Model, optional
+        Default: viscoelastic.  In general ``eps_force = eps F(q)`` and
+        ``tau_force = tau - u^kappa eps^((1-a+b)/(a-b)) phi(q)``,
+        ``q = (u eps^gamma)^r``; for ``a <= b`` the series of ``xi`` are returned.
 
     Returns
     -------
@@ -151,20 +213,29 @@ def force_series(eps, tau, terms, convert=None):
     (4/15, -2*C/5, t1 - 1)
     """
     convert = convert or (lambda f: f)
-    n = 2 * terms
-    q_terms = (2 * n) // 5
-    phi, F = departure_series(q_terms)
+    model = _model(model)
+    if not departs(model):
+        keep_e = {Fraction(k): eps[k] for k in range(1, terms + 1) if not _is_zero(eps[k])}
+        keep_t = {Fraction(k): tau[k] for k in range(1, terms + 1) if not _is_zero(tau[k])}
+        return keep_e, keep_t
+    r, kappa, N = force_powers(model)
+    gamma = model.velocity_exponent
+    n = N * terms
+    q_terms = int(Fraction(terms) / r)
+    phi, F = departure_series(q_terms, model)
     one = eps[0] / eps[0] if not isinstance(eps[0], int) else 1
-    E = _half(list(eps[: terms + 1]), n)
-    Tau = _half(list(tau[: terms + 1]), n)
-    root = ps.power(E, Fraction(1, 2), n)
-    q = ([E[0] - E[0]] * 5 + root)[: n + 1]  # s^5 sqrt(eps)
+    zero = one - one
+    E = _spread(list(eps[: terms + 1]), N, n)
+    Tau = _spread(list(tau[: terms + 1]), N, n)
+    rN, kN = int(r * N), int(kappa * N)
+    q = ([zero] * rN + ps.power(E, gamma * r, n))[: n + 1]  # s^(rN) eps^(gamma r)
     Fq = ps.compose([one * convert(f) for f in F], q, n)
-    phiq = ps.compose([one * convert(f) for f in phi], q, n)
+    phiq = ps.mul(ps.compose([one * convert(f) for f in phi], q, n),
+                  ps.power(E, (1 - model.a + model.b) * kappa, n), n)
     eps_f = ps.mul(E, Fq, n)
-    tau_f = [a - b for a, b in zip(Tau, ([E[0] - E[0]] * 2 + phiq)[: n + 1], strict=True)]
-    keep_e = {Fraction(i, 2): eps_f[i] for i in range(1, n + 1) if not _is_zero(eps_f[i])}
-    keep_t = {Fraction(i, 2): tau_f[i] for i in range(1, n + 1) if not _is_zero(tau_f[i])}
+    tau_f = [x - y for x, y in zip(Tau, ([zero] * kN + phiq)[: n + 1], strict=True)]
+    keep_e = {Fraction(i, N): eps_f[i] for i in range(1, n + 1) if not _is_zero(eps_f[i])}
+    keep_t = {Fraction(i, N): tau_f[i] for i in range(1, n + 1) if not _is_zero(tau_f[i])}
     return keep_e, keep_t
 
 

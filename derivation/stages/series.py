@@ -39,6 +39,8 @@ __all__ = [
     "MAX_POWER",
     "Term",
     "eta_coefficients",
+    "model_recurrence",
+    "model_eta_coefficients",
     "eta_terms",
     "x_terms",
     "x_components",
@@ -228,6 +230,175 @@ def eta_recurrence(nmax, dot=_exact_dot, scale=None, one=Fraction(1), shift_s=No
             S[j][n] = scale(c - sq, 1, 2)
             Srev[j].insert(0, S[j][n])
     return Q
+
+
+def _weights(model):
+    # integer weights: p(j, n) = (j WB + n WA) / L
+    from math import lcm
+
+    wb, wa = model.weights
+    L = lcm(wb.denominator, wa.denominator)
+    return int(wb * L), int(wa * L), L
+
+
+def model_recurrence(model, nmax, dot=_exact_dot, scale=None, one=Fraction(1), shift_s=None, shift_w=None):
+    r"""The recurrence of eta for any member ``X'' + X^a + u X^b X' = 0`` of the family (CONVENTIONS.md).
+
+    With ``X = Theta Q``, ``Q = 1 + eta`` and ``D = Theta d(eta)/dTheta``, every
+    term of ``eta`` is ``c[j, n] u^j Theta^p``, ``p = j (b + 1) + n (a + 1)``: a
+    power series in ``s = u Theta^(b+1)`` and ``w = Theta^(a+1)`` with
+
+        p (p + 1) c[j, n] = -( (Q^a)[j, n - 1] + (Q^b (D + Q))[j - 1, n] ).
+
+    The powers ``Q^a`` and ``Q^b`` are built alongside by J. C. P. Miller's
+    recurrence for the grading ``p`` (``Q E(Q^r) = r Q^r E(Q)`` with
+    ``E = Theta d/dTheta``, which multiplies a term by its ``p``), so no square
+    root or other special function is needed; exponents 0 and 1 cost nothing.
+    For the viscoelastic law (``a = 3/2``, ``b = 1/2``) :func:`eta_recurrence`
+    does the same faster with one square root; the tests check that the two agree.
+
+    Parameters
+    ----------
+    model : derivation.model.Model
+    nmax, dot, scale, one, shift_s, shift_w
+        As for :func:`eta_recurrence`; ``shift_s`` multiplies by the value of
+        ``u Theta^(b+1)``, ``shift_w`` by that of ``Theta^(a+1)``.
+
+    Returns
+    -------
+    list of list
+        ``Q[j][n]``, the coefficients of ``1 + eta``.
+
+    Examples
+    --------
+    The linear spring-dashpot, ``X = e^(-u t/2) sin(w t)/w``: ``eta`` starts
+    ``-u Theta/2 - Theta^2/6 + u^2 Theta^2/6``.
+
+    >>> from derivation.model import MODELS
+    >>> Q = model_recurrence(MODELS["linear"], [1, 1, 0])
+    >>> Q[1][0], Q[0][1], Q[2][0]
+    (Fraction(-1, 2), Fraction(-1, 6), Fraction(1, 6))
+    """
+    if scale is None:
+        def scale(x, num, den):
+            return x * num / den
+    jmax = len(nmax) - 1
+    if any(nmax[j + 1] > nmax[j] for j in range(jmax)):
+        raise ValueError("nmax must not increase with j")
+    WB, WA, L = _weights(model)
+    zero = one - one
+
+    def table():
+        return [[zero] * (nmax[j] + 1) for j in range(jmax + 1)]
+
+    Q, DQ, EQ = table(), table(), table()
+    Q[0][0] = DQ[0][0] = one
+
+    def cauchy(A, B, j, n):
+        # sum over i <= j, m <= n of A[i][m] B[j - i][n - m]
+        return sum((dot(A[i][: n + 1], B[j - i][n::-1]) for i in range(j + 1)), zero)
+
+    class _Power:
+        # Q^r for r = num/den, with its graded copy E(Q^r) for Miller's recurrence
+        def __init__(self, r):
+            self.r = Fraction(r)
+            if self.r == 0:
+                self.P = table()
+                self.P[0][0] = one
+            elif self.r == 1:
+                self.P = Q
+            else:
+                self.P, self.EP = table(), table()
+                self.P[0][0] = one
+
+        def update(self, j, n, weight):
+            if self.r in (0, 1):
+                return
+            num, den = self.r.numerator, self.r.denominator
+            total = num * cauchy(EQ, self.P, j, n) - den * cauchy(Q, self.EP, j, n)
+            value = scale(total, 1, den * weight)
+            self.P[j][n] = value
+            self.EP[j][n] = value * weight
+
+    power_a, power_b = _Power(model.a), _Power(model.b)
+    B = table()  # Q^b (D + Q)
+    B[0][0] = one
+    for j in bar(range(jmax + 1), desc="series rows"):
+        for n in range(nmax[j] + 1):
+            if j == 0 and n == 0:
+                continue
+            acc = zero
+            if j >= 1:
+                acc += shift_s(B[j - 1][n]) if shift_s else B[j - 1][n]
+            if n >= 1:
+                v = power_a.P[j][n - 1]
+                acc += shift_w(v) if shift_w else v
+            P = j * WB + n * WA
+            c = scale(-acc, L * L, P * (P + L))
+            Q[j][n] = c
+            DQ[j][n] = scale(c, P + L, L)
+            EQ[j][n] = c * P
+            power_a.update(j, n, P)
+            power_b.update(j, n, P)
+            B[j][n] = cauchy(power_b.P, DQ, j, n)
+    return Q
+
+
+_MODEL_CACHE: dict = {}
+
+
+def model_eta_coefficients(model, max_power=None, max_order=None) -> dict[tuple[int, int], Fraction]:
+    """Exact ``c[j, n]`` of ``eta = sum c[j, n] u^j Theta^(j (b+1) + n (a+1))`` for a contact model.
+
+    Parameters
+    ----------
+    model : derivation.model.Model
+    max_power : Fraction, optional
+        Keep the terms whose power of Theta is at most this.
+    max_order : int, optional
+        Keep the terms with ``j + n`` at most this (what the departure series of
+        :mod:`derivation.stages.separation` needs).
+
+    Returns
+    -------
+    dict
+        ``{(j, n): Fraction}``, ``(0, 0)`` left out.
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> c = model_eta_coefficients(MODELS["hunt-crossley"], max_order=1)
+    >>> c[1, 0], c[0, 1]
+    (Fraction(-4, 35), Fraction(-4, 35))
+    """
+    wb, wa = model.weights
+    if (max_power is None) == (max_order is None):
+        raise ValueError("give one of max_power and max_order")
+    if max_power is not None:
+        top = Fraction(max_power)
+        jmax = int(top / wb)
+        nmax = [int((top - j * wb) / wa) for j in range(jmax + 1)]
+
+        def keep(j, n):
+            return j * wb + n * wa <= top
+    else:
+        nmax = [max_order - j for j in range(max_order + 1)]
+
+        def keep(j, n):
+            return j + n <= max_order
+    key = (model.a, model.b)
+    cached = _MODEL_CACHE.get(key)
+    if cached is None or any(j >= len(cached[0]) or n > cached[0][j] for j, row in enumerate(nmax) for n in [row]):
+        if cached is not None:  # grow to cover both the old and the new request
+            old = cached[0]
+            nmax = [max(nmax[j] if j < len(nmax) else -1, old[j] if j < len(old) else -1)
+                    for j in range(max(len(nmax), len(old)))]
+            nmax = [max(nmax[j:]) for j in range(len(nmax))]
+        Q = model_recurrence(model, nmax) if (model.a, model.b) != (Fraction(3, 2), Fraction(1, 2)) \
+            else eta_recurrence(nmax)
+        cached = (nmax, {(j, n): Q[j][n] for j in range(len(nmax)) for n in range(nmax[j] + 1) if (j, n) != (0, 0)})
+        _MODEL_CACHE[key] = cached
+    return {k: c for k, c in cached[1].items() if keep(*k)}
 
 
 def _nmax_for_power(max_power: Fraction) -> list[int]:
