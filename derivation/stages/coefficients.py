@@ -189,7 +189,11 @@ def _confirmed(terms, digits, criterion, model=None):
         # (C_10 of hertz-dashpot is, to 50 digits): it is reported as 0, not as digits of noise
         floor = mpmath.mpf(10) ** -(digits + guard - 8)
         pairs = list(zip(_values(first), _values(second), strict=True))
-        if all(decimal(x, digits) == decimal(y, digits) or (abs(x) < floor and abs(y) < floor) for x, y in pairs):
+        # a value on a rounding tie (T_14 of the linear spring is the dyadic 0.0000127851963043212890625) may
+        # round either way in the two runs: agreement to 6 digits beyond those asked for settles it
+        close = mpmath.mpf(10) ** -(digits + 6)
+        if all(decimal(x, digits) == decimal(y, digits) or (abs(x) < floor and abs(y) < floor)
+               or abs(x - y) <= close * abs(y) for x, y in pairs):
             _zero_noise(second, floor)
             second["info"] = dict(second["info"], checked_against_dps=digits + guard)
             return second
@@ -346,8 +350,11 @@ def expansion(max_power, digits=20, criterion="xi", model="viscoelastic"):
         raise ValueError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
                          f"(limit {MAX_MINUTES}); lower max_power or digits")
     if model != VISCOELASTIC:
-        r = _model_run(terms, digits, criterion, model)
-        if criterion == "xi":
+        from .separation import departs
+
+        # with a <= b both criteria end the collision at the same moment (separation.departs)
+        r = _model_run(terms, digits, criterion if departs(model) else "xi", model)
+        if criterion == "xi" or not departs(model):
             e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r["C"], 1)}
             d = {Fraction(k): t for k, t in enumerate(r["T"], 1)}
         else:
