@@ -69,8 +69,33 @@ def regenerate_command(target, u_max, terms, tol, u_max_force, terms_force):
             f"--u-max-force {u_max_force!r} --order-force {terms_force}")
 
 
+#: Default ranges and series lengths of the other named models, per criterion ``(u_max, terms)``: the largest
+#: round u_max whose Pade approximants agree to the default tolerance (found by trying; hertz-dashpot's
+#: series, criterion xi, converges on the smallest disc).  Members given as a=P,b=Q get ``MODEL_FALLBACK``.
+MODEL_DEFAULTS = {
+    "tsuji": {"xi": (1.5, 40), "force": (1.0, 30)},
+    "hertz-dashpot": {"xi": (0.7, 40), "force": (1.0, 30)},
+    "linear": {"xi": (1.0, 30), "force": (1.5, 40)},
+    "hunt-crossley": {"xi": (1.0, 30), "force": (1.0, 30)},
+}
+MODEL_FALLBACK = {"xi": (0.6, 30), "force": (0.6, 30)}
+
+
+def _model_options(model, u_max, terms, tol, u_max_force, terms_force):
+    from .approximation import MODEL_U_MAX_LIMIT
+
+    d = MODEL_DEFAULTS.get(model.name, MODEL_FALLBACK)
+    u_max = d["xi"][0] if u_max is None else interval(u_max, "u_max", 0, MODEL_U_MAX_LIMIT, lo_open=True)
+    terms = d["xi"][1] if terms is None else integer(terms, "terms", 2, MAX_SERIES_TERMS)
+    tol = DEFAULTS["tol"] if tol is None else interval(tol, "tol", TOL_MIN, 1e-3)
+    u_max_force = (d["force"][0] if u_max_force is None
+                   else interval(u_max_force, "u_max_force", 0, MODEL_U_MAX_LIMIT, lo_open=True))
+    terms_force = d["force"][1] if terms_force is None else integer(terms_force, "terms_force", 2, MAX_SERIES_TERMS)
+    return u_max, terms, tol, u_max_force, terms_force
+
+
 def generate(target="python", u_max=None, terms=None, tol=None, certify_points=24, use_shipped=True,
-             u_max_force=None, terms_force=None):
+             u_max_force=None, terms_force=None, model="viscoelastic"):
     """Source text of a generated module.
 
     Parameters
@@ -91,6 +116,10 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
         instead of computing it again.
     u_max_force, terms_force : optional
         The same for the criterion ``force`` (defaults 4.0 and 40; u at most 4).
+    model : str or derivation.model.Model
+        The contact model (default the paper's).  Other models get a Python module
+        with ``epsilon(g, c, k, criterion)`` and ``collision_time(g, c, k, criterion)``
+        and their own defaults (:data:`MODEL_DEFAULTS`); the C target is the paper's law only.
 
     Returns
     -------
@@ -116,8 +145,20 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     """
     from .. import __version__
     from ..checks import choice
+    from ..model import VISCOELASTIC, model_from
 
     choice(target, "target", tuple(sorted(TARGETS)))
+    model = model_from(model)
+    if model != VISCOELASTIC:
+        if target != "python":
+            raise ValueError(f"target {target!r} is generated for the model 'viscoelastic' only; use target "
+                             f"'python' for the model {model.name!r}")
+        options = _model_options(model, u_max, terms, tol, u_max_force, terms_force)
+        u_max, terms, tol, u_max_force, terms_force = options
+        variants = _variants(((u_max, terms, tol, certify_points, model, "xi"),
+                              (u_max_force, terms_force, tol, certify_points, model, "force")))
+        command = regenerate_command(target, *options) + f" --model {model.name if model.name in _named() else model.spec}"
+        return TARGETS[target](variants, __version__, command)
     options = _options(u_max, terms, tol, u_max_force, terms_force)
     u_max, terms, tol, u_max_force, terms_force = options
     defaults = (DEFAULTS["u_max"], DEFAULTS["terms"], DEFAULTS["tol"], DEFAULTS["u_max_force"], DEFAULTS["terms_force"])
@@ -126,9 +167,15 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
             return DEFAULT_FILE.read_text(encoding="utf-8")
         variants = shipped_variants()
     else:
-        variants = _variants(((u_max, terms, tol, certify_points, "xi"),
-                              (u_max_force, terms_force, tol, certify_points, "force")))
+        variants = _variants(((u_max, terms, tol, certify_points, None, "xi"),
+                              (u_max_force, terms_force, tol, certify_points, None, "force")))
     return TARGETS[target](variants, __version__, regenerate_command(target, *options))
+
+
+def _named():
+    from ..model import MODELS
+
+    return MODELS
 
 
 def _variants(jobs):
@@ -159,9 +206,9 @@ def _variants(jobs):
     return {job[-1]: _variant(*job) for job in jobs}
 
 
-def _variant(u_max, terms, tol, certify_points, criterion):
+def _variant(u_max, terms, tol, certify_points, model, criterion):
     try:
-        approx = _build(u_max, terms, tol, criterion)
+        approx = _build(u_max, terms, tol, criterion, model)
     except ArithmeticError as exc:
         name = "terms" if criterion == "xi" else "terms_force"
         raise ValueError(f"{name} = {terms} series coefficients are too few for u_max = {u_max!r} (criterion "
@@ -178,8 +225,8 @@ def _variant(u_max, terms, tol, certify_points, criterion):
 
 
 @functools.lru_cache(maxsize=8)
-def _build(u_max, terms, tol, criterion):
-    return build(u_max, terms, tol, criterion)
+def _build(u_max, terms, tol, criterion, model=None):
+    return build(u_max, terms, tol, criterion, model)
 
 
 @functools.lru_cache(maxsize=8)

@@ -29,7 +29,7 @@ import numpy as np
 from ..progress import bar
 from ..stages.coefficients import coefficients
 
-__all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT"]
+__all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT", "MODEL_U_MAX_LIMIT"]
 
 #: Largest u_max accepted per criterion: beyond about 2 (xi) the Padé approximants of degree <= 24
 #: built from 50 coefficients no longer agree with each other to 1e-12; the force criterion's series in
@@ -72,15 +72,23 @@ class Approximant:
     T: tuple
     criterion: str = "xi"
     power: float = 1.0
+    model: object = None
+    duration_power: float = None
+
+    @property
+    def power_of(self):
+        """``{"eps": ..., "duration": ...}``: the variable of each quantity's pieces is ``u`` to this power."""
+        return {"eps": self.power, "duration": self.power if self.duration_power is None else self.duration_power}
 
     def evaluate(self, which, u):
         """Evaluate ``"eps"`` or ``"duration"`` at ``u`` (floats, numpy)."""
         pieces = self.eps if which == "eps" else self.duration
+        power = self.power_of["eps" if which == "eps" else "duration"]
         u = np.asarray(u, dtype=float)
         out = np.empty_like(u)
         for p in pieces:
             mask = (u >= p.lo) & (u <= p.hi)
-            x = u[mask] ** self.power
+            x = u[mask] ** power
             out[mask] = np.polyval(p.num, x) / np.polyval(p.den, x)
         return out
 
@@ -108,6 +116,13 @@ def _economize(coeffs, hi, tol):
     raise ArithmeticError("series economization did not reach the tolerance")  # pragma: no cover
 
 
+def _real_root_in(q, lo, hi):
+    # a root of the denominator near the real segment [lo, hi] (a Froissart doublet slips between grid points)
+    roots = np.roots([float(c) for c in q[::-1]])
+    span = float(hi) - float(lo)
+    return any(abs(r.imag) < 1e-6 * span and float(lo) - 1e-9 <= r.real <= float(hi) + 1e-9 for r in roots)
+
+
 def _pade(coeffs, lo, hi, tol):
     grid = [mpmath.mpf(lo) + (mpmath.mpf(hi) - lo) * i / 200 for i in range(201)]
 
@@ -116,15 +131,44 @@ def _pade(coeffs, lo, hi, tol):
         return p, q, [mpmath.polyval(p[::-1], u) / mpmath.polyval(q[::-1], u) for u in grid]
 
     for m in range(4, (len(coeffs) - 1) // 2 - 1):
-        p, q, a = approximant(m)
-        _, _, b = approximant(m + 2)
+        try:
+            p, q, a = approximant(m)
+            _, _, b = approximant(m + 2)
+        except ZeroDivisionError:  # a degenerate block of the Pade table (an even series, say): the next m
+            continue
         q_on_grid = [mpmath.polyval(q[::-1], u) for u in grid]
-        if min(q_on_grid) <= 0:
-            continue  # a pole (or sign change of the denominator) on the piece
+        if min(q_on_grid) <= 0 or _real_root_in(q, lo, hi):
+            continue  # a pole (or sign change of the denominator) on the piece, or between grid points
         err = max(abs(x - y) / abs(y) for x, y in zip(a, b, strict=True))
         if err < tol:
             return Piece(float(lo), float(hi), tuple(float(c) for c in p[::-1]), tuple(float(c) for c in q[::-1]), f"pade [{m}/{m}]")
     raise ArithmeticError(f"no Pade approximant reaches {tol:g} on [{lo}, {hi}]")
+
+
+def _in_variable(terms_dict, top):
+    # {p: value} with rational p as a coefficient list in x = u^(1/N), N the common denominator
+    from math import lcm
+
+    N = 1
+    for p in terms_dict:
+        N = lcm(N, p.denominator)
+    out = [mpmath.mpf(0)] * (N * top + 1)
+    out[0] = mpmath.mpf(1)
+    for p, v in terms_dict.items():
+        out[int(p * N)] = v
+    return out, 1.0 / N
+
+
+def _model_series(model, criterion, terms, digits):
+    from ..stages.coefficients import expansion
+
+    x = expansion(terms, digits, criterion, model)
+    e, pe = _in_variable(x.eps_terms, terms)
+    f, pf = _in_variable(x.duration_terms, terms)
+    xi = expansion(terms, digits, "xi", model)
+    C = tuple(float(-v if p.numerator % 2 else v) for p, v in xi.eps_terms.items())
+    T = tuple(float(v) for v in xi.duration_terms.values())
+    return e, f, pe, pf, x.T_0, C, T
 
 
 def _series_in(criterion, terms, digits):
@@ -147,7 +191,7 @@ def _series_in(criterion, terms, digits):
     return e, f, 0.5, coefficients(terms, digits)
 
 
-def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi"):
+def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=None):
     """Build the approximants of ``eps`` and of the duration factor on ``[0, u_max]``.
 
     Parameters
@@ -160,6 +204,9 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi"):
         Design tolerance (relative) against the full series / higher Padé.
     criterion : {"xi", "force"}
         Separation criterion; ``force`` approximates in ``s = u^(1/2)``.
+    model : derivation.model.Model, optional
+        Default the paper's law; other models approximate in ``u^(1/N)``, ``N`` the
+        common denominator of the powers of their series, up to :data:`MODEL_U_MAX_LIMIT`.
 
     Returns
     -------
@@ -173,7 +220,11 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi"):
     >>> abs(float(a.evaluate("eps", [0.1])[0]) - 0.8921475872902) < 1e-12
     True
     """
+    from ..model import VISCOELASTIC
+
     u_max = float(u_max)
+    if model is not None and model != VISCOELASTIC:
+        return _build_model(u_max, terms, tol, criterion, model)
     limit = U_MAX_LIMIT[criterion]
     if not (0 < u_max <= limit):
         raise ValueError(f"u_max must be in (0, {limit}] for the criterion {criterion!r}, got {u_max}")
@@ -191,12 +242,54 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi"):
                        tuple(float(c) for c in r.C), tuple(float(t) for t in r.T), criterion, power)
 
 
-def _in_u(piece, power):
-    # a piece built in x = u**power, with its interval given back in u
+def _in_u(piece, power, lo=None, hi=None):
+    # a piece built in x = u**power, with its interval given back in u (exactly lo, hi when given)
     if power == 1.0:
         return piece
-    lo, hi = (0.0 if piece.lo == 0 else piece.lo ** (1 / power)), piece.hi ** (1 / power)
-    return Piece(lo, hi, piece.num, piece.den, piece.kind + " in s = u^(1/2)")
+    if lo is None:
+        lo, hi = (0.0 if piece.lo == 0 else piece.lo ** (1 / power)), piece.hi ** (1 / power)
+    return Piece(lo, hi, piece.num, piece.den, piece.kind + f" in s = u^(1/{round(1 / power)})")
+
+
+#: Largest u_max for the other models: their series (30 to 40 terms) and Pade approximants reach this far
+#: with the default tolerance (checked against direct integration when a module is generated).
+MODEL_U_MAX_LIMIT = 1.5
+
+
+def _build_model(u_max, terms, tol, criterion, model):
+    if not (0 < u_max <= MODEL_U_MAX_LIMIT):
+        raise ValueError(f"u_max must be in (0, {MODEL_U_MAX_LIMIT}] for the model {model.name}, got {u_max}")
+    digits = 30
+    with mpmath.workdps(digits):
+        e, f, pe, pf, T0, C, T = _model_series(model, criterion, terms, digits)
+        low = min(u_max, _U_LOW)
+        pieces = []
+        for coeffs, power in ((e, pe), (f, pf)):
+            x_low, x_max = mpmath.mpf(low) ** power, mpmath.mpf(u_max) ** power
+            part = [_in_u(_economize(coeffs, x_low, tol), power, 0.0, low)]
+            if u_max > low:
+                part.append(_in_u(_pade(coeffs, x_low, x_max, tol), power, low, u_max))
+            pieces.append(tuple(part))
+    return Approximant(u_max, terms, digits, tol, pieces[0], pieces[1], float(T0), C, T, criterion, pe, model, pf)
+
+
+def _certify_model(approximant, points):
+    from ..arbiter.integration import collide_model
+
+    m = approximant.model
+    a, b = float(m.a), float(m.b)
+    k, g = 2.0, 1.3  # physical units, not the scaled ones: u = c k^(-(b+1)/(a+1)) g^gamma
+    unit = k ** (-1 / (a + 1)) * g ** float(m.time_exponent)
+    us = np.linspace(approximant.u_max / points, approximant.u_max, points)
+    e_err, t_err = 0.0, 0.0
+    for u in bar(us, desc=f"certifying {m.name} ({approximant.criterion}) against direct integration"):
+        c = u * k ** ((b + 1) / (a + 1)) * g ** -float(m.velocity_exponent)
+        eps_d, tc_d, _ = collide_model(a, b, g, k, c, approximant.criterion)
+        eps_a = float(approximant.evaluate("eps", [u])[0])
+        tc_a = approximant.theta_c0 * unit * float(approximant.evaluate("duration", [u])[0])
+        e_err = max(e_err, float(abs(eps_a / eps_d - 1)))
+        t_err = max(t_err, float(abs(tc_a / tc_d - 1)))
+    return {"eps": e_err, "collision_time": t_err, "points": points}
 
 
 def certify(approximant, points=24, rho=1.0):
@@ -211,13 +304,16 @@ def certify(approximant, points=24, rho=1.0):
         ``{"eps": float, "collision_time": float, "points": int, "u": [...]}``.
     """
     from ..arbiter.integration import collide
+    from ..model import VISCOELASTIC
 
+    if approximant.model is not None and approximant.model != VISCOELASTIC:
+        return _certify_model(approximant, points)
     us = np.linspace(approximant.u_max / points, approximant.u_max, points)
     e_err, t_err = 0.0, 0.0
     for u in bar(us, desc=f"certifying ({approximant.criterion}) against direct integration"):
         eps_d, tc_d, _ = collide(1.0, u / 1.5, rho, criterion=approximant.criterion)
         eps_a = float(approximant.evaluate("eps", [u])[0])
         tc_a = approximant.theta_c0 * rho**-0.4 * float(approximant.evaluate("duration", [u])[0])
-        e_err = max(e_err, abs(eps_a / eps_d - 1))
-        t_err = max(t_err, abs(tc_a / tc_d - 1))
+        e_err = max(e_err, float(abs(eps_a / eps_d - 1)))
+        t_err = max(t_err, float(abs(tc_a / tc_d - 1)))
     return {"eps": e_err, "collision_time": t_err, "points": points}

@@ -38,10 +38,17 @@ Inputs: real numbers or arrays of them (bool, str, complex raise ValueError); 0-
 
 import numpy as np
 
-__all__ = ["epsilon", "epsilon_u", "collision_time", "collision_time_u", "U_MAX", "RANGES", "THETA_C0", "C", "T",
-           "CRITERIA", "ACCURACY", "THREADS"]
+__all__ = ["epsilon", "epsilon_u", "collision_time", "collision_time_u", "duration_u", "U_MAX", "RANGES", "THETA_C0",
+           "C", "T", "CRITERIA", "ACCURACY", "THREADS", "MODEL", "PARAMETERS"]
 
 # --- data: everything up to the end marker is written by the generator ---
+MODEL = {'name': 'viscoelastic', 'a': '3/2', 'b': '1/2'}
+#: the physical wrappers' parameters; u = U_SCALE[0] * P0 * P1**U_SCALE[1] * g**U_SCALE[2] and
+#: t_c = THETA_C0 * P1**TIME_SCALE[0] * g**TIME_SCALE[1] * collision_time_u(u)
+PARAMETERS = ('A', 'rho')
+U_FORMULA = '(3/2) A rho^(2/5) g^(1/5)'
+U_SCALE = (1.5, 0.4, 0.2)
+TIME_SCALE = (-0.4, -0.2)
 U_MAX = 2.0
 THETA_C0 = 3.218065459719043
 #: C_1.. and T_1.. (rounded to doubles; exact digits: derivation coefficients)
@@ -50,10 +57,11 @@ T = (0.11534488580952888, 0.06516895843922736, 0.0018025669243962649, 0.00840950
 CRITERIA = ('xi', 'force')
 RANGES = {'xi': 2.0, 'force': 4.0}
 POWER = {'xi': 1.0, 'force': 0.5}
+DURATION_POWER = {'xi': 1.0, 'force': 0.5}
 OPTIONS = {'xi': {'terms': 50, 'u_max': 2.0, 'tol': 3e-13, 'digits': 30}, 'force': {'terms': 40, 'u_max': 4.0, 'tol': 3e-13, 'digits': 30}}
 METHOD = {'xi': {'epsilon': ('economized series, degree 9', 'pade [20/20]'), 'collision_time': ('economized series, degree 8', 'pade [19/19]')}, 'force': {'epsilon': ('economized series, degree 13 in s = u^(1/2)', 'pade [31/31] in s = u^(1/2)'), 'collision_time': ('economized series, degree 12 in s = u^(1/2)', 'pade [31/31] in s = u^(1/2)')}}
 POINTS = {'xi': 24, 'force': 24}
-ACCURACY = {'xi': {'epsilon': 5.093703236980218e-13, 'collision_time': 3.239630785856207e-13}, 'force': {'epsilon': np.float64(1.3167245072054357e-13), 'collision_time': 3.376188217885101e-13}}
+ACCURACY = {'xi': {'epsilon': 5.093703236980218e-13, 'collision_time': 3.239630785856207e-13}, 'force': {'epsilon': 1.3167245072054357e-13, 'collision_time': 3.376188217885101e-13}}
 # pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first
 _EPS = {'xi': ((0.0, 0.25, (-0.02371927899714495, 0.061607722709134644, -0.103433226918846, 0.15634523115765794, -0.23306972774927956, 0.3487413172584226, -0.5228825353565154, 0.7982665606395689, -1.1534488580948183, 1.0), (1.0,)), (0.25, 2.0, (-1.065483322405635e-10, 4.2950317269761746e-10, 2.472762060610823e-08, -7.639474496702332e-08, -1.559231801598703e-06, 4.980294509382501e-06, 4.5557863254370017e-05, -0.0001489182879842908, -0.0007657433092220965, 0.0023958738733008966, 0.008492967196262045, -0.022417609581331193, -0.06756872720003143, 0.12048366573961912, 0.38727185039637285, -0.2907610510159391, -1.438952725590813, -0.3285105237104701, 2.492598273678335, 2.896980423010855, 1.0), (1.0647455651384769e-10, -3.6021942054618547e-10, -2.6323793762143545e-08, 4.523622535165502e-08, 1.8554913199333723e-06, -2.1678967669522213e-06, -6.272331132037668e-05, 4.384641401084744e-05, 0.0012441361929690304, -0.00014004769127332154, -0.015553678428662069, -0.008940814803942813, 0.1218521149674321, 0.1712171895964653, -0.5009006620076132, -1.3317271112587594, 0.21292995573282386, 4.304245192050882, 6.366294741821142, 4.050429281106143, 1.0))), 'force': ((0.0, 0.25, (-0.29455503570433406, 1.0786258557449468, -1.3474399915919533, 0.3752547341979206, 0.26759699287115934, 0.3935534778474711, -0.468833554226613, -0.5220486666733116, 0.2666065305224408, 0.7982691532234044, -5.83170733215865e-08, -1.1534488575775363, -7.650415024213501e-13, 1.0), (1.0,)), (0.25, 4.0, (-6.292837852097089e-10, 2.1024169391906453e-08, -4.929410528924074e-07, 2.914146522496628e-05, 0.0007422197700839228, 0.007439386642908109, 0.04790252874554424, 0.230565561638139, 0.8920689019579963, 2.8966646181820654, 8.115461372072271, 19.99660636711231, 43.9349865133641, 86.95229172873624, 156.19485589898832, 256.10465472175264, 384.8899662739825, 531.708322749577, 676.4006557423028, 792.9994497261241, 856.5991358094608, 851.5197321205346, 777.0437125621127, 648.5564324250596, 492.2642890425025, 337.2491956104593, 206.07612525878508, 110.63293772339088, 50.73941677112944, 19.193300390382788, 5.44247331128438, 1.0), (7.790332027965776e-05, 0.0013056987277448476, 0.010974226182068095, 0.0639880793544609, 0.2899989529914171, 1.0845188660088725, 3.468976077518417, 9.718132862203555, 24.243576539585085, 54.5141134345814, 111.49567536555823, 208.8625595406278, 360.2511743794548, 574.4751629482412, 849.4815115489531, 1167.4200540399618, 1493.0593202600812, 1778.5299474711264, 1973.1197348805995, 2037.7161573773424, 1955.9400148566258, 1741.5852588131854, 1433.419904139115, 1086.2886832519564, 752.8683114135064, 473.83751435979264, 267.2311438960205, 133.3036058490543, 57.017031397244494, 20.34674924847808, 5.44247331128438, 1.0)))}
 _DUR = {'xi': ((0.0, 0.25, (0.0003892277836530181, -0.0009856988999767957, 0.0019684055350342746, -0.0023719513096263104, 0.008409339689512985, 0.001802571876257283, 0.06516895838064639, 0.11534488580964315, 1.0), (1.0,)), (0.25, 2.0, (4.6987889783080086e-11, -9.631587585620514e-10, -1.931125865185867e-08, 1.5862431533553904e-07, 1.6205037861269412e-06, -8.414408940927488e-06, -5.808811589784308e-05, 0.00021788075456242366, 0.0012095341342798424, -0.0029837257714196573, -0.016215362663645157, 0.020342826358233475, 0.14352886205169815, -0.013556564054239984, -0.7506693128007988, -0.7122458702272414, 1.6637078454527892, 4.125916938276199, 3.3738637081915313, 1.0), (3.316327352200343e-10, -8.802899824182855e-10, -7.065100922561386e-08, 1.1350055706059948e-07, 4.277057115016308e-06, -5.905409521270625e-06, -0.00012560589321960062, 0.0001373742294734955, 0.0021789116432474553, -0.0014013193787551315, -0.02425360557024504, 0.0012364162843361355, 0.17431243351328146, 0.11355976527794069, -0.7239752452287083, -1.0848426320169007, 1.0245172656855157, 3.684894498361119, 3.2585188223820025, 1.0))), 'force': ((0.0, 0.25, (0.010261362242434431, -0.02204507533442996, 0.0031795785244525315, 0.019482164877594604, 0.008351258773103248, -0.03544458599795961, 0.0017872260335520327, 1.7134972818013668e-06, 0.0651688562752236, 2.969881487405447e-09, -0.19540081300288767, 5.682793156608018e-14, 1.0), (1.0,)), (0.25, 4.0, (-5.261191919000487e-08, 1.7847295005188928e-05, 0.00048442292137479935, 0.005160992206279256, 0.03488161255369451, 0.17511910385183876, 0.7057427732049275, 2.387534271585151, 6.9786513839855155, 17.97599103920485, 41.38895317653069, 86.07879561342219, 162.99084098842027, 282.6688169867804, 451.03190995310837, 664.3405826905874, 905.4249332930337, 1143.452791151398, 1339.0047739349466, 1453.6797373917152, 1461.749122368118, 1358.8270023072598, 1164.37737196903, 915.8276843333277, 657.3538922471761, 427.07931353304485, 248.29481287438983, 127.10767965039352, 55.82522916770367, 20.24991768046343, 5.554172806579649, 1.0), (8.625712794996112e-06, 0.00022336073927469325, 0.0024986640346464062, 0.01788452369205866, 0.09514741547353422, 0.4054393077805217, 1.4471152784847727, 4.45387441373183, 12.060770267876316, 29.157479139097784, 63.61685564264425, 126.30576113498785, 229.63844023060233, 384.1820933678535, 593.5991535664226, 849.3248587810027, 1127.4099598564162, 1389.8641698730648, 1591.8450803115077, 1693.0914285149659, 1670.3830968284326, 1525.4623209074955, 1285.6702603295214, 995.6342381529356, 704.2898038177547, 451.34995319827647, 259.0532149064318, 131.03754254701036, 56.91051904948751, 20.445318493433845, 5.554172806579649, 1.0)))}
@@ -97,8 +105,8 @@ def _array(name, x, zero_ok):
 
 
 def _range(name, top, criterion):
-    if top > RANGES[criterion]:
-        raise ValueError(f"u = (3/2) A rho^(2/5) g^(1/5) reaches {float(top)!r} > {RANGES[criterion]!r}: outside the "
+    if not top <= RANGES[criterion]:
+        raise ValueError(f"u = {U_FORMULA} reaches {float(top)!r} > {RANGES[criterion]!r}: outside the "
                          f"range this module is certified for with criterion {criterion!r} (check {name})")
 
 
@@ -126,15 +134,19 @@ def _chunked(coeffs, x, out):
     return out
 
 
+def _variable(u, power):
+    return u if power == 1.0 else (np.sqrt(u) if power == 0.5 else u ** power)
+
+
 def _evaluate(pieces, u, power=1.0):
     shape = u.shape
     u = np.ascontiguousarray(u).reshape(-1)
     out = np.empty_like(u)
     if u.size and u.max() <= pieces[0][1]:
-        return _chunked(pieces[0][2], u if power == 1.0 else np.sqrt(u), out).reshape(shape)
+        return _chunked(pieces[0][2], _variable(u, power), out).reshape(shape)
     for lo, hi, num, den in pieces:
         mask = (u >= lo) & (u <= hi)
-        x = u[mask] if power == 1.0 else np.sqrt(u[mask])
+        x = _variable(u[mask], power)
         value = np.polyval(num, x)
         if len(den) > 1:
             value /= np.polyval(den, x)
@@ -142,25 +154,30 @@ def _evaluate(pieces, u, power=1.0):
     return out.reshape(shape)
 
 
-def _of_u(table, u, criterion):
+def _of_u(table, u, criterion, power):
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
         _range("u", a.max(), criterion)
-    return _result(_evaluate(pieces, a, POWER[criterion]), u)
+    return _result(_evaluate(pieces, a, power[criterion]), u)
 
 
 def epsilon_u(u, criterion="xi"):
-    """Coefficient of restitution as a function of u = (3/2) A rho^(2/5) g^(1/5), 0 <= u <= RANGES[criterion]."""
-    return _of_u(_EPS, u, criterion)
+    """Coefficient of restitution as a function of the scaled parameter u (U_FORMULA), 0 <= u <= RANGES[criterion]."""
+    return _of_u(_EPS, u, criterion, POWER)
 
 
 def collision_time_u(u, criterion="xi"):
-    """Duration factor 1 + sum_p d_p u^p: t_c = THETA_C0 rho^(-2/5) g^(-1/5) * collision_time_u(u).
+    """Duration factor 1 + sum_p d_p u^p: t_c = THETA_C0 P1^TIME_SCALE[0] g^TIME_SCALE[1] * collision_time_u(u).
 
     With ``criterion="force"`` the duration is the time until the spheres separate.
     """
-    return _of_u(_DUR, u, criterion)
+    return _of_u(_DUR, u, criterion, DURATION_POWER)
+
+
+def duration_u(u, criterion="xi"):
+    """Duration in scaled time, THETA_C0 * collision_time_u(u) (the time unit is L/g, L = (g^2/k)^(1/(a+1)))."""
+    return THETA_C0 * collision_time_u(u, criterion)
 
 
 def _fast_range(flat, out, lo, hi, scaled, x_top, exponent):
@@ -190,14 +207,16 @@ def _workers():
 
 
 def _fast(g, k, coeffs, top, power):
-    # u = k g^(1/5), the piece a polynomial in u^power = k^power g^(power/5) with every g below the piece's end:
-    # Horner in x = g^(power/5) with scaled coefficients, chunk by chunk (data stay in cache); None if any chunk
-    # needs the general path
+    # u = k g^U_SCALE[2] (g^(1/5) for the paper's law), the piece a polynomial in u^power = k^power g^(power/5)
+    # with every g below the piece's end: Horner in x = g^(power/5) with scaled coefficients, chunk by chunk
+    # (data stay in cache); None if any chunk needs the general path
+    exponent = U_SCALE[2] * power
+    if exponent <= 0:
+        return None  # u does not grow with g: the general path
     n = len(coeffs) - 1
     kp = k ** power
     scaled = [c * kp ** (n - i) for i, c in enumerate(coeffs)]
     x_top = top ** power / kp if k > 0 else np.inf
-    exponent = 0.2 * power
     flat = g.reshape(-1)
     out = np.empty_like(flat)
     pool, workers = _workers() if flat.size >= 8 * _CHUNK else (None, 1)
@@ -212,7 +231,38 @@ def _fast(g, k, coeffs, top, power):
 
 
 def _physical(g, A, rho, g_zero_ok):
-    return _array("g", g, g_zero_ok), _array("A", A, True), _array("rho", rho, False)
+    return _array("g", g, g_zero_ok), _array(PARAMETERS[0], A, True), _array(PARAMETERS[1], rho, False)
+
+
+def _names():
+    return f"g, {PARAMETERS[0]} and {PARAMETERS[1]}"
+
+
+def _epsilon(g, A, rho, criterion="xi"):
+    pieces = _EPS[_criterion(criterion)]
+    if (isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
+            and isinstance(A, float) and isinstance(rho, float)):
+        if np.isfinite(A) and A >= 0 and np.isfinite(rho) and rho > 0:
+            out = _fast(np.ascontiguousarray(g), U_SCALE[0] * A * rho ** U_SCALE[1], pieces[0][2], pieces[0][1],
+                        POWER[criterion])
+            if out is not None:
+                return out
+    g_, A_, rho_ = _physical(g, A, rho, U_SCALE[2] >= 0)
+    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
+    if u.size:
+        _range(_names(), u.max(), criterion)
+    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion]), g, A, rho)
+
+
+def _collision_time(g, A, rho, criterion="xi"):
+    pieces = _DUR[_criterion(criterion)]
+    g_, A_, rho_ = _physical(g, A, rho, False)
+    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
+    if np.size(u):
+        _range(_names(), np.max(u), criterion)
+    unit = rho_ ** TIME_SCALE[0] * g_ ** TIME_SCALE[1]
+    out = THETA_C0 * unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion])
+    return _result(out, g, A, rho)
 
 
 def epsilon(g, A, rho, criterion="xi"):
@@ -223,18 +273,7 @@ def epsilon(g, A, rho, criterion="xi"):
     vanishes).  Raises ValueError for negative, non-finite or non-real input
     and when u exceeds RANGES[criterion].
     """
-    pieces = _EPS[_criterion(criterion)]
-    if (isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
-            and isinstance(A, float) and isinstance(rho, float)):
-        if np.isfinite(A) and A >= 0 and np.isfinite(rho) and rho > 0:
-            out = _fast(np.ascontiguousarray(g), 1.5 * A * rho ** 0.4, pieces[0][2], pieces[0][1], POWER[criterion])
-            if out is not None:
-                return out
-    g_, A_, rho_ = _physical(g, A, rho, True)
-    u = 1.5 * A_ * rho_ ** 0.4 * g_ ** 0.2
-    if u.size:
-        _range("g, A and rho", u.max(), criterion)
-    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion]), g, A, rho)
+    return _epsilon(g, A, rho, criterion)
 
 
 def collision_time(g, A, rho, criterion="xi"):
@@ -242,11 +281,4 @@ def collision_time(g, A, rho, criterion="xi"):
 
     With ``criterion="force"``, the time until the spheres separate (the contact force vanishes).
     """
-    pieces = _DUR[_criterion(criterion)]
-    g_, A_, rho_ = _physical(g, A, rho, False)
-    x = g_ ** 0.2
-    u = 1.5 * A_ * rho_ ** 0.4 * x
-    if np.size(u):
-        _range("g, A and rho", np.max(u), criterion)
-    out = THETA_C0 * rho_ ** -0.4 / x * _evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion])
-    return _result(out, g, A, rho)
+    return _collision_time(g, A, rho, criterion)

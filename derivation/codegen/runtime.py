@@ -43,10 +43,17 @@ ValueError: criterion must be one of 'xi', 'force', got 'clip'
 
 import numpy as np
 
-__all__ = ["epsilon", "epsilon_u", "collision_time", "collision_time_u", "U_MAX", "RANGES", "THETA_C0", "C", "T",
-           "CRITERIA", "ACCURACY", "THREADS"]
+__all__ = ["epsilon", "epsilon_u", "collision_time", "collision_time_u", "duration_u", "U_MAX", "RANGES", "THETA_C0",
+           "C", "T", "CRITERIA", "ACCURACY", "THREADS", "MODEL", "PARAMETERS"]
 
 # --- data: everything up to the end marker is written by the generator ---
+MODEL = {"name": "viscoelastic", "a": "3/2", "b": "1/2"}
+#: the physical wrappers' parameters; u = U_SCALE[0] * P0 * P1**U_SCALE[1] * g**U_SCALE[2] and
+#: t_c = THETA_C0 * P1**TIME_SCALE[0] * g**TIME_SCALE[1] * collision_time_u(u)
+PARAMETERS = ("A", "rho")
+U_FORMULA = "(3/2) A rho^(2/5) g^(1/5)"
+U_SCALE = (1.5, 0.4, 0.2)
+TIME_SCALE = (-0.4, -0.2)
 U_MAX = 0.5
 THETA_C0 = 3.2180654597190431
 C = (1.1534488580952888,)
@@ -54,6 +61,7 @@ T = (0.11534488580952888,)
 CRITERIA = ("xi", "force")
 RANGES = {"xi": 0.5, "force": 0.5}
 POWER = {"xi": 1.0, "force": 0.5}
+DURATION_POWER = {"xi": 1.0, "force": 0.5}
 OPTIONS = {"xi": {"terms": 1, "u_max": 0.5, "tol": 1.0, "digits": 17},
            "force": {"terms": 1, "u_max": 0.5, "tol": 1.0, "digits": 17}}
 METHOD = {"xi": {"epsilon": ("placeholder",), "collision_time": ("placeholder",)},
@@ -106,8 +114,8 @@ def _array(name, x, zero_ok):
 
 
 def _range(name, top, criterion):
-    if top > RANGES[criterion]:
-        raise ValueError(f"u = (3/2) A rho^(2/5) g^(1/5) reaches {float(top)!r} > {RANGES[criterion]!r}: outside the "
+    if not top <= RANGES[criterion]:
+        raise ValueError(f"u = {U_FORMULA} reaches {float(top)!r} > {RANGES[criterion]!r}: outside the "
                          f"range this module is certified for with criterion {criterion!r} (check {name})")
 
 
@@ -135,15 +143,19 @@ def _chunked(coeffs, x, out):
     return out
 
 
+def _variable(u, power):
+    return u if power == 1.0 else (np.sqrt(u) if power == 0.5 else u ** power)
+
+
 def _evaluate(pieces, u, power=1.0):
     shape = u.shape
     u = np.ascontiguousarray(u).reshape(-1)
     out = np.empty_like(u)
     if u.size and u.max() <= pieces[0][1]:
-        return _chunked(pieces[0][2], u if power == 1.0 else np.sqrt(u), out).reshape(shape)
+        return _chunked(pieces[0][2], _variable(u, power), out).reshape(shape)
     for lo, hi, num, den in pieces:
         mask = (u >= lo) & (u <= hi)
-        x = u[mask] if power == 1.0 else np.sqrt(u[mask])
+        x = _variable(u[mask], power)
         value = np.polyval(num, x)
         if len(den) > 1:
             value /= np.polyval(den, x)
@@ -151,25 +163,30 @@ def _evaluate(pieces, u, power=1.0):
     return out.reshape(shape)
 
 
-def _of_u(table, u, criterion):
+def _of_u(table, u, criterion, power):
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
         _range("u", a.max(), criterion)
-    return _result(_evaluate(pieces, a, POWER[criterion]), u)
+    return _result(_evaluate(pieces, a, power[criterion]), u)
 
 
 def epsilon_u(u, criterion="xi"):
-    """Coefficient of restitution as a function of u = (3/2) A rho^(2/5) g^(1/5), 0 <= u <= RANGES[criterion]."""
-    return _of_u(_EPS, u, criterion)
+    """Coefficient of restitution as a function of the scaled parameter u (U_FORMULA), 0 <= u <= RANGES[criterion]."""
+    return _of_u(_EPS, u, criterion, POWER)
 
 
 def collision_time_u(u, criterion="xi"):
-    """Duration factor 1 + sum_p d_p u^p: t_c = THETA_C0 rho^(-2/5) g^(-1/5) * collision_time_u(u).
+    """Duration factor 1 + sum_p d_p u^p: t_c = THETA_C0 P1^TIME_SCALE[0] g^TIME_SCALE[1] * collision_time_u(u).
 
     With ``criterion="force"`` the duration is the time until the spheres separate.
     """
-    return _of_u(_DUR, u, criterion)
+    return _of_u(_DUR, u, criterion, DURATION_POWER)
+
+
+def duration_u(u, criterion="xi"):
+    """Duration in scaled time, THETA_C0 * collision_time_u(u) (the time unit is L/g, L = (g^2/k)^(1/(a+1)))."""
+    return THETA_C0 * collision_time_u(u, criterion)
 
 
 def _fast_range(flat, out, lo, hi, scaled, x_top, exponent):
@@ -199,14 +216,16 @@ def _workers():
 
 
 def _fast(g, k, coeffs, top, power):
-    # u = k g^(1/5), the piece a polynomial in u^power = k^power g^(power/5) with every g below the piece's end:
-    # Horner in x = g^(power/5) with scaled coefficients, chunk by chunk (data stay in cache); None if any chunk
-    # needs the general path
+    # u = k g^U_SCALE[2] (g^(1/5) for the paper's law), the piece a polynomial in u^power = k^power g^(power/5)
+    # with every g below the piece's end: Horner in x = g^(power/5) with scaled coefficients, chunk by chunk
+    # (data stay in cache); None if any chunk needs the general path
+    exponent = U_SCALE[2] * power
+    if exponent <= 0:
+        return None  # u does not grow with g: the general path
     n = len(coeffs) - 1
     kp = k ** power
     scaled = [c * kp ** (n - i) for i, c in enumerate(coeffs)]
     x_top = top ** power / kp if k > 0 else np.inf
-    exponent = 0.2 * power
     flat = g.reshape(-1)
     out = np.empty_like(flat)
     pool, workers = _workers() if flat.size >= 8 * _CHUNK else (None, 1)
@@ -221,7 +240,38 @@ def _fast(g, k, coeffs, top, power):
 
 
 def _physical(g, A, rho, g_zero_ok):
-    return _array("g", g, g_zero_ok), _array("A", A, True), _array("rho", rho, False)
+    return _array("g", g, g_zero_ok), _array(PARAMETERS[0], A, True), _array(PARAMETERS[1], rho, False)
+
+
+def _names():
+    return f"g, {PARAMETERS[0]} and {PARAMETERS[1]}"
+
+
+def _epsilon(g, A, rho, criterion="xi"):
+    pieces = _EPS[_criterion(criterion)]
+    if (isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
+            and isinstance(A, float) and isinstance(rho, float)):
+        if np.isfinite(A) and A >= 0 and np.isfinite(rho) and rho > 0:
+            out = _fast(np.ascontiguousarray(g), U_SCALE[0] * A * rho ** U_SCALE[1], pieces[0][2], pieces[0][1],
+                        POWER[criterion])
+            if out is not None:
+                return out
+    g_, A_, rho_ = _physical(g, A, rho, U_SCALE[2] >= 0)
+    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
+    if u.size:
+        _range(_names(), u.max(), criterion)
+    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion]), g, A, rho)
+
+
+def _collision_time(g, A, rho, criterion="xi"):
+    pieces = _DUR[_criterion(criterion)]
+    g_, A_, rho_ = _physical(g, A, rho, False)
+    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
+    if np.size(u):
+        _range(_names(), np.max(u), criterion)
+    unit = rho_ ** TIME_SCALE[0] * g_ ** TIME_SCALE[1]
+    out = THETA_C0 * unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion])
+    return _result(out, g, A, rho)
 
 
 def epsilon(g, A, rho, criterion="xi"):
@@ -232,18 +282,7 @@ def epsilon(g, A, rho, criterion="xi"):
     vanishes).  Raises ValueError for negative, non-finite or non-real input
     and when u exceeds RANGES[criterion].
     """
-    pieces = _EPS[_criterion(criterion)]
-    if (isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
-            and isinstance(A, float) and isinstance(rho, float)):
-        if np.isfinite(A) and A >= 0 and np.isfinite(rho) and rho > 0:
-            out = _fast(np.ascontiguousarray(g), 1.5 * A * rho ** 0.4, pieces[0][2], pieces[0][1], POWER[criterion])
-            if out is not None:
-                return out
-    g_, A_, rho_ = _physical(g, A, rho, True)
-    u = 1.5 * A_ * rho_ ** 0.4 * g_ ** 0.2
-    if u.size:
-        _range("g, A and rho", u.max(), criterion)
-    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion]), g, A, rho)
+    return _epsilon(g, A, rho, criterion)
 
 
 def collision_time(g, A, rho, criterion="xi"):
@@ -251,11 +290,4 @@ def collision_time(g, A, rho, criterion="xi"):
 
     With ``criterion="force"``, the time until the spheres separate (the contact force vanishes).
     """
-    pieces = _DUR[_criterion(criterion)]
-    g_, A_, rho_ = _physical(g, A, rho, False)
-    x = g_ ** 0.2
-    u = 1.5 * A_ * rho_ ** 0.4 * x
-    if np.size(u):
-        _range("g, A and rho", np.max(u), criterion)
-    out = THETA_C0 * rho_ ** -0.4 / x * _evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion])
-    return _result(out, g, A, rho)
+    return _collision_time(g, A, rho, criterion)
