@@ -257,11 +257,14 @@ def _epsilon(g, A, rho, criterion="xi"):
 def _collision_time(g, A, rho, criterion="xi"):
     pieces = _DUR[_criterion(criterion)]
     g_, A_, rho_ = _physical(g, A, rho, False)
-    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
+    x = g_ ** U_SCALE[2]
+    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * x
     if np.size(u):
         _range(_names(), np.max(u), criterion)
-    unit = rho_ ** TIME_SCALE[0] * g_ ** TIME_SCALE[1]
-    out = THETA_C0 * unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion])
+    scale = THETA_C0 * rho_ ** TIME_SCALE[0]
+    # the paper's law: g^(-1/5) = 1 / g^(1/5), one power and one array pass fewer
+    unit = scale / x if TIME_SCALE[1] == -U_SCALE[2] else scale * g_ ** TIME_SCALE[1]
+    out = unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion])
     return _result(out, g, A, rho)
 
 
