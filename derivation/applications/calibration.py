@@ -13,7 +13,7 @@ from ..arbiter.integration import collide
 from ..checks import positive
 from ..model import CRITERIA, scaled_velocity
 
-__all__ = ["calibrate", "predict", "solve_u"]
+__all__ = ["calibrate", "calibrate_model", "predict", "solve_u"]
 
 
 def calibrate(eps, g, rho, at=(), criterion="xi"):
@@ -129,3 +129,86 @@ def predict(A, rho, velocities, criterion="xi"):
         rows.append({"g": v, "u": scaled_velocity(v, A, rho), "eps": m.epsilon(v, A, rho, criterion),
                      "collision_time": m.collision_time(v, A, rho, criterion)})
     return rows
+
+
+def calibrate_model(eps, g, k, model, criterion="xi", at=()):
+    """The damping constant ``c`` of a contact model for which ``eps(g) = eps`` at stiffness ``k``.
+
+    Per unit effective mass the law is ``xi'' + k xi^a + c xi^b xi' = 0`` and
+    ``u = c k^(-(b+1)/(a+1)) g^gamma`` (CONVENTIONS.md).  ``eps(u) = eps`` is solved
+    on the model's shipped certified module (bisection; for a member given as
+    ``a=P,b=Q``, which has none, on direct integration in scaled units), and
+    the result is checked by one direct integration in physical units.  For
+    models whose eps does not depend on g (``gamma = 0``: tsuji, linear) ``g`` may
+    be None: ``c / sqrt(k)`` is then all that eps fixes.
+
+    Returns
+    -------
+    dict
+        ``c``, ``u``, ``k``, ``g``, ``eps``, ``model``, ``criterion``, ``g_independent``,
+        ``collision_time`` (None without g), ``check`` (eps by direct integration), ``route``
+        and ``predictions`` (eps and duration at the velocities ``at``).
+
+    Examples
+    --------
+    >>> r = calibrate_model(0.5, None, 1e6, "linear")
+    >>> round(r["u"], 12), r["g_independent"]       # 2 |ln e| / sqrt(pi^2 + ln^2 e)
+    (0.430907523932, True)
+    >>> r = calibrate_model(0.8, 2.0, 1e5, "hertz-dashpot", "force")
+    >>> abs(r["check"] - 0.8) < 1e-11
+    True
+    """
+    from ..arbiter.integration import collide_model
+    from ..checks import choice, interval
+    from ..codegen import model_module
+    from ..model import model_from
+
+    model = model_from(model)
+    E = interval(eps, "eps", 0, 1, lo_open=True)
+    k = positive(k, "k")
+    criterion = choice(criterion, "criterion", CRITERIA)
+    gamma = float(model.velocity_exponent)
+    g_independent = gamma == 0
+    if g is None and not g_independent:
+        raise ValueError(f"g is needed: eps of the model {model.name} depends on the impact velocity")
+    g = None if g is None else positive(g, "g")
+    at = [positive(v, "at") for v in at]
+    a, b = float(model.a), float(model.b)
+    m = model_module(model)
+    if m is not None:
+        top = m.RANGES[criterion]
+        lowest = m.epsilon_u(top, criterion)
+        if E < lowest:
+            raise ValueError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {top}), the end of the certified range "
+                             f"of the model {model.name} (criterion {criterion!r})")
+        u = solve_u(lambda x: m.epsilon_u(x, criterion), E, top)
+        route = "certified module"
+    else:
+        from scipy.optimize import brentq
+
+        def eps_u(x):
+            return collide_model(a, b, 1.0, 1.0, x, criterion)[0] if x > 0 else 1.0
+
+        top = 0.125  # bracket: double u until eps falls below the target (at most u = 1)
+        while eps_u(top) > E:
+            if top >= 1.0:
+                raise ValueError(f"eps = {E} needs u > 1 for the model {model.name}: beyond what is solved here "
+                                 "for a member without a shipped module")
+            top *= 2
+        u = brentq(lambda x: eps_u(x) - E, 0.0, top, xtol=1e-15, rtol=1e-15)
+        route = "direct integration (no shipped module for this member)"
+    g_phys = 1.0 if g is None else g
+    c = u * k ** ((b + 1) / (a + 1)) * g_phys ** -gamma
+    check = collide_model(a, b, g_phys, k, c, criterion)[0]
+
+    def duration(v):
+        return collide_model(a, b, v, k, c, criterion)[1] if m is None else m.collision_time(v, c, k, criterion)
+
+    predictions = []
+    for v in at:
+        uv = c * k ** (-(b + 1) / (a + 1)) * v**gamma
+        e_v = m.epsilon(v, c, k, criterion) if m is not None else collide_model(a, b, v, k, c, criterion)[0]
+        predictions.append({"g": v, "u": uv, "eps": e_v, "collision_time": duration(v)})
+    return {"model": model, "criterion": criterion, "c": c, "u": u, "k": k, "g": g, "eps": E,
+            "g_independent": g_independent, "collision_time": None if g is None else duration(g),
+            "check": check, "route": route, "predictions": predictions}

@@ -31,7 +31,7 @@ from . import c_target, python_target
 from .approximation import U_MAX_LIMIT, Approximant, Piece, build, certify
 
 __all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module", "load_module", "DEFAULT_FILE",
-           "regenerate_command"]
+           "regenerate_command", "model_module", "MODEL_DEFAULTS"]
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
 
@@ -242,6 +242,27 @@ def default_module():
     :func:`derivation.collision_time`; it costs one import.
     """
     return importlib.import_module(".restitution_default", __name__)
+
+
+def model_module(model):
+    """The shipped generated module of a named contact model (``derivation/codegen/models/``), imported, or None.
+
+    For ``viscoelastic`` it is :func:`default_module`; members given as ``a=P,b=Q`` have none.
+
+    Examples
+    --------
+    >>> m = model_module("tsuji")
+    >>> m.MODEL["b"], m.PARAMETERS, round(m.epsilon_u(0.5), 9)
+    ('1/4', ('c', 'k'), 0.486396675)
+    """
+    from ..model import MODELS, VISCOELASTIC, model_from
+
+    model = model_from(model)
+    if model == VISCOELASTIC:
+        return default_module()
+    if model.name not in MODELS:
+        return None
+    return importlib.import_module(".models." + model.name.replace("-", "_"), __name__)
 
 
 def shipped_variants():

@@ -16,6 +16,8 @@ __all__ = ["PythonGenerator", "render"]
 
 _BEGIN = "# --- data: everything up to the end marker is written by the generator ---\n"
 _END = "# --- end of data ---\n"
+_WRAP_BEGIN = "# --- physical wrappers: the generator writes these in the parameters of other models ---\n"
+_WRAP_END = "# --- end of physical wrappers ---\n"
 
 
 class PythonGenerator:
@@ -173,9 +175,8 @@ class PythonGenerator:
         p, q = params
         crit = 'criterion="xi"'
         return (
-            "\n\n# --- generated wrappers in the parameters of the model "
-            f"{m.name!r} (they replace the runtime's (g, A, rho) ones) ---\n"
-            f"def epsilon(g, {p}, {q}, {crit}):\n"
+            _WRAP_BEGIN
+            + f"def epsilon(g, {p}, {q}, {crit}):\n"
             f'    """Coefficient of restitution of the model {m.name!r} for impact velocity g, damping {p}, '
             f'stiffness {q} (u = {formula})."""\n'
             f"    return _epsilon(g, {p}, {q}, criterion)\n\n\n"
@@ -183,11 +184,15 @@ class PythonGenerator:
             f'    """Duration of the collision of the model {m.name!r} (to separation with criterion="force"); '
             'g must be positive."""\n'
             f"    return _collision_time(g, {p}, {q}, criterion)\n"
+            + _WRAP_END
         )
 
     def render(self):
         before, after = self.runtime()
-        return self.header() + before + self.data() + after + self.wrappers()
+        if not self.paper:  # the wrappers in the model's own parameters replace the runtime's (g, A, rho) ones
+            head, rest = after.split(_WRAP_BEGIN, 1)
+            after = head + self.wrappers() + rest.split(_WRAP_END, 1)[1]
+        return self.header() + before + self.data() + after
 
 
 def render(variants, version, command):

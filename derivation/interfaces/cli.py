@@ -30,6 +30,18 @@ def _criterion_option(p):
                         "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
 
 
+def _model_option(p):
+    p.add_argument("--model", default="viscoelastic",
+                   help="contact model xi'' + k xi^a + c xi^b xi' = 0: viscoelastic (default, the paper), tsuji, "
+                        "hertz-dashpot, linear, hunt-crossley, or a=P,b=Q for any other member (P, Q rationals)")
+
+
+def _model(args):
+    from ..model import model_from
+
+    return _checked(model_from, args.model, "--model")
+
+
 def _fmt_option(p, choices=("text", "json", "latex")):
     p.add_argument("--format", choices=choices, default="text", help="output format (default: text)")
 
@@ -44,8 +56,10 @@ def _parser():
 
     p = sub.add_parser("series", help="sqrt(Theta) series of eta and x with exact coefficients")
     p.add_argument("--order", required=True,
-                   help="highest power of Theta: a multiple of 1/2 from 1/2 to 150, e.g. 5.5 (150 takes about a minute)")
+                   help="highest power of Theta: a multiple of 1/2 from 1/2 to 150, e.g. 5.5 (150 takes about a minute); "
+                        "other models: any positive rational up to 40")
     _criterion_option(p)
+    _model_option(p)
     _fmt_option(p)
 
     p = sub.add_parser("coefficients", help="C_1..C_K and T_1..T_K to D significant digits")
@@ -56,11 +70,14 @@ def _parser():
                    help="significant digits, 1 to 1000 (default 20); requests estimated over 10 minutes are refused")
     p.add_argument("--exact", action="store_true", help="add closed forms and exact expressions (K at most 5)")
     _criterion_option(p)
+    _model_option(p)
     _fmt_option(p)
 
     p = sub.add_parser("verify", help="compare the series with direct integration in physical units")
-    p.add_argument("--A", dest="A", required=True, help="dissipative constant A (s)")
-    p.add_argument("--rho", required=True, help="rho (m^(-1/2) s^(-2))")
+    p.add_argument("--A", dest="A", default=None, help="dissipative constant A (s) (model viscoelastic)")
+    p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)) (model viscoelastic)")
+    p.add_argument("--c", dest="c", default=None, help="damping constant c of another model (units of k, b)")
+    p.add_argument("--k", dest="k", default=None, help="stiffness k per unit effective mass of another model")
     p.add_argument("--g", default=None,
                    help="comma-separated impact velocities (m/s); default: a range with u <= 0.6.  Direct integration "
                         "needs u <= 20; the series is shown only inside its radius u < 1.39")
@@ -70,6 +87,7 @@ def _parser():
     p.add_argument("--digits", default=None,
                    help="also compare at this many digits (16 to 40) with mpmath integration, at most 10 velocities "
                         "(a few s per velocity)")
+    _model_option(p)
     _fmt_option(p, ("text", "json"))
 
     p = sub.add_parser("codegen", help="write a generated numeric module (numpy only, or a C header)")
@@ -86,6 +104,7 @@ def _parser():
     p.add_argument("--recompute", action="store_true",
                    help="compute even the default module afresh (otherwise it is the shipped one; other options "
                         "always recompute: 5 to 25 s)")
+    _model_option(p)
 
     p = sub.add_parser("figures", help="write the figures (PNG) of the notebooks; needs matplotlib (about 30 s)")
     p.add_argument("-o", "--output", default="figures", help="directory, created if missing (default: ./figures)")
@@ -94,7 +113,7 @@ def _parser():
     p.add_argument("--eps", required=True,
                    help="measured coefficient of restitution E, in (0, 1]; down to 0.0954 (u <= 2 in the shipped module). "
                         "With --for and several materials: one value per pair of types, in the order 1-1, 1-2, ..., 2-2, ...")
-    p.add_argument("--g", required=True, help="impact velocity G at which E was measured (m/s)")
+    p.add_argument("--g", default=None, help="impact velocity G at which E was measured (m/s)")
     p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)); or give the material data below")
     p.add_argument("--young", default=None, help="Young's modulus Y (Pa)")
     p.add_argument("--poisson", default=None, help="Poisson ratio nu")
@@ -109,7 +128,11 @@ def _parser():
                    help="with --for: friction coefficient of the tangential model (default: none, frictionless, "
                         "stated in the snippet)")
     p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
+    p.add_argument("--k", dest="k", default=None,
+                   help="other models: stiffness k per unit effective mass (for tsuji and linear eps does not depend "
+                        "on g, and --g may be left out)")
     _criterion_option(p)
+    _model_option(p)
     p.add_argument("--for", dest="code", choices=("lammps", "mercurydpm", "yade"), default=None,
                    help="print parameters for a DEM code (needs the material data)")
     _fmt_option(p, ("text", "json"))
@@ -173,8 +196,14 @@ def _write_file(path, text, flag):
 
 
 def _cmd_series(args, out):
+    from ..model import VISCOELASTIC
     from ..stages.series import eta_terms, parse_power, x_terms
     from .formatting import terms_latex, terms_text
+
+    model = _model(args)
+    if model != VISCOELASTIC:
+        _series_model(args, model, out)
+        return
 
     order = _checked(parse_power, args.order, "--order")
     eta, x = eta_terms(order), x_terms(order)
@@ -213,6 +242,115 @@ def _cmd_series(args, out):
 
 _MODEL_JSON = {"name": "viscoelastic", "a": "3/2", "b": "1/2"}
 
+#: Largest --order of `series` for the other models (the general kernel is slower than the paper's).
+_MODEL_SERIES_MAX = 40
+
+
+def _series_model(args, model, out):
+    """``series --model``: the exact double series of eta in u and Theta (and the departure series of ``force``)."""
+    from fractions import Fraction
+
+    from ..checks import rational
+    from ..stages.separation import departs, departure_series, force_powers
+    from ..stages.series import model_eta_coefficients
+
+    order = _checked(rational, args.order, "--order")
+    if not 0 < order <= _MODEL_SERIES_MAX:
+        raise UsageError(f"--order must be in (0, {_MODEL_SERIES_MAX}] for the model {model.name}, got {order}")
+    wb, wa = model.weights
+    c = model_eta_coefficients(model, max_power=order)
+    eta = sorted(((j * wb + n * wa, j, v) for (j, n), v in c.items() if v != 0))
+    x = [(Fraction(1), 0, Fraction(1))] * (order >= 1) + [(p + 1, j, v) for p, j, v in eta if p + 1 <= order]
+    departure = None
+    if args.criterion == "force" and departs(model):
+        r, kappa, _ = force_powers(model)
+        gamma = model.velocity_exponent
+        phi, F = departure_series(int(order / (model.a + 1)) + 1, model)
+        departure = {"q": f"(u eps^({gamma}))^({r})", "theta_star": f"(u eps^({gamma}))^({kappa}) phi(q)",
+                     "phi": {str(k): str(v) for k, v in enumerate(phi)}, "F": {str(k): str(v) for k, v in enumerate(F)}}
+
+    def entry(p, j, v):
+        return {"u": j, "theta": str(p), "coefficient": str(v)}
+
+    if args.format == "json":
+        doc = {"order": str(order), "model": model.as_dict(), "criterion": args.criterion,
+               "x": [entry(*t) for t in x], "eta": [entry(*t) for t in eta]}
+        if departure:
+            doc["departure"] = departure
+        json.dump(doc, out)
+        out.write("\n")
+        return
+
+    def term_text(p, j, v):
+        return f"{v}" + (f" u^{j}" if j > 1 else " u" if j == 1 else "") + f" Theta^({p})"
+
+    def term_latex(p, j, v):
+        return (_frac_latex(str(v)) + (f" u^{{{j}}}" if j > 1 else " u" if j == 1 else "")
+                + f" \\Theta^{{{_frac_latex(str(p))}}}")
+
+    if args.format == "latex":
+        out.write("\\eta = " + " + ".join(term_latex(*t) for t in eta) + "\n\n")
+        out.write("X = " + " + ".join(term_latex(*t) for t in x) + "\n")
+        return
+    out.write(f"# model {model.name}: X'' + X^({model.a}) + u X^({model.b}) X' = 0, X = Theta (1 + eta); "
+              f"every term with power of Theta at most {order}\n")
+    def joined(terms):
+        text = " + ".join(term_text(*t) for t in terms)
+        return text.replace("+ -", "- ")
+
+    out.write("eta = " + joined(eta) + "\n\n")
+    out.write("X = " + joined(x) + "\n")
+    if departure:
+        out.write(f"\n# criterion force: the force vanishes at reversed scaled time {departure['theta_star']}, "
+                  f"with speed eps F(q), q = {departure['q']}\n")
+        for name in ("phi", "F"):
+            out.write(f"{name}(q) = " + " + ".join(v + (f" q^{k}" if k != "0" else "")
+                                                  for k, v in departure[name].items()) + "\n")
+    elif args.criterion == "force":
+        out.write("\n# criterion force: a <= b, the force does not vanish before xi = 0: the same as xi\n")
+
+
+def _u_formula(model):
+    from ..model import VISCOELASTIC
+
+    if model == VISCOELASTIC:
+        return "(3/2) A rho^(2/5) g^(1/5)"
+    ke, ge = model.stiffness_exponent, model.velocity_exponent
+    return f"c k^({ke}) g^({ge})" if ge else f"c k^({ke})"
+
+
+def _coefficients_model(K, D, args, model, out):
+    """``coefficients --model``: every power p <= K of eps and of the duration of a contact model."""
+    from ..stages.coefficients import expansion
+
+    if args.exact:
+        raise UsageError(f"--exact is for the model viscoelastic (the model {model.name} has numeric coefficients; "
+                         "hunt-crossley's eps: derivation.stages.closed_forms.hunt_crossley_eps)")
+    r = _checked(expansion, K, D, args.criterion, model, rename={"max_power": "--order", "digits": "--digits"})
+    e, d, T_0 = r.strings()
+    if args.format == "json":
+        json.dump({"order": K, "digits": D, "u": _u_formula(model), "model": model.as_dict(),
+                   "criterion": args.criterion, "eps_terms": e, "duration_terms": d, "T_0": T_0}, out)
+        out.write("\n")
+        return
+    if args.format == "latex":
+        out.write(f"u = {_u_formula(model)}, \\quad T_0 = {T_0}\n")
+        for p in sorted(set(e) | set(d), key=_fraction_key):
+            parts = ([f"e_{{{p}}} = {e[p]}"] if p in e else []) + ([f"d_{{{p}}} = {d[p]}"] if p in d else [])
+            out.write(", \\quad ".join(parts) + "\n")
+        return
+    out.write(f"# model {model.name} (a = {model.a}, b = {model.b}), criterion {args.criterion}\n")
+    out.write(f"# eps(u) = 1 + sum_p e_p u^p,  duration = T_0 (1 + sum_p d_p u^p) in the time unit L/g,  "
+              f"u = {_u_formula(model)}\n")
+    if not model.velocity_exponent:
+        out.write("# u does not contain g: eps does not depend on the impact velocity\n")
+    out.write(f"T_0 = {T_0}\n")
+    width = max([len(v) for v in e.values()] + [1])
+    for p in sorted(set(e) | set(d), key=_fraction_key):
+        left = f"e_{p:<5}= {e[p]:<{width}}" if p in e else " " * (width + 8)
+        right = f"   d_{p:<5}= {d[p]}" if p in d else ""
+        out.write(left + right + "\n")
+
 
 def _frac_latex(text):
     from fractions import Fraction
@@ -223,6 +361,7 @@ def _frac_latex(text):
 
 def _cmd_coefficients(args, out):
     from ..checks import integer
+    from ..model import VISCOELASTIC
     from ..stages.coefficients import (
         MAX_DIGITS,
         MAX_EXACT_TERMS,
@@ -235,6 +374,10 @@ def _cmd_coefficients(args, out):
 
     K = _checked(integer, args.order, "--order", 1, MAX_TERMS)
     D = _checked(integer, args.digits, "--digits", 1, MAX_DIGITS)
+    model = _model(args)
+    if model != VISCOELASTIC:
+        _coefficients_model(K, D, args, model, out)
+        return
     if args.exact and K > MAX_EXACT_TERMS:
         raise UsageError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)")
     if args.criterion == "force":
@@ -368,13 +511,69 @@ def _fraction_key(text):
     return Fraction(text)
 
 
+def _verify_model(args, model, out):
+    """``verify --model``: the series of another model against direct integration in physical units."""
+    from ..arbiter.integration import collide_model
+    from ..checks import integer, number_list, positive
+    from ..stages.coefficients import MAX_TERMS, expansion
+
+    if args.A is not None or args.rho is not None:
+        raise UsageError(f"--A and --rho belong to the model viscoelastic; give --c and --k for the model {model.name}")
+    if args.c is None or args.k is None:
+        raise UsageError(f"verify --model {model.name} needs --c and --k")
+    if args.digits is not None or args.paper_fit:
+        raise UsageError("--digits and --paper-fit are for the model viscoelastic")
+    c = _checked(positive, args.c, "--c")
+    k = _checked(positive, args.k, "--k")
+    K = _checked(integer, args.order, "--order", 1, MAX_TERMS)
+    a, b, gamma = float(model.a), float(model.b), float(model.velocity_exponent)
+    scale_u = c * k ** (-(b + 1) / (a + 1))
+    if args.g is not None:
+        gs = [_checked(positive, s, "--g") for s in _checked(number_list, args.g, "--g")]
+    elif gamma:
+        gs = [(u / scale_u) ** (1 / gamma) for u in (0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)]
+    else:
+        gs = [1.0]
+    rows = []
+    r = _checked(expansion, K, 20, args.criterion, model, rename={"max_power": "--order"})
+    for g in gs:
+        u = scale_u * g**gamma
+        if not (u <= 3.0):
+            raise UsageError(f"--g {g!r} gives u = {u:.4g} > 3 for the model {model.name}: beyond what is compared here")
+        e_d, t_d, _ = collide_model(a, b, g, k, c, args.criterion)
+        unit = k ** (-1 / (a + 1)) * g ** float(model.time_exponent)
+        e_s = 1 + sum(float(v) * u ** float(p) for p, v in r.eps_terms.items())
+        t_s = float(r.T_0) * unit * (1 + sum(float(v) * u ** float(p) for p, v in r.duration_terms.items()))
+        rows.append({"g": g, "u": u, "eps_series": e_s, "eps_direct": e_d, "eps_rel_error": e_s / e_d - 1,
+                     "t_series": t_s, "t_direct": t_d, "t_rel_error": t_s / t_d - 1})
+    if args.format == "json":
+        json.dump({"model": model.as_dict(), "criterion": args.criterion, "c": repr(c), "k": repr(k), "order": K,
+                   "rows": [{key: repr(v) for key, v in row.items()} for row in rows]}, out)
+        out.write("\n")
+        return
+    out.write(f"# model {model.name}, criterion {args.criterion}: {K}-term series against direct integration "
+              f"(physical units, c = {c!r}, k = {k!r})\n")
+    out.write(f"{'g':>12} {'u':>10} {'eps series':>18} {'eps direct':>18} {'rel err':>9} {'t rel err':>9}\n")
+    for row in rows:
+        out.write(f"{row['g']:12.6g} {row['u']:10.5f} {row['eps_series']:18.14f} {row['eps_direct']:18.14f} "
+                  f"{row['eps_rel_error']:9.1e} {row['t_rel_error']:9.1e}\n")
+
+
 def _cmd_verify(args, out):
     from ..arbiter.integration import U_MAX
     from ..arbiter.verification import compare, default_velocities, paper_fit, render_comparison, render_paper_fit
     from ..checks import integer, number_list, positive
-    from ..model import scaled_velocity
+    from ..model import VISCOELASTIC, scaled_velocity
     from ..stages.coefficients import MAX_TERMS
 
+    model = _model(args)
+    if model != VISCOELASTIC:
+        _verify_model(args, model, out)
+        return
+    if args.c is not None or args.k is not None:
+        raise UsageError("--c and --k belong to the other models; the model viscoelastic takes --A and --rho")
+    if args.A is None or args.rho is None:
+        raise UsageError("verify needs --A and --rho (or --model NAME with --c and --k)")
     A = _checked(positive, args.A, "--A")
     rho = _checked(positive, args.rho, "--rho")
     K = _checked(integer, args.order, "--order", 1, MAX_TERMS)
@@ -446,19 +645,36 @@ class _np_quiet:
 def _cmd_codegen(args, out):
     from ..checks import choice, integer, interval
     from ..codegen import MAX_SERIES_TERMS, TARGETS, TOL_MIN, U_MAX_LIMIT, generate
+    from ..codegen.approximation import MODEL_U_MAX_LIMIT
+    from ..model import VISCOELASTIC
 
     path = _output_file(args.output, "--output")
     target = _checked(choice, args.target, "--target", tuple(sorted(TARGETS)))
-    u_max = (_checked(lambda: interval(args.u_max, "--u-max", 0, U_MAX_LIMIT["xi"], lo_open=True))
+    model = _model(args)
+    limits = U_MAX_LIMIT if model == VISCOELASTIC else {"xi": MODEL_U_MAX_LIMIT, "force": MODEL_U_MAX_LIMIT}
+    if model != VISCOELASTIC and target != "python":
+        raise UsageError(f"--target {target} is generated for the model viscoelastic only; use --target python for "
+                         f"the model {model.name}")
+    u_max = (_checked(lambda: interval(args.u_max, "--u-max", 0, limits["xi"], lo_open=True))
              if args.u_max is not None else None)
-    u_max_force = (_checked(lambda: interval(args.u_max_force, "--u-max-force", 0, U_MAX_LIMIT["force"], lo_open=True))
+    u_max_force = (_checked(lambda: interval(args.u_max_force, "--u-max-force", 0, limits["force"], lo_open=True))
                    if args.u_max_force is not None else None)
     terms = _checked(integer, args.order, "--order", 2, MAX_SERIES_TERMS) if args.order is not None else None
     terms_force = (_checked(integer, args.order_force, "--order-force", 2, MAX_SERIES_TERMS)
                    if args.order_force is not None else None)
     tol = _checked(interval, args.tol, "--tol", TOL_MIN, 1e-3) if args.tol is not None else None
+    if model != VISCOELASTIC and not args.recompute and (u_max, terms, tol, u_max_force, terms_force) == (None,) * 5:
+        from ..codegen import model_module
+
+        shipped = model_module(model)
+        if shipped is not None:  # the shipped module of a named model: written as it is
+            import inspect
+
+            source = inspect.getsource(shipped)
+            _write_file(path, source, "--output") if path else out.write(source)
+            return
     source = _checked(lambda: generate(target, u_max=u_max, terms=terms, tol=tol, use_shipped=not args.recompute,
-                                       u_max_force=u_max_force, terms_force=terms_force),
+                                       u_max_force=u_max_force, terms_force=terms_force, model=model),
                       rename={"terms_force": "--order-force", "terms": "--order", "u_max_force": "--u-max-force",
                               "u_max": "--u-max", "tol": "--tol"})
     if path:
@@ -496,10 +712,75 @@ def _material(args, several_radii=False):
     return Y, nu, [_checked(positive, args.radius, "--radius")], D
 
 
+def _calibrate_model(args, model, out):
+    """``calibrate --model``: the damping constant c of another model (k per unit effective mass)."""
+    from fractions import Fraction
+
+    from ..applications.calibration import calibrate_model
+    from ..applications.materials import rho_identical, rho_wall
+    from ..checks import interval, number_list, positive
+
+    eps = _checked(lambda: interval(args.eps, "--eps", 0, 1, lo_open=True))
+    g = _checked(positive, args.g, "--g") if args.g is not None else None
+    at = [_checked(positive, x, "--at") for x in _checked(number_list, args.at, "--at")] if args.at is not None else []
+    mat = _material(args)
+    if args.rho is not None:
+        raise UsageError(f"--rho belongs to the model viscoelastic; give --k for the model {model.name}")
+    if (args.k is None) == (mat is None):
+        raise UsageError(f"give --k, or the material data (Hertz models, a = 3/2: k = rho), for the model {model.name}")
+    if mat is not None:
+        if model.a != Fraction(3, 2):
+            raise UsageError(f"the material data give a Hertz stiffness (a = 3/2); the model {model.name} has "
+                             f"a = {model.a}: give --k")
+        Y, nu, (R,), D = mat
+        k = (rho_wall if args.wall else rho_identical)(Y, nu, R, D)
+    else:
+        k = _checked(positive, args.k, "--k")
+    if args.code:
+        from ..applications.conversions import render_code_comparison
+
+        out.write(render_code_comparison(args.code, model, eps, args.criterion, args.format))
+        return
+    r = _checked(calibrate_model, eps, g, k, model, args.criterion, at,
+                 rename={"eps": "--eps", "g": "--g", "k": "--k", "at": "--at"})
+    if args.format == "json":
+        doc = {"model": model.as_dict(), "criterion": r["criterion"], "parameter": "c", "c": repr(r["c"]),
+               "k": repr(r["k"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": None if g is None else repr(g),
+               "g_independent": r["g_independent"],
+               "collision_time": None if r["collision_time"] is None else repr(r["collision_time"]),
+               "eps_direct_integration": repr(r["check"]), "route": r["route"],
+               "predictions": [{key: repr(v) for key, v in p.items()} for p in r["predictions"]]}
+        json.dump(doc, out)
+        out.write("\n")
+        return
+    out.write(f"# model {model.name}: xi'' + k xi^({model.a}) + c xi^({model.b}) xi' = 0 per unit effective mass, "
+              f"criterion {r['criterion']}\n")
+    if r["g_independent"]:
+        out.write(f"# eps does not depend on g for this model: u = c / sqrt(k) = {r['u']:.15g} fixes it"
+                  + (" (--g is not needed)" if g is None else "") + "\n")
+    out.write(f"c = {r['c']!r}   (u = {r['u']:.12g}, k = {r['k']!r})\n")
+    if r["collision_time"] is not None:
+        out.write(f"collision time at g = {g:g}: {r['collision_time']:.6e}\n")
+    out.write(f"check by direct integration (physical units): eps = {r['check']:.13f} (target {r['eps']}); "
+              f"solved on the {r['route']}\n")
+    for p in r["predictions"]:
+        out.write(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e}\n")
+
+
 def _cmd_calibrate(args, out):
     from ..applications.calibration import calibrate
     from ..applications.materials import rho_identical, rho_wall
     from ..checks import interval, number_list, positive
+    from ..model import VISCOELASTIC
+
+    model = _model(args)
+    if model != VISCOELASTIC:
+        _calibrate_model(args, model, out)
+        return
+    if args.k is not None:
+        raise UsageError("--k belongs to the other models; the model viscoelastic takes --rho or the material data")
+    if args.g is None:
+        raise UsageError("calibrate needs --g (the impact velocity of the measurement)")
 
     if args.code:  # one measured eps, or one per pair of particle types (several materials)
         eps = [_checked(lambda x=x: interval(x, "--eps", 0, 1, lo_open=True)) for x in _checked(number_list, args.eps, "--eps")]

@@ -268,6 +268,7 @@ def _collision_time(g, A, rho, criterion="xi"):
     return _result(out, g, A, rho)
 
 
+# --- physical wrappers: the generator writes these in the parameters of other models ---
 def epsilon(g, A, rho, criterion="xi"):
     """Coefficient of restitution for impact velocity g, dissipative constant A and rho.
 
@@ -285,3 +286,4 @@ def collision_time(g, A, rho, criterion="xi"):
     With ``criterion="force"``, the time until the spheres separate (the contact force vanishes).
     """
     return _collision_time(g, A, rho, criterion)
+# --- end of physical wrappers ---
