@@ -14,6 +14,23 @@ import pytest
 from derivation.interfaces import cli
 
 CASES = [
+    ["coefficients", "--order", "3", "--model", "tsuji", "--exact"],
+    ["coefficients", "--order", "3", "--model", "a=3/2,b=-1"],
+    ["coefficients", "--order", "3", "--model", "a=0,b=0"],
+    ["coefficients", "--order", "3", "--model", ""],
+    ["series", "--order", "41", "--model", "linear"],
+    ["codegen", "--model", "tsuji", "--target", "c"],
+    ["codegen", "--model", "tsuji", "--u-max", "2"],
+    ["verify", "--model", "tsuji", "--A", "1e-6", "--rho", "1e5"],
+    ["verify", "--model", "tsuji", "--c", "1"],
+    ["verify", "--A", "1e-6", "--rho", "6.3e11", "--c", "1"],
+    ["calibrate", "--model", "hertz-dashpot", "--eps", "0.8", "--k", "1e5"],
+    ["calibrate", "--model", "tsuji", "--eps", "0.8", "--rho", "1e5"],
+    ["calibrate", "--model", "tsuji", "--eps", "0.8"],
+    ["calibrate", "--model", "linear", "--eps", "0.8", "--young", "1e9", "--poisson", "0.3", "--radius", "0.01",
+     "--density", "2500"],
+    ["calibrate", "--model", "tsuji", "--eps", "0.01", "--k", "1e5"],
+    ["calibrate", "--eps", "0.8", "--rho", "1e5"],
     ["verify", "--A", "1e-3", "--rho", "6.3e11", "--g", "1"],
     ["verify", "--A", "1", "--rho", "6.3e11", "--g", "1"],
     ["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1e-300"],
