@@ -137,3 +137,20 @@ def test_refused_members(spec, message):
 def test_no_g_dependence_flag():
     assert MODELS["tsuji"].velocity_exponent == 0 and MODELS["linear"].velocity_exponent == 0
     assert math.isclose(float(MODELS["hunt-crossley"].velocity_exponent), 1.0)
+
+
+def test_tsuji_closed_form_found_here():
+    # Found by the conversion audit: with criterion xi the Tsuji law has eps = exp(-pi u / sqrt(5 - u^2)), the
+    # linear spring's exp(-pi w / sqrt(4 - w^2)) at w = 2u/sqrt(5) (Antypov and Elliott, EPL 94, 50004 (2011),
+    # derived it; the DEM codes' sqrt(5) log formula rests on it).  With criterion force eps is the linear spring's
+    # at the same w.  Checked here on the engine's coefficients to 30 digits.
+    n = 10
+    t = _taylor(lambda u: mpmath.exp(-mpmath.pi * u / mpmath.sqrt(5 - u * u)), n)
+    xi = expansion(n, 32, "xi", "tsuji")
+    force, linear = expansion(n, 32, "force", "tsuji"), expansion(n, 32, "force", "linear")
+    with mpmath.workdps(40):
+        w = 2 / mpmath.sqrt(5)
+        for k in range(1, n + 1):
+            assert abs(xi.eps_terms[Fraction(k)] - t[k]) < mpmath.mpf(10) ** -30
+            e_f = force.eps_terms.get(Fraction(k), 0)
+            assert abs(e_f - linear.eps_terms.get(Fraction(k), 0) * w**k) < mpmath.mpf(10) ** -30

@@ -49,7 +49,7 @@ def test_hunt_crossley_module_against_implicit_relation():
         with mpmath.workdps(30):
             uu = mpmath.mpf(u)
             rhs = 1 - mpmath.log(1 + uu) / uu
-            exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - uu * e) / uu - rhs, 0.9 - uu / 4)
+            exact = mpmath.findroot(lambda e, uu=uu, rhs=rhs: -e - mpmath.log(1 - uu * e) / uu - rhs, 0.9 - uu / 4)
         for criterion in ("xi", "force"):
             assert abs(m.epsilon_u(u, criterion) / float(exact) - 1) < 1e-12
 

@@ -1,0 +1,283 @@
+r"""What the DEM codes' own eps-to-damping conversions really give (issue 12's audit).
+
+Each code turns a target restitution coefficient ``e`` into its damping parameter
+with a formula of its own, then simulates its own force law with its own end of
+contact.  Written per unit effective mass every one of these laws is a member of
+the family ``xi'' + k xi^a + c xi^b xi' = 0`` (CONVENTIONS.md), and the code's
+parameter *is* the scaled ``u`` of that member (derivations in :data:`CONVERSIONS`);
+so the eps a simulation produces is the exact ``eps(u)`` of that member and
+criterion, evaluated here on the shipped certified modules (or by direct
+integration where u is beyond their range).
+
+Sources were read in the stored copies of the codes (``search`` tool of the
+project's library); line numbers are those of the copy and commit named.
+
+=====================  ==========================================================================
+LAMMPS                 ``src/GRANULAR/gran_sub_mod_damping.cpp`` (lammps/lammps @ 07b704ca):
+                       ``GranSubModDampingTsuji::init`` lines 141-148 (Marshall 2009 eq. 53
+                       polynomial times sqrt 2), ``GranSubModDampingCoeffRestitution::init`` lines
+                       175-183 (hooke: ``-2 ln e / sqrt(pi^2 + ln^2 e)``; otherwise
+                       ``-sqrt(3/2) 2 sqrt(5/6) ln e / sqrt(pi^2 + ln^2 e) = -sqrt 5 ln e / ...``);
+                       the prefactors in ``gran_sub_mod_damping_kernel.h`` (same commit): tsuji and
+                       coeff_restitution ``damp sqrt(m_eff F_n / delta)`` (lines 64-75),
+                       viscoelastic ``damp m_eff a`` (lines 54-59); normal force
+                       ``gran_normal_hertz_force = k a delta``, ``a = sqrt(R delta)``
+                       (``gran_sub_mod_normal_kernel.h``).  Without ``limit_damping`` the force
+                       may turn attractive (criterion ``xi``); ``limit_damping`` "limit damping to
+                       prevent attractive interaction" (``doc/src/pair_gran.rst``) gives ``force``.
+Yade                   ``pkg/dem/HertzMindlin.cpp`` (bchareyre/yade-mpi @ 15182aca):
+                       ``Ip2_FrictMat_FrictMat_MindlinPhys::go`` line 89,
+                       ``alpha = -sqrt(5/6) 2 ln e / sqrt(ln^2 e + pi^2) sqrt(2 E sqrt R)``,
+                       ``kno = 4/3 E sqrt R`` (line 65); ``Law2_ScGeom_MindlinPhys_Mindlin::go``:
+                       ``cn = alpha sqrt(mbar) uN^(1/4)`` and the viscous force added without a
+                       clip in this version (criterion ``xi``).  The later copy of the same file
+                       in SudoDEM/SudoDEM (``SudoDEM3D/pkg/dem/HertzMindlin.cpp``) sets the
+                       normal force to zero when it turns attractive (criterion ``force``).
+                       With ``en`` and ``vn`` (Yade >= 2024.02a) the [3/6] Pade approximant of
+                       Mueller and Poeschel 2011 (``restitutionCoefficient``, c61292558/yade4deepin,
+                       excerpt only: no line number) is inverted: the viscoelastic law, ``force``.
+MercuryDPM             ``Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc``
+                       (kuwt/MercuryDPM_fork): ``setElasticModulusAndRestitutionCoefficient``,
+                       ``dissipation = sqrt(5 ln^2 e / (ln^2 e + pi^2))``;
+                       ``Kernel/Interactions/NormalForceInteractions/HertzianViscoelasticInteraction.cc``
+                       ``computeNormalForce``: ``k_n = 4/3 E sqrt(R delta)``,
+                       ``F = k_n delta - dissipation sqrt(m k_n) v_n``, not clipped (``xi``).
+                       ``HertzianBSHPViscoelastic``: ``F = max(0, k_n delta + 3/2 A k_n v)`` (the
+                       viscoelastic law, ``force``); its eps conversion is refused in the source
+                       (``setEffectiveElasticModulusAndRestitutionCoefficient`` logs an error).
+=====================  ==========================================================================
+
+Why the code's parameter is u: Hertz with ``eta = damp sqrt(m k_n(delta))`` and
+``k_n = K sqrt(delta)`` gives per unit mass ``xi'' + (K/m) xi^(3/2) + damp sqrt(K/m)
+xi^(1/4) xi' = 0``: the Tsuji member with ``u = c/sqrt(k) = damp``; likewise
+Yade's ``alpha / sqrt(kno) = -sqrt 5 ln e / sqrt(...)`` and MercuryDPM's
+``dissipation``.  Hooke with ``eta = damp sqrt(m k)`` is the linear member with
+``u = damp``.  The log formula is exact for the linear spring with criterion
+``xi`` (``eps = exp(-pi u / sqrt(4 - u^2))``) and is used for the Hertz law with the
+factor ``sqrt 5 / 2``: that is where the codes' eps differs from the target.
+
+Thornton et al. (2013) give fitted coefficients for the Tsuji law; the paper and
+code using them were not found in the search index, so they are not audited.
+
+Examples
+--------
+>>> row = audit_row(CONVERSIONS[0], 0.5)
+>>> row["code"], round(row["eps_produced"], 12)   # hooke + coeff_restitution is exact
+('LAMMPS', 0.5)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = ["Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
+           "render_table", "render_code_comparison", "marshall_tsuji"]
+
+#: Target restitution coefficients of the audit table.
+TARGETS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95)
+
+
+def _log_linear(e):
+    L = math.log(e)
+    return -2 * L / math.sqrt(math.pi**2 + L * L)
+
+
+def _log_hertz(e):
+    L = math.log(e)
+    return -math.sqrt(5.0) * L / math.sqrt(math.pi**2 + L * L)
+
+
+def marshall_tsuji(e):
+    """LAMMPS ``damping tsuji``: Marshall (2009) eq. 53, times sqrt 2 (gran_sub_mod_damping.cpp lines 143-148).
+
+    Examples
+    --------
+    >>> round(marshall_tsuji(0.5), 6)
+    0.530447
+    """
+    p = 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
+    return p * math.sqrt(2.0)
+
+
+def _yade_pade(e):
+    # Yade en + vn: v* with [3/6](v*) = e (Mueller and Poeschel 2011), u = v*^2 (issue 11)
+    from ..arbiter.verification import YADE_PADE_3_6, rational_in_sqrt_u
+
+    lo, hi = 0.0, 4.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if float(rational_in_sqrt_u(YADE_PADE_3_6, mid)) > e:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+@dataclass(frozen=True)
+class Conversion:
+    """A code's conversion from a target eps to its damping, and what it simulates.
+
+    ``formula(e)`` returns the scaled parameter u of ``model`` that the code ends
+    up with (None: the code takes the damping as given, no conversion).
+    """
+
+    code: str
+    setting: str
+    model: str
+    criterion: str
+    formula: object
+    source: str
+
+
+CONVERSIONS = (
+    Conversion("LAMMPS", "hooke + damping coeff_restitution", "linear", "xi", _log_linear,
+               "src/GRANULAR/gran_sub_mod_damping.cpp:179"),
+    Conversion("LAMMPS", "hooke + coeff_restitution + limit_damping", "linear", "force", _log_linear,
+               "src/GRANULAR/gran_sub_mod_damping.cpp:179, doc/src/pair_gran.rst (limit_damping)"),
+    Conversion("LAMMPS", "hertz + damping coeff_restitution", "tsuji", "xi", _log_hertz,
+               "src/GRANULAR/gran_sub_mod_damping.cpp:181-182"),
+    Conversion("LAMMPS", "hertz + coeff_restitution + limit_damping", "tsuji", "force", _log_hertz,
+               "src/GRANULAR/gran_sub_mod_damping.cpp:181-182"),
+    Conversion("LAMMPS", "hertz + damping tsuji", "tsuji", "xi", marshall_tsuji,
+               "src/GRANULAR/gran_sub_mod_damping.cpp:143-148"),
+    Conversion("LAMMPS", "hooke + damping tsuji", "linear", "xi", marshall_tsuji,
+               "src/GRANULAR/gran_sub_mod_damping.cpp:143-148"),
+    Conversion("LAMMPS", "hertz + damping viscoelastic", "viscoelastic", "xi", None,
+               "gran_sub_mod_damping_kernel.h:54-59 (damp m_eff a: no conversion)"),
+    Conversion("Yade", "HertzMindlin en (no clip, yade-mpi)", "tsuji", "xi", _log_hertz,
+               "pkg/dem/HertzMindlin.cpp:89 (bchareyre/yade-mpi)"),
+    Conversion("Yade", "HertzMindlin en (force clipped at zero)", "tsuji", "force", _log_hertz,
+               "SudoDEM3D/pkg/dem/HertzMindlin.cpp (SudoDEM copy of Yade's file)"),
+    Conversion("Yade", "HertzMindlin en + vn (Pade [3/6])", "viscoelastic", "force", _yade_pade,
+               "pkg/dem/HertzMindlin.cpp restitutionCoefficient (c61292558/yade4deepin, excerpt)"),
+    Conversion("MercuryDPM", "HertzianViscoelastic", "tsuji", "xi", _log_hertz,
+               "HertzianViscoelasticNormalSpecies.cc setElasticModulusAndRestitutionCoefficient"),
+    Conversion("MercuryDPM", "HertzianBSHPViscoelastic", "viscoelastic", "force", None,
+               "HertzianBSHPViscoelasticInteraction.cc computeNormalForce (no conversion: refused)"),
+)
+
+
+def eps_of_u(model, u, criterion):
+    """The exact eps of a member at scaled parameter u: shipped certified module, else direct integration.
+
+    Examples
+    --------
+    >>> round(eps_of_u("linear", 0.5, "xi"), 12) == round(math.exp(-0.5 * math.pi / math.sqrt(4 - 0.25)), 12)
+    True
+    """
+    from ..arbiter.integration import collide_model
+    from ..codegen import model_module
+    from ..model import model_from
+
+    model = model_from(model)
+    m = model_module(model)
+    if m is not None and u <= m.RANGES[criterion]:
+        return float(m.epsilon_u(u, criterion))
+    return collide_model(float(model.a), float(model.b), 1.0, 1.0, u, criterion)[0]
+
+
+def exact_u(model, eps, criterion):
+    """The scaled parameter that gives ``eps`` exactly (bisection on :func:`eps_of_u`).
+
+    Examples
+    --------
+    >>> round(exact_u("linear", 0.5, "xi"), 12) == round(_log_linear(0.5), 12)
+    True
+    """
+    from ..applications.calibration import solve_u
+
+    hi = 0.25
+    while eps_of_u(model, hi, criterion) > eps:
+        hi += 0.25  # small steps: the linear spring is overdamped from u = 2 on
+        if hi > _U_CAP:
+            raise ValueError(f"eps = {eps} is out of reach for the model {model} (u > {_U_CAP})")
+    return solve_u(lambda x: eps_of_u(model, x, criterion), eps, hi)
+
+
+#: Largest u searched by :func:`exact_u` (below the linear spring's critical damping u = 2).
+_U_CAP = 1.95
+
+
+def _input_for(conversion, u_exact):
+    # the target to give the code's own formula so that it ends up at u_exact (bisection in e; formula decreasing)
+    lo, hi = 1e-6, 1.0
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        if conversion.formula(mid) > u_exact:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def audit_row(conversion, target):
+    """One cell of the audit: the code's u, the eps it produces, the exact u and the input that would give target."""
+    try:
+        u_exact = exact_u(conversion.model, target, conversion.criterion)
+    except ValueError:  # the linear spring with criterion force never gets below eps(u = 2) = 0.1...
+        u_exact = None
+    row = {"code": conversion.code, "setting": conversion.setting, "model": conversion.model,
+           "criterion": conversion.criterion, "target": target, "u_exact": u_exact, "source": conversion.source}
+    if conversion.formula is None:
+        row.update(u_code=None, eps_produced=None, input_for_target=None)
+        return row
+    u_code = conversion.formula(target)
+    row.update(u_code=u_code, eps_produced=eps_of_u(conversion.model, u_code, conversion.criterion),
+               input_for_target=None if u_exact is None else _input_for(conversion, u_exact))
+    return row
+
+
+def audit_table(targets=TARGETS, conversions=CONVERSIONS):
+    """Rows of :func:`audit_row` for every conversion and target."""
+    return [audit_row(c, t) for c in conversions for t in targets]
+
+
+def render_table(rows):
+    """The audit as a text table: the eps each code really produces for each target."""
+    targets = sorted({r["target"] for r in rows})
+    lines = ["eps produced by each code's own conversion and force law (exact eps(u) of the member it simulates)",
+             f"{'code / setting':58s} {'model':13s} {'crit':5s} " + " ".join(f"{t:>7g}" for t in targets)]
+    keys = []
+    for r in rows:
+        key = (r["code"], r["setting"], r["model"], r["criterion"])
+        if key not in keys:
+            keys.append(key)
+    for key in keys:
+        cells = {r["target"]: r for r in rows if (r["code"], r["setting"], r["model"], r["criterion"]) == key}
+        vals = " ".join(f"{cells[t]['eps_produced']:7.4f}" if cells[t]["eps_produced"] is not None else "      -"
+                        for t in targets)
+        lines.append(f"{key[0] + ': ' + key[1]:58s} {key[2]:13s} {key[3]:5s} {vals}")
+    return "\n".join(lines) + "\n"
+
+
+def render_code_comparison(code, model, eps, criterion, fmt="text"):
+    """``calibrate --for CODE --model M``: the exact u and what the code's formulas would set, for one target."""
+    import json
+
+    from ..model import model_from
+
+    model = model_from(model)
+    name = {"lammps": "LAMMPS", "yade": "Yade", "mercurydpm": "MercuryDPM"}[code]
+    matching = [c for c in CONVERSIONS if c.code == name and c.model == model.name]
+    u_exact = exact_u(model.name if model.name != model.spec else model, eps, criterion)
+    rows = [audit_row(c, eps) for c in matching]
+    if fmt == "json":
+        doc = {"code": name, "model": model.as_dict(), "criterion": criterion, "eps": repr(eps),
+               "u_exact": repr(u_exact),
+               "conversions": [{k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]}
+        return json.dumps(doc) + "\n"
+    lines = [f"# {name}, model {model.name}, target eps = {eps} (criterion {criterion})",
+             f"exact scaled damping u = {u_exact:.12g}  (the code's parameter for these laws, see "
+             "derivation.applications.conversions)"]
+    if not rows:
+        lines.append(f"# {name} has no conversion formula for the model {model.name} in the audited sources")
+    for r in rows:
+        if r["u_code"] is None:
+            lines.append(f"{r['setting']} ({r['criterion']}): no conversion formula; set the damping to the exact "
+                         f"value for u = {r['u_exact']:.12g}   [{r['source']}]")
+        else:
+            lines.append(f"{r['setting']} ({r['criterion']}): its formula gives u = {r['u_code']:.12g}, which produces "
+                         f"eps = {r['eps_produced']:.10f}; to get {eps} give it e = {r['input_for_target']:.10f}   "
+                         f"[{r['source']}]")
+    return "\n".join(lines) + "\n"
