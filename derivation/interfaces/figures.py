@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
-           "figure_criteria", "figure_pade_anchors", "save_all", "STEEL"]
+           "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "save_all", "STEEL"]
 
 #: steel spheres of 1 mm diameter, A = 1e-7 s (used by figures 3 and 4)
 STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
@@ -168,7 +168,7 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
 
 
 def save_all(directory):
-    """Write ``fig1_trajectory.png`` ... ``fig7_pade_anchors.png`` into ``directory``; returns the paths."""
+    """Write ``fig1_trajectory.png`` ... ``fig9_code_conversions.png`` into ``directory``; returns the paths."""
     from pathlib import Path
 
     plt = _plt()
@@ -180,7 +180,8 @@ def save_all(directory):
     todo = (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
             ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling),
             ("fig5_delayed_recovery", figure_delayed_recovery), ("fig6_criteria", figure_criteria),
-            ("fig7_pade_anchors", figure_pade_anchors))
+            ("fig7_pade_anchors", figure_pade_anchors), ("fig8_contact_models", figure_models),
+            ("fig9_code_conversions", figure_conversions))
     for name, f in bar(todo, desc="figures"):
         fig = f()
         path = out / f"{name}.png"
@@ -271,5 +272,53 @@ def figure_pade_anchors(u_max=4.0):
     ax.set_ylabel(r"relative error of $\epsilon$ (criterion force)")
     ax.set_title("Mueller-Poeschel (2011) Pade approximants vs exact eps", fontsize=10)
     ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def figure_models(u_max=1.0):
+    """eps(u) of every named contact model, both criteria, from the shipped certified modules."""
+    from ..codegen import model_module
+    from ..model import MODELS
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for i, name in enumerate(MODELS):
+        m = model_module(name)
+        color = f"C{i}"
+        for criterion, style in (("xi", "-"), ("force", "--")):
+            u = np.linspace(0.0, min(u_max, m.RANGES[criterion]), 300)
+            ax.plot(u, m.epsilon_u(u, criterion), style, color=color, lw=1.8,
+                    label=name if criterion == "xi" else None)
+    ax.plot([], [], "k-", label="criterion xi")
+    ax.plot([], [], "k--", label="criterion force")
+    ax.set_xlabel(r"scaled damping $u = c\,k^{-(b+1)/(a+1)} g^{(2b-a+1)/(a+1)}$ (viscoelastic: $\frac{3}{2}A\rho^{2/5}g^{1/5}$)")
+    ax.set_ylabel(r"coefficient of restitution $\epsilon$")
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title(r"$\xi'' + k\,\xi^a + c\,\xi^b \xi' = 0$: every named model, both criteria", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def figure_conversions(targets=None):
+    """The eps each DEM code's own conversion produces, minus the target (derivation.applications.conversions)."""
+    from ..applications.conversions import CONVERSIONS, audit_table
+
+    plt = _plt()
+    targets = targets or tuple(np.round(np.linspace(0.1, 0.95, 18), 3))
+    with_formula = [c for c in CONVERSIONS if c.formula is not None]
+    rows = audit_table(targets, with_formula)
+    fig, ax = plt.subplots(figsize=(7.2, 4.4))
+    for i, c in enumerate(with_formula):
+        pts = [(r["target"], r["eps_produced"] - r["target"]) for r in rows if r["setting"] == c.setting]
+        x, y = zip(*pts, strict=True)
+        ax.plot(x, y, marker="o", ms=3, lw=1.2, ls="-" if c.criterion == "xi" else "--", color=f"C{i % 10}",
+                label=f"{c.code}: {c.setting} [{c.model}, {c.criterion}]")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlabel(r"target $\epsilon$ given to the code")
+    ax.set_ylabel(r"$\epsilon$ the simulation produces $-$ target")
+    ax.legend(fontsize=6)
+    ax.set_title("What the codes' own eps-to-damping formulas really give (exact eps of the law each simulates)",
+                 fontsize=8)
     fig.tight_layout()
     return fig
