@@ -24,8 +24,8 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
-def _criterion_option(p):
-    p.add_argument("--criterion", choices=CRITERIA, default="xi",
+def _criterion_option(p, default="xi"):
+    p.add_argument("--criterion", choices=CRITERIA, default=default,
                    help="how the collision ends: xi (default, the paper: the compression returns to 0) or force "
                         "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
 
@@ -110,7 +110,11 @@ def _parser():
     p.add_argument("-o", "--output", default="figures", help="directory, created if missing (default: ./figures)")
 
     p = sub.add_parser("calibrate", help="the dissipative constant A for which epsilon(G) = E")
-    p.add_argument("--eps", required=True,
+    p.add_argument("--data", default=None,
+                   help="fit to a table of measurements instead: CSV with a header naming g, eps and optionally sigma "
+                        "(# comments) or JSON, a list of objects with those keys; --model all ranks every model")
+    p.add_argument("--plot", default=None, help="with --data: write a PNG of the data, the fits and the residuals")
+    p.add_argument("--eps", default=None,
                    help="measured coefficient of restitution E, in (0, 1]; down to 0.0954 (u <= 2 in the shipped module). "
                         "With --for and several materials: one value per pair of types, in the order 1-1, 1-2, ..., 2-2, ...")
     p.add_argument("--g", default=None, help="impact velocity G at which E was measured (m/s)")
@@ -131,7 +135,7 @@ def _parser():
     p.add_argument("--k", dest="k", default=None,
                    help="other models: stiffness k per unit effective mass (for tsuji and linear eps does not depend "
                         "on g, and --g may be left out)")
-    _criterion_option(p)
+    _criterion_option(p, default=None)  # None: xi, or both criteria for --data with --model all
     _model_option(p)
     p.add_argument("--for", dest="code", choices=("lammps", "mercurydpm", "yade"), default=None,
                    help="print parameters for a DEM code (needs the material data)")
@@ -712,6 +716,51 @@ def _material(args, several_radii=False):
     return Y, nu, [_checked(positive, args.radius, "--radius")], D
 
 
+def _calibrate_data(args, out):
+    """``calibrate --data FILE``: weighted least squares of the damping on the certified evaluators."""
+    from ..applications.fitting import as_json, fit, fit_all, plot_fits, read_data, render_fits
+    from ..applications.materials import rho_identical, rho_wall
+    from ..checks import positive
+
+    for flag, value in (("--eps", args.eps), ("--g", args.g), ("--for", args.code), ("--at", args.at)):
+        if value is not None:
+            raise UsageError(f"{flag} does not go with --data (the table gives the measurements)")
+    plot = _output_file(args.plot, "--plot") if args.plot is not None else None
+    if plot is not None and not plot.lower().endswith(".png"):
+        raise UsageError(f"--plot must name a .png file, got {plot}")
+    all_models = args.model.strip().lower() == "all"
+    model = None if all_models else _model(args)
+    mat = _material(args)
+    given = [x for x in (args.rho, args.k) if x is not None]
+    if len(given) + (mat is not None) != 1:
+        raise UsageError("--data needs exactly one of --rho, --k or the material data (--young --poisson --radius "
+                         "--density); the other models use k = rho")
+    if mat is not None:
+        Y, nu, (R,), D = mat
+        rho = (rho_wall if args.wall else rho_identical)(Y, nu, R, D)
+    else:
+        rho = _checked(positive, given[0], "--rho" if args.rho is not None else "--k")
+    data = _checked(read_data, args.data, rename={"data": "--data"})
+    if all_models:
+        criteria = (args.criterion,) if args.criterion_given else ("xi", "force")
+        fits, excluded = _checked(fit_all, data, rho, criteria, rename={"data": "--data"})
+    else:
+        fits, excluded = [_checked(fit, data, rho, model, args.criterion, rename={"data": "--data"})], []
+    if plot:
+        try:
+            plot_fits(fits, data, plot)
+        except ImportError:  # pragma: no cover
+            raise UsageError("--plot needs matplotlib: pip install \".[notebooks]\" from the repository") from None
+    if args.format == "json":
+        doc = as_json(fits[0]) if not all_models else {"fits": [as_json(r) for r in fits], "excluded": excluded}
+        json.dump(doc, out)
+        out.write("\n")
+        return
+    out.write(render_fits(fits, data, excluded))
+    if plot:
+        out.write(f"# plot: {plot}\n")
+
+
 def _calibrate_model(args, model, out):
     """``calibrate --model``: the damping constant c of another model (k per unit effective mass)."""
     from fractions import Fraction
@@ -773,6 +822,15 @@ def _cmd_calibrate(args, out):
     from ..checks import interval, number_list, positive
     from ..model import VISCOELASTIC
 
+    args.criterion_given = args.criterion is not None
+    args.criterion = args.criterion or "xi"
+    if args.data is not None:
+        _calibrate_data(args, out)
+        return
+    if args.plot is not None:
+        raise UsageError("--plot goes with --data")
+    if args.eps is None:
+        raise UsageError("calibrate needs --eps (one measurement) or --data FILE (a table of them)")
     model = _model(args)
     if model != VISCOELASTIC:
         _calibrate_model(args, model, out)
