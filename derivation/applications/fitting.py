@@ -229,8 +229,22 @@ def fit(data, k, model="viscoelastic", criterion="xi"):
     lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
     best = minimize_scalar(chi2, bounds=(lo, hi), method="bounded", options={"xatol": 1e-14 * p_max})
     p = float(best.x)
-    h = 1e-6 * max(p, p_max * 1e-3)
-    J = (f(min(p + h, p_max)) - f(max(p - h, 0.0))) / (min(p + h, p_max) - max(p - h, 0.0))
+
+    def jacobian(p):
+        h = 1e-6 * max(p, p_max * 1e-3)
+        lo_, hi_ = max(p - h, 0.0), min(p + h, p_max)
+        return (f(hi_) - f(lo_)) / (hi_ - lo_)
+
+    # chi^2 is flat to rounding within sqrt(machine epsilon) of its minimum: Gauss-Newton steps on the
+    # residuals themselves give the last digits
+    for _ in range(3):
+        J = jacobian(p)
+        info = float(np.sum(w * J**2))
+        if not info > 0:
+            break
+        step = float(np.sum(w * J * (data.eps - f(p)))) / info
+        p = min(max(p + step, 0.0), p_max)
+    J = jacobian(p)
     resid = data.eps - f(p)
     chi2_min = float(np.sum(w * resid**2))
     red = chi2_min / (n - 1)
