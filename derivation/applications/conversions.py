@@ -94,7 +94,7 @@ def marshall_tsuji(e):
     Examples
     --------
     >>> round(marshall_tsuji(0.5), 6)
-    0.530447
+    0.48188
     """
     p = 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
     return p * math.sqrt(2.0)

@@ -36,7 +36,7 @@ import numpy as np
 
 from ..model import CRITERIA, MODELS, VISCOELASTIC, model_from
 
-__all__ = ["Data", "read_data", "parse_data", "fit", "fit_all", "render_fits", "plot_fits"]
+__all__ = ["Data", "read_data", "parse_data", "fit", "fit_all", "render_fits", "plot_fits", "draw_fits", "as_json"]
 
 
 @dataclass(frozen=True)
@@ -328,9 +328,16 @@ def plot_fits(fits, data, path, best=4):
     """Data with error bars, the fitted curves of the (best few) models and the residuals, written to ``path``."""
     import matplotlib.figure
 
+    fig = matplotlib.figure.Figure(figsize=(7, 6))
+    draw_fits(fig, fits, data, best)
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    return path
+
+
+def draw_fits(fig, fits, data, best=4):
+    """Draw the data, the fitted curves and the residuals into a matplotlib Figure (two axes)."""
     from ..codegen import model_module
 
-    fig = matplotlib.figure.Figure(figsize=(7, 6))
     ax, ax_r = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": (3, 1.3)})
     yerr = data.sigma if data.sigma is not None else None
     ax.errorbar(data.g, data.eps, yerr=yerr, fmt="ko", ms=4, capsize=2, label="measured")
@@ -351,5 +358,4 @@ def plot_fits(fits, data, path, best=4):
     ax_r.set_xlabel("impact velocity g (m/s)")
     ax_r.set_ylabel("measured − fit")
     fig.tight_layout()
-    fig.savefig(path, dpi=110, metadata={"Software": None})
-    return path
+    return fig

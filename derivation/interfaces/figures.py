@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
-           "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "save_all", "STEEL"]
+           "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL"]
 
 #: steel spheres of 1 mm diameter, A = 1e-7 s (used by figures 3 and 4)
 STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
@@ -322,3 +322,12 @@ def figure_conversions(targets=None):
                  fontsize=8)
     fig.tight_layout()
     return fig
+
+
+def figure_fit(fits, data, best=4):
+    """Measured eps(g) with error bars, the fitted curves and the residuals (:mod:`derivation.applications.fitting`)."""
+    from ..applications.fitting import draw_fits
+
+    plt = _plt()
+    fig = plt.figure(figsize=(7, 6))
+    return draw_fits(fig, fits, data, best)
