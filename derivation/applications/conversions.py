@@ -71,7 +71,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
+__all__ = ["FINDINGS", "Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
            "render_table", "render_code_comparison", "marshall_tsuji"]
 
 #: Target restitution coefficients of the audit table.
@@ -155,6 +155,32 @@ CONVERSIONS = (
                "HertzianViscoelasticNormalSpecies.cc setElasticModulusAndRestitutionCoefficient"),
     Conversion("MercuryDPM", "HertzianBSHPViscoelastic", "viscoelastic", "force", None,
                "HertzianBSHPViscoelasticInteraction.cc computeNormalForce (no conversion: refused)"),
+)
+
+
+#: Inconsistencies found by the audit: where, what, the corrected statement, and the computation that shows it.
+FINDINGS = (
+    {"where": "LAMMPS coeff_restitution, Yade HertzMindlin en, MercuryDPM HertzianViscoelastic (sqrt 5 log formula)",
+     "what": "exact only when the contact ends at xi = 0; with the attractive force clipped (LAMMPS limit_damping, "
+             "later Yade) the rebound is faster",
+     "corrected": "target 0.5 gives 0.5503, target 0.1 gives 0.2527; eps below about 0.2 is out of reach; the input "
+                  "that gives the target is audit_row(...)['input_for_target'] (0.4363 for 0.5)",
+     "computation": "tests/test_conversions.py::test_lammps_hertz_coeff_restitution_in_physical_units"},
+    {"where": "LAMMPS damping tsuji with the hooke normal model (gran_sub_mod_damping.cpp:143-148)",
+     "what": "Tsuji's alpha(e) belongs to the Hertz law; with hooke the same damp gives the linear spring",
+     "corrected": "eps = exp(-pi u / sqrt(4 - u^2)) with u = sqrt 2 poly(e): 0.4584 for a target of 0.5, 0.0624 for "
+                  "0.1; coeff_restitution is exact with hooke",
+     "computation": "tests/test_conversions.py::test_lammps_tsuji_polynomial_with_hooke_is_off"},
+    {"where": "CONVENTIONS.md, 'Two ways a collision ends': MercuryDPM simulates the force criterion",
+     "what": "in the MercuryDPM source read here HertzianViscoelasticInteraction::computeNormalForce does not clip "
+             "the normal force (criterion xi); HertzianBSHPViscoelasticInteraction clips it (max(0, F): force)",
+     "corrected": "MercuryDPM: HertzianViscoelastic ends at xi = 0, HertzianBSHPViscoelastic when the force vanishes",
+     "computation": "source reading (kuwt/MercuryDPM_fork); the audit table uses the criterion each source implies"},
+    {"where": "Yade HertzMindlin, Law2_ScGeom_MindlinPhys_Mindlin::go",
+     "what": "the end of contact depends on the version: bchareyre/yade-mpi adds the viscous force unclipped (xi), "
+             "the later copy (SudoDEM) sets an attractive normal force to zero (force)",
+     "corrected": "both rows are in the audit table; with en and the clip the eps produced is 0.5503 for 0.5",
+     "computation": "source reading; audit_table()"},
 )
 
 
