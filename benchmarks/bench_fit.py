@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-DATA = Path(__file__).resolve().parents[1] / "examples" / "synthetic_steel.csv"
+DATA = Path(__file__).resolve().parents[1] / "derivation" / "data" / "synthetic_steel.csv"
 
 
 def cold(*args, repeat=5):

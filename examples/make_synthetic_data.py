@@ -1,4 +1,4 @@
-"""Write examples/synthetic_steel.csv: a synthetic drop-test table made by direct integration plus seeded noise.
+"""Write derivation/data/synthetic_steel.csv (shipped with the package, ``fitting.EXAMPLE_DATA``): a synthetic drop-test table made by direct integration plus seeded noise.
 
 No published table of measured eps(v) with numbers was found in the sources available to this project (the
 search index holds citations and abstracts only, e.g. Bridges, Hatzes and Lin, Nature 309, 333 (1984), and the
@@ -26,7 +26,7 @@ def main():
     for x in g:
         eps = collide(float(x), A, RHO)[0] + rng.normal(0.0, SIGMA)
         lines.append(f"{float(x):.6g},{float(eps):.6f},{SIGMA}")
-    path = Path(__file__).with_name("synthetic_steel.csv")
+    path = Path(__file__).resolve().parents[1] / "derivation" / "data" / "synthetic_steel.csv"
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     print(path)
 

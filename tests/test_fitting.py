@@ -127,3 +127,25 @@ def test_cli_json_and_plot(cli, tmp_path, truth):
     doc = json.loads(r.stdout)
     assert doc["fits"][0]["model"]["name"] == "viscoelastic" and png.read_bytes()[:4] == b"\x89PNG"
     assert math.isfinite(float(doc["fits"][0]["std"]))
+
+
+def test_shipped_example_table_is_its_generators_output(tmp_path, monkeypatch):
+    # the committed generator writes the shipped table byte for byte; the fit recovers A = 3e-6 within 2 std
+    import importlib.util
+    import pathlib
+
+    from derivation.applications.fitting import EXAMPLE_DATA, read_data
+
+    script = pathlib.Path(__file__).resolve().parents[1] / "examples" / "make_synthetic_data.py"
+    if not script.exists():
+        pytest.skip("examples/ is not installed with the package")
+    before = pathlib.Path(EXAMPLE_DATA).read_bytes()
+    spec = importlib.util.spec_from_file_location("gen", script)
+    gen = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(gen)
+    written = {}
+    monkeypatch.setattr(pathlib.Path, "write_text", lambda self, text, encoding=None: written.setdefault("t", text))
+    gen.main()
+    assert written["t"].encode() == before
+    r = fit(read_data(EXAMPLE_DATA), 1e10)
+    assert abs(r["value"] - 3e-6) < 2 * r["std"]

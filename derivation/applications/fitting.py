@@ -36,7 +36,12 @@ import numpy as np
 
 from ..model import CRITERIA, MODELS, VISCOELASTIC, model_from
 
-__all__ = ["Data", "read_data", "parse_data", "fit", "fit_all", "render_fits", "plot_fits", "draw_fits", "as_json"]
+__all__ = ["EXAMPLE_DATA", "Data", "read_data", "parse_data", "fit", "fit_all", "render_fits", "plot_fits", "draw_fits", "as_json"]
+
+
+#: A synthetic drop-test table shipped with the package (made by examples/make_synthetic_data.py: direct
+#: integration, A = 3e-6 s, rho = 1e10, plus seeded noise; no published table was available to the project).
+EXAMPLE_DATA = str(__import__("pathlib").Path(__file__).resolve().parents[1] / "data" / "synthetic_steel.csv")
 
 
 @dataclass(frozen=True)
