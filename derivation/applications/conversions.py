@@ -37,8 +37,8 @@ Yade                   ``pkg/dem/HertzMindlin.cpp`` (bchareyre/yade-mpi @ 15182a
                        Mueller and Poeschel 2011 (``restitutionCoefficient``, c61292558/yade4deepin,
                        excerpt only: no line number) is inverted: the viscoelastic law, ``force``.
 MercuryDPM             ``Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc``
-                       (kuwt/MercuryDPM_fork): ``setElasticModulusAndRestitutionCoefficient``,
-                       ``dissipation = sqrt(5 ln^2 e / (ln^2 e + pi^2))``;
+                       (kuwt/MercuryDPM_fork @ 126c08fa): ``setElasticModulusAndRestitutionCoefficient``,
+                       line 111, ``dissipation = sqrt(5 ln^2 e / (ln^2 e + pi^2))``;
                        ``Kernel/Interactions/NormalForceInteractions/HertzianViscoelasticInteraction.cc``
                        ``computeNormalForce``: ``k_n = 4/3 E sqrt(R delta)``,
                        ``F = k_n delta - dissipation sqrt(m k_n) v_n``, not clipped (``xi``).
@@ -152,7 +152,7 @@ CONVERSIONS = (
     Conversion("Yade", "HertzMindlin en + vn (Pade [3/6])", "viscoelastic", "force", _yade_pade,
                "pkg/dem/HertzMindlin.cpp restitutionCoefficient (c61292558/yade4deepin, excerpt)"),
     Conversion("MercuryDPM", "HertzianViscoelastic", "tsuji", "xi", _log_hertz,
-               "HertzianViscoelasticNormalSpecies.cc setElasticModulusAndRestitutionCoefficient"),
+               "Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc:111 (kuwt/MercuryDPM_fork)"),
     Conversion("MercuryDPM", "HertzianBSHPViscoelastic", "viscoelastic", "force", None,
                "HertzianBSHPViscoelasticInteraction.cc computeNormalForce (no conversion: refused)"),
 )
