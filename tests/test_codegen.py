@@ -310,3 +310,17 @@ def test_c_header(tmp_path, gen):
             assert int(err1) == 0 and int(err2) == 0
             checked += 1
     assert checked >= len(CASES) + len(FORCE_CASES) + 1
+
+
+def test_every_value_up_to_the_range_end_is_evaluated():
+    # regression: a piece end computed as (u_max^(1/2))^2 = 0.29999999999999993 left u = 0.3 in no piece, and the
+    # runtime returned an unset 0.0 there; piece ends are now exact and the last piece takes the rest
+    from derivation.codegen import load_module, model_module
+
+    golden = load_module((pathlib.Path(__file__).parent / "golden" / "small.py").read_text(encoding="utf-8"))
+    for m in (golden, model_module("tsuji"), model_module("hertz-dashpot")):
+        for criterion in m.CRITERIA:
+            top = m.RANGES[criterion]
+            below = np.nextafter(top, 0.0)
+            for f in (m.epsilon_u, m.collision_time_u):
+                assert abs(f(top, criterion) / f(below, criterion) - 1) < 1e-12, (m.MODEL, criterion)

@@ -286,7 +286,7 @@ def render_code_comparison(code, model, eps, criterion, fmt="text"):
     model = model_from(model)
     name = {"lammps": "LAMMPS", "yade": "Yade", "mercurydpm": "MercuryDPM"}[code]
     matching = [c for c in CONVERSIONS if c.code == name and c.model == model.name]
-    u_exact = exact_u(model.name if model.name != model.spec else model, eps, criterion)
+    u_exact = exact_u(model, eps, criterion)
     rows = [audit_row(c, eps) for c in matching]
     if fmt == "json":
         doc = {"code": name, "model": model.as_dict(), "criterion": criterion, "eps": repr(eps),

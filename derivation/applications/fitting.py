@@ -31,6 +31,7 @@ import io
 import json
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -41,7 +42,7 @@ __all__ = ["EXAMPLE_DATA", "Data", "read_data", "parse_data", "fit", "fit_all", 
 
 #: A synthetic drop-test table shipped with the package (made by examples/make_synthetic_data.py: direct
 #: integration, A = 3e-6 s, rho = 1e10, plus seeded noise; no published table was available to the project).
-EXAMPLE_DATA = str(__import__("pathlib").Path(__file__).resolve().parents[1] / "data" / "synthetic_steel.csv")
+EXAMPLE_DATA = str(Path(__file__).resolve().parents[1] / "data" / "synthetic_steel.csv")
 
 
 @dataclass(frozen=True)

@@ -157,7 +157,7 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
         u_max, terms, tol, u_max_force, terms_force = options
         variants = _variants(((u_max, terms, tol, certify_points, model, "xi"),
                               (u_max_force, terms_force, tol, certify_points, model, "force")))
-        command = regenerate_command(target, *options) + f" --model {model.name if model.name in _named() else model.spec}"
+        command = regenerate_command(target, *options) + f" --model {model.name}"  # a=P,b=Q members: name = spec
         return TARGETS[target](variants, __version__, command)
     options = _options(u_max, terms, tol, u_max_force, terms_force)
     u_max, terms, tol, u_max_force, terms_force = options
@@ -170,12 +170,6 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
         variants = _variants(((u_max, terms, tol, certify_points, None, "xi"),
                               (u_max_force, terms_force, tol, certify_points, None, "force")))
     return TARGETS[target](variants, __version__, regenerate_command(target, *options))
-
-
-def _named():
-    from ..model import MODELS
-
-    return MODELS
 
 
 def _variants(jobs):

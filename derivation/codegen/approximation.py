@@ -231,24 +231,26 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=None):
     digits = 30
     with mpmath.workdps(digits):
         e, f, power, r = _series_in(criterion, terms, digits)
-        low = min(u_max, _U_LOW)
-        x_low, x_max = mpmath.mpf(low) ** power, mpmath.mpf(u_max) ** power
-        eps = [_in_u(_economize(e, x_low, tol), power)]
-        dur = [_in_u(_economize(f, x_low, tol), power)]
-        if u_max > low:
-            eps.append(_in_u(_pade(e, x_low, x_max, tol), power))
-            dur.append(_in_u(_pade(f, x_low, x_max, tol), power))
-    return Approximant(u_max, terms, digits, tol, tuple(eps), tuple(dur), float(r.theta_c0),
+        eps, dur = _pieces(e, power, u_max, tol), _pieces(f, power, u_max, tol)
+    return Approximant(u_max, terms, digits, tol, eps, dur, float(r.theta_c0),
                        tuple(float(c) for c in r.C), tuple(float(t) for t in r.T), criterion, power)
 
 
-def _in_u(piece, power, lo=None, hi=None):
-    # a piece built in x = u**power, with its interval given back in u (exactly lo, hi when given)
+def _pieces(coeffs, power, u_max, tol):
+    # the economized series on [0, u_low] and, beyond, the Pade piece; built in x = u**power, bounds in u
+    low = min(u_max, _U_LOW)
+    x_low, x_max = mpmath.mpf(low) ** power, mpmath.mpf(u_max) ** power
+    out = [_in_u(_economize(coeffs, x_low, tol), power, 0.0, low)]
+    if u_max > low:
+        out.append(_in_u(_pade(coeffs, x_low, x_max, tol), power, low, u_max))
+    return tuple(out)
+
+
+def _in_u(piece, power, lo, hi):
+    # a piece built in x = u**power, with its interval [lo, hi] given back in u
     if power == 1.0:
         return piece
-    if lo is None:
-        lo, hi = (0.0 if piece.lo == 0 else piece.lo ** (1 / power)), piece.hi ** (1 / power)
-    return Piece(lo, hi, piece.num, piece.den, piece.kind + f" in s = u^(1/{round(1 / power)})")
+    return Piece(float(lo), float(hi), piece.num, piece.den, piece.kind + f" in s = u^(1/{round(1 / power)})")
 
 
 #: Largest u_max for the other models: their series (30 to 40 terms) and Pade approximants reach this far
@@ -262,58 +264,45 @@ def _build_model(u_max, terms, tol, criterion, model):
     digits = 30
     with mpmath.workdps(digits):
         e, f, pe, pf, T0, C, T = _model_series(model, criterion, terms, digits)
-        low = min(u_max, _U_LOW)
-        pieces = []
-        for coeffs, power in ((e, pe), (f, pf)):
-            x_low, x_max = mpmath.mpf(low) ** power, mpmath.mpf(u_max) ** power
-            part = [_in_u(_economize(coeffs, x_low, tol), power, 0.0, low)]
-            if u_max > low:
-                part.append(_in_u(_pade(coeffs, x_low, x_max, tol), power, low, u_max))
-            pieces.append(tuple(part))
-    return Approximant(u_max, terms, digits, tol, pieces[0], pieces[1], float(T0), C, T, criterion, pe, model, pf)
-
-
-def _certify_model(approximant, points):
-    from ..arbiter.integration import collide_model
-
-    m = approximant.model
-    a, b = float(m.a), float(m.b)
-    k, g = 2.0, 1.3  # physical units, not the scaled ones: u = c k^(-(b+1)/(a+1)) g^gamma
-    unit = k ** (-1 / (a + 1)) * g ** float(m.time_exponent)
-    us = np.linspace(approximant.u_max / points, approximant.u_max, points)
-    e_err, t_err = 0.0, 0.0
-    for u in bar(us, desc=f"certifying {m.name} ({approximant.criterion}) against direct integration"):
-        c = u * k ** ((b + 1) / (a + 1)) * g ** -float(m.velocity_exponent)
-        eps_d, tc_d, _ = collide_model(a, b, g, k, c, approximant.criterion)
-        eps_a = float(approximant.evaluate("eps", [u])[0])
-        tc_a = approximant.theta_c0 * unit * float(approximant.evaluate("duration", [u])[0])
-        e_err = max(e_err, float(abs(eps_a / eps_d - 1)))
-        t_err = max(t_err, float(abs(tc_a / tc_d - 1)))
-    return {"eps": e_err, "collision_time": t_err, "points": points}
+        eps, dur = _pieces(e, pe, u_max, tol), _pieces(f, pf, u_max, tol)
+    return Approximant(u_max, terms, digits, tol, eps, dur, float(T0), C, T, criterion, pe, model, pf)
 
 
 def certify(approximant, points=24, rho=1.0):
     """Maximum relative errors of ``eps`` and ``t_c`` against direct integration.
 
-    The grid is uniform in u over ``(0, u_max]``, with ``rho = 1``, ``g = 1`` and
-    ``A = u / (3/2)``, and the integration is in physical units.
+    The grid is uniform in u over ``(0, u_max]``; the integration is in physical units: for the paper's
+    law ``rho = 1``, ``g = 1`` and ``A = u / (3/2)``, for the other models ``k = 2``, ``g = 1.3`` and the ``c``
+    that gives u.
 
     Returns
     -------
     dict
         ``{"eps": float, "collision_time": float, "points": int, "u": [...]}``.
     """
-    from ..arbiter.integration import collide
+    from ..arbiter.integration import collide, collide_model
     from ..model import VISCOELASTIC
 
-    if approximant.model is not None and approximant.model != VISCOELASTIC:
-        return _certify_model(approximant, points)
+    m, criterion = approximant.model, approximant.criterion
+    if m is None or m == VISCOELASTIC:
+        def reference(u):
+            return collide(1.0, u / 1.5, rho, criterion=criterion)[:2]
+
+        unit, name = rho**-0.4, ""
+    else:  # physical units, not the scaled ones: u = c k^(-(b+1)/(a+1)) g^gamma with k = 2, g = 1.3
+        a, b, k, g = float(m.a), float(m.b), 2.0, 1.3
+
+        def reference(u):
+            c = u * k ** ((b + 1) / (a + 1)) * g ** -float(m.velocity_exponent)
+            return collide_model(a, b, g, k, c, criterion)[:2]
+
+        unit, name = k ** (-1 / (a + 1)) * g ** float(m.time_exponent), f"{m.name} "
     us = np.linspace(approximant.u_max / points, approximant.u_max, points)
     e_err, t_err = 0.0, 0.0
-    for u in bar(us, desc=f"certifying ({approximant.criterion}) against direct integration"):
-        eps_d, tc_d, _ = collide(1.0, u / 1.5, rho, criterion=approximant.criterion)
+    for u in bar(us, desc=f"certifying {name}({criterion}) against direct integration"):
+        eps_d, tc_d = reference(u)
         eps_a = float(approximant.evaluate("eps", [u])[0])
-        tc_a = approximant.theta_c0 * rho**-0.4 * float(approximant.evaluate("duration", [u])[0])
+        tc_a = approximant.theta_c0 * unit * float(approximant.evaluate("duration", [u])[0])
         e_err = max(e_err, float(abs(eps_a / eps_d - 1)))
         t_err = max(t_err, float(abs(tc_a / tc_d - 1)))
     return {"eps": e_err, "collision_time": t_err, "points": points}

@@ -53,7 +53,7 @@ static inline double derivation_pieces(const derivation_piece *p, int n, double 
     if (!(u >= 0.0 && u <= u_max)) return derivation_fail();
     double x = half ? sqrt(u) : u;
     for (int i = 0; i < n; i++)
-        if (u <= p[i].hi) return derivation_polyval(p[i].num, p[i].n_num, x) / derivation_polyval(p[i].den, p[i].n_den, x);
+        if (u <= p[i].hi || i == n - 1) return derivation_polyval(p[i].num, p[i].n_num, x) / derivation_polyval(p[i].den, p[i].n_den, x);
     return derivation_fail();
 }
 

@@ -675,7 +675,10 @@ def _cmd_codegen(args, out):
             import inspect
 
             source = inspect.getsource(shipped)
-            _write_file(path, source, "--output") if path else out.write(source)
+            if path:
+                _write_file(path, source, "--output")
+            else:
+                out.write(source)
             return
     source = _checked(lambda: generate(target, u_max=u_max, terms=terms, tol=tol, use_shipped=not args.recompute,
                                        u_max_force=u_max_force, terms_force=terms_force, model=model),

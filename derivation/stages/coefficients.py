@@ -137,9 +137,8 @@ def _pipeline(V, terms, h, model=None):
 
 
 def _negated(x):
-    # exactly: mpf arithmetic rounds to the ambient precision, so negate at the number's own precision
-    with mpmath.workprec(max(53, x.context.prec, len(bin(abs(x._mpf_[1]))))):
-        return -x
+    # exactly: -x would round to the ambient precision
+    return mpmath.fneg(x, exact=True)
 
 
 def _C_T(eps, tau, h, terms):

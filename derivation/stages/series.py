@@ -388,14 +388,14 @@ def model_eta_coefficients(model, max_power=None, max_order=None) -> dict[tuple[
             return j + n <= max_order
     key = (model.a, model.b)
     cached = _MODEL_CACHE.get(key)
-    if cached is None or any(j >= len(cached[0]) or n > cached[0][j] for j, row in enumerate(nmax) for n in [row]):
-        if cached is not None:  # grow to cover both the old and the new request
-            old = cached[0]
-            nmax = [max(nmax[j] if j < len(nmax) else -1, old[j] if j < len(old) else -1)
-                    for j in range(max(len(nmax), len(old)))]
-            nmax = [max(nmax[j:]) for j in range(len(nmax))]
-        Q = model_recurrence(model, nmax) if (model.a, model.b) != (Fraction(3, 2), Fraction(1, 2)) \
-            else eta_recurrence(nmax)
+    old = cached[0] if cached else []
+    if cached is None or any(j >= len(old) or n > old[j] for j, n in enumerate(nmax)):
+        # grow to cover both the old and the new request (the maximum of two non-increasing rows is one)
+        length = max(len(nmax), len(old))
+        nmax = [max(x, y) for x, y in zip(nmax + [-1] * (length - len(nmax)), old + [-1] * (length - len(old)),
+                                          strict=True)]
+        paper = key == (Fraction(3, 2), Fraction(1, 2))
+        Q = eta_recurrence(nmax) if paper else model_recurrence(model, nmax)
         cached = (nmax, {(j, n): Q[j][n] for j in range(len(nmax)) for n in range(nmax[j] + 1) if (j, n) != (0, 0)})
         _MODEL_CACHE[key] = cached
     return {k: c for k, c in cached[1].items() if keep(*k)}

@@ -203,15 +203,17 @@ def _derivative_table_model(X, dX, terms, model):
     top = K + 1
     a = [_pad(X[: K + 1], top), _pad(dX[: K + 1], top)]
     Pa, Pb = _TaylorPower(a, model.a), _TaylorPower(a, model.b)
+    slope = []  # Taylor coefficients of X', (i + 1) a_(i+1)
     for m in range(2, top + 1):
         k = m - 2
         lu = top - m
         Pa.next(lu)
         Pb.next(lu)
-        slope = [_pad([(i + 1) * c for c in a[i + 1]], lu) for i in range(k + 1)]
+        slope.append([(k + 1) * c for c in a[k + 1]])
         damp_k = [mpmath.mpf(0)] * (lu + 1)
         for i in range(k + 1):
-            damp_k = [t + p for t, p in zip(damp_k, ps.mul(_pad(Pb.P[i], lu), slope[k - i], lu), strict=True)]
+            damp_k = [t + p for t, p in zip(damp_k, ps.mul(_pad(Pb.P[i], lu), _pad(slope[k - i], lu), lu),
+                                            strict=True)]
         damp = ps.shift(damp_k, lu)
         a.append([-(p + q) / ((k + 1) * (k + 2)) for p, q in zip(damp, Pa.P[k], strict=True)])
     V = []

@@ -10,9 +10,9 @@
  *   xi: t_c,     u in [0.25, 0.3]: pade [4/4]
  * xi: range 0 <= u <= 0.3.  Accuracy (relative, against direct integration at 0 points): epsilon 1.0e-13, t_c 2.0e-13.
  *   force: epsilon, u in [0.0, 0.25]: economized series, degree 11 in s = u^(1/2)
- *   force: epsilon, u in [0.25, 0.29999999999999993]: pade [10/10] in s = u^(1/2)
+ *   force: epsilon, u in [0.25, 0.3]: pade [10/10] in s = u^(1/2)
  *   force: t_c,     u in [0.0, 0.25]: economized series, degree 10 in s = u^(1/2)
- *   force: t_c,     u in [0.25, 0.29999999999999993]: pade [9/9] in s = u^(1/2)
+ *   force: t_c,     u in [0.25, 0.3]: pade [9/9] in s = u^(1/2)
  * force: range 0 <= u <= 0.3.  Accuracy (relative, against direct integration at 0 points): epsilon 1.0e-13, t_c 2.0e-13.
  * Criterion xi: derivation_epsilon, derivation_collision_time (the compression returns to 0);
  * criterion force: derivation_epsilon_force, derivation_collision_time_force (time to separation).
@@ -51,12 +51,12 @@ static const double derivation_eps_force_num0[] = {0.3530536246191763, -1.147189
 static const double derivation_eps_force_den0[] = {1.0};
 static const double derivation_eps_force_num1[] = {0.000797109959595361, -0.0019307025395540582, -0.0051142628499948346, 0.07663366272752274, 0.30300690992603496, 0.8126901912249125, 1.5470658017725463, 1.970520585725406, 2.0619459227588592, 1.5130702289076463, 1.0};
 static const double derivation_eps_force_den1[] = {0.10430144172368958, 0.30725871549595524, 0.9334918465489324, 1.6858186433800257, 2.9972671354426557, 3.6241404894151823, 4.45759267912952, 3.715769713476908, 3.2153947808541483, 1.5130702289076463, 1.0};
-static const derivation_piece derivation_eps_force[] = {{0.0, 0.25, 12, derivation_eps_force_num0, 1, derivation_eps_force_den0}, {0.25, 0.29999999999999993, 11, derivation_eps_force_num1, 11, derivation_eps_force_den1}};
+static const derivation_piece derivation_eps_force[] = {{0.0, 0.25, 12, derivation_eps_force_num0, 1, derivation_eps_force_den0}, {0.25, 0.3, 11, derivation_eps_force_num1, 11, derivation_eps_force_den1}};
 static const double derivation_dur_force_num0[] = {-0.01505430503668265, 0.025927338004884615, 0.00829223430981292, -0.03619546541386595, 0.002060199268029322, -4.43822030830109e-05, 0.06517288659610129, -1.6625613289840995e-07, -0.1954008103481919, -6.6065741254399245e-12, 1.0};
 static const double derivation_dur_force_den0[] = {1.0};
 static const double derivation_dur_force_num1[] = {0.0012973392532783198, 0.0547208784082439, 0.25672015909088897, 0.6879235227188237, 1.2619322875266392, 2.0070280823780116, 2.2809219131311025, 2.184919024460532, 1.4478327882755437, 1.0};
 static const double derivation_dur_force_den1[] = {0.027467603647825772, 0.13223796085765097, 0.4485786298581323, 1.0013229715428302, 1.66855292420104, 2.406975555302401, 2.5638296170053687, 2.3803198374309487, 1.4478327882755437, 1.0};
-static const derivation_piece derivation_dur_force[] = {{0.0, 0.25, 11, derivation_dur_force_num0, 1, derivation_dur_force_den0}, {0.25, 0.29999999999999993, 10, derivation_dur_force_num1, 10, derivation_dur_force_den1}};
+static const derivation_piece derivation_dur_force[] = {{0.0, 0.25, 11, derivation_dur_force_num0, 1, derivation_dur_force_den0}, {0.25, 0.3, 10, derivation_dur_force_num1, 10, derivation_dur_force_den1}};
 #define DERIVATION_EPS_FORCE_PIECES 2
 #define DERIVATION_DUR_FORCE_PIECES 2
 /* --- end of data --- */
@@ -74,7 +74,7 @@ static inline double derivation_pieces(const derivation_piece *p, int n, double 
     if (!(u >= 0.0 && u <= u_max)) return derivation_fail();
     double x = half ? sqrt(u) : u;
     for (int i = 0; i < n; i++)
-        if (u <= p[i].hi) return derivation_polyval(p[i].num, p[i].n_num, x) / derivation_polyval(p[i].den, p[i].n_den, x);
+        if (u <= p[i].hi || i == n - 1) return derivation_polyval(p[i].num, p[i].n_num, x) / derivation_polyval(p[i].den, p[i].n_den, x);
     return derivation_fail();
 }
 

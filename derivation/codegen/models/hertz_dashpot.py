@@ -144,8 +144,11 @@ def _evaluate(pieces, u, power=1.0):
     out = np.empty_like(u)
     if u.size and u.max() <= pieces[0][1]:
         return _chunked(pieces[0][2], _variable(u, power), out).reshape(shape)
-    for lo, hi, num, den in pieces:
-        mask = (u >= lo) & (u <= hi)
+    last = len(pieces) - 1
+    for i, (lo, hi, num, den) in enumerate(pieces):
+        # the last piece takes everything above its start: the range check has bounded u, and a rounded end of a
+        # piece must leave no value unset
+        mask = (u >= lo) if i == last else (u >= lo) & (u <= hi)
         x = _variable(u[mask], power)
         value = np.polyval(num, x)
         if len(den) > 1:
