@@ -286,24 +286,30 @@ def render_code_comparison(code, model, eps, criterion, fmt="text"):
     model = model_from(model)
     name = {"lammps": "LAMMPS", "yade": "Yade", "mercurydpm": "MercuryDPM"}[code]
     matching = [c for c in CONVERSIONS if c.code == name and c.model == model.name]
-    u_exact = exact_u(model, eps, criterion)
+    try:
+        u_exact = exact_u(model, eps, criterion)
+    except ValueError:
+        u_exact = None
     rows = [audit_row(c, eps) for c in matching]
     if fmt == "json":
         doc = {"code": name, "model": model.as_dict(), "criterion": criterion, "eps": repr(eps),
-               "u_exact": repr(u_exact),
+               "u_exact": None if u_exact is None else repr(u_exact),
                "conversions": [{k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]}
         return json.dumps(doc) + "\n"
     lines = [f"# {name}, model {model.name}, target eps = {eps} (criterion {criterion})",
-             f"exact scaled damping u = {u_exact:.12g}  (the code's parameter for these laws, see "
-             "derivation.applications.conversions)"]
+             ("no damping gives this eps with this end of contact" if u_exact is None else
+              f"exact scaled damping u = {u_exact:.12g}  (the code's parameter for these laws, see "
+              "derivation.applications.conversions)")]
     if not rows:
         lines.append(f"# {name} has no conversion formula for the model {model.name} in the audited sources")
     for r in rows:
+        exact = ("no damping reaches it with this end of contact" if r["u_exact"] is None
+                 else f"u = {r['u_exact']:.12g}")
         if r["u_code"] is None:
-            lines.append(f"{r['setting']} ({r['criterion']}): no conversion formula; set the damping to the exact "
-                         f"value for u = {r['u_exact']:.12g}   [{r['source']}]")
+            lines.append(f"{r['setting']} ({r['criterion']}): no conversion formula; exact: {exact}   [{r['source']}]")
         else:
+            target = ("" if r["input_for_target"] is None
+                      else f"; to get {eps} give it e = {r['input_for_target']:.10f}")
             lines.append(f"{r['setting']} ({r['criterion']}): its formula gives u = {r['u_code']:.12g}, which produces "
-                         f"eps = {r['eps_produced']:.10f}; to get {eps} give it e = {r['input_for_target']:.10f}   "
-                         f"[{r['source']}]")
+                         f"eps = {r['eps_produced']:.10f}{target} (exact: {exact})   [{r['source']}]")
     return "\n".join(lines) + "\n"

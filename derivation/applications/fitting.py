@@ -219,49 +219,52 @@ def fit(data, k, model="viscoelastic", criterion="xi"):
             raise ValueError(f"{data.source}, line {line}: eps = {e!r} is below {lowest:.4f}, the lowest eps of the "
                              f"model {model.name} (criterion {criterion!r}) in its certified range: no damping fits it")
     s = _u_per_parameter(model, data.g, k)
+    if not (np.all(np.isfinite(s)) and np.all(s > 0)):
+        raise ValueError(f"rho = {k!r} and the velocities give a scale of u outside double precision; rescale the units")
+    # the parameter in units of the largest one that keeps every point in the certified range, q = p / p_max in
+    # [0, 1], so that the search and the Jacobian are of order one whatever the units
     p_max = top / float(np.max(s))
+    r = s / float(np.max(s)) * top  # u = q r
     w = 1.0 / data.sigma**2 if data.sigma is not None else np.ones(n)
 
-    def f(p):
-        return m.epsilon_u(np.minimum(p * s, top), criterion)
+    def f(q):
+        return m.epsilon_u(np.minimum(q * r, top), criterion)
 
-    def chi2(p):
-        return float(np.sum(w * (data.eps - f(p)) ** 2))
+    def chi2(q):
+        return float(np.sum(w * (data.eps - f(q)) ** 2))
 
-    # the minimum in [0, p_max]: a coarse scan, then bounded Brent on the best bracket
-    grid = np.linspace(0.0, p_max, 65)
-    values = [chi2(p) for p in grid]
-    i = int(np.argmin(values))
+    # the minimum in [0, 1]: a coarse scan, then bounded Brent on the best bracket
+    grid = np.linspace(0.0, 1.0, 65)
+    i = int(np.argmin([chi2(q) for q in grid]))
     lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
-    best = minimize_scalar(chi2, bounds=(lo, hi), method="bounded", options={"xatol": 1e-14 * p_max})
-    p = float(best.x)
+    q = float(minimize_scalar(chi2, bounds=(lo, hi), method="bounded", options={"xatol": 1e-14}).x)
 
-    def jacobian(p):
-        h = 1e-6 * max(p, p_max * 1e-3)
-        lo_, hi_ = max(p - h, 0.0), min(p + h, p_max)
+    def jacobian(q):
+        h = 1e-6 * max(q, 1e-3)
+        lo_, hi_ = max(q - h, 0.0), min(q + h, 1.0)
         return (f(hi_) - f(lo_)) / (hi_ - lo_)
 
     # chi^2 is flat to rounding within sqrt(machine epsilon) of its minimum: Gauss-Newton steps on the
     # residuals themselves give the last digits
     for _ in range(3):
-        J = jacobian(p)
+        J = jacobian(q)
         info = float(np.sum(w * J**2))
         if not info > 0:
             break
-        step = float(np.sum(w * J * (data.eps - f(p)))) / info
-        p = min(max(p + step, 0.0), p_max)
-    J = jacobian(p)
-    resid = data.eps - f(p)
+        q = min(max(q + float(np.sum(w * J * (data.eps - f(q)))) / info, 0.0), 1.0)
+    J = jacobian(q)
+    resid = data.eps - f(q)
     chi2_min = float(np.sum(w * resid**2))
     red = chi2_min / (n - 1)
     info = float(np.sum(w * J**2))
     var = 1.0 / info if info > 0 else math.inf
     if data.sigma is None:
         var *= red
+    p = q * p_max
     return {"model": model, "criterion": criterion, "parameter": "A" if model == VISCOELASTIC else "c",
-            "value": p, "std": math.sqrt(var), "chi2": chi2_min, "chi2_reduced": red, "n": n,
+            "value": p, "std": math.sqrt(var) * p_max, "chi2": chi2_min, "chi2_reduced": red, "n": n,
             "residuals": resid.tolist(), "sigma_given": data.sigma is not None, "k": k,
-            "at_bound": p >= p_max * (1 - 1e-9), "u_range": (float(p * np.min(s)), float(p * np.max(s)))}
+            "at_bound": q >= 1 - 1e-9, "u_range": (float(q * np.min(r)), float(q * top))}
 
 
 def fit_all(data, k, criteria=CRITERIA):
