@@ -1,0 +1,105 @@
+"""Record the output of a fixed set of command lines: ``python tests/golden/cli/regenerate.py``.
+
+Every subcommand, every named model and ``a=P,b=Q``, both criteria, text and JSON (LaTeX where a
+subcommand has it), and a few refusals.  Each case is one file ``NNN.txt``: the command line, the exit
+status, then standard output and standard error as the command line wrote them.  ``tests/test_cli_golden.py``
+runs the same commands and compares byte for byte, so that a change of the library's structure that changes
+what a user sees fails.  Review the diff before committing new files.
+"""
+
+import io
+import os
+import shlex
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = Path(__file__).resolve().parents[2]
+#: relative to ROOT, where the commands run (the outputs name the file)
+DATA = "derivation/data/synthetic_steel.csv"
+
+MODELS = ("viscoelastic", "tsuji", "hertz-dashpot", "linear", "hunt-crossley", "a=2,b=1/3")
+STEEL = "--young 2e11 --poisson 0.3 --radius 0.01 --density 7800"
+
+
+def commands():
+    """The command lines (strings, ``{data}`` stands for the shipped example table)."""
+    c = []
+    for fmt in ("text", "json", "latex"):
+        c += [f"series --order 5.5 --format {fmt}", f"series --order 5 --criterion force --format {fmt}",
+              f"coefficients --order 5 --digits 20 --format {fmt}",
+              f"coefficients --order 3 --digits 15 --exact --format {fmt}",
+              f"coefficients --order 4 --digits 15 --criterion force --format {fmt}",
+              f"coefficients --order 4 --digits 12 --criterion force --exact --format {fmt}"]
+    for model in MODELS[1:]:
+        for crit in ("xi", "force"):
+            for fmt in ("text", "json", "latex"):
+                c.append(f"series --order 4 --model {model} --criterion {crit} --format {fmt}")
+                c.append(f"coefficients --order 4 --digits 15 --model {model} --criterion {crit} --format {fmt}")
+    for crit in ("xi", "force"):
+        for fmt in ("text", "json"):
+            c.append(f"verify --A 1e-6 --rho 6.3e11 --g 0.1,1,10 --order 20 --criterion {crit} --format {fmt}")
+            c.append(f"calibrate --eps 0.9 --g 1 --rho 6.3e11 --at 0.1,10 --criterion {crit} --format {fmt}")
+            c.append(f"calibrate --eps 0.85 --g 2 {STEEL} --criterion {crit} --format {fmt}")
+            c.append(f"calibrate --eps 0.85 --g 2 {STEEL} --wall --criterion {crit} --format {fmt}")
+            c.append(f"calibrate --data {{data}} --rho 1.37e10 --criterion {crit} --format {fmt}")
+            for model, extra in (("tsuji", "--c 30 --k 1e5"), ("hertz-dashpot", "--c 3000 --k 1e9 --g 0.5,2"),
+                                 ("linear", "--c 50 --k 1e5"), ("hunt-crossley", "--c 0.2 --k 1 --g 0.3,1"),
+                                 ("a=2,b=1/3", "--c 0.5 --k 2 --g 1")):
+                c.append(f"verify --model {model} {extra} --order 12 --criterion {crit} --format {fmt}")
+            for model, extra in (("tsuji", "--k 1e5"), ("hertz-dashpot", "--g 1 --k 1e9 --at 0.5,2"),
+                                 ("linear", "--k 1e5"), ("hunt-crossley", "--g 1 --k 1"),
+                                 ("a=2,b=1/3", "--g 1 --k 2")):
+                c.append(f"calibrate --model {model} --eps 0.8 {extra} --criterion {crit} --format {fmt}")
+    for fmt in ("text", "json"):
+        c.append(f"calibrate --data {{data}} --rho 1.37e10 --model all --format {fmt}")
+        c.append(f"calibrate --data {{data}} --rho 1.37e10 --model tsuji --format {fmt}")
+        for code in ("lammps", "mercurydpm", "yade"):
+            c.append(f"calibrate --eps 0.85 --g 2 {STEEL} --for {code} --format {fmt}")
+            c.append(f"calibrate --eps 0.85 --g 2 {STEEL} --for {code} --wall --friction 0.4 --format {fmt}")
+            c.append(f"calibrate --eps 0.8,0.85,0.9 --g 2 --young 2e11,7e10 --poisson 0.3,0.33 --radius 0.01,0.02 "
+                     f"--density 7800,2700 --for {code} --format {fmt}")
+            c.append(f"calibrate --model tsuji --eps 0.5 --k 1e5 --for {code} --format {fmt}")
+            c.append(f"calibrate --model hertz-dashpot --eps 0.5 --k 1e9 --g 1 --criterion force --for {code} "
+                     f"--format {fmt}")
+    c += ["codegen", "codegen --target c", "codegen --model tsuji", "codegen --model hunt-crossley"]
+    c += ["series --order 1e1", "series --order 5 --model kelvin", "coefficients --order 0",
+          "coefficients --order 3 --digits 5000", "coefficients --order 3 --model tsuji --exact",
+          "verify --A -1 --rho 6.3e11", "verify --A 1e-6", "calibrate --eps 1.5 --g 1 --rho 1e10",
+          "calibrate --eps 0.9 --rho 1e10", "calibrate --model tsuji --eps 0.9 --rho 1e10",
+          "codegen --model tsuji --target c", "codegen --u-max 9", "calibrate --data /nonexistent.csv --rho 1",
+          "figures -o ''", "--version"]
+    return c
+
+
+def argv(command):
+    return [a.replace("{data}", str(DATA)) for a in shlex.split(command)]
+
+
+def run(command):
+    """The recorded text of one command line, run in-process."""
+    from derivation.interfaces import cli
+
+    out, err = io.StringIO(), io.StringIO()
+    here = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        code = cli.main(argv(command), out=out, err=err)
+    except SystemExit as exc:  # argparse's --version before the refactor
+        code = exc.code
+    finally:
+        os.chdir(here)
+    return f"$ derivation {command}\n# exit {code}\n# stdout\n{out.getvalue()}# stderr\n{err.getvalue()}"
+
+
+def cases():
+    return {f"{i:03d}.txt": command for i, command in enumerate(commands())}
+
+
+if __name__ == "__main__":
+    only = set(sys.argv[1:])
+    for name, command in cases().items():
+        if only and name not in only:
+            continue
+        (HERE / name).write_text(run(command), encoding="utf-8")
+        print(name, command, flush=True)

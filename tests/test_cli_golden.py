@@ -1,0 +1,33 @@
+"""What a user sees does not change by accident: fixed command lines against their recorded output.
+
+The files were written by ``tests/golden/cli/regenerate.py`` on the revision before the restructuring of issue 17
+(one layer at a time, a thin command line) and must stay byte-identical through it.
+"""
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+_SCRIPT = Path(__file__).resolve().parent / "golden" / "cli" / "regenerate.py"
+_spec = importlib.util.spec_from_file_location("golden_cli", _SCRIPT)
+golden = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(golden)
+
+CASES = golden.cases()
+
+
+def test_every_subcommand_every_model_both_criteria_are_recorded():
+    commands = list(CASES.values())
+    for sub in ("series", "coefficients", "verify", "codegen", "calibrate", "figures"):
+        assert any(c.startswith(sub) for c in commands), sub
+    for model in golden.MODELS[1:]:
+        for sub in ("series", "coefficients", "verify", "calibrate"):
+            assert any(c.startswith(sub) and f"--model {model}" in c and "--criterion force" in c for c in commands)
+    assert sum("--format json" in c for c in commands) > 40
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_output_is_byte_identical(name):
+    expected = (_SCRIPT.parent / name).read_text(encoding="utf-8")
+    assert golden.run(CASES[name]) == expected
