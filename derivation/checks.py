@@ -2,7 +2,9 @@
 
 Every check takes the value and the name to report (``"g"`` in the library,
 ``"--g"`` from the command line) and returns the value converted, or raises
-:class:`ValueError` whose message starts with that name.  Numbers in messages
+:class:`InputError` (a :class:`ValueError`) whose message starts with that name.
+:class:`InputError` is the one exception type of the package for bad input: the
+command line turns it, and only it, into one line and exit status 2.  Numbers in messages
 are printed plainly (``-1.0``, not ``np.float64(-1.0)``).  Integers are parsed
 as integers: ``"1e1"`` and ``2.0`` are not orders.
 
@@ -13,15 +15,15 @@ Examples
 >>> positive("-1", "--g")
 Traceback (most recent call last):
 ...
-ValueError: --g must be positive and finite, got -1.0
+derivation.checks.InputError: --g must be positive and finite, got -1.0
 >>> integer("1e1", "--order", 1, 60)
 Traceback (most recent call last):
 ...
-ValueError: --order must be an integer, got '1e1'
+derivation.checks.InputError: --order must be an integer, got '1e1'
 >>> number_list("1,,2", "--g")
 Traceback (most recent call last):
 ...
-ValueError: --g has an empty item: '1,,2'
+derivation.checks.InputError: --g has an empty item: '1,,2'
 """
 
 from __future__ import annotations
@@ -30,7 +32,15 @@ import math
 import numbers
 from fractions import Fraction
 
-__all__ = ["show", "real", "positive", "nonnegative", "integer", "number_list", "choice", "rational", "interval"]
+__all__ = ["InputError", "show", "real", "positive", "nonnegative", "integer", "number_list", "choice", "rational", "interval"]
+
+
+class InputError(ValueError):
+    """Bad input: a value out of range, malformed or not what the argument takes; the message names the argument.
+
+    A :class:`ValueError`, so that callers of the library catch it as such; the command line reports it in
+    one line with exit status 2 (any other exception there is an internal error, exit status 1).
+    """
 
 
 def show(value):
@@ -61,25 +71,25 @@ def real(value, name):
     >>> real(True, "x")
     Traceback (most recent call last):
     ...
-    ValueError: x must be a real number, got True
+    derivation.checks.InputError: x must be a real number, got True
     """
     if isinstance(value, bool) or isinstance(value, complex):
-        raise ValueError(f"{name} must be a real number, got {show(value)}")
+        raise InputError(f"{name} must be a real number, got {show(value)}")
     if isinstance(value, str):
         text = value.strip()
         if not text:
-            raise ValueError(f"{name} must be a number, got an empty value")
+            raise InputError(f"{name} must be a number, got an empty value")
         try:
             x = float(text)
         except ValueError:
-            raise ValueError(f"{name} must be a number, got {value!r}") from None
+            raise InputError(f"{name} must be a number, got {value!r}") from None
     else:
         try:
             x = float(value)
         except (TypeError, ValueError):
-            raise ValueError(f"{name} must be a real number, got {show(value)}") from None
+            raise InputError(f"{name} must be a real number, got {show(value)}") from None
     if not math.isfinite(x):
-        raise ValueError(f"{name} must be finite, got {show(value) if not isinstance(value, str) else repr(value)}")
+        raise InputError(f"{name} must be finite, got {show(value) if not isinstance(value, str) else repr(value)}")
     return x
 
 
@@ -87,7 +97,7 @@ def positive(value, name):
     """A finite float ``> 0``."""
     x = _real_or_sign_error(value, name, "positive")
     if not x > 0:
-        raise ValueError(f"{name} must be positive and finite, got {show(x)}")
+        raise InputError(f"{name} must be positive and finite, got {show(x)}")
     return x
 
 
@@ -101,16 +111,16 @@ def nonnegative(value, name):
     """
     x = _real_or_sign_error(value, name, "non-negative")
     if not x >= 0:
-        raise ValueError(f"{name} must be non-negative and finite, got {show(x)}")
+        raise InputError(f"{name} must be non-negative and finite, got {show(x)}")
     return x
 
 
 def _real_or_sign_error(value, name, kind):
     try:
         return real(value, name)
-    except ValueError as exc:
+    except InputError as exc:
         if "finite" in str(exc):
-            raise ValueError(f"{name} must be {kind} and finite, got {str(exc).split('got ', 1)[1]}") from None
+            raise InputError(f"{name} must be {kind} and finite, got {str(exc).split('got ', 1)[1]}") from None
         raise
 
 
@@ -124,13 +134,13 @@ def interval(value, name, lo, hi, *, lo_open=False, hi_open=False):
     >>> interval(1.5, "eps", 0, 1, lo_open=True)
     Traceback (most recent call last):
     ...
-    ValueError: eps must lie in (0, 1], got 1.5
+    derivation.checks.InputError: eps must lie in (0, 1], got 1.5
     """
     x = real(value, name)
     ok = (x > lo if lo_open else x >= lo) and (x < hi if hi_open else x <= hi)
     if not ok:
         left, right = "(" if lo_open else "[", ")" if hi_open else "]"
-        raise ValueError(f"{name} must lie in {left}{show(lo)}, {show(hi)}{right}, got {show(x)}")
+        raise InputError(f"{name} must lie in {left}{show(lo)}, {show(hi)}{right}, got {show(x)}")
     return x
 
 
@@ -144,24 +154,24 @@ def integer(value, name, lo, hi):
     >>> integer(2.0, "order", 1, 60)
     Traceback (most recent call last):
     ...
-    ValueError: order must be an integer, got 2.0
+    derivation.checks.InputError: order must be an integer, got 2.0
     """
     if isinstance(value, bool):
-        raise ValueError(f"{name} must be an integer, got {value!r}")
+        raise InputError(f"{name} must be an integer, got {value!r}")
     if isinstance(value, numbers.Integral):
         n = int(value)
     elif isinstance(value, str):
         text = value.strip()
         if not text:
-            raise ValueError(f"{name} must be an integer, got an empty value")
+            raise InputError(f"{name} must be an integer, got an empty value")
         try:
             n = int(text, 10)
         except ValueError:
-            raise ValueError(f"{name} must be an integer, got {value!r}") from None
+            raise InputError(f"{name} must be an integer, got {value!r}") from None
     else:
-        raise ValueError(f"{name} must be an integer, got {show(value)}")
+        raise InputError(f"{name} must be an integer, got {show(value)}")
     if not lo <= n <= hi:
-        raise ValueError(f"{name} must be between {lo} and {hi}, got {n}")
+        raise InputError(f"{name} must be between {lo} and {hi}, got {n}")
     return n
 
 
@@ -175,25 +185,25 @@ def rational(value, name):
     >>> rational("x", "b")
     Traceback (most recent call last):
     ...
-    ValueError: b must be a rational number such as 3/2 or 1.5, got 'x'
+    derivation.checks.InputError: b must be a rational number such as 3/2 or 1.5, got 'x'
     """
     if isinstance(value, bool):
-        raise ValueError(f"{name} must be a rational number, got {value!r}")
+        raise InputError(f"{name} must be a rational number, got {value!r}")
     if isinstance(value, (numbers.Rational, Fraction)):
         return Fraction(value)
     if isinstance(value, float):
         if not math.isfinite(value):
-            raise ValueError(f"{name} must be finite, got {show(value)}")
+            raise InputError(f"{name} must be finite, got {show(value)}")
         return Fraction(value)
     text = str(value).strip()
     if not text:
-        raise ValueError(f"{name} must be a number, got an empty value")
+        raise InputError(f"{name} must be a number, got an empty value")
     try:
         if "e" in text.lower():  # "1e1" is not how an exact order or exponent is written
             raise ValueError
         q = Fraction(text)
     except (ValueError, ZeroDivisionError):
-        raise ValueError(f"{name} must be a rational number such as 3/2 or 1.5, got {value!r}") from None
+        raise InputError(f"{name} must be a rational number such as 3/2 or 1.5, got {value!r}") from None
     return q
 
 
@@ -206,10 +216,10 @@ def number_list(text, name):
     ['0.1', '1', '10']
     """
     if text is None or not str(text).strip():
-        raise ValueError(f"{name} must list at least one number, got an empty value")
+        raise InputError(f"{name} must list at least one number, got an empty value")
     items = [s.strip() for s in str(text).split(",")]
     if any(not s for s in items):
-        raise ValueError(f"{name} has an empty item: {text!r}")
+        raise InputError(f"{name} has an empty item: {text!r}")
     return items
 
 
@@ -223,8 +233,8 @@ def choice(value, name, choices):
     >>> choice("x", "criterion", ("xi",))
     Traceback (most recent call last):
     ...
-    ValueError: criterion must be one of 'xi', got 'x'
+    derivation.checks.InputError: criterion must be one of 'xi', got 'x'
     """
     if not isinstance(value, str) or value not in choices:
-        raise ValueError(f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {show(value)}")
+        raise InputError(f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {show(value)}")
     return value

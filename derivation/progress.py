@@ -39,7 +39,7 @@ def bar(iterable, total=None, desc=None):
     if not enabled():
         return iterable
     try:
-        from tqdm import tqdm
+        from tqdm import tqdm  # heavy: a bar is drawn only on a terminal; its import would cost every call
     except ImportError:  # pragma: no cover - tqdm is a dependency; stay silent without it
         return iterable
     return tqdm(iterable, total=total, desc=desc, file=sys.stderr, leave=False, dynamic_ncols=True)
