@@ -21,8 +21,11 @@ expressions with mpmath.
 from __future__ import annotations
 
 import functools
+from fractions import Fraction
 
 import mpmath
+
+from . import powerseries as ps
 
 __all__ = [
     "derive_theta_c0",
@@ -42,7 +45,7 @@ __all__ = [
 
 
 def _energy_integrals():
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     X = sympy.Symbol("X", positive=True)
     Xm = sympy.Rational(5, 4) ** sympy.Rational(2, 5)
@@ -94,7 +97,7 @@ def theta_c0_expr():
     >>> theta_c0_expr().evalf(20)
     3.2180654597190430845
     """
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     r = sympy.Rational
     return 2 * 2 ** r(1, 5) * 5 ** r(2, 5) * sympy.sqrt(sympy.pi) * sympy.gamma(r(2, 5)) / (5 * sympy.gamma(r(9, 10)))
@@ -110,7 +113,7 @@ def c1_expr():
     >>> c1_expr().evalf(20)
     1.1534488580952887991
     """
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     r = sympy.Rational
     return 10 * 2 ** r(4, 5) * 5 ** r(3, 5) * sympy.sqrt(sympy.pi) * sympy.gamma(r(3, 5)) / (11 * sympy.gamma(r(1, 10)))
@@ -124,7 +127,7 @@ def max_compression_expr():
     >>> max_compression_expr()
     2**(1/5)*5**(2/5)/2
     """
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     return sympy.Rational(5, 4) ** sympy.Rational(2, 5)
 
@@ -242,9 +245,7 @@ def hunt_crossley_eps(terms):
     >>> [str(e) for e in hunt_crossley_eps(4)]
     ['-2/3', '4/9', '-44/135', '104/405']
     """
-    from fractions import Fraction
 
-    from . import powerseries as ps
 
     eps = [Fraction(1)] + [Fraction(0)] * terms
     for k in range(1, terms + 1):
@@ -315,19 +316,14 @@ def search_closed_form(value, dps, maxcoeff=10**4):
 
     Examples
     --------
-    ``C_2 = 3/5 C_1^2`` and ``T_2 = 2/11 C_1 / Theta_c0`` are found; ``C_3`` has no such form:
+    ``C_2 = 3/5 C_1^2`` is found (``tests/test_coefficients.py`` also finds ``T_2 = 2/11 C_1 / Theta_c0``
+    and that ``C_3`` has no such form):
 
     >>> from derivation.stages.coefficients import coefficients
-    >>> r = coefficients(3, 100)
+    >>> r = coefficients(2, 100)
     >>> search_closed_form(r.C[1], 50)
     'value = 3/5*C_1^2'
-    >>> search_closed_form(r.T[1], 50)
-    'value = 2/11*C_1^1*Theta_c0^-1'
-    >>> search_closed_form(r.C[2], 50) is None
-    True
     """
-    from fractions import Fraction
-
     with mpmath.workdps(dps):
         basis = closed_form_basis(dps)
         names = list(basis)

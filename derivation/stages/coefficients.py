@@ -22,15 +22,16 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 
 import mpmath
 
-from ..checks import integer
-from ..model import CRITERIA, VISCOELASTIC, model_from
+from ..checks import InputError, integer, rational
+from ..model import VISCOELASTIC, criterion_from, model_from
 from ..progress import bar
-from .closed_forms import half_duration, theta_c0
 from .inverse_collision import duration_series, restitution_series
-from .separation import force_series
+from .kernels import kernels
+from .separation import departs, force_series
 from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
 from .values import derivative_table, values_at_half_time
 
@@ -69,7 +70,7 @@ def check_terms(terms, maximum=MAX_TERMS, name="terms"):
     >>> check_terms(0)
     Traceback (most recent call last):
     ...
-    ValueError: terms must be between 1 and 60, got 0
+    derivation.checks.InputError: terms must be between 1 and 60, got 0
     """
     return integer(terms, name, 1, maximum)
 
@@ -113,7 +114,6 @@ class Coefficients:
     info : dict
         Working precision and truncation used by the accepted computation.
     """
-
     terms: int
     digits: int
     C: tuple
@@ -127,7 +127,7 @@ class Coefficients:
         return ([decimal(c, d) for c in self.C], [decimal(t, d) for t in self.T], decimal(self.theta_c0, d))
 
 
-def _pipeline(V, terms, h, model=None):
+def _pipeline(V, terms, h, model=VISCOELASTIC):
     """Stages 2 and 3 in a row: the series ``eps(u)`` and ``tau(u)`` of the criterion ``xi`` (any number type)."""
     delta = shift_of_maximum(V, terms)
     M = value_at_maximum(V, delta, terms)
@@ -145,18 +145,17 @@ def _C_T(eps, tau, h, terms):
     return [(-1) ** k * eps[k] for k in range(1, terms + 1)], [tau[k] / (2 * h) for k in range(1, terms + 1)]
 
 
-def _numeric(terms, dps, criterion="xi", model=None):
-    special = model is None or model == VISCOELASTIC
-    X, dX, info = values_at_half_time(terms, dps, model=None if special else model)
+def _numeric(terms, dps, criterion, model):
+    X, dX, info = values_at_half_time(terms, dps, model=model)
     with mpmath.workdps(dps):  # the entry point sets the precision; the stages use it
-        V = derivative_table(X, dX, terms, None if special else model)
-        h = theta_c0(dps) / 2 if special else half_duration(model, dps)
-        eps, tau = _pipeline(V, terms, h, None if special else model)
+        V = derivative_table(X, dX, terms, model)
+        h = kernels(model).half_duration(dps)
+        eps, tau = _pipeline(V, terms, h, model)
         C, T = _C_T(eps, tau, h, terms)
         out = {"C": C, "T": T, "theta": 2 * h, "info": dict(info, dps=dps)}
         if criterion == "force":
             e, d = force_series(eps, tau, terms, convert=lambda f: mpmath.mpf(f.numerator) / f.denominator,
-                                model=None if special else model)
+                                model=model)
             out["eps_terms"] = e
             out["duration_terms"] = {p: v / (2 * h) for p, v in d.items()}
         return out
@@ -178,7 +177,8 @@ def _zero_noise(run, floor):
             run[key] = {p: (zero if abs(x) < floor else x) for p, x in run[key].items()}
 
 
-def _confirmed(terms, digits, criterion, model=None):
+@functools.lru_cache(maxsize=64)
+def _confirmed(terms, digits, criterion, model):
     """Two full runs with different guard digits; every value must round to the same ``digits`` digits."""
     guard = 10 + terms // 2
     for _ in range(6):
@@ -231,7 +231,7 @@ def coefficients(terms, digits=20):
     terms, digits = check_terms(terms), check_digits(digits)
     minutes = estimated_seconds(terms, digits) / 60
     if minutes > MAX_MINUTES:
-        raise ValueError(f"terms = {terms} with digits = {digits} would take about {minutes:.0f} minutes "
+        raise InputError(f"terms = {terms} with digits = {digits} would take about {minutes:.0f} minutes "
                          f"(limit {MAX_MINUTES}); lower the number of terms or the digits")
     return _coefficients(terms, digits)
 
@@ -254,7 +254,7 @@ def estimated_seconds(terms, digits):
 
 @functools.lru_cache(maxsize=32)
 def _coefficients(terms, digits):
-    r = _confirmed(terms, digits, "xi")
+    r = _confirmed(terms, digits, "xi", VISCOELASTIC)
     return Coefficients(terms, digits, tuple(r["C"]), tuple(r["T"]), r["theta"], r["info"])
 
 
@@ -275,7 +275,6 @@ class Expansion:
     T_0 : mpmath.mpf
         The undamped duration in scaled time (``Theta_c0``).
     """
-
     model: object
     criterion: str
     max_power: object
@@ -291,7 +290,7 @@ class Expansion:
                 {str(p): decimal(v, d) for p, v in self.duration_terms.items()}, decimal(self.T_0, d))
 
 
-def expansion(max_power, digits=20, criterion="xi", model="viscoelastic"):
+def expansion(max_power, digits=20, criterion="xi", model=VISCOELASTIC):
     """The series of eps and of the duration for a separation criterion, every power ``p <= max_power``.
 
     Parameters
@@ -330,59 +329,29 @@ def expansion(max_power, digits=20, criterion="xi", model="viscoelastic"):
     >>> expansion(2, 12, model="hunt-crossley").strings()[0]
     {'1': '-0.666666666667', '2': '0.444444444444'}
     """
-    from fractions import Fraction
-
-    from ..checks import choice, rational
-
-    criterion = choice(criterion, "criterion", CRITERIA)
+    criterion = criterion_from(criterion)
     model = model_from(model)
     top = rational(max_power, "max_power")
     if not 1 <= top <= MAX_TERMS:
-        raise ValueError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
+        raise InputError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
     digits = check_digits(digits)
     terms = int(top)
     # the force criterion adds its exact departure series (54 s for u^60 on this machine, growing like q^4.7)
     extra = 54 * ((4 * terms // 5) / 48) ** 4.7 if criterion == "force" else 0
-    slower = 1 if model == VISCOELASTIC else _MODEL_FACTOR
-    minutes = (estimated_seconds(terms, digits) * slower + extra) / 60
+    minutes = (estimated_seconds(terms, digits) * kernels(model).cost + extra) / 60
     if minutes > MAX_MINUTES:
-        raise ValueError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
+        raise InputError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
                          f"(limit {MAX_MINUTES}); lower max_power or digits")
-    if model != VISCOELASTIC:
-        from .separation import departs
-
-        # with a <= b both criteria end the collision at the same moment (separation.departs)
-        r = _model_run(terms, digits, criterion if departs(model) else "xi", model)
-        if criterion == "xi" or not departs(model):
-            e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r["C"], 1)}
-            d = {Fraction(k): t for k, t in enumerate(r["T"], 1)}
-        else:
-            e = {p: v for p, v in r["eps_terms"].items() if p <= top}
-            d = {p: v for p, v in r["duration_terms"].items() if p <= top}
-        return Expansion(model, criterion, top, digits, e, d, r["theta"])
-    if criterion == "xi":
-        r = coefficients(terms, digits)
-        e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r.C, 1)}
-        d = {Fraction(k): t for k, t in enumerate(r.T, 1)}
-        return Expansion(VISCOELASTIC, criterion, top, digits, e, d, r.theta_c0)
-    r = _force(terms, digits)
-    e = {p: v for p, v in r["eps_terms"].items() if p <= top}
-    d = {p: v for p, v in r["duration_terms"].items() if p <= top}
-    return Expansion(VISCOELASTIC, criterion, top, digits, e, d, r["theta"])
-
-
-@functools.lru_cache(maxsize=16)
-def _force(terms, digits):
-    return _confirmed(terms, digits, "force")
-
-
-#: Other models run the general kernels (Miller powers instead of one square root): about this much slower.
-_MODEL_FACTOR = 3
-
-
-@functools.lru_cache(maxsize=32)
-def _model_run(terms, digits, criterion, model):
-    return _confirmed(terms, digits, criterion, model)
+    # with a <= b both criteria end the collision at the same moment (separation.departs)
+    force = criterion == "force" and departs(model)
+    r = _confirmed(terms, digits, "force" if force else "xi", model)
+    if force:
+        e = {p: v for p, v in r["eps_terms"].items() if p <= top}
+        d = {p: v for p, v in r["duration_terms"].items() if p <= top}
+    else:
+        e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r["C"], 1)}
+        d = {Fraction(k): t for k, t in enumerate(r["T"], 1)}
+    return Expansion(model, criterion, top, digits, e, d, r["theta"])
 
 
 def exact_expansion(max_power, criterion="xi"):
@@ -398,13 +367,9 @@ def exact_expansion(max_power, criterion="xi"):
     >>> e["5/2"], e["7/2"], d["1"]
     (4/15, -2*C_1/5, T_1 - 1/Theta_c0)
     """
-    from fractions import Fraction
+    import sympy  # heavy: only the exact expressions need it
 
-    import sympy
-
-    from ..checks import choice, rational
-
-    criterion = choice(criterion, "criterion", CRITERIA)
+    criterion = criterion_from(criterion)
     top = rational(max_power, "max_power")
     terms = int(top)
     C = sympy.symbols(f"C_1:{terms + 1}")
@@ -420,7 +385,7 @@ def exact_expansion(max_power, criterion="xi"):
 
 
 def _tidy(expr):
-    import sympy
+    import sympy  # heavy: only the exact expressions need it
 
     num, den = sympy.fraction(sympy.together(sympy.expand(expr)))
     return sympy.expand(num) / sympy.factor(den)
@@ -450,7 +415,7 @@ def exact_coefficients(terms):
     >>> T[0]
     -x_1(h)/(4*x_0(h))
     """
-    import sympy
+    import sympy  # heavy: only the exact expressions need it
 
     terms = check_terms(terms, MAX_EXACT_TERMS)
     h = sympy.Symbol("h", positive=True)

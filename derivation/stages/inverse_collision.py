@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from ..model import VISCOELASTIC
 from . import powerseries as ps
 
 __all__ = ["restitution_series", "duration_series"]
@@ -32,8 +33,6 @@ __all__ = ["restitution_series", "duration_series"]
 
 def _exponents(model):
     # (length, velocity, time) exponents of the inverse collision: 4/5, 1/5, -1/5 for the paper's law
-    if model is None:
-        return Fraction(4, 5), Fraction(1, 5), Fraction(-1, 5)
     return model.length_exponent, model.velocity_exponent, model.time_exponent
 
 
@@ -43,7 +42,7 @@ def _minus_u_eps(eps, terms, gamma=Fraction(1, 5)):
     return [-c for c in ps.shift(root, terms)]
 
 
-def restitution_series(M, terms, model=None):
+def restitution_series(M, terms, model=VISCOELASTIC):
     """``eps(u) = v'/v`` as a series in ``u`` from the matching condition.
 
     Parameters
@@ -52,7 +51,7 @@ def restitution_series(M, terms, model=None):
         ``[M_0, ..., M_order]``, the maximum compression ``X(Theta_m; u)``.
     terms : int
         Highest power of u.
-    model : derivation.model.Model, optional
+    model : derivation.model.Model
         For another member of the family the matching condition reads
         ``eps^(2/(a+1)) M(-u eps^gamma) = M(u)``, ``gamma = (2b-a+1)/(a+1)``
         (default: the paper's law, ``4/5`` and ``1/5``).
@@ -85,7 +84,7 @@ def restitution_series(M, terms, model=None):
     return eps
 
 
-def duration_series(h, delta, eps, terms, model=None):
+def duration_series(h, delta, eps, terms, model=VISCOELASTIC):
     """``tau(u) = v^(1/5) t_c`` as a series in ``u``.
 
     Parameters
@@ -98,7 +97,7 @@ def duration_series(h, delta, eps, terms, model=None):
         :func:`restitution_series`.
     terms : int
         Highest power of u.
-    model : derivation.model.Model, optional
+    model : derivation.model.Model
         For another member of the family the inverse collision's time unit is
         ``eps^((1-a)/(a+1))`` times the forward one (default: ``eps^(-1/5)``).
 

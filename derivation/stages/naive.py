@@ -32,7 +32,7 @@ def naive_eta_terms(max_power):
     >>> naive_eta_terms(2.5)
     {(1, Fraction(3, 2)): Fraction(-4, 15), (0, Fraction(5, 2)): Fraction(-4, 35)}
     """
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     t, u = sympy.symbols("t u", positive=True)
     kmax = int(2 * Fraction(max_power))

@@ -47,10 +47,13 @@ from __future__ import annotations
 
 import functools
 from fractions import Fraction
+from math import lcm
 
+from ..checks import InputError
+from ..model import VISCOELASTIC
 from ..progress import bar
 from . import powerseries as ps
-from .series import model_eta_coefficients
+from .kernels import model_eta_coefficients
 
 __all__ = ["departure_series", "force_series", "force_powers", "departs", "energy_estimate"]
 
@@ -85,12 +88,6 @@ def _departure(q_terms, model):
     return tuple(phi), tuple(slope)
 
 
-def _model(model):
-    from ..model import VISCOELASTIC
-
-    return VISCOELASTIC if model is None else model
-
-
 def departs(model):
     """Whether the force criterion differs from ``xi`` at small u: only when ``a > b``.
 
@@ -104,11 +101,10 @@ def departs(model):
     >>> departs(MODELS["tsuji"]), departs(MODELS["hunt-crossley"])
     (True, False)
     """
-    model = _model(model)
     return model.a > model.b
 
 
-def force_powers(model=None):
+def force_powers(model=VISCOELASTIC):
     """``(r, kappa, N)``: ``q = w^r``, ``theta* = w^kappa phi(q)`` and the powers of ``eps_force`` and of the
     duration, multiples of ``1/N`` (``r = (a+1)/(a-b)``, ``kappa = 1/(a-b)``).
 
@@ -120,9 +116,6 @@ def force_powers(model=None):
     >>> force_powers(MODELS["tsuji"])
     (Fraction(2, 1), Fraction(4, 5), 5)
     """
-    from math import lcm
-
-    model = _model(model)
     if not departs(model):
         return None, None, 1
     kappa = 1 / (model.a - model.b)
@@ -130,7 +123,7 @@ def force_powers(model=None):
     return r, kappa, lcm(r.denominator, kappa.denominator)
 
 
-def departure_series(q_terms, model=None):
+def departure_series(q_terms, model=VISCOELASTIC):
     """Exact ``phi(q)`` and ``F(q)`` to ``q**q_terms`` (constant terms 1).
 
     ``theta* = w^kappa phi(q)`` is where the force vanishes on the inverse
@@ -143,7 +136,7 @@ def departure_series(q_terms, model=None):
     ----------
     q_terms : int
         Highest power of q.
-    model : derivation.model.Model, optional
+    model : derivation.model.Model
         A model with ``a > b`` (default: viscoelastic).
 
     Returns
@@ -160,10 +153,9 @@ def departure_series(q_terms, model=None):
     [Fraction(1, 1), Fraction(1, 2)]
     """
     if isinstance(q_terms, bool) or not isinstance(q_terms, int) or q_terms < 0:
-        raise ValueError(f"q_terms must be a non-negative integer, got {q_terms!r}")
-    model = _model(model)
+        raise InputError(f"q_terms must be a non-negative integer, got {q_terms!r}")
     if not departs(model):
-        raise ValueError(f"model {model.name}: the force never vanishes before xi = 0 at small u (a <= b)")
+        raise InputError(f"model {model.name}: the force never vanishes before xi = 0 at small u (a <= b)")
     phi, F = _departure(q_terms, model)
     return list(phi), list(F)
 
@@ -177,7 +169,7 @@ def _spread(series_u, N, n):
     return out
 
 
-def force_series(eps, tau, terms, convert=None, model=None):
+def force_series(eps, tau, terms, convert=None, model=VISCOELASTIC):
     """``eps`` and ``tau`` of the force criterion from those of the criterion ``xi``.
 
     Parameters
@@ -190,7 +182,7 @@ def force_series(eps, tau, terms, convert=None, model=None):
     convert : callable, optional
         Turns a Fraction into the number type of ``eps`` (default: left as it is,
         which suits sympy and Fractions; pass an mpmath converter for mpf).
-    model : derivation.model.Model, optional
+    model : derivation.model.Model
         Default: viscoelastic.  In general ``eps_force = eps F(q)`` and
         ``tau_force = tau - u^kappa eps^((1-a+b)/(a-b)) phi(q)``,
         ``q = (u eps^gamma)^r``; for ``a <= b`` the series of ``xi`` are returned.
@@ -213,7 +205,6 @@ def force_series(eps, tau, terms, convert=None, model=None):
     (4/15, -2*C/5, t1 - 1)
     """
     convert = convert or (lambda f: f)
-    model = _model(model)
     if not departs(model):
         keep_e = {Fraction(k): eps[k] for k in range(1, terms + 1) if not _is_zero(eps[k])}
         keep_t = {Fraction(k): tau[k] for k in range(1, terms + 1) if not _is_zero(tau[k])}

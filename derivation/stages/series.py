@@ -30,9 +30,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from math import lcm
 from operator import mul
 
-from ..checks import rational
+import numpy as np
+
+from ..checks import InputError, rational
 from ..progress import bar
 
 __all__ = [
@@ -40,7 +43,6 @@ __all__ = [
     "Term",
     "eta_coefficients",
     "model_recurrence",
-    "model_eta_coefficients",
     "eta_terms",
     "x_terms",
     "x_components",
@@ -74,7 +76,6 @@ class Term:
     coefficient : Fraction
         Exact rational coefficient.
     """
-
     theta: Fraction
     alpha: int
     v: Fraction
@@ -123,15 +124,15 @@ def parse_power(max_power, name: str = "max_power") -> Fraction:
     >>> parse_power(0)
     Traceback (most recent call last):
     ...
-    ValueError: max_power must be positive, got 0
+    derivation.checks.InputError: max_power must be positive, got 0
     """
     value = rational(max_power, name)
     if value <= 0:
-        raise ValueError(f"{name} must be positive, got {value}")
+        raise InputError(f"{name} must be positive, got {value}")
     if (2 * value).denominator != 1:
-        raise ValueError(f"{name} must be a multiple of 1/2, got {value}")
+        raise InputError(f"{name} must be a multiple of 1/2, got {value}")
     if value > MAX_POWER:
-        raise ValueError(f"{name} must be at most {MAX_POWER}, got {value}")
+        raise InputError(f"{name} must be at most {MAX_POWER}, got {value}")
     return value
 
 
@@ -181,7 +182,7 @@ def eta_recurrence(nmax, dot=_exact_dot, scale=None, one=Fraction(1), shift_s=No
             return x * num / den
     jmax = len(nmax) - 1
     if any(nmax[j + 1] > nmax[j] for j in range(jmax)):
-        raise ValueError("nmax must not increase with j")
+        raise InputError("nmax must not increase with j")
     zero = one - one
     Q = [[zero] * (nmax[j] + 1) for j in range(jmax + 1)]
     S = [[zero] * (nmax[j] + 1) for j in range(jmax + 1)]
@@ -234,7 +235,6 @@ def eta_recurrence(nmax, dot=_exact_dot, scale=None, one=Fraction(1), shift_s=No
 
 def _weights(model):
     # integer weights: p(j, n) = (j WB + n WA) / L
-    from math import lcm
 
     wb, wa = model.weights
     L = lcm(wb.denominator, wa.denominator)
@@ -284,7 +284,7 @@ def model_recurrence(model, nmax, dot=_exact_dot, scale=None, one=Fraction(1), s
             return x * num / den
     jmax = len(nmax) - 1
     if any(nmax[j + 1] > nmax[j] for j in range(jmax)):
-        raise ValueError("nmax must not increase with j")
+        raise InputError("nmax must not increase with j")
     WB, WA, L = _weights(model)
     zero = one - one
 
@@ -342,63 +342,6 @@ def model_recurrence(model, nmax, dot=_exact_dot, scale=None, one=Fraction(1), s
             power_b.update(j, n, P)
             B[j][n] = cauchy(power_b.P, DQ, j, n)
     return Q
-
-
-_MODEL_CACHE: dict = {}
-
-
-def model_eta_coefficients(model, max_power=None, max_order=None) -> dict[tuple[int, int], Fraction]:
-    """Exact ``c[j, n]`` of ``eta = sum c[j, n] u^j Theta^(j (b+1) + n (a+1))`` for a contact model.
-
-    Parameters
-    ----------
-    model : derivation.model.Model
-    max_power : Fraction, optional
-        Keep the terms whose power of Theta is at most this.
-    max_order : int, optional
-        Keep the terms with ``j + n`` at most this (what the departure series of
-        :mod:`derivation.stages.separation` needs).
-
-    Returns
-    -------
-    dict
-        ``{(j, n): Fraction}``, ``(0, 0)`` left out.
-
-    Examples
-    --------
-    >>> from derivation.model import MODELS
-    >>> c = model_eta_coefficients(MODELS["hunt-crossley"], max_order=1)
-    >>> c[1, 0], c[0, 1]
-    (Fraction(-4, 35), Fraction(-4, 35))
-    """
-    wb, wa = model.weights
-    if (max_power is None) == (max_order is None):
-        raise ValueError("give one of max_power and max_order")
-    if max_power is not None:
-        top = Fraction(max_power)
-        jmax = int(top / wb)
-        nmax = [int((top - j * wb) / wa) for j in range(jmax + 1)]
-
-        def keep(j, n):
-            return j * wb + n * wa <= top
-    else:
-        nmax = [max_order - j for j in range(max_order + 1)]
-
-        def keep(j, n):
-            return j + n <= max_order
-    key = (model.a, model.b)
-    cached = _MODEL_CACHE.get(key)
-    old = cached[0] if cached else []
-    if cached is None or any(j >= len(old) or n > old[j] for j, n in enumerate(nmax)):
-        # grow to cover both the old and the new request (the maximum of two non-increasing rows is one)
-        length = max(len(nmax), len(old))
-        nmax = [max(x, y) for x, y in zip(nmax + [-1] * (length - len(nmax)), old + [-1] * (length - len(old)),
-                                          strict=True)]
-        paper = key == (Fraction(3, 2), Fraction(1, 2))
-        Q = eta_recurrence(nmax) if paper else model_recurrence(model, nmax)
-        cached = (nmax, {(j, n): Q[j][n] for j in range(len(nmax)) for n in range(nmax[j] + 1) if (j, n) != (0, 0)})
-        _MODEL_CACHE[key] = cached
-    return {k: c for k, c in cached[1].items() if keep(*k)}
 
 
 def _nmax_for_power(max_power: Fraction) -> list[int]:
@@ -510,13 +453,13 @@ def x_terms(max_power) -> list[Term]:
 
 
 def _symbols():
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     return sympy.symbols("alpha v Theta", positive=True)
 
 
 def _expr(terms):
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     alpha, v, Theta = _symbols()
     return sympy.Add(
@@ -581,7 +524,7 @@ def x_components(max_power) -> list:
     >>> x2
     Theta**4/15
     """
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     _, _, Theta = _symbols()
     terms = x_terms(max_power)
@@ -610,8 +553,6 @@ def evaluate_x(theta, u, max_power=40):
     >>> round(float(evaluate_x(1.0, 0.0)), 12)   # undamped, Theta = 1
     0.891223598735
     """
-    import numpy as np
-
     th = np.asarray(theta, dtype=float)
     total = np.zeros_like(th)
     for (j, n), c in sorted(eta_coefficients(max_power).items(), key=lambda kv: -(3 * kv[0][0] + 5 * kv[0][1])):
@@ -643,7 +584,7 @@ def residual_powers(coefficients, max_power):
     >>> residual_powers(eta_coefficients(4), 4)[0]
     Fraction(9, 2)
     """
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     max_power = Fraction(max_power)
     t, u = sympy.symbols("t u", positive=True)

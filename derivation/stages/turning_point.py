@@ -20,6 +20,7 @@ any number domain: sympy symbols give the exact expressions in the values
 
 from __future__ import annotations
 
+from ..checks import InputError
 from . import powerseries as ps
 
 __all__ = ["shift_of_maximum", "value_at_maximum", "symbolic_table"]
@@ -31,9 +32,9 @@ def _check_table(V, terms, need):
             try:
                 V[j][n]
             except (IndexError, KeyError, TypeError):
-                raise ValueError(f"V must hold x_j^(n)(h) for j + n <= {need}; missing V[{j}][{n}]") from None
+                raise InputError(f"V must hold x_j^(n)(h) for j + n <= {need}; missing V[{j}][{n}]") from None
     if V[0][1] != 0:
-        raise ValueError("V[0][1] = x_0'(h) must be exactly zero")
+        raise InputError("V[0][1] = x_0'(h) must be exactly zero")
 
 
 def _taylor(rows, delta, terms):
@@ -127,7 +128,7 @@ def symbolic_table(terms):
     >>> symbolic_table(1)
     [[x_0(h), 0, x_0''(h)], [x_1(h), x_1'(h)]]
     """
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     table = []
     for j in range(terms + 1):
