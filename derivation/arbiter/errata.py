@@ -17,13 +17,17 @@ from __future__ import annotations
 
 import math
 
+from ..stages.closed_forms import c1 as c1_energy
+from ..stages.coefficients import coefficients, exact_coefficients
+from ..stages.values import values_at_half_time
+from .integration import collide
+from .verification import paper_fit
+
 __all__ = ["ERRATA", "check", "check_all"]
 
 
 def _cdef_sign():
     # the series values x_j(h) against C_1 from the energy integral (closed_forms), an independent route
-    from ..stages.closed_forms import c1 as c1_energy
-    from ..stages.values import values_at_half_time
 
     X, dX, _ = values_at_half_time(1, 20)
     paper = 2.5 * float(X[1]) / float(X[0])
@@ -33,8 +37,6 @@ def _cdef_sign():
 
 
 def _epsfinal_three_halves():
-    from ..stages.coefficients import coefficients
-    from .integration import collide
 
     A, rho, g = 2e-5, 2.0e9, 0.3
     eps = collide(g, A, rho)[0]
@@ -50,7 +52,7 @@ def _epsfinal_three_halves():
 
 def _initial_velocity():
     # x = rho^2 xi: differentiate and put xi'(0) = g
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     t, rho, g = sympy.symbols("t rho g", positive=True)
     xi = sympy.Function("xi")
@@ -61,7 +63,7 @@ def _initial_velocity():
 
 
 def _third_derivative():
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
     th, a, v = sympy.symbols("Theta alpha v", positive=True)
     x = sympy.Function("x")(th)
@@ -77,9 +79,8 @@ def _third_derivative():
 
 
 def _c2_relation():
-    import sympy
+    import sympy  # heavy: sympy's import costs about a second
 
-    from ..stages.coefficients import exact_coefficients
 
     C, _, _ = exact_coefficients(2)
     ratio = sympy.simplify(C[1] / C[0] ** 2)
@@ -87,7 +88,6 @@ def _c2_relation():
 
 
 def _rounding():
-    from ..stages.coefficients import coefficients
 
     r = coefficients(2, 12)
     c1, c2 = float(r.C[0]), float(r.C[1])
@@ -97,7 +97,6 @@ def _rounding():
 
 
 def _paper_fit():
-    from .verification import paper_fit
 
     fit = paper_fit(u_max_values=(0.02, 0.05), points=12)
     ex, pa = fit["exact"], fit["paper"]

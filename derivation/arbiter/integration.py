@@ -22,7 +22,7 @@ a quarter of the undamped maximum compression, or where the speed has halved
 if that comes first (strong damping).
 
 The three phases are written once (:func:`phases`), for any number type, and
-run by scipy's DOP853 (:func:`collide_model`, :func:`collide`) and by mpmath's
+run by scipy's DOP853 (:func:`collide`, in physical units) and by mpmath's
 Taylor integrator (:func:`collide_scaled_mp`).
 
 Two separation criteria (CONVENTIONS.md): ``"xi"``, the collision ends when
@@ -33,37 +33,19 @@ contact force ``k xi^a + c xi^b xi'`` first vanishes on the way out.
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import mpmath
 import numpy as np
 
-from ..checks import nonnegative, positive
-from ..model import CRITERIA, scaled_velocity
+from ..checks import InputError, nonnegative, positive
+from ..model import VISCOELASTIC, criterion_from, model_from
 
-__all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "U_MAX"]
+__all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "U_MAX"]
 
-#: Largest u = (3/2) A rho^(2/5) g^(1/5) integrated (eps(20) is of order 1e-6 for the criterion xi; beyond it
+#: Largest u integrated (for the paper's law u = (3/2) A rho^(2/5) g^(1/5); (eps(20) is of order 1e-6 for the criterion xi; beyond it
 #: the return to xi = 0 takes ever longer and the collision is overdamped).
 U_MAX = 20.0
-
-
-def _scales(g, A, rho):
-    """Checked ``g, A, rho`` and the undamped maximum compression; ValueError if outside what is integrated."""
-    g = positive(g, "g")
-    A = nonnegative(A, "A")
-    rho = positive(rho, "rho")
-    with np.errstate(all="ignore"):
-        u = scaled_velocity(g, A, rho)
-        xi_m0 = (5 * g * g / (4 * rho)) ** 0.4  # undamped maximum compression
-        t_scale = rho**-0.4 * g**-0.2
-    if not u <= U_MAX:
-        raise ValueError(f"g, A and rho give u = (3/2) A rho^(2/5) g^(1/5) = {u:.4g}, beyond the {U_MAX:g} up to which "
-                         "collisions are integrated (the collision is overdamped there)")
-    if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
-        raise ValueError(f"g and rho give a compression of {xi_m0:.3g} and a time scale of {t_scale:.3g}, outside what "
-                         "double precision integrates in physical units; rescale the units")
-    return g, A, rho, xi_m0
-
 
 
 def phases(a, b, k, c, m, sqrt):
@@ -106,17 +88,14 @@ def phases(a, b, k, c, m, sqrt):
 
 
 def _denominator(a, b):
-    from fractions import Fraction
-
     m = 1
-    for q in (Fraction(a).limit_denominator(1000), Fraction(b).limit_denominator(1000)):
+    for q in (Fraction(a), Fraction(b)):
         m = m * q.denominator // math.gcd(m, q.denominator)
     return m
 
 
 def _time_events(xi_s):
     """Events of the time-domain phase: back at ``xi_s`` on the way out (terminal), and the maximum."""
-
     def leaving(t, y):
         return y[0] - xi_s
 
@@ -131,7 +110,7 @@ def _time_events(xi_s):
 
 def _switch_point(inward, g, z_quarter, atol, opts):
     """Where phase 1 hands over to the time domain: ``z_quarter``, or earlier where the speed has halved."""
-    from scipy.integrate import solve_ivp
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
 
     def slowed(z, y):
         return y[0] - 0.25 * g * g
@@ -141,54 +120,80 @@ def _switch_point(inward, g, z_quarter, atol, opts):
     return float(one.t_events[0][0]) if len(one.t_events[0]) else z_quarter
 
 
-def collide_model(a, b, g, k, c, criterion="xi", rtol=3e-14):
-    """Integrate one collision of ``xi'' + k xi^a + c xi^b xi' = 0``; return ``(eps, duration, xi_max)``.
+def collide(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTIC):
+    """Integrate one collision in physical units; return ``(eps, duration, xi_max)``.
 
     Parameters
     ----------
-    a, b : Fraction or float
-        Exponents (``a > 0``, ``b >= 0``; rationals with denominators up to 1000).
-    g, k, c : float
-        Impact velocity (positive), stiffness (positive) and damping (non-negative), per unit mass.
-    criterion : {"xi", "force"}
-        When the collision ends: ``xi`` back at 0, or the contact force first zero.
+    g : float
+        Impact velocity (positive).
+    damping, stiffness : float
+        The model's two parameters, named by ``model.parameters``: for the paper's law the dissipative
+        constant ``A`` (s, non-negative) and ``rho = 2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))``
+        (m^(-1/2) s^(-2), positive); for the other members the damping ``c`` and the stiffness ``k`` of
+        ``xi'' + k xi^a + c xi^b xi' = 0`` per unit effective mass.
     rtol : float
         Relative tolerance of scipy's DOP853.
+    criterion : {"xi", "force"}
+        ``"xi"`` (default, the paper): the collision ends at ``xi = 0``; ``"force"``: the spheres
+        separate when the contact force first vanishes (as in codes that clip the normal force at zero),
+        and the duration is the time until then.
+    model : str or derivation.model.Model
+        The contact model (default the paper's).
 
     Returns
     -------
     (float, float, float)
-        Coefficient of restitution (``|xi'|/g`` at separation), the duration up
-        to separation, and the maximum compression.
+        Coefficient of restitution ``|xi'|/g`` at separation, the duration up to separation and the
+        maximum compression.
 
     Raises
     ------
-    ValueError
-        If the collision does not end (overdamped) or the numbers are outside double precision.
+    derivation.checks.InputError
+        For bad input, u beyond :data:`U_MAX`, a collision that does not end (overdamped) or numbers outside
+        double precision.
 
     Examples
     --------
-    The linear spring-dashpot with the force criterion, against its closed form
-    ``eps = exp(-u (pi - arctan(...)) ...)`` checked elsewhere; here undamped:
+    The undamped collision of the paper's law lasts ``Theta_c0 rho^(-2/5) g^(-1/5)``:
 
-    >>> eps, t, x = collide_model(1, 0, 1.0, 1.0, 0.0)
+    >>> eps, tc, _ = collide(1.0, 0.0, 1.0)
+    >>> round(eps, 12), round(tc, 10)
+    (1.0, 3.2180654597)
+
+    The undamped linear spring lasts ``pi / sqrt(k)``:
+
+    >>> eps, t, x = collide(1.0, 0.0, 1.0, model="linear")
     >>> round(eps, 12), round(t, 12), round(x, 12)
     (1.0, 3.14159265359, 1.0)
     """
-    from scipy.integrate import solve_ivp
+    model = model_from(model)
+    criterion = criterion_from(criterion)
+    p_damping, p_stiffness = model.parameters
+    g = positive(g, "g")
+    damping = nonnegative(damping, p_damping)
+    k = positive(stiffness, p_stiffness)
+    with np.errstate(all="ignore"):
+        u = model.u(g, damping, k)
+    if not u <= U_MAX:
+        raise InputError(f"g, {p_damping} and {p_stiffness} give u = {model.u_formula} = {u:.4g}, beyond the "
+                         f"{U_MAX:g} up to which collisions are integrated (the collision is overdamped there)")
+    return _integrate(model, g, k, model.damping(damping, k), u, criterion, rtol)
 
-    from ..checks import choice
 
-    criterion = choice(criterion, "criterion", CRITERIA)
-    g, k, c = positive(g, "g"), positive(k, "k"), nonnegative(c, "c")
-    a, b = float(a), float(b)
-    m = _denominator(a, b)
+def _integrate(model, g, k, c, u, criterion, rtol):
+    """The three phases of one collision of ``xi'' + k xi^a + c xi^b xi' = 0`` (checked floats; ``u`` for
+    messages)."""
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
+
+    a, b = float(model.a), float(model.b)
+    m = _denominator(model.a, model.b)
     with np.errstate(all="ignore"):
         xi_m0 = ((a + 1) * g * g / (2 * k)) ** (1 / (a + 1))  # undamped maximum compression
         t_scale = xi_m0 / g
     if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
-        raise ValueError(f"g and k give a compression of {xi_m0:.3g} and a time scale of {t_scale:.3g}, outside "
-                         "what double precision integrates in physical units; rescale the units")
+        raise InputError(f"g and {model.parameters[1]} give a compression of {xi_m0:.3g} and a time scale of "
+                         f"{t_scale:.3g}, outside what double precision integrates in physical units; rescale the units")
     inward, motion, outward, force = phases(a, b, k, c, m, math.sqrt)
     opts = dict(method="DOP853", rtol=rtol)
     atol_z = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
@@ -213,13 +218,13 @@ def collide_model(a, b, g, k, c, criterion="xi", rtol=3e-14):
     start = [xi_s, math.sqrt(P1)]
     two = solve_ivp(motion, (t1, t1 + 400 * t_scale), start, events=events, atol=atol_t, dense_output=True, **opts)
     if two.status != 1:
-        raise ValueError(f"the collision does not end within 400 time scales (u = {c * k ** (-(b + 1) / (a + 1)) * g ** ((2 * b - a + 1) / (a + 1)):.4g}): it is overdamped")
+        raise InputError(f"the collision does not end within 400 time scales (u = {u:.4g}): it is overdamped")
     xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
     # event states come from the dense output, less accurate than a step end: integrate again to the event
     if criterion == "force" and len(two.t_events[2]):
         t_f = float(two.t_events[2][0])
         again = solve_ivp(motion, (t1, t_f), start, atol=atol_t, **opts)
-        return -again.y[1, -1] / g, t_f, xi_max
+        return float(-again.y[1, -1] / g), t_f, xi_max
     t2 = float(two.t_events[0][0])
     again = solve_ivp(motion, (t1, t2), start, atol=atol_t, **opts)
     xi2, v2 = again.y[0, -1], again.y[1, -1]
@@ -241,45 +246,8 @@ def collide_model(a, b, g, k, c, criterion="xi", rtol=3e-14):
     return math.sqrt(three.y[0, -1]) / g, float(three.y[1, -1]), xi_max
 
 
-def collide(g, A, rho, rtol=3e-14, criterion="xi"):
-    """Integrate one collision of the paper's law; return ``(eps, t_c, xi_max)``.
-
-    Parameters
-    ----------
-    g : float
-        Impact velocity (m/s), positive.
-    A : float
-        Dissipative constant (s), non-negative.
-    rho : float
-        ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (m^(-1/2) s^(-2)), positive.
-    rtol : float
-        Relative tolerance of scipy's DOP853.
-    criterion : {"xi", "force"}
-        ``"xi"`` (default, the paper): the collision ends at ``xi = 0``;
-        ``"force"``: the spheres separate when ``xi^(3/2) + (3/2) A sqrt(xi) xi'``
-        first vanishes (as in codes that clip the normal force at zero), and
-        ``t_c`` is the time until then.
-
-    Returns
-    -------
-    (float, float, float)
-        Coefficient of restitution ``|xi'(t_c)|/g``, duration ``t_c`` (s) and
-        maximum compression (m).
-
-    Examples
-    --------
-    The undamped collision lasts ``Theta_c0 rho^(-2/5) g^(-1/5)``:
-
-    >>> eps, tc, _ = collide(1.0, 0.0, 1.0)
-    >>> round(eps, 12), round(tc, 10)
-    (1.0, 3.2180654597)
-    """
-    g, A, rho, _ = _scales(g, A, rho)
-    return collide_model(1.5, 0.5, g, rho, 1.5 * A * rho, criterion, rtol)
-
-
-def collide_many(g, A, rho, rtol=3e-14):
-    """:func:`collide` over an array of impact velocities; returns two arrays.
+def collide_many(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTIC):
+    """:func:`collide` over an array of impact velocities; returns two arrays (eps and the duration).
 
     Examples
     --------
@@ -288,7 +256,7 @@ def collide_many(g, A, rho, rtol=3e-14):
     [1.0, 1.0]
     """
     g = np.atleast_1d(np.asarray(g, dtype=float))
-    out = np.array([collide(x, A, rho, rtol)[:2] for x in g])
+    out = np.array([collide(x, damping, stiffness, rtol, criterion, model)[:2] for x in g])
     return out[:, 0], out[:, 1]
 
 
@@ -304,13 +272,13 @@ def trajectory(g, A, rho, points=400, velocity=False):
     >>> round(float(t[-1]), 6), float(xi[0])
     (3.218065, 0.0)
     """
-    from scipy.integrate import solve_ivp
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
 
     g = positive(g, "g")
     rho = positive(rho, "rho")
     A = float(A)
     if not math.isfinite(A):
-        raise ValueError(f"A must be finite, got {A!r}")
+        raise InputError(f"A must be finite, got {A!r}")
     t_scale = rho**-0.4 * g**-0.2
     xi_m0 = (5 * g * g / (4 * rho)) ** 0.4
 
@@ -334,7 +302,7 @@ def trajectory(g, A, rho, points=400, velocity=False):
 
 def _time_domain_guesses(a, b, u, xs, t1, P1):
     """Time of the maximum and of the return to ``X = xs`` (double precision), to start mpmath's root finding."""
-    from scipy.integrate import solve_ivp
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
 
     _, motion, _, _ = phases(a, b, 1.0, u, 1, math.sqrt)
     back, top = _time_events(xs)
@@ -343,10 +311,10 @@ def _time_domain_guesses(a, b, u, xs, t1, P1):
     return float(r.t_events[1][0]), float(r.t_events[0][0])
 
 
-def collide_scaled_mp(u, dps=30, criterion="xi", a=1.5, b=0.5):
+def collide_scaled_mp(u, dps=30, criterion="xi", model=VISCOELASTIC):
     """Direct integration at high precision of ``X'' + X^a + u X^b X' = 0``, ``X(0) = 0``, ``X'(0) = 1``.
 
-    For the paper's law (default exponents) this is eq. (xitaylor) with
+    For the paper's law (the default model) this is eq. (xitaylor) with
     ``rho = 1`` and ``g = 1`` (so ``u = (3/2) A``); a collision with other
     ``rho``, ``g`` is the same one with ``t_c`` multiplied by
     ``rho^(-2/5) g^(-1/5)``.  mpmath's Taylor-series ODE solver (``odefun``)
@@ -372,25 +340,22 @@ def collide_scaled_mp(u, dps=30, criterion="xi", a=1.5, b=0.5):
     >>> print(mpmath.nstr(tau, 16))
     3.218065459719043
     """
-    runs = [_collide_scaled_mp_once(u, d, criterion, a, b) for d in (dps, dps + 8)]
+    model = model_from(model)
+    criterion = criterion_from(criterion)
+    runs = [_collide_scaled_mp_once(u, d, criterion, model) for d in (dps, dps + 8)]
     with mpmath.workdps(dps):
         close = lambda x, y: all(abs(p - q) <= abs(q) * mpmath.mpf(10) ** (3 - dps) for p, q in zip(x, y, strict=True))  # noqa: E731
         if close(runs[0], runs[1]):
             return runs[1]
-        third = _collide_scaled_mp_once(u, dps + 20, criterion, a, b)
+        third = _collide_scaled_mp_once(u, dps + 20, criterion, model)
         for r in runs:
             if close(r, third):
                 return third
     raise ArithmeticError(f"mpmath integration did not settle at {dps} digits (u = {u})")  # pragma: no cover
 
 
-def _collide_scaled_mp_once(u, dps, criterion, a, b):
-    from fractions import Fraction
-
-    from ..checks import choice
-
-    criterion = choice(criterion, "criterion", CRITERIA)
-    a_q, b_q = Fraction(a).limit_denominator(1000), Fraction(b).limit_denominator(1000)
+def _collide_scaled_mp_once(u, dps, criterion, model):
+    a_q, b_q = model.a, model.b
     m = _denominator(a_q, b_q)
     with mpmath.workdps(dps):
         u = mpmath.mpf(u)
