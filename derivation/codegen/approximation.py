@@ -22,20 +22,69 @@ header and refuse to write a module whose certified error exceeds the claim.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from math import lcm
 
 import mpmath
 import numpy as np
 
+from ..arbiter.integration import collide
+from ..checks import InputError
+from ..model import VISCOELASTIC
 from ..progress import bar
-from ..stages.coefficients import coefficients
+from ..stages.coefficients import expansion
 
-__all__ = ["Approximant", "build", "certify", "U_MAX_LIMIT", "MODEL_U_MAX_LIMIT"]
+__all__ = ["Approximant", "build", "certify", "SCHEDULE", "u_max_limit", "terms_for", "U_MAX_LIMIT",
+           "MODEL_U_MAX_LIMIT"]
 
-#: Largest u_max accepted per criterion: beyond about 2 (xi) the Padé approximants of degree <= 24
+#: Per model and criterion: ``(largest u_max accepted, ((u_max up to, series terms), ...))``; the default
+#: range is the last entry's.  The paper's law: beyond about 2 (xi) the Padé approximants of degree <= 24
 #: built from 50 coefficients no longer agree with each other to 1e-12; the force criterion's series in
-#: s = u^(1/2) reaches u = 4 (eps = 0.093) with degree 31.
-U_MAX_LIMIT = {"xi": 2.0, "force": 4.0}
+#: s = u^(1/2) reaches u = 4 (eps = 0.093) with degree 31.  The other named models: the largest round
+#: u_max whose Padé approximants agree to the default tolerance (found by trying; hertz-dashpot's series,
+#: criterion xi, converges on the smallest disc), up to 1.5, where their 30 to 40 terms still reach.
+#: Members given as a=P,b=Q get ``SCHEDULE[None]``.
+SCHEDULE = {
+    "viscoelastic": {"xi": (2.0, ((1.0, 30), (1.5, 40), (2.0, 50))), "force": (4.0, ((2.0, 30), (4.0, 40)))},
+    "tsuji": {"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))},
+    "hertz-dashpot": {"xi": (1.5, ((0.7, 40),)), "force": (1.5, ((1.0, 30),))},
+    "linear": {"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))},
+    "hunt-crossley": {"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))},
+    None: {"xi": (1.5, ((0.6, 30),)), "force": (1.5, ((0.6, 30),))},
+}
+#: The paper's law's limits (``SCHEDULE["viscoelastic"]``), and those of the other models.
+U_MAX_LIMIT = {c: SCHEDULE["viscoelastic"][c][0] for c in ("xi", "force")}
+MODEL_U_MAX_LIMIT = 1.5
 _U_LOW = 0.25
+
+
+def _schedule(model, criterion):
+    return SCHEDULE.get(model.name, SCHEDULE[None])[criterion]
+
+
+def u_max_limit(model, criterion):
+    """The largest ``u_max`` a module of ``model`` is built for, per criterion.
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> u_max_limit(VISCOELASTIC, "force"), u_max_limit(MODELS["tsuji"], "xi")
+    (4.0, 1.5)
+    """
+    return _schedule(model, criterion)[0]
+
+
+def terms_for(model, criterion, u_max=None):
+    """``(u_max, terms)``: the default range (``u_max=None``) or the series terms a range needs.
+
+    Examples
+    --------
+    >>> terms_for(VISCOELASTIC, "xi"), terms_for(VISCOELASTIC, "xi", 1.2)
+    ((2.0, 50), (1.2, 40))
+    """
+    rule = _schedule(model, criterion)[1]
+    if u_max is None:
+        return rule[-1]
+    return u_max, next((terms for top, terms in rule if u_max <= top), rule[-1][1])
 
 
 @dataclass(frozen=True)
@@ -44,7 +93,6 @@ class Piece:
 
     Coefficients are floats, highest power first (``numpy.polyval`` order).
     """
-
     lo: float
     hi: float
     num: tuple
@@ -60,7 +108,6 @@ class Approximant:
     ``x = u`` (1.0) for the criterion ``xi``, ``x = u^(1/2)`` (0.5) for ``force``,
     whose series has half-integer powers.  ``lo`` and ``hi`` of a piece are in u.
     """
-
     u_max: float
     terms: int
     digits: int
@@ -72,7 +119,7 @@ class Approximant:
     T: tuple
     criterion: str = "xi"
     power: float = 1.0
-    model: object = None
+    model: object = VISCOELASTIC
     duration_power: float = None
 
     @property
@@ -147,8 +194,6 @@ def _pade(coeffs, lo, hi, tol):
 
 def _in_variable(terms_dict, top):
     # {p: value} with rational p as a coefficient list in x = u^(1/N), N the common denominator
-    from math import lcm
-
     N = 1
     for p in terms_dict:
         N = lcm(N, p.denominator)
@@ -159,54 +204,23 @@ def _in_variable(terms_dict, top):
     return out, 1.0 / N
 
 
-def _model_series(model, criterion, terms, digits):
-    from ..stages.coefficients import expansion
-
-    x = expansion(terms, digits, criterion, model)
-    e, pe = _in_variable(x.eps_terms, terms)
-    f, pf = _in_variable(x.duration_terms, terms)
-    xi = expansion(terms, digits, "xi", model)
-    C = tuple(float(-v if p.numerator % 2 else v) for p, v in xi.eps_terms.items())
-    T = tuple(float(v) for v in xi.duration_terms.values())
-    return e, f, pe, pf, x.T_0, C, T
-
-
-def _series_in(criterion, terms, digits):
-    """``(e, f, power, r)``: coefficient lists of eps and of the duration factor in the variable ``u**power``."""
-    from ..stages.coefficients import expansion
-
-    if criterion == "xi":
-        r = coefficients(terms, digits)
-        e = [mpmath.mpf(1)] + [(-1) ** k * r.C[k - 1] for k in range(1, terms + 1)]
-        f = [mpmath.mpf(1)] + list(r.T)
-        return e, f, 1.0, r
-    x = expansion(terms, digits, "force")
-    n = 2 * terms
-    e, f = [mpmath.mpf(0)] * (n + 1), [mpmath.mpf(0)] * (n + 1)
-    e[0] = f[0] = mpmath.mpf(1)
-    for p, v in x.eps_terms.items():
-        e[int(2 * p)] = v
-    for p, v in x.duration_terms.items():
-        f[int(2 * p)] = v
-    return e, f, 0.5, coefficients(terms, digits)
-
-
-def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=None):
+def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=VISCOELASTIC):
     """Build the approximants of ``eps`` and of the duration factor on ``[0, u_max]``.
 
     Parameters
     ----------
     u_max : float
-        Upper end of the range of u, at most :data:`U_MAX_LIMIT`.
+        Upper end of the range of u, at most :func:`u_max_limit`.
     terms : int
         Number of series coefficients used.
     tol : float
         Design tolerance (relative) against the full series / higher Padé.
     criterion : {"xi", "force"}
-        Separation criterion; ``force`` approximates in ``s = u^(1/2)``.
-    model : derivation.model.Model, optional
-        Default the paper's law; other models approximate in ``u^(1/N)``, ``N`` the
-        common denominator of the powers of their series, up to :data:`MODEL_U_MAX_LIMIT`.
+        Separation criterion.
+    model : derivation.model.Model
+        The contact model (default the paper's law).  Each quantity is approximated in ``u^(1/N)``, ``N``
+        the common denominator of the powers of its series (the paper's law: ``u`` for ``xi``,
+        ``s = u^(1/2)`` for ``force``).
 
     Returns
     -------
@@ -214,26 +228,30 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=None):
 
     Examples
     --------
-    >>> a = build(0.3, terms=30)
+    >>> a = build(0.3, terms=20)
     >>> a.eps[0].kind
     'economized series, degree 10'
     >>> abs(float(a.evaluate("eps", [0.1])[0]) - 0.8921475872902) < 1e-12
     True
     """
-    from ..model import VISCOELASTIC
-
     u_max = float(u_max)
-    if model is not None and model != VISCOELASTIC:
-        return _build_model(u_max, terms, tol, criterion, model)
-    limit = U_MAX_LIMIT[criterion]
+    limit = u_max_limit(model, criterion)
     if not (0 < u_max <= limit):
-        raise ValueError(f"u_max must be in (0, {limit}] for the criterion {criterion!r}, got {u_max}")
+        raise InputError(f"u_max must be in (0, {limit}] for the model {model.name} and the criterion "
+                         f"{criterion!r}, got {u_max}")
     digits = 30
     with mpmath.workdps(digits):
-        e, f, power, r = _series_in(criterion, terms, digits)
-        eps, dur = _pieces(e, power, u_max, tol), _pieces(f, power, u_max, tol)
-    return Approximant(u_max, terms, digits, tol, eps, dur, float(r.theta_c0),
-                       tuple(float(c) for c in r.C), tuple(float(t) for t in r.T), criterion, power)
+        x = expansion(terms, digits, criterion, model)
+        # the coefficients at the working precision (the confirmed ones carry guard digits beyond it)
+        e, pe = _in_variable(x.eps_terms, terms)
+        f, pf = _in_variable(x.duration_terms, terms)
+        e, f = [+c for c in e], [+c for c in f]
+        xi = expansion(terms, digits, "xi", model)
+        C = tuple(float(-v if p.numerator % 2 else v) for p, v in xi.eps_terms.items())
+        T = tuple(float(v) for v in xi.duration_terms.values())
+        eps, dur = _pieces(e, pe, u_max, tol), _pieces(f, pf, u_max, tol)
+    return Approximant(u_max, terms, digits, tol, eps, dur, float(x.T_0), C, T, criterion, pe, model,
+                       None if pf == pe else pf)
 
 
 def _pieces(coeffs, power, u_max, tol):
@@ -253,22 +271,11 @@ def _in_u(piece, power, lo, hi):
     return Piece(float(lo), float(hi), piece.num, piece.den, piece.kind + f" in s = u^(1/{round(1 / power)})")
 
 
-#: Largest u_max for the other models: their series (30 to 40 terms) and Pade approximants reach this far
-#: with the default tolerance (checked against direct integration when a module is generated).
-MODEL_U_MAX_LIMIT = 1.5
+#: Where the certification integrates, per model, ``(g, stiffness)`` in physical units (default: ``_CERTIFY_AT[None]``).
+_CERTIFY_AT = {"viscoelastic": (1.0, 1.0), None: (1.3, 2.0)}
 
 
-def _build_model(u_max, terms, tol, criterion, model):
-    if not (0 < u_max <= MODEL_U_MAX_LIMIT):
-        raise ValueError(f"u_max must be in (0, {MODEL_U_MAX_LIMIT}] for the model {model.name}, got {u_max}")
-    digits = 30
-    with mpmath.workdps(digits):
-        e, f, pe, pf, T0, C, T = _model_series(model, criterion, terms, digits)
-        eps, dur = _pieces(e, pe, u_max, tol), _pieces(f, pf, u_max, tol)
-    return Approximant(u_max, terms, digits, tol, eps, dur, float(T0), C, T, criterion, pe, model, pf)
-
-
-def certify(approximant, points=24, rho=1.0):
+def certify(approximant, points=24, at=None):
     """Maximum relative errors of ``eps`` and ``t_c`` against direct integration.
 
     The grid is uniform in u over ``(0, u_max]``; the integration is in physical units: for the paper's
@@ -280,26 +287,17 @@ def certify(approximant, points=24, rho=1.0):
     dict
         ``{"eps": float, "collision_time": float, "points": int, "u": [...]}``.
     """
-    from ..arbiter.integration import collide, collide_model
-    from ..model import VISCOELASTIC
-
     m, criterion = approximant.model, approximant.criterion
-    if m is None or m == VISCOELASTIC:
-        def reference(u):
-            return collide(1.0, u / 1.5, rho, criterion=criterion)[:2]
+    # physical units, not the scaled ones
+    g, stiffness = at or _CERTIFY_AT.get(m.name, _CERTIFY_AT[None])
+    unit = m.time_unit(g, stiffness)
 
-        unit, name = rho**-0.4, ""
-    else:  # physical units, not the scaled ones: u = c k^(-(b+1)/(a+1)) g^gamma with k = 2, g = 1.3
-        a, b, k, g = float(m.a), float(m.b), 2.0, 1.3
+    def reference(u):
+        return collide(g, m.damping_for(u, g, stiffness), stiffness, criterion=criterion, model=m)[:2]
 
-        def reference(u):
-            c = u * k ** ((b + 1) / (a + 1)) * g ** -float(m.velocity_exponent)
-            return collide_model(a, b, g, k, c, criterion)[:2]
-
-        unit, name = k ** (-1 / (a + 1)) * g ** float(m.time_exponent), f"{m.name} "
     us = np.linspace(approximant.u_max / points, approximant.u_max, points)
     e_err, t_err = 0.0, 0.0
-    for u in bar(us, desc=f"certifying {name}({criterion}) against direct integration"):
+    for u in bar(us, desc=f"certifying {m.name} ({criterion}) against direct integration"):
         eps_d, tc_d = reference(u)
         eps_a = float(approximant.evaluate("eps", [u])[0])
         tc_a = approximant.theta_c0 * unit * float(approximant.evaluate("duration", [u])[0])

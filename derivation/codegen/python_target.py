@@ -20,6 +20,68 @@ _WRAP_BEGIN = "# --- physical wrappers: the generator writes these in the parame
 _WRAP_END = "# --- end of physical wrappers ---\n"
 
 
+def _paper_description(model):
+    # the paper's law in the paper's notation (A, rho, C_k, T_k, Theta_c0)
+    return [
+        "Coefficient of normal restitution and collision time of viscoelastic spheres.",
+        None,
+        "Physics: xi'' + rho (xi^(3/2) + (3/2) A sqrt(xi) xi') = 0, xi(0) = 0, xi'(0) = g",
+        "(Schwager and Poeschel, Phys. Rev. E 57, 650 (1998), corrected; see derivation.arbiter.errata).",
+        f"    u        = {model.u_formula}",
+        "    epsilon  = 1 - C_1 u + C_2 u^2 - ...",
+        "    t_c      = Theta_c0 rho^(-2/5) g^(-1/5) (1 + T_1 u + T_2 u^2 + ...)",
+        "Units: any consistent set (SI: A in s, rho in m^(-1/2) s^(-2), g in m/s, t_c in s).",
+        "Criteria (argument criterion=): 'xi', the collision ends when xi returns to 0 (the paper);",
+        "    'force', the spheres separate when the contact force first vanishes (delayed recovery, as",
+        "    in DEM codes that clip the normal force at zero); its series has half-integer powers of u",
+        "    from u^(5/2) on, so its pieces are functions of s = u^(1/2); t_c is the time to separation.",
+    ]
+
+
+def _paper_docstrings(model):
+    return ("""Coefficient of restitution for impact velocity g, dissipative constant A and rho.
+
+    Scalars or numpy arrays (broadcast); g = 0 gives 1.  ``criterion`` is "xi"
+    (the compression returns to 0) or "force" (the contact force first
+    vanishes).  Raises ValueError for negative, non-finite or non-real input
+    and when u exceeds RANGES[criterion].
+    """, """Duration t_c of the collision (same units as 1/(rho^(2/5) g^(1/5))); g must be positive.
+
+    With ``criterion="force"``, the time until the spheres separate (the contact force vanishes).
+    """)
+
+
+def _family_description(m):
+    return [
+        f"Coefficient of normal restitution and duration of a collision with the contact model {m.name!r}.",
+        None,
+        f"Physics: xi'' + k xi^({m.a}) + c xi^({m.b}) xi' = 0, xi(0) = 0, xi'(0) = g (per unit effective mass;",
+        "see CONVENTIONS.md of derivation, 'Contact models beyond the paper').",
+        f"    u        = {m.u_formula}" + ("   (eps does not depend on g)" if m.g_independent else ""),
+        "    epsilon  = 1 + sum_p e_p u^p",
+        f"    t_c      = THETA_C0 k^({-1 / (m.a + 1)}) g^({m.time_exponent}) (1 + sum_p d_p u^p)",
+        "Units: any consistent set (SI: k in m^(1-a) s^-2, c in m^(-b) s^-1, g in m/s, t_c in s).",
+        "Functions: epsilon_u(u, criterion), duration_u(u, criterion) (scaled time), collision_time_u (the",
+        "    factor 1 + sum_p d_p u^p), epsilon(g, c, k, criterion), collision_time(g, c, k, criterion).",
+        "Criteria (argument criterion=): 'xi', the collision ends when xi returns to 0; 'force', when the",
+        "    contact force first vanishes (delayed recovery); t_c is then the time to separation.",
+    ]
+
+
+def _family_docstrings(m):
+    p, q = m.parameters
+    return (f"Coefficient of restitution of the model {m.name!r} for impact velocity g, damping {p}, stiffness {q} "
+            f"(u = {m.u_formula}).",
+            f'Duration of the collision of the model {m.name!r} (to separation with criterion="force"); g must be '
+            "positive.")
+
+
+#: How a module describes its model, by model name (default: ``DESCRIPTIONS[None]``): the header's lines
+#: (None where the generation lines go) and the docstrings of the physical wrappers.  The paper's law is
+#: described in the paper's notation.
+DESCRIPTIONS = {"viscoelastic": (_paper_description, _paper_docstrings), None: (_family_description, _family_docstrings)}
+
+
 class PythonGenerator:
     """Printer of a generated Python module (one method per part, as pydy's code generators).
 
@@ -30,72 +92,21 @@ class PythonGenerator:
     version, command : str
         Version of derivation and the command that regenerates the file.
     """
-
     def __init__(self, variants, version, command):
-        from ..model import VISCOELASTIC
-
         self.variants = variants
         self.version = version
         self.command = command
         self.first = variants["xi"][0] if "xi" in variants else next(iter(variants.values()))[0]
-        self.model = self.first.model or VISCOELASTIC
-        self.paper = self.model == VISCOELASTIC
-
-    def scales(self):
-        """``(parameters, u formula, U_SCALE, TIME_SCALE)`` of the physical wrappers."""
-        if self.paper:
-            return ("A", "rho"), "(3/2) A rho^(2/5) g^(1/5)", (1.5, 0.4, 0.2), (-0.4, -0.2)
-        m = self.model
-        ke, ge = m.stiffness_exponent, m.velocity_exponent
-        formula = f"c k^({ke}) g^({ge})" if ge else f"c k^({ke})"
-        return ("c", "k"), formula, (1.0, float(ke), float(ge)), (float(-1 / (m.a + 1)), float(m.time_exponent))
-
-    def model_header(self):
-        m = self.model
-        params, formula, _, ts = self.scales()
-        lines = [
-            f"Coefficient of normal restitution and duration of a collision with the contact model {m.name!r}.",
-            "",
-            f"Generated by derivation {self.version}; do not edit.  Regenerate with:",
-            f"    {self.command} -o FILE",
-            "",
-            f"Physics: xi'' + k xi^({m.a}) + c xi^({m.b}) xi' = 0, xi(0) = 0, xi'(0) = g (per unit effective mass;",
-            "see CONVENTIONS.md of derivation, 'Contact models beyond the paper').",
-            f"    u        = {formula}" + ("   (eps does not depend on g)" if not m.velocity_exponent else ""),
-            "    epsilon  = 1 + sum_p e_p u^p",
-            f"    t_c      = THETA_C0 k^({-1 / (m.a + 1)}) g^({m.time_exponent}) (1 + sum_p d_p u^p)",
-            "Units: any consistent set (SI: k in m^(1-a) s^-2, c in m^(-b) s^-1, g in m/s, t_c in s).",
-            "Functions: epsilon_u(u, criterion), duration_u(u, criterion) (scaled time), collision_time_u (the",
-            "    factor 1 + sum_p d_p u^p), epsilon(g, c, k, criterion), collision_time(g, c, k, criterion).",
-            "Criteria (argument criterion=): 'xi', the collision ends when xi returns to 0; 'force', when the",
-            "    contact force first vanishes (delayed recovery); t_c is then the time to separation.",
-            "",
-        ]
-        return lines
+        self.model = self.first.model
+        self.description, self.docstrings = DESCRIPTIONS.get(self.model.name, DESCRIPTIONS[None])
 
     def header(self):
-        if not self.paper:
-            lines = self.model_header()
-            return '"""' + "\n".join(lines + self.common()) + '\n"""\n'
-        lines = [
-            "Coefficient of normal restitution and collision time of viscoelastic spheres.",
-            "",
-            f"Generated by derivation {self.version}; do not edit.  Regenerate with:",
-            f"    {self.command} -o FILE",
-            "",
-            "Physics: xi'' + rho (xi^(3/2) + (3/2) A sqrt(xi) xi') = 0, xi(0) = 0, xi'(0) = g",
-            "(Schwager and Poeschel, Phys. Rev. E 57, 650 (1998), corrected; see derivation.arbiter.errata).",
-            "    u        = (3/2) A rho^(2/5) g^(1/5)",
-            "    epsilon  = 1 - C_1 u + C_2 u^2 - ...",
-            "    t_c      = Theta_c0 rho^(-2/5) g^(-1/5) (1 + T_1 u + T_2 u^2 + ...)",
-            "Units: any consistent set (SI: A in s, rho in m^(-1/2) s^(-2), g in m/s, t_c in s).",
-            "Criteria (argument criterion=): 'xi', the collision ends when xi returns to 0 (the paper);",
-            "    'force', the spheres separate when the contact force first vanishes (delayed recovery, as",
-            "    in DEM codes that clip the normal force at zero); its series has half-integer powers of u",
-            "    from u^(5/2) on, so its pieces are functions of s = u^(1/2); t_c is the time to separation.",
-            "",
-        ]
-        return '"""' + "\n".join(lines + self.common()) + '\n"""\n'
+        generated = ["", f"Generated by derivation {self.version}; do not edit.  Regenerate with:",
+                     f"    {self.command} -o FILE", ""]
+        lines = []
+        for line in self.description(self.model):
+            lines += generated if line is None else [line]
+        return '"""' + "\n".join(lines + [""] + self.common()) + '\n"""\n'
 
     def common(self):
         lines = []
@@ -128,14 +139,14 @@ class PythonGenerator:
         a = self.first
         v = self.variants
         accuracy = {c: {"epsilon": cert["eps"], "collision_time": cert["collision_time"]} for c, (_, cert) in v.items()}
-        params, formula, us, ts = self.scales()
+        us, ts = self.model.scales
         return "".join([
             _BEGIN,
             f"MODEL = {self.model.as_dict()!r}\n",
             "#: the physical wrappers' parameters; u = U_SCALE[0] * P0 * P1**U_SCALE[1] * g**U_SCALE[2] and\n",
             "#: t_c = THETA_C0 * P1**TIME_SCALE[0] * g**TIME_SCALE[1] * collision_time_u(u)\n",
-            f"PARAMETERS = {params!r}\n",
-            f"U_FORMULA = {formula!r}\n",
+            f"PARAMETERS = {self.model.parameters!r}\n",
+            f"U_FORMULA = {self.model.u_formula!r}\n",
             f"U_SCALE = {us!r}\n",
             f"TIME_SCALE = {ts!r}\n",
             f"U_MAX = {a.u_max!r}\n",
@@ -167,31 +178,25 @@ class PythonGenerator:
         return before, after
 
     def wrappers(self):
-        """Physical functions in the model's own parameters (none for the paper's law: the runtime's own)."""
-        if self.paper:
-            return ""
-        m = self.model
-        params, formula, _, _ = self.scales()
-        p, q = params
+        """The physical functions in the model's own parameters; they replace the runtime's block."""
+        p, q = self.model.parameters
         crit = 'criterion="xi"'
+        eps_doc, tc_doc = self.docstrings(self.model)
         return (
             _WRAP_BEGIN
             + f"def epsilon(g, {p}, {q}, {crit}):\n"
-            f'    """Coefficient of restitution of the model {m.name!r} for impact velocity g, damping {p}, '
-            f'stiffness {q} (u = {formula})."""\n'
+            f'    """{eps_doc}"""\n'
             f"    return _epsilon(g, {p}, {q}, criterion)\n\n\n"
             f"def collision_time(g, {p}, {q}, {crit}):\n"
-            f'    """Duration of the collision of the model {m.name!r} (to separation with criterion="force"); '
-            'g must be positive."""\n'
+            f'    """{tc_doc}"""\n'
             f"    return _collision_time(g, {p}, {q}, criterion)\n"
             + _WRAP_END
         )
 
     def render(self):
         before, after = self.runtime()
-        if not self.paper:  # the wrappers in the model's own parameters replace the runtime's (g, A, rho) ones
-            head, rest = after.split(_WRAP_BEGIN, 1)
-            after = head + self.wrappers() + rest.split(_WRAP_END, 1)[1]
+        head, rest = after.split(_WRAP_BEGIN, 1)
+        after = head + self.wrappers() + rest.split(_WRAP_END, 1)[1]
         return self.header() + before + self.data() + after
 
 
