@@ -1,53 +1,63 @@
-r"""Calibration: the dissipative constant ``A`` from one measured restitution coefficient.
+r"""Calibration: the damping constant of a contact model from one measured restitution coefficient.
 
-Given ``eps(G) = E`` at impact velocity ``G`` and ``rho``, solve ``eps(u) = E`` for
-``u`` (``eps`` decreases monotonically in ``u``; bisection to the last bit on
-the certified approximant of the default generated module) and
-return ``A = u / ((3/2) rho^(2/5) G^(1/5))``.  Every calibration is checked by
-direct integration of the collision with the A found.
+Given ``eps(G) = E`` at impact velocity ``G`` and the stiffness, solve ``eps(u) = E`` for ``u`` (``eps``
+decreases monotonically in ``u``; bisection to the last bit on the certified approximant of the model's
+shipped generated module, or for a member ``a=P,b=Q`` without one on direct integration) and turn ``u``
+into the model's damping parameter (:meth:`derivation.model.Model.damping_for`): for the paper's law
+``A = u / ((3/2) rho^(2/5) G^(1/5))``.  Every calibration is checked by direct integration of the collision
+with the value found.
 """
 
 from __future__ import annotations
 
 from ..arbiter.integration import collide
-from ..checks import positive
-from ..model import CRITERIA, scaled_velocity
+from ..checks import InputError, interval, positive
+from ..codegen import model_module
+from ..model import VISCOELASTIC, criterion_from, model_from
 
-__all__ = ["calibrate", "calibrate_model", "predict", "solve_u"]
+__all__ = ["calibrate", "predict", "solve_u"]
+
+#: Largest u solved by direct integration for a member without a shipped module.
+_U_DIRECT = 1.0
 
 
-def calibrate(eps, g, rho, at=(), criterion="xi"):
-    """``A`` such that ``epsilon(g) = eps`` for the given ``rho``, plus predictions.
+def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
+    """The damping parameter of ``model`` for which ``eps(g) = eps`` at the given stiffness, plus predictions.
 
-    ``eps(u)`` is solved on the certified evaluator (the shipped generated
-    module), not by integrating collisions; one direct integration with the A
-    found checks the result.
+    ``eps(u)`` is solved on the certified evaluator (the model's shipped generated module), not by
+    integrating collisions; one direct integration with the value found checks the result.
 
     Parameters
     ----------
     eps : float
         Measured coefficient of restitution, in (0, 1], down to the end of the shipped module's range
-        (0.095 for the criterion ``xi``, 0.093 for ``force``).
-    g : float
-        Impact velocity at which it was measured (positive).
-    rho : float
-        ``2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))`` (see :mod:`derivation.applications.materials`).
-    at : sequence of float
-        Further impact velocities at which to predict ``eps`` and ``t_c``.
+        (for the paper's law 0.095 with the criterion ``xi``, 0.093 with ``force``).
+    g : float or None
+        Impact velocity at which it was measured (positive); None where eps does not depend on g
+        (``model.g_independent``: tsuji, linear).
+    stiffness : float
+        The model's stiffness parameter (``model.parameters[1]``): ``rho = 2 Y sqrt(R_eff) / (3 m_eff (1 - nu^2))``
+        for the paper's law (see :mod:`derivation.applications.materials`), ``k`` per unit effective mass
+        otherwise.
+    model : str or derivation.model.Model
     criterion : {"xi", "force"}
         How the collision ends: ``force`` for codes that clip the normal force at zero (MercuryDPM, Yade).
+    at : sequence of float
+        Further impact velocities at which to predict ``eps`` and the duration.
 
     Returns
     -------
     dict
-        ``A``, ``rho``, ``u``, ``collision_time`` at ``g``, ``check`` (eps from
-        direct integration with the A found), ``check_route``, ``criterion`` and ``predictions``.
+        ``model``, ``criterion``, ``parameter`` (the damping parameter's name), ``value``, the same value
+        and the stiffness under the model's parameter names (``A`` and ``rho``, or ``c`` and ``k``), ``u``,
+        ``eps``, ``g``, ``g_independent``, ``collision_time`` at ``g`` (None without g), ``route`` (where
+        ``eps(u) = E`` was solved), ``check`` (eps from direct integration with the value found),
+        ``check_route`` (in which units it was integrated) and ``predictions``.
 
     Raises
     ------
-    ValueError
-        Naming the argument, for bad input or a target outside the certified
-        range (``eps`` below ``epsilon_u(RANGES[criterion])``).
+    derivation.checks.InputError
+        Naming the argument, for bad input or a target outside the certified range.
 
     Examples
     --------
@@ -57,39 +67,75 @@ def calibrate(eps, g, rho, at=(), criterion="xi"):
     >>> r = calibrate(0.9, 1.0, 6.3e11, criterion="force")
     >>> r["A"] > 1.1725820537e-06, abs(r["check"] - 0.9) < 1e-11
     (True, True)
+    >>> r = calibrate(0.5, None, 1e6, "linear")
+    >>> round(r["u"], 12), r["g_independent"]       # 2 |ln e| / sqrt(pi^2 + ln^2 e)
+    (0.430907523932, True)
     """
-    from ..checks import choice, interval
-    from ..codegen import default_module
-
+    model = model_from(model)
+    criterion = criterion_from(criterion)
+    p_damping, p_stiffness = model.parameters
     E = interval(eps, "eps", 0, 1, lo_open=True)
-    g = positive(g, "g")
-    rho = positive(rho, "rho")
-    criterion = choice(criterion, "criterion", CRITERIA)
+    k = positive(stiffness, p_stiffness)
+    if g is None and not model.g_independent:
+        raise InputError(f"g is needed: eps of the model {model.name} depends on the impact velocity")
+    g = None if g is None else positive(g, "g")
     at = [positive(v, "at") for v in at]
-    m = default_module()
-    top = m.RANGES[criterion]
-    lowest = m.epsilon_u(top, criterion)
-    if E < lowest:
-        raise ValueError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {top}), the end of the certified range "
-                         f"(criterion {criterion!r})")
-    u = solve_u(lambda x: m.epsilon_u(x, criterion), E, top)
-    A = u / scaled_velocity(g, 1.0, rho)
+    m = model_module(model)
+    u, route = _solve(m, model, criterion, E)
+    g_phys = 1.0 if g is None else g
+    value = model.damping_for(u, g_phys, k)
     try:  # the check integrates in physical units where double precision allows it
-        check, route = collide(g, A, rho, criterion=criterion)[0], "physical units"
-    except ValueError:  # e.g. g = 1e-300: the same collision in scaled units (rho = g = 1, A = u / (3/2))
-        check, route = collide(1.0, u / 1.5, 1.0, criterion=criterion)[0], "scaled units, rho = g = 1"
+        check, check_route = collide(g_phys, value, k, criterion=criterion, model=model)[0], "physical units"
+    except InputError:  # e.g. g = 1e-300: the same collision in scaled units (stiffness = g = 1)
+        check = collide(1.0, model.damping_for(u, 1.0, 1.0), 1.0, criterion=criterion, model=model)[0]
+        check_route = f"scaled units, {p_stiffness} = g = 1"
     return {
-        "A": A,
-        "rho": rho,
+        "model": model,
+        "criterion": criterion,
+        "parameter": p_damping,
+        "value": value,
+        p_damping: value,
+        p_stiffness: k,
         "u": u,
         "eps": E,
         "g": g,
-        "criterion": criterion,
-        "collision_time": m.collision_time(g, A, rho, criterion),
+        "g_independent": model.g_independent,
+        "collision_time": None if g is None else _duration(m, model, g, value, k, criterion),
+        "route": route,
         "check": check,
-        "check_route": route,
-        "predictions": predict(A, rho, at, criterion),
+        "check_route": check_route,
+        "predictions": predict(value, k, at, criterion, model),
     }
+
+
+def _solve(m, model, criterion, E):
+    """``(u, route)`` with ``eps(u) = E``: on the shipped module, or by direct integration where there is none."""
+    if m is not None:
+        top = m.RANGES[criterion]
+        lowest = m.epsilon_u(top, criterion)
+        if E < lowest:
+            raise InputError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {top}), the end of the certified range "
+                             f"of the model {model.name} (criterion {criterion!r})")
+        return solve_u(lambda x: m.epsilon_u(x, criterion), E, top), "certified module"
+    from scipy.optimize import brentq  # heavy: scipy's import costs more than most calls
+
+    def eps_u(x):  # in scaled units: stiffness = g = 1
+        return collide(1.0, model.damping_for(x, 1.0, 1.0), 1.0, criterion=criterion, model=model)[0] if x > 0 else 1.0
+
+    top = 0.125  # bracket: double u until eps falls below the target (at most _U_DIRECT)
+    while eps_u(top) > E:
+        if top >= _U_DIRECT:
+            raise InputError(f"eps = {E} needs u > {_U_DIRECT:g} for the model {model.name}: beyond what is solved "
+                             "here for a member without a shipped module")
+        top *= 2
+    u = brentq(lambda x: eps_u(x) - E, 0.0, top, xtol=1e-15, rtol=1e-15)
+    return u, "direct integration (no shipped module for this member)"
+
+
+def _duration(m, model, g, value, k, criterion):
+    if m is None:
+        return collide(g, value, k, criterion=criterion, model=model)[1]
+    return m.collision_time(g, value, k, criterion)
 
 
 def solve_u(epsilon_u, eps, u_max):
@@ -112,103 +158,30 @@ def solve_u(epsilon_u, eps, u_max):
     return 0.5 * (lo + hi)
 
 
-def predict(A, rho, velocities, criterion="xi"):
-    """``eps`` and ``t_c`` at each velocity: list of dicts (``u`` beyond the range raises ValueError).
+def predict(damping, stiffness, velocities, criterion="xi", model=VISCOELASTIC):
+    """``eps`` and the duration at each velocity: a list of dicts ``g, u, eps, collision_time``.
+
+    On the model's shipped module (a u beyond its range raises InputError naming ``at``), or by direct
+    integration for a member without one.
 
     Examples
     --------
     >>> [round(p["eps"], 6) for p in predict(1e-6, 6.3e11, [1.0, 10.0])]
     [0.913953, 0.867653]
     """
-    from ..codegen import default_module
-
-    m = default_module()
+    model = model_from(model)
+    criterion = criterion_from(criterion)
+    m = model_module(model)
     rows = []
     for v in velocities:
         v = positive(v, "at")
-        rows.append({"g": v, "u": scaled_velocity(v, A, rho), "eps": m.epsilon(v, A, rho, criterion),
-                     "collision_time": m.collision_time(v, A, rho, criterion)})
+        u = model.u(v, damping, stiffness)
+        if m is not None:
+            if not u <= m.RANGES[criterion]:
+                raise InputError(f"at: g = {v!r} gives u = {u:.6g}, beyond {m.RANGES[criterion]!r}, the end of the "
+                                 f"certified range (criterion {criterion!r})")
+            e, t = m.epsilon(v, damping, stiffness, criterion), m.collision_time(v, damping, stiffness, criterion)
+        else:
+            e, t, _ = collide(v, damping, stiffness, criterion=criterion, model=model)
+        rows.append({"g": v, "u": u, "eps": e, "collision_time": t})
     return rows
-
-
-def calibrate_model(eps, g, k, model, criterion="xi", at=()):
-    """The damping constant ``c`` of a contact model for which ``eps(g) = eps`` at stiffness ``k``.
-
-    Per unit effective mass the law is ``xi'' + k xi^a + c xi^b xi' = 0`` and
-    ``u = c k^(-(b+1)/(a+1)) g^gamma`` (CONVENTIONS.md).  ``eps(u) = eps`` is solved
-    on the model's shipped certified module (bisection; for a member given as
-    ``a=P,b=Q``, which has none, on direct integration in scaled units), and
-    the result is checked by one direct integration in physical units.  For
-    models whose eps does not depend on g (``gamma = 0``: tsuji, linear) ``g`` may
-    be None: ``c / sqrt(k)`` is then all that eps fixes.
-
-    Returns
-    -------
-    dict
-        ``c``, ``u``, ``k``, ``g``, ``eps``, ``model``, ``criterion``, ``g_independent``,
-        ``collision_time`` (None without g), ``check`` (eps by direct integration), ``route``
-        and ``predictions`` (eps and duration at the velocities ``at``).
-
-    Examples
-    --------
-    >>> r = calibrate_model(0.5, None, 1e6, "linear")
-    >>> round(r["u"], 12), r["g_independent"]       # 2 |ln e| / sqrt(pi^2 + ln^2 e)
-    (0.430907523932, True)
-    >>> r = calibrate_model(0.8, 2.0, 1e5, "hertz-dashpot", "force")
-    >>> abs(r["check"] - 0.8) < 1e-11
-    True
-    """
-    from ..arbiter.integration import collide_model
-    from ..checks import choice, interval
-    from ..codegen import model_module
-    from ..model import model_from
-
-    model = model_from(model)
-    E = interval(eps, "eps", 0, 1, lo_open=True)
-    k = positive(k, "k")
-    criterion = choice(criterion, "criterion", CRITERIA)
-    gamma = float(model.velocity_exponent)
-    g_independent = gamma == 0
-    if g is None and not g_independent:
-        raise ValueError(f"g is needed: eps of the model {model.name} depends on the impact velocity")
-    g = None if g is None else positive(g, "g")
-    at = [positive(v, "at") for v in at]
-    a, b = float(model.a), float(model.b)
-    m = model_module(model)
-    if m is not None:
-        top = m.RANGES[criterion]
-        lowest = m.epsilon_u(top, criterion)
-        if E < lowest:
-            raise ValueError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {top}), the end of the certified range "
-                             f"of the model {model.name} (criterion {criterion!r})")
-        u = solve_u(lambda x: m.epsilon_u(x, criterion), E, top)
-        route = "certified module"
-    else:
-        from scipy.optimize import brentq
-
-        def eps_u(x):
-            return collide_model(a, b, 1.0, 1.0, x, criterion)[0] if x > 0 else 1.0
-
-        top = 0.125  # bracket: double u until eps falls below the target (at most u = 1)
-        while eps_u(top) > E:
-            if top >= 1.0:
-                raise ValueError(f"eps = {E} needs u > 1 for the model {model.name}: beyond what is solved here "
-                                 "for a member without a shipped module")
-            top *= 2
-        u = brentq(lambda x: eps_u(x) - E, 0.0, top, xtol=1e-15, rtol=1e-15)
-        route = "direct integration (no shipped module for this member)"
-    g_phys = 1.0 if g is None else g
-    c = u * k ** ((b + 1) / (a + 1)) * g_phys ** -gamma
-    check = collide_model(a, b, g_phys, k, c, criterion)[0]
-
-    def duration(v):
-        return collide_model(a, b, v, k, c, criterion)[1] if m is None else m.collision_time(v, c, k, criterion)
-
-    predictions = []
-    for v in at:
-        uv = c * k ** (-(b + 1) / (a + 1)) * v**gamma
-        e_v = m.epsilon(v, c, k, criterion) if m is not None else collide_model(a, b, v, k, c, criterion)[0]
-        predictions.append({"g": v, "u": uv, "eps": e_v, "collision_time": duration(v)})
-    return {"model": model, "criterion": criterion, "c": c, "u": u, "k": k, "g": g, "eps": E,
-            "g_independent": g_independent, "collision_time": None if g is None else duration(g),
-            "check": check, "route": route, "predictions": predictions}

@@ -71,8 +71,19 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import mpmath
+import numpy as np
+
+from ..arbiter.integration import collide
+from ..checks import InputError
+from ..codegen import default_module, model_module
+from ..model import model_from
+from ..stages.coefficients import expansion
+from .calibration import solve_u
+
 __all__ = ["FINDINGS", "Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
-           "render_table", "render_code_comparison", "marshall_tsuji"]
+           "code_comparison", "marshall_tsuji", "YADE_PADE_3_6", "pade_of_series", "rational_in_sqrt_u",
+           "pade_anchors"]
 
 #: Target restitution coefficients of the audit table.
 TARGETS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95)
@@ -102,8 +113,6 @@ def marshall_tsuji(e):
 
 def _yade_pade(e):
     # Yade en + vn: v* with [3/6](v*) = e (Mueller and Poeschel 2011), u = v*^2 (issue 11)
-    from ..arbiter.verification import YADE_PADE_3_6, rational_in_sqrt_u
-
     lo, hi = 0.0, 4.0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
@@ -121,7 +130,6 @@ class Conversion:
     ``formula(e)`` returns the scaled parameter u of ``model`` that the code ends
     up with (None: the code takes the damping as given, no conversion).
     """
-
     code: str
     setting: str
     model: str
@@ -192,15 +200,11 @@ def eps_of_u(model, u, criterion):
     >>> round(eps_of_u("linear", 0.5, "xi"), 12) == round(math.exp(-0.5 * math.pi / math.sqrt(4 - 0.25)), 12)
     True
     """
-    from ..arbiter.integration import collide_model
-    from ..codegen import model_module
-    from ..model import model_from
-
     model = model_from(model)
     m = model_module(model)
     if m is not None and u <= m.RANGES[criterion]:
         return float(m.epsilon_u(u, criterion))
-    return collide_model(float(model.a), float(model.b), 1.0, 1.0, u, criterion)[0]
+    return collide(1.0, model.damping_for(u, 1.0, 1.0), 1.0, criterion=criterion, model=model)[0]
 
 
 def exact_u(model, eps, criterion):
@@ -211,13 +215,11 @@ def exact_u(model, eps, criterion):
     >>> round(exact_u("linear", 0.5, "xi"), 12) == round(_log_linear(0.5), 12)
     True
     """
-    from ..applications.calibration import solve_u
-
     hi = 0.25
     while eps_of_u(model, hi, criterion) > eps:
         hi += 0.25  # small steps: the linear spring is overdamped from u = 2 on
         if hi > _U_CAP:
-            raise ValueError(f"eps = {eps} is out of reach for the model {model} (u > {_U_CAP})")
+            raise InputError(f"eps = {eps} is out of reach for the model {model} (u > {_U_CAP})")
     return solve_u(lambda x: eps_of_u(model, x, criterion), eps, hi)
 
 
@@ -241,7 +243,7 @@ def audit_row(conversion, target):
     """One cell of the audit: the code's u, the eps it produces, the exact u and the input that would give target."""
     try:
         u_exact = exact_u(conversion.model, target, conversion.criterion)
-    except ValueError:  # the linear spring with criterion force never gets below eps(u = 2) = 0.1...
+    except InputError:  # the linear spring with criterion force never gets below eps(u = 2) = 0.1...
         u_exact = None
     row = {"code": conversion.code, "setting": conversion.setting, "model": conversion.model,
            "criterion": conversion.criterion, "target": target, "u_exact": u_exact, "source": conversion.source}
@@ -259,57 +261,84 @@ def audit_table(targets=TARGETS, conversions=CONVERSIONS):
     return [audit_row(c, t) for c in conversions for t in targets]
 
 
-def render_table(rows):
-    """The audit as a text table: the eps each code really produces for each target."""
-    targets = sorted({r["target"] for r in rows})
-    lines = ["eps produced by each code's own conversion and force law (exact eps(u) of the member it simulates)",
-             f"{'code / setting':58s} {'model':13s} {'crit':5s} " + " ".join(f"{t:>7g}" for t in targets)]
-    keys = []
-    for r in rows:
-        key = (r["code"], r["setting"], r["model"], r["criterion"])
-        if key not in keys:
-            keys.append(key)
-    for key in keys:
-        cells = {r["target"]: r for r in rows if (r["code"], r["setting"], r["model"], r["criterion"]) == key}
-        vals = " ".join(f"{cells[t]['eps_produced']:7.4f}" if cells[t]["eps_produced"] is not None else "      -"
-                        for t in targets)
-        lines.append(f"{key[0] + ': ' + key[1]:58s} {key[2]:13s} {key[3]:5s} {vals}")
-    return "\n".join(lines) + "\n"
+def code_comparison(code, model, eps, criterion):
+    """``calibrate --for CODE --model M``: the exact u and what the code's own formulas set, for one target.
 
-
-def render_code_comparison(code, model, eps, criterion, fmt="text"):
-    """``calibrate --for CODE --model M``: the exact u and what the code's formulas would set, for one target."""
-    import json
-
-    from ..model import model_from
-
+    Returns
+    -------
+    dict
+        ``code`` (the code's name), ``model``, ``criterion``, ``eps``, ``u_exact`` (None where no damping
+        reaches the target with this end of contact) and ``rows`` (:func:`audit_row` of each of the code's
+        conversions for the model).
+    """
     model = model_from(model)
     name = {"lammps": "LAMMPS", "yade": "Yade", "mercurydpm": "MercuryDPM"}[code]
     matching = [c for c in CONVERSIONS if c.code == name and c.model == model.name]
     try:
         u_exact = exact_u(model, eps, criterion)
-    except ValueError:
+    except InputError:
         u_exact = None
-    rows = [audit_row(c, eps) for c in matching]
-    if fmt == "json":
-        doc = {"code": name, "model": model.as_dict(), "criterion": criterion, "eps": repr(eps),
-               "u_exact": None if u_exact is None else repr(u_exact),
-               "conversions": [{k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]}
-        return json.dumps(doc) + "\n"
-    lines = [f"# {name}, model {model.name}, target eps = {eps} (criterion {criterion})",
-             ("no damping gives this eps with this end of contact" if u_exact is None else
-              f"exact scaled damping u = {u_exact:.12g}  (the code's parameter for these laws, see "
-              "derivation.applications.conversions)")]
-    if not rows:
-        lines.append(f"# {name} has no conversion formula for the model {model.name} in the audited sources")
-    for r in rows:
-        exact = ("no damping reaches it with this end of contact" if r["u_exact"] is None
-                 else f"u = {r['u_exact']:.12g}")
-        if r["u_code"] is None:
-            lines.append(f"{r['setting']} ({r['criterion']}): no conversion formula; exact: {exact}   [{r['source']}]")
-        else:
-            target = ("" if r["input_for_target"] is None
-                      else f"; to get {eps} give it e = {r['input_for_target']:.10f}")
-            lines.append(f"{r['setting']} ({r['criterion']}): its formula gives u = {r['u_code']:.12g}, which produces "
-                         f"eps = {r['eps_produced']:.10f}{target} (exact: {exact})   [{r['source']}]")
-    return "\n".join(lines) + "\n"
+    return {"code": name, "model": model, "criterion": criterion, "eps": eps, "u_exact": u_exact,
+            "rows": [audit_row(c, eps) for c in matching]}
+
+
+#: Yade's [3/6] Pade approximant of the restitution function of v* = u^(1/2) (Mueller and Poeschel 2011),
+#: as printed in Yade's pkg/dem/HertzMindlin.cpp, function restitutionCoefficient (coefficients of v*^0, v*^1, ...)
+YADE_PADE_3_6 = ((1.0, 1.07232, 0.574198, 0.141552), (1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.467273, 0.235585))
+
+
+def pade_of_series(L, M, digits=20):
+    """The ``[L/M]`` Padé approximant in ``v* = u^(1/2)`` of the exact force-criterion series of eps.
+
+    Returns ``(numerator, denominator)`` coefficient tuples (lowest power first), floats.
+
+    Examples
+    --------
+    Our [3/6] reproduces the coefficients Yade prints (6 digits) -- two routes to one function:
+
+    >>> num, den = pade_of_series(3, 6)
+    >>> [round(c, 5) for c in num], [round(c, 5) for c in den]
+    ([1.0, 1.07232, 0.5742, 0.14155], [1.0, 1.07232, 1.72765, 1.37842, 1.19449, 0.46727, 0.23559])
+    """
+    n = L + M
+    r = expansion((n + 1) // 2 + 1, digits, "force")
+    with mpmath.workdps(digits + 5):
+        c = [mpmath.mpf(0)] * (n + 1)
+        c[0] = mpmath.mpf(1)
+        for p, v in r.eps_terms.items():
+            if 2 * p <= n:
+                c[int(2 * p)] = v
+        p, q = mpmath.pade(c, L, M)
+    return tuple(float(x) for x in p), tuple(float(x) for x in q)
+
+
+def rational_in_sqrt_u(coefficients, u):
+    """Evaluate ``num(v*)/den(v*)`` at ``v* = u^(1/2)`` (coefficients lowest power first)."""
+    num, den = coefficients
+    s = np.sqrt(np.asarray(u, dtype=float))
+    return np.polyval(num[::-1], s) / np.polyval(den[::-1], s)
+
+
+def pade_anchors(u_max=4.0, points=4001, ranges=(0.1, 0.5, 1.0, 2.0, 4.0)):
+    """Errors of the [3/6] (Yade's coefficients) and [1/4] Padé approximants against the exact eps (force criterion).
+
+    The exact eps is the shipped module's (certified to 1.3e-13 for u <= 4). The [1/4] is built here from
+    the exact series and rounded to 6 digits as the published approximants are.
+
+    Returns
+    -------
+    dict
+        ``{name: {"coefficients": ..., "max_abs": {u_max: ...}, "max_rel": {u_max: ...}}}``.
+    """
+    m = default_module()
+    u = np.linspace(0.0, u_max, points)
+    exact = m.epsilon_u(u, "force")
+    p14 = tuple(tuple(float(f"{c:.6g}") for c in part) for part in pade_of_series(1, 4))
+    out = {}
+    for name, coeffs, source in (("[3/6]", YADE_PADE_3_6, "Yade pkg/dem/HertzMindlin.cpp (Mueller and Poeschel 2011)"),
+                                 ("[1/4]", p14, "built from the exact series, rounded to 6 digits")):
+        err = rational_in_sqrt_u(coeffs, u) - exact
+        out[name] = {"coefficients": coeffs, "source": source,
+                     "max_abs": {r: float(np.max(np.abs(err[u <= r]))) for r in ranges if r <= u_max},
+                     "max_rel": {r: float(np.max(np.abs(err[u <= r] / exact[u <= r]))) for r in ranges if r <= u_max}}
+    return out

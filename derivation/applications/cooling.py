@@ -26,8 +26,9 @@ import math
 
 import numpy as np
 
-from ..checks import positive
+from ..checks import InputError, positive
 from ..model import scaled_velocity
+from ..stages.coefficients import coefficients
 
 __all__ = ["rate", "rate_series", "haff", "tau_haff", "tau_prime", "viscoelastic_law", "solve_cooling", "dsmc",
            "collision_frequency"]
@@ -89,8 +90,6 @@ def rate_series(T, n, sigma, m, A, rho, terms=6, digits=20):
     >>> bool(abs(rate_series(T, n, s, m, A, rho, terms=8) / full - 1) < 1e-6)
     True
     """
-    from ..stages.coefficients import coefficients
-
     r = coefficients(terms, digits)
     e = [1.0] + [(-1) ** k * float(r.C[k - 1]) for k in range(1, terms + 1)]
     sq = np.convolve(e, e)[: terms + 1]  # eps^2 as a series in u
@@ -144,7 +143,7 @@ def solve_cooling(T0, times, n, sigma, m, epsilon):
     times : array
         Increasing times, starting at 0 or later.
     """
-    from scipy.integrate import solve_ivp
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
 
     times = np.asarray(times, dtype=float)
     sol = solve_ivp(lambda t, y: [rate(y[0], n, sigma, m, epsilon)], (0.0, float(times[-1])), [T0], t_eval=times,
@@ -200,7 +199,7 @@ def dsmc(N, t_end, n, sigma, m, T0, epsilon, resolution=0.02, seed=0):
         gn = np.einsum("ij,ij->i", v[i] - v[j], e)
         p = k * np.maximum(gn, 0.0)
         if p.max(initial=0.0) > 1:
-            raise ValueError(f"resolution too coarse: collision probability {p.max():.2f} > 1")
+            raise InputError(f"resolution too coarse: collision probability {p.max():.2f} > 1")
         hit = rng.random(len(i)) < p
         if hit.any():
             ii, jj, ee, g = i[hit], j[hit], e[hit], gn[hit]

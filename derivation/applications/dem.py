@@ -46,22 +46,22 @@ from __future__ import annotations
 import math
 
 from ..arbiter.integration import collide
-from ..arbiter.verification import YADE_PADE_3_6
-from ..checks import positive
+from ..checks import InputError, positive
 from ..codegen import default_module
 from ..model import scaled_velocity
 from .calibration import calibrate
+from .conversions import YADE_PADE_3_6
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 
-__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES"]
+__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES", "SNIPPET_MODELS"]
 
 
 def _listed(value, name, n=None):
     items = list(value) if isinstance(value, (list, tuple)) else [value]
     if not items:
-        raise ValueError(f"{name} must list at least one value")
+        raise InputError(f"{name} must list at least one value")
     if n is not None and len(items) not in (1, n):
-        raise ValueError(f"{name} must give one value or one per particle type ({n}), got {len(items)}")
+        raise InputError(f"{name} must give one value or one per particle type ({n}), got {len(items)}")
     return items * n if (n is not None and len(items) == 1) else items
 
 
@@ -97,7 +97,7 @@ def _types(Y, nu, radii, density, wall, eps, g, criterion="xi"):
     if len(eps_list) == 1:
         if len(set(kinds)) > 1:
             order = ", ".join(f"{p['i']}-{p['j']}" for p in pairs) + "".join(f", {w['i']}-wall" for w in walls)
-            raise ValueError(f"eps: several materials need one measured eps per pair of types, in the order {order}")
+            raise InputError(f"eps: several materials need one measured eps per pair of types, in the order {order}")
         cal = calibrate(eps_list[0], g, measured["rho"], criterion=criterion)
         for c in contacts:
             c["A"], c["eps"] = cal["A"], None
@@ -106,7 +106,7 @@ def _types(Y, nu, radii, density, wall, eps, g, criterion="xi"):
         for c, e in zip(contacts, eps_list, strict=True):
             c["A"], c["eps"] = calibrate(e, g, c["rho"], criterion=criterion)["A"], e
     else:
-        raise ValueError(f"eps must give one value or one per pair ({len(contacts)}), got {len(eps_list)}")
+        raise InputError(f"eps must give one value or one per pair ({len(contacts)}), got {len(eps_list)}")
     return {"n": n, "radii": radii, "masses": masses, "Y": Ys, "nu": nus, "density": dens, "kinds": kinds,
             "pairs": pairs, "walls": walls, "measured": measured, "single": len(eps_list) == 1}
 
@@ -341,3 +341,6 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
 
 
 CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}
+#: The contact models whose DEM snippets :data:`CODES` write (the others: the codes' own conversions are audited,
+#: :func:`derivation.applications.conversions.code_comparison`).
+SNIPPET_MODELS = ("viscoelastic",)

@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from ..checks import interval, nonnegative, positive
+from ..checks import InputError, interval, nonnegative, positive
 
 __all__ = ["effective_modulus", "rho_from_spheres", "rho_identical", "rho_wall", "rho_pairs", "sphere_mass",
            "dissipative_constant"]
@@ -133,7 +133,7 @@ def rho_pairs(Y, nu, radii, density):
     """
     R = np.asarray(radii, dtype=float)
     if R.ndim != 1 or not np.all(np.isfinite(R)) or np.any(R <= 0):
-        raise ValueError("radii must be a 1-d array of positive finite numbers")
+        raise InputError("radii must be a 1-d array of positive finite numbers")
     m = 4.0 / 3.0 * np.pi * R**3 * positive(density, "density")
     R_eff = np.outer(R, R) / (R[:, None] + R[None, :])
     m_eff = np.outer(m, m) / (m[:, None] + m[None, :])
@@ -177,5 +177,5 @@ def dissipative_constant(eta1, eta2, Y, nu):
     Y = positive(Y, "Y")
     nu = _poisson("nu", nu)
     if nu <= 0:
-        raise ValueError(f"nu must be positive for this formula, got {nu!r}")
+        raise InputError(f"nu must be positive for this formula, got {nu!r}")
     return (3 * eta2 - eta1) ** 2 / (3 * (3 * eta2 + 2 * eta1)) * (1 - nu * nu) * (1 - 2 * nu) / (Y * nu * nu)
