@@ -27,10 +27,10 @@ Examples
 ['1.15344885810', '0.798266560945']
 """
 
+from .codegen import default_module
 from .stages.coefficients import coefficients, exact_coefficients
 from .stages.series import eta_terms, x_terms
-
-__version__ = "0.1.0"
+from .version import __version__
 
 __all__ = ["coefficients", "exact_coefficients", "eta_terms", "x_terms", "epsilon", "collision_time", "__version__"]
 
@@ -61,8 +61,6 @@ def epsilon(g, A, rho, criterion="xi"):
     >>> round(epsilon(1.0, 1e-6, 6.3e11, criterion="force"), 11)  # direct integration: 0.914358011936433
     0.91435801194
     """
-    from .codegen import default_module
-
     return default_module().epsilon(g, A, rho, criterion)
 
 
@@ -74,6 +72,4 @@ def collision_time(g, A, rho, criterion="xi"):
     >>> print(f"{collision_time(1.0, 1e-6, 6.3e11):.10e}")
     6.1937831338e-05
     """
-    from .codegen import default_module
-
     return default_module().collision_time(g, A, rho, criterion)

@@ -7,10 +7,25 @@ functions.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
+from ..applications.conversions import CONVERSIONS, YADE_PADE_3_6, audit_table, pade_of_series, rational_in_sqrt_u
+from ..applications.cooling import dsmc, haff, solve_cooling, tau_haff, tau_prime, viscoelastic_law
+from ..applications.materials import rho_identical, sphere_mass
+from ..arbiter.integration import collide, trajectory
+from ..arbiter.verification import radius_of_convergence
+from ..checks import InputError
+from ..codegen import default_module, model_module
+from ..model import MODELS, scaled_velocity
+from ..progress import bar
+from ..stages.coefficients import coefficients
+from ..stages.series import evaluate_x
+
 __all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
-           "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL"]
+           "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL",
+           "plot_fits", "draw_fits"]
 
 #: steel spheres of 1 mm diameter, A = 1e-7 s (used by figures 3 and 4)
 STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
@@ -20,7 +35,7 @@ def _plt():
     try:
         import matplotlib.pyplot as plt  # no backend is chosen here: Jupyter's inline one, the user's, or Agg
     except ImportError as exc:  # pragma: no cover
-        raise ValueError('figures need matplotlib: pip install ".[notebooks]" (from the repository)') from exc
+        raise InputError('figures need matplotlib: pip install ".[notebooks]" (from the repository)') from exc
     return plt
 
 
@@ -30,9 +45,6 @@ def figure_trajectory(u=0.3, max_power=60):
     Scaled units: ``rho = 1``, ``g = 1`` so that ``x = xi``, ``Theta = t`` and ``u = (3/2) A``.
     The series is drawn where two truncations (``order`` and ``order - 10``) agree to 1e-6.
     """
-    from ..arbiter.integration import trajectory
-    from ..stages.series import evaluate_x
-
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for uu, style, label in ((0.0, "--", "undamped"), (u, "-", f"damped, u = {u}")):
@@ -57,8 +69,6 @@ def figure_inverse(u=0.5):
     Forward: ``alpha``, ``v``; inverse: ``-alpha``, ``v' = eps v``, run backwards from the end of the
     collision (scaled units with ``rho = 1``, ``g = 1``).
     """
-    from ..arbiter.integration import collide, trajectory
-
     plt = _plt()
     A = u / 1.5
     eps, tc, xi_max = collide(1.0, A, 1.0)
@@ -81,13 +91,6 @@ def figure_inverse(u=0.5):
 
 def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
-    from ..applications.materials import rho_identical
-    from ..arbiter.integration import collide
-    from ..arbiter.verification import radius_of_convergence
-    from ..codegen import default_module
-    from ..model import scaled_velocity
-    from ..stages.coefficients import coefficients
-
     plt = _plt()
     mat = dict(STEEL, **(material or {}))
     rho = rho_identical(mat["Y"], mat["nu"], mat["sigma"] / 2, mat["density"])
@@ -122,8 +125,6 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
 
 def cooling_setup(material=None, n=1e6, T0_speed=3.0):
     """Parameters of the cooling example: steel beads, number density ``n`` (1/m^3), thermal speed (m/s)."""
-    from ..applications.materials import rho_identical, sphere_mass
-
     mat = dict(STEEL, **(material or {}))
     m = sphere_mass(mat["sigma"] / 2, mat["density"])
     return {"m": m, "sigma": mat["sigma"], "n": n, "A": mat["A"],
@@ -136,9 +137,6 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
     ``module`` is a generated module (default: :func:`derivation.codegen.default_module`);
     the simulation and the cooling equation take ``epsilon`` from it.
     """
-    from ..applications.cooling import dsmc, haff, solve_cooling, tau_haff, tau_prime, viscoelastic_law
-    from ..codegen import default_module
-
     plt = _plt()
     p = cooling_setup()
     gen = module if module is not None else default_module()
@@ -169,13 +167,10 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
 
 def save_all(directory):
     """Write ``fig1_trajectory.png`` ... ``fig9_code_conversions.png`` into ``directory``; returns the paths."""
-    from pathlib import Path
-
     plt = _plt()
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
-    from ..progress import bar
 
     todo = (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
             ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling),
@@ -197,8 +192,6 @@ def figure_delayed_recovery(u=0.5):
     Scaled units (``rho = g = 1``, ``u = (3/2) A``).  The force ``X^(3/2) + u X^(1/2) X'`` turns attractive
     before ``X`` returns to 0; the criterion ``force`` ends the collision where it vanishes.
     """
-    from ..arbiter.integration import collide, trajectory
-
     plt = _plt()
     A = u / 1.5
     t, x, v = trajectory(1.0, A, 1.0, points=800, velocity=True)
@@ -226,8 +219,6 @@ def figure_delayed_recovery(u=0.5):
 
 def figure_criteria(u_max=4.0):
     """eps and the duration against u for both criteria, and their difference against (4/15) u^(5/2) eps^(3/2)."""
-    from ..codegen import default_module
-
     plt = _plt()
     m = default_module()
     u = np.linspace(1e-3, min(u_max, m.RANGES["xi"]), 400)
@@ -257,9 +248,6 @@ def figure_criteria(u_max=4.0):
 
 def figure_pade_anchors(u_max=4.0):
     """Error of the [3/6] (Yade) and [1/4] Padé approximants in v* = u^(1/2) against the exact eps (criterion force)."""
-    from ..arbiter.verification import YADE_PADE_3_6, pade_of_series, rational_in_sqrt_u
-    from ..codegen import default_module
-
     plt = _plt()
     m = default_module()
     u = np.geomspace(1e-3, u_max, 400)
@@ -278,9 +266,6 @@ def figure_pade_anchors(u_max=4.0):
 
 def figure_models(u_max=1.0):
     """eps(u) of every named contact model, both criteria, from the shipped certified modules."""
-    from ..codegen import model_module
-    from ..model import MODELS
-
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for i, name in enumerate(MODELS):
@@ -302,8 +287,6 @@ def figure_models(u_max=1.0):
 
 def figure_conversions(targets=None):
     """The eps each DEM code's own conversion produces, minus the target (derivation.applications.conversions)."""
-    from ..applications.conversions import CONVERSIONS, audit_table
-
     plt = _plt()
     targets = targets or tuple(np.round(np.linspace(0.1, 0.95, 18), 3))
     with_formula = [c for c in CONVERSIONS if c.formula is not None]
@@ -326,8 +309,41 @@ def figure_conversions(targets=None):
 
 def figure_fit(fits, data, best=4):
     """Measured eps(g) with error bars, the fitted curves and the residuals (:mod:`derivation.applications.fitting`)."""
-    from ..applications.fitting import draw_fits
-
     plt = _plt()
     fig = plt.figure(figsize=(7, 6))
     return draw_fits(fig, fits, data, best)
+
+
+def plot_fits(fits, data, path, best=4):
+    """Data with error bars, the fitted curves of the (best few) models and the residuals, written to ``path``."""
+    import matplotlib.figure  # heavy: only the plots need matplotlib
+
+    fig = matplotlib.figure.Figure(figsize=(7, 6))
+    draw_fits(fig, fits, data, best)
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    return path
+
+
+def draw_fits(fig, fits, data, best=4):
+    """Draw the data, the fitted curves and the residuals into a matplotlib Figure (two axes)."""
+    ax, ax_r = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": (3, 1.3)})
+    yerr = data.sigma if data.sigma is not None else None
+    ax.errorbar(data.g, data.eps, yerr=yerr, fmt="ko", ms=4, capsize=2, label="measured")
+    gg = np.geomspace(float(np.min(data.g)), float(np.max(data.g)), 200)
+    for i, r in enumerate(fits[:best]):
+        m = model_module(r["model"])
+        s = r["model"].u(gg, 1.0, r["k"])
+        u = np.minimum(r["value"] * s, m.RANGES[r["criterion"]])
+        label = f"{r['model'].name} ({r['criterion']}): {r['parameter']} = {r['value']:.4g} ± {r['std']:.2g}"
+        ax.plot(gg, m.epsilon_u(u, r["criterion"]), color=f"C{i}", lw=1.6, label=label)
+        ax_r.plot(data.g, r["residuals"], "o-", color=f"C{i}", ms=3, lw=0.8)
+    ax.set_xscale("log")
+    ax.set_ylabel(r"coefficient of restitution $\epsilon$")
+    ax.legend(fontsize=7)
+    ax_r.axhline(0, color="k", lw=0.6)
+    if yerr is not None:
+        ax_r.errorbar(data.g, np.zeros_like(data.g), yerr=yerr, fmt="none", ecolor="0.6", capsize=2)
+    ax_r.set_xlabel("impact velocity g (m/s)")
+    ax_r.set_ylabel("measured − fit")
+    fig.tight_layout()
+    return fig

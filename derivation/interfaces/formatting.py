@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import re
 from fractions import Fraction
 
-__all__ = ["term_text", "terms_text", "terms_latex"]
+__all__ = ["term_text", "terms_text", "terms_latex", "expr_latex", "frac_latex", "fraction_key"]
 
 
 def _power_text(name, p):
@@ -92,8 +93,6 @@ def terms_latex(name, terms):
 
 def _symbol_latex(name):
     # "x_1''(h)" -> "x_{1}^{\prime\prime}(h)", "x_0^(5)(h)" -> "x_{0}^{(5)}(h)"; other names unchanged
-    import re
-
     m = re.fullmatch(r"x_(\d+)('*)(?:\^\((\d+)\))?\(h\)", name)
     if not m:
         return None
@@ -113,7 +112,24 @@ def expr_latex(expr):
     >>> print(expr_latex(sympy.Symbol("x_0'''(h)") / sympy.Symbol("x_1(h)")))
     \frac{x_{0}^{\prime\prime\prime}(h)}{x_{1}(h)}
     """
-    import sympy
+    import sympy  # heavy: only the exact expressions need it
 
     names = {s: _symbol_latex(s.name) for s in expr.free_symbols}
     return sympy.latex(expr, symbol_names={s: n for s, n in names.items() if n})
+
+
+def frac_latex(text):
+    r"""A rational given as text in LaTeX, integers as they are.
+
+    Examples
+    --------
+    >>> print(frac_latex("-4/15"), frac_latex("3"))
+    \frac{-4}{15} 3
+    """
+    q = Fraction(text)
+    return str(q) if q.denominator == 1 else f"\\frac{{{q.numerator}}}{{{q.denominator}}}"
+
+
+def fraction_key(text):
+    """Sort key of a rational power given as text (``"5/2"``)."""
+    return Fraction(text)

@@ -1,0 +1,232 @@
+"""``derivation calibrate``: the damping of a contact model from one measured eps, from a table of them
+(``--data``), or as the input lines of a DEM code (``--for``).
+
+The stiffness is the model's own parameter (``--rho`` for the paper's law, ``--k`` for the others), or comes
+from the material data where Hertz theory gives it (a = 3/2).
+"""
+
+from __future__ import annotations
+
+import json
+
+from ...applications.calibration import calibrate
+from ...applications.conversions import code_comparison
+from ...applications.dem import CODES, SNIPPET_MODELS
+from ...applications.fitting import fit, fit_all, read_data
+from ...checks import InputError, interval, number_list, positive
+from ...model import criterion_from
+from ..figures import plot_fits
+from ..options import (
+    call,
+    criterion_option,
+    format_option,
+    json_strings,
+    material,
+    model_of,
+    model_option,
+    notation,
+    output_file,
+    stiffness_from_material,
+)
+from ..tables import fit_as_json, render_code_comparison, render_fits
+
+NAME = "calibrate"
+#: the stiffness flags of the two parameter conventions, and what to say when one is given to the other
+_FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes --rho or the material data",
+            "rho": "--rho belongs to the model viscoelastic; give --k for the model {name}"}
+
+
+def add_parser(sub):
+    p = sub.add_parser(NAME, help="the dissipative constant A for which epsilon(G) = E")
+    p.add_argument("--data", default=None,
+                   help="fit to a table of measurements instead: CSV with a header naming g, eps and optionally sigma "
+                        "(# comments) or JSON, a list of objects with those keys; --model all ranks every model")
+    p.add_argument("--plot", default=None, help="with --data: write a PNG of the data, the fits and the residuals")
+    p.add_argument("--eps", default=None,
+                   help="measured coefficient of restitution E, in (0, 1]; down to 0.0954 (u <= 2 in the shipped module). "
+                        "With --for and several materials: one value per pair of types, in the order 1-1, 1-2, ..., 2-2, ...")
+    p.add_argument("--g", default=None, help="impact velocity G at which E was measured (m/s)")
+    p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)); or give the material data below")
+    p.add_argument("--young", default=None, help="Young's modulus Y (Pa)")
+    p.add_argument("--poisson", default=None, help="Poisson ratio nu")
+    p.add_argument("--radius", default=None,
+                   help="sphere radius (m); with --for, --young --poisson --radius --density take comma-separated lists, "
+                        "one particle type per entry (one value applies to all types)")
+    p.add_argument("--density", default=None, help="material density (kg/m^3)")
+    p.add_argument("--wall", action="store_true",
+                   help="the measurement is of a sphere hitting a wall (needs the material data); with --for the "
+                        "snippet adds the wall")
+    p.add_argument("--friction", default=None,
+                   help="with --for: friction coefficient of the tangential model (default: none, frictionless, "
+                        "stated in the snippet)")
+    p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
+    p.add_argument("--k", dest="k", default=None,
+                   help="other models: stiffness k per unit effective mass (for tsuji and linear eps does not depend "
+                        "on g, and --g may be left out)")
+    criterion_option(p, default=None)  # None: xi, or both criteria for --data with --model all
+    model_option(p)
+    p.add_argument("--for", dest="code", choices=tuple(CODES), default=None,
+                   help="print parameters for a DEM code (needs the material data)")
+    format_option(p, ("text", "json"))
+    return p
+
+
+def run(args, out):
+    criterion_given = args.criterion is not None
+    criterion = criterion_from(args.criterion or "xi", "--criterion")
+    if args.data is not None:
+        _data(args, criterion, criterion_given, out)
+        return
+    if args.plot is not None:
+        raise InputError("--plot goes with --data")
+    if args.eps is None:
+        raise InputError("calibrate needs --eps (one measurement) or --data FILE (a table of them)")
+    model = model_of(args)
+    p_damping, p_stiffness = model.parameters
+    foreign = next((n for n in _FOREIGN if n != p_stiffness and getattr(args, n) is not None), None)
+    if foreign:
+        raise InputError(_FOREIGN[foreign].format(name=model.name))
+    if args.g is None and not model.g_independent:
+        raise InputError("calibrate needs --g (the impact velocity of the measurement)")
+    snippets = args.code is not None and model.name in SNIPPET_MODELS
+    if snippets:  # one measured eps, or one per pair of particle types (several materials)
+        eps = [interval(x, "--eps", 0, 1, lo_open=True) for x in number_list(args.eps, "--eps")]
+        eps = eps[0] if len(eps) == 1 else eps
+    else:
+        eps = interval(args.eps, "--eps", 0, 1, lo_open=True)
+    g = positive(args.g, "--g") if args.g is not None else None
+    at = [positive(x, "--at") for x in number_list(args.at, "--at")] if args.at is not None else []
+    mat = material(args, several_types=snippets)
+    given = getattr(args, p_stiffness)
+    if given is not None and mat is not None:
+        raise InputError(f"give either --{p_stiffness} or the material data (--young --poisson --radius --density), "
+                         "not both")
+    if given is None and mat is None:
+        raise InputError(f"give --{p_stiffness}, or all of --young --poisson --radius --density")
+    if args.wall and mat is None:
+        raise InputError(f"--wall needs the material data (--young --poisson --radius --density), not --{p_stiffness}")
+    if args.friction is not None and not snippets:
+        raise InputError("--friction goes with --for (it sets the DEM code's tangential model)")
+    if snippets:
+        if mat is None:
+            raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}")
+        friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
+        _dem(args.code, eps, g, mat, args.wall, friction, at, args.format, out)
+        return
+    if mat is not None and not model.hertzian:
+        raise InputError(f"the material data give a Hertz stiffness (a = 3/2); the model {model.name} has "
+                         f"a = {model.a}: give --k")
+    stiffness = stiffness_from_material(mat, args.wall) if mat is not None else positive(given, f"--{p_stiffness}")
+    if args.code:
+        out.write(render_code_comparison(code_comparison(args.code, model, eps, criterion), args.format))
+        return
+    r = call(calibrate, eps, g, stiffness, model, criterion, at,
+             rename={"eps": "--eps", "g": "--g", p_stiffness: f"--{p_stiffness}", "at": "--at"})
+    if args.format == "json":
+        json.dump({"paper": _paper_json, "family": _family_json}[notation(model)](r), out)
+        out.write("\n")
+        return
+    out.write({"paper": _paper_text, "family": _family_text}[notation(model)](r))
+
+
+def _paper_json(r):
+    return {"A": repr(r["A"]), "rho": repr(r["rho"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": repr(r["g"]),
+            "collision_time": repr(r["collision_time"]), "eps_direct_integration": repr(r["check"]),
+            "check": r["check_route"], "criterion": r["criterion"],
+            "predictions": [{k: repr(v) for k, v in p.items()} for p in r["predictions"]]}
+
+
+def _family_json(r):
+    g = r["g"]
+    return {"model": r["model"].as_dict(), "criterion": r["criterion"], "parameter": "c", "c": repr(r["c"]),
+            "k": repr(r["k"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": None if g is None else repr(g),
+            "g_independent": r["g_independent"],
+            "collision_time": None if r["collision_time"] is None else repr(r["collision_time"]),
+            "eps_direct_integration": repr(r["check"]), "route": r["route"],
+            "predictions": [{key: repr(v) for key, v in p.items()} for p in r["predictions"]]}
+
+
+def _paper_text(r):
+    lines = []
+    if r["criterion"] == "force":
+        lines.append("# criterion force: the spheres part when the contact force first vanishes (as in MercuryDPM, Yade)")
+    lines += [f"A = {r['A']!r} s   (u = {r['u']:.12g} at g = {r['g']:g} m/s)",
+              f"rho = {r['rho']!r} m^(-1/2) s^(-2)",
+              f"collision time at g: {r['collision_time']:.6e} s",
+              f"check by direct integration ({r['check_route']}): eps = {r['check']:.13f} (target {r['eps']})"]
+    for p in r["predictions"]:
+        lines.append(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s")
+    return "\n".join(lines) + "\n"
+
+
+def _family_text(r):
+    model, g = r["model"], r["g"]
+    lines = [f"# model {model.name}: xi'' + k xi^({model.a}) + c xi^({model.b}) xi' = 0 per unit effective mass, "
+             f"criterion {r['criterion']}"]
+    if r["g_independent"]:
+        lines.append(f"# eps does not depend on g for this model: u = c / sqrt(k) = {r['u']:.15g} fixes it"
+                     + (" (--g is not needed)" if g is None else ""))
+    lines.append(f"c = {r['c']!r}   (u = {r['u']:.12g}, k = {r['k']!r})")
+    if r["collision_time"] is not None:
+        lines.append(f"collision time at g = {g:g}: {r['collision_time']:.6e}")
+    lines.append(f"check by direct integration (physical units): eps = {r['check']:.13f} (target {r['eps']}); "
+                 f"solved on the {r['route']}")
+    for p in r["predictions"]:
+        lines.append(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e}")
+    return "\n".join(lines) + "\n"
+
+
+def _data(args, criterion, criterion_given, out):
+    """``calibrate --data FILE``: weighted least squares of the damping on the certified evaluators."""
+    for flag, value in (("--eps", args.eps), ("--g", args.g), ("--for", args.code), ("--at", args.at)):
+        if value is not None:
+            raise InputError(f"{flag} does not go with --data (the table gives the measurements)")
+    plot = output_file(args.plot, "--plot") if args.plot is not None else None
+    if plot is not None and not plot.lower().endswith(".png"):
+        raise InputError(f"--plot must name a .png file, got {plot}")
+    all_models = args.model.strip().lower() == "all"
+    model = None if all_models else model_of(args)
+    mat = material(args)
+    given = [x for x in (args.rho, args.k) if x is not None]
+    if len(given) + (mat is not None) != 1:
+        raise InputError("--data needs exactly one of --rho, --k or the material data (--young --poisson --radius "
+                         "--density); the other models use k = rho")
+    if mat is not None:
+        rho = stiffness_from_material(mat, args.wall)
+    else:
+        rho = positive(given[0], "--rho" if args.rho is not None else "--k")
+    data = call(read_data, args.data, rename={"data": "--data"})
+    if all_models:
+        criteria = (criterion,) if criterion_given else ("xi", "force")
+        fits, excluded = call(fit_all, data, rho, criteria, rename={"data": "--data"})
+    else:
+        fits, excluded = [call(fit, data, rho, model, criterion, rename={"data": "--data"})], []
+    if plot:
+        try:
+            plot_fits(fits, data, plot)
+        except ImportError:  # pragma: no cover
+            raise InputError("--plot needs matplotlib: pip install \".[notebooks]\" from the repository") from None
+    if args.format == "json":
+        doc = fit_as_json(fits[0]) if not all_models else {"fits": [fit_as_json(r) for r in fits], "excluded": excluded}
+        json.dump(doc, out)
+        out.write("\n")
+        return
+    out.write(render_fits(fits, data, excluded))
+    if plot:
+        out.write(f"# plot: {plot}\n")
+
+
+def _dem(code, eps, g, mat, wall, friction, at, fmt, out):
+    Y, nu, radii, D = mat
+
+    def one(v):
+        return v[0] if isinstance(v, list) and len(v) == 1 else v
+
+    p = call(CODES[code], eps, g, one(Y), one(nu), radii, one(D), at, wall=wall, friction=friction,
+             rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
+                     "radius": "--radius", "density": "--density"})
+    if fmt == "json":
+        json.dump(json_strings(dict(p.items())), out)
+        out.write("\n")
+    else:
+        out.write(p["snippet"] + "\n")

@@ -1,0 +1,128 @@
+"""``derivation verify``: the series against direct integration in physical units (and at high precision).
+
+The model's own parameters are given by their flags: ``--A --rho`` for the paper's law, ``--c --k`` for the
+other members (:attr:`derivation.model.Model.parameters`).
+"""
+
+from __future__ import annotations
+
+import json
+
+from ...arbiter.verification import compare, compare_mp, default_velocities, paper_fit
+from ...checks import InputError, integer, number_list, positive
+from ...model import VISCOELASTIC
+from ...stages.coefficients import MAX_TERMS
+from ..options import (
+    DEFAULT_MODEL,
+    call,
+    criterion_option,
+    format_option,
+    json_strings,
+    model_of,
+    model_option,
+    notation,
+)
+from ..tables import render_comparison, render_comparison_mp, render_family_comparison, render_paper_fit
+
+NAME = "verify"
+#: every parameter flag of every model (the dest of ``--A`` is ``A``)
+_PARAMETERS = ("A", "rho", "c", "k")
+
+
+def add_parser(sub):
+    p = sub.add_parser(NAME, help="compare the series with direct integration in physical units")
+    p.add_argument("--A", dest="A", default=None, help="dissipative constant A (s) (model viscoelastic)")
+    p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)) (model viscoelastic)")
+    p.add_argument("--c", dest="c", default=None, help="damping constant c of another model (units of k, b)")
+    p.add_argument("--k", dest="k", default=None, help="stiffness k per unit effective mass of another model")
+    p.add_argument("--g", default=None,
+                   help="comma-separated impact velocities (m/s); default: a range with u <= 0.6.  Direct integration "
+                        "needs u <= 20; the series is shown only inside its radius (u < 1.39 for the paper's law)")
+    p.add_argument("--order", default="30", help=f"number of series terms compared, 1 to {MAX_TERMS} (default 30)")
+    p.add_argument("--paper-fit", action="store_true",
+                   help="also redo the paper's fit at alpha = 0.05 (the paper's law)")
+    criterion_option(p)
+    p.add_argument("--digits", default=None,
+                   help="also compare at this many digits (16 to 40) with mpmath integration, at most 10 velocities "
+                        "(a few s per velocity)")
+    model_option(p)
+    format_option(p, ("text", "json"))
+    return p
+
+
+def run(args, out):
+    model = model_of(args)
+    p0, p1 = model.parameters
+    flags = f"--{p0} and --{p1}"
+    foreign = [f"--{n}" for n in _PARAMETERS if n not in model.parameters and getattr(args, n) is not None]
+    if foreign:
+        raise InputError(f"{' and '.join(foreign)} do not belong to the model {model.name}: it takes {flags}")
+    if getattr(args, p0) is None or getattr(args, p1) is None:
+        hint = " (or --model NAME with --c and --k)" if args.model == DEFAULT_MODEL else ""
+        where = "" if args.model == DEFAULT_MODEL else f" --model {model.name}"
+        raise InputError(f"verify{where} needs {flags}{hint}")
+    if args.paper_fit and model != VISCOELASTIC:  # the paper's own check, its fit at alpha = 0.05, is of its law
+        raise InputError("--paper-fit is the paper's own check, of the model viscoelastic")
+    damping = positive(getattr(args, p0), f"--{p0}")
+    stiffness = positive(getattr(args, p1), f"--{p1}")
+    K = integer(args.order, "--order", 1, MAX_TERMS)
+    g_text = number_list(args.g, "--g") if args.g is not None else None
+    gs = [positive(s, "--g") for s in g_text] if g_text else default_velocities(damping, stiffness, model)
+    digits = None
+    if args.digits is not None:
+        digits = integer(args.digits, "--digits", 16, 40)
+        if len(gs) > 10:
+            raise InputError("--digits takes at most 10 velocities (give them with --g)")
+    rename = {"g": "--g", p0: f"--{p0}", p1: f"--{p1}"}
+    rows = call(compare, damping, stiffness, gs, K, args.criterion, model, rename=rename)
+    fit = paper_fit() if args.paper_fit else None
+    mp_rows = None
+    if digits:
+        texts = g_text if g_text else [repr(g) for g in gs]
+        mp_rows = call(compare_mp, getattr(args, p0).strip(), getattr(args, p1).strip(), texts, digits, None,
+                       args.criterion, model, rename=rename)
+    if args.format == "json":
+        json_of = {"paper": _paper_json, "family": _family_json}[notation(model)]
+        json_of(model, damping, stiffness, K, args.criterion, rows, fit, digits, mp_rows, out)
+        return
+    text = {"paper": _paper_text, "family": _family_text}[notation(model)]
+    out.write(text(model, damping, stiffness, K, args.criterion, rows))
+    if mp_rows:
+        out.write("\n" + render_comparison_mp(digits, mp_rows, model))
+    if fit:
+        out.write("\n" + render_paper_fit(fit))
+
+
+def _paper_json(model, A, rho, K, criterion, rows, fit, digits, mp_rows, out):
+    keep = ("g", "u", "beyond_radius", "eps_series", "eps_direct", "eps_error", "tc_series", "tc_direct",
+            "tc_relative_error")
+    doc = {"A": repr(A), "rho": repr(rho), "order": K, "criterion": criterion,
+           "rows": [{k: (r[k] if r[k] is None or isinstance(r[k], bool) else repr(r[k])) for k in keep} for r in rows]}
+    if fit:
+        doc["paper_fit"] = json_strings(fit)
+    if mp_rows:
+        doc["high_precision"] = {"digits": digits, "rows": mp_rows}
+    json.dump(doc, out)
+    out.write("\n")
+
+
+def _family_json(model, c, k, K, criterion, rows, fit, digits, mp_rows, out):
+    names = (("g", "g"), ("u", "u"), ("eps_series", "eps_series"), ("eps_direct", "eps_direct"),
+             ("eps_rel_error", "eps_rel_error"), ("t_series", "tc_series"), ("t_direct", "tc_direct"),
+             ("t_rel_error", "tc_relative_error"))
+    doc = {"model": model.as_dict(), "criterion": criterion, "c": repr(c), "k": repr(k), "order": K,
+           "rows": [{name: (None if r[key] is None else repr(r[key])) for name, key in names} for r in rows]}
+    if mp_rows:
+        doc["high_precision"] = {"digits": digits, "rows": mp_rows}
+    json.dump(doc, out)
+    out.write("\n")
+
+
+def _paper_text(model, A, rho, K, criterion, rows):
+    head = "# criterion force: the spheres part when the contact force first vanishes\n" if criterion == "force" else ""
+    return head + render_comparison(A, rho, K, rows)
+
+
+def _family_text(model, c, k, K, criterion, rows):
+    return render_family_comparison(model, c, k, K, criterion, rows)
+

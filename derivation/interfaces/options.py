@@ -1,0 +1,166 @@
+"""What the subcommands share: their common options, the parsing of model, criterion and material data at
+the edge, output files checked before any work, and library names turned into the flags a user typed.
+
+Every bad input is a :class:`derivation.checks.InputError`, raised here or by the library; the command line
+reports it in one line with exit status 2 (:mod:`derivation.interfaces.cli`).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+
+from ..applications.materials import rho_identical, rho_wall
+from ..checks import InputError, interval, number_list, positive
+from ..model import CRITERIA, model_from
+
+#: The model of every subcommand that takes ``--model``, when it is not given.
+DEFAULT_MODEL = "viscoelastic"
+#: The models whose results are printed in the paper's notation, as CONVENTIONS.md fixes it (alpha, v and Theta in
+#: the series; C_k, T_k and Theta_c0 in the coefficients; A and rho as parameters); every other model is printed
+#: in the family's notation (u, e_p, d_p, T_0; c and k).
+PAPER_NOTATION = frozenset({"viscoelastic"})
+
+__all__ = ["DEFAULT_MODEL", "PAPER_NOTATION", "notation", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
+           "write_file", "material", "stiffness_from_material", "json_strings"]
+
+
+def criterion_option(p, default="xi"):
+    p.add_argument("--criterion", choices=CRITERIA, default=default,
+                   help="how the collision ends: xi (default, the paper: the compression returns to 0) or force "
+                        "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
+
+
+def model_option(p):
+    p.add_argument("--model", default=DEFAULT_MODEL,
+                   help="contact model xi'' + k xi^a + c xi^b xi' = 0: viscoelastic (default, the paper), tsuji, "
+                        "hertz-dashpot, linear, hunt-crossley, or a=P,b=Q for any other member (P, Q rationals)")
+
+
+def format_option(p, choices=("text", "json", "latex")):
+    p.add_argument("--format", choices=choices, default="text", help="output format (default: text)")
+
+
+def call(fn, *args, rename=None, **kwargs):
+    """Call a library function; the names in its InputError messages become the flags the user typed.
+
+    A message starts with the name of the argument it is about (``"g must be positive ..."``); that name
+    becomes its flag (``"--g must be positive ..."``).  A name given as ``"target "`` (with the space) is a
+    word the message uses as an option with its value, and every such use is renamed.  Only
+    :class:`~derivation.checks.InputError` is translated: any other exception is an internal error and
+    passes through.
+    """
+    try:
+        return fn(*args, **kwargs)
+    except InputError as exc:
+        msg = str(exc)
+        for name, flag in (rename or {}).items():
+            if name.endswith(" "):
+                msg = re.sub(rf"\b{re.escape(name)}", flag + " ", msg)
+            elif msg.startswith(name + " ") or msg.startswith(name + ":"):
+                msg = flag + msg[len(name):]
+                break
+        if msg == str(exc):
+            raise
+        raise InputError(msg) from None
+
+
+def notation(model):
+    """``"paper"`` or ``"family"``: the notation a model's results are printed in (:data:`PAPER_NOTATION`)."""
+    return "paper" if model.name in PAPER_NOTATION else "family"
+
+
+def model_of(args):
+    """The :class:`~derivation.model.Model` of ``--model`` (parsed once, here)."""
+    return call(model_from, args.model, "--model")
+
+
+def output_file(path, flag):
+    """Check before any work that ``path`` can be written (a file in an existing, writable folder)."""
+    if path is None:
+        return None
+    if not path.strip():
+        raise InputError(f"{flag} must name a file, got an empty value")
+    if os.path.isdir(path):
+        raise InputError(f"{flag}: {path} is a directory")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise InputError(f"{flag}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+        raise InputError(f"{flag}: cannot write {path}")
+    return path
+
+
+def output_dir(path, flag):
+    """Create (if needed) and check a writable output folder before any work."""
+    if not path.strip():
+        raise InputError(f"{flag} must name a folder, got an empty value")
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise InputError(f"{flag}: {path} exists and is not a folder")
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"{flag}: cannot create {path}: {exc.strerror}") from None
+    if not os.access(path, os.W_OK):
+        raise InputError(f"{flag}: cannot write into {path}")
+    return path
+
+
+def write_file(path, text, flag):
+    try:
+        with open(path, "w", encoding="utf-8") as fh:
+            fh.write(text)
+    except OSError as exc:
+        raise InputError(f"{flag}: cannot write {path}: {exc.strerror}") from None
+
+
+def _poisson(x, flag):
+    return interval(x, flag, -1.0, 0.5, lo_open=True, hi_open=True)
+
+
+def material(args, several_types=False):
+    """Checked material data ``(Y, nu, radii, density)`` from the flags, or None if none was given.
+
+    With ``several_types`` (``--for``) every flag takes a comma-separated list, one particle type per entry
+    (a list of one value is used for every type).
+    """
+    given = [args.young, args.poisson, args.radius, args.density]
+    if not any(x is not None for x in given):
+        return None
+    if not all(x is not None for x in given):
+        missing = [f for f, x in zip(("--young", "--poisson", "--radius", "--density"), given, strict=True) if x is None]
+        raise InputError(f"the material data need all of --young --poisson --radius --density (missing {' '.join(missing)})")
+    if several_types:
+        def each(text, flag, check):
+            return [check(x, flag) for x in number_list(text, flag)]
+
+        Y = each(args.young, "--young", positive)
+        nu = each(args.poisson, "--poisson", _poisson)
+        radii = each(args.radius, "--radius", positive)
+        D = each(args.density, "--density", positive)
+        n = max(len(Y), len(nu), len(radii), len(D))
+        for values, flag in ((Y, "--young"), (nu, "--poisson"), (radii, "--radius"), (D, "--density")):
+            if len(values) not in (1, n):
+                raise InputError(f"{flag} must give one value or one per particle type ({n}), got {len(values)}")
+        return Y, nu, radii, D
+    Y = positive(args.young, "--young")
+    nu = _poisson(args.poisson, "--poisson")
+    D = positive(args.density, "--density")
+    return Y, nu, [positive(args.radius, "--radius")], D
+
+
+def stiffness_from_material(mat, wall):
+    """Hertz's ``rho`` (``k`` of the models with ``a = 3/2``) of two like spheres, or of a sphere on a wall."""
+    Y, nu, (R,), D = mat
+    return (rho_wall if wall else rho_identical)(Y, nu, R, D)
+
+
+def json_strings(doc):
+    """The JSON number rule: reals as decimal strings, counts as integers (CONVENTIONS.md)."""
+    if isinstance(doc, dict):
+        return {k: json_strings(v) for k, v in doc.items()}
+    if isinstance(doc, (list, tuple)):
+        return [json_strings(v) for v in doc]
+    if isinstance(doc, float):
+        return repr(doc)
+    return doc

@@ -1,0 +1,164 @@
+"""Text and JSON renderings of the library's results, shared by the command line and the notebooks.
+
+The library returns data (rows, dicts); everything that turns it into tables or JSON documents is here
+(plots: :mod:`derivation.interfaces.figures`).
+"""
+
+from __future__ import annotations
+
+import json
+
+from ..model import VISCOELASTIC
+
+__all__ = ["render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
+           "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison"]
+
+
+def render_comparison_mp(digits, rows, model=VISCOELASTIC):
+    """Text table of :func:`derivation.arbiter.verification.compare_mp` rows."""
+    lines = [f"# at {digits} digits: series against mpmath integration (odefun) at u = {model.u_formula}",
+             f"{'g (m/s)':>10} {'u':>14} {'K':>3} {'eps series':>{digits + 3}} {'eps direct':>{digits + 3}} "
+             f"{'difference':>10} {'t_c rel. diff':>13}"]
+    for r in rows:
+        lines.append(f"{r['g']:>10} {r['u']:>14} {r['order']:>3} {r['eps_series']:>{digits + 3}} "
+                     f"{r['eps_direct']:>{digits + 3}} {r['eps_error']:>10} {r['tc_relative_error']:>13}")
+    return "\n".join(lines) + "\n"
+
+
+def render_comparison(A, rho, terms, rows):
+    """Text table of :func:`derivation.arbiter.verification.compare` rows of the paper's law (absolute errors)."""
+    lines = [
+        f"# A = {A:g} s, rho = {rho:g} m^(-1/2) s^(-2); series to u^{terms} against direct integration (DOP853, rtol 3e-14)",
+        f"{'g (m/s)':>12} {'u':>8} {'eps series':>19} {'eps direct':>19} {'difference':>10} {'t_c series (s)':>15} {'rel. diff':>10}",
+    ]
+    for r in rows:
+        if r["beyond_radius"]:
+            lines.append(f"{r['g']:12.5g} {r['u']:8.4f} {'(beyond radius)':>19} {r['eps_direct']:19.15f} {'':>10} "
+                         f"{'(beyond radius)':>15}")
+            continue
+        lines.append(
+            f"{r['g']:12.5g} {r['u']:8.4f} {r['eps_series']:19.15f} {r['eps_direct']:19.15f} "
+            f"{r['eps_error']:10.1e} {r['tc_series']:15.9g} {r['tc_relative_error']:10.1e}"
+        )
+    if any(r["beyond_radius"] for r in rows):
+        lines.append("# (beyond radius): u is at or beyond the series' radius of convergence (1.39, or 1.16 for the")
+        lines.append("# force criterion); the partial sums diverge there and are not shown")
+    return "\n".join(lines) + "\n"
+
+
+def render_paper_fit(fit):
+    """Text report of :func:`derivation.arbiter.verification.paper_fit` with the explanation of the paper's numbers."""
+    ex, pa = fit["exact"], fit["paper"]
+    lines = [
+        f"# the paper's check: fits to direct integration at alpha = {fit['alpha']}",
+        f"{'u_max':>6} {'v_max':>10} {'C1 (eps)':>10} {'C2 (eps)':>10} {'C1 (Theta_c)':>13}",
+    ]
+    for f in fit["fits"]:
+        lines.append(f"{f['u_max']:6.3f} {f['v_max']:10.4g} {f['C1_from_eps']:10.5f} {f['C2_from_eps']:10.5f} {f['C1_from_duration']:13.5f}")
+    lines.append(f"{'paper':>17} {pa['C1_from_eps']:10.5f} {pa['C2_from_eps']:10.5f} {pa['C1_from_duration']:13.5f}")
+    lines.append(f"{'exact':>17} {ex['C1']:10.5f} {ex['C2']:10.5f} {ex['C1']:13.5f}")
+    lines += [
+        "# A two-term fit absorbs the omitted terms -C3 u^3 + ... (C3 > 0) and T2 u^2 + ... (T2 > 0):",
+        "# it always gives C1 and C2 below the exact values from eps, and C1 above it from Theta_c,",
+        "# approaching them as u_max -> 0.  The paper's values lie on the other side (C1, C2 too high",
+        "# from eps, C1 too low from Theta_c), so they are not the fit's truncation bias: they match the",
+        "# exact C1 to 1e-4 and C2 to 0.8%, as expected from integration data with errors near 1e-5 in eps.",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def render_family_comparison(model, c, k, terms, criterion, rows):
+    """Text table of :func:`derivation.arbiter.verification.compare` rows of any model (relative errors)."""
+    lines = [f"# model {model.name}, criterion {criterion}: {terms}-term series against direct integration "
+             f"(physical units, c = {c!r}, k = {k!r})",
+             f"{'g':>12} {'u':>10} {'eps series':>18} {'eps direct':>18} {'rel err':>9} {'t rel err':>9}"]
+    for r in rows:
+        if r["beyond_radius"]:
+            lines.append(f"{r['g']:12.6g} {r['u']:10.5f} {'(beyond radius)':>18} {r['eps_direct']:18.14f}")
+            continue
+        lines.append(f"{r['g']:12.6g} {r['u']:10.5f} {r['eps_series']:18.14f} {r['eps_direct']:18.14f} "
+                     f"{r['eps_rel_error']:9.1e} {r['tc_relative_error']:9.1e}")
+    return "\n".join(lines) + "\n"
+
+
+def fit_as_json(r):
+    """One fit in the JSON shape of CONVENTIONS.md (reals as strings)."""
+    doc = {"model": r["model"].as_dict(), "criterion": r["criterion"], "parameter": r["parameter"],
+           "value": repr(r["value"]), "std": repr(r["std"]), "chi2_reduced": repr(r["chi2_reduced"]), "n": r["n"],
+           "residuals": [repr(x) for x in r["residuals"]], "chi2": repr(r["chi2"]),
+           "sigma_given": r["sigma_given"], "at_bound": r["at_bound"]}
+    for key in ("aic", "delta_aic"):
+        if key in r:
+            doc[key] = repr(r[key])
+    if "indistinguishable" in r:
+        doc["indistinguishable"] = r["indistinguishable"]
+    return doc
+
+
+def render_fits(fits, data, excluded=()):
+    """A small text table of one or several fits."""
+    lines = [f"# {len(data.g)} points from {data.source}; " + ("weights 1/sigma^2" if data.sigma is not None else
+             "no sigma: uncertainty from the scatter of the residuals")]
+    lines.append(f"{'model':14s} {'crit':5s} {'param':5s} {'value':>14s} {'std':>11s} {'chi2_red':>10s}"
+                 + ("  dAIC" if len(fits) > 1 else ""))
+    for r in fits:
+        row = (f"{r['model'].name:14s} {r['criterion']:5s} {r['parameter']:5s} {r['value']:14.7e} {r['std']:11.3e} "
+               f"{r['chi2_reduced']:10.4g}")
+        if len(fits) > 1:
+            row += f"  {r['delta_aic']:5.2f}" + ("  (cannot be told apart from the best)" if r is not fits[0]
+                                                 and r["indistinguishable"] else "")
+        if r["at_bound"]:
+            row += "  [at the end of the certified range]"
+        lines.append(row)
+    for e in excluded:
+        lines.append(f"# excluded {e['model']} ({e['criterion']}): {e['reason']}")
+    if len(fits) == 1:
+        r = fits[0]
+        lines.append("# residuals (measured - fitted): " + " ".join(f"{x:+.2e}" for x in r["residuals"]))
+    return "\n".join(lines) + "\n"
+
+
+def render_audit_table(rows):
+    """The audit as a text table: the eps each code really produces for each target."""
+    targets = sorted({r["target"] for r in rows})
+    lines = ["eps produced by each code's own conversion and force law (exact eps(u) of the member it simulates)",
+             f"{'code / setting':58s} {'model':13s} {'crit':5s} " + " ".join(f"{t:>7g}" for t in targets)]
+    keys = []
+    for r in rows:
+        key = (r["code"], r["setting"], r["model"], r["criterion"])
+        if key not in keys:
+            keys.append(key)
+    for key in keys:
+        cells = {r["target"]: r for r in rows if (r["code"], r["setting"], r["model"], r["criterion"]) == key}
+        vals = " ".join(f"{cells[t]['eps_produced']:7.4f}" if cells[t]["eps_produced"] is not None else "      -"
+                        for t in targets)
+        lines.append(f"{key[0] + ': ' + key[1]:58s} {key[2]:13s} {key[3]:5s} {vals}")
+    return "\n".join(lines) + "\n"
+
+
+def render_code_comparison(comparison, fmt="text"):
+    """``calibrate --for CODE --model M``: :func:`derivation.applications.conversions.code_comparison` as text or JSON."""
+    name, model, criterion, eps = (comparison[k] for k in ("code", "model", "criterion", "eps"))
+    u_exact, rows = comparison["u_exact"], comparison["rows"]
+    if fmt == "json":
+        doc = {"code": name, "model": model.as_dict(), "criterion": criterion, "eps": repr(eps),
+               "u_exact": None if u_exact is None else repr(u_exact),
+               "conversions": [{k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]}
+        return json.dumps(doc) + "\n"
+    lines = [f"# {name}, model {model.name}, target eps = {eps} (criterion {criterion})",
+             ("no damping gives this eps with this end of contact" if u_exact is None else
+              f"exact scaled damping u = {u_exact:.12g}  (the code's parameter for these laws, see "
+              "derivation.applications.conversions)")]
+    if not rows:
+        lines.append(f"# {name} has no conversion formula for the model {model.name} in the audited sources")
+    for r in rows:
+        exact = ("no damping reaches it with this end of contact" if r["u_exact"] is None
+                 else f"u = {r['u_exact']:.12g}")
+        if r["u_code"] is None:
+            lines.append(f"{r['setting']} ({r['criterion']}): no conversion formula; exact: {exact}   [{r['source']}]")
+        else:
+            target = ("" if r["input_for_target"] is None
+                      else f"; to get {eps} give it e = {r['input_for_target']:.10f}")
+            lines.append(f"{r['setting']} ({r['criterion']}): its formula gives u = {r['u_code']:.12g}, which produces "
+                         f"eps = {r['eps_produced']:.10f}{target} (exact: {exact})   [{r['source']}]")
+    return "\n".join(lines) + "\n"
