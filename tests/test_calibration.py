@@ -36,7 +36,7 @@ def test_round_trip_and_predictions():
 def test_bad_input(kwargs, name):
     args = {"eps": 0.9, "g": 1.0, "rho": 1e9, **kwargs}
     with pytest.raises(ValueError, match=name):
-        calibrate(args["eps"], args["g"], args["rho"], args.get("at", ()))
+        calibrate(args["eps"], args["g"], args["rho"], at=args.get("at", ()))
 
 
 def test_rho_formula_against_the_paper():

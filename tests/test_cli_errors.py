@@ -118,10 +118,12 @@ def test_verify_marks_values_beyond_the_radius():
 
 
 def test_ctrl_c_exits_130(monkeypatch):
+    from derivation.interfaces.commands import series
+
     def interrupted(args, out):
         raise KeyboardInterrupt
 
-    monkeypatch.setitem(cli._COMMANDS, "series", interrupted)
+    monkeypatch.setattr(series, "run", interrupted)
     err = io.StringIO()
     assert cli.main(["series", "--order", "2"], err=err) == 130
     assert err.getvalue() == "derivation: interrupted\n"
@@ -140,8 +142,8 @@ def test_help_states_the_limits():
                            ("verify", ("u <= 20", "16 to 40"))):
         out = io.StringIO()
         with pytest.raises(SystemExit):
-            cli._parser().parse_args([command, "--help"])
+            cli.parser().parse_args([command, "--help"])
         del out
-        text = cli._parser()._subparsers._group_actions[0].choices[command].format_help()
+        text = cli.parser()._subparsers._group_actions[0].choices[command].format_help()
         for w in words:
             assert w in text.replace("\n", " ").replace("  ", " "), (command, w)

@@ -96,6 +96,7 @@ def test_exact_expressions_evaluate_to_the_numbers():
     assert abs(float(T[2].subs(subs)) - float(r.T[2])) < 1e-14
 
 
+@pytest.mark.slow  # 5 to 12 s: the exact series to high order
 def test_values_agree_with_exact_series():
     # fixed-point evaluation of the series at h against the exact rational coefficients
     from derivation.stages.series import eta_coefficients
@@ -167,3 +168,12 @@ def test_exact_order_limit():
 def test_absurd_sizes_are_refused():
     with pytest.raises(ValueError, match="terms = 60 with digits = 1000"):
         coefficients(60, 1000)
+
+
+@pytest.mark.slow  # three PSLQ searches at 50 digits
+def test_pslq_finds_the_t2_relation_and_none_for_c3():
+    from derivation.stages.closed_forms import search_closed_form
+
+    r = coefficients(3, 100)
+    assert search_closed_form(r.T[1], 50) == "value = 2/11*C_1^1*Theta_c0^-1"
+    assert search_closed_form(r.C[2], 50) is None

@@ -9,7 +9,7 @@ import math
 import pytest
 
 from derivation.applications.conversions import CONVERSIONS, audit_row, eps_of_u, marshall_tsuji
-from derivation.arbiter.integration import collide_model
+from derivation.arbiter.integration import collide
 
 
 def _conversion(setting):
@@ -23,9 +23,9 @@ def test_lammps_hertz_coeff_restitution_in_physical_units():
     damp = -math.sqrt(1.5) * 2 * math.sqrt(5 / 6) * L / math.sqrt(math.pi**2 + L * L)  # gran_sub_mod_damping.cpp:181
     k_lammps, R, m = 2.0e9, 5e-3, 2e-3
     K = k_lammps * math.sqrt(R) / m  # per unit mass: xi'' + K xi^(3/2) + damp sqrt(K) xi^(1/4) xi' = 0
-    eps, _, _ = collide_model(1.5, 0.25, 0.8, K, damp * math.sqrt(K), "xi")
+    eps, _, _ = collide(0.8, damp * math.sqrt(K), K, criterion="xi", model="tsuji")
     assert abs(eps - e) < 1e-10  # exact for the Tsuji law with criterion xi (Antypov and Elliott 2011)
-    eps_f, _, _ = collide_model(1.5, 0.25, 0.8, K, damp * math.sqrt(K), "force")
+    eps_f, _, _ = collide(0.8, damp * math.sqrt(K), K, criterion="force", model="tsuji")
     assert abs(eps_f - audit_row(_conversion("hertz + coeff_restitution + limit_damping"), e)["eps_produced"]) < 1e-10
     assert eps_f > 0.55
 

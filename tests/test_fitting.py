@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from derivation.applications.fitting import Data, fit, fit_all, parse_data
-from derivation.arbiter.integration import collide, collide_model
+from derivation.arbiter.integration import collide
 
 RHO, A_TRUE = 1e10, 3e-6
 G = np.geomspace(0.05, 5.0, 20)
@@ -55,7 +55,7 @@ def test_coverage_over_200_seeds(truth):
 def test_ranking_picks_the_generating_model():
     # Hertz with a linear dashpot: eps depends on g in the opposite direction from the viscoelastic law
     k, c = RHO, 150.0
-    eps = np.array([collide_model(1.5, 0.0, float(g), k, c, "force")[0] for g in G])
+    eps = np.array([collide(float(g), c, k, criterion="force", model="hertz-dashpot")[0] for g in G])
     rng = np.random.default_rng(11)
     data = _data(eps + rng.normal(0, 0.002, len(G)), 0.002)
     fits, _ = fit_all(data, k)

@@ -49,7 +49,8 @@ def test_departure_series_against_integration_of_the_inverse_collision():
         assert abs(mpmath.sqrt(P) - F_series) < mpmath.mpf(10) ** -9
 
 
-@pytest.mark.parametrize("u", [pytest.param("0.03", marks=pytest.mark.slow), "0.1", pytest.param("0.25", marks=pytest.mark.slow)])
+# each about 5 s (mpmath integration at 30 digits): the slow set; the fast one checks the same route in physical units
+@pytest.mark.parametrize("u", [pytest.param(u, marks=pytest.mark.slow) for u in ("0.03", "0.1", "0.25")])
 def test_series_against_mpmath_integration(u):
     r = expansion(20, 30, "force")
     with mpmath.workdps(32):

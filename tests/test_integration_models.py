@@ -15,7 +15,7 @@ import math
 import mpmath
 import pytest
 
-from derivation.arbiter.integration import collide_model, collide_scaled_mp
+from derivation.arbiter.integration import collide, collide_scaled_mp
 
 
 def linear_closed_form(u, criterion):
@@ -34,7 +34,7 @@ def test_linear_spring_dashpot(u, criterion):
     eps, t = linear_closed_form(u, criterion)
     # in physical units: k = 3e5 /s^2, c = u sqrt(k), g = 0.7 m/s (u does not depend on g for this model)
     k = 3e5
-    e_d, t_d, _ = collide_model(1, 0, 0.7, k, u * math.sqrt(k), criterion)
+    e_d, t_d, _ = collide(0.7, u * math.sqrt(k), k, criterion=criterion, model="linear")
     assert abs(e_d / eps - 1) < 1e-11 and abs(t_d * math.sqrt(k) / t - 1) < 1e-11
 
 
@@ -45,7 +45,7 @@ def test_hunt_crossley_implicit_relation(u):
         rhs = 1 - mpmath.log(1 + uu) / uu
         exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - uu * e) / uu - rhs, 0.9 - uu / 4)
     for criterion in ("xi", "force"):  # the force stays repulsive, so both criteria agree
-        e_d, _, _ = collide_model(1.5, 1.5, 2.0, 5e4, u * 5e4 / 2.0, criterion)  # u = (c/k) g
+        e_d, _, _ = collide(2.0, u * 5e4 / 2.0, 5e4, criterion=criterion, model="hunt-crossley")  # u = (c/k) g
         assert abs(e_d / float(exact) - 1) < 1e-11
 
 
@@ -56,5 +56,5 @@ def test_hunt_crossley_at_high_precision():
         u = mpmath.mpf("0.5")
         rhs = 1 - mpmath.log(1 + u) / u
         exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - u * e) / u - rhs, 0.75)
-        e_mp, _ = collide_scaled_mp("0.5", 20, a=1.5, b=1.5)
+        e_mp, _ = collide_scaled_mp("0.5", 20, model="hunt-crossley")
         assert abs(e_mp - exact) < mpmath.mpf(10) ** -18

@@ -14,11 +14,12 @@ import mpmath
 import pytest
 import sympy
 
-from derivation.arbiter.integration import collide_model
+from derivation.arbiter.integration import collide
 from derivation.model import MODELS, VISCOELASTIC, model_from
 from derivation.stages.closed_forms import first_order_loss, half_duration, hunt_crossley_eps
 from derivation.stages.coefficients import expansion
-from derivation.stages.series import eta_recurrence, model_eta_coefficients, model_recurrence
+from derivation.stages.kernels import model_eta_coefficients
+from derivation.stages.series import eta_recurrence, model_recurrence
 
 NAMES = list(MODELS)
 
@@ -100,7 +101,9 @@ def _series(terms, u):
         return 1 + sum(v * uu ** (mpmath.mpf(p.numerator) / p.denominator) for p, v in terms.items())
 
 
-@pytest.mark.parametrize("name", NAMES + [pytest.param("a=2,b=1/3", marks=pytest.mark.slow)])
+# hunt-crossley and a=2,b=1/3 take over 5 s each (their general kernels at 20 digits): in the slow set
+@pytest.mark.parametrize("name", [n for n in NAMES if n != "hunt-crossley"]
+                         + [pytest.param(n, marks=pytest.mark.slow) for n in ("hunt-crossley", "a=2,b=1/3")])
 @pytest.mark.parametrize("criterion", ["xi", "force"])
 def test_series_against_direct_integration(name, criterion):
     model = model_from(name)
@@ -109,7 +112,7 @@ def test_series_against_direct_integration(name, criterion):
     k, g = 4.0e3, 0.7  # physical units: u = c k^(-(b+1)/(a+1)) g^gamma
     for u in (0.05, 0.3):
         c = u * k ** ((b + 1) / (a + 1)) * g ** -float(model.velocity_exponent)
-        e_d, t_d, _ = collide_model(a, b, g, k, c, criterion)
+        e_d, t_d, _ = collide(g, c, k, criterion=criterion, model=model.family)
         scale = k ** (-1 / (a + 1)) * g ** float(model.time_exponent)
         assert abs(float(_series(r.eps_terms, u)) / e_d - 1) < 1e-11
         assert abs(float(r.T_0 * _series(r.duration_terms, u)) * scale / t_d - 1) < 1e-11

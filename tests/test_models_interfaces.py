@@ -12,8 +12,8 @@ import mpmath
 import numpy as np
 import pytest
 
-from derivation.applications.calibration import calibrate_model
-from derivation.arbiter.integration import collide_model
+from derivation.applications.calibration import calibrate
+from derivation.arbiter.integration import collide
 from derivation.codegen import generate, model_module
 from derivation.model import MODELS
 
@@ -29,7 +29,7 @@ def test_shipped_module_against_integration(name, criterion):
     worst = 0.0
     for u in np.linspace(0.02, 0.6, 6):
         c = u * k ** ((b + 1) / (a + 1)) * g**-gamma
-        e, t, _ = collide_model(a, b, g, k, c, criterion)
+        e, t, _ = collide(g, c, k, criterion=criterion, model=model.family)
         worst = max(worst, abs(m.epsilon(g, c, k, criterion) / e - 1), abs(m.collision_time(g, c, k, criterion) / t - 1))
         assert math.isclose(m.epsilon_u(u, criterion), m.epsilon(g, c, k, criterion), rel_tol=1e-12)
     assert worst < 1e-10
@@ -75,15 +75,15 @@ def test_calibrate_model_recovers_the_damping(name, criterion):
     a, b, gamma = float(model.a), float(model.b), float(model.velocity_exponent)
     k, g, c_true = 2.5e4, 1.7, None
     c_true = 0.37 * k ** ((b + 1) / (a + 1)) * g**-gamma
-    e = collide_model(a, b, g, k, c_true, criterion)[0]
-    r = calibrate_model(e, g, k, model, criterion)
+    e = collide(g, c_true, k, criterion=criterion, model=model.family)[0]
+    r = calibrate(e, g, k, model, criterion)
     assert abs(r["c"] / c_true - 1) < 1e-9
 
 
 def test_linear_calibration_is_the_closed_form():
     # eps = exp(-pi u / sqrt(4 - u^2))  <=>  u = 2 |ln e| / sqrt(pi^2 + ln^2 e)
     for e in (0.2, 0.5, 0.9):
-        r = calibrate_model(e, None, 1.0, "linear")
+        r = calibrate(e, None, 1.0, "linear")
         assert abs(r["u"] - 2 * abs(math.log(e)) / math.sqrt(math.pi**2 + math.log(e) ** 2)) < 1e-12
 
 
@@ -116,4 +116,4 @@ def test_cli_calibrate_and_codegen(cli, tmp_path):
 
 @pytest.mark.slow
 def test_shipped_model_module_regenerates_byte_for_byte():
-    assert generate(model="linear") == pathlib.Path(model_module("linear").__file__).read_text(encoding="utf-8")
+    assert generate(model="linear", use_shipped=False) == pathlib.Path(model_module("linear").__file__).read_text(encoding="utf-8")
