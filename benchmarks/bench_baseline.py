@@ -1,4 +1,6 @@
-"""The viscoelastic path against a baseline revision, in the same run (issue 12: no more than 10 % slower).
+"""The viscoelastic path (and one other model's) against a baseline revision, in the same run.
+
+Issue 12 asked for no more than 10 % slower, issue 17 (the restructuring) for no more than 5 %.
 
 The baseline revision is exported with ``git archive`` into a temporary folder; every measurement runs
 in a fresh subprocess with ``PYTHONPATH`` on one tree or the other, the two trees alternating, and the
@@ -10,7 +12,7 @@ best of several runs is kept for each:
 4. the shipped generated module: ``epsilon(g, A, rho)`` on 10^7 doubles, both criteria, and
    ``collision_time``.
 
-Run:  python benchmarks/bench_baseline.py [REV]      (default REV: db30238, the last commit before issue 12)
+Run:  python benchmarks/bench_baseline.py [REV]      (default REV: 3ad705b, the last commit before issue 17)
 """
 
 import json
@@ -34,6 +36,17 @@ t = time.perf_counter(); s.eta_terms(50); s.x_terms(50); print(time.perf_counter
 import time
 from derivation.stages.coefficients import coefficients
 t = time.perf_counter(); coefficients(30, 50); print(time.perf_counter() - t)
+""",
+    "expansion(20, 30, tsuji, force)": """
+import time
+from derivation.stages.coefficients import expansion
+t = time.perf_counter(); expansion(20, 30, "force", "tsuji"); print(time.perf_counter() - t)
+""",
+    "cold first derivation.epsilon": """
+import subprocess, sys, time
+t = time.perf_counter()
+subprocess.run([sys.executable, "-c", "import derivation; derivation.epsilon(1.0, 1e-6, 6.3e11)"], check=True)
+print(time.perf_counter() - t)
 """,
     "cold CLI coefficients --order 20 --digits 50": """
 import subprocess, sys, time
@@ -79,7 +92,7 @@ def run(tree, code, *args):
     return r.stdout.strip().splitlines()[-1]
 
 
-def main(rev="db30238", repeat=3):
+def main(rev="3ad705b", repeat=3):
     with tempfile.TemporaryDirectory() as tmp:
         old = export(rev, tmp)
         trees = {"baseline": old, "now": ROOT}
