@@ -47,9 +47,8 @@ import math
 
 from ..arbiter.integration import collide
 from ..checks import InputError, positive
-from ..codegen import default_module
-from ..model import scaled_velocity
-from .calibration import calibrate
+from ..model import VISCOELASTIC, scaled_velocity
+from .calibration import calibrate, predict
 from .conversions import YADE_PADE_3_6
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 
@@ -126,6 +125,12 @@ def _measurement_lines(t, eps, g, comment, criterion):
         f"{comment}   {c['i']}-{c.get('j', 'wall')}: eps = {c['eps']}, A = {c['A']!r} s" for c in t["pairs"] + t["walls"]]
 
 
+def _durations(speeds, contacts, criterion):
+    # the collision time of every contact at every speed, on the certified module (a speed beyond its range
+    # is bad input, named "at")
+    return [p["collision_time"] for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
+
+
 def _timestep(times):
     tmin = min(times)
     return tmin, tmin / 50
@@ -161,14 +166,13 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     """
     t = _types(Y, nu, radii, density, wall, eps, g)
     pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
-    m = default_module()
     speeds = [g] + [positive(v, "at") for v in velocities]
     tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
                   else f"tangential mindlin NULL 1.0 {friction!r}")
     for c in pairs + walls:
         c["eta_n0"] = 2 * c["A"] * c["E_eff"] / c["m_eff"]
         c["E_lammps"] = c["Y"] if c["Y"] is not None else 2 * (1 - c["nu"] ** 2) * c["E_eff"]
-    tmin, dt = _timestep([m.collision_time(v, c["A"], c["rho"]) for v in speeds for c in pairs + walls])
+    tmin, dt = _timestep(_durations(speeds, pairs + walls, "xi"))
     lines = _measurement_lines(t, eps, g, "#", "xi") + _type_lines(t, "#") + [
         "# eta_n0 = 2 A E_eff / m_eff for each pair of types.  LAMMPS mixes eta_n0 between types geometrically,",
         "# which is wrong when the masses differ: every pair is therefore given explicitly.  Keep the default (no",
@@ -221,9 +225,7 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
         v = positive(v, "at")
         e_clip, t_clip, _ = collide(v, A, rho, criterion="force")
         rows.append({"g": v, "eps": e_clip, "collision_time": t_clip})
-    m = default_module()
-    tmin, dt = _timestep([m.collision_time(v, c["A"], c["rho"], "force") for v in [g] + [r["g"] for r in rows]
-                          for c in pairs + walls])
+    tmin, dt = _timestep(_durations([g] + [r["g"] for r in rows], pairs + walls, "force"))
     species = "HertzianBSHPViscoelasticSlidingFrictionSpecies" if friction is not None else \
         "HertzianBSHPViscoelasticNormalSpecies"
     lines = _measurement_lines(t, eps, g, "//", "force") + _type_lines(t, "//") + [
@@ -297,7 +299,7 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     beta, en = measured["beta"], measured["en"]
     velocities = [positive(v, "at") for v in velocities]
     rows = [{"g": v, "eps": collide(v, A, rho, criterion="force")[0]} for v in velocities]
-    tmin, dt = _timestep([collide(v, beta / (1.5 * c["rho"] ** 0.4), c["rho"], criterion="force")[1]
+    tmin, dt = _timestep([collide(v, VISCOELASTIC.damping_for(beta, 1.0, c["rho"]), c["rho"], criterion="force")[1]
                           for v in [g] + velocities for c in pairs + walls])
     mu = 0.0 if friction is None else friction
     angle = math.atan(mu)
