@@ -51,8 +51,9 @@ from ..model import VISCOELASTIC, scaled_velocity
 from .calibration import calibrate, predict
 from .conversions import YADE_PADE_3_6
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
+from .timestep import expected_error, measured_version, steps_per_collision
 
-__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES", "SNIPPET_MODELS"]
+__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES", "SNIPPET_MODELS", "TIMESTEP_CODES"]
 
 
 def _listed(value, name, n=None):
@@ -131,6 +132,17 @@ def _durations(speeds, contacts, criterion):
     return [p["collision_time"] for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
 
 
+def _measured_timestep(code, contacts, speeds, criterion, eps_tol):
+    """``(shortest collision, timestep, expected error)``: the largest timestep (four significant digits, rounded
+    down) that keeps the code's error in eps below ``eps_tol`` for every contact at every speed."""
+    rows = [(p["collision_time"], p["eps"]) for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
+    dt = min(t / steps_per_collision(code, e, eps_tol) for t, e in rows)
+    scale = 10.0 ** (math.floor(math.log10(dt)) - 3)
+    dt = math.floor(dt / scale) * scale
+    dt = float(f"{dt:.4g}")
+    return min(t for t, _ in rows), dt, max(expected_error(code, e, t / dt) for t, e in rows)
+
+
 def _timestep(times):
     tmin = min(times)
     return tmin, tmin / 50
@@ -142,7 +154,7 @@ def _friction_text(friction, comment):
     return f"{comment} friction coefficient mu = {friction!r} (--friction)"
 
 
-def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
+def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, eps_tol=1e-4):
     """LAMMPS ``pair_style granular`` input, one atom type per entry of the material lists.
 
     Every type pair gets its own ``pair_coeff i j`` with ``eta_n0 = 2 A E_eff / m_eff`` from that pair's
@@ -151,7 +163,9 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     ``hertz/material`` is ``2 (1 - nu^2) E_eff`` with the pair's mean ``nu``, so that LAMMPS's
     ``E / (2 (1 - nu^2))`` is the pair's true ``E_eff`` (an explicit ``pair_coeff i j`` overrides LAMMPS's
     mixing).  With ``wall`` one ``fix wall/gran`` per type, ``m_eff`` = the sphere's mass.  ``eps``: see
-    :func:`_types`.
+    :func:`_types`.  The timestep keeps the error that LAMMPS's integrator adds to eps below ``eps_tol`` for
+    every contact at every velocity given (:mod:`derivation.applications.timestep`, measured in the installed
+    LAMMPS).
 
     Returns
     -------
@@ -172,17 +186,24 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     for c in pairs + walls:
         c["eta_n0"] = 2 * c["A"] * c["E_eff"] / c["m_eff"]
         c["E_lammps"] = c["Y"] if c["Y"] is not None else 2 * (1 - c["nu"] ** 2) * c["E_eff"]
-    tmin, dt = _timestep(_durations(speeds, pairs + walls, "xi"))
+    tmin, dt, worst = _measured_timestep("lammps", pairs + walls, speeds, "xi", eps_tol)
     lines = _measurement_lines(t, eps, g, "#", "xi") + _type_lines(t, "#") + [
         "# eta_n0 = 2 A E_eff / m_eff for each pair of types.  LAMMPS mixes eta_n0 between types geometrically,",
         "# which is wrong when the masses differ: every pair is therefore given explicitly.  Keep the default (no",
         "# limit_damping): the contact then ends at zero overlap, as in this model (criterion xi).",
         _friction_text(friction, "#"),
-        f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep {dt:.3e} s (1/50 of it)",
-        "# needs LAMMPS with the GRANULAR package: pair_style granular (since 2019), damping viscoelastic",
+        f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep {dt!r} s: every contact gets at "
+        "least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of LAMMPS {measured_version('lammps')} in eps measured as K(eps)/N (N steps "
+        "per collision); expected",
+        f"# error in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol; derivation.applications.timestep)",
+        f"# run as printed in LAMMPS {measured_version('lammps')} (pip install \"lammps[mpi]\"); needs the GRANULAR "
+        "package: pair_style granular, damping viscoelastic",
         "units si               # before the box is created",
         "atom_style sphere",
         "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
+    ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
+         if walls else []) + [
         "# ... create the box and the atoms here (one atom type per entry above) ...",
         "pair_style granular",
     ]
@@ -195,8 +216,8 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
                   f"{w['nu']!r} {tangential} damping viscoelastic zplane 0.0 NULL   # the wall's plane: adapt"]
     if walls:
         lines.append("# the wall has the material of each sphere type; see LAMMPS issue 4141 on moduli in fix wall/gran")
-    lines.append(f"timestep {dt:.3e}")
-    return {"code": "lammps", "A": measured["A"], "rho": measured["rho"], "eta_n0": measured["eta_n0"],
+    lines.append(f"timestep {dt!r}")
+    return {"code": "lammps", "timestep": dt, "expected_error": worst, "A": measured["A"], "rho": measured["rho"], "eta_n0": measured["eta_n0"],
             "E_eff": measured["E_eff"], "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
             "pairs": pairs, "walls": walls, "collision_time_min": tmin, "snippet": "\n".join(lines)}
 
@@ -346,3 +367,5 @@ CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}
 #: The contact models whose DEM snippets :data:`CODES` write (the others: the codes' own conversions are audited,
 #: :func:`derivation.applications.conversions.code_comparison`).
 SNIPPET_MODELS = ("viscoelastic",)
+#: The codes whose snippets choose their timestep from the integrator error measured in the code (``eps_tol``).
+TIMESTEP_CODES = ("lammps",)

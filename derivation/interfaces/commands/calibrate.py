@@ -11,7 +11,7 @@ import json
 
 from ...applications.calibration import calibrate
 from ...applications.conversions import code_comparison
-from ...applications.dem import CODES, SNIPPET_MODELS
+from ...applications.dem import CODES, SNIPPET_MODELS, TIMESTEP_CODES
 from ...applications.fitting import fit, fit_all, read_data
 from ...checks import InputError, interval, number_list, positive
 from ...model import criterion_from
@@ -67,6 +67,9 @@ def add_parser(sub):
     model_option(p)
     p.add_argument("--for", dest="code", choices=tuple(CODES), default=None,
                    help="print parameters for a DEM code (needs the material data)")
+    p.add_argument("--eps-tol", default=None,
+                   help="with --for lammps: the largest error in eps the code's integrator may add at the printed "
+                        "timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured in the code)")
     format_option(p, ("text", "json"))
     return p
 
@@ -111,7 +114,11 @@ def run(args, out):
         if mat is None:
             raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}")
         friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
-        _dem(args.code, eps, g, mat, args.wall, friction, at, args.format, out)
+        options = {} if args.eps_tol is None else {"eps_tol": interval(args.eps_tol, "--eps-tol", 1e-7, 1e-2)}
+        if options and args.code not in TIMESTEP_CODES:
+            raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes whose integrator "
+                             "error is measured here)")
+        _dem(args.code, eps, g, mat, args.wall, friction, at, args.format, out, options)
         return
     if mat is not None and not model.hertzian:
         raise InputError(f"the material data give a Hertz stiffness (a = 3/2); the model {model.name} has "
@@ -216,13 +223,13 @@ def _data(args, criterion, criterion_given, out):
         out.write(f"# plot: {plot}\n")
 
 
-def _dem(code, eps, g, mat, wall, friction, at, fmt, out):
+def _dem(code, eps, g, mat, wall, friction, at, fmt, out, options):
     Y, nu, radii, D = mat
 
     def one(v):
         return v[0] if isinstance(v, list) and len(v) == 1 else v
 
-    p = call(CODES[code], eps, g, one(Y), one(nu), radii, one(D), at, wall=wall, friction=friction,
+    p = call(CODES[code], eps, g, one(Y), one(nu), radii, one(D), at, wall=wall, friction=friction, **options,
              rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
                      "radius": "--radius", "density": "--density"})
     if fmt == "json":

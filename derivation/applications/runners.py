@@ -1,0 +1,277 @@
+r"""Run one head-on collision in a real DEM code with a snippet's settings, and measure what it gives.
+
+What a DEM code does is decided by running it: :func:`measure` puts two spheres (or a sphere and the wall
+``z = 0``) where a snippet of :mod:`derivation.applications.dem` has its one placeholder line, gives them the
+relative normal speed ``g`` (zero total momentum), runs the code step by step until the contact is over and
+reports the coefficient of restitution ``eps`` (relative normal speed after over before), the duration of the
+contact (steps with a positive overlap times the timestep), the number of those steps and the code's version.
+
+Codes (CONVENTIONS.md, "Real DEM codes"):
+
+* ``lammps`` -- the ``lammps`` Python module of the package index (``pip install "lammps[mpi]"``; its library
+  links against ``libmpi.so.12`` of the ``mpich`` wheel, loaded first with ``RTLD_GLOBAL``), run in a fresh
+  interpreter per collision;
+* ``liggghts`` -- the ``liggghts`` executable of the OS package (``apt-get install liggghts``);
+* ``yade`` -- the ``yade`` executable of the OS package (``apt-get install yade``), in batch mode.
+
+Each runs in a subprocess with a time limit, so that a snippet that does not run gives one clear error.
+
+Examples
+--------
+>>> sorted(RUNNERS)
+['lammps', 'liggghts', 'yade']
+>>> placeholder("units si\n# ... create the box ...\ntimestep 1e-6", "#")
+1
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import subprocess
+import sys
+
+from ..checks import InputError, positive
+
+__all__ = ["RUNNERS", "measure", "version", "available", "placeholder", "CodeUnavailable"]
+
+
+class CodeUnavailable(InputError):
+    """The DEM code asked for is not installed here (the message says how to install it)."""
+
+
+def placeholder(snippet, comment):
+    """The index of the one line of ``snippet`` where the user's box, atoms or bodies go (``# ...``, ``// ...``).
+
+    Raises InputError naming ``snippet`` unless there is exactly one.
+    """
+    marks = [i for i, line in enumerate(snippet.splitlines()) if line.strip().startswith(comment + " ...")]
+    if len(marks) != 1:
+        raise InputError(f"snippet must have exactly one placeholder line starting with '{comment} ...' (where the "
+                         f"box and the particles go), found {len(marks)}")
+    return marks[0]
+
+
+def _masses(radii, densities):
+    return [4.0 / 3.0 * math.pi * r**3 * d for r, d in zip(radii, densities, strict=True)]
+
+
+def _geometry(g, radii, densities, pair, wall):
+    """Types, radii, masses, positions (x or z) and velocities of the one or two bodies of the collision."""
+    if wall is not None:
+        i = wall
+        R, (m,) = radii[i - 1], _masses([radii[i - 1]], [densities[i - 1]])
+        return {"wall": True, "types": [i], "radii": [R], "masses": [m], "velocities": [-g]}
+    i, j = pair
+    (Ri, Rj), (mi, mj) = (radii[i - 1], radii[j - 1]), _masses([radii[i - 1], radii[j - 1]],
+                                                               [densities[i - 1], densities[j - 1]])
+    return {"wall": False, "types": [i, j], "radii": [Ri, Rj], "masses": [mi, mj],
+            "velocities": [g * mj / (mi + mj), -g * mi / (mi + mj)]}
+
+
+# --- LAMMPS: the driver runs in a fresh interpreter; its input is one JSON document on standard input ---
+_LAMMPS_DRIVER = r'''
+import ctypes, glob, json, os, sys
+for lib in glob.glob(os.path.join(sys.prefix, "lib", "libmpi.so.12")):
+    ctypes.CDLL(lib, mode=ctypes.RTLD_GLOBAL)
+import lammps
+job = json.loads(sys.stdin.read())
+L = lammps.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+geo = job["geometry"]
+R = max(geo["radii"])
+ntypes = job["ntypes"]
+for k, line in enumerate(job["snippet"].splitlines()):
+    if k == job["placeholder"]:
+        span = 4 * R + 2 * sum(geo["radii"])
+        lo = -R if geo["wall"] else -span
+        L.command(f"region box block {-span!r} {span!r} {-span!r} {span!r} {lo!r} {span!r} units box")
+        L.command(f"create_box {ntypes} box")
+        gap = job["gap"]
+        if geo["wall"]:
+            places = [(0.0, 0.0, geo["radii"][0] + gap)]
+        else:
+            places = [(-geo["radii"][0] - gap / 2, 0.0, 0.0), (geo["radii"][1] + gap / 2, 0.0, 0.0)]
+        for n, (t, r, (x, y, z)) in enumerate(zip(geo["types"], geo["radii"], places), 1):
+            L.command(f"create_atoms {t} single {x!r} {y!r} {z!r} units box")
+            L.command(f"set atom {n} diameter {2 * r!r}")
+            L.command(f"set atom {n} density {job['densities'][t - 1]!r}")
+        axis = "vz" if geo["wall"] else "vx"
+        for n, v in enumerate(geo["velocities"], 1):
+            L.command(f"set atom {n} {axis} {v!r}")
+        continue
+    L.command(line)
+L.command("fix derivation_nve all nve/sphere")
+L.command("run 0")
+dt = L.extract_global("dt")
+k = 2 if geo["wall"] else 0
+
+def state():
+    n = L.extract_global("nlocal")
+    ids = L.numpy.extract_atom("id")[:n]
+    order = ids.argsort()
+    return L.numpy.extract_atom("x")[:n][order, k].copy(), L.numpy.extract_atom("v")[:n][order, k].copy()
+
+def overlap(x):
+    if geo["wall"]:
+        return geo["radii"][0] - x[0]
+    return geo["radii"][0] + geo["radii"][1] - (x[1] - x[0])
+
+def speed(v):
+    return v[0] if geo["wall"] else v[1] - v[0]
+
+x, v = state()
+before = speed(v)
+steps = contact = 0
+while steps < job["max_steps"]:
+    L.command("run 1 pre no post no")
+    steps += 1
+    x, v = state()
+    if overlap(x) > 0:
+        contact += 1
+    elif contact:
+        break
+    elif steps > 1000:
+        raise SystemExit("the particles never touched: is the placeholder where the box and atoms go?")
+else:
+    raise SystemExit("the contact did not end within %d steps" % job["max_steps"])
+print(json.dumps({"version": L.version(), "eps": -speed(v) / before, "steps": contact, "dt": dt}))
+'''
+
+
+def _lammps_version_text(number):
+    # 20250722 -> "22 Jul 2025", the way LAMMPS names its releases
+    months = "Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec".split()
+    s = str(number)
+    return f"{int(s[6:8])} {months[int(s[4:6]) - 1]} {s[:4]}"
+
+
+def _run(cmd, stdin, timeout, code):
+    try:
+        r = subprocess.run(cmd, input=stdin, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise InputError(f"snippet: {code} did not finish the collision within {timeout} s") from None
+    except FileNotFoundError:
+        raise CodeUnavailable(f"{code} is not installed here ({_INSTALL[code]})") from None
+    return r
+
+
+def _last_json(r, code):
+    for line in reversed(r.stdout.splitlines()):
+        if line.startswith("{"):
+            return json.loads(line)
+    lines = r.stderr.strip().splitlines() + r.stdout.strip().splitlines()
+    errors = [line.split("ERROR", 1)[1].lstrip(": ") for line in lines if "ERROR" in line]
+    tail = errors[0] if errors else (lines or ["no output"])[-1]
+    raise InputError(f"snippet: {code} stopped with: {' '.join(tail.split())[:300]}")
+
+
+def _lammps(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
+    job = {"snippet": snippet, "placeholder": placeholder(snippet, "#"), "geometry": geometry,
+           "densities": densities, "ntypes": ntypes, "gap": gap, "max_steps": max_steps}
+    r = _run([sys.executable, "-c", _LAMMPS_DRIVER], json.dumps(job), timeout, "lammps")
+    if "No module named 'lammps'" in r.stderr:
+        raise CodeUnavailable(f"lammps is not installed here ({_INSTALL['lammps']})")
+    out = _last_json(r, "lammps")
+    return {"version": _lammps_version_text(out["version"]), "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+
+
+def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):  # pragma: no cover - next step
+    raise CodeUnavailable("liggghts: the runner is not written yet")
+
+
+def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):  # pragma: no cover - next step
+    raise CodeUnavailable("yade: the runner is not written yet")
+
+
+RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade}
+_INSTALL = {"lammps": 'pip install "lammps[mpi]"', "liggghts": "apt-get install liggghts",
+            "yade": "apt-get install yade"}
+
+
+def available(code):
+    """Whether ``code`` can be run here."""
+    if code == "lammps":
+        r = subprocess.run([sys.executable, "-c", "import lammps"], capture_output=True)
+        return r.returncode == 0
+    return shutil.which(code) is not None
+
+
+def version(code):
+    """The version of the installed code, as the code names it (None where it is not installed)."""
+    if not available(code):
+        return None
+    if code == "lammps":
+        probe = ("import ctypes, glob, os, sys\n"
+                 "for lib in glob.glob(os.path.join(sys.prefix, 'lib', 'libmpi.so.12')):\n"
+                 "    ctypes.CDLL(lib, mode=ctypes.RTLD_GLOBAL)\n"
+                 "import lammps\nL = lammps.lammps(cmdargs=['-log', 'none', '-screen', 'none'])\nprint(L.version())")
+        r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
+        return _lammps_version_text(r.stdout.split()[-1])
+    return None  # pragma: no cover - next step
+
+
+def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5, timeout=300):
+    """One head-on collision in a real DEM code with the settings of ``snippet``.
+
+    Parameters
+    ----------
+    code : {"lammps", "liggghts", "yade"}
+    snippet : str
+        Input for the code with exactly one placeholder line (``# ...``) where the box and the particles go,
+        as ``derivation calibrate --for CODE`` prints it.
+    g : float
+        Relative normal impact speed (positive).
+    radii, densities : sequence of float
+        One entry per particle type of the snippet.
+    pair : (int, int), optional
+        The two particle types that collide (default ``(1, 1)``).
+    wall : int, optional
+        Instead of a pair: a sphere of this type falls on the wall ``z = 0`` (the snippet's wall).
+    phase : float
+        Where in its first step the contact starts, as a fraction of the step in [0, 1) (the bodies start
+        ``phase g dt`` apart); the code's error in eps depends on it.
+
+    Returns
+    -------
+    dict
+        ``code``, ``version``, ``eps``, ``duration``, ``steps_per_collision``.
+    """
+    if code not in RUNNERS:
+        raise InputError(f"code must be one of {', '.join(RUNNERS)}, got {code!r}")
+    g = positive(g, "g")
+    radii = [positive(r, "radius") for r in radii]
+    densities = [positive(d, "density") for d in densities]
+    if len(radii) != len(densities):
+        raise InputError(f"radius and density must give one value per particle type, got {len(radii)} and "
+                         f"{len(densities)}")
+    ntypes = len(radii)
+    if wall is not None and pair is not None:
+        raise InputError("give pair or wall, not both")
+    pair = (1, 1) if pair is None and wall is None else pair
+    for t in ([wall] if wall is not None else list(pair)):
+        if not (isinstance(t, int) and 1 <= t <= ntypes):
+            raise InputError(f"{'wall' if wall is not None else 'pair'} must name particle types 1 to {ntypes}, "
+                             f"got {t!r}")
+    geometry = _geometry(g, radii, densities, pair, wall)
+    dt = _timestep_of(snippet, code)
+    if not 0 <= phase < 1:
+        raise InputError(f"phase must lie in [0, 1), got {phase!r}")
+    gap = phase * g * dt
+    max_steps = 10**7  # the time limit ends a collision that does not
+    out = RUNNERS[code](snippet, geometry, densities, ntypes, gap, max_steps, timeout)
+    return {"code": code, "version": out["version"], "eps": out["eps"], "duration": out["steps"] * out["dt"],
+            "steps_per_collision": out["steps"]}
+
+
+def _timestep_of(snippet, code):
+    keys = {"lammps": "timestep", "liggghts": "timestep", "yade": "O.dt"}
+    for line in snippet.splitlines():
+        words = line.replace("=", " ").split()
+        if words and words[0] == keys[code] and len(words) > 1:
+            try:
+                return positive(words[1], "timestep")
+            except InputError:
+                break
+    raise InputError(f"snippet must set the timestep ({keys[code]} ...)")
+

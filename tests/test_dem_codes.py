@@ -1,0 +1,123 @@
+"""The snippets run in the real DEM codes, and give the target eps to 1e-4 at the timestep they print.
+
+The codes are installed by ``.ci/run`` (LAMMPS from the package index, ``pip install ".[dem]"``; LIGGGHTS and Yade
+from the OS packages).  In CI (``CI=true``) a test whose code is missing fails; elsewhere it is skipped.
+"""
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from derivation.applications.calibration import predict
+from derivation.applications.dem import lammps
+from derivation.applications.runners import available, measure, version
+from derivation.applications.timestep import measured_version
+from tests.conftest import run_cli
+
+TOL = 1e-4
+
+
+def need(code):
+    if not available(code):
+        if os.environ.get("CI") == "true":
+            pytest.fail(f"{code} must be installed for CI (.ci/run installs it)")
+        pytest.skip(f"{code} is not installed here")
+
+
+def test_the_installed_lammps_is_the_measured_one():
+    need("lammps")
+    assert version("lammps") == measured_version("lammps") == "22 Jul 2025"
+
+
+def test_one_material_snippet_gives_the_target():
+    need("lammps")
+    p = lammps(0.85, 2.0, 2e11, 0.3, [0.01], 7800.0)
+    r = measure("lammps", p["snippet"], 2.0, [0.01], [7800.0], phase=0.3)
+    assert abs(r["eps"] - 0.85) < TOL, r
+    assert r["version"] == "22 Jul 2025" and r["steps_per_collision"] >= 100
+    assert abs(r["duration"] / p["collision_time_min"] - 1) < 0.01
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(4))
+def test_random_materials_targets_and_phases(seed):
+    # materials, speeds and targets the measurement of the error model did not use
+    need("lammps")
+    rng = np.random.default_rng(seed)
+    eps = float(rng.uniform(0.12, 0.97))
+    g = float(rng.uniform(0.2, 8.0))
+    Y, nu = float(10 ** rng.uniform(8, 11.5)), float(rng.uniform(0.15, 0.45))
+    R, D = float(10 ** rng.uniform(-3.5, -1.5)), float(rng.uniform(900, 9000))
+    p = lammps(eps, g, Y, nu, [R], D)
+    for phase in (0.0, float(rng.uniform(0.05, 0.95))):
+        r = measure("lammps", p["snippet"], g, [R], [D], phase=phase)
+        assert abs(r["eps"] - eps) < TOL, (eps, g, Y, nu, R, D, phase, r)
+
+
+@pytest.mark.slow
+def test_several_materials_every_pair_gives_its_own_target():
+    need("lammps")
+    targets = {(1, 1): 0.8, (1, 2): 0.6, (2, 2): 0.9}
+    radii, dens = [0.01, 0.004], [7800.0, 2500.0]
+    p = lammps(list(targets.values()), 1.5, [2e11, 6e10], [0.3, 0.22], radii, dens, friction=0.3)
+    for pair, eps in targets.items():
+        r = measure("lammps", p["snippet"], 1.5, radii, dens, pair=pair)
+        assert abs(r["eps"] - eps) < TOL, (pair, r)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("friction", [None, 0.5])
+def test_wall_snippet_gives_the_target(friction):
+    need("lammps")
+    p = lammps(0.7, 1.2, 2e11, 0.3, [0.01, 0.02], 7800.0, wall=True, friction=friction)
+    for wall in (1, 2):
+        r = measure("lammps", p["snippet"], 1.2, [0.01, 0.02], [7800.0, 7800.0], wall=wall)
+        c = [c for c in p["walls"] if c["i"] == wall][0]  # type 1 on the wall is the measurement: eps 0.7
+        want = predict(c["A"], c["rho"], [1.2])[0]["eps"]
+        assert abs(r["eps"] - want) < TOL and (wall == 2 or abs(want - 0.7) < 1e-12), (wall, r)
+
+
+@pytest.mark.slow
+def test_other_velocities_keep_the_tolerance():
+    # --at: the timestep is chosen for every velocity given, and the code's eps there is the prediction
+    need("lammps")
+    p = lammps(0.9, 1.0, 2e11, 0.3, [0.01], 7800.0, velocities=[20.0])
+    want = predict(p["A"], p["rho"], [20.0])[0]["eps"]
+    r = measure("lammps", p["snippet"], 20.0, [0.01], [7800.0])
+    assert abs(r["eps"] - want) < TOL
+
+
+def test_measure_command(tmp_path):
+    need("lammps")
+    snippet = tmp_path / "in.lmp"
+    out = run_cli("calibrate", "--eps", "0.9", "--g", "1", "--young", "2e11", "--poisson", "0.3", "--radius", "0.01",
+                  "--density", "7800", "--for", "lammps")
+    snippet.write_text(out.stdout, encoding="utf-8")
+    r = run_cli("measure", "--for", "lammps", snippet, "--g", "1", "--radius", "0.01", "--density", "7800",
+                "--format", "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert set(doc) >= {"code", "version", "eps", "duration", "steps_per_collision"}
+    assert doc["code"] == "lammps" and doc["version"] == "22 Jul 2025" and isinstance(doc["steps_per_collision"], int)
+    assert abs(float(doc["eps"]) - 0.9) < TOL
+
+
+@pytest.mark.parametrize("text, message", [("units si\ntimestep 1e-6\n", "placeholder"),
+                                           ("units si\n# ... box ...\n", "timestep"),
+                                           ("nonsense\n# ... box ...\ntimestep 1e-6\n", "lammps stopped with")])
+def test_measure_refuses_a_snippet_that_cannot_run(tmp_path, text, message):
+    if message == "lammps stopped with":
+        need("lammps")
+    snippet = tmp_path / "bad.lmp"
+    snippet.write_text(text, encoding="utf-8")
+    r = run_cli("measure", "--for", "lammps", snippet, "--g", "1", "--radius", "0.01", "--density", "7800")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and message in r.stderr, r.stderr
+
+
+def test_eps_tol_sets_the_timestep():
+    loose = lammps(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, eps_tol=1e-3)
+    tight = lammps(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, eps_tol=1e-5)
+    assert 90 < loose["timestep"] / tight["timestep"] < 110  # first order: N grows as 1/tol
+    assert tight["expected_error"] <= 1e-5 < loose["expected_error"] <= 1e-3
