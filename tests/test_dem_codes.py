@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from derivation.applications.calibration import predict
-from derivation.applications.dem import lammps
+from derivation.applications.dem import lammps, liggghts
 from derivation.applications.runners import available, measure, version
 from derivation.applications.timestep import measured_version
 from tests.conftest import run_cli
@@ -121,3 +121,36 @@ def test_eps_tol_sets_the_timestep():
     tight = lammps(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, eps_tol=1e-5)
     assert 90 < loose["timestep"] / tight["timestep"] < 110  # first order: N grows as 1/tol
     assert tight["expected_error"] <= 1e-5 < loose["expected_error"] <= 1e-3
+
+
+def test_the_installed_liggghts_is_the_measured_one():
+    need("liggghts")
+    assert version("liggghts") == measured_version("liggghts") == "LIGGGHTS-PUBLIC 3.8.0"
+
+
+@pytest.mark.parametrize("criterion", ["xi", "force"])
+def test_liggghts_snippet_gives_the_target(criterion):
+    # hertz is the Tsuji law: coefficientRestitution is the target with limitForce off, and with the force clipped
+    # (limitForce on) the input e that derivation's force-criterion series gives
+    need("liggghts")
+    p = liggghts(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion=criterion)
+    r = measure("liggghts", p["snippet"], 1.0, [0.01], [7800.0], phase=0.4)
+    assert abs(r["eps"] - 0.5) < TOL, r
+    assert r["version"] == "LIGGGHTS-PUBLIC 3.8.0"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(3))
+def test_liggghts_random_materials_pairs_and_targets(seed):
+    need("liggghts")
+    rng = np.random.default_rng(100 + seed)
+    criterion = ("xi", "force")[seed % 2]
+    targets = [float(x) for x in rng.uniform(0.15, 0.95, 3)]
+    radii = [float(x) for x in 10 ** rng.uniform(-3.5, -1.5, 2)]
+    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
+    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.5, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
+    g = float(rng.uniform(0.2, 8.0))
+    p = liggghts(targets, g, Y, nu, radii, dens, criterion=criterion)
+    for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
+        r = measure("liggghts", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        assert abs(r["eps"] - eps) < TOL, (criterion, pair, eps, r)

@@ -82,7 +82,7 @@ from ..stages.coefficients import expansion
 from .calibration import solve_u
 
 __all__ = ["FINDINGS", "Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
-           "code_comparison", "marshall_tsuji", "YADE_PADE_3_6", "pade_of_series", "rational_in_sqrt_u",
+           "code_comparison", "input_for", "marshall_tsuji", "YADE_PADE_3_6", "pade_of_series", "rational_in_sqrt_u",
            "pade_anchors"]
 
 #: Target restitution coefficients of the audit table.
@@ -219,12 +219,19 @@ def exact_u(model, eps, criterion):
     while eps_of_u(model, hi, criterion) > eps:
         hi += 0.25  # small steps: the linear spring is overdamped from u = 2 on
         if hi > _U_CAP:
-            raise InputError(f"eps = {eps} is out of reach for the model {model} (u > {_U_CAP})")
+            name = model_from(model).name
+            raise InputError(f"eps = {eps} is out of reach for the model {name} with the criterion {criterion}: the "
+                             f"lowest eps it reaches (u <= {_U_CAP}) is {eps_of_u(model, _U_CAP, criterion):.4f}")
     return solve_u(lambda x: eps_of_u(model, x, criterion), eps, hi)
 
 
 #: Largest u searched by :func:`exact_u` (below the linear spring's critical damping u = 2).
 _U_CAP = 1.95
+
+
+def input_for(conversion, u_exact):
+    """The target to give the code's own formula so that it ends up at ``u_exact`` (bisection; formula decreasing)."""
+    return _input_for(conversion, u_exact)
 
 
 def _input_for(conversion, u_exact):

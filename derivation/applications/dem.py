@@ -46,14 +46,15 @@ from __future__ import annotations
 import math
 
 from ..arbiter.integration import collide
-from ..checks import InputError, positive
-from ..model import VISCOELASTIC, scaled_velocity
+from ..checks import InputError, interval, positive
+from ..codegen import model_module
+from ..model import VISCOELASTIC, criterion_from, model_from, scaled_velocity
 from .calibration import calibrate, predict
-from .conversions import YADE_PADE_3_6
+from .conversions import CONVERSIONS, YADE_PADE_3_6, exact_u, input_for
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 from .timestep import expected_error, measured_version, steps_per_collision
 
-__all__ = ["lammps", "mercurydpm", "yade", "yade_restitution", "CODES", "SNIPPET_MODELS", "TIMESTEP_CODES"]
+__all__ = ["lammps", "liggghts", "mercurydpm", "yade", "yade_restitution", "CODES", "SNIPPET_MODELS", "TIMESTEP_CODES"]
 
 
 def _listed(value, name, n=None):
@@ -136,11 +137,8 @@ def _measured_timestep(code, contacts, speeds, criterion, eps_tol):
     """``(shortest collision, timestep, expected error)``: the largest timestep (four significant digits, rounded
     down) that keeps the code's error in eps below ``eps_tol`` for every contact at every speed."""
     rows = [(p["collision_time"], p["eps"]) for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
-    dt = min(t / steps_per_collision(code, e, eps_tol) for t, e in rows)
-    scale = 10.0 ** (math.floor(math.log10(dt)) - 3)
-    dt = math.floor(dt / scale) * scale
-    dt = float(f"{dt:.4g}")
-    return min(t for t, _ in rows), dt, max(expected_error(code, e, t / dt) for t, e in rows)
+    dt = _round_down(min(t / steps_per_collision(code, e, eps_tol, criterion) for t, e in rows))
+    return min(t for t, _ in rows), dt, max(expected_error(code, e, t / dt, criterion) for t, e in rows)
 
 
 def _timestep(times):
@@ -366,6 +364,118 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
 CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}
 #: The contact models whose DEM snippets :data:`CODES` write (the others: the codes' own conversions are audited,
 #: :func:`derivation.applications.conversions.code_comparison`).
-SNIPPET_MODELS = ("viscoelastic",)
+SNIPPET_MODELS = {"lammps": ("viscoelastic",), "mercurydpm": ("viscoelastic",), "yade": ("viscoelastic",),
+                  "liggghts": ("tsuji",)}
 #: The codes whose snippets choose their timestep from the integrator error measured in the code (``eps_tol``).
-TIMESTEP_CODES = ("lammps",)
+TIMESTEP_CODES = ("lammps", "liggghts")
+
+
+#: The LIGGGHTS release whose input syntax the snippets use (the OS package ``liggghts``).
+LIGGGHTS_VERSION = "LIGGGHTS-PUBLIC 3.8.0"
+
+
+def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi", eps_tol=1e-4):
+    """LIGGGHTS input for the Tsuji law, ``pair_style gran model hertz``, one atom type per material entry.
+
+    LIGGGHTS's ``hertz`` model damps with ``gamma_n = -2 sqrt(5/6) beta sqrt(S_n m_eff)``,
+    ``beta = ln e / sqrt(ln^2 e + pi^2)``, ``S_n = 2 E_eff sqrt(R_eff xi)``: the Tsuji law (b = 1/4) with
+    ``u = c / sqrt(k) = sqrt(5) |beta|`` whatever the material and the speed.  With criterion ``xi`` (the
+    default, LIGGGHTS's ``limitForce off``) its eps is ``exp(-pi u / sqrt(5 - u^2)) = e`` exactly, so
+    ``coefficientRestitution`` is the target; with ``force`` (``limitForce on``: the normal force is clipped
+    at zero) the input ``e`` is the one whose u gives the target with the force criterion
+    (:func:`derivation.applications.conversions.exact_u`).  ``eps``: one value for every pair, or one per pair
+    of types in the order 1-1, 1-2, ..., 2-2, ...  The timestep keeps the error LIGGGHTS's integrator adds to
+    eps below ``eps_tol`` at every velocity given (:mod:`derivation.applications.timestep`).
+
+    Examples
+    --------
+    >>> p = liggghts(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
+    >>> [line for line in p["snippet"].splitlines() if "coefficientRestitution" in line]
+    ['fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5']
+    """
+    if wall:
+        raise InputError("--wall with --for liggghts is not written yet (LIGGGHTS needs a mesh or primitive wall "
+                         "with a material type of its own)")
+    criterion = criterion_from(criterion)
+    tsuji = model_from("tsuji")
+    n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
+    Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
+    rs, ds = [positive(r, "radius") for r in _listed(radii, "radius", n)], [positive(d, "density") for d in _listed(density, "density", n)]
+    pairs = [(i, j) for i in range(n) for j in range(i, n)]
+    targets = list(eps) if isinstance(eps, (list, tuple)) else [eps] * len(pairs)
+    if len(targets) != len(pairs):
+        raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}")
+    targets = [interval(e, "eps", 0, 1, lo_open=True) for e in targets]
+    hertz = CONVERSIONS_BY_SETTING[("LIGGGHTS", criterion)]
+    inputs = {}
+    for (i, j), e in zip(pairs, targets, strict=True):
+        u = e_u = exact_u(tsuji, e, criterion) if criterion == "force" else None
+        inputs[i, j] = e if u is None else input_for(hertz, e_u)
+    speeds = ([positive(g, "g")] if g is not None else []) + [positive(v, "at") for v in velocities]
+    if not speeds:
+        raise InputError("g is needed for the timestep (the Tsuji law's eps does not depend on it, its duration does)")
+    contacts = []
+    for i, j in pairs:
+        masses = [sphere_mass(rs[k], ds[k]) for k in (i, j)]
+        k = rho_from_spheres(Ys[i], nus[i], rs[i], masses[0], rs[j], masses[1], Ys[j], nus[j])
+        c = hertz.formula(inputs[i, j]) * math.sqrt(k)
+        m = model_module(tsuji)
+        for v in speeds:
+            if tsuji.u(v, c, k) <= m.RANGES[criterion]:  # the certified module, else direct integration
+                contacts.append((float(m.collision_time(v, c, k, criterion)), float(m.epsilon(v, c, k, criterion))))
+            else:
+                e_v, t_v, _ = collide(v, c, k, criterion=criterion, model=tsuji)
+                contacts.append((t_v, e_v))
+    dt = min(t / steps_per_collision("liggghts", e, eps_tol, criterion) for t, e in contacts)
+    dt = _round_down(dt)
+    worst = max(expected_error("liggghts", e, t / dt, criterion) for t, e in contacts)
+    matrix = " ".join(repr(inputs[min(i, j), max(i, j)]) for i in range(n) for j in range(n))
+    mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
+    lines = [
+        f"# derivation calibrate --for liggghts: the Tsuji law (pair_style gran model hertz), criterion {criterion}"
+        + (" (limitForce on: the normal force is clipped at zero)" if criterion == "force" else " (limitForce off)"),
+        "# its eps does not depend on the speed or the material: u = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2) for the "
+        "input e",
+        ("# coefficientRestitution = the target: exact for this law when the contact ends at zero overlap "
+         "(eps = exp(-pi u/sqrt(5 - u^2)))" if criterion == "xi" else
+         "# coefficientRestitution = the input e whose u gives the target with the force clipped (not the target)"),
+    ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
+         for k in range(n)] + [
+        f"# pair {i + 1}-{j + 1}: target eps = {e}, coefficientRestitution = {inputs[i, j]!r}"
+        for (i, j), e in zip(pairs, targets, strict=True)] + [
+        _friction_text(friction, "#"),
+        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: "
+        "every contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of {measured_version('liggghts')} in eps measured as K(eps)/N; expected error "
+        f"in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
+        "atom_style granular",
+        "atom_modify map array",
+        "communicate single vel yes",
+        "newton off",
+        "units si",
+        "hard_particles yes    # LIGGGHTS refuses Young's moduli above 1e9 Pa in SI units without it",
+        "# ... create the box and the atoms here (one atom type per entry above) ...",
+        f"neighbor {0.1 * min(rs)!r} bin",
+        "neigh_modify delay 0",
+        "fix m1 all property/global youngsModulus peratomtype " + " ".join(repr(y) for y in Ys),
+        "fix m2 all property/global poissonsRatio peratomtype " + " ".join(repr(v) for v in nus),
+        f"fix m3 all property/global coefficientRestitution peratomtypepair {n} {matrix}",
+        f"fix m4 all property/global coefficientFriction peratomtypepair {n} " + " ".join([repr(mu)] * (n * n)),
+        "pair_style gran model hertz tangential history" + (" limitForce on" if criterion == "force" else ""),
+        "pair_coeff * *",
+        f"timestep {dt!r}",
+    ]
+    return {"code": "liggghts", "model": "tsuji", "criterion": criterion, "inputs": {f"{i + 1}-{j + 1}": e for (i, j), e in inputs.items()},
+            "timestep": dt, "expected_error": worst, "snippet": "\n".join(lines)}
+
+
+def _round_down(dt):
+    scale = 10.0 ** (math.floor(math.log10(dt)) - 3)
+    return float(f"{math.floor(dt / scale) * scale:.4g}")
+
+
+CODES["liggghts"] = liggghts
+#: LIGGGHTS's hertz model converts e as LAMMPS's hertz + coeff_restitution does (the Tsuji law), per criterion
+CONVERSIONS_BY_SETTING = {("LIGGGHTS", c.criterion): c for c in CONVERSIONS
+                          if c.setting.startswith("hertz + damping coeff_restitution") or "limit_damping" in c.setting}

@@ -26,11 +26,14 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import json
 import math
+import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 from ..checks import InputError, positive
 
@@ -176,8 +179,102 @@ def _lammps(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     return {"version": _lammps_version_text(out["version"]), "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
 
 
-def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):  # pragma: no cover - next step
-    raise CodeUnavailable("liggghts: the runner is not written yet")
+def _liggghts_input(snippet, geometry, densities, ntypes, gap, steps, out):
+    mark = placeholder(snippet, "#")
+    lines = snippet.splitlines()
+    R = max(geometry["radii"])
+    span = 4 * R + 2 * sum(geometry["radii"])
+    lo = -R if geometry["wall"] else -span
+    if geometry["wall"]:
+        places = [(0.0, 0.0, geometry["radii"][0] + gap)]
+    else:
+        places = [(-geometry["radii"][0] - gap / 2, 0.0, 0.0), (geometry["radii"][1] + gap / 2, 0.0, 0.0)]
+    box = [f"region derivation_box block {-span!r} {span!r} {-span!r} {span!r} {lo!r} {span!r} units box",
+           f"create_box {ntypes} derivation_box"]
+    axis = "vz" if geometry["wall"] else "vx"
+    for n, (t, r, (x, y, z)) in enumerate(zip(geometry["types"], geometry["radii"], places, strict=True), 1):
+        box += [f"create_atoms {t} single {x!r} {y!r} {z!r} units box",
+                f"set atom {n} diameter {2 * r!r} density {densities[t - 1]!r}"]
+    if 1 not in geometry["types"]:  # LIGGGHTS refuses a granular run whose atom types do not start from 1:
+        # a spectator of type 1 at rest, far from the collision (it never touches the others)
+        box += [f"create_atoms 1 single {0.9 * span!r} {0.9 * span!r} {0.9 * span!r} units box",
+                f"set atom {len(geometry['types']) + 1} diameter {2 * R * 1e-3!r} density {densities[0]!r}"]
+    box.append("velocity all set 0 0 0 units box")
+    for n, v in enumerate(geometry["velocities"], 1):
+        box.append(f"set atom {n} {axis} {v!r}")
+    k = "z" if geometry["wall"] else "x"
+    run = ["fix derivation_nve all nve/sphere"]
+    names = []
+    for n in range(1, len(geometry["types"]) + 1):
+        run += [f"variable derivation_p{n} equal {k}[{n}]", f"variable derivation_v{n} equal v{k}[{n}]"]
+        names += [f"${{derivation_p{n}}}", f"${{derivation_v{n}}}"]
+    run += [f'fix derivation_print all print 1 "{" ".join(names)}" file {out} screen no', f"run {steps}"]
+    return "\n".join(lines[:mark] + box + lines[mark + 1:] + run) + "\n"
+
+
+def _contact_of(rows, geometry):
+    """``(eps, steps in contact)`` from the printed positions and speeds, or None if the contact has not ended."""
+    def overlap(r):
+        if geometry["wall"]:
+            return geometry["radii"][0] - r[0]
+        return geometry["radii"][0] + geometry["radii"][1] - (r[2] - r[0])
+
+    def speed(r):
+        return r[1] if geometry["wall"] else r[3] - r[1]
+
+    contact, before = 0, speed(rows[0])
+    for r in rows:
+        if overlap(r) > 0:
+            contact += 1
+        elif contact:
+            return -speed(r) / before, contact
+    return None
+
+
+def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
+    if shutil.which("liggghts") is None:
+        raise CodeUnavailable(f"liggghts is not installed here ({_INSTALL['liggghts']})")
+    dt = _timestep_of(snippet, "liggghts")
+    steps = 20000
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "derivation_collision.txt")
+        while True:
+            path = os.path.join(tmp, "in.derivation")
+            with open(path, "w", encoding="utf-8") as fh:
+                fh.write(_liggghts_input(snippet, geometry, densities, ntypes, gap, steps, out))
+            r = _run(["liggghts", "-in", path, "-log", "none"], None, timeout, "liggghts")
+            errors = [line for line in r.stdout.splitlines() + r.stderr.splitlines() if "ERROR" in line]
+            if r.returncode or errors:
+                tail = (errors or (r.stderr + r.stdout).strip().splitlines() or ["no output"])[0]
+                raise InputError(f"snippet: liggghts stopped with: {' '.join(tail.split('ERROR', 1)[-1].split()).lstrip(': ')[:300]}")
+            with open(out, encoding="utf-8") as fh:
+                rows = [[float(x) for x in line.split()] for line in fh if line.strip() and not line.startswith("#")]
+            if not any(_overlaps(rows, geometry)):
+                if steps >= max_steps:
+                    raise InputError("snippet: the particles never touched: is the placeholder where the box and "
+                                     "atoms go?")
+            done = _contact_of(rows, geometry)
+            if done is not None:
+                return {"version": _liggghts_version(), "eps": done[0], "steps": done[1], "dt": dt}
+            if steps >= max_steps:
+                raise InputError(f"snippet: the contact did not end within {steps} steps")
+            steps *= 10
+
+
+def _overlaps(rows, geometry):
+    for r in rows:
+        yield (geometry["radii"][0] - r[0]) > 0 if geometry["wall"] else \
+            (geometry["radii"][0] + geometry["radii"][1] - (r[2] - r[0])) > 0
+
+
+@functools.lru_cache(maxsize=1)
+def _liggghts_version():
+    r = subprocess.run(["liggghts", "-in", "/dev/null", "-log", "none"], capture_output=True, text=True, timeout=60)
+    first = (r.stdout.strip().splitlines() or ["LIGGGHTS"])[0]
+    # "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)"
+    if "LIGGGHTS-PUBLIC" in first:
+        return "LIGGGHTS-PUBLIC " + first.split("LIGGGHTS-PUBLIC", 1)[1].split(",")[0].strip()
+    return first
 
 
 def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):  # pragma: no cover - next step
@@ -208,6 +305,8 @@ def version(code):
                  "import lammps\nL = lammps.lammps(cmdargs=['-log', 'none', '-screen', 'none'])\nprint(L.version())")
         r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
         return _lammps_version_text(r.stdout.split()[-1])
+    if code == "liggghts":
+        return _liggghts_version()
     return None  # pragma: no cover - next step
 
 
@@ -258,7 +357,7 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
     if not 0 <= phase < 1:
         raise InputError(f"phase must lie in [0, 1), got {phase!r}")
     gap = phase * g * dt
-    max_steps = 10**7  # the time limit ends a collision that does not
+    max_steps = 2 * 10**6  # the time limit ends a collision that does not
     out = RUNNERS[code](snippet, geometry, densities, ntypes, gap, max_steps, timeout)
     return {"code": code, "version": out["version"], "eps": out["eps"], "duration": out["steps"] * out["dt"],
             "steps_per_collision": out["steps"]}

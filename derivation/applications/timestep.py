@@ -36,10 +36,10 @@ MIN_STEPS = 100
 SAFETY = 1.5
 
 
-def _envelope(code):
-    if code not in MEASURED:
-        raise InputError(f"code: the integrator error of {code} has not been measured here")
-    return sorted((float(t), k) for t, k in MEASURED[code]["K"].items())
+def _envelope(code, criterion):
+    if code not in MEASURED or criterion not in MEASURED[code]:
+        raise InputError(f"code: the integrator error of {code} (criterion {criterion}) has not been measured here")
+    return sorted((float(t), k) for t, k in MEASURED[code][criterion]["K"].items())
 
 
 def measured_version(code):
@@ -47,7 +47,7 @@ def measured_version(code):
     return MEASURED[code]["version"]
 
 
-def error_constant(code, eps):
+def error_constant(code, eps, criterion="xi"):
     """``K(eps)``: the envelope of ``|eps_code - eps| N`` (linear in eps between the targets measured).
 
     Examples
@@ -56,7 +56,7 @@ def error_constant(code, eps):
     True
     """
     eps = interval(eps, "eps", 0, 1, lo_open=True)
-    points = _envelope(code)
+    points = _envelope(code, criterion)
     if eps <= points[0][0]:
         return points[0][1]
     for (e0, k0), (e1, k1) in zip(points, points[1:], strict=False):
@@ -65,12 +65,12 @@ def error_constant(code, eps):
     return points[-1][1]
 
 
-def steps_per_collision(code, eps, tol):
+def steps_per_collision(code, eps, tol, criterion="xi"):
     """The steps per collision for which the code's error in eps stays below ``tol``."""
     tol = interval(tol, "eps_tol", 1e-7, 1e-2)
-    return max(MIN_STEPS, math.ceil(SAFETY * error_constant(code, eps) / tol))
+    return max(MIN_STEPS, math.ceil(SAFETY * error_constant(code, eps, criterion) / tol))
 
 
-def expected_error(code, eps, steps):
+def expected_error(code, eps, steps, criterion="xi"):
     """The error in eps the code's integrator is expected to add with ``steps`` steps per collision."""
-    return error_constant(code, eps) / steps
+    return error_constant(code, eps, criterion) / steps

@@ -1,20 +1,21 @@
 """Measure the error in eps that a real DEM code's integrator adds, against steps per collision and phase.
 
 Writes ``derivation/data/integrator_error.json`` (read by :mod:`derivation.applications.timestep`):
-``python tests/cases/measure_integrator_error.py`` (about two minutes; needs the code installed).
+``python tests/cases/measure_integrator_error.py [CODE ...]`` (a minute or two per code; needs the codes).
 
-For each target eps the snippet of ``derivation calibrate --for lammps`` (exact A for the target, criterion
-xi) is run in the installed LAMMPS at N = 100 ... 1600 timesteps per collision and four phases of the contact
-start within a step.  The error ``eps_code - target`` is first order in the step, ``K(eps) / N`` with a
+For each target eps the snippet that ``derivation calibrate --for CODE`` prints (exact damping for the target)
+is run in the installed code at N = 100 ... 1600 timesteps per collision and four phases of the contact start
+within a step.  The error ``eps_code - target`` is first order in the step, ``K(eps) / N`` with a
 phase-dependent spread; the file records every measurement and ``K(eps) = max over N and phases of
 |error| N``, the envelope the printed timestep is chosen from.
 """
 
 import json
 import re
+import sys
 from pathlib import Path
 
-from derivation.applications.dem import lammps
+from derivation.applications.dem import lammps, liggghts
 from derivation.applications.runners import measure, version
 
 OUT = Path(__file__).resolve().parents[2] / "derivation" / "data" / "integrator_error.json"
@@ -22,32 +23,47 @@ TARGETS = (0.1, 0.2, 0.3, 0.45, 0.6, 0.75, 0.9, 0.95, 0.99)
 STEPS = (100, 200, 400, 800, 1600)
 PHASES = (0.0, 0.25, 0.5, 0.75)
 G, R, DENSITY, Y, NU = 2.0, 0.01, 7800.0, 2e11, 0.3
+#: code -> {criterion: (setting, snippet of a target)}
+SETTINGS = {
+    "lammps": {"xi": ("pair_style granular, hertz/material + damping viscoelastic, fix nve/sphere",
+                      lambda e: lammps(e, G, Y, NU, [R], DENSITY)["snippet"])},
+    "liggghts": {c: (f"pair_style gran model hertz tangential history{' limitForce on' if c == 'force' else ''}, "
+                     "fix nve/sphere (the Tsuji law)", lambda e, c=c: liggghts(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                 for c in ("xi", "force")},
+}
 
 
-def lammps_rows():
+def rows_of(code, snippet_of, targets):
     rows = []
-    for target in TARGETS:
-        snippet = lammps(target, G, Y, NU, [R], DENSITY)["snippet"]
+    for target in targets:
+        snippet = snippet_of(target)
         t_c = float(re.search(r"shortest collision at the velocities given: (\S+) s", snippet).group(1))
         for n in STEPS:
             text = re.sub(r"^timestep \S+", f"timestep {t_c / n!r}", snippet, flags=re.M)
             for phase in PHASES:
-                r = measure("lammps", text, G, [R], [DENSITY], phase=phase)
+                r = measure(code, text, G, [R], [DENSITY], phase=phase)
                 rows.append({"target": target, "N": n, "phase": phase, "error": r["eps"] - target,
                              "steps": r["steps_per_collision"]})
-                print(target, n, phase, f"{r['eps'] - target:+.3e}", flush=True)
+                print(code, target, n, phase, f"{r['eps'] - target:+.3e}", flush=True)
     return rows
 
 
-def envelope(rows):
-    return {str(t): max(abs(r["error"]) * r["N"] for r in rows if r["target"] == t) for t in TARGETS}
+def envelope(rows, targets):
+    return {str(t): max(abs(r["error"]) * r["N"] for r in rows if r["target"] == t) for t in targets}
 
 
 if __name__ == "__main__":
-    rows = lammps_rows()
-    doc = {"lammps": {"version": version("lammps"), "criterion": "xi",
-                      "setting": "pair_style granular, hertz/material + damping viscoelastic, fix nve/sphere",
-                      "material": {"g": G, "radius": R, "density": DENSITY, "young": Y, "poisson": NU},
-                      "K": envelope(rows), "rows": rows}}
+    doc = json.loads(OUT.read_text(encoding="utf-8")) if OUT.exists() else {}
+    for code in sys.argv[1:] or list(SETTINGS):
+        entry = {"version": version(code)}
+        for criterion, (setting, snippet_of) in SETTINGS[code].items():
+            # the Tsuji law with the force clipped reaches eps down to about 0.2 only
+            targets = TARGETS if criterion == "xi" else tuple(t for t in TARGETS if t >= 0.25) + (0.25,)
+            targets = tuple(sorted(set(targets)))
+            rows = rows_of(code, snippet_of, targets)
+            entry[criterion] = {"setting": setting, "material": {"g": G, "radius": R, "density": DENSITY, "young": Y,
+                                                                "poisson": NU},
+                                "K": envelope(rows, targets), "rows": rows}
+        doc[code] = entry
     OUT.write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     print(OUT)

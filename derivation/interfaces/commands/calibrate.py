@@ -32,6 +32,10 @@ from ..tables import fit_as_json, render_code_comparison, render_fits
 
 NAME = "calibrate"
 #: the stiffness flags of the two parameter conventions, and what to say when one is given to the other
+#: codes whose snippets exist for their own laws only, and why
+_SNIPPETS_ONLY = {"liggghts": "its hertz model is the Tsuji law; LIGGGHTS-PUBLIC 3.8.0 has no viscoelastic damping"}
+#: codes whose snippet takes the criterion (LIGGGHTS: limitForce off or on)
+_CRITERION_CODES = ("liggghts",)
 _FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes --rho or the material data",
             "rho": "--rho belongs to the model viscoelastic; give --k for the model {name}"}
 
@@ -91,7 +95,10 @@ def run(args, out):
         raise InputError(_FOREIGN[foreign].format(name=model.name))
     if args.g is None and not model.g_independent:
         raise InputError("calibrate needs --g (the impact velocity of the measurement)")
-    snippets = args.code is not None and model.name in SNIPPET_MODELS
+    if args.code is not None and model.name not in SNIPPET_MODELS[args.code] and args.code in _SNIPPETS_ONLY:
+        raise InputError(f"--for {args.code} writes snippets for the model {' or '.join(SNIPPET_MODELS[args.code])} "
+                         f"only ({_SNIPPETS_ONLY[args.code]}): give --model {SNIPPET_MODELS[args.code][0]}")
+    snippets = args.code is not None and model.name in SNIPPET_MODELS[args.code]
     if snippets:  # one measured eps, or one per pair of particle types (several materials)
         eps = [interval(x, "--eps", 0, 1, lo_open=True) for x in number_list(args.eps, "--eps")]
         eps = eps[0] if len(eps) == 1 else eps
@@ -115,6 +122,8 @@ def run(args, out):
             raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}")
         friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
         options = {} if args.eps_tol is None else {"eps_tol": interval(args.eps_tol, "--eps-tol", 1e-7, 1e-2)}
+        if args.code in _CRITERION_CODES:
+            options["criterion"] = criterion
         if options and args.code not in TIMESTEP_CODES:
             raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes whose integrator "
                              "error is measured here)")
