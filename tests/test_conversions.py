@@ -45,6 +45,8 @@ def test_input_that_gives_the_target(setting):
 
 
 def test_cli_for_code_with_model(cli):
-    r = cli("calibrate", "--for", "yade", "--model", "tsuji", "--eps", "0.5", "--k", "1e5", "--criterion", "force")
+    # the Yade whose snippets are for the viscoelastic law (vn): the Tsuji law's rows are its conversions' audit
+    r = cli("calibrate", "--for", "yade@2024.02a", "--model", "tsuji", "--eps", "0.5", "--k", "1e5", "--criterion",
+            "force")
     assert r.returncode == 0
     assert "produces eps = 0.5502831" in r.stdout and "exact scaled damping u = 0.5708136" in r.stdout

@@ -79,7 +79,7 @@ def test_cli_for_codes(cli):
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert float(doc["A"]) > 0 and "HertzianBSHPViscoelasticNormalSpecies" in doc["snippet"]
-    r = cli(*args, "--for", "yade")
+    r = cli(*args, "--for", "yade@2024.02a")
     assert r.returncode == 0, r.stderr
     assert "Ip2_FrictMat_FrictMat_MindlinPhys" in r.stdout and "vn=MatchMaker" in r.stdout
     r = cli("calibrate", "--eps", "0.9", "--g", "1", "--rho", "1e9", "--for", "lammps")

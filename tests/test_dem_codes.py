@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from derivation.applications.calibration import predict
-from derivation.applications.dem import lammps, liggghts
+from derivation.applications.dem import YADE_INSTALLED, lammps, liggghts, yade_2023
 from derivation.applications.runners import available, measure, version
 from derivation.applications.timestep import measured_version
 from tests.conftest import run_cli
@@ -154,3 +154,64 @@ def test_liggghts_random_materials_pairs_and_targets(seed):
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
         r = measure("liggghts", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
         assert abs(r["eps"] - eps) < TOL, (criterion, pair, eps, r)
+
+
+def test_the_installed_yade_is_the_one_the_snippets_are_for():
+    need("yade")
+    assert version("yade") == YADE_INSTALLED == "2023.02a"
+
+
+@pytest.mark.parametrize("wall", [False, True])
+def test_yade_2023_snippet_gives_the_target(wall):
+    need("yade")
+    p = yade_2023(0.6, 1.5, 7e10, 0.25, [0.005], 2500.0, wall=wall)
+    r = measure("yade", p["snippet"], 1.5, [0.005], [2500.0], wall=1 if wall else None, phase=0.3)
+    assert abs(r["eps"] - 0.6) < TOL, r
+    assert r["version"] == "2023.02a"
+
+
+@pytest.mark.parametrize("en", [0.3, 0.99])
+def test_yade_en_gives_what_the_audit_predicts(en):
+    # Yade 2023.02a reads en through Thornton's fit: the eps it gives is the Tsuji law's with the force clipped at
+    # u = sqrt(6) betan(en) -- 0.97895 for en = 0.99, not 0.99
+    need("yade")
+    from derivation.applications.conversions import CONVERSIONS, audit_row
+
+    row = audit_row([c for c in CONVERSIONS if "Thornton" in c.setting][0], en)
+    snippet = "\n".join(["mat1 = O.materials.append(FrictMat(young=2e11, poisson=0.3, density=7800.0, frictionAngle=0))",
+                         "geoms = [Ig2_Sphere_Sphere_ScGeom()]",
+                         f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}))",
+                         "law = Law2_ScGeom_MindlinPhys_Mindlin()", "# ... bodies ...", "O.dt = 2e-8"])
+    r = measure("yade", snippet, 1.0, [0.01], [7800.0])
+    assert abs(r["eps"] - row["eps_produced"]) < 2e-4, (r, row)
+    if en == 0.99:
+        assert abs(r["eps"] - 0.979) < 1e-3
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(2))
+def test_yade_random_materials_pairs_and_targets(seed):
+    need("yade")
+    rng = np.random.default_rng(200 + seed)
+    targets = [float(x) for x in rng.uniform(0.3, 0.97, 3)]
+    radii = [float(x) for x in 10 ** rng.uniform(-3, -1.5, 2)]
+    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
+    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.3, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
+    g = float(rng.uniform(0.3, 5.0))
+    p = yade_2023(targets, g, Y, nu, radii, dens, friction=0.3)
+    for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
+        r = measure("yade", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        assert abs(r["eps"] - eps) < TOL, (pair, eps, r)
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--for", "yade"], "has no vn"),
+    (["--for", "yade", "--model", "tsuji", "--criterion", "force", "--eps", "0.99"], "at most eps = 0.98454"),
+    (["--for", "liggghts"], "Tsuji law"),
+    (["--for", "yade@2019"], "yade@2023.02a, yade@2024.02a")])
+def test_what_a_code_cannot_run_is_one_line(args, words):
+    base = ["calibrate", "--g", "2", "--young", "2e11", "--poisson", "0.3", "--radius", "0.01", "--density", "7800"]
+    if "--eps" not in args:
+        base += ["--eps", "0.85"]
+    r = run_cli(*base, *args)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and words in r.stderr, r.stderr

@@ -82,7 +82,7 @@ from ..stages.coefficients import expansion
 from .calibration import solve_u
 
 __all__ = ["FINDINGS", "Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
-           "code_comparison", "input_for", "marshall_tsuji", "YADE_PADE_3_6", "pade_of_series", "rational_in_sqrt_u",
+           "code_comparison", "input_for", "marshall_tsuji", "thornton_betan", "YADE_PADE_3_6", "pade_of_series", "rational_in_sqrt_u",
            "pade_anchors"]
 
 #: Target restitution coefficients of the audit table.
@@ -109,6 +109,38 @@ def marshall_tsuji(e):
     """
     p = 1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5 + 4.8218 * e**6
     return p * math.sqrt(2.0)
+
+
+#: Thornton et al. (2013) Table 2, the fit Yade's constant-restitution en uses (h_1 .. h_10)
+_THORNTON_H = (-6.918798, -16.41105, 146.8049, -796.4559, 2928.711, -7206.864, 11494.29, -11342.18, 6276.757,
+               -1489.915)
+
+
+def thornton_betan(e):
+    """Yade's ``betan`` for a constant restitution ``en = e``: Thornton et al. (2013) eqs. (B6), (B7).
+
+    As in ``pkg/dem/HertzMindlin.cpp``, ``Ip2_FrictMat_FrictMat_MindlinPhys::go``, branch "constant coefficient of
+    restitution" (read in the copy c61292558/yade4deepin @d99fdd05); the installed Yade 2023.02a prints the same
+    ``betan`` to every digit (``tests/test_dem_codes.py``).  The normal damping is then ``betan`` times the
+    critical ``2 sqrt(m_eff k_n)`` with the tangent stiffness ``k_n = (3/2) k xi^(1/2)``: the Tsuji law with
+    ``u = sqrt(6) betan``, and the force is clipped at zero (criterion force).
+
+    Examples
+    --------
+    >>> round(thornton_betan(0.5), 10)
+    0.2330248577
+    """
+    if e >= 1:
+        return 0.0
+    alpha = 0.0
+    for h in reversed(_THORNTON_H):
+        alpha = alpha * e + h
+    alpha *= e
+    return math.sqrt(1.0 / (1.0 - (1.0 + e) ** 2 * math.exp(alpha)) - 1.0)
+
+
+def _yade_thornton(e):
+    return math.sqrt(6.0) * thornton_betan(e)
 
 
 def _yade_pade(e):
@@ -157,6 +189,9 @@ CONVERSIONS = (
                "pkg/dem/HertzMindlin.cpp:89 (bchareyre/yade-mpi)"),
     Conversion("Yade", "HertzMindlin en (force clipped at zero)", "tsuji", "force", _log_hertz,
                "SudoDEM3D/pkg/dem/HertzMindlin.cpp (SudoDEM copy of Yade's file)"),
+    Conversion("Yade", "2023.02a HertzMindlin en (Thornton 2013 fit, force clipped)", "tsuji", "force", _yade_thornton,
+               "pkg/dem/HertzMindlin.cpp Ip2_FrictMat_FrictMat_MindlinPhys::go, constant-restitution branch "
+               "(c61292558/yade4deepin @d99fdd05; the installed 2023.02a gives the same betan)"),
     Conversion("Yade", "HertzMindlin en + vn (Pade [3/6])", "viscoelastic", "force", _yade_pade,
                "pkg/dem/HertzMindlin.cpp restitutionCoefficient (c61292558/yade4deepin, excerpt)"),
     Conversion("MercuryDPM", "HertzianViscoelastic", "tsuji", "xi", _log_hertz,

@@ -50,11 +50,12 @@ from ..checks import InputError, interval, positive
 from ..codegen import model_module
 from ..model import VISCOELASTIC, criterion_from, model_from, scaled_velocity
 from .calibration import calibrate, predict
-from .conversions import CONVERSIONS, YADE_PADE_3_6, exact_u, input_for
+from .conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, input_for, thornton_betan
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 from .timestep import expected_error, measured_version, steps_per_collision
 
-__all__ = ["lammps", "liggghts", "mercurydpm", "yade", "yade_restitution", "CODES", "SNIPPET_MODELS", "TIMESTEP_CODES"]
+__all__ = ["lammps", "liggghts", "mercurydpm", "yade", "yade_2023", "yade_restitution", "CODES", "SNIPPETS",
+           "snippet_writer", "TIMESTEP_CODES"]
 
 
 def _listed(value, name, n=None):
@@ -296,6 +297,11 @@ def yade_restitution(v_star):
     return num / den
 
 
+#: The Yade release the tests run (the OS package ``yade``); ``yade@2024.02a`` is the first with ``vn``.
+YADE_INSTALLED = "2023.02a"
+YADE_VN = "2024.02a"
+
+
 def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
     """Yade ``Ip2_FrictMat_FrictMat_MindlinPhys(en, vn)`` parameters (force criterion, see module doc).
 
@@ -337,7 +343,8 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     lines += [
         _friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
         f"# shortest collision at the velocities given: {tmin:.4e} s -> O.dt = {dt:.3e} s (1/50 of it)",
-        "# needs Yade 2024.02a or later (vn of Ip2_FrictMat_FrictMat_MindlinPhys)",
+        "# needs Yade 2024.02a or later (vn of Ip2_FrictMat_FrictMat_MindlinPhys); not run here (the Yade the tests",
+        f"# run is {YADE_INSTALLED}, without vn): written from pkg/dem/HertzMindlin.cpp (c61292558/yade4deepin @d99fdd05)",
     ]
     n_mat = 1 if t["single"] else t["n"]
     for k in range(n_mat):
@@ -354,7 +361,8 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
             lines.append("# walls: give each wall its own FrictMat and add (wall material, mat_i, en) with the en of the "
                          "i-wall contact: " + ", ".join(f"{w['i']}-wall {w['en']!r}" for w in walls))
     lines += ["law = Law2_ScGeom_MindlinPhys_Mindlin()",
-              "# O.engines = [..., InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [ip2], [law]), ...]",
+              "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(hertzian=True)]  # hertzian: the wall's R_eff",
+              "# ... create the bodies here; O.engines = [..., InteractionLoop(geoms, [ip2], [law]), ...] ...",
               f"O.dt = {dt:.3e}"]
     return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": measured["E_eff"],
             "m_eff": measured["m_eff"], "R_eff": measured["R_eff"], "predictions": rows, "pairs": pairs,
@@ -364,10 +372,10 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
 CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}
 #: The contact models whose DEM snippets :data:`CODES` write (the others: the codes' own conversions are audited,
 #: :func:`derivation.applications.conversions.code_comparison`).
-SNIPPET_MODELS = {"lammps": ("viscoelastic",), "mercurydpm": ("viscoelastic",), "yade": ("viscoelastic",),
+SNIPPET_MODELS = {"lammps": ("viscoelastic",), "mercurydpm": ("viscoelastic",), "yade": ("viscoelastic", "tsuji"),
                   "liggghts": ("tsuji",)}
 #: The codes whose snippets choose their timestep from the integrator error measured in the code (``eps_tol``).
-TIMESTEP_CODES = ("lammps", "liggghts")
+TIMESTEP_CODES = ("lammps", "liggghts", "yade")
 
 
 #: The LIGGGHTS release whose input syntax the snippets use (the OS package ``liggghts``).
@@ -390,7 +398,7 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
     Examples
     --------
     >>> p = liggghts(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
-    >>> [line for line in p["snippet"].splitlines() if "coefficientRestitution" in line]
+    >>> [line for line in p["snippet"].splitlines() if line.startswith("fix m3")]
     ['fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5']
     """
     if wall:
@@ -479,3 +487,148 @@ CODES["liggghts"] = liggghts
 #: LIGGGHTS's hertz model converts e as LAMMPS's hertz + coeff_restitution does (the Tsuji law), per criterion
 CONVERSIONS_BY_SETTING = {("LIGGGHTS", c.criterion): c for c in CONVERSIONS
                           if c.setting.startswith("hertz + damping coeff_restitution") or "limit_damping" in c.setting}
+
+
+
+
+def _thornton_en(u):
+    # the en whose Thornton betan gives u = sqrt(6) betan, on the branch where betan decreases (en up to 0.9999)
+    lo, hi = 1e-6, 0.9999
+    if math.sqrt(6.0) * thornton_betan(hi) > u:
+        return None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if math.sqrt(6.0) * thornton_betan(mid) > u:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="force",
+              eps_tol=1e-4):
+    """Yade 2023.02a input for the Tsuji law: ``Ip2_FrictMat_FrictMat_MindlinPhys(en=...)``, force clipped.
+
+    Yade 2023.02a has no ``vn``: its ``en`` is a constant restitution whose ``betan`` comes from Thornton et al.'s
+    (2013) fit (:func:`derivation.applications.conversions.thornton_betan`), with the normal damping ``betan``
+    times the critical one of the tangent Hertz stiffness and the normal force clipped at zero: the Tsuji law
+    with ``u = sqrt(6) betan``, criterion force.  The printed ``en`` of each pair is the one for which that law
+    gives the target (not the target itself: Thornton's fit is off by up to 1.1 % at en = 0.99, and no en
+    below 1 gives eps above 0.98454).  One ``FrictMat`` per type, ``en`` per pair; ``geoms`` with the wall's
+    functor.
+
+    Examples
+    --------
+    >>> p = yade_2023(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
+    >>> round(p["en"]["1-1"], 6)
+    0.499989
+    """
+    criterion = criterion_from(criterion)
+    if criterion != "force":
+        raise InputError(f"Yade {YADE_INSTALLED} clips the normal force at zero: it runs the criterion force only "
+                         "(give --criterion force)")
+    tsuji = model_from("tsuji")
+    n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
+    Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
+    rs = [positive(r, "radius") for r in _listed(radii, "radius", n)]
+    ds = [positive(d, "density") for d in _listed(density, "density", n)]
+    pairs = [(i, j) for i in range(n) for j in range(i, n)] + ([(i, None) for i in range(n)] if wall else [])
+    targets = list(eps) if isinstance(eps, (list, tuple)) else [eps] * len(pairs)
+    if len(targets) != len(pairs):
+        raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}")
+    ens, contacts = {}, []
+    speeds = [positive(g, "g")] + [positive(v, "at") for v in velocities]
+    m = model_module(tsuji)
+    for (i, j), e in zip(pairs, targets, strict=True):
+        e = interval(e, "eps", 0, 1, lo_open=True)
+        en = 1.0 if e == 1 else _thornton_en(exact_u(tsuji, e, "force"))
+        if en is None:
+            raise InputError(f"eps = {e} is out of reach in Yade {YADE_INSTALLED}: its en (Thornton's fit) gives at "
+                             f"most eps = {eps_of_u(tsuji, math.sqrt(6.0) * thornton_betan(0.9999), 'force'):.5f} "
+                             "below en = 1 (no damping)")
+        ens[i, j] = en
+        mi = sphere_mass(rs[i], ds[i])
+        k = (rho_from_spheres(Ys[i], nus[i], rs[i], mi) if j is None else
+             rho_from_spheres(Ys[i], nus[i], rs[i], mi, rs[j], sphere_mass(rs[j], ds[j]), Ys[j], nus[j]))
+        c = math.sqrt(6.0) * thornton_betan(en) * math.sqrt(k)
+        for v in speeds:
+            if tsuji.u(v, c, k) <= m.RANGES["force"]:
+                contacts.append((float(m.collision_time(v, c, k, "force")), float(m.epsilon(v, c, k, "force"))))
+            else:
+                e_v, t_v, _ = collide(v, c, k, criterion="force", model=tsuji)
+                contacts.append((t_v, e_v))
+    dt = _round_down(min(t / steps_per_collision("yade", e, eps_tol, "force") for t, e in contacts))
+    worst = max(expected_error("yade", e, t / dt, "force") for t, e in contacts)
+    mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
+    angle = math.atan(mu)
+    lines = [
+        f"# derivation calibrate --for yade (Yade {YADE_INSTALLED}): the Tsuji law, criterion force (Yade clips the "
+        "normal force at zero)",
+        f"# Yade {YADE_INSTALLED}'s en is a constant restitution through Thornton et al.'s (2013) fit of betan; the en "
+        "below is the one whose",
+        "# betan gives the target (u = sqrt(6) betan), not the target itself",
+    ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
+         for k in range(n)] + [
+        f"# {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, en = {ens[i, j]!r}"
+        for (i, j), e in zip(pairs, targets, strict=True)] + [
+        _friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
+        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> O.dt = {dt!r} s: every "
+        "contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of Yade {measured_version('yade')}'s integrator in eps measured as K(eps)/N; expected error in "
+        f"eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"# run as printed in Yade {YADE_INSTALLED} (apt-get install yade); for the viscoelastic law see --for "
+        f"yade@{YADE_VN} (vn)",
+    ] + [f"mat{k + 1} = O.materials.append(FrictMat(young={Ys[k]!r}, poisson={nus[k]!r}, density={ds[k]!r}, "
+         f"frictionAngle={angle!r}))" for k in range(n)]
+    matches = ", ".join(f"(mat{i + 1}, mat{j + 1}, {ens[i, j]!r})" for i, j in pairs if j is not None)
+    lines += [
+        "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()]",
+        (f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={ens[0, 0]!r}))" if n == 1 and not wall
+         else f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(matches=({matches},), algo='val', "
+              f"val={ens[0, 0]!r}))"),
+        "law = Law2_ScGeom_MindlinPhys_Mindlin()",
+        "# ... create the bodies here (a wall is a body with one of the materials above) ...",
+        f"O.dt = {dt!r}",
+    ]
+    if wall:
+        lines.insert(-2, "# sphere-wall contacts: the wall's material is that of the sphere type it meets here; en per "
+                         "i-wall contact: " + ", ".join(f"{i + 1}-wall {ens[i, None]!r}" for i in range(n)))
+    return {"code": "yade", "version": YADE_INSTALLED, "model": "tsuji", "criterion": "force", "timestep": dt,
+            "expected_error": worst, "en": {f"{i + 1}-{'wall' if j is None else j + 1}": v for (i, j), v in ens.items()},
+            "snippet": "\n".join(lines)}
+
+
+#: Snippet writers by code and version: ``(writer, the models it writes, whether it takes the criterion, note)``.
+#: ``None`` is the code's default version (the one the tests run, or the only one written).
+SNIPPETS = {
+    ("lammps", None): (lammps, ("viscoelastic",), False, None),
+    ("liggghts", None): (liggghts, ("tsuji",), True,
+                         "its hertz model is the Tsuji law; LIGGGHTS-PUBLIC 3.8.0 has no viscoelastic damping"),
+    ("mercurydpm", None): (mercurydpm, ("viscoelastic",), False, None),
+    ("yade", YADE_INSTALLED): (yade_2023, ("tsuji",), True,
+                               f"Yade {YADE_INSTALLED} has no vn: its en is a constant restitution (Thornton's fit), the "
+                               "Tsuji law with the force clipped; the viscoelastic law needs --for yade@" + YADE_VN),
+    ("yade", YADE_VN): (yade, ("viscoelastic",), False, None),
+}
+#: The version ``--for CODE`` means without ``@VERSION``.
+DEFAULT_VERSIONS = {"yade": YADE_INSTALLED}
+
+
+def snippet_writer(spec):
+    """``(code, version, writer, models, takes_criterion, note)`` for ``"CODE"`` or ``"CODE@VERSION"``.
+
+    Examples
+    --------
+    >>> snippet_writer("yade")[:2], snippet_writer("yade@2024.02a")[3]
+    (('yade', '2023.02a'), ('viscoelastic',))
+    """
+    code, _, version = str(spec).partition("@")
+    codes = sorted({c for c, _ in SNIPPETS})
+    if code not in codes:
+        raise InputError(f"for must be one of {', '.join(codes)} (yade@{YADE_VN} for the vn of later Yade), got {spec!r}")
+    version = version or DEFAULT_VERSIONS.get(code)
+    if (code, version) not in SNIPPETS:
+        known = [v for c, v in SNIPPETS if c == code and v]
+        raise InputError(f"for: {code} snippets are written for " + (", ".join(f"{code}@{v}" for v in known) if known
+                                                                       else "its one version") + f", got {spec!r}")
+    return (code, version, *SNIPPETS[code, version])

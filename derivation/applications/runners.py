@@ -268,6 +268,16 @@ def _overlaps(rows, geometry):
 
 
 @functools.lru_cache(maxsize=1)
+def _yade_version():
+    with tempfile.TemporaryDirectory() as tmp:
+        script = os.path.join(tmp, "v.py")
+        with open(script, "w", encoding="utf-8") as fh:
+            fh.write('print("DERIVATION", version)\n')
+        r = subprocess.run(["yade", "-n", "-x", script], capture_output=True, text=True, timeout=120)
+    return next((line.split()[1] for line in r.stdout.splitlines() if line.startswith("DERIVATION")), None)
+
+
+@functools.lru_cache(maxsize=1)
 def _liggghts_version():
     r = subprocess.run(["liggghts", "-in", "/dev/null", "-log", "none"], capture_output=True, text=True, timeout=60)
     first = (r.stdout.strip().splitlines() or ["LIGGGHTS"])[0]
@@ -277,8 +287,73 @@ def _liggghts_version():
     return first
 
 
-def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):  # pragma: no cover - next step
-    raise CodeUnavailable("yade: the runner is not written yet")
+_YADE_DRIVER = r'''
+import json
+job = json.loads(open(JOB).read())
+geo = job["geometry"]
+if geo["wall"]:
+    r0 = geo["radii"][0]
+    ids = [O.bodies.append(sphere((0, 0, r0 + job["gap"]), r0, material=MATS[geo["types"][0]]))]
+    O.bodies.append(wall(0, axis=2, material=MATS[geo["types"][0]]))
+    axis = 2
+else:
+    r0, r1 = geo["radii"]
+    ids = [O.bodies.append(sphere((-r0 - job["gap"] / 2, 0, 0), r0, material=MATS[geo["types"][0]])),
+           O.bodies.append(sphere((r1 + job["gap"] / 2, 0, 0), r1, material=MATS[geo["types"][1]]))]
+    axis = 0
+for i, v in zip(ids, geo["velocities"]):
+    vel = [0.0, 0.0, 0.0]
+    vel[axis] = v
+    O.bodies[i].state.vel = tuple(vel)
+O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+             InteractionLoop(geoms, [ip2], [law]), NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]
+
+def overlap():
+    p = [O.bodies[i].state.pos[axis] for i in ids]
+    return r0 - p[0] if geo["wall"] else r0 + r1 - (p[1] - p[0])
+
+def speed():
+    v = [O.bodies[i].state.vel[axis] for i in ids]
+    return v[0] if geo["wall"] else v[1] - v[0]
+
+before, steps, contact = speed(), 0, 0
+while steps < job["max_steps"]:
+    O.step()
+    steps += 1
+    if overlap() > 0:
+        contact += 1
+    elif contact:
+        break
+    elif steps > 1000:
+        raise SystemExit("the particles never touched: is the placeholder where the bodies go?")
+print("DERIVATION " + json.dumps({"version": version, "eps": -speed() / before, "steps": contact, "dt": O.dt}))
+'''
+
+
+def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
+    if shutil.which("yade") is None:
+        raise CodeUnavailable(f"yade is not installed here ({_INSTALL['yade']})")
+    mark = placeholder(snippet, "#")
+    lines = snippet.splitlines()
+    mats = "MATS = {" + ", ".join(f"{t}: mat{t}" for t in range(1, ntypes + 1)) + "}"
+    with tempfile.TemporaryDirectory() as tmp:
+        job = os.path.join(tmp, "job.json")
+        with open(job, "w", encoding="utf-8") as fh:
+            json.dump({"geometry": geometry, "gap": gap, "max_steps": max_steps}, fh)
+        script = os.path.join(tmp, "collision.py")
+        # the bodies and the engines go after the whole snippet: its lines after the placeholder (the functors,
+        # O.dt) must exist before the engines are built
+        with open(script, "w", encoding="utf-8") as fh:
+            fh.write("\n".join(lines[:mark] + lines[mark + 1:] + [f"JOB = {job!r}", mats, _YADE_DRIVER]) + "\n")
+        r = _run(["yade", "-n", "-x", script], None, timeout, "yade")
+    for line in reversed(r.stdout.splitlines()):
+        if line.startswith("DERIVATION "):
+            out = json.loads(line.split(" ", 1)[1])
+            return {"version": out["version"], "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+    lines = [x for x in (r.stderr + "\n" + r.stdout).splitlines() if x.strip()]
+    errors = [x for x in lines if "Error" in x or "error" in x or "SystemExit" in x]
+    tail = (errors or lines or ["no output"])[-1]
+    raise InputError(f"snippet: yade stopped with: {' '.join(tail.split())[:300]}")
 
 
 RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade}
@@ -307,6 +382,8 @@ def version(code):
         return _lammps_version_text(r.stdout.split()[-1])
     if code == "liggghts":
         return _liggghts_version()
+    if code == "yade":
+        return _yade_version()
     return None  # pragma: no cover - next step
 
 

@@ -15,7 +15,7 @@ import re
 import sys
 from pathlib import Path
 
-from derivation.applications.dem import lammps, liggghts
+from derivation.applications.dem import lammps, liggghts, yade_2023
 from derivation.applications.runners import measure, version
 
 OUT = Path(__file__).resolve().parents[2] / "derivation" / "data" / "integrator_error.json"
@@ -30,6 +30,9 @@ SETTINGS = {
     "liggghts": {c: (f"pair_style gran model hertz tangential history{' limitForce on' if c == 'force' else ''}, "
                      "fix nve/sphere (the Tsuji law)", lambda e, c=c: liggghts(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
                  for c in ("xi", "force")},
+    "yade": {"force": ("Ip2_FrictMat_FrictMat_MindlinPhys(en) (Thornton's fit) + Law2_ScGeom_MindlinPhys_Mindlin, "
+                       "NewtonIntegrator (the Tsuji law, force clipped)",
+                       lambda e: yade_2023(e, G, Y, NU, [R], DENSITY)["snippet"])},
 }
 
 
@@ -40,6 +43,7 @@ def rows_of(code, snippet_of, targets):
         t_c = float(re.search(r"shortest collision at the velocities given: (\S+) s", snippet).group(1))
         for n in STEPS:
             text = re.sub(r"^timestep \S+", f"timestep {t_c / n!r}", snippet, flags=re.M)
+            text = re.sub(r"^O.dt = \S+", f"O.dt = {t_c / n!r}", text, flags=re.M)
             for phase in PHASES:
                 r = measure(code, text, G, [R], [DENSITY], phase=phase)
                 rows.append({"target": target, "N": n, "phase": phase, "error": r["eps"] - target,
@@ -58,7 +62,10 @@ if __name__ == "__main__":
         entry = {"version": version(code)}
         for criterion, (setting, snippet_of) in SETTINGS[code].items():
             # the Tsuji law with the force clipped reaches eps down to about 0.2 only
+            # (and in Yade 2023.02a up to 0.98454)
             targets = TARGETS if criterion == "xi" else tuple(t for t in TARGETS if t >= 0.25) + (0.25,)
+            if code == "yade":
+                targets = tuple(t for t in targets if t < 0.98) + (0.98,)
             targets = tuple(sorted(set(targets)))
             rows = rows_of(code, snippet_of, targets)
             entry[criterion] = {"setting": setting, "material": {"g": G, "radius": R, "density": DENSITY, "young": Y,

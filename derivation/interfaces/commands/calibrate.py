@@ -11,7 +11,7 @@ import json
 
 from ...applications.calibration import calibrate
 from ...applications.conversions import code_comparison
-from ...applications.dem import CODES, SNIPPET_MODELS, TIMESTEP_CODES
+from ...applications.dem import TIMESTEP_CODES, snippet_writer, yade_2023
 from ...applications.fitting import fit, fit_all, read_data
 from ...checks import InputError, interval, number_list, positive
 from ...model import criterion_from
@@ -32,10 +32,6 @@ from ..tables import fit_as_json, render_code_comparison, render_fits
 
 NAME = "calibrate"
 #: the stiffness flags of the two parameter conventions, and what to say when one is given to the other
-#: codes whose snippets exist for their own laws only, and why
-_SNIPPETS_ONLY = {"liggghts": "its hertz model is the Tsuji law; LIGGGHTS-PUBLIC 3.8.0 has no viscoelastic damping"}
-#: codes whose snippet takes the criterion (LIGGGHTS: limitForce off or on)
-_CRITERION_CODES = ("liggghts",)
 _FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes --rho or the material data",
             "rho": "--rho belongs to the model viscoelastic; give --k for the model {name}"}
 
@@ -69,8 +65,10 @@ def add_parser(sub):
                         "on g, and --g may be left out)")
     criterion_option(p, default=None)  # None: xi, or both criteria for --data with --model all
     model_option(p)
-    p.add_argument("--for", dest="code", choices=tuple(CODES), default=None,
-                   help="print parameters for a DEM code (needs the material data)")
+    p.add_argument("--for", dest="code", default=None,
+                   help="print the input of a DEM code (needs the material data): lammps, liggghts (--model tsuji), "
+                        "mercurydpm, yade (the installed 2023.02a: --model tsuji --criterion force) or yade@2024.02a "
+                        "(vn: the viscoelastic law; not run here)")
     p.add_argument("--eps-tol", default=None,
                    help="with --for lammps: the largest error in eps the code's integrator may add at the printed "
                         "timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured in the code)")
@@ -95,10 +93,12 @@ def run(args, out):
         raise InputError(_FOREIGN[foreign].format(name=model.name))
     if args.g is None and not model.g_independent:
         raise InputError("calibrate needs --g (the impact velocity of the measurement)")
-    if args.code is not None and model.name not in SNIPPET_MODELS[args.code] and args.code in _SNIPPETS_ONLY:
-        raise InputError(f"--for {args.code} writes snippets for the model {' or '.join(SNIPPET_MODELS[args.code])} "
-                         f"only ({_SNIPPETS_ONLY[args.code]}): give --model {SNIPPET_MODELS[args.code][0]}")
-    snippets = args.code is not None and model.name in SNIPPET_MODELS[args.code]
+    writer = call(snippet_writer, args.code, rename={"for": "--for"}) if args.code is not None else None
+    if writer is not None and model.name not in writer[3] and writer[5]:  # a version whose snippets are other laws'
+        hint = " --criterion force" if writer[4] and writer[2] is yade_2023 and criterion != "force" else ""
+        raise InputError(f"--for {args.code} writes snippets for the model {' or '.join(writer[3])} only "
+                         f"({writer[5]}): give --model {writer[3][0]}{hint}")
+    snippets = writer is not None and model.name in writer[3]
     if snippets:  # one measured eps, or one per pair of particle types (several materials)
         eps = [interval(x, "--eps", 0, 1, lo_open=True) for x in number_list(args.eps, "--eps")]
         eps = eps[0] if len(eps) == 1 else eps
@@ -122,19 +122,19 @@ def run(args, out):
             raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}")
         friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
         options = {} if args.eps_tol is None else {"eps_tol": interval(args.eps_tol, "--eps-tol", 1e-7, 1e-2)}
-        if args.code in _CRITERION_CODES:
+        if options and (writer[0] not in TIMESTEP_CODES or not writer[5] and writer[0] == "yade"):
+            raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes and versions whose "
+                             "integrator error is measured here)")
+        if writer[4]:
             options["criterion"] = criterion
-        if options and args.code not in TIMESTEP_CODES:
-            raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes whose integrator "
-                             "error is measured here)")
-        _dem(args.code, eps, g, mat, args.wall, friction, at, args.format, out, options)
+        _dem(writer[2], eps, g, mat, args.wall, friction, at, args.format, out, options)
         return
     if mat is not None and not model.hertzian:
         raise InputError(f"the material data give a Hertz stiffness (a = 3/2); the model {model.name} has "
                          f"a = {model.a}: give --k")
     stiffness = stiffness_from_material(mat, args.wall) if mat is not None else positive(given, f"--{p_stiffness}")
     if args.code:
-        out.write(render_code_comparison(code_comparison(args.code, model, eps, criterion), args.format))
+        out.write(render_code_comparison(code_comparison(writer[0], model, eps, criterion), args.format))
         return
     r = call(calibrate, eps, g, stiffness, model, criterion, at,
              rename={"eps": "--eps", "g": "--g", p_stiffness: f"--{p_stiffness}", "at": "--at"})
@@ -232,13 +232,13 @@ def _data(args, criterion, criterion_given, out):
         out.write(f"# plot: {plot}\n")
 
 
-def _dem(code, eps, g, mat, wall, friction, at, fmt, out, options):
+def _dem(write, eps, g, mat, wall, friction, at, fmt, out, options):
     Y, nu, radii, D = mat
 
     def one(v):
         return v[0] if isinstance(v, list) and len(v) == 1 else v
 
-    p = call(CODES[code], eps, g, one(Y), one(nu), radii, one(D), at, wall=wall, friction=friction, **options,
+    p = call(write, eps, g, one(Y), one(nu), radii, one(D), at, wall=wall, friction=friction, **options,
              rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
                      "radius": "--radius", "density": "--density"})
     if fmt == "json":

@@ -69,6 +69,14 @@ def commands():
           "calibrate --eps 0.9 --rho 1e10", "calibrate --model tsuji --eps 0.9 --rho 1e10",
           "codegen --model tsuji --target c", "codegen --u-max 9", "calibrate --data /nonexistent.csv --rho 1",
           "figures -o ''", "--version"]
+    # added with issue 18 (the real DEM codes): the versions and codes the snippets are written for
+    for fmt in ("text", "json"):
+        c += [f"calibrate --eps 0.85 --g 2 {STEEL} --for yade@2024.02a --format {fmt}",
+              f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --criterion force --for yade --format {fmt}",
+              f"calibrate --model tsuji --eps 0.6,0.7,0.8 --g 2 --young 2e11,7e10 --poisson 0.3,0.33 --radius 0.01,0.02 "
+              f"--density 7800,2700 --criterion force --for yade --format {fmt}"]
+        for crit in ("xi", "force"):
+            c.append(f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --criterion {crit} --for liggghts --format {fmt}")
     return c
 
 
