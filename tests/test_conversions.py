@@ -12,8 +12,10 @@ from derivation.applications.conversions import CONVERSIONS, audit_row, eps_of_u
 from derivation.arbiter.integration import collide
 
 
-def _conversion(setting):
-    return next(c for c in CONVERSIONS if c.setting == setting)
+def _conversion(setting, version=None):
+    # the rows read from the 2026 LAMMPS sources (sqrt 2 in damping tsuji) unless a version is named
+    return next(c for c in CONVERSIONS if c.setting == setting and (version is None or c.version == version)
+                and (version is not None or c.code != "LAMMPS" or "tsuji" not in c.setting or "2026" in c.version))
 
 
 def test_lammps_hertz_coeff_restitution_in_physical_units():

@@ -215,3 +215,42 @@ def test_what_a_code_cannot_run_is_one_line(args, words):
         base += ["--eps", "0.85"]
     r = run_cli(*base, *args)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and words in r.stderr, r.stderr
+
+
+def _installed_rows(targets):
+    from derivation.applications.conversions import audit
+
+    for code in ("lammps", "liggghts", "yade"):
+        need(code)
+    return [r for r in audit(targets=targets, run=True) if r["measured"] is not None]
+
+
+def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
+    rows = _installed_rows((0.5,))
+    versions = {(r["code"], r["version"]) for r in rows}
+    assert versions == {("lammps", "22 Jul 2025"), ("liggghts", "LIGGGHTS-PUBLIC 3.8.0"), ("yade", "2023.02a")}
+    assert len(rows) == 10
+    for r in rows:
+        assert abs(r["predicted"] - r["measured"]) < 2e-3, r
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("target", [0.15, 0.37, 0.73, 0.97])
+def test_audit_predictions_hold_at_other_targets(target):
+    for r in _installed_rows((target,)):
+        assert abs(r["predicted"] - r["measured"]) < 2e-3, r
+
+
+def test_lammps_2025_damping_tsuji_has_no_sqrt2():
+    # the 2026 sources multiply Marshall's polynomial by sqrt 2; the installed 22 Jul 2025 release does not
+    rows = {(r["version"], r["setting"]): r for r in _installed_rows((0.5,)) if r["code"] == "lammps"}
+    measured = rows["22 Jul 2025", "hertz + damping tsuji"]["measured"]
+    assert abs(measured - 0.616) < 1e-3  # not the 0.4999 the 2026 formula gives
+
+
+def test_audit_command_json():
+    r = run_cli("audit", "--code", "liggghts", "--targets", "0.5", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert {"code", "version", "setting", "law", "criterion", "target", "predicted", "measured"} <= set(doc["rows"][0])
+    assert all(row["measured"] is None for row in doc["rows"]) and doc["rows"][0]["version"] == "LIGGGHTS-PUBLIC 3.8.0"

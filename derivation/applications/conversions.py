@@ -75,15 +75,16 @@ import mpmath
 import numpy as np
 
 from ..arbiter.integration import collide
-from ..checks import InputError
+from ..checks import InputError, interval
 from ..codegen import default_module, model_module
 from ..model import model_from
 from ..stages.coefficients import expansion
 from .calibration import solve_u
+from .runners import measure, version
 
 __all__ = ["FINDINGS", "Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
            "code_comparison", "input_for", "marshall_tsuji", "thornton_betan", "YADE_PADE_3_6", "pade_of_series", "rational_in_sqrt_u",
-           "pade_anchors"]
+           "pade_anchors", "audit", "AUDIT_TARGETS", "AUDIT_RUN"]
 
 #: Target restitution coefficients of the audit table.
 TARGETS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95)
@@ -168,36 +169,107 @@ class Conversion:
     criterion: str
     formula: object
     source: str
+    #: the release the row holds for, as the code names it; rows of an installed release are run by ``audit``
+    version: str = ""
+    #: the input for the code, ``snippet(e)`` with the code's own conversion at input ``e`` (None: not run here)
+    snippet: object = None
 
+
+def _marshall_tsuji_2025(e):
+    # LAMMPS 22 Jul 2025: damping tsuji without the sqrt 2 of later sources (measured in the installed release)
+    return marshall_tsuji(e) / math.sqrt(2.0)
+
+
+#: The material of the audit's runs: steel spheres of 1 cm at 1 m/s (eps of these laws does not depend on them).
+AUDIT_RUN = {"g": 1.0, "radius": 0.01, "density": 7800.0, "young": 2e11, "poisson": 0.3, "k_linear": 1e7}
+
+
+def _lammps_input(pair_coeff, extra=""):
+    def snippet(e):
+        return "\n".join(["units si", "atom_style sphere", "comm_modify vel yes", "# ... box and atoms ...",
+                          "pair_style granular", "pair_coeff * * " + pair_coeff.format(e=e, **AUDIT_RUN) + extra,
+                          "timestep 5e-8"])
+    return snippet
+
+
+def _liggghts_input(model, limit):
+    def snippet(e):
+        lines = ["atom_style granular", "atom_modify map array", "communicate single vel yes", "newton off", "units si",
+                 "hard_particles yes", "# ... box and atoms ...", "neighbor 0.001 bin", "neigh_modify delay 0",
+                 f"fix m1 all property/global youngsModulus peratomtype {AUDIT_RUN['young']!r}",
+                 f"fix m2 all property/global poissonsRatio peratomtype {AUDIT_RUN['poisson']!r}",
+                 f"fix m3 all property/global coefficientRestitution peratomtypepair 1 {e!r}",
+                 "fix m4 all property/global coefficientFriction peratomtypepair 1 0.0"]
+        if model == "hooke":
+            lines.append("fix m5 all property/global characteristicVelocity scalar 1.0")
+        lines += [f"pair_style gran model {model} tangential history" + (" limitForce on" if limit else ""),
+                  "pair_coeff * *", "timestep 5e-8"]
+        return "\n".join(lines)
+    return snippet
+
+
+def _yade_input(e):
+    return "\n".join([f"mat1 = O.materials.append(FrictMat(young={AUDIT_RUN['young']!r}, poisson={AUDIT_RUN['poisson']!r}, "
+                      f"density={AUDIT_RUN['density']!r}, frictionAngle=0.0))", "geoms = [Ig2_Sphere_Sphere_ScGeom()]",
+                      f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={e!r}))",
+                      "law = Law2_ScGeom_MindlinPhys_Mindlin()", "# ... bodies ...", "O.dt = 5e-8"])
+
+
+_LAMMPS_25 = "22 Jul 2025"
+_LAMMPS_26 = "source @07b704ca (2026)"
+_HERTZ = "hertz/material {young!r} {e!r} {poisson!r} tangential linear_nohistory 0.0 0.0 damping "
+_HOOKE = "hooke {k_linear!r} {e!r} tangential linear_nohistory 0.0 0.0 damping "
 
 CONVERSIONS = (
     Conversion("LAMMPS", "hooke + damping coeff_restitution", "linear", "xi", _log_linear,
-               "src/GRANULAR/gran_sub_mod_damping.cpp:179"),
-    Conversion("LAMMPS", "hooke + coeff_restitution + limit_damping", "linear", "force", _log_linear,
-               "src/GRANULAR/gran_sub_mod_damping.cpp:179, doc/src/pair_gran.rst (limit_damping)"),
+               "src/GRANULAR/gran_sub_mod_damping.cpp:179", _LAMMPS_25, _lammps_input(_HOOKE + "coeff_restitution")),
     Conversion("LAMMPS", "hertz + damping coeff_restitution", "tsuji", "xi", _log_hertz,
-               "src/GRANULAR/gran_sub_mod_damping.cpp:181-182"),
+               "src/GRANULAR/gran_sub_mod_damping.cpp:175-183", _LAMMPS_25,
+               _lammps_input(_HERTZ + "coeff_restitution")),
     Conversion("LAMMPS", "hertz + coeff_restitution + limit_damping", "tsuji", "force", _log_hertz,
-               "src/GRANULAR/gran_sub_mod_damping.cpp:181-182"),
+               "src/GRANULAR/gran_sub_mod_damping.cpp:175-183; limit_damping clips the force", _LAMMPS_25,
+               _lammps_input(_HERTZ + "coeff_restitution", " limit_damping")),
+    Conversion("LAMMPS", "hertz + damping tsuji", "tsuji", "xi", _marshall_tsuji_2025,
+               "Marshall (2009) eq. 53 without sqrt 2: measured in the installed release", _LAMMPS_25,
+               _lammps_input(_HERTZ + "tsuji")),
+    Conversion("LAMMPS", "hooke + damping tsuji", "linear", "xi", _marshall_tsuji_2025,
+               "Marshall (2009) eq. 53 without sqrt 2: measured in the installed release", _LAMMPS_25,
+               _lammps_input(_HOOKE + "tsuji")),
     Conversion("LAMMPS", "hertz + damping tsuji", "tsuji", "xi", marshall_tsuji,
-               "src/GRANULAR/gran_sub_mod_damping.cpp:143-148"),
+               "src/GRANULAR/gran_sub_mod_damping.cpp:143-148", _LAMMPS_26),
     Conversion("LAMMPS", "hooke + damping tsuji", "linear", "xi", marshall_tsuji,
-               "src/GRANULAR/gran_sub_mod_damping.cpp:143-148"),
+               "src/GRANULAR/gran_sub_mod_damping.cpp:143-148", _LAMMPS_26),
     Conversion("LAMMPS", "hertz + damping viscoelastic", "viscoelastic", "xi", None,
-               "gran_sub_mod_damping_kernel.h:54-59 (damp m_eff a: no conversion)"),
+               "gran_sub_mod_damping_kernel.h:54-59 (damp m_eff a: no conversion)", _LAMMPS_25),
+    Conversion("LIGGGHTS", "gran model hertz (limitForce off)", "tsuji", "xi", _log_hertz,
+               "the Tsuji law with u = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2): measured", "LIGGGHTS-PUBLIC 3.8.0",
+               _liggghts_input("hertz", False)),
+    Conversion("LIGGGHTS", "gran model hertz limitForce on", "tsuji", "force", _log_hertz,
+               "the same damping, the normal force clipped at zero: measured", "LIGGGHTS-PUBLIC 3.8.0",
+               _liggghts_input("hertz", True)),
+    Conversion("LIGGGHTS", "gran model hooke (limitForce off)", "linear", "xi", _log_linear,
+               "the linear spring with the log formula: measured", "LIGGGHTS-PUBLIC 3.8.0",
+               _liggghts_input("hooke", False)),
+    Conversion("LIGGGHTS", "gran model hooke limitForce on", "linear", "force", _log_linear,
+               "the linear spring, the normal force clipped at zero: measured", "LIGGGHTS-PUBLIC 3.8.0",
+               _liggghts_input("hooke", True)),
     Conversion("Yade", "HertzMindlin en (no clip, yade-mpi)", "tsuji", "xi", _log_hertz,
-               "pkg/dem/HertzMindlin.cpp:89 (bchareyre/yade-mpi)"),
+               "pkg/dem/HertzMindlin.cpp:89 (bchareyre/yade-mpi)", "source, before 2013"),
     Conversion("Yade", "HertzMindlin en (force clipped at zero)", "tsuji", "force", _log_hertz,
-               "SudoDEM3D/pkg/dem/HertzMindlin.cpp (SudoDEM copy of Yade's file)"),
-    Conversion("Yade", "2023.02a HertzMindlin en (Thornton 2013 fit, force clipped)", "tsuji", "force", _yade_thornton,
+               "SudoDEM3D/pkg/dem/HertzMindlin.cpp (SudoDEM copy of Yade's file)", "source, 1.00 to 2022.01a"),
+    Conversion("Yade", "HertzMindlin en (Thornton 2013 fit, force clipped)", "tsuji", "force", _yade_thornton,
                "pkg/dem/HertzMindlin.cpp Ip2_FrictMat_FrictMat_MindlinPhys::go, constant-restitution branch "
-               "(c61292558/yade4deepin @d99fdd05; the installed 2023.02a gives the same betan)"),
+               "(c61292558/yade4deepin @d99fdd05; the installed 2023.02a gives the same betan)", "2023.02a",
+               _yade_input),
     Conversion("Yade", "HertzMindlin en + vn (Pade [3/6])", "viscoelastic", "force", _yade_pade,
-               "pkg/dem/HertzMindlin.cpp restitutionCoefficient (c61292558/yade4deepin, excerpt)"),
+               "pkg/dem/HertzMindlin.cpp restitutionCoefficient (c61292558/yade4deepin, excerpt)",
+               "source, 2024.02a on"),
     Conversion("MercuryDPM", "HertzianViscoelastic", "tsuji", "xi", _log_hertz,
-               "Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc:111 (kuwt/MercuryDPM_fork)"),
+               "Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc:111 (kuwt/MercuryDPM_fork)",
+               "source (kuwt/MercuryDPM_fork), not packaged"),
     Conversion("MercuryDPM", "HertzianBSHPViscoelastic", "viscoelastic", "force", None,
-               "HertzianBSHPViscoelasticInteraction.cc computeNormalForce (no conversion: refused)"),
+               "HertzianBSHPViscoelasticInteraction.cc computeNormalForce (no conversion: refused)",
+               "source (kuwt/MercuryDPM_fork), not packaged"),
 )
 
 
@@ -384,3 +456,48 @@ def pade_anchors(u_max=4.0, points=4001, ranges=(0.1, 0.5, 1.0, 2.0, 4.0)):
                      "max_abs": {r: float(np.max(np.abs(err[u <= r]))) for r in ranges if r <= u_max},
                      "max_rel": {r: float(np.max(np.abs(err[u <= r] / exact[u <= r]))) for r in ranges if r <= u_max}}
     return out
+
+
+#: Targets of ``derivation audit`` by default.
+AUDIT_TARGETS = (0.1, 0.5, 0.9)
+
+
+def audit(code=None, targets=AUDIT_TARGETS, run=False):
+    """Every conversion row: what the project predicts the code gives for each target, and with ``run`` what the
+    installed code gives (rows of the installed releases only; ``measured`` is None for the others).
+
+    The prediction is the exact eps of the law the code simulates at the u its own conversion sets
+    (:func:`eps_of_u`); the measurement runs the code's own conversion at input ``e = target`` in one head-on
+    collision (:func:`derivation.applications.runners.measure`, steel spheres of 1 cm at 1 m/s, about 1,000 steps
+    per collision).
+
+    Returns
+    -------
+    list of dict
+        ``code``, ``version``, ``setting``, ``law``, ``criterion``, ``target``, ``predicted``, ``measured``, ``source``.
+    """
+    codes = sorted({c.code for c in CONVERSIONS})
+    if code is not None and code.lower() not in [c.lower() for c in codes]:
+        raise InputError(f"code must be one of {', '.join(c.lower() for c in codes)}, got {code!r}")
+    installed = {}
+    rows = []
+    for c in CONVERSIONS:
+        if code is not None and c.code.lower() != code.lower():
+            continue
+        name = c.code.lower()
+        if run and c.snippet is not None and name not in installed:
+            installed[name] = version(name)
+        for t in targets:
+            t = interval(t, "targets", 0, 1, lo_open=True)
+            try:
+                predicted = None if c.formula is None else eps_of_u(c.model, c.formula(t), c.criterion)
+            except InputError:  # no end of contact at that damping (the linear spring beyond u = 2)
+                predicted = None
+            measured = None
+            if run and c.snippet is not None and installed.get(name) == c.version:
+                measured = measure(name, c.snippet(t), AUDIT_RUN["g"], [AUDIT_RUN["radius"]], [AUDIT_RUN["density"]],
+                                   phase=0.37)["eps"]
+            rows.append({"code": name, "version": c.version, "setting": c.setting, "law": c.model,
+                         "criterion": c.criterion, "target": t, "predicted": predicted, "measured": measured,
+                         "source": c.source})
+    return rows

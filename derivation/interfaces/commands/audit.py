@@ -1,0 +1,49 @@
+"""``derivation audit``: every conversion row of the DEM codes (code, version, setting in the code's own keywords,
+the law and criterion it simulates, the target, what the project predicts the code gives and, with ``--measure``,
+what the installed code gives); CONVENTIONS.md, "Real DEM codes"."""
+
+from __future__ import annotations
+
+import json
+
+from ...applications.conversions import AUDIT_TARGETS, audit
+from ...checks import number_list
+from ..options import call, format_option
+
+NAME = "audit"
+
+
+def add_parser(sub):
+    p = sub.add_parser(NAME, help="the eps each DEM code's own conversion gives, predicted and (--measure) run in the "
+                                  "installed codes, with the version every row holds for")
+    p.add_argument("--code", default=None, help="one code only: lammps, liggghts, yade or mercurydpm")
+    p.add_argument("--targets", default=",".join(str(t) for t in AUDIT_TARGETS),
+                   help="comma-separated target eps in (0, 1] (default 0.1,0.5,0.9)")
+    p.add_argument("--measure", action="store_true",
+                   help="run every row of an installed release in that code (about a second a row)")
+    format_option(p, ("text", "json"))
+    return p
+
+
+def _text(v):
+    return None if v is None else repr(v)
+
+
+def run(args, out):
+    targets = number_list(args.targets, "--targets")
+    rows = call(audit, args.code, targets, args.measure, rename={"code": "--code", "targets": "--targets"})
+    if args.format == "json":
+        json.dump({"rows": [{"code": r["code"], "version": r["version"], "setting": r["setting"], "law": r["law"],
+                             "criterion": r["criterion"], "target": repr(r["target"]), "predicted": _text(r["predicted"]),
+                             "measured": _text(r["measured"]), "source": r["source"]} for r in rows]}, out)
+        out.write("\n")
+        return
+    out.write("# eps each code's own conversion gives for a target: predicted (the exact eps of the law it simulates) "
+              "and measured (run here)\n")
+    out.write(f"{'code':10s} {'version':28s} {'setting':52s} {'law':12s} {'crit':5s} {'target':>7s} {'predicted':>10s} "
+              f"{'measured':>10s}\n")
+    for r in rows:
+        p = "-" if r["predicted"] is None else f"{r['predicted']:.6f}"
+        m = "-" if r["measured"] is None else f"{r['measured']:.6f}"
+        out.write(f"{r['code']:10s} {r['version'][:28]:28s} {r['setting'][:52]:52s} {r['law']:12s} {r['criterion']:5s} "
+                  f"{r['target']:7g} {p:>10s} {m:>10s}\n")
