@@ -254,3 +254,18 @@ def test_audit_command_json():
     doc = json.loads(r.stdout)
     assert {"code", "version", "setting", "law", "criterion", "target", "predicted", "measured"} <= set(doc["rows"][0])
     assert all(row["measured"] is None for row in doc["rows"]) and doc["rows"][0]["version"] == "LIGGGHTS-PUBLIC 3.8.0"
+
+
+def test_committed_measurements_agree_with_the_predictions_of_today():
+    # figure 10 draws derivation/data/audit_measured.json: every row measured in the installed codes must still be
+    # what the library predicts now (a second route: the prediction is recomputed, the measurement is the code's)
+    from derivation.applications.conversions import audit
+    from derivation.interfaces.figures import AUDIT_MEASURED
+
+    doc = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
+    assert doc["versions"] == {"lammps": "22 Jul 2025", "liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a"}
+    now = {(r["code"], r["version"], r["setting"], r["target"]): r["predicted"]
+           for r in audit(targets=sorted({r["target"] for r in doc["rows"]}))}
+    assert len(doc["rows"]) == 100
+    for r in doc["rows"]:
+        assert abs(now[r["code"], r["version"], r["setting"], r["target"]] - r["measured"]) < 2e-3, r

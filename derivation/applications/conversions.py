@@ -360,7 +360,8 @@ def audit_row(conversion, target):
     except InputError:  # the linear spring with criterion force never gets below eps(u = 2) = 0.1...
         u_exact = None
     row = {"code": conversion.code, "setting": conversion.setting, "model": conversion.model,
-           "criterion": conversion.criterion, "target": target, "u_exact": u_exact, "source": conversion.source}
+           "criterion": conversion.criterion, "target": target, "u_exact": u_exact, "source": conversion.source,
+           "version": conversion.version}
     if conversion.formula is None:
         row.update(u_code=None, eps_produced=None, input_for_target=None)
         return row

@@ -7,6 +7,7 @@ functions.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +15,7 @@ import numpy as np
 from ..applications.conversions import CONVERSIONS, YADE_PADE_3_6, audit_table, pade_of_series, rational_in_sqrt_u
 from ..applications.cooling import dsmc, haff, solve_cooling, tau_haff, tau_prime, viscoelastic_law
 from ..applications.materials import rho_identical, sphere_mass
+from ..applications.timestep import MEASURED
 from ..arbiter.integration import collide, trajectory
 from ..arbiter.verification import radius_of_convergence
 from ..checks import InputError
@@ -25,7 +27,10 @@ from ..stages.series import evaluate_x
 
 __all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
            "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL",
-           "plot_fits", "draw_fits"]
+           "plot_fits", "draw_fits", "figure_dem_measured", "figure_integrator_error", "AUDIT_MEASURED"]
+
+#: The audit rows run in the installed codes (written by tests/cases/measure_audit.py)
+AUDIT_MEASURED = Path(__file__).resolve().parents[1] / "data" / "audit_measured.json"
 
 #: steel spheres of 1 mm diameter, A = 1e-7 s (used by figures 3 and 4)
 STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
@@ -166,7 +171,7 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
 
 
 def save_all(directory):
-    """Write ``fig1_trajectory.png`` ... ``fig9_code_conversions.png`` into ``directory``; returns the paths."""
+    """Write ``fig1_trajectory.png`` ... ``fig11_integrator_error.png`` into ``directory``; returns the paths."""
     plt = _plt()
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
@@ -176,7 +181,8 @@ def save_all(directory):
             ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling),
             ("fig5_delayed_recovery", figure_delayed_recovery), ("fig6_criteria", figure_criteria),
             ("fig7_pade_anchors", figure_pade_anchors), ("fig8_contact_models", figure_models),
-            ("fig9_code_conversions", figure_conversions))
+            ("fig9_code_conversions", figure_conversions), ("fig10_dem_measured", figure_dem_measured),
+            ("fig11_integrator_error", figure_integrator_error))
     for name, f in bar(todo, desc="figures"):
         fig = f()
         path = out / f"{name}.png"
@@ -293,16 +299,81 @@ def figure_conversions(targets=None):
     rows = audit_table(targets, with_formula)
     fig, ax = plt.subplots(figsize=(7.2, 4.4))
     for i, c in enumerate(with_formula):
-        pts = [(r["target"], r["eps_produced"] - r["target"]) for r in rows if r["setting"] == c.setting]
+        pts = [(r["target"], r["eps_produced"] - r["target"]) for r in rows
+               if (r["code"], r["setting"], r["version"]) == (c.code, c.setting, c.version)]
         x, y = zip(*pts, strict=True)
         ax.plot(x, y, marker="o", ms=3, lw=1.2, ls="-" if c.criterion == "xi" else "--", color=f"C{i % 10}",
-                label=f"{c.code}: {c.setting} [{c.model}, {c.criterion}]")
+                label=f"{c.code} {c.version}: {c.setting} [{c.model}, {c.criterion}]")
     ax.axhline(0, color="k", lw=0.6)
     ax.set_xlabel(r"target $\epsilon$ given to the code")
     ax.set_ylabel(r"$\epsilon$ the simulation produces $-$ target")
     ax.legend(fontsize=6)
     ax.set_title("What the codes' own eps-to-damping formulas really give (exact eps of the law each simulates)",
                  fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def figure_dem_measured(measured=None):
+    """Figure 10: eps measured in the real DEM codes against the target, with what the project predicts.
+
+    Reads ``derivation/data/audit_measured.json`` (``tests/cases/measure_audit.py`` ran every audit row of the
+    installed releases; the tests measure again at other targets).
+    """
+    plt = _plt()
+    doc = measured or json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
+    fig, ax = plt.subplots(figsize=(7.2, 4.6))
+    settings = []
+    for r in doc["rows"]:
+        key = (r["code"], r["version"], r["setting"], r["law"], r["criterion"])
+        if key not in settings:
+            settings.append(key)
+    for i, key in enumerate(settings):
+        rows = [r for r in doc["rows"] if (r["code"], r["version"], r["setting"], r["law"], r["criterion"]) == key]
+        t = np.array([r["target"] for r in rows])
+        ax.plot(t, [r["measured"] - r["target"] for r in rows], "o", ms=4, color=f"C{i % 10}",
+                label=f"{key[0]} {key[1]}: {key[2]} [{key[3]}, {key[4]}]")
+        ax.plot(t, [r["predicted"] - r["target"] for r in rows], "-", lw=1, color=f"C{i % 10}")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlabel(r"target $\epsilon$ given to the code's own conversion")
+    ax.set_ylabel(r"$\epsilon$ the code gives $-$ target")
+    ax.set_title("Run in the installed codes (points) against derivation's prediction (lines)", fontsize=9)
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    return fig
+
+
+def figure_integrator_error(measured=None):
+    """Figure 11: the error in eps that each code's integrator adds, against the steps per collision.
+
+    Reads ``derivation/data/integrator_error.json`` (``tests/cases/measure_integrator_error.py``): the envelope
+    over four phases of the contact start, at three targets per code and criterion, with the first-order line
+    ``K(eps)/N`` the snippets' timestep is chosen from.
+    """
+    plt = _plt()
+    doc = measured or MEASURED
+    fig, ax = plt.subplots(figsize=(7.2, 4.6))
+    i = 0
+    for code, entry in doc.items():
+        for criterion, data in entry.items():
+            if criterion == "version":
+                continue
+            for target in (0.3, 0.6, 0.9):
+                rows = [r for r in data["rows"] if abs(r["target"] - target) < 1e-12]
+                if not rows:
+                    continue
+                ns = sorted({r["N"] for r in rows})
+                worst = [max(abs(r["error"]) for r in rows if r["N"] == n) for n in ns]
+                ax.loglog(ns, worst, "o-", ms=3, lw=1, color=f"C{i % 10}",
+                          label=f"{code} {entry['version']} ({criterion}), eps = {target}")
+                i += 1
+    ns = np.array([100, 1600])
+    ax.loglog(ns, 0.1 / ns, "k:", lw=1, label="first order, 0.1/N")
+    ax.axhline(1e-4, color="0.5", lw=0.6)
+    ax.set_xlabel("timesteps per collision N")
+    ax.set_ylabel(r"largest $|\epsilon_{code} - \epsilon|$ over the phase of the contact start")
+    ax.set_title("The integrators' error in eps, measured in the installed codes", fontsize=9)
+    ax.legend(fontsize=5.5, ncol=2)
     fig.tight_layout()
     return fig
 
