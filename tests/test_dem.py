@@ -78,7 +78,7 @@ def test_cli_for_codes(cli):
     r = cli(*args, "--for", "mercurydpm", "--format", "json")
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
-    assert float(doc["A"]) > 0 and "HertzianBSHPViscoelasticNormalSpecies" in doc["snippet"]
+    assert float(doc["A"]) > 0 and "HertzianBSHPViscoelasticSpecies" in doc["snippet"]
     r = cli(*args, "--for", "yade@2024.02a")
     assert r.returncode == 0, r.stderr
     assert "Ip2_FrictMat_FrictMat_MindlinPhys" in r.stdout and "vn=MatchMaker" in r.stdout

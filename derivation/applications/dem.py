@@ -15,7 +15,7 @@ is written in the form each code documents:
   normal force become attractive at the end of the contact unless
   ``limit_damping`` is given, which is this model's criterion (contact ends
   at ``delta = 0``); do not add ``limit_damping``.
-* **MercuryDPM**, ``HertzianBSHPViscoelasticNormalSpecies``
+* **MercuryDPM**, ``HertzianBSHPViscoelasticSpecies`` (not run here: no package)
   (Kernel/Interactions/NormalForceInteractions/HertzianBSHPViscoelasticInteraction.cc):
   ``k = (4/3) E* sqrt(R* delta)``, ``F = max(0, k delta + (3/2) A k delta')``,
   i.e. the same law with ``E* = E_eff`` and dissipation ``A``, except that the
@@ -222,7 +222,7 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
 
 
 def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
-    """MercuryDPM ``HertzianBSHPViscoelasticNormalSpecies`` parameters (force criterion, see module doc).
+    """MercuryDPM ``HertzianBSHPViscoelasticSpecies`` parameters (force criterion, see module doc; not run here).
 
     With one material (one ``eps``) a single species serves every size and the walls: MercuryDPM forms
     each pair's effective mass itself.  With several materials (one ``eps`` per pair) each type gets a
@@ -246,15 +246,21 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
         e_clip, t_clip, _ = collide(v, A, rho, criterion="force")
         rows.append({"g": v, "eps": e_clip, "collision_time": t_clip})
     tmin, dt = _timestep(_durations([g] + [r["g"] for r in rows], pairs + walls, "force"))
-    species = "HertzianBSHPViscoelasticSlidingFrictionSpecies" if friction is not None else \
-        "HertzianBSHPViscoelasticNormalSpecies"
+    # the species classes that exist (Kernel/Species/HertzianBSHPViscoelasticSpecies.h and ...MindlinSpecies.h of
+    # kuwt/MercuryDPM_fork @af75c633; the self-test Drivers/SelfTests/Interactions/
+    # HertzianBSHPInteractionTwoParticleElasticCollisionSelfTest.cpp uses the first): a species has a density; a
+    # bare normal-force species has none and cannot be added to the species handler
+    species = "HertzianBSHPViscoelasticMindlinSpecies" if friction is not None else "HertzianBSHPViscoelasticSpecies"
     lines = _measurement_lines(t, eps, g, "//", "force") + _type_lines(t, "//") + [
         "// MercuryDPM clips the normal force at zero: the particles part when the force vanishes (criterion force,",
         "// delayed recovery), so A is calibrated for that criterion on derivation's certified evaluator",
         f"// (with the paper's criterion, contact ending at zero overlap, the first pair would have A = {A_model!r} s)",
         _friction_text(friction, "//"),
-        f"// shortest collision at the velocities given: {tmin:.4e} s -> time step {dt:.3e} s (1/50 of it)",
-        "// needs MercuryDPM with HertzianBSHPViscoelasticNormalSpecies (Kernel/Species/NormalForceSpecies)",
+        f"// shortest collision at the velocities given: {tmin:.4e} s -> time step {dt:.3e} s (1/50 of it; the error of",
+        "// MercuryDPM's integrator is not measured here: at 1/50 LAMMPS's adds 4e-4 to 4e-3, see derivation audit)",
+        f"// written from MercuryDPM's source (kuwt/MercuryDPM_fork @af75c633, Kernel/Species/{species}.h); not run here",
+        "// (MercuryDPM has no package): compile it in a driver as the self-test HertzianBSHPInteractionTwoParticle-",
+        "// ElasticCollisionSelfTest.cpp does, the lines below inside setupInitialConditions()",
         "#include \"Mercury3D.h\"",
         f"#include \"Species/{species}.h\"",
     ]
