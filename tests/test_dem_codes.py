@@ -269,3 +269,29 @@ def test_committed_measurements_agree_with_the_predictions_of_today():
     assert len(doc["rows"]) == 100
     for r in doc["rows"]:
         assert abs(now[r["code"], r["version"], r["setting"], r["target"]] - r["measured"]) < 2e-3, r
+
+
+@pytest.mark.parametrize("wall", [False, True])
+def test_lammps_limit_damping_snippet_gives_the_target(wall):
+    # criterion force: limit_damping clips the normal force, A is calibrated for that end of contact
+    need("lammps")
+    p = lammps(0.6, 1.3, 7e10, 0.25, [0.004], 2600.0, wall=wall, criterion="force")
+    assert "limit_damping" in p["snippet"]
+    r = measure("lammps", p["snippet"], 1.3, [0.004], [2600.0], wall=1 if wall else None, phase=0.6)
+    assert abs(r["eps"] - 0.6) < TOL, r
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(2))
+def test_lammps_limit_damping_random_materials_and_pairs(seed):
+    need("lammps")
+    rng = np.random.default_rng(300 + seed)
+    targets = [float(x) for x in rng.uniform(0.3, 0.95, 3)]
+    radii = [float(x) for x in 10 ** rng.uniform(-3, -1.5, 2)]
+    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
+    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.3, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
+    g = float(rng.uniform(0.3, 5.0))
+    p = lammps(targets, g, Y, nu, radii, dens, criterion="force")
+    for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
+        r = measure("lammps", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        assert abs(r["eps"] - eps) < TOL, (pair, eps, r)

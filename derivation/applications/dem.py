@@ -153,7 +153,7 @@ def _friction_text(friction, comment):
     return f"{comment} friction coefficient mu = {friction!r} (--friction)"
 
 
-def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, eps_tol=1e-4):
+def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, eps_tol=1e-4, criterion="xi"):
     """LAMMPS ``pair_style granular`` input, one atom type per entry of the material lists.
 
     Every type pair gets its own ``pair_coeff i j`` with ``eta_n0 = 2 A E_eff / m_eff`` from that pair's
@@ -177,19 +177,25 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     >>> [line.split()[:3] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1'], ['pair_coeff', '1', '2'], ['pair_coeff', '2', '2']]
     """
-    t = _types(Y, nu, radii, density, wall, eps, g)
+    criterion = criterion_from(criterion)
+    t = _types(Y, nu, radii, density, wall, eps, g, criterion=criterion)
     pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
     speeds = [g] + [positive(v, "at") for v in velocities]
     tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
                   else f"tangential mindlin NULL 1.0 {friction!r}")
+    # limit_damping clips the normal force at zero: the criterion force (LAMMPS's default: the contact ends at zero
+    # overlap, the criterion xi)
+    limit = " limit_damping" if criterion == "force" else ""
     for c in pairs + walls:
         c["eta_n0"] = 2 * c["A"] * c["E_eff"] / c["m_eff"]
         c["E_lammps"] = c["Y"] if c["Y"] is not None else 2 * (1 - c["nu"] ** 2) * c["E_eff"]
-    tmin, dt, worst = _measured_timestep("lammps", pairs + walls, speeds, "xi", eps_tol)
-    lines = _measurement_lines(t, eps, g, "#", "xi") + _type_lines(t, "#") + [
+    tmin, dt, worst = _measured_timestep("lammps", pairs + walls, speeds, criterion, eps_tol)
+    lines = _measurement_lines(t, eps, g, "#", criterion) + _type_lines(t, "#") + [
         "# eta_n0 = 2 A E_eff / m_eff for each pair of types.  LAMMPS mixes eta_n0 between types geometrically,",
-        "# which is wrong when the masses differ: every pair is therefore given explicitly.  Keep the default (no",
-        "# limit_damping): the contact then ends at zero overlap, as in this model (criterion xi).",
+        "# which is wrong when the masses differ: every pair is therefore given explicitly."
+        + ("  Keep the default (no" if criterion == "xi" else ""),
+        ("# limit_damping): the contact then ends at zero overlap, as in this model (criterion xi)." if criterion == "xi"
+         else "# limit_damping clips the normal force at zero: the contact ends when it vanishes (criterion force)."),
         _friction_text(friction, "#"),
         f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep {dt!r} s: every contact gets at "
         "least 1.5 K(eps)/tol steps,",
@@ -208,11 +214,11 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     ]
     for c in pairs:
         lines.append(f"pair_coeff {c['i']} {c['j']} hertz/material {c['E_lammps']!r} {c['eta_n0']!r} {c['nu']!r} "
-                     f"{tangential} damping viscoelastic")
+                     f"{tangential} damping viscoelastic{limit}")
     for w in walls:
         lines += [f"group type{w['i']} type {w['i']}",
                   f"fix wall{w['i']} type{w['i']} wall/gran granular hertz/material {w['E_lammps']!r} {w['eta_n0']!r} "
-                  f"{w['nu']!r} {tangential} damping viscoelastic zplane 0.0 NULL   # the wall's plane: adapt"]
+                  f"{w['nu']!r} {tangential} damping viscoelastic{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
     if walls:
         lines.append("# the wall has the material of each sphere type; see LAMMPS issue 4141 on moduli in fix wall/gran")
     lines.append(f"timestep {dt!r}")
@@ -607,7 +613,7 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
 #: Snippet writers by code and version: ``(writer, the models it writes, whether it takes the criterion, note)``.
 #: ``None`` is the code's default version (the one the tests run, or the only one written).
 SNIPPETS = {
-    ("lammps", None): (lammps, ("viscoelastic",), False, None),
+    ("lammps", None): (lammps, ("viscoelastic",), True, None),
     ("liggghts", None): (liggghts, ("tsuji",), True,
                          "its hertz model is the Tsuji law; LIGGGHTS-PUBLIC 3.8.0 has no viscoelastic damping"),
     ("mercurydpm", None): (mercurydpm, ("viscoelastic",), False, None),

@@ -25,8 +25,9 @@ PHASES = (0.0, 0.25, 0.5, 0.75)
 G, R, DENSITY, Y, NU = 2.0, 0.01, 7800.0, 2e11, 0.3
 #: code -> {criterion: (setting, snippet of a target)}
 SETTINGS = {
-    "lammps": {"xi": ("pair_style granular, hertz/material + damping viscoelastic, fix nve/sphere",
-                      lambda e: lammps(e, G, Y, NU, [R], DENSITY)["snippet"])},
+    "lammps": {c: ("pair_style granular, hertz/material + damping viscoelastic"
+                   + (" limit_damping" if c == "force" else "") + ", fix nve/sphere",
+                   lambda e, c=c: lammps(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"]) for c in ("xi", "force")},
     "liggghts": {c: (f"pair_style gran model hertz tangential history{' limitForce on' if c == 'force' else ''}, "
                      "fix nve/sphere (the Tsuji law)", lambda e, c=c: liggghts(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
                  for c in ("xi", "force")},
