@@ -19,6 +19,15 @@ from tests.conftest import run_cli
 TOL = 1e-4
 
 
+def two_random_types(rng, lo, hi):
+    """Targets of the three pairs, and radii, densities, moduli, Poisson ratios of two types and a speed."""
+    targets = [float(x) for x in rng.uniform(lo, hi, 3)]
+    radii = [float(x) for x in 10 ** rng.uniform(-3, -1.5, 2)]
+    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
+    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.3, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
+    return targets, radii, dens, Y, nu, float(rng.uniform(0.3, 5.0))
+
+
 def need(code):
     if not available(code):
         if os.environ.get("CI") == "true":
@@ -193,11 +202,7 @@ def test_yade_en_gives_what_the_audit_predicts(en):
 def test_yade_random_materials_pairs_and_targets(seed):
     need("yade")
     rng = np.random.default_rng(200 + seed)
-    targets = [float(x) for x in rng.uniform(0.3, 0.97, 3)]
-    radii = [float(x) for x in 10 ** rng.uniform(-3, -1.5, 2)]
-    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
-    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.3, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
-    g = float(rng.uniform(0.3, 5.0))
+    targets, radii, dens, Y, nu, g = two_random_types(rng, 0.3, 0.97)
     p = yade_2023(targets, g, Y, nu, radii, dens, friction=0.3)
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
         r = measure("yade", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
@@ -286,11 +291,7 @@ def test_lammps_limit_damping_snippet_gives_the_target(wall):
 def test_lammps_limit_damping_random_materials_and_pairs(seed):
     need("lammps")
     rng = np.random.default_rng(300 + seed)
-    targets = [float(x) for x in rng.uniform(0.3, 0.95, 3)]
-    radii = [float(x) for x in 10 ** rng.uniform(-3, -1.5, 2)]
-    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
-    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.3, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
-    g = float(rng.uniform(0.3, 5.0))
+    targets, radii, dens, Y, nu, g = two_random_types(rng, 0.3, 0.95)
     p = lammps(targets, g, Y, nu, radii, dens, criterion="force")
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
         r = measure("lammps", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))

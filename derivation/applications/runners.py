@@ -212,19 +212,21 @@ def _liggghts_input(snippet, geometry, densities, ntypes, gap, steps, out):
     return "\n".join(lines[:mark] + box + lines[mark + 1:] + run) + "\n"
 
 
+def _overlap(r, geometry):
+    # a printed row: (position, speed) of each body along the line of the collision
+    if geometry["wall"]:
+        return geometry["radii"][0] - r[0]
+    return geometry["radii"][0] + geometry["radii"][1] - (r[2] - r[0])
+
+
 def _contact_of(rows, geometry):
     """``(eps, steps in contact)`` from the printed positions and speeds, or None if the contact has not ended."""
-    def overlap(r):
-        if geometry["wall"]:
-            return geometry["radii"][0] - r[0]
-        return geometry["radii"][0] + geometry["radii"][1] - (r[2] - r[0])
-
     def speed(r):
         return r[1] if geometry["wall"] else r[3] - r[1]
 
     contact, before = 0, speed(rows[0])
     for r in rows:
-        if overlap(r) > 0:
+        if _overlap(r, geometry) > 0:
             contact += 1
         elif contact:
             return -speed(r) / before, contact
@@ -249,7 +251,7 @@ def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
                 raise InputError(f"snippet: liggghts stopped with: {' '.join(tail.split('ERROR', 1)[-1].split()).lstrip(': ')[:300]}")
             with open(out, encoding="utf-8") as fh:
                 rows = [[float(x) for x in line.split()] for line in fh if line.strip() and not line.startswith("#")]
-            if not any(_overlaps(rows, geometry)):
+            if not any(_overlap(r, geometry) > 0 for r in rows):
                 if steps >= max_steps:
                     raise InputError("snippet: the particles never touched: is the placeholder where the box and "
                                      "atoms go?")
@@ -259,12 +261,6 @@ def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
             if steps >= max_steps:
                 raise InputError(f"snippet: the contact did not end within {steps} steps")
             steps *= 10
-
-
-def _overlaps(rows, geometry):
-    for r in rows:
-        yield (geometry["radii"][0] - r[0]) > 0 if geometry["wall"] else \
-            (geometry["radii"][0] + geometry["radii"][1] - (r[2] - r[0])) > 0
 
 
 @functools.lru_cache(maxsize=1)
