@@ -54,7 +54,7 @@ from .conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, input_fo
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 from .timestep import expected_error, measured_version, steps_per_collision
 
-__all__ = ["lammps", "liggghts", "mercurydpm", "yade", "yade_2023", "yade_restitution", "CODES", "SNIPPETS",
+__all__ = ["lammps", "liggghts", "mercurydpm", "yade", "yade_2023", "yade_restitution", "SNIPPETS",
            "snippet_writer", "TIMESTEP_CODES"]
 
 
@@ -381,11 +381,6 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
             "snippet": "\n".join(lines)}
 
 
-CODES = {"lammps": lammps, "mercurydpm": mercurydpm, "yade": yade}
-#: The contact models whose DEM snippets :data:`CODES` write (the others: the codes' own conversions are audited,
-#: :func:`derivation.applications.conversions.code_comparison`).
-SNIPPET_MODELS = {"lammps": ("viscoelastic",), "mercurydpm": ("viscoelastic",), "yade": ("viscoelastic", "tsuji"),
-                  "liggghts": ("tsuji",)}
 #: The codes whose snippets choose their timestep from the integrator error measured in the code (``eps_tol``).
 TIMESTEP_CODES = ("lammps", "liggghts", "yade")
 
@@ -426,11 +421,12 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
     if len(targets) != len(pairs):
         raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}")
     targets = [interval(e, "eps", 0, 1, lo_open=True) for e in targets]
-    hertz = CONVERSIONS_BY_SETTING[("LIGGGHTS", criterion)]
+    hertz = LIGGGHTS_HERTZ[criterion]
     inputs = {}
     for (i, j), e in zip(pairs, targets, strict=True):
-        u = e_u = exact_u(tsuji, e, criterion) if criterion == "force" else None
-        inputs[i, j] = e if u is None else input_for(hertz, e_u)
+        # with the contact ending at zero overlap the target is exact; with the force clipped, the input whose u
+        # gives the target with the force criterion
+        inputs[i, j] = e if criterion == "xi" else input_for(hertz, exact_u(tsuji, e, criterion))
     speeds = ([positive(g, "g")] if g is not None else []) + [positive(v, "at") for v in velocities]
     if not speeds:
         raise InputError("g is needed for the timestep (the Tsuji law's eps does not depend on it, its duration does)")
@@ -495,10 +491,8 @@ def _round_down(dt):
     return float(f"{math.floor(dt / scale) * scale:.4g}")
 
 
-CODES["liggghts"] = liggghts
-#: LIGGGHTS's hertz model converts e as LAMMPS's hertz + coeff_restitution does (the Tsuji law), per criterion
-CONVERSIONS_BY_SETTING = {("LIGGGHTS", c.criterion): c for c in CONVERSIONS
-                          if c.setting.startswith("hertz + damping coeff_restitution") or "limit_damping" in c.setting}
+#: LIGGGHTS's own conversion of e for its hertz model (the Tsuji law), per criterion (limitForce off, on)
+LIGGGHTS_HERTZ = {c.criterion: c for c in CONVERSIONS if c.code == "LIGGGHTS" and "hertz" in c.setting}
 
 
 
