@@ -296,3 +296,29 @@ def test_lammps_limit_damping_random_materials_and_pairs(seed):
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
         r = measure("lammps", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
         assert abs(r["eps"] - eps) < TOL, (pair, eps, r)
+
+
+@pytest.mark.parametrize("criterion, wall", [("xi", False), ("force", False), ("force", True)])
+def test_lammps_tsuji_snippet_gives_the_target(criterion, wall):
+    # hertz/material + damping coeff_restitution is the Tsuji law: e = target without limit_damping, the input
+    # from derivation's force series with it
+    need("lammps")
+    from derivation.applications.dem import lammps_tsuji
+
+    p = lammps_tsuji(0.45, 2.5, 2e11, 0.3, [0.01], 7800.0, wall=wall, criterion=criterion)
+    r = measure("lammps", p["snippet"], 2.5, [0.01], [7800.0], wall=1 if wall else None, phase=0.2)
+    assert abs(r["eps"] - 0.45) < TOL, r
+
+
+@pytest.mark.slow
+def test_lammps_tsuji_random_pairs():
+    need("lammps")
+    from derivation.applications.dem import lammps_tsuji
+
+    rng = np.random.default_rng(400)
+    targets, radii, dens, Y, nu, g = two_random_types(rng, 0.35, 0.95)
+    for criterion in ("xi", "force"):
+        p = lammps_tsuji(targets, g, Y, nu, radii, dens, criterion=criterion, friction=0.2)
+        for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
+            r = measure("lammps", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+            assert abs(r["eps"] - eps) < TOL, (criterion, pair, eps, r)

@@ -412,36 +412,8 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
         raise InputError("--wall with --for liggghts is not written yet (LIGGGHTS needs a mesh or primitive wall "
                          "with a material type of its own)")
     criterion = criterion_from(criterion)
-    tsuji = model_from("tsuji")
-    n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
-    Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
-    rs, ds = [positive(r, "radius") for r in _listed(radii, "radius", n)], [positive(d, "density") for d in _listed(density, "density", n)]
-    pairs = [(i, j) for i in range(n) for j in range(i, n)]
-    targets = list(eps) if isinstance(eps, (list, tuple)) else [eps] * len(pairs)
-    if len(targets) != len(pairs):
-        raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}")
-    targets = [interval(e, "eps", 0, 1, lo_open=True) for e in targets]
-    hertz = LIGGGHTS_HERTZ[criterion]
-    inputs = {}
-    for (i, j), e in zip(pairs, targets, strict=True):
-        # with the contact ending at zero overlap the target is exact; with the force clipped, the input whose u
-        # gives the target with the force criterion
-        inputs[i, j] = e if criterion == "xi" else input_for(hertz, exact_u(tsuji, e, criterion))
-    speeds = ([positive(g, "g")] if g is not None else []) + [positive(v, "at") for v in velocities]
-    if not speeds:
-        raise InputError("g is needed for the timestep (the Tsuji law's eps does not depend on it, its duration does)")
-    contacts = []
-    for i, j in pairs:
-        masses = [sphere_mass(rs[k], ds[k]) for k in (i, j)]
-        k = rho_from_spheres(Ys[i], nus[i], rs[i], masses[0], rs[j], masses[1], Ys[j], nus[j])
-        c = hertz.formula(inputs[i, j]) * math.sqrt(k)
-        m = model_module(tsuji)
-        for v in speeds:
-            if tsuji.u(v, c, k) <= m.RANGES[criterion]:  # the certified module, else direct integration
-                contacts.append((float(m.collision_time(v, c, k, criterion)), float(m.epsilon(v, c, k, criterion))))
-            else:
-                e_v, t_v, _ = collide(v, c, k, criterion=criterion, model=tsuji)
-                contacts.append((t_v, e_v))
+    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts = _tsuji_setup(eps, g, Y, nu, radii, density, velocities,
+                                                                      False, criterion, LIGGGHTS_HERTZ[criterion])
     dt = min(t / steps_per_collision("liggghts", e, eps_tol, criterion) for t, e in contacts)
     dt = _round_down(dt)
     worst = max(expected_error("liggghts", e, t / dt, criterion) for t, e in contacts)
@@ -486,6 +458,113 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
             "timestep": dt, "expected_error": worst, "snippet": "\n".join(lines)}
 
 
+def _tsuji_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion):
+    """Types, pairs (``(i, None)``: type i on the wall), targets, the code's input e per pair and every contact's
+    ``(duration, eps)`` at every speed, for a code whose conversion of e gives the Tsuji law."""
+    tsuji = model_from("tsuji")
+    n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
+    Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
+    rs = [positive(r, "radius") for r in _listed(radii, "radius", n)]
+    ds = [positive(d, "density") for d in _listed(density, "density", n)]
+    pairs = [(i, j) for i in range(n) for j in range(i, n)] + ([(i, None) for i in range(n)] if wall else [])
+    targets = list(eps) if isinstance(eps, (list, tuple)) else [eps] * len(pairs)
+    if len(targets) != len(pairs):
+        raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}")
+    targets = [interval(e, "eps", 0, 1, lo_open=True) for e in targets]
+    inputs = {}
+    for (i, j), e in zip(pairs, targets, strict=True):
+        # with the contact ending at zero overlap the target is exact; with the force clipped, the input whose u
+        # gives the target with the force criterion
+        inputs[i, j] = e if criterion == "xi" else input_for(conversion, exact_u(tsuji, e, criterion))
+    speeds = ([positive(g, "g")] if g is not None else []) + [positive(v, "at") for v in velocities]
+    if not speeds:
+        raise InputError("g is needed for the timestep (the Tsuji law's eps does not depend on it, its duration does)")
+    contacts = []
+    m = model_module(tsuji)
+    for i, j in pairs:
+        mi = sphere_mass(rs[i], ds[i])
+        k = (rho_from_spheres(Ys[i], nus[i], rs[i], mi) if j is None else
+             rho_from_spheres(Ys[i], nus[i], rs[i], mi, rs[j], sphere_mass(rs[j], ds[j]), Ys[j], nus[j]))
+        c = conversion.formula(inputs[i, j]) * math.sqrt(k)
+        for v in speeds:
+            if tsuji.u(v, c, k) <= m.RANGES[criterion]:  # the certified module, else direct integration
+                contacts.append((float(m.collision_time(v, c, k, criterion)), float(m.epsilon(v, c, k, criterion))))
+            else:
+                e_v, t_v, _ = collide(v, c, k, criterion=criterion, model=tsuji)
+                contacts.append((t_v, e_v))
+    return n, Ys, nus, rs, ds, pairs, targets, inputs, contacts
+
+
+def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
+                 eps_tol=1e-4):
+    """LAMMPS input for the Tsuji law: ``hertz/material`` with ``damping coeff_restitution`` (and ``limit_damping``
+    for the criterion force), one ``pair_coeff i j`` per pair of types.
+
+    LAMMPS 22 Jul 2025's coeff_restitution with hertz/material is the Tsuji law with ``u = sqrt(5) |beta|`` (the
+    audit measures it): with the contact ending at zero overlap the target is exact; with ``limit_damping`` the
+    input e is the one whose u gives the target with the force criterion.
+
+    Examples
+    --------
+    >>> p = lammps_tsuji(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
+    >>> [line.split()[:7] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0', '0.43628776268675074', '0.3']]
+    """
+    criterion = criterion_from(criterion)
+    conversion = LAMMPS_HERTZ[criterion]
+    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts = _tsuji_setup(eps, g, Y, nu, radii, density, velocities,
+                                                                      wall, criterion, conversion)
+    dt = _round_down(min(t / steps_per_collision("lammps/tsuji", e, eps_tol, criterion) for t, e in contacts))
+    worst = max(expected_error("lammps/tsuji", e, t / dt, criterion) for t, e in contacts)
+    limit = " limit_damping" if criterion == "force" else ""
+    tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
+                  else f"tangential mindlin NULL 1.0 {interval(friction, 'friction', 0, 10)!r}")
+
+    def modulus(i, j):
+        # the E for which LAMMPS's E / (2 (1 - nu^2)) is the pair's E_eff (nu: the mean of the two)
+        if j is None or (Ys[i], nus[i]) == (Ys[j], nus[j]):
+            return Ys[i], nus[i]
+        v = 0.5 * (nus[i] + nus[j])
+        return 2 * (1 - v * v) * effective_modulus(Ys[i], nus[i], Ys[j], nus[j]), v
+
+    lines = [
+        f"# derivation calibrate --for lammps: the Tsuji law (hertz/material + damping coeff_restitution), criterion "
+        f"{criterion}" + (" (limit_damping: the normal force is clipped at zero)" if limit else " (no limit_damping)"),
+        ("# damping coeff_restitution e = the target: exact for this law when the contact ends at zero overlap"
+         if criterion == "xi" else "# the e below is the input whose u gives the target with the force clipped"),
+    ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
+         for k in range(n)] + [
+        f"# {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, e = {inputs[i, j]!r}"
+        for (i, j), e in zip(pairs, targets, strict=True)] + [
+        _friction_text(friction, "#"),
+        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: every "
+        "contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of LAMMPS {measured_version('lammps/tsuji')} in eps measured as K(eps)/N; "
+        f"expected error in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"# run as printed in LAMMPS {measured_version('lammps/tsuji')} (pip install \"lammps[mpi]\")",
+        "units si               # before the box is created",
+        "atom_style sphere",
+        "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
+    ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
+         if wall else []) + [
+        "# ... create the box and the atoms here (one atom type per entry above) ...",
+        "pair_style granular",
+    ]
+    for i, j in pairs:
+        E, v = modulus(i, j)
+        if j is not None:
+            lines.append(f"pair_coeff {i + 1} {j + 1} hertz/material {E!r} {inputs[i, j]!r} {v!r} {tangential} "
+                         f"damping coeff_restitution{limit}")
+        else:
+            lines += [f"group type{i + 1} type {i + 1}",
+                      f"fix wall{i + 1} type{i + 1} wall/gran granular hertz/material {E!r} {inputs[i, j]!r} {v!r} "
+                      f"{tangential} damping coeff_restitution{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
+    lines.append(f"timestep {dt!r}")
+    return {"code": "lammps", "model": "tsuji", "criterion": criterion, "timestep": dt, "expected_error": worst,
+            "inputs": {f"{i + 1}-{'wall' if j is None else j + 1}": e for (i, j), e in inputs.items()},
+            "snippet": "\n".join(lines)}
+
+
 def _round_down(dt):
     scale = 10.0 ** (math.floor(math.log10(dt)) - 3)
     return float(f"{math.floor(dt / scale) * scale:.4g}")
@@ -493,6 +572,9 @@ def _round_down(dt):
 
 #: LIGGGHTS's own conversion of e for its hertz model (the Tsuji law), per criterion (limitForce off, on)
 LIGGGHTS_HERTZ = {c.criterion: c for c in CONVERSIONS if c.code == "LIGGGHTS" and "hertz" in c.setting}
+#: LAMMPS 22 Jul 2025's hertz + damping coeff_restitution (without, with limit_damping), per criterion
+LAMMPS_HERTZ = {c.criterion: c for c in CONVERSIONS if c.code == "LAMMPS" and "coeff_restitution" in c.setting
+                and "hertz" in c.setting}
 
 
 
@@ -616,12 +698,15 @@ SNIPPETS = {
                                "Tsuji law with the force clipped; the viscoelastic law needs --for yade@" + YADE_VN),
     ("yade", YADE_VN): (yade, ("viscoelastic",), False, None),
 }
+#: Further laws a code's version writes snippets for (the first entry of :data:`SNIPPETS` is its default law).
+MORE_SNIPPETS = {("lammps", None): ((lammps_tsuji, ("tsuji",), True, None),)}
 #: The version ``--for CODE`` means without ``@VERSION``.
 DEFAULT_VERSIONS = {"yade": YADE_INSTALLED}
 
 
-def snippet_writer(spec):
-    """``(code, version, writer, models, takes_criterion, note)`` for ``"CODE"`` or ``"CODE@VERSION"``.
+def snippet_writer(spec, model=None):
+    """``(code, version, writer, models, takes_criterion, note)`` for ``"CODE"`` or ``"CODE@VERSION"`` (and the
+    writer for the model named, where the code's version has one for it).
 
     Examples
     --------
@@ -637,4 +722,7 @@ def snippet_writer(spec):
         known = [v for c, v in SNIPPETS if c == code and v]
         raise InputError(f"for: {code} snippets are written for " + (", ".join(f"{code}@{v}" for v in known) if known
                                                                        else "its one version") + f", got {spec!r}")
+    for entry in (SNIPPETS[code, version],) + MORE_SNIPPETS.get((code, version), ()):
+        if model in entry[1]:
+            return (code, version, *entry)
     return (code, version, *SNIPPETS[code, version])

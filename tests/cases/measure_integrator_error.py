@@ -15,7 +15,7 @@ import re
 import sys
 from pathlib import Path
 
-from derivation.applications.dem import lammps, liggghts, yade_2023
+from derivation.applications.dem import lammps, lammps_tsuji, liggghts, yade_2023
 from derivation.applications.runners import measure, version
 
 OUT = Path(__file__).resolve().parents[2] / "derivation" / "data" / "integrator_error.json"
@@ -31,6 +31,10 @@ SETTINGS = {
     "liggghts": {c: (f"pair_style gran model hertz tangential history{' limitForce on' if c == 'force' else ''}, "
                      "fix nve/sphere (the Tsuji law)", lambda e, c=c: liggghts(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
                  for c in ("xi", "force")},
+    "lammps/tsuji": {c: ("pair_style granular, hertz/material + damping coeff_restitution"
+                         + (" limit_damping" if c == "force" else "") + ", fix nve/sphere (the Tsuji law)",
+                         lambda e, c=c: lammps_tsuji(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                     for c in ("xi", "force")},
     "yade": {"force": ("Ip2_FrictMat_FrictMat_MindlinPhys(en) (Thornton's fit) + Law2_ScGeom_MindlinPhys_Mindlin, "
                        "NewtonIntegrator (the Tsuji law, force clipped)",
                        lambda e: yade_2023(e, G, Y, NU, [R], DENSITY)["snippet"])},
@@ -46,7 +50,7 @@ def rows_of(code, snippet_of, targets):
             text = re.sub(r"^timestep \S+", f"timestep {t_c / n!r}", snippet, flags=re.M)
             text = re.sub(r"^O.dt = \S+", f"O.dt = {t_c / n!r}", text, flags=re.M)
             for phase in PHASES:
-                r = measure(code, text, G, [R], [DENSITY], phase=phase)
+                r = measure(code.split("/")[0], text, G, [R], [DENSITY], phase=phase)
                 rows.append({"target": target, "N": n, "phase": phase, "error": r["eps"] - target,
                              "steps": r["steps_per_collision"]})
                 print(code, target, n, phase, f"{r['eps'] - target:+.3e}", flush=True)
@@ -60,7 +64,7 @@ def envelope(rows, targets):
 if __name__ == "__main__":
     doc = json.loads(OUT.read_text(encoding="utf-8")) if OUT.exists() else {}
     for code in sys.argv[1:] or list(SETTINGS):
-        entry = {"version": version(code)}
+        entry = {"version": version(code.split("/")[0])}
         for criterion, (setting, snippet_of) in SETTINGS[code].items():
             # the Tsuji law with the force clipped reaches eps down to about 0.2 only
             # (and in Yade 2023.02a up to 0.98454)

@@ -93,7 +93,7 @@ def run(args, out):
         raise InputError(_FOREIGN[foreign].format(name=model.name))
     if args.g is None and not model.g_independent:
         raise InputError("calibrate needs --g (the impact velocity of the measurement)")
-    writer = call(snippet_writer, args.code, rename={"for": "--for"}) if args.code is not None else None
+    writer = call(snippet_writer, args.code, model.name, rename={"for": "--for"}) if args.code is not None else None
     if writer is not None and model.name not in writer[3] and writer[5]:  # a version whose snippets are other laws'
         hint = " --criterion force" if writer[4] and writer[2] is yade_2023 and criterion != "force" else ""
         raise InputError(f"--for {args.code} writes snippets for the model {' or '.join(writer[3])} only "
