@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 
 from ...applications.conversions import AUDIT_TARGETS, audit
+from ...applications.runners import available
 from ...checks import number_list
 from ..options import call, format_option
 
@@ -42,6 +43,11 @@ def run(args, out):
               "and measured (run here)\n")
     out.write(f"{'code':10s} {'version':28s} {'setting':52s} {'law':12s} {'crit':5s} {'target':>7s} {'predicted':>10s} "
               f"{'measured':>10s}\n")
+    if args.measure:
+        missing = sorted({r["code"] for r in rows} & {"lammps", "liggghts", "yade"} - {c for c in ("lammps", "liggghts",
+                                                                                                "yade") if available(c)})
+        if missing:
+            out.write(f"# not installed here, so not measured: {', '.join(missing)}\n")
     for r in rows:
         p = "-" if r["predicted"] is None else f"{r['predicted']:.6f}"
         m = "-" if r["measured"] is None else f"{r['measured']:.6f}"
