@@ -11,7 +11,7 @@ import json
 from ..model import VISCOELASTIC
 
 __all__ = ["render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
-           "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison"]
+           "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "render_audit_markdown"]
 
 
 def render_comparison_mp(digits, rows, model=VISCOELASTIC):
@@ -161,4 +161,35 @@ def render_code_comparison(comparison, fmt="text"):
                       else f"; to get {eps} give it e = {r['input_for_target']:.10f}")
             lines.append(f"{r['setting']} ({r['criterion']}): its formula gives u = {r['u_code']:.12g}, which produces "
                          f"eps = {r['eps_produced']:.10f}{target} (exact: {exact})   [{r['source']}]")
+    return "\n".join(lines) + "\n"
+
+
+def render_audit_markdown(rows, measured, targets=(0.5, 0.1)):
+    """The README's table of the conversion audit: every row with its version, the eps predicted and, for the
+    installed releases, the eps measured in the code, at ``targets``.
+
+    ``rows`` are :func:`derivation.applications.conversions.audit` rows at ``targets``; ``measured`` the rows of
+    ``derivation/data/audit_measured.json``.
+    """
+    def cell(values):
+        return " / ".join("-" if v is None else f"{v:.4f}" for v in values)
+
+    got = {(r["code"], r["version"], r["setting"], r["target"]): r["measured"] for r in measured}
+    lines = ["| code | version | setting | law, end of contact | eps predicted | eps measured here |",
+             "|---|---|---|---|---|---|"]
+    seen = []
+    for r in rows:
+        key = (r["code"], r["version"], r["setting"], r["law"], r["criterion"])
+        if key in seen:
+            continue
+        seen.append(key)
+        mine = {x["target"]: x for x in rows if (x["code"], x["version"], x["setting"], x["law"], x["criterion"]) == key}
+        predicted = cell(mine[t]["predicted"] for t in targets)
+        values = [got.get((r["code"], r["version"], r["setting"], t)) for t in targets]
+        if all(mine[t]["predicted"] is None for t in targets):
+            run = "no conversion: the damping is given"
+        else:
+            run = cell(values) if any(v is not None for v in values) else "not run (read from source)"
+        lines.append(f"| {r['code']} | {r['version']} | `{r['setting']}` | {r['law']}, {r['criterion']} | {predicted} | "
+                     f"{run} |")
     return "\n".join(lines) + "\n"
