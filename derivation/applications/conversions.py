@@ -78,6 +78,7 @@ from ..arbiter.integration import collide
 from ..checks import InputError, interval
 from ..codegen import default_module, model_module
 from ..model import model_from
+from ..progress import bar
 from ..stages.coefficients import expansion
 from .calibration import solve_u
 from .runners import measure, version
@@ -482,7 +483,7 @@ def audit(code=None, targets=AUDIT_TARGETS, run=False):
         raise InputError(f"code must be one of {', '.join(c.lower() for c in codes)}, got {code!r}")
     installed = {}
     rows = []
-    for c in CONVERSIONS:
+    for c in bar(CONVERSIONS, desc="running the codes" if run else "audit"):  # a bar on a terminal only
         if code is not None and c.code.lower() != code.lower():
             continue
         name = c.code.lower()

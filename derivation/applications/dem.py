@@ -458,9 +458,12 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
             "timestep": dt, "expected_error": worst, "snippet": "\n".join(lines)}
 
 
-def _tsuji_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion):
+def _tsuji_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, invert=None):
     """Types, pairs (``(i, None)``: type i on the wall), targets, the code's input e per pair and every contact's
-    ``(duration, eps)`` at every speed, for a code whose conversion of e gives the Tsuji law."""
+    ``(duration, eps)`` at every speed, for a code whose conversion of e gives the Tsuji law.
+
+    ``invert(target)`` is the code's input for a target (default: the target itself with the contact ending at
+    zero overlap, else the input whose u gives the target with the force criterion)."""
     tsuji = model_from("tsuji")
     n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
     Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
@@ -475,7 +478,10 @@ def _tsuji_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, con
     for (i, j), e in zip(pairs, targets, strict=True):
         # with the contact ending at zero overlap the target is exact; with the force clipped, the input whose u
         # gives the target with the force criterion
-        inputs[i, j] = e if criterion == "xi" else input_for(conversion, exact_u(tsuji, e, criterion))
+        if invert is not None:
+            inputs[i, j] = invert(e)
+        else:
+            inputs[i, j] = e if criterion == "xi" else input_for(conversion, exact_u(tsuji, e, criterion))
     speeds = ([positive(g, "g")] if g is not None else []) + [positive(v, "at") for v in velocities]
     if not speeds:
         raise InputError("g is needed for the timestep (the Tsuji law's eps does not depend on it, its duration does)")
@@ -616,35 +622,18 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
         raise InputError(f"Yade {YADE_INSTALLED} clips the normal force at zero: it runs the criterion force only "
                          "(give --criterion force)")
     tsuji = model_from("tsuji")
-    n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
-    Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
-    rs = [positive(r, "radius") for r in _listed(radii, "radius", n)]
-    ds = [positive(d, "density") for d in _listed(density, "density", n)]
-    pairs = [(i, j) for i in range(n) for j in range(i, n)] + ([(i, None) for i in range(n)] if wall else [])
-    targets = list(eps) if isinstance(eps, (list, tuple)) else [eps] * len(pairs)
-    if len(targets) != len(pairs):
-        raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}")
-    ens, contacts = {}, []
-    speeds = [positive(g, "g")] + [positive(v, "at") for v in velocities]
-    m = model_module(tsuji)
-    for (i, j), e in zip(pairs, targets, strict=True):
-        e = interval(e, "eps", 0, 1, lo_open=True)
+
+    def invert(e):
         en = 1.0 if e == 1 else _thornton_en(exact_u(tsuji, e, "force"))
         if en is None:
             raise InputError(f"eps = {e} is out of reach in Yade {YADE_INSTALLED}: its en (Thornton's fit) gives at "
                              f"most eps = {eps_of_u(tsuji, math.sqrt(6.0) * thornton_betan(0.9999), 'force'):.5f} "
                              "below en = 1 (no damping)")
-        ens[i, j] = en
-        mi = sphere_mass(rs[i], ds[i])
-        k = (rho_from_spheres(Ys[i], nus[i], rs[i], mi) if j is None else
-             rho_from_spheres(Ys[i], nus[i], rs[i], mi, rs[j], sphere_mass(rs[j], ds[j]), Ys[j], nus[j]))
-        c = math.sqrt(6.0) * thornton_betan(en) * math.sqrt(k)
-        for v in speeds:
-            if tsuji.u(v, c, k) <= m.RANGES["force"]:
-                contacts.append((float(m.collision_time(v, c, k, "force")), float(m.epsilon(v, c, k, "force"))))
-            else:
-                e_v, t_v, _ = collide(v, c, k, criterion="force", model=tsuji)
-                contacts.append((t_v, e_v))
+        return en
+
+    thornton = next(c for c in CONVERSIONS if c.code == "Yade" and c.version == YADE_INSTALLED)
+    n, Ys, nus, rs, ds, pairs, targets, ens, contacts = _tsuji_setup(eps, g, Y, nu, radii, density, velocities,
+                                                                    wall, "force", thornton, invert)
     dt = _round_down(min(t / steps_per_collision("yade", e, eps_tol, "force") for t, e in contacts))
     worst = max(expected_error("yade", e, t / dt, "force") for t, e in contacts)
     mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
