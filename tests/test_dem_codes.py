@@ -234,7 +234,7 @@ def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
     rows = _installed_rows((0.5,))
     versions = {(r["code"], r["version"]) for r in rows}
     assert versions == {("lammps", "22 Jul 2025"), ("liggghts", "LIGGGHTS-PUBLIC 3.8.0"), ("yade", "2023.02a")}
-    assert len(rows) == 10
+    assert len(rows) == 11
     for r in rows:
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r
 
@@ -271,7 +271,7 @@ def test_committed_measurements_agree_with_the_predictions_of_today():
     assert doc["versions"] == {"lammps": "22 Jul 2025", "liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a"}
     now = {(r["code"], r["version"], r["setting"], r["target"]): r["predicted"]
            for r in audit(targets=sorted({r["target"] for r in doc["rows"]}))}
-    assert len(doc["rows"]) == 100
+    assert len(doc["rows"]) == 110
     for r in doc["rows"]:
         assert abs(now[r["code"], r["version"], r["setting"], r["target"]] - r["measured"]) < 2e-3, r
 
@@ -334,3 +334,54 @@ def test_the_readme_audit_table_is_the_library_s():
     doc = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
     assert render_audit_markdown(audit(targets=(0.5, 0.1)), doc["rows"]) in readme
+
+
+@pytest.mark.parametrize("code, criterion", [("lammps", "xi"), ("lammps", "force"), ("liggghts", "xi"),
+                                             ("liggghts", "force")])
+def test_linear_snippets_give_the_target_for_pairs_and_walls(code, criterion):
+    # hooke + coeff_restitution (LAMMPS) and gran model hooke (LIGGGHTS) are the linear law: e = target with the
+    # contact ending at zero overlap, the input from derivation's force series with the force clipped; two
+    # materials, one eps per pair and per wall, friction on
+    from derivation.applications.dem import lammps_linear, liggghts_linear
+
+    need(code)
+    rng = np.random.default_rng(500 + 2 * (code == "liggghts") + (criterion == "force"))
+    targets, radii, dens, Y, nu, g = two_random_types(rng, 0.3, 0.95)
+    targets += [float(x) for x in rng.uniform(0.3, 0.95, 2)]  # 1-wall, 2-wall
+    write = {"lammps": lammps_linear, "liggghts": liggghts_linear}[code]
+    p = write(targets, g, Y, nu, radii, dens, wall=True, friction=0.4, criterion=criterion)
+    for where, eps in zip(({"pair": (1, 1)}, {"pair": (1, 2)}, {"pair": (2, 2)}, {"wall": 1}, {"wall": 2}), targets,
+                          strict=True):
+        r = measure(code, p["snippet"], g, radii, dens, phase=float(rng.uniform(0, 1)), **where)
+        assert abs(r["eps"] - eps) < TOL, (where, eps, r)
+
+
+def test_the_lammps_spring_is_liggghts_s():
+    # LIGGGHTS computes k_n from its characteristicVelocity itself; LAMMPS is given derivation's hooke_stiffness:
+    # the same k_n gives the same contact duration (to the step), and both the one of the linear law at that k_n
+    need("lammps")
+    need("liggghts")
+    from derivation.applications.dem import lammps_linear, liggghts_linear
+
+    args = (0.7, 1.7, [7e10, 2e11], [0.25, 0.3], [0.004, 0.007], [2500.0, 7800.0])
+    durations = []
+    for code, write in (("lammps", lammps_linear), ("liggghts", liggghts_linear)):
+        p = write(*args)
+        durations.append(measure(code, p["snippet"], 1.7, args[4], args[5], pair=(1, 2))["duration"])
+    k_n = lammps_linear(*args)["k_n"]["1-2"]
+    m1, m2 = (4 / 3 * np.pi * r**3 * d for r, d in zip(args[4], args[5], strict=True))
+    u = 2 * abs(np.log(0.7)) / np.sqrt(np.log(0.7) ** 2 + np.pi**2)
+    t = np.pi / np.sqrt(k_n * (1 / m1 + 1 / m2) * (1 - u * u / 4))  # the damped half period
+    assert abs(durations[0] / durations[1] - 1) < 2e-3 and abs(durations[0] / t - 1) < 2e-3, (durations, t)
+
+
+@pytest.mark.parametrize("criterion", ["xi", "force"])
+def test_liggghts_walls_give_their_targets(criterion):
+    need("liggghts")
+    rng = np.random.default_rng(510 + (criterion == "force"))
+    targets, radii, dens, Y, nu, g = two_random_types(rng, 0.3, 0.95)
+    targets += [float(x) for x in rng.uniform(0.3, 0.95, 2)]
+    p = liggghts(targets, g, Y, nu, radii, dens, wall=True, criterion=criterion)
+    for wall, eps in ((1, targets[3]), (2, targets[4])):
+        r = measure("liggghts", p["snippet"], g, radii, dens, wall=wall, phase=float(rng.uniform(0, 1)))
+        assert abs(r["eps"] - eps) < TOL, (wall, eps, r)

@@ -224,6 +224,9 @@ _HOOKE = "hooke {k_linear!r} {e!r} tangential linear_nohistory 0.0 0.0 damping "
 CONVERSIONS = (
     Conversion("LAMMPS", "hooke + damping coeff_restitution", "linear", "xi", _log_linear,
                "src/GRANULAR/gran_sub_mod_damping.cpp:179", _LAMMPS_25, _lammps_input(_HOOKE + "coeff_restitution")),
+    Conversion("LAMMPS", "hooke + coeff_restitution + limit_damping", "linear", "force", _log_linear,
+               "src/GRANULAR/gran_sub_mod_damping.cpp:179; limit_damping clips the force", _LAMMPS_25,
+               _lammps_input(_HOOKE + "coeff_restitution", " limit_damping")),
     Conversion("LAMMPS", "hertz + damping coeff_restitution", "tsuji", "xi", _log_hertz,
                "src/GRANULAR/gran_sub_mod_damping.cpp:175-183", _LAMMPS_25,
                _lammps_input(_HERTZ + "coeff_restitution")),

@@ -37,8 +37,13 @@ is written in the form each code documents:
   calibrates A for the force criterion and prints the ``en`` for which Yade's own
   inversion returns exactly that A (``en = R(sqrt(u))``, ``u = beta vn^(1/5)``), with
   ``vn = g``: pasted into Yade it gives this collision, not the small error of
-  the Padé fit.  Without ``vn`` Yade uses a constant restitution (Thornton's
-  fit): a different law, not offered here.
+  the Padé fit.  Without ``vn`` (Yade 2023.02a, the OS package) ``en`` is a
+  constant restitution (Thornton's fit): the Tsuji law with the force clipped,
+  which :func:`yade_2023` writes.
+
+* **LIGGGHTS** (:func:`liggghts`, :func:`liggghts_linear`) and LAMMPS's ``damping
+  coeff_restitution`` (:func:`lammps_tsuji`, :func:`lammps_linear`): the Tsuji and the
+  linear law, whose eps is the input e when the contact ends at zero overlap.
 """
 
 from __future__ import annotations
@@ -54,7 +59,7 @@ from .conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, input_fo
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
 from .timestep import expected_error, measured_version, steps_per_collision
 
-__all__ = ["lammps", "liggghts", "mercurydpm", "yade", "yade_2023", "yade_restitution", "SNIPPETS",
+__all__ = ["lammps", "lammps_linear", "lammps_tsuji", "liggghts", "liggghts_linear", "hooke_stiffness", "mercurydpm", "yade", "yade_2023", "yade_restitution", "SNIPPETS",
            "snippet_writer", "TIMESTEP_CODES"]
 
 
@@ -393,14 +398,15 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
     """LIGGGHTS input for the Tsuji law, ``pair_style gran model hertz``, one atom type per material entry.
 
     LIGGGHTS's ``hertz`` model damps with ``gamma_n = -2 sqrt(5/6) beta sqrt(S_n m_eff)``,
-    ``beta = ln e / sqrt(ln^2 e + pi^2)``, ``S_n = 2 E_eff sqrt(R_eff xi)``: the Tsuji law (b = 1/4) with
-    ``u = c / sqrt(k) = sqrt(5) |beta|`` whatever the material and the speed.  With criterion ``xi`` (the
-    default, LIGGGHTS's ``limitForce off``) its eps is ``exp(-pi u / sqrt(5 - u^2)) = e`` exactly, so
-    ``coefficientRestitution`` is the target; with ``force`` (``limitForce on``: the normal force is clipped
-    at zero) the input ``e`` is the one whose u gives the target with the force criterion
-    (:func:`derivation.applications.conversions.exact_u`).  ``eps``: one value for every pair, or one per pair
-    of types in the order 1-1, 1-2, ..., 2-2, ...  The timestep keeps the error LIGGGHTS's integrator adds to
-    eps below ``eps_tol`` at every velocity given (:mod:`derivation.applications.timestep`).
+    ``beta = ln e / sqrt(ln^2 e + pi^2)``, ``S_n = 2 E_eff sqrt(R_eff xi)`` (LIGGGHTS-PUBLIC 3.8.0,
+    src/normal_model_hertz.h:237): the Tsuji law (b = 1/4) with ``u = c / sqrt(k) = sqrt(5) |beta|`` whatever
+    the material and the speed.  With criterion ``xi`` (the default, LIGGGHTS's ``limitForce off``) its eps is
+    ``exp(-pi u / sqrt(5 - u^2)) = e`` exactly, so ``coefficientRestitution`` is the target; with ``force``
+    (``limitForce on``: the normal force is clipped at zero, line 258) the input ``e`` is the one whose u
+    gives the target with the force criterion (:func:`derivation.applications.conversions.exact_u`).
+    ``eps``: one value for every pair, or one per pair of types in the order 1-1, 1-2, ..., 2-2, ... (then
+    1-wall, 2-wall, ... with ``wall``).  The timestep keeps the error LIGGGHTS's integrator adds to eps below
+    ``eps_tol`` at every velocity given (:mod:`derivation.applications.timestep`).
 
     Examples
     --------
@@ -408,33 +414,76 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
     >>> [line for line in p["snippet"].splitlines() if line.startswith("fix m3")]
     ['fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5']
     """
-    if wall:
-        raise InputError("--wall with --for liggghts is not written yet (LIGGGHTS needs a mesh or primitive wall "
-                         "with a material type of its own)")
+    return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
+
+
+def liggghts_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
+                    eps_tol=1e-4):
+    """LIGGGHTS input for the linear law, ``pair_style gran model hooke``, one atom type per material entry.
+
+    LIGGGHTS's ``hooke`` model (LIGGGHTS-PUBLIC 3.8.0, src/normal_model_hooke.h:269-289) has the spring
+    :func:`hooke_stiffness` at its ``characteristicVelocity`` (printed as the ``g`` given) and the dashpot
+    ``gamma_n = sqrt(4 m_eff k_n ln^2 e / (ln^2 e + pi^2))``: the linear law with
+    ``u = c / sqrt(k) = 2 |ln e| / sqrt(ln^2 e + pi^2)``, whose eps ``exp(-pi u / sqrt(4 - u^2)) = e`` is exact
+    when the contact ends at zero overlap (``limitForce off``).  With ``limitForce on`` (criterion force) the
+    input e is the one whose u gives the target with the force clipped.  The rest as :func:`liggghts`.
+
+    Examples
+    --------
+    With the force clipped the input for eps = 0.5 is the Tsuji law's (the two laws' eps are the same function
+    of e for both criteria):
+
+    >>> p = liggghts_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
+    >>> [line.split()[-1] for line in p["snippet"].splitlines() if line.startswith(("fix m3", "fix m5"))]
+    ['0.4362877626867506', '1.0']
+    """
+    return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
+
+
+def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
     criterion = criterion_from(criterion)
-    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts = _tsuji_setup(eps, g, Y, nu, radii, density, velocities,
-                                                                      False, criterion, LIGGGHTS_HERTZ[criterion])
-    dt = min(t / steps_per_collision("liggghts", e, eps_tol, criterion) for t, e in contacts)
-    dt = _round_down(dt)
-    worst = max(expected_error("liggghts", e, t / dt, criterion) for t, e in contacts)
-    matrix = " ".join(repr(inputs[min(i, j), max(i, j)]) for i in range(n) for j in range(n))
+    style = {"tsuji": "hertz", "linear": "hooke"}[law]
+    key = "liggghts" if law == "tsuji" else "liggghts/hooke"
+    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, springs = _log_setup(
+        eps, g, Y, nu, radii, density, velocities, wall, criterion, LIGGGHTS_LOG[style, criterion], law=law)
+    dt = _round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in contacts))
+    worst = max(expected_error(key, e, t / dt, criterion) for t, e in contacts)
+    # a wall is a material of its own in LIGGGHTS: type n + i is the wall that the spheres of type i meet, of
+    # their material, its coefficientRestitution with type i the i-wall input (the other entries never meet)
+    types = n + (n if wall else 0)
+    mat = list(range(n)) + (list(range(n)) if wall else [])
+
+    def entry(a, b):
+        i, j = min(a, b), max(a, b)
+        return inputs[i, j] if j < n else inputs[j - n, None]  # j: a wall type
+
+    matrix = " ".join(repr(entry(a, b)) for a in range(types) for b in range(types))
     mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
+    limit = " limitForce on" if criterion == "force" else ""
+    name = {"tsuji": "the Tsuji law", "linear": "the linear law"}[law]
+    formula = {"tsuji": "u = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2)", "linear": "u = 2 |ln e| / sqrt(ln^2 e + pi^2)"}
+    exact = {"tsuji": "eps = exp(-pi u/sqrt(5 - u^2))", "linear": "eps = exp(-pi u/sqrt(4 - u^2))"}
     lines = [
-        f"# derivation calibrate --for liggghts: the Tsuji law (pair_style gran model hertz), criterion {criterion}"
-        + (" (limitForce on: the normal force is clipped at zero)" if criterion == "force" else " (limitForce off)"),
-        "# its eps does not depend on the speed or the material: u = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2) for the "
-        "input e",
-        ("# coefficientRestitution = the target: exact for this law when the contact ends at zero overlap "
-         "(eps = exp(-pi u/sqrt(5 - u^2)))" if criterion == "xi" else
+        f"# derivation calibrate --for liggghts: {name} (pair_style gran model {style}), criterion {criterion}"
+        + (" (limitForce on: the normal force is clipped at zero)" if limit else " (limitForce off)"),
+        f"# its eps does not depend on the speed or the material: {formula[law]} for the input e",
+        (f"# coefficientRestitution = the target: exact for this law when the contact ends at zero overlap "
+         f"({exact[law]})" if criterion == "xi" else
          "# coefficientRestitution = the input e whose u gives the target with the force clipped (not the target)"),
     ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
          for k in range(n)] + [
-        f"# pair {i + 1}-{j + 1}: target eps = {e}, coefficientRestitution = {inputs[i, j]!r}"
-        for (i, j), e in zip(pairs, targets, strict=True)] + [
+        f"# type {n + k + 1}: the wall z = 0 that type {k + 1} meets (its material)" for k in range(n) if wall] + [
+        f"# pair {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, coefficientRestitution = {inputs[i, j]!r}"
+        for (i, j), e in zip(pairs, targets, strict=True)]
+    if springs:
+        lines.append(f"# characteristicVelocity = g = {g!r} m/s: LIGGGHTS's k_n then gives Hertz's maximum overlap at g "
+                     "(eps does not depend on it); k_n per pair: " + ", ".join(
+                         f"{i + 1}-{'wall' if j is None else j + 1} {k:.6g} N/m" for (i, j), k in springs.items()))
+    lines += [
         _friction_text(friction, "#"),
         f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: "
         "every contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of {measured_version('liggghts')} in eps measured as K(eps)/N; expected error "
+        f"# the error of the integrator of {measured_version(key)} in eps measured as K(eps)/N; expected error "
         f"in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
         f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
         "atom_style granular",
@@ -446,25 +495,55 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
         "# ... create the box and the atoms here (one atom type per entry above) ...",
         f"neighbor {0.1 * min(rs)!r} bin",
         "neigh_modify delay 0",
-        "fix m1 all property/global youngsModulus peratomtype " + " ".join(repr(y) for y in Ys),
-        "fix m2 all property/global poissonsRatio peratomtype " + " ".join(repr(v) for v in nus),
-        f"fix m3 all property/global coefficientRestitution peratomtypepair {n} {matrix}",
-        f"fix m4 all property/global coefficientFriction peratomtypepair {n} " + " ".join([repr(mu)] * (n * n)),
-        "pair_style gran model hertz tangential history" + (" limitForce on" if criterion == "force" else ""),
+        "fix m1 all property/global youngsModulus peratomtype " + " ".join(repr(Ys[k]) for k in mat),
+        "fix m2 all property/global poissonsRatio peratomtype " + " ".join(repr(nus[k]) for k in mat),
+        f"fix m3 all property/global coefficientRestitution peratomtypepair {types} {matrix}",
+        f"fix m4 all property/global coefficientFriction peratomtypepair {types} " + " ".join([repr(mu)] * types**2),
+    ] + ([f"fix m5 all property/global characteristicVelocity scalar {g!r}"] if springs else []) + [
+        f"pair_style gran model {style} tangential history{limit}",
         "pair_coeff * *",
-        f"timestep {dt!r}",
     ]
-    return {"code": "liggghts", "model": "tsuji", "criterion": criterion, "inputs": {f"{i + 1}-{j + 1}": e for (i, j), e in inputs.items()},
+    for k in range(n if wall else 0):
+        lines += [f"group type{k + 1} type {k + 1}",
+                  f"fix wall{k + 1} type{k + 1} wall/gran model {style} tangential history primitive "
+                  f"type {n + k + 1} zplane 0.0{limit}   # the wall's plane: adapt"
+                  + (" (limitForce after it: LIGGGHTS reads it there)" if limit else "")]
+    lines.append(f"timestep {dt!r}")
+    return {"code": "liggghts", "model": law, "criterion": criterion,
+            "inputs": {f"{i + 1}-{'wall' if j is None else j + 1}": e for (i, j), e in inputs.items()},
             "timestep": dt, "expected_error": worst, "snippet": "\n".join(lines)}
 
 
-def _tsuji_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, invert=None):
-    """Types, pairs (``(i, None)``: type i on the wall), targets, the code's input e per pair and every contact's
-    ``(duration, eps)`` at every speed, for a code whose conversion of e gives the Tsuji law.
+def hooke_stiffness(Y1, nu1, R1, m1, V, R2=math.inf, m2=math.inf, Y2=None, nu2=None):
+    """The linear spring ``k_n`` (N/m) whose maximum overlap at the speed ``V`` is Hertz's:
+    ``k_n = (16/15) sqrt(R_eff) Y_eff (15 m_eff V^2 / (16 sqrt(R_eff) Y_eff))^(1/5)``.
+
+    It is LIGGGHTS's rule for its ``hooke`` model with ``characteristicVelocity V`` (LIGGGHTS-PUBLIC 3.8.0,
+    src/normal_model_hooke.h:269); the LAMMPS snippets of the linear law print it as ``hooke``'s ``k_n``.
+    The linear law's eps does not depend on ``k_n`` (only its duration does).  Without a second sphere: a
+    wall of the first sphere's material.
+
+    Examples
+    --------
+    >>> round(hooke_stiffness(2e11, 0.3, 0.01, 0.0327, 1.0) / 1e7, 4)
+    5.7293
+    """
+    R_eff = R1 if math.isinf(R2) else R1 * R2 / (R1 + R2)
+    m_eff = m1 if math.isinf(m2) else m1 * m2 / (m1 + m2)
+    Y_eff = effective_modulus(Y1, nu1, Y2, nu2)
+    V = positive(V, "V")
+    return 16.0 / 15.0 * math.sqrt(R_eff) * Y_eff * (15.0 * m_eff * V * V / (16.0 * math.sqrt(R_eff) * Y_eff)) ** 0.2
+
+
+def _log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, invert=None, law="tsuji"):
+    """Types, pairs (``(i, None)``: type i on the wall), targets, the code's input e per pair, every contact's
+    ``(duration, eps)`` at every speed, and each pair's linear ``k_n`` (``law="linear"``; else None), for a code
+    whose conversion of e gives the Tsuji law (``hertz``) or the linear one (``hooke``).
 
     ``invert(target)`` is the code's input for a target (default: the target itself with the contact ending at
-    zero overlap, else the input whose u gives the target with the force criterion)."""
-    tsuji = model_from("tsuji")
+    zero overlap, else the input whose u gives the target with the force criterion).  The linear spring is
+    :func:`hooke_stiffness` at the speed ``g``."""
+    model = model_from(law)
     n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
     Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
     rs = [positive(r, "radius") for r in _listed(radii, "radius", n)]
@@ -481,24 +560,30 @@ def _tsuji_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, con
         if invert is not None:
             inputs[i, j] = invert(e)
         else:
-            inputs[i, j] = e if criterion == "xi" else input_for(conversion, exact_u(tsuji, e, criterion))
+            inputs[i, j] = e if criterion == "xi" else input_for(conversion, exact_u(model, e, criterion))
     speeds = ([positive(g, "g")] if g is not None else []) + [positive(v, "at") for v in velocities]
     if not speeds:
-        raise InputError("g is needed for the timestep (the Tsuji law's eps does not depend on it, its duration does)")
-    contacts = []
-    m = model_module(tsuji)
+        raise InputError(f"g is needed for the timestep (the {law} law's eps does not depend on it, "
+                         + ("its duration does)" if law == "tsuji" else "its spring is chosen at g)"))
+    contacts, springs = [], {}
+    m = model_module(model)
     for i, j in pairs:
         mi = sphere_mass(rs[i], ds[i])
-        k = (rho_from_spheres(Ys[i], nus[i], rs[i], mi) if j is None else
-             rho_from_spheres(Ys[i], nus[i], rs[i], mi, rs[j], sphere_mass(rs[j], ds[j]), Ys[j], nus[j]))
+        other = () if j is None else (rs[j], sphere_mass(rs[j], ds[j]), Ys[j], nus[j])
+        if law == "linear":
+            springs[i, j] = hooke_stiffness(Ys[i], nus[i], rs[i], mi, speeds[0], *other)
+            m_eff = mi if j is None else mi * other[1] / (mi + other[1])
+            k = springs[i, j] / m_eff
+        else:
+            k = rho_from_spheres(Ys[i], nus[i], rs[i], mi, *other)
         c = conversion.formula(inputs[i, j]) * math.sqrt(k)
         for v in speeds:
-            if tsuji.u(v, c, k) <= m.RANGES[criterion]:  # the certified module, else direct integration
+            if model.u(v, c, k) <= m.RANGES[criterion]:  # the certified module, else direct integration
                 contacts.append((float(m.collision_time(v, c, k, criterion)), float(m.epsilon(v, c, k, criterion))))
             else:
-                e_v, t_v, _ = collide(v, c, k, criterion=criterion, model=tsuji)
+                e_v, t_v, _ = collide(v, c, k, criterion=criterion, model=model)
                 contacts.append((t_v, e_v))
-    return n, Ys, nus, rs, ds, pairs, targets, inputs, contacts
+    return n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, (springs or None)
 
 
 def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
@@ -516,12 +601,37 @@ def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, frict
     >>> [line.split()[:7] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0', '0.43628776268675074', '0.3']]
     """
+    return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
+
+
+def lammps_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
+                  eps_tol=1e-4):
+    """LAMMPS input for the linear law: ``hooke k_n e`` with ``damping coeff_restitution`` (and ``limit_damping``
+    for the criterion force), one ``pair_coeff i j`` per pair of types.
+
+    LAMMPS 22 Jul 2025's coeff_restitution with hooke damps with ``2 |ln e| / sqrt(ln^2 e + pi^2) sqrt(m_eff
+    k_n)`` (src/GRANULAR/gran_sub_mod_damping.cpp:175-183): the linear law with that u, whose eps is e exactly
+    when the contact ends at zero overlap.  ``k_n`` is :func:`hooke_stiffness` at the speed ``g`` (LIGGGHTS's
+    rule: Hertz's maximum overlap at g); eps does not depend on it.  With ``limit_damping`` the input e is the
+    one whose u gives the target with the force clipped.
+
+    Examples
+    --------
+    >>> p = lammps_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
+    >>> [line.split()[:6] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1', 'hooke', '37792751.339908645', '0.5']]
+    """
+    return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
+
+
+def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
     criterion = criterion_from(criterion)
-    conversion = LAMMPS_HERTZ[criterion]
-    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts = _tsuji_setup(eps, g, Y, nu, radii, density, velocities,
-                                                                      wall, criterion, conversion)
-    dt = _round_down(min(t / steps_per_collision("lammps/tsuji", e, eps_tol, criterion) for t, e in contacts))
-    worst = max(expected_error("lammps/tsuji", e, t / dt, criterion) for t, e in contacts)
+    style = {"tsuji": "hertz", "linear": "hooke"}[law]
+    key = f"lammps/{'tsuji' if law == 'tsuji' else 'hooke'}"
+    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, springs = _log_setup(
+        eps, g, Y, nu, radii, density, velocities, wall, criterion, LAMMPS_LOG[style, criterion], law=law)
+    dt = _round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in contacts))
+    worst = max(expected_error(key, e, t / dt, criterion) for t, e in contacts)
     limit = " limit_damping" if criterion == "force" else ""
     tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
                   else f"tangential mindlin NULL 1.0 {interval(friction, 'friction', 0, 10)!r}")
@@ -533,21 +643,37 @@ def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, frict
         v = 0.5 * (nus[i] + nus[j])
         return 2 * (1 - v * v) * effective_modulus(Ys[i], nus[i], Ys[j], nus[j]), v
 
+    def normal(i, j):
+        if springs:  # mindlin's NULL stiffness needs hertz/material's E and nu: linear_history, k_t = 2/7 k_n
+            friction_model = ("" if friction is None else
+                              f" tangential linear_history {2.0 / 7.0 * springs[i, j]!r} 0.0 {float(friction)!r}")
+            return f"hooke {springs[i, j]!r} {inputs[i, j]!r}" + (friction_model or f" {tangential}")
+        E, v = modulus(i, j)
+        return f"hertz/material {E!r} {inputs[i, j]!r} {v!r} {tangential}"
+
+    name = {"tsuji": "the Tsuji law (hertz/material", "linear": "the linear law (hooke"}[law]
     lines = [
-        f"# derivation calibrate --for lammps: the Tsuji law (hertz/material + damping coeff_restitution), criterion "
+        f"# derivation calibrate --for lammps: {name} + damping coeff_restitution), criterion "
         f"{criterion}" + (" (limit_damping: the normal force is clipped at zero)" if limit else " (no limit_damping)"),
         ("# damping coeff_restitution e = the target: exact for this law when the contact ends at zero overlap"
          if criterion == "xi" else "# the e below is the input whose u gives the target with the force clipped"),
     ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
          for k in range(n)] + [
         f"# {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, e = {inputs[i, j]!r}"
-        for (i, j), e in zip(pairs, targets, strict=True)] + [
+        for (i, j), e in zip(pairs, targets, strict=True)]
+    if springs:
+        lines.append(f"# k_n (N/m) of each pair: Hertz's maximum overlap at g = {g!r} m/s (LIGGGHTS's characteristic "
+                     "velocity rule; eps does not depend on k_n, the duration does)")
+    if springs and friction is not None:
+        lines.append("# tangential linear_history: k_t = 2/7 k_n, no tangential damping (a head-on eps does not "
+                     "depend on them)")
+    lines += [
         _friction_text(friction, "#"),
         f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: every "
         "contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of LAMMPS {measured_version('lammps/tsuji')} in eps measured as K(eps)/N; "
+        f"# the error of the integrator of LAMMPS {measured_version(key)} in eps measured as K(eps)/N; "
         f"expected error in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
-        f"# run as printed in LAMMPS {measured_version('lammps/tsuji')} (pip install \"lammps[mpi]\")",
+        f"# run as printed in LAMMPS {measured_version(key)} (pip install \"lammps[mpi]\")",
         "units si               # before the box is created",
         "atom_style sphere",
         "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
@@ -557,17 +683,17 @@ def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, frict
         "pair_style granular",
     ]
     for i, j in pairs:
-        E, v = modulus(i, j)
         if j is not None:
-            lines.append(f"pair_coeff {i + 1} {j + 1} hertz/material {E!r} {inputs[i, j]!r} {v!r} {tangential} "
-                         f"damping coeff_restitution{limit}")
+            lines.append(f"pair_coeff {i + 1} {j + 1} {normal(i, j)} damping coeff_restitution{limit}")
         else:
             lines += [f"group type{i + 1} type {i + 1}",
-                      f"fix wall{i + 1} type{i + 1} wall/gran granular hertz/material {E!r} {inputs[i, j]!r} {v!r} "
-                      f"{tangential} damping coeff_restitution{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
+                      f"fix wall{i + 1} type{i + 1} wall/gran granular {normal(i, j)} damping "
+                      f"coeff_restitution{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
     lines.append(f"timestep {dt!r}")
-    return {"code": "lammps", "model": "tsuji", "criterion": criterion, "timestep": dt, "expected_error": worst,
+    return {"code": "lammps", "model": law, "criterion": criterion, "timestep": dt, "expected_error": worst,
             "inputs": {f"{i + 1}-{'wall' if j is None else j + 1}": e for (i, j), e in inputs.items()},
+            **({"k_n": {f"{i + 1}-{'wall' if j is None else j + 1}": k for (i, j), k in springs.items()}}
+               if springs else {}),
             "snippet": "\n".join(lines)}
 
 
@@ -576,11 +702,13 @@ def _round_down(dt):
     return float(f"{math.floor(dt / scale) * scale:.4g}")
 
 
-#: LIGGGHTS's own conversion of e for its hertz model (the Tsuji law), per criterion (limitForce off, on)
-LIGGGHTS_HERTZ = {c.criterion: c for c in CONVERSIONS if c.code == "LIGGGHTS" and "hertz" in c.setting}
-#: LAMMPS 22 Jul 2025's hertz + damping coeff_restitution (without, with limit_damping), per criterion
-LAMMPS_HERTZ = {c.criterion: c for c in CONVERSIONS if c.code == "LAMMPS" and "coeff_restitution" in c.setting
-                and "hertz" in c.setting}
+#: LIGGGHTS's own conversion of e, by its model (hertz: the Tsuji law, hooke: linear) and criterion (limitForce
+#: off, on)
+LIGGGHTS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz", "hooke")
+                if c.code == "LIGGGHTS" and style in c.setting}
+#: LAMMPS 22 Jul 2025's damping coeff_restitution (without, with limit_damping), by normal model and criterion
+LAMMPS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz", "hooke")
+              if c.code == "LAMMPS" and "coeff_restitution" in c.setting and style in c.setting}
 
 
 
@@ -632,7 +760,7 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
         return en
 
     thornton = next(c for c in CONVERSIONS if c.code == "Yade" and c.version == YADE_INSTALLED)
-    n, Ys, nus, rs, ds, pairs, targets, ens, contacts = _tsuji_setup(eps, g, Y, nu, radii, density, velocities,
+    n, Ys, nus, rs, ds, pairs, targets, ens, contacts, _ = _log_setup(eps, g, Y, nu, radii, density, velocities,
                                                                     wall, "force", thornton, invert)
     dt = _round_down(min(t / steps_per_collision("yade", e, eps_tol, "force") for t, e in contacts))
     worst = max(expected_error("yade", e, t / dt, "force") for t, e in contacts)
@@ -680,7 +808,8 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
 SNIPPETS = {
     ("lammps", None): (lammps, ("viscoelastic",), True, None),
     ("liggghts", None): (liggghts, ("tsuji",), True,
-                         "its hertz model is the Tsuji law; LIGGGHTS-PUBLIC 3.8.0 has no viscoelastic damping"),
+                         "its hertz model is the Tsuji law, its hooke the linear one; LIGGGHTS-PUBLIC 3.8.0 has no "
+                         "viscoelastic damping"),
     ("mercurydpm", None): (mercurydpm, ("viscoelastic",), False, None),
     ("yade", YADE_INSTALLED): (yade_2023, ("tsuji",), True,
                                f"Yade {YADE_INSTALLED} has no vn: its en is a constant restitution (Thornton's fit), the "
@@ -688,7 +817,8 @@ SNIPPETS = {
     ("yade", YADE_VN): (yade, ("viscoelastic",), False, None),
 }
 #: Further laws a code's version writes snippets for (the first entry of :data:`SNIPPETS` is its default law).
-MORE_SNIPPETS = {("lammps", None): ((lammps_tsuji, ("tsuji",), True, None),)}
+MORE_SNIPPETS = {("lammps", None): ((lammps_tsuji, ("tsuji",), True, None), (lammps_linear, ("linear",), True, None)),
+                 ("liggghts", None): ((liggghts_linear, ("linear",), True, None),)}
 #: The version ``--for CODE`` means without ``@VERSION``.
 DEFAULT_VERSIONS = {"yade": YADE_INSTALLED}
 
@@ -711,7 +841,10 @@ def snippet_writer(spec, model=None):
         known = [v for c, v in SNIPPETS if c == code and v]
         raise InputError(f"for: {code} snippets are written for " + (", ".join(f"{code}@{v}" for v in known) if known
                                                                        else "its one version") + f", got {spec!r}")
-    for entry in (SNIPPETS[code, version],) + MORE_SNIPPETS.get((code, version), ()):
+    entries = (SNIPPETS[code, version],) + MORE_SNIPPETS.get((code, version), ())
+    for entry in entries:
         if model in entry[1]:
             return (code, version, *entry)
-    return (code, version, *SNIPPETS[code, version])
+    default = SNIPPETS[code, version]
+    # the models of every writer of this version, the default's first
+    return (code, version, default[0], tuple(m for e in entries for m in e[1]), *default[2:])

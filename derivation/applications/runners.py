@@ -94,7 +94,8 @@ for k, line in enumerate(job["snippet"].splitlines()):
         if geo["wall"]:
             places = [(0.0, 0.0, geo["radii"][0] + gap)]
         else:
-            places = [(-geo["radii"][0] - gap / 2, 0.0, 0.0), (geo["radii"][1] + gap / 2, 0.0, 0.0)]
+            # above the plane z = 0, where a wall of the snippet may be
+            places = [(-geo["radii"][0] - gap / 2, 0.0, span / 2), (geo["radii"][1] + gap / 2, 0.0, span / 2)]
         for n, (t, r, (x, y, z)) in enumerate(zip(geo["types"], geo["radii"], places), 1):
             L.command(f"create_atoms {t} single {x!r} {y!r} {z!r} units box")
             L.command(f"set atom {n} diameter {2 * r!r}")
@@ -188,9 +189,13 @@ def _liggghts_input(snippet, geometry, densities, ntypes, gap, steps, out):
     if geometry["wall"]:
         places = [(0.0, 0.0, geometry["radii"][0] + gap)]
     else:
-        places = [(-geometry["radii"][0] - gap / 2, 0.0, 0.0), (geometry["radii"][1] + gap / 2, 0.0, 0.0)]
+        # above the plane z = 0, where a wall of the snippet may be
+        places = [(-geometry["radii"][0] - gap / 2, 0.0, span / 2), (geometry["radii"][1] + gap / 2, 0.0, span / 2)]
+    # the box has an atom type for every material the snippet defines (its walls' types too)
+    materials = [len(line.split()) - 6 for line in lines if line.split()[2:6] == ["all", "property/global",
+                                                                                   "youngsModulus", "peratomtype"]]
     box = [f"region derivation_box block {-span!r} {span!r} {-span!r} {span!r} {lo!r} {span!r} units box",
-           f"create_box {ntypes} derivation_box"]
+           f"create_box {max([ntypes] + materials)} derivation_box"]
     axis = "vz" if geometry["wall"] else "vx"
     for n, (t, r, (x, y, z)) in enumerate(zip(geometry["types"], geometry["radii"], places, strict=True), 1):
         box += [f"create_atoms {t} single {x!r} {y!r} {z!r} units box",

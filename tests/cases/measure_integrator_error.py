@@ -15,7 +15,7 @@ import re
 import sys
 from pathlib import Path
 
-from derivation.applications.dem import lammps, lammps_tsuji, liggghts, yade_2023
+from derivation.applications.dem import lammps, lammps_linear, lammps_tsuji, liggghts, liggghts_linear, yade_2023
 from derivation.applications.runners import measure, version
 
 OUT = Path(__file__).resolve().parents[2] / "derivation" / "data" / "integrator_error.json"
@@ -35,6 +35,14 @@ SETTINGS = {
                          + (" limit_damping" if c == "force" else "") + ", fix nve/sphere (the Tsuji law)",
                          lambda e, c=c: lammps_tsuji(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
                      for c in ("xi", "force")},
+    "lammps/hooke": {c: ("pair_style granular, hooke + damping coeff_restitution"
+                         + (" limit_damping" if c == "force" else "") + ", fix nve/sphere (the linear law)",
+                         lambda e, c=c: lammps_linear(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                     for c in ("xi", "force")},
+    "liggghts/hooke": {c: (f"pair_style gran model hooke tangential history{' limitForce on' if c == 'force' else ''}, "
+                           "fix nve/sphere (the linear law)",
+                           lambda e, c=c: liggghts_linear(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                       for c in ("xi", "force")},
     "yade": {"force": ("Ip2_FrictMat_FrictMat_MindlinPhys(en) (Thornton's fit) + Law2_ScGeom_MindlinPhys_Mindlin, "
                        "NewtonIntegrator (the Tsuji law, force clipped)",
                        lambda e: yade_2023(e, G, Y, NU, [R], DENSITY)["snippet"])},

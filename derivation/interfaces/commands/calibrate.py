@@ -66,7 +66,8 @@ def add_parser(sub):
     criterion_option(p, default=None)  # None: xi, or both criteria for --data with --model all
     model_option(p)
     p.add_argument("--for", dest="code", default=None,
-                   help="print the input of a DEM code (needs the material data): lammps, liggghts (--model tsuji), "
+                   help="print the input of a DEM code (needs the material data): lammps (viscoelastic, --model tsuji "
+                        "or linear), liggghts (--model tsuji or linear), "
                         "mercurydpm, yade (the installed 2023.02a: --model tsuji --criterion force) or yade@2024.02a "
                         "(vn: the viscoelastic law; not run here)")
     p.add_argument("--eps-tol", default=None,
@@ -96,7 +97,7 @@ def run(args, out):
     writer = call(snippet_writer, args.code, model.name, rename={"for": "--for"}) if args.code is not None else None
     if writer is not None and model.name not in writer[3] and writer[5]:  # a version whose snippets are other laws'
         hint = " --criterion force" if writer[4] and writer[2] is yade_2023 and criterion != "force" else ""
-        raise InputError(f"--for {args.code} writes snippets for the model {' or '.join(writer[3])} only "
+        raise InputError(f"--for {args.code} writes snippets for the model{'s' * (len(writer[3]) > 1)} {', '.join(writer[3])} only "
                          f"({writer[5]}): give --model {writer[3][0]}{hint}")
     snippets = writer is not None and model.name in writer[3]
     if snippets:  # one measured eps, or one per pair of particle types (several materials)

@@ -77,6 +77,14 @@ def commands():
               f"--density 7800,2700 --criterion force --for yade --format {fmt}"]
         for crit in ("xi", "force"):
             c.append(f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --criterion {crit} --for liggghts --format {fmt}")
+    # the linear law (hooke) in LAMMPS and LIGGGHTS, and LIGGGHTS's walls
+    for code in ("lammps", "liggghts"):
+        for crit in ("xi", "force"):
+            c.append(f"calibrate --model linear --eps 0.6,0.7,0.8,0.65,0.75 --g 2 --young 2e11,7e10 --poisson 0.3,0.33 "
+                     f"--radius 0.01,0.02 --density 7800,2700 --criterion {crit} --wall --friction 0.3 --for {code}")
+    c += [f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --wall --for liggghts",
+          f"calibrate --model linear --eps 0.6 --g 2 {STEEL} --for liggghts --format json",
+          f"calibrate --eps 0.6 --g 2 {STEEL} --for liggghts"]
     return c
 
 
