@@ -43,9 +43,10 @@ from ..model import VISCOELASTIC, criterion_from, model_from
 
 __all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "U_MAX"]
 
-#: Largest u integrated (for the paper's law u = (3/2) A rho^(2/5) g^(1/5); (eps(20) is of order 1e-6 for the criterion xi; beyond it
-#: the return to xi = 0 takes ever longer and the collision is overdamped).
-U_MAX = 20.0
+#: Largest u integrated (for the paper's law u = (3/2) A rho^(2/5) g^(1/5)): eps of the paper's law is ~ 5.2 u^(-5)
+#: there for the criterion xi (1e-15 at u = 1000), ~ u^(-5/3) for the force (:mod:`derivation.stages.strong_damping`).
+#: Past a law's critical damping (criterion xi) nothing is integrated: eps = 0, the duration is infinite.
+U_MAX = 1000.0
 
 
 def phases(a, b, k, c, m, sqrt):
@@ -177,7 +178,13 @@ def collide(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTI
         u = model.u(g, damping, k)
     if not u <= U_MAX:
         raise InputError(f"g, {p_damping} and {p_stiffness} give u = {model.u_formula} = {u:.4g}, beyond the "
-                         f"{U_MAX:g} up to which collisions are integrated (the collision is overdamped there)")
+                         f"{U_MAX:g} up to which collisions are integrated")
+    if criterion == "xi":
+        from .strong_damping import critical_damping
+
+        u_c = critical_damping(model)
+        if u_c is not None and u >= u_c:  # the spheres never return to xi = 0 (CONVENTIONS.md, "Strong damping")
+            return 0.0, math.inf, _integrate(model, g, k, model.damping(damping, k), u, "maximum", rtol)[2]
     return _integrate(model, g, k, model.damping(damping, k), u, criterion, rtol)
 
 
@@ -214,12 +221,16 @@ def _integrate(model, g, k, c, u, criterion, rtol):
         return force(max(y[0], 0.0), y[1]) if y[1] < 0 else 1.0
 
     unloaded.terminal, unloaded.direction = True, -1
+    maximum.terminal = criterion == "maximum"  # the maximum compression only (past a critical damping)
     events = [leaving, maximum] + ([unloaded] if criterion == "force" else [])
     start = [xi_s, math.sqrt(P1)]
-    two = solve_ivp(motion, (t1, t1 + 400 * t_scale), start, events=events, atol=atol_t, dense_output=True, **opts)
+    span = 400 * t_scale * (1 + u) * (1 + math.log1p(u))  # the return along the force-free line takes ~ u ln u
+    two = solve_ivp(motion, (t1, t1 + span), start, events=events, atol=atol_t, dense_output=True, **opts)
     if two.status != 1:
-        raise InputError(f"the collision does not end within 400 time scales (u = {u:.4g}): it is overdamped")
+        raise InputError(f"the collision does not end within {span / t_scale:.3g} time scales (u = {u:.4g})")
     xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
+    if criterion == "maximum":
+        return math.nan, math.nan, xi_max
     # event states come from the dense output, less accurate than a step end: integrate again to the event
     if criterion == "force" and len(two.t_events[2]):
         t_f = float(two.t_events[2][0])
@@ -237,8 +248,11 @@ def _integrate(model, g, k, c, u, criterion, rtol):
         return k * z**pab - c * math.sqrt(max(y[0], 0.0))
 
     free.terminal = True
-    three = solve_ivp(outward, (z2, 0.0), [v2 * v2, t2], atol=atol_z, events=[free] if criterion == "force" else None,
-                      **opts)
+    # strongly damped (u >> 1) the speed on the way out falls to ~ X*^(a-b)/u before the end, and a trial step may
+    # overshoot P to 0 (dt/dz infinite); the step is rejected and retried, so the warnings are not errors here
+    with np.errstate(divide="ignore", invalid="ignore"):
+        three = solve_ivp(outward, (z2, 0.0), [v2 * v2, t2], atol=atol_z,
+                          events=[free] if criterion == "force" else None, **opts)
     if criterion == "force" and len(three.t_events[0]):
         z_f = float(three.t_events[0][0])
         last = solve_ivp(outward, (z2, z_f), [v2 * v2, t2], atol=atol_z, **opts)

@@ -12,7 +12,7 @@ import re
 
 from ..applications.materials import rho_identical, rho_wall
 from ..checks import InputError, interval, number_list, positive
-from ..model import CRITERIA, model_from
+from ..model import CRITERIA, criterion_from, model_from
 
 #: The model of every subcommand that takes ``--model``, when it is not given.
 DEFAULT_MODEL = "viscoelastic"
@@ -164,3 +164,19 @@ def json_strings(doc):
     if isinstance(doc, float):
         return repr(doc)
     return doc
+
+
+def u_critical(model, criterion, digits=15):
+    """The JSON ``"u_critical"`` of ``verify`` and ``coefficients``: the critical damping as a decimal string (to
+    ``digits`` where it is exact, 13 digits for the trapping laws' bisection), None where there is none."""
+    from ..arbiter.strong_damping import critical_damping
+    from ..stages.strong_damping import critical_damping_exact
+
+    if criterion_from(criterion) == "force":
+        return None
+    exact = critical_damping_exact(model)
+    if exact is not None:
+        return str(exact.evalf(digits))
+    value = critical_damping(model, criterion)
+    return None if value is None else f"{value:.13g}"
+

@@ -21,6 +21,7 @@ from ..options import (
     model_of,
     model_option,
     notation,
+    u_critical,
 )
 from ..tables import render_comparison, render_comparison_mp, render_family_comparison, render_paper_fit
 
@@ -96,7 +97,7 @@ def run(args, out):
 def _paper_json(model, A, rho, K, criterion, rows, fit, digits, mp_rows, out):
     keep = ("g", "u", "beyond_radius", "eps_series", "eps_direct", "eps_error", "tc_series", "tc_direct",
             "tc_relative_error")
-    doc = {"A": repr(A), "rho": repr(rho), "order": K, "criterion": criterion,
+    doc = {"A": repr(A), "rho": repr(rho), "order": K, "criterion": criterion, "u_critical": u_critical(model, criterion),
            "rows": [{k: (r[k] if r[k] is None or isinstance(r[k], bool) else repr(r[k])) for k in keep} for r in rows]}
     if fit:
         doc["paper_fit"] = json_strings(fit)
@@ -110,7 +111,8 @@ def _family_json(model, c, k, K, criterion, rows, fit, digits, mp_rows, out):
     names = (("g", "g"), ("u", "u"), ("eps_series", "eps_series"), ("eps_direct", "eps_direct"),
              ("eps_rel_error", "eps_rel_error"), ("t_series", "tc_series"), ("t_direct", "tc_direct"),
              ("t_rel_error", "tc_relative_error"))
-    doc = {"model": model.as_dict(), "criterion": criterion, "c": repr(c), "k": repr(k), "order": K,
+    doc = {"model": model.as_dict(), "criterion": criterion, "u_critical": u_critical(model, criterion),
+           "c": repr(c), "k": repr(k), "order": K,
            "rows": [{name: (None if r[key] is None else repr(r[key])) for name, key in names} for r in rows]}
     if mp_rows:
         doc["high_precision"] = {"digits": digits, "rows": mp_rows}

@@ -1,0 +1,206 @@
+r"""Strong damping: which law has a critical damping, and how eps and the duration behave as u grows.
+
+Scaled, every member of the family is ``X'' + u X^b X' + X^a = 0``, ``X(0) = 0``, ``X'(0) = 1``.  Three regimes,
+decided by the sign of ``a - (1 + 2b)`` (:func:`regime`):
+
+**Scale-free, a = 1 + 2b** (the linear spring b = 0, Tsuji's law b = 1/4).  With ``d tau = X^b d Theta`` and
+``W = X^(1+b)`` the equation becomes the linear oscillator
+
+    W'' + u W' + (1 + b) W = 0   (primes: d/d tau),
+
+since ``dW/d tau = (1 + b) X^b dX/d tau`` and ``X^b (X_tautau + b X_tau^2 / X) = -u X_tau - X``.  ``X' = dX/dTheta``
+is ``(dW/d tau)/(1 + b)``, so eps is the linear law's eps at ``u / sqrt(1 + b)``, for both criteria (the contact
+force ``X^(2b) (X + u X_tau)`` vanishes where ``(1 + b) W + u W_tau`` does, the linear law's force, rescaled):
+
+    eps_xi = exp(-pi u / sqrt(4 (1 + b) - u^2)),   critical damping  u_c = 2 sqrt(1 + b),
+
+eps_xi = 0 for u >= u_c (the overdamped oscillator never returns to W = 0), and the force criterion's eps is the
+linear law's closed form (:func:`scale_free_eps`), positive for every u, ``~ (1 + b) / u^2`` as u -> infinity.
+
+**Trapping, a > 1 + 2b** (Hertz with a linear dashpot, a = 3/2, b = 0).  After the maximum the path relaxes onto the
+line where the contact force vanishes, ``X' = -X^(a-b) / u``; near ``X = 0`` the damping (rate ``u X^b``) outpaces
+the motion along the line (rate ``X^(a-b-1)/u``) ever more, since their ratio ``u^2 X^(1+2b-a)`` grows as X -> 0, and
+with ``a - b >= 1`` the line reaches ``X = 0`` only as Theta -> infinity.  Strongly damped paths are caught on it:
+a critical damping u_c exists (computed by integration, :mod:`derivation.arbiter.strong_damping`).
+
+**Escaping, a < 1 + 2b** (the paper's law, Hunt-Crossley).  The same ratio vanishes as X -> 0: the path leaves
+the line at ``X* ~ u^(-2/(1+2b-a))`` and reaches ``X = 0`` at the speed it had there, ``X*^(a-b)/u``: no critical
+damping, and
+
+    eps_xi ~ K u^(-p),   p = 1 + 2 (a - b) / (1 + 2b - a)
+
+(p = 5 for the paper's law, 1 for Hunt-Crossley, whose ``eps -> 1/u`` exactly: :func:`hunt_crossley_closed`).
+
+**Criterion force, every law.**  The maximum compression is ``X_m ~ ((b+1)/u)^(1/(b+1))``; the spheres separate
+when the outward speed reaches the force-free line, ``X_m^(a-b)/u``, a time ``~ X_m^(-b)/u`` after the maximum:
+
+    eps_force ~ K u^(-q),  q = 1 + (a - b)/(b + 1);    duration ~ D u^(-1/(b+1)) ln u.
+
+:func:`eps_exponent` and :func:`duration_exponent` give these exponents exactly; their constants are measured by
+integration at large u (:mod:`derivation.arbiter.strong_damping`), which also checks every exponent.
+
+Examples
+--------
+>>> from derivation.model import model_from
+>>> [regime(model_from(n)) for n in ("viscoelastic", "tsuji", "hertz-dashpot")]
+['escaping', 'scale-free', 'trapping']
+>>> str(eps_exponent(model_from("viscoelastic"), "xi")), str(eps_exponent(model_from("viscoelastic"), "force"))
+('5', '5/3')
+>>> critical_damping_exact(model_from("tsuji"))
+sqrt(5)
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath
+import sympy
+
+from ..checks import InputError, nonnegative
+from ..model import criterion_from, model_from
+
+__all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponent", "scale_free_eps",
+           "hunt_crossley_closed"]
+
+
+def regime(model):
+    """``"scale-free"`` (a = 1 + 2b), ``"trapping"`` (a > 1 + 2b) or ``"escaping"`` (a < 1 + 2b)."""
+    model = model_from(model)
+    d = Fraction(model.a) - 1 - 2 * Fraction(model.b)
+    return "scale-free" if d == 0 else ("trapping" if d > 0 else "escaping")
+
+
+def critical_damping_exact(model):
+    """``u_c = 2 sqrt(1 + b)`` (sympy) for the scale-free laws, criterion xi; None for the others (escaping: none;
+    trapping: computed by integration, :func:`derivation.arbiter.strong_damping.critical_damping`)."""
+    model = model_from(model)
+    if regime(model) != "scale-free":
+        return None
+    return 2 * sympy.sqrt(1 + sympy.Rational(str(model.b)))
+
+
+def eps_exponent(model, criterion):
+    """The exact p of ``eps ~ K u^(-p)`` as u -> infinity, or None where eps is 0 past a critical damping.
+
+    Examples
+    --------
+    >>> str(eps_exponent("hunt-crossley", "xi")), eps_exponent("linear", "xi"), str(eps_exponent("linear", "force"))
+    ('1', None, '2')
+    """
+    model, criterion = model_from(model), criterion_from(criterion)
+    a, b = Fraction(model.a), Fraction(model.b)
+    if criterion == "force":
+        return 1 + (a - b) / (b + 1)
+    if regime(model) != "escaping":
+        return None
+    return 1 + 2 * (a - b) / (1 + 2 * b - a)
+
+
+def duration_exponent(model, criterion):
+    """``(r, log)``: the duration grows as ``u^r`` (times ``ln u`` where ``log``) as u -> infinity; None where it is
+    infinite past a critical damping.
+
+    Criterion force: ``r = -1/(b+1)`` with ``ln u``: the compression comes to rest only exponentially in the
+    time ``X_m^(-b)/u`` (the linear law's closed form: ``4 ln u / u``).  Criterion xi, escaping laws: the time along the force-free line from
+    ``X_m`` to ``X*``, ``u int dX / X^(a-b)``: ``r = a/(b+1)`` for ``a - b < 1``, ``u ln u`` for ``a - b = 1``,
+    ``r = 1 + 2 (a-b-1)/(1+2b-a)`` for ``a - b > 1``.
+
+    Examples
+    --------
+    >>> duration_exponent("viscoelastic", "xi"), duration_exponent("hunt-crossley", "xi")
+    ((Fraction(1, 1), True), (Fraction(3, 5), False))
+    """
+    model, criterion = model_from(model), criterion_from(criterion)
+    a, b = Fraction(model.a), Fraction(model.b)
+    if criterion == "force":
+        return (-1 / (b + 1), True)
+    if regime(model) != "escaping":
+        return None
+    if a - b < 1:
+        return (a / (b + 1), False)
+    if a - b == 1:
+        return (Fraction(1), True)
+    return (1 + 2 * (a - b - 1) / (1 + 2 * b - a), False)
+
+
+def _linear_force_eps(v):
+    # the linear law X'' + v X' + X = 0 from X = 0, X' = 1; the spheres part where X + v X' = 0 (the force) on
+    # the way out.  X' and X + v X' are combinations of the two modes; the first zero of X + v X' after the
+    # start gives the separation time, X' there the eps.
+    if v == 0:
+        return mpmath.mpf(1)
+    disc = 1 - v * v / 4
+    if disc > 0:
+        w = mpmath.sqrt(disc)
+        # X + v X' = e^(-v t/2) [ (1 - v^2/2) sin(w t)/w + v cos(w t) ] = 0
+        t = (mpmath.pi - mpmath.atan2(v * w, 1 - v * v / 2)) / w
+        xdot = mpmath.exp(-v * t / 2) * (mpmath.cos(w * t) - v / (2 * w) * mpmath.sin(w * t))
+    elif disc == 0:
+        # X = t e^(-t), v = 2: X + 2 X' = e^(-t) (t + 2 - 2 t) = 0 at t = 2
+        t = mpmath.mpf(2)
+        xdot = mpmath.exp(-t) * (1 - t)
+    else:
+        s = mpmath.sqrt(-disc)
+        # X = e^(-v t/2) sinh(s t)/s; X + v X' = e^(-v t/2) [ (1 - v^2/2) sinh(s t)/s + v cosh(s t) ] = 0
+        t = mpmath.atanh(v * s / (v * v / 2 - 1)) / s
+        xdot = mpmath.exp(-v * t / 2) * (mpmath.cosh(s * t) - v / (2 * s) * mpmath.sinh(s * t))
+    return -xdot
+
+
+def scale_free_eps(model, u, criterion="xi", dps=15):
+    """eps of a scale-free law (a = 1 + 2b) in closed form, every u >= 0: the linear law's at ``u / sqrt(1+b)``.
+
+    Criterion xi: ``exp(-pi v / sqrt(4 - v^2))``, 0 for ``v >= 2``; criterion force: the linear oscillator's
+    speed where ``X + v X'`` first vanishes (``v = u / sqrt(1 + b)``).
+
+    Examples
+    --------
+    >>> print(scale_free_eps("tsuji", 1.0))   # exp(-pi / 2)
+    0.207879576350762
+    >>> print(scale_free_eps("linear", 3.0))   # overdamped: never back at X = 0
+    0.0
+    >>> print(scale_free_eps("linear", 3.0, "force"))
+    0.0755883093649561
+    """
+    model, criterion = model_from(model), criterion_from(criterion)
+    if regime(model) != "scale-free":
+        raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
+    u = nonnegative(u, "u")
+    with mpmath.workdps(dps + 10):
+        v = mpmath.mpf(u) / mpmath.sqrt(1 + mpmath.mpf(Fraction(model.b).numerator) / Fraction(model.b).denominator)
+        if criterion == "force":
+            out = _linear_force_eps(v)
+        elif v >= 2:
+            out = mpmath.mpf(0)
+        else:
+            out = mpmath.exp(-mpmath.pi * v / mpmath.sqrt(4 - v * v))
+    return +out if dps <= 15 else mpmath.mpf(out)
+
+
+def hunt_crossley_closed(u, dps=15):
+    r"""eps of every law with a = b (Hunt-Crossley), both criteria, in closed form through Lambert's W.
+
+    The first integral ``v - ln(1 + u v)/u = -X^(a+1)/(a+1) + const`` with X = 0 at both ends gives
+    ``1 - u eps = (1 + u) e^(-u (1 + eps))``; with ``w = 1 - u eps``: ``-w e^(-w) = -(1 + u) e^(-(1+u))``, whose
+    root other than ``w = 1 + u`` (the start) is the principal branch:
+
+        eps = (1 + W_0(-(1 + u) e^(-(1 + u)))) / u,
+
+    so ``1 - u eps ~ (1 + u) e^(-(1 + u))``: eps tends to 1/u exponentially fast.
+
+    Examples
+    --------
+    >>> print(hunt_crossley_closed(1.0))
+    0.59362426004004
+    >>> print(1 - hunt_crossley_closed(16.0) * 16)   # (1 + u) e^(-(1 + u)) to leading order
+    7.03789907463559e-7
+    """
+    u = nonnegative(u, "u")
+    with mpmath.workdps(dps + 10):
+        if u == 0:
+            return mpmath.mpf(1)
+        u = mpmath.mpf(u)
+        z = -(1 + u) * mpmath.exp(-(1 + u))
+        out = (1 + mpmath.lambertw(z, 0).real) / u
+    return +out

@@ -1,0 +1,94 @@
+"""Strong damping (issue 19): the regimes, the closed forms of the scale-free laws and of a = b, the critical
+dampings and the asymptotic exponents, each against direct integration in physical units."""
+
+import math
+
+import pytest
+
+from derivation.arbiter.integration import collide
+from derivation.arbiter.strong_damping import KNOWN, _critical, critical_damping, returns
+from derivation.model import model_from
+from derivation.stages.strong_damping import (
+    critical_damping_exact,
+    duration_exponent,
+    eps_exponent,
+    hunt_crossley_closed,
+    regime,
+    scale_free_eps,
+)
+
+
+def integrated(model, u, criterion, g=1.0, k=1.0):
+    m = model_from(model)
+    return collide(g, m.damping_for(u, g, k), k, rtol=1e-13, criterion=criterion, model=m)
+
+
+@pytest.mark.parametrize("model", ["linear", "tsuji", "a=2,b=1/2", "a=5/2,b=3/4"])
+@pytest.mark.parametrize("criterion", ["xi", "force"])
+def test_scale_free_closed_form_is_the_integration(model, criterion):
+    # W = X^(1+b) in the time d tau = X^b d Theta obeys the linear oscillator: eps at every u, both criteria,
+    # under- and overdamped, from the closed form and from the integration of the law as it stands
+    u_c = float(critical_damping_exact(model))
+    for u in (0.3, 0.9 * u_c, 0.999 * u_c, 1.5 * u_c, 6.0, 40.0):
+        closed = float(scale_free_eps(model, u, criterion))
+        eps = integrated(model, u, criterion)[0]
+        if criterion == "xi" and u >= u_c:
+            assert closed == eps == 0.0
+        else:
+            # relative 1e-11, or absolute 1e-15 where eps < 1e-3 (the near-critical eps of 1e-31)
+            assert abs(eps - closed) <= max(1e-11 * closed, 1e-15 if closed < 1e-3 else 0.0), (u, eps, closed)
+
+
+def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():
+    assert str(critical_damping_exact("tsuji")) == "sqrt(5)" and critical_damping_exact("linear") == 2
+    assert critical_damping_exact("viscoelastic") is None
+    # the bisection on the return certificate, a second route to the exact value: from below, and only within
+    # 5e-3 (eps vanishes faster than any power of u_c - u: the paths that still return do so 1e-150 below X_m)
+    for (a, b), exact in ((("1", "0"), 2.0), (("3/2", "1/4"), math.sqrt(5.0))):
+        assert 0 < exact - _critical(a, b, known=False) < 5e-3 * exact
+
+
+def test_trapping_critical_damping_is_bisected_again():
+    for (a, b), value in KNOWN.items():
+        assert abs(_critical(a, b, known=False) - value) < 1e-10
+    u_c = critical_damping("hertz-dashpot")
+    # just below: the spheres come back, slowly; just above: never (eps = 0, infinite duration)
+    eps, t, _ = integrated("hertz-dashpot", 0.98 * u_c, "xi")
+    assert 0 < eps < 0.01 and t > 5
+    assert integrated("hertz-dashpot", 1.02 * u_c, "xi")[:2] == (0.0, math.inf)
+    assert returns("hertz-dashpot", 0.999 * u_c) and not returns("hertz-dashpot", 1.001 * u_c)
+
+
+def test_regimes():
+    kinds = {n: regime(n) for n in ("viscoelastic", "tsuji", "linear", "hertz-dashpot", "hunt-crossley")}
+    assert kinds == {"viscoelastic": "escaping", "tsuji": "scale-free", "linear": "scale-free",
+                     "hertz-dashpot": "trapping", "hunt-crossley": "escaping"}
+    assert critical_damping("viscoelastic") is None and critical_damping("tsuji", "force") is None
+
+
+@pytest.mark.parametrize("u", [0.5, 1.0, 4.0, 16.0, 60.0])
+def test_hunt_crossley_lambert_w_is_the_integration(u):
+    closed = float(hunt_crossley_closed(u))
+    for criterion in ("xi", "force"):
+        assert abs(integrated("hunt-crossley", u, criterion)[0] / closed - 1) < 1e-11
+
+
+@pytest.mark.parametrize("model, criterion", [
+    ("viscoelastic", "xi"), ("viscoelastic", "force"), ("hunt-crossley", "xi"), ("tsuji", "force"),
+    ("linear", "force"), ("hertz-dashpot", "force"), ("a=2,b=3/4", "xi"), ("a=2,b=3/4", "force")])
+def test_asymptotic_exponents_are_the_integration_s(model, criterion):
+    # the local slope d ln eps / d ln u between u = 300 and 600 against the derived exponent
+    p = float(eps_exponent(model, criterion))
+    e1, t1, _ = integrated(model, 300.0, criterion)
+    e2, t2, _ = integrated(model, 600.0, criterion)
+    slope = math.log(e1 / e2) / math.log(2.0)
+    assert abs(slope - p) < 0.03 * p, (slope, p)
+    r, log = duration_exponent(model, criterion)
+    tslope = math.log(t2 / t1) / math.log(2.0) - (math.log(math.log(600) / math.log(300)) / math.log(2) if log else 0)
+    assert abs(tslope - float(r)) < 0.08, (tslope, r)
+
+
+def test_the_paper_law_constant():
+    # eps u^5 of the paper's law with the criterion xi is constant to 12 digits from u = 50 on
+    ks = [integrated("viscoelastic", u, "xi")[0] * u**5 for u in (50.0, 100.0, 400.0)]
+    assert max(ks) - min(ks) < 1e-10 and abs(ks[0] - 5.1583817043) < 1e-9
