@@ -40,6 +40,7 @@ import numpy as np
 
 from ..checks import InputError, nonnegative, positive
 from ..model import VISCOELASTIC, criterion_from, model_from
+from .strong_damping import critical_damping
 
 __all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "U_MAX"]
 
@@ -180,8 +181,6 @@ def collide(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTI
         raise InputError(f"g, {p_damping} and {p_stiffness} give u = {model.u_formula} = {u:.4g}, beyond the "
                          f"{U_MAX:g} up to which collisions are integrated")
     if criterion == "xi":
-        from .strong_damping import critical_damping
-
         u_c = critical_damping(model)
         if u_c is not None and u >= u_c:  # the spheres never return to xi = 0 (CONVENTIONS.md, "Strong damping")
             return 0.0, math.inf, _integrate(model, g, k, model.damping(damping, k), u, "maximum", rtol)[2]

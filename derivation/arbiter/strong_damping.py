@@ -62,7 +62,7 @@ def returns(model, u, horizon=1e4):
 KNOWN = {("3/2", "0"): 1.12798813552}
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _critical(a, b, known=True):
     if known and (a, b) in KNOWN:
         return KNOWN[a, b]

@@ -11,8 +11,10 @@ import os
 import re
 
 from ..applications.materials import rho_identical, rho_wall
+from ..arbiter.strong_damping import critical_damping
 from ..checks import InputError, interval, number_list, positive
 from ..model import CRITERIA, criterion_from, model_from
+from ..stages.strong_damping import critical_damping_exact
 
 #: The model of every subcommand that takes ``--model``, when it is not given.
 DEFAULT_MODEL = "viscoelastic"
@@ -169,9 +171,6 @@ def json_strings(doc):
 def u_critical(model, criterion, digits=15):
     """The JSON ``"u_critical"`` of ``verify`` and ``coefficients``: the critical damping as a decimal string (to
     ``digits`` where it is exact, 13 digits for the trapping laws' bisection), None where there is none."""
-    from ..arbiter.strong_damping import critical_damping
-    from ..stages.strong_damping import critical_damping_exact
-
     if criterion_from(criterion) == "force":
         return None
     exact = critical_damping_exact(model)

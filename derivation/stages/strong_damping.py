@@ -55,7 +55,6 @@ from __future__ import annotations
 from fractions import Fraction
 
 import mpmath
-import sympy
 
 from ..checks import InputError, nonnegative
 from ..model import criterion_from, model_from
@@ -74,6 +73,8 @@ def regime(model):
 def critical_damping_exact(model):
     """``u_c = 2 sqrt(1 + b)`` (sympy) for the scale-free laws, criterion xi; None for the others (escaping: none;
     trapping: computed by integration, :func:`derivation.arbiter.strong_damping.critical_damping`)."""
+    import sympy  # heavy: only the exact form needs it
+
     model = model_from(model)
     if regime(model) != "scale-free":
         return None
