@@ -31,7 +31,7 @@ def test_round_trip_and_predictions():
 
 
 @pytest.mark.parametrize("kwargs,name", [({"eps": 1.5}, "eps"), ({"eps": 0.0}, "eps"), ({"eps": math.nan}, "eps"),
-                                         ({"eps": 0.05}, "eps"), ({"g": -1.0}, "g"), ({"rho": math.inf}, "rho"),
+                                         ({"g": -1.0}, "g"), ({"rho": math.inf}, "rho"),
                                          ({"at": [1.0, 0.0]}, "at")])
 def test_bad_input(kwargs, name):
     args = {"eps": 0.9, "g": 1.0, "rho": 1e9, **kwargs}
@@ -78,7 +78,6 @@ def test_cli_calibrate(cli):
 
 @pytest.mark.parametrize("args", [["--eps", "1.5", "--g", "1", "--rho", "1e9"], ["--eps", "0.9", "--g", "0", "--rho", "1"],
                                   ["--eps", "0.9", "--g", "1"], ["--eps", "x", "--g", "1", "--rho", "1e9"],
-                                  ["--eps", "0.01", "--g", "1", "--rho", "1e9"],
                                   ["--eps", "0.9", "--g", "1", "--rho", "1e9", "--young", "1e9"]])
 def test_cli_calibrate_bad_input(cli, args):
     r = cli("calibrate", *args)

@@ -19,7 +19,6 @@ CASES = [
     ["coefficients", "--order", "3", "--model", "a=0,b=0"],
     ["coefficients", "--order", "3", "--model", ""],
     ["series", "--order", "41", "--model", "linear"],
-    ["codegen", "--model", "tsuji", "--target", "c"],
     ["codegen", "--model", "tsuji", "--u-max", "2"],
     ["verify", "--model", "tsuji", "--A", "1e-6", "--rho", "1e5"],
     ["verify", "--model", "tsuji", "--c", "1"],
@@ -29,9 +28,8 @@ CASES = [
     ["calibrate", "--model", "tsuji", "--eps", "0.8"],
     ["calibrate", "--model", "linear", "--eps", "0.8", "--young", "1e9", "--poisson", "0.3", "--radius", "0.01",
      "--density", "2500"],
-    ["calibrate", "--model", "tsuji", "--eps", "0.01", "--k", "1e5"],
     ["calibrate", "--eps", "0.8", "--rho", "1e5"],
-    ["verify", "--A", "1e-3", "--rho", "6.3e11", "--g", "1"],
+    ["verify", "--A", "1e-1", "--rho", "6.3e11", "--g", "1"],
     ["verify", "--A", "1", "--rho", "6.3e11", "--g", "1"],
     ["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1e-300"],
     ["verify", "--A", "1e-6", "--rho", "1e300", "--g", "1"],
@@ -55,7 +53,6 @@ CASES = [
     ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--at", "1,,2"],
     ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--wall"],
     ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11", "--friction", "0.3"],
-    ["calibrate", "--eps", "0.05", "--g", "1", "--rho", "6.3e11"],
     ["calibrate", "--eps", "1.5", "--g", "1", "--rho", "6.3e11"],
     ["calibrate", "--eps", "", "--g", "1", "--rho", "6.3e11"],
     ["calibrate", "--eps", "0.9", "--g", "1", "--young", "2e11", "--poisson", "0.3", "--radius", "0.01"],
@@ -147,3 +144,14 @@ def test_help_states_the_limits():
         text = cli.parser()._subparsers._group_actions[0].choices[command].format_help()
         for w in words:
             assert w in text.replace("\n", " ").replace("  ", " "), (command, w)
+
+
+@pytest.mark.parametrize("argv", [["calibrate", "--model", "tsuji", "--eps", "0.01", "--k", "1e5"],
+                                  ["calibrate", "--eps", "0.05", "--g", "1", "--rho", "6.3e11"],
+                                  ["calibrate", "--model", "hunt-crossley", "--eps", "0.3", "--g", "1", "--k", "1e5"]])
+def test_low_eps_once_refused_is_calibrated(argv):
+    # issue 19: every eps a law reaches is calibrated (the modules cover every u >= 0)
+    out, err = io.StringIO(), io.StringIO()
+    assert cli.main(argv, out=out, err=err) == 0, err.getvalue()
+    assert "check by direct integration" in out.getvalue()
+

@@ -97,15 +97,14 @@ def test_bad_tables(text, message):
 
 
 def test_cli_bad_input_one_line(cli, tmp_path):
-    cases = {"missing.csv": None, "few.csv": "g,eps\n1,0.9\n", "low.csv": "g,eps\n1,0.9\n2,0.01\n",
-             "dup.csv": "g,g,eps\n1,1,0.9\n"}
+    # (eps = 0.01, once refused below the certified range, is reached since issue 19: not an error any more)
+    cases = {"missing.csv": None, "few.csv": "g,eps\n1,0.9\n", "dup.csv": "g,g,eps\n1,1,0.9\n"}
     for name, text in cases.items():
         path = tmp_path / name
         if text is not None:
             path.write_text(text, encoding="utf-8")
         r = cli("calibrate", "--data", path, "--rho", "1e10")
         assert r.returncode == 2 and r.stdout == "" and len(r.stderr.strip().splitlines()) == 1, (name, r.stderr)
-    assert "line 3" in cli("calibrate", "--data", tmp_path / "low.csv", "--rho", "1e10").stderr
     assert "at least 2" in cli("calibrate", "--data", tmp_path / "few.csv", "--rho", "1e10").stderr
     good = tmp_path / "good.csv"
     good.write_text("g,eps\n1,0.9\n2,0.88\n", encoding="utf-8")

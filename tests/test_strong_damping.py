@@ -3,6 +3,7 @@ dampings and the asymptotic exponents, each against direct integration in physic
 
 import math
 
+import numpy as np
 import pytest
 
 from derivation.arbiter.integration import collide
@@ -92,3 +93,85 @@ def test_the_paper_law_constant():
     # eps u^5 of the paper's law with the criterion xi is constant to 12 digits from u = 50 on
     ks = [integrated("viscoelastic", u, "xi")[0] * u**5 for u in (50.0, 100.0, 400.0)]
     assert max(ks) - min(ks) < 1e-10 and abs(ks[0] - 5.1583817043) < 1e-9
+
+
+# --- the shipped modules at strong damping (every u >= 0), against direct integration -------------------------
+
+MODULE_CASES = [(name, criterion) for name in ("viscoelastic", "tsuji", "hertz-dashpot", "linear", "hunt-crossley")
+                for criterion in ("xi", "force")]
+
+
+@pytest.mark.parametrize("name, criterion", MODULE_CASES)
+def test_modules_at_strong_damping_against_integration(name, criterion):
+    from derivation.codegen import model_module
+
+    m = model_module(name)
+    rng = np.random.default_rng(sum(map(ord, name + criterion)))
+    top = m.SERIES_RANGES[criterion]
+    us = sorted(float(x) for x in np.exp(rng.uniform(np.log(top), np.log(900.0), 6)))
+    u_c = critical_damping(name, criterion)
+    if u_c is not None:
+        us = [x for x in us if x < 0.97 * u_c] + [u_c * (1 - float(h)) for h in rng.uniform(0.001, 0.2, 3)]
+        us += [u_c * 1.001, 12.0, 50.0]
+    # the durations: as the module's certificate found at its own points (ill-conditioned separation of the force
+    # criterion at u of hundreds: 1e-9 to 1e-6), with room for points between them
+    bound = 5 * m.STRONG_ACCURACY[criterion]["collision_time"] + 1e-12
+    for u in us:
+        eps, t, _ = integrated(name, u, criterion, g=1.3, k=2.0)
+        e_m = float(m.epsilon_u(u, criterion))
+        t_m = float(m.collision_time(1.3, _damping(m, u), 2.0, criterion))
+        if eps == 0:
+            assert e_m == 0.0 and math.isinf(t_m), (u, e_m, t_m)
+            continue
+        # relative 1e-12, absolute 5e-15 below eps = 1e-3 (the integration's own error near u_c: 3e-15 here)
+        assert abs(e_m - eps) <= max(1e-12 * eps, 5e-15 if eps < 1e-3 else 0.0), (u, e_m, eps)
+        if regime(name) == "scale-free" and criterion == "xi":  # the exact closed form, a second route
+            assert abs(e_m - float(scale_free_eps(name, u))) <= max(1e-13 * e_m, 1e-16), u
+        assert abs(t_m / t - 1) <= bound, (u, t_m, t, bound)
+
+
+def _damping(m, u):
+    # the damping parameter for u at g = 1.3, stiffness 2 (u = U_SCALE[0] p0 p1^U_SCALE[1] g^U_SCALE[2])
+    return u / (m.U_SCALE[0] * 2.0 ** m.U_SCALE[1] * 1.3 ** m.U_SCALE[2])
+
+
+def test_every_u_is_accepted_and_past_u_c_is_zero():
+    from derivation.codegen import model_module
+
+    for name in ("linear", "tsuji", "hertz-dashpot"):
+        m = model_module(name)
+        u_c = critical_damping(name)
+        e = m.epsilon_u(np.array([1.0001 * u_c, 10 * u_c, 1e300]))
+        t = m.duration_u(np.array([1.0001 * u_c, 1e300]))
+        assert (e == 0).all() and np.isinf(t).all()
+    m = model_module("viscoelastic")
+    assert 0 < m.epsilon_u(1e6) < 1e-29 and 0 < m.epsilon_u(1e6, "force") < 1e-9
+
+
+@pytest.mark.parametrize("name, criterion", MODULE_CASES)
+def test_calibration_reaches_low_eps(name, criterion):
+    # every eps in (0, 1) that the law reaches: here 0.02 (xi) and 0.01 (force), checked by integration
+    from derivation.applications.calibration import calibrate
+
+    target = 0.02 if criterion == "xi" else 0.01
+    r = calibrate(target, 1.0, 1e6, name, criterion)
+    assert abs(r["check"] / target - 1) < 1e-10, r
+
+
+@pytest.mark.parametrize("code, model", [("lammps", "tsuji"), ("liggghts", "linear")])
+def test_what_a_clipped_code_cannot_reach_is_one_line(code, model):
+    # with the force clipped at zero the codes' log formula damps at most u = sqrt(1 + b) 2 (e -> 0): the
+    # scale-free map's linear oscillator at critical damping, whose force criterion gives eps = e^-2
+    from tests.conftest import run_cli
+
+    r = run_cli("calibrate", "--model", model, "--eps", "0.1", "--g", "1", "--young", "2e11", "--poisson", "0.3",
+                "--radius", "0.01", "--density", "7800", "--criterion", "force", "--for", code)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "0.13534" in r.stderr, r.stderr
+    assert abs(float(scale_free_eps("linear", 2.0, "force")) - math.exp(-2)) < 1e-15
+
+
+def test_trapping_eps_vanishes_linearly_at_u_c():
+    # near X = 0 the spring is negligible: a path crosses zero at the speed u (X' + u X), linear in u_c - u
+    u_c = critical_damping("hertz-dashpot")
+    ratios = [integrated("hertz-dashpot", u_c * (1 - h), "xi")[0] / (u_c * h) for h in (1e-3, 1e-4, 1e-5)]
+    assert abs(ratios[2] / ratios[1] - 1) < 0.02 and abs(ratios[1] / ratios[0] - 1) < 0.05, ratios

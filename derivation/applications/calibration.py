@@ -10,15 +10,15 @@ with the value found.
 
 from __future__ import annotations
 
-from ..arbiter.integration import collide
+from ..arbiter.integration import U_MAX, collide
 from ..checks import InputError, interval, positive
 from ..codegen import model_module
 from ..model import VISCOELASTIC, criterion_from, model_from
 
 __all__ = ["calibrate", "predict", "solve_u"]
 
-#: Largest u solved by direct integration for a member without a shipped module.
-_U_DIRECT = 1.0
+#: Largest u solved by direct integration for a member without a shipped module (the arbiter's limit).
+_U_DIRECT = U_MAX
 
 
 def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
@@ -30,8 +30,8 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     Parameters
     ----------
     eps : float
-        Measured coefficient of restitution, in (0, 1], down to the end of the shipped module's range
-        (for the paper's law 0.095 with the criterion ``xi``, 0.093 with ``force``).
+        Measured coefficient of restitution, in (0, 1]: every eps the law reaches with the criterion (the
+        shipped modules cover every u >= 0; a member ``a=P,b=Q`` is solved by integration up to u = 1000).
     g : float or None
         Impact velocity at which it was measured (positive); None where eps does not depend on g
         (``model.g_independent``: tsuji, linear).
@@ -87,8 +87,11 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     try:  # the check integrates in physical units where double precision allows it
         check, check_route = collide(g_phys, value, k, criterion=criterion, model=model)[0], "physical units"
     except InputError:  # e.g. g = 1e-300: the same collision in scaled units (stiffness = g = 1)
-        check = collide(1.0, model.damping_for(u, 1.0, 1.0), 1.0, criterion=criterion, model=model)[0]
-        check_route = f"scaled units, {p_stiffness} = g = 1"
+        if u > U_MAX:  # the asymptotic piece of the module, beyond what is integrated
+            check, check_route = float("nan"), f"not integrated (u = {u:.4g} > {U_MAX:g})"
+        else:
+            check = collide(1.0, model.damping_for(u, 1.0, 1.0), 1.0, criterion=criterion, model=model)[0]
+            check_route = f"scaled units, {p_stiffness} = g = 1"
     return {
         "model": model,
         "criterion": criterion,
@@ -112,6 +115,12 @@ def _solve(m, model, criterion, E):
     """``(u, route)`` with ``eps(u) = E``: on the shipped module, or by direct integration where there is none."""
     if m is not None:
         top = m.RANGES[criterion]
+        if top == float("inf"):  # every u: bracket by doubling (eps falls to 0 at a critical damping or as a power)
+            top = 1.0
+            while m.epsilon_u(top, criterion) > E:
+                top *= 2
+                if top > 1e300:  # pragma: no cover - eps > 0 at every double u: not a law of the family
+                    raise InputError(f"eps = {E} is not reached by the model {model.name} (criterion {criterion!r})")
         lowest = m.epsilon_u(top, criterion)
         if E < lowest:
             raise InputError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {top}), the end of the certified range "
@@ -124,7 +133,7 @@ def _solve(m, model, criterion, E):
 
     top = 0.125  # bracket: double u until eps falls below the target (at most _U_DIRECT)
     while eps_u(top) > E:
-        if top >= _U_DIRECT:
+        if top * 2 > _U_DIRECT:
             raise InputError(f"eps = {E} needs u > {_U_DIRECT:g} for the model {model.name}: beyond what is solved "
                              "here for a member without a shipped module")
         top *= 2

@@ -328,16 +328,16 @@ def exact_u(model, eps, criterion):
     """
     hi = 0.25
     while eps_of_u(model, hi, criterion) > eps:
-        hi += 0.25  # small steps: the linear spring is overdamped from u = 2 on
+        hi *= 2  # eps falls to 0 at a critical damping (criterion xi), or as a power of u
         if hi > _U_CAP:
             name = model_from(model).name
             raise InputError(f"eps = {eps} is out of reach for the model {name} with the criterion {criterion}: the "
-                             f"lowest eps it reaches (u <= {_U_CAP}) is {eps_of_u(model, _U_CAP, criterion):.4f}")
+                             f"lowest eps it reaches (u <= {_U_CAP:g}) is {eps_of_u(model, _U_CAP, criterion):.4g}")
     return solve_u(lambda x: eps_of_u(model, x, criterion), eps, hi)
 
 
-#: Largest u searched by :func:`exact_u` (below the linear spring's critical damping u = 2).
-_U_CAP = 1.95
+#: Largest u searched by :func:`exact_u` (the modules cover every u; the arbiter integrates up to 1000).
+_U_CAP = 1e6
 
 
 def input_for(conversion, u_exact):
@@ -346,10 +346,24 @@ def input_for(conversion, u_exact):
 
 
 def _input_for(conversion, u_exact):
-    # the target to give the code's own formula so that it ends up at u_exact (bisection in e; formula decreasing)
-    lo, hi = 1e-6, 1.0
-    for _ in range(100):
+    # the target to give the code's own formula so that it ends up at u_exact (bisection in e; formula
+    # decreasing); a u beyond the formula's largest (at e -> 0) is refused with the lowest eps the setting reaches
+    for e_min in (1e-300, 1e-12, 1e-6):  # the smallest input the code's formula takes (Thornton's fit: not 0)
+        try:
+            u_sup = conversion.formula(e_min)
+            break
+        except (ArithmeticError, ValueError):
+            continue
+    if not u_exact < u_sup:
+        lowest = eps_of_u(conversion.model, u_sup, conversion.criterion)
+        raise InputError(f"eps: {conversion.code} {conversion.setting} ({conversion.version}) reaches eps >= "
+                         f"{lowest:.5f} only (its damping at e -> 0, u = {u_sup:.6g}; this target needs u = "
+                         f"{u_exact:.6g})")
+    lo, hi = e_min, 1.0
+    for _ in range(1100):  # to the last bit of any e >= 1e-300
         mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
         if conversion.formula(mid) > u_exact:
             lo = mid
         else:
@@ -361,7 +375,7 @@ def audit_row(conversion, target):
     """One cell of the audit: the code's u, the eps it produces, the exact u and the input that would give target."""
     try:
         u_exact = exact_u(conversion.model, target, conversion.criterion)
-    except InputError:  # the linear spring with criterion force never gets below eps(u = 2) = 0.1...
+    except InputError:  # a member without a module, beyond the integrated u
         u_exact = None
     row = {"code": conversion.code, "setting": conversion.setting, "model": conversion.model,
            "criterion": conversion.criterion, "target": target, "u_exact": u_exact, "source": conversion.source,
@@ -370,8 +384,12 @@ def audit_row(conversion, target):
         row.update(u_code=None, eps_produced=None, input_for_target=None)
         return row
     u_code = conversion.formula(target)
+    try:  # None where the code's own formula cannot reach the target (the force clipped: eps >= e^-2)
+        wanted = None if u_exact is None else _input_for(conversion, u_exact)
+    except InputError:
+        wanted = None
     row.update(u_code=u_code, eps_produced=eps_of_u(conversion.model, u_code, conversion.criterion),
-               input_for_target=None if u_exact is None else _input_for(conversion, u_exact))
+               input_for_target=wanted)
     return row
 
 

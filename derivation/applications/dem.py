@@ -435,7 +435,7 @@ def liggghts_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, fr
 
     >>> p = liggghts_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
     >>> [line.split()[-1] for line in p["snippet"].splitlines() if line.startswith(("fix m3", "fix m5"))]
-    ['0.4362877626867506', '1.0']
+    ['0.43628776268675085', '1.0']
     """
     return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
 

@@ -203,6 +203,10 @@ def fit(data, k, model=VISCOELASTIC, criterion="xi"):
         raise InputError(f"data: {n} point(s) for one parameter and its uncertainty; give at least 2")
     m = _evaluator(model)
     top = m.RANGES[criterion]
+    if top == float("inf"):  # a module for every u: search up to where eps is half the lowest measured
+        top, floor = 1.0, 0.5 * float(np.min(data.eps))
+        while float(m.epsilon_u(top, criterion)) > floor and top < 1e12:
+            top *= 2
     lowest = float(m.epsilon_u(top, criterion))
     for e, line in zip(data.eps, data.lines, strict=True):
         if e < lowest:

@@ -180,6 +180,11 @@ def collide(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTI
     if not u <= U_MAX:
         raise InputError(f"g, {p_damping} and {p_stiffness} give u = {model.u_formula} = {u:.4g}, beyond the "
                          f"{U_MAX:g} up to which collisions are integrated")
+    if criterion == "force" and model.a == model.b:
+        # a = b (Hunt-Crossley): the force X^a (1 + u X') stays repulsive until X = 0, since u eps < 1
+        # (derivation.stages.strong_damping.hunt_crossley_closed); both criteria are one collision, and at strong
+        # damping the force's margin, ~ (1 + u) e^(-(1 + u)), is below what an event can resolve
+        criterion = "xi"
     if criterion == "xi":
         u_c = critical_damping(model)
         if u_c is not None and u >= u_c:  # the spheres never return to xi = 0 (CONVENTIONS.md, "Strong damping")
@@ -234,7 +239,8 @@ def _integrate(model, g, k, c, u, criterion, rtol):
     if criterion == "force" and len(two.t_events[2]):
         t_f = float(two.t_events[2][0])
         again = solve_ivp(motion, (t1, t_f), start, atol=atol_t, **opts)
-        return float(-again.y[1, -1] / g), t_f, xi_max
+        v_f, t_f = _on_unloading(a, b, k, c, again.y[0, -1], again.y[1, -1], t_f)
+        return float(-v_f / g), t_f, xi_max
     t2 = float(two.t_events[0][0])
     again = solve_ivp(motion, (t1, t2), start, atol=atol_t, **opts)
     xi2, v2 = again.y[0, -1], again.y[1, -1]
@@ -255,8 +261,22 @@ def _integrate(model, g, k, c, u, criterion, rtol):
     if criterion == "force" and len(three.t_events[0]):
         z_f = float(three.t_events[0][0])
         last = solve_ivp(outward, (z2, z_f), [v2 * v2, t2], atol=atol_z, **opts)
-        return math.sqrt(last.y[0, -1]) / g, float(last.y[1, -1]), xi_max
+        v_f, t_f = _on_unloading(a, b, k, c, z_f**m, -math.sqrt(last.y[0, -1]), float(last.y[1, -1]))
+        return -v_f / g, t_f, xi_max
     return math.sqrt(three.y[0, -1]) / g, float(three.y[1, -1]), xi_max
+
+
+def _on_unloading(a, b, k, c, xi, v, t):
+    """``(v, t)`` moved from a located unloading event onto the zero of the force: the event's dense-output root
+    is good to about 1e-13 of the time; one Newton step on ``F = k xi^a + c xi^b v`` with ``F'`` from the equation
+    of motion makes the separation time (and the speed there) as accurate as the state."""
+    acc = -k * xi**a - c * xi**b * v
+    force = k * xi**a + c * xi**b * v
+    slope = k * a * xi ** (a - 1) * v + c * (b * xi ** (b - 1) * v * v if b else 0.0) + c * xi**b * acc
+    if slope == 0 or not math.isfinite(slope):
+        return v, t  # pragma: no cover
+    dt = -force / slope
+    return float(v + acc * dt), float(t + dt)
 
 
 def collide_many(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTIC):

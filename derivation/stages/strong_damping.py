@@ -21,7 +21,10 @@ linear law's closed form (:func:`scale_free_eps`), positive for every u, ``~ (1 
 line where the contact force vanishes, ``X' = -X^(a-b) / u``; near ``X = 0`` the damping (rate ``u X^b``) outpaces
 the motion along the line (rate ``X^(a-b-1)/u``) ever more, since their ratio ``u^2 X^(1+2b-a)`` grows as X -> 0, and
 with ``a - b >= 1`` the line reaches ``X = 0`` only as Theta -> infinity.  Strongly damped paths are caught on it:
-a critical damping u_c exists (computed by integration, :mod:`derivation.arbiter.strong_damping`).
+a critical damping u_c exists (computed by integration, :mod:`derivation.arbiter.strong_damping`).  Near
+``X = 0`` the spring is negligible and a path crosses zero at the speed ``u (X + X'/u)`` it has left: eps
+vanishes linearly in ``u_c - u`` (for hertz-dashpot ``eps / (u_c - u) -> 0.207``), where the scale-free laws' eps
+vanishes faster than any power, ``exp(-pi sqrt(u_c / (2 (u_c - u))))``.
 
 **Escaping, a < 1 + 2b** (the paper's law, Hunt-Crossley).  The same ratio vanishes as X -> 0: the path leaves
 the line at ``X* ~ u^(-2/(1+2b-a))`` and reaches ``X = 0`` at the speed it had there, ``X*^(a-b)/u``: no critical
@@ -144,7 +147,10 @@ def _linear_force_eps(v):
     else:
         s = mpmath.sqrt(-disc)
         # X = e^(-v t/2) sinh(s t)/s; X + v X' = e^(-v t/2) [ (1 - v^2/2) sinh(s t)/s + v cosh(s t) ] = 0
-        t = mpmath.atanh(v * s / (v * v / 2 - 1)) / s
+        # tanh(s t) = r = v s / (v^2/2 - 1) tends to 1: with q = v^2/2 - 1, 1 - r = 1 / (q (q + v s)) exactly
+        # (q^2 - v^2 s^2 = 1), so atanh(r) = ln((1 + r) q (q + v s)) / 2 keeps every digit
+        q = v * v / 2 - 1
+        t = mpmath.log((1 + v * s / q) * q * (q + v * s)) / (2 * s)
         xdot = mpmath.exp(-v * t / 2) * (mpmath.cosh(s * t) - v / (2 * s) * mpmath.sinh(s * t))
     return -xdot
 
