@@ -204,13 +204,20 @@ def test_scalars_and_shapes(gen):
 
 @pytest.mark.parametrize("args,name", [((-1.0, 1e-6, 1e9), "g"), ((1.0, -1e-6, 1e9), "A"), ((1.0, 1e-6, -1.0), "rho"),
                                        ((math.nan, 1e-6, 1e9), "g"), ((1.0, math.inf, 1e9), "A"),
-                                       ((np.array([1.0, np.nan]), 1e-6, 1e9), "g"), ((1e9, 1e-3, 1e11), "certified for"),
-                                       ((np.array([1.0, -2.0, 3.0]), 1e-6, 1e9), "g"),
-                                       ((np.full(300_000, 2.0e8), 1e-6, 6.3e11), "certified for")])
+                                       ((np.array([1.0, np.nan]), 1e-6, 1e9), "g"),
+                                       ((np.array([1.0, -2.0, 3.0]), 1e-6, 1e9), "g")])
 def test_errors_name_the_argument(gen, args, name):
     for f in (gen.epsilon, gen.collision_time):
         with pytest.raises(ValueError, match=name):
             f(*args)
+
+
+@pytest.mark.parametrize("args", [(1e9, 1e-3, 1e11), (np.full(300_000, 2.0e8), 1e-6, 6.3e11)])
+def test_strong_damping_is_in_range(gen, args):
+    # u = 1.9e3 and 25: once refused, every u >= 0 is now in range (the strong-damping pieces); the fast path for
+    # large arrays hands over to them
+    eps, t = gen.epsilon(*args), gen.collision_time(*args)
+    assert np.all((0 < eps) & (eps < 0.1)) and np.all(np.isfinite(t) & (t > 0))
 
 
 def test_zero_velocity(gen):
@@ -221,7 +228,7 @@ def test_zero_velocity(gen):
         gen.collision_time(0.0, 1e-6, 1e9)
 
 
-@pytest.mark.parametrize("u", [-0.1, 2.5, math.nan, math.inf])
+@pytest.mark.parametrize("u", [-0.1, math.nan, math.inf])
 def test_epsilon_u_range(gen, u):
     with pytest.raises(ValueError, match="u"):
         gen.epsilon_u(u)
@@ -320,7 +327,7 @@ def test_every_value_up_to_the_range_end_is_evaluated():
     golden = load_module((pathlib.Path(__file__).parent / "golden" / "small.py").read_text(encoding="utf-8"))
     for m in (golden, model_module("tsuji"), model_module("hertz-dashpot")):
         for criterion in m.CRITERIA:
-            top = m.RANGES[criterion]
+            top = getattr(m, "SERIES_RANGES", m.RANGES)[criterion]  # where the series pieces end
             below = np.nextafter(top, 0.0)
             for f in (m.epsilon_u, m.collision_time_u):
                 assert abs(f(top, criterion) / f(below, criterion) - 1) < 1e-12, (m.MODEL, criterion)

@@ -60,8 +60,8 @@ def test_module_bad_input():
         m.epsilon(1.0, -1.0, 1e5)
     with pytest.raises(ValueError, match="^k must be positive"):
         m.epsilon(1.0, 1.0, 0.0)
-    with pytest.raises(ValueError, match="outside the range"):
-        m.epsilon_u(2.0)
+    with pytest.raises(ValueError, match="^u must be finite"):
+        m.epsilon_u(float("inf"))  # every finite u >= 0 is in range (issue 19)
     with pytest.raises(ValueError, match="criterion"):
         m.duration_u(0.1, criterion="clip")
 

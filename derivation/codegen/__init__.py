@@ -50,7 +50,7 @@ __all__ = ["TARGETS", "MODEL_TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "S
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
 #: The targets each model is generated for (the C target: the paper's law only, for now); default: python.
-MODEL_TARGETS = {"viscoelastic": ("c", "python"), None: ("python",)}
+MODEL_TARGETS = {"viscoelastic": ("c", "python"), None: ("c", "python")}
 
 #: Default options of the paper's law: certified to 1e-12 for u <= 2 (criterion xi, eps >= 0.095) and
 #: u <= 4 (force, eps >= 0.093); every model's come from :data:`SCHEDULE`.
@@ -206,9 +206,18 @@ def _variant(u_max, terms, tol, certify_points, model, criterion):
         if cert["eps"] > claim or cert["collision_time"] > claim:
             raise InputError(f"certification failed for the criterion {criterion!r}: errors {cert['eps']:.1e} (eps), "
                              f"{cert['collision_time']:.1e} (t_c) exceed {claim:g}; lower u_max or tol")
+        if cert.get("strong_eps", 0.0) > _STRONG_CLAIM:  # the durations' error is reported in the header
+            raise InputError(f"certification of the strong-damping pieces failed for the criterion {criterion!r}: "
+                             f"eps error {cert['strong_eps']:.1e} exceeds {_STRONG_CLAIM:g}")
     else:
         cert = {"eps": float("nan"), "collision_time": float("nan"), "points": 0}
     return approx, cert
+
+
+#: The strong-damping pieces' refusal threshold on eps (relative, absolute / 1e-3 below eps = 1e-3).  The target is
+#: 1e-12; near a trapping law's critical damping the integration itself is good to a few 1e-14 absolute only (a
+#: path beside the separatrix: its error over u_c - u), which the certificate in the header states as found.
+_STRONG_CLAIM = 1e-10
 
 
 @functools.lru_cache(maxsize=8)
@@ -267,12 +276,17 @@ def shipped_variants(m=None, model=VISCOELASTIC):
             return tuple(Piece(lo, hi, num, den, kind) for (lo, hi, num, den), kind in zip(table, kinds, strict=True))
 
         o = m.OPTIONS[c]
+        tails = getattr(m, "_TAIL_EPS", {}).get(c, ()), getattr(m, "_TAIL_DUR", {}).get(c, ())
         approx = Approximant(o["u_max"], o["terms"], o["digits"], o["tol"], pieces(m._EPS[c], m.METHOD[c]["epsilon"]),
                              pieces(m._DUR[c], m.METHOD[c]["collision_time"]), m.THETA_C0, m.C, m.T, c,
                              m.POWER[c], model,
-                             None if m.DURATION_POWER[c] == m.POWER[c] else m.DURATION_POWER[c])
+                             None if m.DURATION_POWER[c] == m.POWER[c] else m.DURATION_POWER[c], *tails)
         cert = {"eps": m.ACCURACY[c]["epsilon"], "collision_time": m.ACCURACY[c]["collision_time"],
                 "points": m.POINTS[c]}
+        strong = getattr(m, "STRONG_ACCURACY", {}).get(c)
+        if tails[0] and strong:
+            cert.update({"strong_eps": strong["epsilon"], "strong_collision_time": strong["collision_time"],
+                         "strong_points": strong["points"], "strong_u": [o["u_max"], strong.get("u_far", 1000.0)]})
         out[c] = (approx, cert)
     return out
 

@@ -21,6 +21,7 @@ header and refuse to write a module whose certified error exceeds the claim.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from math import lcm
 
@@ -28,10 +29,12 @@ import mpmath
 import numpy as np
 
 from ..arbiter.integration import collide
+from ..arbiter.strong_damping import critical_damping
 from ..checks import InputError
 from ..model import VISCOELASTIC
 from ..progress import bar
 from ..stages.coefficients import expansion
+from .tails import U_FAR, evaluate_tail, tails
 
 __all__ = ["Approximant", "build", "certify", "SCHEDULE", "u_max_limit", "terms_for", "U_MAX_LIMIT",
            "MODEL_U_MAX_LIMIT"]
@@ -121,6 +124,10 @@ class Approximant:
     power: float = 1.0
     model: object = VISCOELASTIC
     duration_power: float = None
+    #: the strong-damping pieces beyond ``u_max`` (:mod:`derivation.codegen.tails`), and their fit error
+    eps_tail: tuple = ()
+    duration_tail: tuple = ()
+    tail_error: float = float("nan")
 
     @property
     def power_of(self):
@@ -137,6 +144,10 @@ class Approximant:
             mask = (u >= p.lo) & (u <= p.hi)
             x = u[mask] ** power
             out[mask] = np.polyval(p.num, x) / np.polyval(p.den, x)
+        tail = self.eps_tail if which == "eps" else self.duration_tail
+        beyond = u > self.u_max
+        if tail and beyond.any():
+            out[beyond] = [next(evaluate_tail(p, x) for p in tail if p[0] < x <= p[1]) for x in u[beyond]]
         return out
 
 
@@ -204,7 +215,7 @@ def _in_variable(terms_dict, top):
     return out, 1.0 / N
 
 
-def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=VISCOELASTIC):
+def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=VISCOELASTIC, strong=True):
     """Build the approximants of ``eps`` and of the duration factor on ``[0, u_max]``.
 
     Parameters
@@ -221,6 +232,9 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=VISCOELASTIC):
         The contact model (default the paper's law).  Each quantity is approximated in ``u^(1/N)``, ``N``
         the common denominator of the powers of its series (the paper's law: ``u`` for ``xi``,
         ``s = u^(1/2)`` for ``force``).
+    strong : bool
+        Also build the strong-damping pieces for every ``u > u_max`` (:func:`derivation.codegen.tails.tails`,
+        from direct integration; a minute or so).
 
     Returns
     -------
@@ -228,7 +242,7 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=VISCOELASTIC):
 
     Examples
     --------
-    >>> a = build(0.3, terms=20)
+    >>> a = build(0.3, terms=20, strong=False)
     >>> a.eps[0].kind
     'economized series, degree 10'
     >>> abs(float(a.evaluate("eps", [0.1])[0]) - 0.8921475872902) < 1e-12
@@ -250,8 +264,9 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=VISCOELASTIC):
         C = tuple(float(-v if p.numerator % 2 else v) for p, v in xi.eps_terms.items())
         T = tuple(float(v) for v in xi.duration_terms.values())
         eps, dur = _pieces(e, pe, u_max, tol), _pieces(f, pf, u_max, tol)
+    e_tail, d_tail, tail_error = tails(model, criterion, u_max, float(x.T_0)) if strong else ((), (), float("nan"))
     return Approximant(u_max, terms, digits, tol, eps, dur, float(x.T_0), C, T, criterion, pe, model,
-                       None if pf == pe else pf)
+                       None if pf == pe else pf, e_tail, d_tail, tail_error)
 
 
 def _pieces(coeffs, power, u_max, tol):
@@ -303,4 +318,53 @@ def certify(approximant, points=24, at=None):
         tc_a = approximant.theta_c0 * unit * float(approximant.evaluate("duration", [u])[0])
         e_err = max(e_err, float(abs(eps_a / eps_d - 1)))
         t_err = max(t_err, float(abs(tc_a / tc_d - 1)))
-    return {"eps": e_err, "collision_time": t_err, "points": points}
+    out = {"eps": e_err, "collision_time": t_err, "points": points}
+    if approximant.eps_tail:
+        out.update(_certify_strong(approximant, reference, unit))
+    return out
+
+
+def strong_grid(approximant):
+    """The certification grid beyond ``u_max``: five points per doubling of u (between the fit nodes) up to
+    :data:`derivation.codegen.tails.U_FAR`, or up to the critical damping and into it, then past it."""
+    u_c = critical_damping(approximant.model, approximant.criterion)
+    top = U_FAR if u_c is None else u_c
+    us, u = [], approximant.u_max
+    while u < top:
+        us += [u * 2 ** (f / 5) for f in (0.37, 1.41, 2.29, 3.53, 4.61) if u * 2 ** (f / 5) < top]
+        u *= 2
+    if u_c is not None:
+        # into the near-critical pieces, down to where they stop (eps 1e-30 or u_c - u = H_MIN u_c), then past
+        stop = next(p[0] for p in approximant.duration_tail if p[2] == "crit-power")
+        hs = [h for h in (0.03, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7) if u_c * (1 - h) < stop]
+        hs += [0.5 * (a + b) for a, b in zip(hs, hs[1:], strict=False)]  # and between them
+        # past it: not u_c itself, which the bisection knows to 13 digits only (a u within 1e-12 of it still returns,
+        # with eps of 1e-14)
+        us = [x for x in us if x < u_c * 0.95] + [u_c * (1 - h) for h in hs] + [1.001 * u_c, 1.01 * u_c, 10 * u_c]
+    return us + [2 * U_FAR, 1e6] if u_c is None else us
+
+
+def _certify_strong(approximant, reference, unit):
+    # eps: relative error, or absolute 1e-15 where eps < 1e-3 (CONVENTIONS.md); durations: relative; past u_c
+    # eps must be exactly 0 and the duration infinite; beyond U_FAR (not integrated) only the finite check
+    e_err = t_err = 0.0
+    us = strong_grid(approximant)
+    checked = 0
+    for u in bar(us, desc=f"certifying the strong damping of {approximant.model.name} ({approximant.criterion})"):
+        eps_a = float(approximant.evaluate("eps", [u])[0])
+        f_a = float(approximant.evaluate("duration", [u])[0])
+        if u > U_FAR:
+            if not (0 < eps_a < 1 and math.isfinite(f_a) and f_a > 0):
+                raise ArithmeticError(f"the asymptotic piece gives eps = {eps_a}, f = {f_a} at u = {u}")
+            continue
+        eps_d, tc_d = reference(u)
+        checked += 1
+        tc_a = approximant.theta_c0 * unit * f_a
+        if eps_d == 0:
+            if eps_a != 0 or not math.isinf(tc_a):
+                e_err = math.inf
+            continue
+        e_err = max(e_err, abs(eps_a - eps_d) / max(eps_d, 1e-3))
+        t_err = max(t_err, abs(tc_a / tc_d - 1))
+    return {"strong_eps": float(e_err), "strong_collision_time": float(t_err), "strong_points": checked,
+            "strong_u": [min(us), U_FAR]}

@@ -9,6 +9,7 @@ is the code that ruff, the doctests and the tests see.
 from __future__ import annotations
 
 import inspect
+import re
 
 from . import runtime
 
@@ -119,8 +120,17 @@ class PythonGenerator:
                 lines.append(f"    criterion {criterion!r}: epsilon, u in [{p.lo!r}, {p.hi!r}]: {p.kind}")
             for p in approx.duration:
                 lines.append(f"    criterion {criterion!r}: t_c,     u in [{p.lo!r}, {p.hi!r}]: {p.kind}")
-        ranges = ", ".join(f"{c!r}: 0 <= u <= {ap.u_max!r}" for c, (ap, _) in self.variants.items())
-        lines.append(f"Range (RANGES): {ranges}; inputs outside it raise ValueError.")
+        for criterion, (approx, _) in self.variants.items():
+            kinds = sorted({p[2] for p in approx.eps_tail + approx.duration_tail})
+            if kinds:
+                lines.append(f"    criterion {criterion!r}: u > {approx.u_max!r}: strong-damping pieces from direct "
+                             f"integration ({', '.join(kinds)}; derivation.codegen.tails)")
+        if all(ap.eps_tail for ap, _ in self.variants.values()):
+            lines.append("Range (RANGES): every u >= 0, both criteria (past a critical damping, criterion xi: eps = 0 and "
+                         "an infinite duration).")
+        else:
+            ranges = ", ".join(f"{c!r}: 0 <= u <= {ap.u_max!r}" for c, (ap, _) in self.variants.items())
+            lines.append(f"Range (RANGES): {ranges}; inputs outside it raise ValueError.")
         for criterion, (approx, cert) in self.variants.items():
             lines += [
                 f"Accuracy, criterion {criterion!r}: relative error at most {cert['eps']:.1e} (epsilon) and "
@@ -129,6 +139,11 @@ class PythonGenerator:
                 "(0, RANGES[criterion]]",
                 f"    (design tolerance {approx.tol!r} against the {approx.terms}-term series / higher Pade).",
             ]
+            if "strong_eps" in cert:
+                lines += [f"    Beyond u = {approx.u_max!r}: error at most {cert['strong_eps']:.1e} (epsilon; relative, "
+                          f"absolute / 1e-3 where eps < 1e-3) and {cert['strong_collision_time']:.1e} (t_c)",
+                          f"    at {cert['strong_points']} points up to u = {cert['strong_u'][1]:g} (beyond it the "
+                          "derived asymptotic power laws)."]
         lines += ["", "Inputs: real numbers or arrays of them (bool, str, complex raise ValueError); 0-d in, 0-d out."]
         return lines
 
@@ -139,6 +154,10 @@ class PythonGenerator:
         a = self.first
         v = self.variants
         accuracy = {c: {"epsilon": cert["eps"], "collision_time": cert["collision_time"]} for c, (_, cert) in v.items()}
+        strong = {c: {"epsilon": cert.get("strong_eps", float("nan")),
+                      "collision_time": cert.get("strong_collision_time", float("nan")),
+                      "points": cert.get("strong_points", 0),
+                      "u_far": cert.get("strong_u", [0.0, 0.0])[1]} for c, (_, cert) in v.items()}
         us, ts = self.model.scales
         return "".join([
             _BEGIN,
@@ -155,7 +174,7 @@ class PythonGenerator:
             f"C = {a.C!r}\n",
             f"T = {a.T!r}\n",
             f"CRITERIA = {tuple(v)!r}\n",
-            f"RANGES = {({c: ap.u_max for c, (ap, _) in v.items()})!r}\n",
+            _inf(f"RANGES = {({c: (float('inf') if ap.eps_tail else ap.u_max) for c, (ap, _) in v.items()})!r}\n"),
             f"POWER = {({c: ap.power for c, (ap, _) in v.items()})!r}\n",
             f"DURATION_POWER = {({c: ap.power_of['duration'] for c, (ap, _) in v.items()})!r}\n",
             f"OPTIONS = {({c: dict(terms=ap.terms, u_max=ap.u_max, tol=ap.tol, digits=ap.digits) for c, (ap, _) in v.items()})!r}\n",
@@ -165,6 +184,12 @@ class PythonGenerator:
             "# pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first\n",
             f"_EPS = {({c: pieces(ap.eps) for c, (ap, _) in self.variants.items()})!r}\n",
             f"_DUR = {({c: pieces(ap.duration) for c, (ap, _) in self.variants.items()})!r}\n",
+            "#: where the series pieces end; beyond, the strong-damping pieces\n",
+            f"SERIES_RANGES = {({c: ap.u_max for c, (ap, _) in v.items()})!r}\n",
+            "#: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see derivation.codegen.tails\n",
+            _inf(f"_TAIL_EPS = {({c: ap.eps_tail for c, (ap, _) in v.items()})!r}\n"),
+            _inf(f"_TAIL_DUR = {({c: ap.duration_tail for c, (ap, _) in v.items()})!r}\n"),
+            _inf(f"STRONG_ACCURACY = {strong!r}\n"),
             _END,
         ])
 
@@ -198,6 +223,11 @@ class PythonGenerator:
         head, rest = after.split(_WRAP_BEGIN, 1)
         after = head + self.wrappers() + rest.split(_WRAP_END, 1)[1]
         return self.header() + before + self.data() + after
+
+
+def _inf(text):
+    # repr writes inf and nan bare; the module spells them as float("inf") and float("nan")
+    return re.sub(r"\b(inf|nan)\b", r'float("\1")', text)
 
 
 def render(variants, version, command):

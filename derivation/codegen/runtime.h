@@ -1,15 +1,16 @@
 /* The C runtime of every generated header (copied into them verbatim by derivation.codegen.c_target).
  * The block between the data markers is replaced by the generator; here it holds a placeholder
- * (eps = 1 - C_1 u on [0, 0.5]) so that this file compiles as it stands.  Its numbers are not accurate.
- * Invalid input (negative or non-finite numbers, u above DERIVATION_U_MAX) makes a function return NAN
- * and set errno to EDOM; C has no exceptions.
+ * (eps = 1 - C_1 u on [0, 0.5], no strong-damping pieces) so that this file compiles as it stands.  Its numbers
+ * are not accurate.  Invalid input (negative or non-finite numbers, u beyond the pieces) makes a function return
+ * NAN and set errno to EDOM; C has no exceptions.  Past a critical damping (criterion xi) eps is 0 and the
+ * duration INFINITY, which are results, not errors.  C99 and C++17.
  */
 #ifndef DERIVATION_RESTITUTION_H
 #define DERIVATION_RESTITUTION_H
 #include <errno.h>
 #include <math.h>
 
-/* u in [lo, hi]: num(u) / den(u), coefficients highest power first */
+/* u in [lo, hi]: num(x) / den(x), x = u^power, coefficients highest power first */
 typedef struct {
     double lo, hi;
     int n_num;
@@ -18,9 +19,30 @@ typedef struct {
     const double *den;
 } derivation_piece;
 
+/* u in (lo, hi]: a strong-damping piece (derivation.codegen.tails); kind 0 const c[0], 1 the scale-free closed
+ * form at v = u / q0, 2 exp(Chebyshev in ln u mapped from [q0, q1]), 3 exp(Chebyshev in ln(q2 - u) from [q0, q1]),
+ * 4 exp(c0 + c1 ln(q0 - u)), 5 exp(c0 + c1 ln u), 6 exp(c0 + c1 ln u) ln u */
+typedef struct {
+    double lo, hi;
+    int kind;
+    double q0, q1, q2;
+    int n;
+    const double *c;
+} derivation_tail;
+
 /* --- data: everything up to the end marker is written by the generator --- */
-#define DERIVATION_U_MAX 0.5
 #define DERIVATION_THETA_C0 3.2180654597190431
+#define DERIVATION_U_SCALE0 1.5
+#define DERIVATION_U_SCALE1 0.4
+#define DERIVATION_U_SCALE2 0.2
+#define DERIVATION_TIME_SCALE0 -0.4
+#define DERIVATION_TIME_SCALE1 -0.2
+#define DERIVATION_U_MAX 0.5
+#define DERIVATION_U_MAX_FORCE 0.5
+#define DERIVATION_POWER_XI 1.0
+#define DERIVATION_DURATION_POWER_XI 1.0
+#define DERIVATION_POWER_FORCE 0.5
+#define DERIVATION_DURATION_POWER_FORCE 0.5
 static const double derivation_eps_xi_num0[] = {-1.1534488580952888, 1.0};
 static const double derivation_eps_xi_den0[] = {1.0};
 static const derivation_piece derivation_eps_xi[] = {{0.0, 0.5, 2, derivation_eps_xi_num0, 1, derivation_eps_xi_den0}};
@@ -29,7 +51,6 @@ static const double derivation_dur_xi_den0[] = {1.0};
 static const derivation_piece derivation_dur_xi[] = {{0.0, 0.5, 2, derivation_dur_xi_num0, 1, derivation_dur_xi_den0}};
 #define DERIVATION_EPS_XI_PIECES 1
 #define DERIVATION_DUR_XI_PIECES 1
-#define DERIVATION_U_MAX_FORCE 0.5
 static const double derivation_eps_force_num0[] = {-1.1534488580952888, 0.0, 1.0};
 static const double derivation_eps_force_den0[] = {1.0};
 static const derivation_piece derivation_eps_force[] = {{0.0, 0.5, 3, derivation_eps_force_num0, 1, derivation_eps_force_den0}};
@@ -38,69 +59,141 @@ static const double derivation_dur_force_den0[] = {1.0};
 static const derivation_piece derivation_dur_force[] = {{0.0, 0.5, 3, derivation_dur_force_num0, 1, derivation_dur_force_den0}};
 #define DERIVATION_EPS_FORCE_PIECES 1
 #define DERIVATION_DUR_FORCE_PIECES 1
+static const double derivation_none[] = {0.0};
+static const derivation_tail derivation_eps_xi_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+static const derivation_tail derivation_dur_xi_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+static const derivation_tail derivation_eps_force_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+static const derivation_tail derivation_dur_force_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+#define DERIVATION_EPS_XI_TAILS 0
+#define DERIVATION_DUR_XI_TAILS 0
+#define DERIVATION_EPS_FORCE_TAILS 0
+#define DERIVATION_DUR_FORCE_TAILS 0
 /* --- end of data --- */
 
 static inline double derivation_fail(void) { errno = EDOM; return NAN; }
 
-static inline double derivation_polyval(const double *c, int n, double u) {
+static inline double derivation_polyval(const double *c, int n, double x) {
     double s = c[0];
-    for (int i = 1; i < n; i++) s = s * u + c[i];
+    for (int i = 1; i < n; i++) s = s * x + c[i];
     return s;
 }
 
-/* pieces in x = u (half = 0) or x = sqrt(u) (half = 1), for 0 <= u <= u_max */
-static inline double derivation_pieces(const derivation_piece *p, int n, double u, double u_max, int half) {
-    if (!(u >= 0.0 && u <= u_max)) return derivation_fail();
-    double x = half ? sqrt(u) : u;
-    for (int i = 0; i < n; i++)
-        if (u <= p[i].hi || i == n - 1) return derivation_polyval(p[i].num, p[i].n_num, x) / derivation_polyval(p[i].den, p[i].n_den, x);
+static inline double derivation_chebyshev(const double *c, int n, double z) {
+    double b1 = 0.0, b2 = 0.0;
+    for (int j = n - 1; j >= 1; j--) {
+        double b0 = 2.0 * z * b1 - b2 + c[j];
+        b2 = b1;
+        b1 = b0;
+    }
+    return z * b1 - b2 + c[0];
+}
+
+static inline double derivation_tail_value(const derivation_tail *t, double u) {
+    double v, y;
+    switch (t->kind) {
+    case 0:
+        return t->c[0];
+    case 1:
+        v = u / t->q0;
+        return v < 2.0 ? exp(-3.14159265358979323846 * v / sqrt(4.0 - v * v)) : 0.0;
+    case 2:
+        return exp(derivation_chebyshev(t->c, t->n, (2.0 * log(u) - t->q0 - t->q1) / (t->q1 - t->q0)));
+    case 3:
+        y = log(t->q2 - u);
+        return exp(derivation_chebyshev(t->c, t->n, (2.0 * y - t->q0 - t->q1) / (t->q1 - t->q0)));
+    case 4:
+        if (!(t->q0 - u > 0.0)) return t->c[1] > 0.0 ? 0.0 : INFINITY; /* at the critical damping itself */
+        return exp(t->c[0] + t->c[1] * log(t->q0 - u));
+    case 5:
+        return exp(t->c[0] + t->c[1] * log(u));
+    default:
+        return exp(t->c[0] + t->c[1] * log(u)) * log(u);
+    }
+}
+
+/* the series pieces up to u_max (x = u^power), then the strong-damping pieces; NAN and EDOM for bad u */
+static inline double derivation_value(const derivation_piece *p, int n, const derivation_tail *t, int nt,
+                                      double u_max, double power, double u) {
+    if (!(u >= 0.0) || isinf(u)) return derivation_fail();
+    if (u <= u_max) {
+        double x = power == 1.0 ? u : (power == 0.5 ? sqrt(u) : pow(u, power));
+        for (int i = 0; i < n; i++)
+            if (u <= p[i].hi || i == n - 1)
+                return derivation_polyval(p[i].num, p[i].n_num, x) / derivation_polyval(p[i].den, p[i].n_den, x);
+    }
+    for (int i = 0; i < nt; i++)
+        if (u > t[i].lo && u <= t[i].hi) return derivation_tail_value(&t[i], u);
     return derivation_fail();
 }
 
-/* coefficient of restitution as a function of u = (3/2) A rho^(2/5) g^(1/5) */
+/* coefficient of restitution as a function of the scaled damping u, criterion xi (the compression returns to 0) */
 static inline double derivation_epsilon_u(double u) {
-    return derivation_pieces(derivation_eps_xi, DERIVATION_EPS_XI_PIECES, u, DERIVATION_U_MAX, 0);
+    return derivation_value(derivation_eps_xi, DERIVATION_EPS_XI_PIECES, derivation_eps_xi_tail,
+                            DERIVATION_EPS_XI_TAILS, DERIVATION_U_MAX, DERIVATION_POWER_XI, u);
 }
 
-/* duration factor 1 + sum T_k u^k */
+/* criterion force: the spheres separate when the contact force first vanishes */
+static inline double derivation_epsilon_u_force(double u) {
+    return derivation_value(derivation_eps_force, DERIVATION_EPS_FORCE_PIECES, derivation_eps_force_tail,
+                            DERIVATION_EPS_FORCE_TAILS, DERIVATION_U_MAX_FORCE, DERIVATION_POWER_FORCE, u);
+}
+
+/* duration factor (1 + sum d_p u^p in the series range): t_c = THETA_C0 * time unit * factor */
 static inline double derivation_collision_time_u(double u) {
-    return derivation_pieces(derivation_dur_xi, DERIVATION_DUR_XI_PIECES, u, DERIVATION_U_MAX, 0);
+    return derivation_value(derivation_dur_xi, DERIVATION_DUR_XI_PIECES, derivation_dur_xi_tail,
+                            DERIVATION_DUR_XI_TAILS, DERIVATION_U_MAX, DERIVATION_DURATION_POWER_XI, u);
 }
 
-/* the same for the criterion force: the spheres separate when the contact force first vanishes */
-static inline double derivation_epsilon_force_u(double u) {
-    return derivation_pieces(derivation_eps_force, DERIVATION_EPS_FORCE_PIECES, u, DERIVATION_U_MAX_FORCE, 1);
-}
-
-/* duration factor to separation, criterion force */
 static inline double derivation_collision_time_force_u(double u) {
-    return derivation_pieces(derivation_dur_force, DERIVATION_DUR_FORCE_PIECES, u, DERIVATION_U_MAX_FORCE, 1);
+    return derivation_value(derivation_dur_force, DERIVATION_DUR_FORCE_PIECES, derivation_dur_force_tail,
+                            DERIVATION_DUR_FORCE_TAILS, DERIVATION_U_MAX_FORCE, DERIVATION_DURATION_POWER_FORCE, u);
 }
 
-/* coefficient of restitution for impact velocity g >= 0, dissipative constant A >= 0, rho > 0 */
-static inline double derivation_epsilon(double g, double A, double rho) {
-    if (!(g >= 0.0 && isfinite(g) && A >= 0.0 && isfinite(A) && rho > 0.0 && isfinite(rho))) return derivation_fail();
-    return derivation_epsilon_u(1.5 * A * pow(rho, 0.4) * pow(g, 0.2));
+/* the duration in scaled time (the time unit L/g, L = (g^2/k)^(1/(a+1))) */
+static inline double derivation_duration_u(double u) { return DERIVATION_THETA_C0 * derivation_collision_time_u(u); }
+
+static inline double derivation_duration_u_force(double u) {
+    return DERIVATION_THETA_C0 * derivation_collision_time_force_u(u);
+}
+
+/* the names of earlier headers */
+static inline double derivation_epsilon_force_u(double u) { return derivation_epsilon_u_force(u); }
+
+/* u of the physical parameters: impact velocity g >= 0, damping p0 >= 0, stiffness p1 > 0 (NAN if bad) */
+static inline double derivation_u_of(double g, double p0, double p1) {
+    if (!(g >= 0.0 && isfinite(g) && p0 >= 0.0 && isfinite(p0) && p1 > 0.0 && isfinite(p1))) return derivation_fail();
+    double x = DERIVATION_U_SCALE2 == 0.0 ? 1.0 : pow(g, DERIVATION_U_SCALE2);
+    return DERIVATION_U_SCALE0 * p0 * pow(p1, DERIVATION_U_SCALE1) * x;
+}
+
+static inline double derivation_time_unit(double g, double p1) {
+    return DERIVATION_THETA_C0 * pow(p1, DERIVATION_TIME_SCALE0) * pow(g, DERIVATION_TIME_SCALE1);
+}
+
+/* coefficient of restitution for impact velocity g >= 0 and the model's two parameters (see the header) */
+static inline double derivation_epsilon(double g, double p0, double p1) {
+    double u = derivation_u_of(g, p0, p1);
+    return isnan(u) ? u : derivation_epsilon_u(u);
 }
 
 /* duration of the collision, g > 0 */
-static inline double derivation_collision_time(double g, double A, double rho) {
-    if (!(g > 0.0 && isfinite(g) && A >= 0.0 && isfinite(A) && rho > 0.0 && isfinite(rho))) return derivation_fail();
-    double x = pow(g, 0.2), u = 1.5 * A * pow(rho, 0.4) * x;
-    return DERIVATION_THETA_C0 * pow(rho, -0.4) / x * derivation_collision_time_u(u);
+static inline double derivation_collision_time(double g, double p0, double p1) {
+    if (!(g > 0.0)) return derivation_fail();
+    double u = derivation_u_of(g, p0, p1);
+    return isnan(u) ? u : derivation_time_unit(g, p1) * derivation_collision_time_u(u);
 }
 
 /* criterion force: coefficient of restitution */
-static inline double derivation_epsilon_force(double g, double A, double rho) {
-    if (!(g >= 0.0 && isfinite(g) && A >= 0.0 && isfinite(A) && rho > 0.0 && isfinite(rho))) return derivation_fail();
-    return derivation_epsilon_force_u(1.5 * A * pow(rho, 0.4) * pow(g, 0.2));
+static inline double derivation_epsilon_force(double g, double p0, double p1) {
+    double u = derivation_u_of(g, p0, p1);
+    return isnan(u) ? u : derivation_epsilon_u_force(u);
 }
 
 /* criterion force: time until the spheres separate, g > 0 */
-static inline double derivation_collision_time_force(double g, double A, double rho) {
-    if (!(g > 0.0 && isfinite(g) && A >= 0.0 && isfinite(A) && rho > 0.0 && isfinite(rho))) return derivation_fail();
-    double x = pow(g, 0.2), u = 1.5 * A * pow(rho, 0.4) * x;
-    return DERIVATION_THETA_C0 * pow(rho, -0.4) / x * derivation_collision_time_force_u(u);
+static inline double derivation_collision_time_force(double g, double p0, double p1) {
+    if (!(g > 0.0)) return derivation_fail();
+    double u = derivation_u_of(g, p0, p1);
+    return isnan(u) ? u : derivation_time_unit(g, p1) * derivation_collision_time_force_u(u);
 }
 
 #endif

@@ -69,6 +69,11 @@ METHOD = {"xi": {"epsilon": ("placeholder",), "collision_time": ("placeholder",)
 POINTS = {"xi": 0, "force": 0}
 ACCURACY = {"xi": {"epsilon": float("nan"), "collision_time": float("nan")},
             "force": {"epsilon": float("nan"), "collision_time": float("nan")}}
+#: where the series pieces end; beyond, the strong-damping pieces (none in this placeholder)
+SERIES_RANGES = {"xi": 0.5, "force": 0.5}
+#: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see derivation.codegen.tails
+_TAIL_EPS = {"xi": (), "force": ()}
+_TAIL_DUR = {"xi": (), "force": ()}
 # pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first, in u ** POWER
 _EPS = {"xi": ((0.0, 0.5, (-1.1534488580952888, 1.0), (1.0,)),),
         "force": ((0.0, 0.5, (-1.1534488580952888, 0.0, 1.0), (1.0,)),)}
@@ -147,7 +152,7 @@ def _variable(u, power):
     return u if power == 1.0 else (np.sqrt(u) if power == 0.5 else u ** power)
 
 
-def _evaluate(pieces, u, power=1.0):
+def _evaluate(pieces, u, power=1.0, tail=()):
     shape = u.shape
     u = np.ascontiguousarray(u).reshape(-1)
     out = np.empty_like(u)
@@ -155,28 +160,67 @@ def _evaluate(pieces, u, power=1.0):
         return _chunked(pieces[0][2], _variable(u, power), out).reshape(shape)
     last = len(pieces) - 1
     for i, (lo, hi, num, den) in enumerate(pieces):
-        # the last piece takes everything above its start: the range check has bounded u, and a rounded end of a
-        # piece must leave no value unset
-        mask = (u >= lo) if i == last else (u >= lo) & (u <= hi)
+        # without strong-damping pieces the last piece takes everything above its start: the range check has
+        # bounded u, and a rounded end of a piece must leave no value unset
+        mask = (u >= lo) if i == last and not tail else (u >= lo) & (u <= hi)
         x = _variable(u[mask], power)
         value = np.polyval(num, x)
         if len(den) > 1:
             value /= np.polyval(den, x)
         out[mask] = value
+    if tail:
+        _strong(tail, u, out)
     return out.reshape(shape)
 
 
-def _of_u(table, u, criterion, power):
+def _chebyshev(c, z):
+    # Clenshaw's recurrence for sum c_j T_j(z)
+    b1 = np.zeros_like(z)
+    b2 = np.zeros_like(z)
+    for a in c[:0:-1]:
+        b1, b2 = 2 * z * b1 - b2 + a, b1
+    return z * b1 - b2 + c[0]
+
+
+def _strong(tail, u, out):
+    # the strong-damping pieces (derivation.codegen.tails): u in (lo, hi]; log(0) at a critical damping gives
+    # 0 and infinity on purpose
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        for lo, hi, kind, params, coeffs in tail:
+            mask = (u > lo) & (u <= hi)
+            if not mask.any():
+                continue
+            x = u[mask]
+            if kind == "const":
+                value = np.full(x.shape, coeffs[0])
+            elif kind == "scale-free":  # the linear oscillator at v = u / sqrt(1 + b), criterion xi
+                v = x / params[0]
+                value = np.where(v < 2, np.exp(-np.pi * v / np.sqrt(np.maximum(4 - v * v, 0.0))), 0.0)
+            elif kind == "cheb-log":
+                value = np.exp(_chebyshev(coeffs, (2 * np.log(x) - params[0] - params[1]) / (params[1] - params[0])))
+            elif kind == "cheb-crit":
+                y = np.log(params[2] - x)
+                value = np.exp(_chebyshev(coeffs, (2 * y - params[0] - params[1]) / (params[1] - params[0])))
+            elif kind == "crit-power":
+                value = np.exp(coeffs[0] + coeffs[1] * np.log(params[0] - x))
+            elif kind == "power":
+                value = np.exp(coeffs[0] + coeffs[1] * np.log(x))
+            else:  # "power-log"
+                value = np.exp(coeffs[0] + coeffs[1] * np.log(x)) * np.log(x)
+            out[mask] = value
+
+
+def _of_u(table, u, criterion, power, tails):
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
         _range("u", a.max(), criterion)
-    return _result(_evaluate(pieces, a, power[criterion]), u)
+    return _result(_evaluate(pieces, a, power[criterion], tails[criterion]), u)
 
 
 def epsilon_u(u, criterion="xi"):
     """Coefficient of restitution as a function of the scaled parameter u (U_FORMULA), 0 <= u <= RANGES[criterion]."""
-    return _of_u(_EPS, u, criterion, POWER)
+    return _of_u(_EPS, u, criterion, POWER, _TAIL_EPS)
 
 
 def collision_time_u(u, criterion="xi"):
@@ -184,7 +228,7 @@ def collision_time_u(u, criterion="xi"):
 
     With ``criterion="force"`` the duration is the time until the spheres separate.
     """
-    return _of_u(_DUR, u, criterion, DURATION_POWER)
+    return _of_u(_DUR, u, criterion, DURATION_POWER, _TAIL_DUR)
 
 
 def duration_u(u, criterion="xi"):
@@ -263,7 +307,7 @@ def _epsilon(g, A, rho, criterion="xi"):
     u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
     if u.size:
         _range(_names(), u.max(), criterion)
-    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion]), g, A, rho)
+    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion], _TAIL_EPS[criterion]), g, A, rho)
 
 
 def _collision_time(g, A, rho, criterion="xi"):
@@ -276,7 +320,7 @@ def _collision_time(g, A, rho, criterion="xi"):
     scale = THETA_C0 * rho_ ** TIME_SCALE[0]
     # the paper's law: g^(-1/5) = 1 / g^(1/5), one power and one array pass fewer
     unit = scale / x if TIME_SCALE[1] == -U_SCALE[2] else scale * g_ ** TIME_SCALE[1]
-    out = unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion])
+    out = unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion], _TAIL_DUR[criterion])
     return _result(out, g, A, rho)
 
 

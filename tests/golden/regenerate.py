@@ -19,8 +19,8 @@ VERSION, COMMAND = "GOLDEN", "derivation codegen --recompute --u-max 0.3 --order
 
 def variants():
     """The fixed input of both golden files."""
-    return {"xi": (build(0.3, terms=20, tol=1e-10), CERTIFICATE),
-            "force": (build(0.3, terms=20, tol=1e-10, criterion="force"), CERTIFICATE)}
+    return {"xi": (build(0.3, terms=20, tol=1e-10, strong=False), CERTIFICATE),
+            "force": (build(0.3, terms=20, tol=1e-10, criterion="force", strong=False), CERTIFICATE)}
 
 
 def renderings():

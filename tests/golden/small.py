@@ -65,6 +65,12 @@ ACCURACY = {'xi': {'epsilon': 1e-13, 'collision_time': 2e-13}, 'force': {'epsilo
 # pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first
 _EPS = {'xi': ((0.0, 0.25, (-0.06055208445891119, 0.14284089635497457, -0.23086861543364212, 0.3485535766928345, -0.5228748267082343, 0.7982664410512731, -1.1534488577899673, 1.0), (1.0,)), (0.25, 0.3, (-0.00023998214521366886, -0.011999904377617604, 0.11991210641376016, -0.2911100217416349, -0.17167262998485538, 1.0), (0.0008007645621171355, 0.012973300511276284, -0.09126607867919014, 0.04305208653264887, 0.9817762281104334, 1.0))), 'force': ((0.0, 0.25, (0.3530536246191763, -1.1471896635313696, 1.1249138948606536, 0.07649070805949139, -0.39089493243800333, -0.5346365709782472, 0.26789500080640455, 0.7981912409965495, 2.382564231156461e-06, -1.153448887661403, 6.099832854460627e-11, 1.0), (1.0,)), (0.25, 0.3, (0.000797109959595361, -0.0019307025395540582, -0.0051142628499948346, 0.07663366272752274, 0.30300690992603496, 0.8126901912249125, 1.5470658017725463, 1.970520585725406, 2.0619459227588592, 1.5130702289076463, 1.0), (0.10430144172368958, 0.30725871549595524, 0.9334918465489324, 1.6858186433800257, 2.9972671354426557, 3.6241404894151823, 4.45759267912952, 3.715769713476908, 3.2153947808541483, 1.5130702289076463, 1.0)))}
 _DUR = {'xi': ((0.0, 0.25, (0.0013659672169899079, -0.002214959800353051, 0.008389743559289469, 0.0018036970914172617, 0.06516893450061342, 0.11534488589246206, 1.0), (1.0,)), (0.25, 0.3, (0.0061031106625296485, -0.04244547454255193, -0.1203543130599628, 0.5634989575745525, 1.0), (0.017661369927828848, -0.04609217481740135, -0.23721555173200223, 0.4481540717650236, 1.0))), 'force': ((0.0, 0.25, (-0.01505430503668265, 0.025927338004884615, 0.00829223430981292, -0.03619546541386595, 0.002060199268029322, -4.43822030830109e-05, 0.06517288659610129, -1.6625613289840995e-07, -0.1954008103481919, -6.6065741254399245e-12, 1.0), (1.0,)), (0.25, 0.3, (0.0012973392532783198, 0.0547208784082439, 0.25672015909088897, 0.6879235227188237, 1.2619322875266392, 2.0070280823780116, 2.2809219131311025, 2.184919024460532, 1.4478327882755437, 1.0), (0.027467603647825772, 0.13223796085765097, 0.4485786298581323, 1.0013229715428302, 1.66855292420104, 2.406975555302401, 2.5638296170053687, 2.3803198374309487, 1.4478327882755437, 1.0)))}
+#: where the series pieces end; beyond, the strong-damping pieces
+SERIES_RANGES = {'xi': 0.3, 'force': 0.3}
+#: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see derivation.codegen.tails
+_TAIL_EPS = {'xi': (), 'force': ()}
+_TAIL_DUR = {'xi': (), 'force': ()}
+STRONG_ACCURACY = {'xi': {'epsilon': float("nan"), 'collision_time': float("nan"), 'points': 0, 'u_far': 0.0}, 'force': {'epsilon': float("nan"), 'collision_time': float("nan"), 'points': 0, 'u_far': 0.0}}
 # --- end of data ---
 
 _CHUNK = 32768
@@ -138,7 +144,7 @@ def _variable(u, power):
     return u if power == 1.0 else (np.sqrt(u) if power == 0.5 else u ** power)
 
 
-def _evaluate(pieces, u, power=1.0):
+def _evaluate(pieces, u, power=1.0, tail=()):
     shape = u.shape
     u = np.ascontiguousarray(u).reshape(-1)
     out = np.empty_like(u)
@@ -146,28 +152,67 @@ def _evaluate(pieces, u, power=1.0):
         return _chunked(pieces[0][2], _variable(u, power), out).reshape(shape)
     last = len(pieces) - 1
     for i, (lo, hi, num, den) in enumerate(pieces):
-        # the last piece takes everything above its start: the range check has bounded u, and a rounded end of a
-        # piece must leave no value unset
-        mask = (u >= lo) if i == last else (u >= lo) & (u <= hi)
+        # without strong-damping pieces the last piece takes everything above its start: the range check has
+        # bounded u, and a rounded end of a piece must leave no value unset
+        mask = (u >= lo) if i == last and not tail else (u >= lo) & (u <= hi)
         x = _variable(u[mask], power)
         value = np.polyval(num, x)
         if len(den) > 1:
             value /= np.polyval(den, x)
         out[mask] = value
+    if tail:
+        _strong(tail, u, out)
     return out.reshape(shape)
 
 
-def _of_u(table, u, criterion, power):
+def _chebyshev(c, z):
+    # Clenshaw's recurrence for sum c_j T_j(z)
+    b1 = np.zeros_like(z)
+    b2 = np.zeros_like(z)
+    for a in c[:0:-1]:
+        b1, b2 = 2 * z * b1 - b2 + a, b1
+    return z * b1 - b2 + c[0]
+
+
+def _strong(tail, u, out):
+    # the strong-damping pieces (derivation.codegen.tails): u in (lo, hi]; log(0) at a critical damping gives
+    # 0 and infinity on purpose
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        for lo, hi, kind, params, coeffs in tail:
+            mask = (u > lo) & (u <= hi)
+            if not mask.any():
+                continue
+            x = u[mask]
+            if kind == "const":
+                value = np.full(x.shape, coeffs[0])
+            elif kind == "scale-free":  # the linear oscillator at v = u / sqrt(1 + b), criterion xi
+                v = x / params[0]
+                value = np.where(v < 2, np.exp(-np.pi * v / np.sqrt(np.maximum(4 - v * v, 0.0))), 0.0)
+            elif kind == "cheb-log":
+                value = np.exp(_chebyshev(coeffs, (2 * np.log(x) - params[0] - params[1]) / (params[1] - params[0])))
+            elif kind == "cheb-crit":
+                y = np.log(params[2] - x)
+                value = np.exp(_chebyshev(coeffs, (2 * y - params[0] - params[1]) / (params[1] - params[0])))
+            elif kind == "crit-power":
+                value = np.exp(coeffs[0] + coeffs[1] * np.log(params[0] - x))
+            elif kind == "power":
+                value = np.exp(coeffs[0] + coeffs[1] * np.log(x))
+            else:  # "power-log"
+                value = np.exp(coeffs[0] + coeffs[1] * np.log(x)) * np.log(x)
+            out[mask] = value
+
+
+def _of_u(table, u, criterion, power, tails):
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
         _range("u", a.max(), criterion)
-    return _result(_evaluate(pieces, a, power[criterion]), u)
+    return _result(_evaluate(pieces, a, power[criterion], tails[criterion]), u)
 
 
 def epsilon_u(u, criterion="xi"):
     """Coefficient of restitution as a function of the scaled parameter u (U_FORMULA), 0 <= u <= RANGES[criterion]."""
-    return _of_u(_EPS, u, criterion, POWER)
+    return _of_u(_EPS, u, criterion, POWER, _TAIL_EPS)
 
 
 def collision_time_u(u, criterion="xi"):
@@ -175,7 +220,7 @@ def collision_time_u(u, criterion="xi"):
 
     With ``criterion="force"`` the duration is the time until the spheres separate.
     """
-    return _of_u(_DUR, u, criterion, DURATION_POWER)
+    return _of_u(_DUR, u, criterion, DURATION_POWER, _TAIL_DUR)
 
 
 def duration_u(u, criterion="xi"):
@@ -254,7 +299,7 @@ def _epsilon(g, A, rho, criterion="xi"):
     u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
     if u.size:
         _range(_names(), u.max(), criterion)
-    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion]), g, A, rho)
+    return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion], _TAIL_EPS[criterion]), g, A, rho)
 
 
 def _collision_time(g, A, rho, criterion="xi"):
@@ -267,7 +312,7 @@ def _collision_time(g, A, rho, criterion="xi"):
     scale = THETA_C0 * rho_ ** TIME_SCALE[0]
     # the paper's law: g^(-1/5) = 1 / g^(1/5), one power and one array pass fewer
     unit = scale / x if TIME_SCALE[1] == -U_SCALE[2] else scale * g_ ** TIME_SCALE[1]
-    out = unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion])
+    out = unit * _evaluate(pieces, np.asarray(u, dtype=float), DURATION_POWER[criterion], _TAIL_DUR[criterion])
     return _result(out, g, A, rho)
 
 

@@ -1,0 +1,205 @@
+r"""The strong-damping pieces of the generated modules: eps and the duration factor beyond the series' range.
+
+Past ``u_max`` of the series pieces (:mod:`derivation.codegen.approximation`) a module continues with pieces built
+from direct integration (:func:`derivation.arbiter.integration.collide`, in physical units), in the variables in
+which :mod:`derivation.stages.strong_damping` shows the quantities to be smooth:
+
+* ``"cheb-log"``: ``ln(value)`` as a Chebyshev series in ``t = ln u`` on ``[lo, hi]`` (doubling intervals of u,
+  the degree the smallest whose interpolant meets the tolerance at the midpoints between the nodes);
+* ``"cheb-crit"``: near a critical damping u_c (criterion xi), ``ln(value)`` in ``y = ln(u_c - u)``: eps vanishes
+  there as a power of ``u_c - u`` (trapping laws) and the duration diverges as a power or a logarithm of it;
+* ``"power"``: beyond the last integrated u (:data:`U_FAR`), ``value = exp(c0 + c1 ln u)``, the asymptotic power
+  law with the exponent derived exactly (:func:`derivation.stages.strong_damping.eps_exponent`) and ``c0`` matched
+  to the last piece; below ``u_c - u = H_MIN u_c`` the same in ``ln(u_c - u)`` (``"crit-power"``), its slope that
+  of the last near-critical piece;
+* ``"const"``: past u_c, eps = 0 and the duration infinite (CONVENTIONS.md, "Strong damping");
+* ``"scale-free"``: for a = 1 + 2b, eps in closed form (the linear oscillator at ``u / sqrt(1 + b)``), exact.
+
+A piece is ``(lo, hi, kind, params, coeffs)``; the runtime evaluates them (:mod:`derivation.codegen.runtime`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..arbiter.integration import collide
+from ..arbiter.strong_damping import critical_damping
+from ..progress import bar
+from ..stages.strong_damping import duration_exponent, eps_exponent, regime, scale_free_eps
+
+__all__ = ["tails", "evaluate_tail", "U_FAR", "H_MIN", "EPS_FLOOR"]
+
+#: The largest u the strong-damping pieces are integrated to; beyond it the asymptotic power law.
+U_FAR = 1000.0
+#: Near a critical damping: the near-critical pieces reach down to ``u_c - u = H_MIN u_c``.
+H_MIN = 1e-7
+#: Where the near-critical variable takes over: ``u_c - u <= H_CRIT u_c``.
+H_CRIT = 0.05
+#: The near-critical pieces stop where eps falls below this (closer to u_c, the extrapolation in ln(u_c - u),
+#: not certified: the scale-free laws only, within u_c - u < 1e-4 u_c or so).
+EPS_FLOOR = 1e-200
+_MAX_DEGREE = 40
+
+
+def _reference(model, g=1.0, k=1.0):
+    # eps and the duration factor t / (Theta_c0 unit) by direct integration in physical units
+    unit = model.time_unit(g, k)
+
+    def ref(u, theta_c0, criterion):
+        eps, t, _ = collide(g, model.damping_for(u, g, k), k, rtol=100 * np.finfo(float).eps, criterion=criterion, model=model)
+        return eps, t / (theta_c0 * unit)
+    return ref
+
+
+def _clenshaw(c, z):
+    b1 = b2 = 0.0
+    for a in c[:0:-1]:
+        b1, b2 = 2 * z * b1 - b2 + a, b1
+    return z * b1 - b2 + c[0]
+
+
+def _fit(values_at, lo, hi, tol, what):
+    """Chebyshev coefficients of ``values_at(x)`` on ``[lo, hi]`` (x the piece's variable), the lowest degree
+    whose interpolant meets ``tol`` (absolute, on the log of the value) at the points between the nodes."""
+    cache = {}
+
+    def f(x):
+        if x not in cache:
+            cache[x] = values_at(x)
+        return cache[x]
+
+    best = None
+    for n in (8, 12, 16, 20, 24, 32, _MAX_DEGREE):
+        nodes = [math.cos(math.pi * (j + 0.5) / (n + 1)) for j in range(n + 1)]
+        xs = [0.5 * (hi + lo) + 0.5 * (hi - lo) * z for z in nodes]
+        vals = [f(x) for x in xs]
+        coeffs = np.polynomial.chebyshev.chebfit(nodes, [v[what] for v in vals], n)
+        mids = [math.cos(math.pi * (j + 1) / (n + 1)) for j in range(n)]
+        err = max(abs(_clenshaw(coeffs, z) - f(0.5 * (hi + lo) + 0.5 * (hi - lo) * z)[what]) for z in mids)
+        if err < tol:
+            return tuple(float(c) for c in coeffs), err
+        if best is None or err < best[1]:
+            best = (tuple(float(c) for c in coeffs), err)
+    # the reference itself is not better than this here (the strongly damped force criterion's separation time
+    # is ill-conditioned: the path crosses the force-free line at a grazing angle); the error is reported
+    return best
+
+
+def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
+    """The strong-damping pieces of ``eps`` and of the duration factor for ``u > u_lo``.
+
+    Returns ``(eps_pieces, duration_pieces, worst)``, ``worst`` the largest interpolation error found (on the
+    logs).  ``tol``: the interpolation tolerance on ``ln eps`` and on ``ln f``, above the noise of the direct
+    integration (about 1e-15 in ``ln eps``, 2e-13 in ``ln f``).  Every piece's values come from direct integration; see the module docstring for the kinds.
+    """
+    ref = _reference(model)
+    u_c = critical_damping(model, criterion)
+    kind = regime(model)
+    values = {}
+
+    def at_u(u):
+        if u not in values:
+            e, f = ref(u, theta_c0, criterion)
+            values[u] = (math.log(e), math.log(f))
+        return values[u]
+
+    eps_pieces, dur_pieces, worst = [], [], 0.0
+    top = U_FAR if u_c is None else u_c * (1 - H_CRIT)
+    edges = [u_lo]
+    while edges[-1] < top:
+        edges.append(min(2 * edges[-1], top))
+    if len(edges) > 2 and top - edges[-2] < 0.25 * (edges[-2] - edges[-3]):  # no sliver at the end
+        edges.pop(-2)
+    spans = list(zip(edges, edges[1:], strict=False))
+    for lo, hi in bar(spans, desc=f"strong damping, {model.name} ({criterion})"):
+        t_lo, t_hi = math.log(lo), math.log(hi)
+        for what, out in ((0, eps_pieces), (1, dur_pieces)):
+            if what == 0 and kind == "scale-free" and criterion == "xi":
+                continue
+            coeffs, err = _fit(lambda t: at_u(math.exp(t)), t_lo, t_hi, tol[what], what)
+            worst = max(worst, err)
+            out.append((lo, hi, "cheb-log", (t_lo, t_hi), coeffs))
+    if u_c is None:
+        # the asymptotic power laws, continuous with the last piece at U_FAR
+        p = float(eps_exponent(model, criterion))
+        r, log = duration_exponent(model, criterion)
+        le, lf = at_u(U_FAR)
+        eps_pieces.append((U_FAR, math.inf, "power", (0.0, 1.0), (le + p * math.log(U_FAR), -p)))
+        if log:  # f ~ D u^r ln u: ln f = ln D + r ln u + ln ln u, matched at U_FAR
+            dur_pieces.append((U_FAR, math.inf, "power-log", (0.0, 1.0),
+                               (lf - float(r) * math.log(U_FAR) - math.log(math.log(U_FAR)), float(r))))
+        else:
+            dur_pieces.append((U_FAR, math.inf, "power", (0.0, 1.0), (lf - float(r) * math.log(U_FAR), float(r))))
+        return tuple(eps_pieces), tuple(dur_pieces), worst
+    # near the critical damping: y = ln(u_c - u) from ln(H_CRIT u_c) down a decade at a time to ln(H_MIN u_c), or
+    # to where eps falls below EPS_FLOOR (the scale-free laws: eps ~ exp(-pi sqrt(u_c / 2h)); Tsuji's duration
+    # grows as fast, 7e19 time units at h = 1e-4)
+    def eps_at(h):  # the scale-free laws' closed form decides without integrating (whose cost grows with 1/eps)
+        u = u_c * (1 - h)
+        return float(scale_free_eps(model, u, criterion)) if kind == "scale-free" else math.exp(at_u(u)[0])
+
+    h = H_CRIT
+    while h / 10 >= H_MIN and eps_at(h / 10) > EPS_FLOOR:
+        h /= 10
+    y_hi, y_lo = math.log(H_CRIT * u_c), math.log(h * u_c)
+    cuts = np.linspace(y_hi, y_lo, max(2, round(math.log10(H_CRIT / h)) + 1))
+
+    def at_y(y):
+        return at_u(u_c - math.exp(y))
+
+    for y1, y0 in zip(cuts, cuts[1:], strict=False):
+        lo, hi = u_c - math.exp(y1), u_c - math.exp(y0)
+        for what, out in ((0, eps_pieces), (1, dur_pieces)):
+            if what == 0 and kind == "scale-free":
+                continue
+            coeffs, err = _fit(at_y, float(y0), float(y1), tol[what], what)
+            worst = max(worst, err)
+            out.append((lo, hi, "cheb-crit", (float(y0), float(y1), u_c), coeffs))
+    # below H_MIN: continue each near-critical piece's last slope in y (eps -> 0, duration -> infinity)
+    for what, out in ((0, eps_pieces), (1, dur_pieces)):
+        if what == 0 and kind == "scale-free":
+            continue
+        h = 1e-4 * (cuts[-2] - cuts[-1])
+        slope = (at_y(y_lo + h)[what] - at_y(y_lo)[what]) / h
+        out.append((u_c - math.exp(y_lo), u_c, "crit-power", (u_c,), (at_y(y_lo)[what] - slope * y_lo, slope)))
+        out.append((u_c, math.inf, "const", (), (0.0 if what == 0 else math.inf,)))
+    if kind == "scale-free":
+        s = math.sqrt(1 + float(model.b))
+        eps_pieces[:] = [(u_lo, math.inf, "scale-free", (s, 0.0), ())]
+    return tuple(eps_pieces), tuple(dur_pieces), worst
+
+
+def evaluate_tail(piece, u):
+    """One strong-damping piece at the float ``u`` (the runtime's evaluator, in plain Python)."""
+    lo, hi, kind, params, coeffs = piece
+    if kind == "const":
+        return coeffs[0]
+    if kind == "scale-free":
+        return _scale_free(u / params[0], params[1])
+    if kind == "cheb-log":
+        t_lo, t_hi = params
+        z = (2 * math.log(u) - t_lo - t_hi) / (t_hi - t_lo)
+        return math.exp(_clenshaw(coeffs, z))
+    if kind == "cheb-crit":
+        y_lo, y_hi, u_c = params
+        z = (2 * math.log(u_c - u) - y_lo - y_hi) / (y_hi - y_lo)
+        return math.exp(_clenshaw(coeffs, z))
+    if kind == "crit-power":
+        d = params[0] - u
+        if d <= 0:  # at u_c itself
+            return 0.0 if coeffs[1] > 0 else math.inf
+        return math.exp(coeffs[0] + coeffs[1] * math.log(d))
+    if kind == "power":
+        return math.exp(coeffs[0] + coeffs[1] * math.log(u))
+    if kind == "power-log":
+        return math.exp(coeffs[0] + coeffs[1] * math.log(u)) * math.log(u)
+    raise ValueError(f"unknown piece kind {kind!r}")  # pragma: no cover
+
+
+def _scale_free(v, force):
+    # the linear oscillator X'' + v X' + X = 0: eps with the criterion xi (force = 0.0) or force (1.0)
+    if not force:
+        return math.exp(-math.pi * v / math.sqrt(4 - v * v)) if v < 2 else 0.0
+    raise NotImplementedError  # pragma: no cover - the force criterion of the scale-free laws uses cheb-log
