@@ -34,12 +34,12 @@ def test_save_all_refuses_nothing_silently(tmp_path, monkeypatch):
 
     for name in ("figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling",
                  "figure_delayed_recovery", "figure_criteria", "figure_pade_anchors", "figure_models",
-                 "figure_conversions", "figure_dem_measured", "figure_integrator_error"):
+                 "figure_conversions", "figure_dem_measured", "figure_integrator_error", "figure_strong_damping"):
         monkeypatch.setattr(figures, name, tiny)
     paths = figures.save_all(tmp_path / "out")
     assert [p.name for p in paths] == ["fig1_trajectory.png", "fig2_inverse_collision.png", "fig3_restitution.png",
                                        "fig4_cooling.png", "fig5_delayed_recovery.png", "fig6_criteria.png",
                                        "fig7_pade_anchors.png", "fig8_contact_models.png",
                                        "fig9_code_conversions.png", "fig10_dem_measured.png",
-                                       "fig11_integrator_error.png"]
+                                       "fig11_integrator_error.png", "fig12_strong_damping.png"]
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in paths)

@@ -17,13 +17,15 @@ from ..applications.cooling import dsmc, haff, solve_cooling, tau_haff, tau_prim
 from ..applications.materials import rho_identical, sphere_mass
 from ..applications.timestep import MEASURED
 from ..arbiter.integration import collide, trajectory
+from ..arbiter.strong_damping import critical_damping
 from ..arbiter.verification import radius_of_convergence
 from ..checks import InputError
-from ..codegen import default_module, model_module
+from ..codegen import SHIPPED, default_module, model_module
 from ..model import MODELS, scaled_velocity
 from ..progress import bar
 from ..stages.coefficients import coefficients
 from ..stages.series import evaluate_x
+from ..stages.strong_damping import eps_exponent
 
 __all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
            "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL",
@@ -171,7 +173,7 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
 
 
 def save_all(directory):
-    """Write ``fig1_trajectory.png`` ... ``fig11_integrator_error.png`` into ``directory``; returns the paths."""
+    """Write ``fig1_trajectory.png`` ... ``fig12_strong_damping.png`` into ``directory``; returns the paths."""
     plt = _plt()
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
@@ -182,7 +184,7 @@ def save_all(directory):
             ("fig5_delayed_recovery", figure_delayed_recovery), ("fig6_criteria", figure_criteria),
             ("fig7_pade_anchors", figure_pade_anchors), ("fig8_contact_models", figure_models),
             ("fig9_code_conversions", figure_conversions), ("fig10_dem_measured", figure_dem_measured),
-            ("fig11_integrator_error", figure_integrator_error))
+            ("fig11_integrator_error", figure_integrator_error), ("fig12_strong_damping", figure_strong_damping))
     for name, f in bar(todo, desc="figures"):
         fig = f()
         path = out / f"{name}.png"
@@ -374,6 +376,45 @@ def figure_integrator_error(measured=None):
     ax.set_ylabel(r"largest $|\epsilon_{code} - \epsilon|$ over the phase of the contact start")
     ax.set_title("The integrators' error in eps, measured in the installed codes", fontsize=9)
     ax.legend(fontsize=5.5, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+def figure_strong_damping(u_max=1e4, points=400):
+    """Figure 12: eps and the duration of every named law and both criteria from weak to strong damping.
+
+    Log axes; from the shipped modules (every u >= 0), with the derived asymptotic power laws of
+    :mod:`derivation.stages.strong_damping` dashed (their constants matched at u = 1000) and the critical
+    dampings marked.
+    """
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(10.5, 4.4))
+    us = np.logspace(-2, np.log10(u_max), points)
+    for i, name in enumerate(SHIPPED):
+        m = model_module(name)
+        for criterion, style in (("xi", "-"), ("force", "--")):
+            eps = np.asarray(m.epsilon_u(us, criterion))
+            dur = np.asarray(m.duration_u(us, criterion))
+            label = f"{name}, {criterion}"
+            axes[0].loglog(us[eps > 0], eps[eps > 0], style, color=f"C{i}", lw=1, label=label)
+            axes[1].loglog(us[np.isfinite(dur)], dur[np.isfinite(dur)], style, color=f"C{i}", lw=1, label=label)
+            u_c = critical_damping(name, criterion)
+            if u_c is not None:
+                axes[0].axvline(u_c, color=f"C{i}", lw=0.6, ls=":")
+            p = eps_exponent(name, criterion)
+            if p is not None:  # K u^-p through the module's value at u = 1000
+                tail = us[us > 30]
+                K = float(m.epsilon_u(1000.0, criterion)) * 1000.0 ** float(p)
+                axes[0].loglog(tail, K * tail ** -float(p), ":", color="k", lw=0.6)
+    axes[0].set_ylim(1e-16, 1.5)
+    axes[0].set_xlabel("u")
+    axes[0].set_ylabel(r"$\epsilon$")
+    axes[0].set_title("eps: dotted black, the derived power laws; dotted lines, critical dampings", fontsize=8)
+    axes[1].set_xlabel("u")
+    axes[1].set_ylabel("duration (scaled time)")
+    axes[1].set_title("duration: to infinity at a critical damping (xi), to 0 as u^(-1/(b+1)) ln u (force)",
+                      fontsize=8)
+    axes[1].legend(fontsize=6, ncol=2)
     fig.tight_layout()
     return fig
 

@@ -8,7 +8,10 @@ from __future__ import annotations
 
 import json
 
-from ..model import VISCOELASTIC
+from ..arbiter.strong_damping import critical_damping
+from ..codegen import model_module
+from ..model import MODELS, VISCOELASTIC, model_from
+from ..stages.strong_damping import duration_exponent, eps_exponent, regime
 
 __all__ = ["render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
            "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "render_audit_markdown"]
@@ -192,4 +195,42 @@ def render_audit_markdown(rows, measured, targets=(0.5, 0.1)):
             run = cell(values) if any(v is not None for v in values) else "not run (read from source)"
         lines.append(f"| {r['code']} | {r['version']} | `{r['setting']}` | {r['law']}, {r['criterion']} | {predicted} | "
                      f"{run} |")
+    return "\n".join(lines) + "\n"
+
+
+def strong_damping_rows(names=None):
+    """The strong-damping map of the named laws (or of ``names``): regime, critical damping (criterion xi) and
+    the derived exponents of eps ~ K u^(-p) and of the duration, with K measured on the shipped modules at
+    u = 1000 (where they come from direct integration)."""
+    rows = []
+    for name in names or MODELS:
+        model = model_from(name)
+        module = model_module(model)
+        row = {"model": model.name, "a": str(model.a), "b": str(model.b), "regime": regime(model),
+               "u_critical": critical_damping(model, "xi")}
+        for criterion in ("xi", "force"):
+            p = eps_exponent(model, criterion)
+            dur = duration_exponent(model, criterion)
+            row[f"p_{criterion}"] = None if p is None else str(p)
+            row[f"K_{criterion}"] = (None if p is None or module is None
+                                     else float(module.epsilon_u(1000.0, criterion)) * 1000.0 ** float(p))
+            row[f"duration_{criterion}"] = None if dur is None else f"u^({dur[0]})" + (" ln u" if dur[1] else "")
+        rows.append(row)
+    return rows
+
+
+def render_strong_damping(rows):
+    """A text table of :func:`strong_damping_rows`."""
+    def show(x):
+        return "-" if x is None else (f"{x:.10g}" if isinstance(x, float) else str(x))
+
+    head = ("model", "a", "b", "regime", "u_c (xi)", "eps xi ~ K u^-p", "eps force ~ K u^-p", "duration xi",
+            "duration force")
+    lines = ["  ".join(f"{h:<18}" for h in head)]
+    for r in rows:
+        xi = "0 past u_c" if r["p_xi"] is None else f"{show(r['K_xi'])} u^-{r['p_xi']}"
+        force = f"{show(r['K_force'])} u^-{r['p_force']}"
+        cells = (r["model"], r["a"], r["b"], r["regime"], show(r["u_critical"]), xi, force,
+                 show(r["duration_xi"]) if r["duration_xi"] else "inf past u_c", show(r["duration_force"]))
+        lines.append("  ".join(f"{c:<18}" for c in cells))
     return "\n".join(lines) + "\n"
