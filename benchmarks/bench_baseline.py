@@ -12,7 +12,9 @@ best of several runs is kept for each:
 4. the shipped generated module: ``epsilon(g, A, rho)`` on 10^7 doubles, both criteria, and
    ``collision_time``.
 
-Run:  python benchmarks/bench_baseline.py [REV]      (default REV: 3ad705b, the last commit before issue 17)
+Run:  python benchmarks/bench_baseline.py [REV [REPEAT]]   (default REV: 3ad705b, the last commit before issue 17;
+REPEAT 3).  Issue 19 compared with ae183e4 (the commit before it), REPEAT 8, with and without
+``PYTHONDONTWRITEBYTECODE`` (this machine sets it: every cold start then compiles the sources it imports).
 """
 
 import json
@@ -112,4 +114,4 @@ def main(rev="3ad705b", repeat=3):
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:2])
+    main(*sys.argv[1:2], *(int(x) for x in sys.argv[2:3]))
