@@ -175,3 +175,34 @@ def test_trapping_eps_vanishes_linearly_at_u_c():
     u_c = critical_damping("hertz-dashpot")
     ratios = [integrated("hertz-dashpot", u_c * (1 - h), "xi")[0] / (u_c * h) for h in (1e-3, 1e-4, 1e-5)]
     assert abs(ratios[2] / ratios[1] - 1) < 0.02 and abs(ratios[1] / ratios[0] - 1) < 0.05, ratios
+
+
+@pytest.mark.parametrize("name", ["tsuji", "linear", "a=2,b=1/2", "hunt-crossley", "a=2,b=2"])
+@pytest.mark.parametrize("criterion", ["xi", "force"])
+def test_coefficients_closed_form_is_the_integration(name, criterion):
+    # the JSON's "closed_form", parsed back by sympy, against direct integration of the law as it stands
+    import json
+
+    import sympy
+
+    from tests.conftest import run_cli
+
+    r = run_cli("coefficients", "--order", "2", "--model", name, "--criterion", criterion, "--format", "json")
+    text = json.loads(r.stdout)["closed_form"]
+    u = sympy.Symbol("u", positive=True)
+    expr = sympy.sympify(text, locals={"u": u})
+    for x in (0.3, 1.3, 2.1, 3.0, 25.0):
+        closed = float(sympy.N(expr.subs(u, sympy.Float(x, 30)), 25))
+        eps = integrated(name, x, criterion)[0]
+        # 5e-15 absolute: the integration's own error near a critical damping (3e-15 at u = 2.1 for Tsuji's law)
+        assert abs(closed - eps) <= max(1e-11 * eps, 5e-15), (name, criterion, x, closed, eps)
+
+
+def test_no_closed_form_is_claimed_where_none_is_known():
+    import json
+
+    from tests.conftest import run_cli
+
+    for name in ("viscoelastic", "hertz-dashpot", "a=2,b=1/3"):
+        r = run_cli("coefficients", "--order", "2", "--model", name, "--format", "json")
+        assert json.loads(r.stdout)["closed_form"] is None

@@ -14,7 +14,7 @@ from ..applications.materials import rho_identical, rho_wall
 from ..arbiter.strong_damping import critical_damping
 from ..checks import InputError, interval, number_list, positive
 from ..model import CRITERIA, criterion_from, model_from
-from ..stages.strong_damping import critical_damping_exact
+from ..stages.strong_damping import critical_damping_exact, eps_closed_form
 
 #: The model of every subcommand that takes ``--model``, when it is not given.
 DEFAULT_MODEL = "viscoelastic"
@@ -178,4 +178,10 @@ def u_critical(model, criterion, digits=15):
         return str(exact.evalf(digits))
     value = critical_damping(model, criterion)
     return None if value is None else f"{value:.13g}"
+
+
+def closed_form_text(model, criterion):
+    """The JSON ``"closed_form"`` of ``coefficients``: eps(u) as a sympy-parsable string in ``u``, or None."""
+    expr = eps_closed_form(model, criterion)
+    return None if expr is None else str(expr)
 

@@ -63,7 +63,7 @@ from ..checks import InputError, nonnegative
 from ..model import criterion_from, model_from
 
 __all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponent", "scale_free_eps",
-           "hunt_crossley_closed"]
+           "hunt_crossley_closed", "eps_closed_form"]
 
 
 def regime(model):
@@ -211,3 +211,42 @@ def hunt_crossley_closed(u, dps=15):
         z = -(1 + u) * mpmath.exp(-(1 + u))
         out = (1 + mpmath.lambertw(z, 0).real) / u
     return +out
+
+
+def eps_closed_form(model, criterion):
+    """eps(u) in closed form as a sympy expression in the symbol ``u``, or None where none is known.
+
+    The scale-free laws (a = 1 + 2b), both criteria: the linear oscillator at ``v = u / sqrt(1 + b)`` (see the
+    module docstring), xi: ``exp(-pi v / sqrt(4 - v^2))`` below the critical damping and 0 beyond; force: the
+    speed where ``X + v X'`` first vanishes, under- and overdamped.  The laws with a = b (Hunt-Crossley), both
+    criteria: ``(1 + W_0(-(1 + u) e^(-(1 + u)))) / u`` (:func:`hunt_crossley_closed`).  Valid for every u > 0.
+
+    Examples
+    --------
+    >>> eps_closed_form("tsuji", "xi")
+    Piecewise((exp(-2*sqrt(5)*pi*u/(5*sqrt(4 - 4*u**2/5))), u < sqrt(5)), (0, True))
+    >>> eps_closed_form("hunt-crossley", "force")
+    (LambertW((-u - 1)*exp(-u - 1)) + 1)/u
+    >>> eps_closed_form("viscoelastic", "xi") is None
+    True
+    """
+    import sympy  # heavy: only the closed forms need it
+
+    model, criterion = model_from(model), criterion_from(criterion)
+    u = sympy.Symbol("u", positive=True)
+    if model.a == model.b:
+        return (1 + sympy.LambertW(-(1 + u) * sympy.exp(-(1 + u)))) / u
+    if regime(model) != "scale-free":
+        return None
+    s = sympy.sqrt(1 + sympy.Rational(str(model.b)))
+    v = u / s
+    if criterion == "xi":
+        return sympy.Piecewise((sympy.exp(-sympy.pi * v / sympy.sqrt(4 - v**2)), u < 2 * s), (0, True))
+    w = sympy.sqrt(1 - v**2 / 4)
+    t_under = (sympy.pi - sympy.atan2(v * w, 1 - v**2 / 2)) / w
+    under = -sympy.exp(-v * t_under / 2) * (sympy.cos(w * t_under) - v / (2 * w) * sympy.sin(w * t_under))
+    r = sympy.sqrt(v**2 / 4 - 1)
+    q = v**2 / 2 - 1
+    t_over = sympy.log((1 + v * r / q) * q * (q + v * r)) / (2 * r)
+    over = -sympy.exp(-v * t_over / 2) * (sympy.cosh(r * t_over) - v / (2 * r) * sympy.sinh(r * t_over))
+    return sympy.Piecewise((under, u < 2 * s), (sympy.exp(-2), sympy.Eq(u, 2 * s)), (over, True))

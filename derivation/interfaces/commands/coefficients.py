@@ -22,7 +22,16 @@ from ...stages.coefficients import (
     expansion,
 )
 from ..formatting import expr_latex, fraction_key
-from ..options import call, criterion_option, format_option, model_of, model_option, notation, u_critical
+from ..options import (
+    call,
+    closed_form_text,
+    criterion_option,
+    format_option,
+    model_of,
+    model_option,
+    notation,
+    u_critical,
+)
 
 NAME = "coefficients"
 _RENAME = {"max_power": "--order", "order": "--order", "digits": "--digits"}
@@ -69,7 +78,8 @@ def _family(K, D, args, model, out):
     if args.format == "json":
         json.dump({"order": K, "digits": D, "u": model.u_formula, "model": model.as_dict(),
                    "criterion": args.criterion, "eps_terms": e, "duration_terms": d, "T_0": T_0,
-                   "u_critical": u_critical(model, args.criterion, D)}, out)
+                   "u_critical": u_critical(model, args.criterion, D),
+                   "closed_form": closed_form_text(model, args.criterion)}, out)
         out.write("\n")
         return
     if args.format == "latex":
@@ -112,6 +122,7 @@ def _paper(K, D, args, model, out):
             "duration_terms": d_terms,
             "T_0": T_0,
             "u_critical": u_critical(model, "xi", D),
+            "closed_form": None,
         }
         if exact:
             doc["exact"] = exact[0]
@@ -181,7 +192,8 @@ def _paper_force(K, D, args, model, out):
     exact = exact_expansion(K, "force") if args.exact else None
     if args.format == "json":
         doc = {"order": K, "digits": D, "u": model.u_formula, "model": model.as_dict(),
-               "criterion": "force", "eps_terms": e, "duration_terms": d, "T_0": T_0, "u_critical": None}
+               "criterion": "force", "eps_terms": e, "duration_terms": d, "T_0": T_0, "u_critical": None,
+               "closed_form": None}
         if exact:
             doc["exact"] = {"eps_terms": {k: str(v) for k, v in exact[0].items()},
                             "duration_terms": {k: str(v) for k, v in exact[1].items()},
