@@ -206,3 +206,14 @@ def test_no_closed_form_is_claimed_where_none_is_known():
     for name in ("viscoelastic", "hertz-dashpot", "a=2,b=1/3"):
         r = run_cli("coefficients", "--order", "2", "--model", name, "--format", "json")
         assert json.loads(r.stdout)["closed_form"] is None
+
+
+def test_hunt_crossley_force_is_xi_at_every_u():
+    # a = b: the force stays repulsive until X = 0, so both criteria are one collision, asymptotic pieces included
+    from derivation.codegen import model_module
+
+    m = model_module("hunt-crossley")
+    us = np.array([0.5, 3.0, 40.0, 900.0, 5000.0, 1e6])
+    for f in (m.epsilon_u, m.duration_u):
+        assert np.allclose(f(us, "force"), f(us, "xi"), rtol=1e-12, atol=0)
+    assert duration_exponent("hunt-crossley", "force") == duration_exponent("hunt-crossley", "xi")

@@ -105,7 +105,7 @@ def duration_exponent(model, criterion):
     """``(r, log)``: the duration grows as ``u^r`` (times ``ln u`` where ``log``) as u -> infinity; None where it is
     infinite past a critical damping.
 
-    Criterion force: ``r = -1/(b+1)`` with ``ln u``: the compression comes to rest only exponentially in the
+    Criterion force (a != b; with a = b it is the xi collision): ``r = -1/(b+1)`` with ``ln u``: the compression comes to rest only exponentially in the
     time ``X_m^(-b)/u`` (the linear law's closed form: ``4 ln u / u``).  Criterion xi, escaping laws: the time along the force-free line from
     ``X_m`` to ``X*``, ``u int dX / X^(a-b)``: ``r = a/(b+1)`` for ``a - b < 1``, ``u ln u`` for ``a - b = 1``,
     ``r = 1 + 2 (a-b-1)/(1+2b-a)`` for ``a - b > 1``.
@@ -117,7 +117,7 @@ def duration_exponent(model, criterion):
     """
     model, criterion = model_from(model), criterion_from(criterion)
     a, b = Fraction(model.a), Fraction(model.b)
-    if criterion == "force":
+    if criterion == "force" and a != b:  # a = b: the force criterion is the xi collision (hunt_crossley_closed)
         return (-1 / (b + 1), True)
     if regime(model) != "escaping":
         return None
