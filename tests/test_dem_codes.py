@@ -385,3 +385,19 @@ def test_liggghts_walls_give_their_targets(criterion):
     for wall, eps in ((1, targets[3]), (2, targets[4])):
         r = measure("liggghts", p["snippet"], g, radii, dens, wall=wall, phase=float(rng.uniform(0, 1)))
         assert abs(r["eps"] - eps) < TOL, (wall, eps, r)
+
+
+@pytest.mark.parametrize("law, criterion, target", [("tsuji", "force", 0.215), ("linear", "force", 0.215),
+                                                    ("linear", "xi", 0.051)])
+def test_liggghts_near_its_lowest_eps(law, criterion, target):
+    # LIGGGHTS-PUBLIC 3.8.0 refuses coefficientRestitution <= 0.05 (run: "0.05 < coefficientRestitution <= 1
+    # required"); just above it the snippets still give the target, below it calibrate refuses in one line
+    from derivation.applications.dem import liggghts_linear
+
+    need("liggghts")
+    write = liggghts if law == "tsuji" else liggghts_linear
+    p = write(target, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion=criterion)
+    assert min(p["inputs"].values()) > 0.05
+    r = measure("liggghts", p["snippet"], 1.0, [0.01], [7800.0], phase=0.3)
+    assert abs(r["eps"] - target) < TOL, r
+

@@ -158,15 +158,17 @@ def test_calibration_reaches_low_eps(name, criterion):
     assert abs(r["check"] / target - 1) < 1e-10, r
 
 
-@pytest.mark.parametrize("code, model", [("lammps", "tsuji"), ("liggghts", "linear")])
-def test_what_a_clipped_code_cannot_reach_is_one_line(code, model):
+@pytest.mark.parametrize("code, model, lowest", [("lammps", "tsuji", "0.13534"), ("lammps", "linear", "0.13534"),
+                                                 ("liggghts", "linear", "0.21370"), ("liggghts", "tsuji", "0.21370")])
+def test_what_a_clipped_code_cannot_reach_is_one_line(code, model, lowest):
     # with the force clipped at zero the codes' log formula damps at most u = sqrt(1 + b) 2 (e -> 0): the
-    # scale-free map's linear oscillator at critical damping, whose force criterion gives eps = e^-2
+    # scale-free map's linear oscillator at critical damping, whose force criterion gives eps = e^-2; LIGGGHTS
+    # refuses coefficientRestitution <= 0.05 (its sanity check), which gives eps 0.21370 at most damping
     from tests.conftest import run_cli
 
     r = run_cli("calibrate", "--model", model, "--eps", "0.1", "--g", "1", "--young", "2e11", "--poisson", "0.3",
                 "--radius", "0.01", "--density", "7800", "--criterion", "force", "--for", code)
-    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "0.13534" in r.stderr, r.stderr
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and lowest in r.stderr, r.stderr
     assert abs(float(scale_free_eps("linear", 2.0, "force")) - math.exp(-2)) < 1e-15
 
 

@@ -174,6 +174,9 @@ class Conversion:
     version: str = ""
     #: the input for the code, ``snippet(e)`` with the code's own conversion at input ``e`` (None: not run here)
     snippet: object = None
+    #: the smallest input the code accepts, exclusive (0: any e > 0); LIGGGHTS-PUBLIC 3.8.0 refuses
+    #: coefficientRestitution <= 0.05 (src/global_properties.cpp:488, run here)
+    e_min: float = 0.0
 
 
 def _marshall_tsuji_2025(e):
@@ -247,16 +250,16 @@ CONVERSIONS = (
                "gran_sub_mod_damping_kernel.h:54-59 (damp m_eff a: no conversion)", _LAMMPS_25),
     Conversion("LIGGGHTS", "gran model hertz (limitForce off)", "tsuji", "xi", _log_hertz,
                "the Tsuji law with u = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2): measured", "LIGGGHTS-PUBLIC 3.8.0",
-               _liggghts_input("hertz", False)),
+               _liggghts_input("hertz", False), 0.05),
     Conversion("LIGGGHTS", "gran model hertz limitForce on", "tsuji", "force", _log_hertz,
                "the same damping, the normal force clipped at zero: measured", "LIGGGHTS-PUBLIC 3.8.0",
-               _liggghts_input("hertz", True)),
+               _liggghts_input("hertz", True), 0.05),
     Conversion("LIGGGHTS", "gran model hooke (limitForce off)", "linear", "xi", _log_linear,
                "the linear spring with the log formula: measured", "LIGGGHTS-PUBLIC 3.8.0",
-               _liggghts_input("hooke", False)),
+               _liggghts_input("hooke", False), 0.05),
     Conversion("LIGGGHTS", "gran model hooke limitForce on", "linear", "force", _log_linear,
                "the linear spring, the normal force clipped at zero: measured", "LIGGGHTS-PUBLIC 3.8.0",
-               _liggghts_input("hooke", True)),
+               _liggghts_input("hooke", True), 0.05),
     Conversion("Yade", "HertzMindlin en (no clip, yade-mpi)", "tsuji", "xi", _log_hertz,
                "pkg/dem/HertzMindlin.cpp:89 (bchareyre/yade-mpi)", "source, before 2013"),
     Conversion("Yade", "HertzMindlin en (force clipped at zero)", "tsuji", "force", _log_hertz,
@@ -348,7 +351,9 @@ def input_for(conversion, u_exact):
 def _input_for(conversion, u_exact):
     # the target to give the code's own formula so that it ends up at u_exact (bisection in e; formula
     # decreasing); a u beyond the formula's largest (at e -> 0) is refused with the lowest eps the setting reaches
-    for e_min in (1e-300, 1e-12, 1e-6):  # the smallest input the code's formula takes (Thornton's fit: not 0)
+    # the smallest input the code takes: its own bound (LIGGGHTS: above 0.05), else the smallest its formula
+    # evaluates (Thornton's fit: not 0)
+    for e_min in (conversion.e_min or 1e-300, 1e-12, 1e-6):
         try:
             u_sup = conversion.formula(e_min)
             break
@@ -356,8 +361,9 @@ def _input_for(conversion, u_exact):
             continue
     if not u_exact < u_sup:
         lowest = eps_of_u(conversion.model, u_sup, conversion.criterion)
-        raise InputError(f"eps: {conversion.code} {conversion.setting} ({conversion.version}) reaches eps >= "
-                         f"{lowest:.5f} only (its damping at e -> 0, u = {u_sup:.6g}; this target needs u = "
+        where = f"e = {e_min:g}, its smallest input" if conversion.e_min else "e -> 0"
+        raise InputError(f"eps: {conversion.code} {conversion.setting} ({conversion.version}) reaches eps > "
+                         f"{lowest:.5f} only (its damping at {where}, u = {u_sup:.6g}; this target needs u = "
                          f"{u_exact:.6g})")
     lo, hi = e_min, 1.0
     for _ in range(1100):  # to the last bit of any e >= 1e-300

@@ -152,7 +152,9 @@ def _lammps_version_text(number):
 
 def _run(cmd, stdin, timeout, code):
     try:
-        r = subprocess.run(cmd, input=stdin, capture_output=True, text=True, timeout=timeout)
+        # errors="replace": LIGGGHTS prints bytes that are not UTF-8 in some warnings (seen at e = 1e-6)
+        r = subprocess.run(cmd, input=stdin, capture_output=True, text=True, encoding="utf-8", errors="replace",
+                           timeout=timeout)
     except subprocess.TimeoutExpired:
         raise InputError(f"snippet: {code} did not finish the collision within {timeout} s") from None
     except FileNotFoundError:

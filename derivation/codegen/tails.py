@@ -176,8 +176,9 @@ def evaluate_tail(piece, u):
     lo, hi, kind, params, coeffs = piece
     if kind == "const":
         return coeffs[0]
-    if kind == "scale-free":
-        return _scale_free(u / params[0], params[1])
+    if kind == "scale-free":  # the linear oscillator at v = u / sqrt(1 + b), criterion xi
+        v = u / params[0]
+        return math.exp(-math.pi * v / math.sqrt(4 - v * v)) if v < 2 else 0.0
     if kind == "cheb-log":
         t_lo, t_hi = params
         z = (2 * math.log(u) - t_lo - t_hi) / (t_hi - t_lo)
@@ -196,10 +197,3 @@ def evaluate_tail(piece, u):
     if kind == "power-log":
         return math.exp(coeffs[0] + coeffs[1] * math.log(u)) * math.log(u)
     raise ValueError(f"unknown piece kind {kind!r}")  # pragma: no cover
-
-
-def _scale_free(v, force):
-    # the linear oscillator X'' + v X' + X = 0: eps with the criterion xi (force = 0.0) or force (1.0)
-    if not force:
-        return math.exp(-math.pi * v / math.sqrt(4 - v * v)) if v < 2 else 0.0
-    raise NotImplementedError  # pragma: no cover - the force criterion of the scale-free laws uses cheb-log

@@ -163,6 +163,12 @@ def _family_json(r):
             "predictions": [{key: repr(v) for key, v in p.items()} for p in r["predictions"]]}
 
 
+def _check_line(r):
+    if r["check"] != r["check"]:  # NaN: u beyond what the arbiter integrates (the module's asymptotic piece)
+        return f"no check by direct integration: {r['check_route']} (target {r['eps']})"
+    return f"check by direct integration ({r['check_route']}): eps = {r['check']:.13f} (target {r['eps']})"
+
+
 def _paper_text(r):
     lines = []
     if r["criterion"] == "force":
@@ -170,7 +176,7 @@ def _paper_text(r):
     lines += [f"A = {r['A']!r} s   (u = {r['u']:.12g} at g = {r['g']:g} m/s)",
               f"rho = {r['rho']!r} m^(-1/2) s^(-2)",
               f"collision time at g: {r['collision_time']:.6e} s",
-              f"check by direct integration ({r['check_route']}): eps = {r['check']:.13f} (target {r['eps']})"]
+              _check_line(r)]
     for p in r["predictions"]:
         lines.append(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s")
     return "\n".join(lines) + "\n"
@@ -186,7 +192,7 @@ def _family_text(r):
     lines.append(f"c = {r['c']!r}   (u = {r['u']:.12g}, k = {r['k']!r})")
     if r["collision_time"] is not None:
         lines.append(f"collision time at g = {g:g}: {r['collision_time']:.6e}")
-    lines.append(f"check by direct integration (physical units): eps = {r['check']:.13f} (target {r['eps']}); "
+    lines.append(f"{_check_line(r)}; "
                  f"solved on the {r['route']}")
     for p in r["predictions"]:
         lines.append(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e}")
