@@ -14,7 +14,9 @@ from derivation.stages.strong_damping import (
     duration_exponent,
     eps_exponent,
     hunt_crossley_closed,
+    hunt_crossley_duration,
     regime,
+    scale_free_duration,
     scale_free_eps,
 )
 
@@ -38,6 +40,49 @@ def test_scale_free_closed_form_is_the_integration(model, criterion):
         else:
             # relative 1e-11, or absolute 1e-15 where eps < 1e-3 (the near-critical eps of 1e-31)
             assert abs(eps - closed) <= max(1e-11 * closed, 1e-15 if closed < 1e-3 else 0.0), (u, eps, closed)
+
+
+@pytest.mark.parametrize("model", ["linear", "tsuji", "a=2,b=1/2"])
+@pytest.mark.parametrize("criterion", ["xi", "force"])
+def test_scale_free_duration_quadrature_is_the_integration(model, criterion):
+    # the duration through the linear oscillator (a quadrature of W^(-b/(1+b)) in tau) against the law integrated
+    # as it stands in physical units, to u = 900 for the force criterion (its separation tracked as a state)
+    m = model_from(model)
+    u_c = float(critical_damping_exact(model))
+    us = (0.3, 0.7 * u_c, 0.95 * u_c) if criterion == "xi" else (0.3, 0.95 * u_c, 1.5 * u_c, 6.0, 40.0, 300.0, 900.0)
+    for u in us:
+        t = integrated(model, u, criterion, g=1.3, k=2.0)[1] / m.time_unit(1.3, 2.0)
+        # near u_c the integration itself is less accurate (its end speed is eps = 1e-6 there): 1e-12
+        bound = 1e-12 if criterion == "xi" and u > 0.9 * u_c else 2e-13
+        assert abs(t / float(scale_free_duration(model, u, criterion)) - 1) < bound, (u, t)
+    if criterion == "xi":
+        assert scale_free_duration(model, 1.01 * u_c) == float("inf")
+
+
+@pytest.mark.parametrize("model", ["hunt-crossley", "a=2,b=2"])
+def test_hunt_crossley_duration_quadrature_is_the_integration(model):
+    m = model_from(model)
+    for u in (0.1, 1.0, 5.0, 30.0, 300.0):
+        t = integrated(model, u, "xi", g=1.3, k=2.0)[1] / m.time_unit(1.3, 2.0)
+        assert abs(t / float(hunt_crossley_duration(model, u)) - 1) < 2e-13, (u, t)
+    # two precisions of the quadrature agree to their digits
+    a, b = hunt_crossley_duration(model, 7.0, dps=30), hunt_crossley_duration(model, 7.0, dps=45)
+    assert abs(a / b - 1) < 1e-29
+
+
+@pytest.mark.parametrize("model", ["hertz-dashpot", "viscoelastic", "a=2,b=1/3"])
+def test_force_separation_is_well_conditioned_at_strong_damping(model):
+    # the separation time at u of hundreds: three unit systems and two tolerances agree to 3e-13 (with F computed
+    # from (xi, xi') they spread by 2.6e-7 for hertz-dashpot at u = 300, the grazing crossing of the force-free line)
+    m = model_from(model)
+    for u in (100.0, 900.0):
+        runs = [collide(g, m.damping_for(u, g, k), k, rtol=rtol, criterion="force", model=m)
+                for g, k in ((1.0, 1.0), (1.3, 2.0), (0.7, 5.0)) for rtol in (3e-14, 1e-12)]
+        scaled = [(e, t / m.time_unit(g, k)) for (e, t, _), (g, k) in
+                  zip(runs, [(1.0, 1.0)] * 2 + [(1.3, 2.0)] * 2 + [(0.7, 5.0)] * 2, strict=True)]
+        e0, t0 = scaled[0]
+        assert max(abs(e / e0 - 1) for e, _ in scaled) < 2e-13, u
+        assert max(abs(t / t0 - 1) for _, t in scaled) < 3e-13, u
 
 
 def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():

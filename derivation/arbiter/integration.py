@@ -28,6 +28,19 @@ Taylor integrator (:func:`collide_scaled_mp`).
 Two separation criteria (CONVENTIONS.md): ``"xi"``, the collision ends when
 ``xi`` returns to 0 (the paper); ``"force"``, the spheres separate when the
 contact force ``k xi^a + c xi^b xi'`` first vanishes on the way out.
+
+For the criterion force the force ``F = k xi^a + c xi^b xi'`` is integrated
+as a state of its own from ``xi_s`` on (:func:`force_rate`),
+
+    F' = k a xi^(a-1) xi' + c b xi^(b-1) xi'^2 - c xi^b F,
+
+and the separation is its zero.  Computed from ``(xi, xi')`` instead, F is a
+difference of two terms each ``u`` times larger than F where the strongly
+damped path crosses the force-free line, at a grazing angle: the state's
+relative error ``rtol`` became an error of ``rtol u^2`` or so in the
+separation time (4e-9 of the duration at u = 100, 3e-6 at u = 900 for
+hertz-dashpot).  Tracked by its own equation, F keeps its relative accuracy
+(the source terms have the state's relative error), and the zero is simple.
 """
 
 from __future__ import annotations
@@ -42,7 +55,8 @@ from ..checks import InputError, nonnegative, positive
 from ..model import VISCOELASTIC, criterion_from, model_from
 from .strong_damping import critical_damping
 
-__all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "U_MAX"]
+__all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "force_rate", "outward_state_mp",
+           "U_MAX"]
 
 #: Largest u integrated (for the paper's law u = (3/2) A rho^(2/5) g^(1/5)): eps of the paper's law is ~ 5.2 u^(-5)
 #: there for the criterion xi (1e-15 at u = 1000), ~ u^(-5/3) for the force (:mod:`derivation.stages.strong_damping`).
@@ -87,6 +101,21 @@ def phases(a, b, k, c, m, sqrt):
         return k * xi**ab + c * v
 
     return inward, motion, outward, force
+
+
+def force_rate(a, b, k, c):
+    """``F'(xi, xi', F)`` of the contact force ``F = k xi^a + c xi^b xi'`` along a path of the equation of motion
+    (``xi'' = -F``), for floats.
+
+    Examples
+    --------
+    >>> rate = force_rate(1.0, 0.0, 4.0, 1.0)   # F = 4 xi + xi': F' = 4 xi' - F
+    >>> rate(0.5, 2.0, 3.0)
+    5.0
+    """
+    def rate(xi, v, F):
+        return k * a * xi ** (a - 1) * v + (c * b * xi ** (b - 1) * v * v if b else 0.0) - c * xi**b * F
+    return rate
 
 
 def _denominator(a, b):
@@ -218,65 +247,138 @@ def _integrate(model, g, k, c, u, criterion, rtol):
         raise ArithmeticError("integration failed on the way in")  # pragma: no cover
     xi_s = z_s**m
 
-    # phase 2: time domain from xi_s (xi' > 0) until xi = xi_s again (xi' < 0), or the force vanishes
+    # phase 2: time domain from xi_s (xi' > 0) until xi = xi_s again (xi' < 0), or the force vanishes; for the
+    # criterion force with the force F as a third state (the module docstring says why)
     leaving, maximum = _time_events(xi_s)
+    rate = force_rate(a, b, k, c)
+    # F rides along for the force criterion's zero and for phase 3's start near the force-free line (a > b; with
+    # a = b the force falls to e^(-(1+u)) on the way out, which a relative error control would follow step by step)
+    tracked = c > 0 and (criterion == "force" or a > b)
+
+    def motion_f(t, y):  # F rides along: the path itself stays that of (xi, xi'), whose eps is as accurate as before
+        xi = y[0] if y[0] > 0 else 0.0
+        return [y[1], -k * xi**a - c * xi**b * y[1], rate(xi, y[1], y[2])]
 
     def unloaded(t, y):
-        return force(max(y[0], 0.0), y[1]) if y[1] < 0 else 1.0
+        return y[2] if y[1] < 0 else 1.0
 
     unloaded.terminal, unloaded.direction = True, -1
     maximum.terminal = criterion == "maximum"  # the maximum compression only (past a critical damping)
-    events = [leaving, maximum] + ([unloaded] if criterion == "force" else [])
-    start = [xi_s, math.sqrt(P1)]
+    events = [leaving, maximum] + ([unloaded] if tracked and criterion == "force" else [])
+    v_s = math.sqrt(P1)
+    f_scale = g * g / xi_m0  # k xi^a at the undamped maximum, up to a factor (a + 1) / 2
+    start = [xi_s, v_s] + ([k * xi_s**a + c * xi_s**b * v_s] if tracked else [])
+    atol_2 = atol_t + ([rtol * f_scale * 1e-30] if tracked else [])
+    rhs = motion_f if tracked else motion
     span = 400 * t_scale * (1 + u) * (1 + math.log1p(u))  # the return along the force-free line takes ~ u ln u
-    two = solve_ivp(motion, (t1, t1 + span), start, events=events, atol=atol_t, dense_output=True, **opts)
+    two = solve_ivp(rhs, (t1, t1 + span), start, events=events, atol=atol_2, dense_output=True, **opts)
     if two.status != 1:
         raise InputError(f"the collision does not end within {span / t_scale:.3g} time scales (u = {u:.4g})")
     xi_max = float(two.sol(two.t_events[1][0])[0]) if len(two.t_events[1]) else float("nan")
     if criterion == "maximum":
         return math.nan, math.nan, xi_max
     # event states come from the dense output, less accurate than a step end: integrate again to the event
-    if criterion == "force" and len(two.t_events[2]):
+    if criterion == "force" and tracked and len(two.t_events[2]):
         t_f = float(two.t_events[2][0])
-        again = solve_ivp(motion, (t1, t_f), start, atol=atol_t, **opts)
-        v_f, t_f = _on_unloading(a, b, k, c, again.y[0, -1], again.y[1, -1], t_f)
+        again = solve_ivp(rhs, (t1, t_f), start, atol=atol_2, **opts)
+        v_f, t_f = _on_unloading(*again.y[:, -1], t_f, rate)
         return float(-v_f / g), t_f, xi_max
     t2 = float(two.t_events[0][0])
-    again = solve_ivp(motion, (t1, t2), start, atol=atol_t, **opts)
+    again = solve_ivp(rhs, (t1, t2), start, atol=atol_2, **opts)
     xi2, v2 = again.y[0, -1], again.y[1, -1]
     z2 = xi2 ** (1 / m)
 
-    # phase 3: z from z_s down to 0 on the way out, or until the force vanishes
-    pab = round(m * (a - b))
+    # phase 3: z from z_s down to 0 on the way out, or until the force vanishes.  Where the damping force is at
+    # least half the spring's, the path may be running along the force-free line, where dP/dz is a difference of
+    # two nearly equal terms and the (z, P) form loses digits in proportion to how long it stays there (2e-8 of
+    # eps near Tsuji's critical damping); there the state is the force per c xi^b, q = xi' + (k/c) xi^(a-b),
+    # small along the line, with xi' = q - (k/c) xi^(a-b) a sum of two terms of one sign
+    # (not for a = b, whose line xi' = -k/c does not reach xi = 0: there q falls as the force, to e^(-(1+u)))
+    if tracked and a > b and k * xi2**a <= 2 * c * xi2**b * abs(v2):
+        return _outward_near_line(a, b, k, c, m, z2, again.y[2, -1] / (c * xi2**b), t2, g, criterion, atol_z[1],
+                                  opts) + (xi_max,)
 
-    def free(z, y):  # force / xi^b with xi' = -sqrt(P)
-        return k * z**pab - c * math.sqrt(max(y[0], 0.0))
+    def outward_f(z, y):  # (P, t, F) along decreasing z
+        dP, dt = outward(z, y)
+        xi = z**m
+        return [dP, dt, rate(xi, -math.sqrt(max(y[0], 0.0)), y[2]) * dt]
+
+    def free(z, y):
+        return y[2]
 
     free.terminal = True
+    force_3 = tracked and criterion == "force"
+    three_rhs = outward_f if force_3 else outward
+    start_3 = [v2 * v2, t2] + ([again.y[2, -1]] if force_3 else [])
+    # on the way out P = xi'^2 may end as small as eps^2 g^2 (1e-62 g^2 for eps = 1e-31 near a critical damping):
+    # its error is controlled relative to itself, or the end speed would be only as good as rtol g^2 / P
+    atol_3 = [1e-300, atol_z[1]] + ([rtol * f_scale * 1e-30] if force_3 else [])
     # strongly damped (u >> 1) the speed on the way out falls to ~ X*^(a-b)/u before the end, and a trial step may
     # overshoot P to 0 (dt/dz infinite); the step is rejected and retried, so the warnings are not errors here
     with np.errstate(divide="ignore", invalid="ignore"):
-        three = solve_ivp(outward, (z2, 0.0), [v2 * v2, t2], atol=atol_z,
-                          events=[free] if criterion == "force" else None, **opts)
-    if criterion == "force" and len(three.t_events[0]):
+        three = solve_ivp(three_rhs, (z2, 0.0), start_3, atol=atol_3, events=[free] if force_3 else None, **opts)
+    if force_3 and len(three.t_events[0]):
         z_f = float(three.t_events[0][0])
-        last = solve_ivp(outward, (z2, z_f), [v2 * v2, t2], atol=atol_z, **opts)
-        v_f, t_f = _on_unloading(a, b, k, c, z_f**m, -math.sqrt(last.y[0, -1]), float(last.y[1, -1]))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            last = solve_ivp(three_rhs, (z2, z_f), start_3, atol=atol_3, **opts)
+        P_f, t_f, F_f = last.y[:, -1]
+        v_f, t_f = _on_unloading(z_f**m, -math.sqrt(P_f), F_f, float(t_f), rate)
         return -v_f / g, t_f, xi_max
     return math.sqrt(three.y[0, -1]) / g, float(three.y[1, -1]), xi_max
 
 
-def _on_unloading(a, b, k, c, xi, v, t):
-    """``(v, t)`` moved from a located unloading event onto the zero of the force: the event's dense-output root
-    is good to about 1e-13 of the time; one Newton step on ``F = k xi^a + c xi^b v`` with ``F'`` from the equation
-    of motion makes the separation time (and the speed there) as accurate as the state."""
-    acc = -k * xi**a - c * xi**b * v
-    force = k * xi**a + c * xi**b * v
-    slope = k * a * xi ** (a - 1) * v + c * (b * xi ** (b - 1) * v * v if b else 0.0) + c * xi**b * acc
+def _outward_near_line(a, b, k, c, m, z2, q2, t2, g, criterion, atol_time, opts):
+    """Phase 3 in ``(q, t)`` as functions of decreasing ``z = xi^(1/m)``, ``q = xi' + (k/c) xi^(a-b)``:
+
+        dq/dz = m z^(m-1) [(k/c) (a-b) xi^(a-b-1) - c xi^b q / xi'],   dt/dz = m z^(m-1) / xi',
+
+    from ``dq/dt = (k/c)(a-b) xi^(a-b-1) xi' - c xi^b q`` (the equation of motion is ``xi'' = -c xi^b q``).
+    Returns ``(eps, t)`` at ``xi = 0``, or where q (the force) vanishes for the criterion force."""
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
+
+    pab = round(m * (a - b))
+    kc = k / c
+
+    def speed(z, q):  # xi' < 0 on the way out
+        return q - kc * z**pab
+
+    def rhs(z, y):
+        w = m * z ** (m - 1)
+        v = speed(z, y[0])
+        slope = kc * (a - b) * m * z ** (pab - 1) if pab else 0.0  # (k/c)(a-b) xi^(a-b-1) m z^(m-1)
+        return [slope - w * c * z ** round(m * b) * y[0] / v, w / v]
+
+    def free(z, y):
+        return y[0]
+
+    free.terminal = True
+    force = criterion == "force"
+    with np.errstate(divide="ignore", invalid="ignore"):
+        three = solve_ivp(rhs, (z2, 0.0), [q2, t2], atol=[1e-300, atol_time], events=[free] if force else None,
+                          **opts)
+    if force and len(three.t_events[0]):
+        z_f = float(three.t_events[0][0])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            last = solve_ivp(rhs, (z2, z_f), [q2, t2], atol=[1e-300, atol_time], **opts)
+        q_f, t_f = last.y[:, -1]
+        v_f = speed(z_f, q_f)
+        # onto q = 0: one Newton step in z (dq/dz from the equation), the time moved along with it
+        dq, dt = rhs(z_f, [q_f, t_f])
+        step = -q_f / dq if dq else 0.0
+        return float(-speed(z_f + step, 0.0) / g), float(t_f + dt * step)
+    q_e, t_e = three.y[:, -1]
+    return float(-speed(0.0, q_e) / g), float(t_e)
+
+
+def _on_unloading(xi, v, F, t, rate):
+    """``(v, t)`` moved from a located unloading event onto the zero of the tracked force ``F``: the event's
+    dense-output root is good to about 1e-13 of the time; one Newton step on F with ``F' = rate(xi, v, F)`` makes
+    the separation time (and the speed there, ``v' = -F``) as accurate as the state."""
+    slope = rate(xi, v, F)
     if slope == 0 or not math.isfinite(slope):
-        return v, t  # pragma: no cover
-    dt = -force / slope
-    return float(v + acc * dt), float(t + dt)
+        return float(v), float(t)  # pragma: no cover
+    dt = -F / slope
+    return float(v - F * dt), float(t + dt)
 
 
 def collide_many(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTIC):
@@ -387,7 +489,22 @@ def collide_scaled_mp(u, dps=30, criterion="xi", model=VISCOELASTIC):
     raise ArithmeticError(f"mpmath integration did not settle at {dps} digits (u = {u})")  # pragma: no cover
 
 
-def _collide_scaled_mp_once(u, dps, criterion, model):
+def outward_state_mp(u, x_star, dps=30, model=VISCOELASTIC):
+    """``X'`` where the scaled path of ``model`` at damping ``u`` comes back down to ``X = x_star`` after its
+    maximum (mpmath's Taylor integrator through the phases of :func:`phases`, at ``dps`` digits); ``x_star`` must
+    lie below the phase switch (a quarter of the undamped maximum compression).
+
+    Examples
+    --------
+    >>> print(mpmath.nstr(outward_state_mp(0, "0.01", 20, "linear"), 15))   # X'^2 = 1 - X^2 undamped
+    -0.999949998749937
+    """
+    model = model_from(model)
+    with mpmath.workdps(dps):
+        return _collide_scaled_mp_once(u, dps, "xi", model, mpmath.mpf(x_star))
+
+
+def _collide_scaled_mp_once(u, dps, criterion, model, x_star=None):
     a_q, b_q = model.a, model.b
     m = _denominator(a_q, b_q)
     with mpmath.workdps(dps):
@@ -416,6 +533,11 @@ def _collide_scaled_mp_once(u, dps, criterion, model):
             return [-dP, -dt]
 
         out = mpmath.odefun(outward_s, 0, [dX2 * dX2, t_back])
+        if x_star is not None:
+            z_star = x_star ** (mpmath.mpf(1) / m)
+            if not 0 < z_star < zs:
+                raise InputError(f"x_star must lie in (0, {mpmath.nstr(zs**m, 6)}), got {x_star}")
+            return -mpmath.sqrt(out(zs - z_star)[0])
         if criterion == "force":
             g_f = lambda s: (zs - s) ** pab - u * mpmath.sqrt(out(s)[0])  # noqa: E731
             if g_f(zs) < 0:

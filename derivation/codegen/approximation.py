@@ -34,6 +34,7 @@ from ..checks import InputError
 from ..model import VISCOELASTIC
 from ..progress import bar
 from ..stages.coefficients import expansion
+from ..stages.strong_damping import collision_closed
 from .tails import U_FAR, evaluate_tail, tails
 
 __all__ = ["Approximant", "build", "certify", "SCHEDULE", "u_max_limit", "terms_for", "U_MAX_LIMIT",
@@ -346,7 +347,14 @@ def strong_grid(approximant):
 
 def _certify_strong(approximant, reference, unit):
     # eps: relative error, or absolute 1e-15 where eps < 1e-3 (CONVENTIONS.md); durations: relative; past u_c
-    # eps must be exactly 0 and the duration infinite; beyond U_FAR (not integrated) only the finite check
+    # eps must be exactly 0 and the duration infinite; beyond U_FAR (not integrated) only the finite check.
+    # The laws with closed forms (scale-free, a = b) against those, exact where the integration near a critical
+    # damping is not (tests/test_strong_damping.py checks them against the integration where it is)
+    m, criterion = approximant.model, approximant.criterion
+    if collision_closed(m, 1.0, criterion) is not None:
+        def reference(u):
+            eps, theta = collision_closed(m, u, criterion)
+            return float(eps), float(theta) * unit
     e_err = t_err = 0.0
     us = strong_grid(approximant)
     checked = 0

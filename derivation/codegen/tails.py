@@ -1,7 +1,8 @@
 r"""The strong-damping pieces of the generated modules: eps and the duration factor beyond the series' range.
 
 Past ``u_max`` of the series pieces (:mod:`derivation.codegen.approximation`) a module continues with pieces built
-from direct integration (:func:`derivation.arbiter.integration.collide`, in physical units), in the variables in
+from direct integration (:func:`derivation.arbiter.integration.collide`, in physical units; for the scale-free laws
+and a = b from their closed forms, :func:`derivation.stages.strong_damping.collision_closed`), in the variables in
 which :mod:`derivation.stages.strong_damping` shows the quantities to be smooth:
 
 * ``"cheb-log"``: ``ln(value)`` as a Chebyshev series in ``t = ln u`` on ``[lo, hi]`` (doubling intervals of u,
@@ -27,7 +28,7 @@ import numpy as np
 from ..arbiter.integration import collide
 from ..arbiter.strong_damping import critical_damping
 from ..progress import bar
-from ..stages.strong_damping import duration_exponent, eps_exponent, regime, scale_free_eps
+from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, regime, scale_free_eps
 
 __all__ = ["tails", "evaluate_tail", "U_FAR", "H_MIN", "EPS_FLOOR"]
 
@@ -44,10 +45,15 @@ _MAX_DEGREE = 40
 
 
 def _reference(model, g=1.0, k=1.0):
-    # eps and the duration factor t / (Theta_c0 unit) by direct integration in physical units
+    # eps and the duration factor t / (Theta_c0 unit): from the closed forms where the law has them (the scale-free
+    # laws and a = b: exact at every u, where the integration near a critical damping is not, 4e-10 of the
+    # duration at u_c - u = 1e-4 u_c), else by direct integration in physical units
     unit = model.time_unit(g, k)
 
     def ref(u, theta_c0, criterion):
+        closed = collision_closed(model, u, criterion)
+        if closed is not None:
+            return float(closed[0]), float(closed[1] / theta_c0)
         eps, t, _ = collide(g, model.damping_for(u, g, k), k, rtol=100 * np.finfo(float).eps, criterion=criterion, model=model)
         return eps, t / (theta_c0 * unit)
     return ref

@@ -63,7 +63,8 @@ from ..checks import InputError, nonnegative
 from ..model import criterion_from, model_from
 
 __all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponent", "scale_free_eps",
-           "hunt_crossley_closed", "eps_closed_form"]
+           "hunt_crossley_closed", "eps_closed_form", "scale_free_duration", "hunt_crossley_duration",
+           "collision_closed"]
 
 
 def regime(model):
@@ -183,6 +184,152 @@ def scale_free_eps(model, u, criterion="xi", dps=15):
         else:
             out = mpmath.exp(-mpmath.pi * v / mpmath.sqrt(4 - v * v))
     return +out if dps <= 15 else mpmath.mpf(out)
+
+
+def _unit_oscillator_end(v, criterion):
+    """``(s_end, Y(s), kind)`` of ``Y'' + v Y' + Y = 0``, ``Y(0) = 0``, ``Y'(0) = 1``: where the collision ends
+    (``Y = 0`` for xi, ``Y + v Y' = 0`` for force; None where it never does) and the path (mpmath)."""
+    disc = 1 - v * v / 4
+    if disc > 0:
+        w = mpmath.sqrt(disc)
+        end = mpmath.pi if criterion == "xi" else mpmath.pi - mpmath.atan2(v * w, 1 - v * v / 2)
+        return end / w, (lambda s: mpmath.exp(-v * s / 2) * mpmath.sin(w * s) / w), w
+    if criterion == "xi":
+        return None, None, None
+    if disc == 0:
+        return mpmath.mpf(2), (lambda s: s * mpmath.exp(-s)), None
+    r = mpmath.sqrt(-disc)
+    q = v * v / 2 - 1
+    end = mpmath.log((1 + v * r / q) * q * (q + v * r)) / (2 * r)  # atanh(v r / q), every digit (_linear_force_eps)
+    return end, (lambda s: mpmath.exp(-v * s / 2) * mpmath.sinh(r * s) / r), None
+
+
+def scale_free_duration(model, u, criterion="xi", dps=15):
+    r"""The scaled duration Theta of a scale-free law (a = 1 + 2b) at damping u, as a quadrature: every u >= 0.
+
+    With ``d tau = X^b d Theta`` and ``W = X^(1+b)`` the collision is the linear oscillator of the module docstring;
+    in ``s = sqrt(1 + b) tau`` it is ``W = sqrt(1 + b) Y(s)``, ``Y'' + v Y' + Y = 0``, ``Y(0) = 0``, ``Y'(0) = 1``,
+    ``v = u / sqrt(1 + b)``.  So ``d Theta = X^(-b) d tau = W^(-beta) d tau`` with ``beta = b / (1 + b)``:
+
+        Theta = (1 + b)^(-(1 + beta)/2) int_0^s_end Y(s)^(-beta) ds,
+
+    ``s_end = pi / w`` for the criterion xi (``w = sqrt(1 - v^2/4)``; infinite for ``v >= 2``), and the first zero of
+    ``Y + v Y'`` for the criterion force (:func:`scale_free_eps`).  Near the critical damping (xi) the integrand
+    grows as ``exp(beta v s / 2)``: written as ``e^(beta v pi / (2 w))`` times an integral of a decaying exponential
+    in ``pi - w s``, every digit is kept.  The endpoints' singularities ``s^(-beta)`` are integrable and mpmath's
+    tanh-sinh rule takes them.  The linear law (b = 0) gives ``s_end`` itself.
+
+    Returns
+    -------
+    mpf
+        Theta (``mpmath.inf`` past the critical damping, criterion xi).
+
+    Examples
+    --------
+    >>> print(scale_free_duration("linear", 0.0))   # pi, the undamped half period
+    3.14159265358979
+    >>> print(scale_free_duration("tsuji", 0.0))   # Hertz's undamped Theta_c0
+    3.21806545971904
+    >>> scale_free_duration("tsuji", 3.0)
+    mpf('+inf')
+    """
+    model, criterion = model_from(model), criterion_from(criterion)
+    if regime(model) != "scale-free":
+        raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
+    u = nonnegative(u, "u")
+    with mpmath.workdps(dps + 10):
+        b = mpmath.mpf(Fraction(model.b).numerator) / Fraction(model.b).denominator
+        beta = b / (1 + b)
+        v = mpmath.mpf(u) / mpmath.sqrt(1 + b)
+        end, Y, w = _unit_oscillator_end(v, criterion)
+        if end is None:
+            return mpmath.inf
+        if b == 0:
+            integral = end
+        elif criterion == "xi":
+            # s = (pi - phi) / w: Y^(-beta) = w^beta e^(beta v (pi - phi) / (2 w)) sin(phi)^(-beta)
+            rate = beta * v / (2 * w)
+            cuts = [mpmath.mpf(0)] + [c / rate for c in (1, 4, 16, 64) if c < rate * mpmath.pi / 2]
+            cuts += [mpmath.pi / 2, mpmath.pi]
+            tail = mpmath.quad(lambda phi: mpmath.exp(-rate * phi) * mpmath.sin(phi) ** -beta, cuts)
+            integral = w ** (beta - 1) * mpmath.exp(rate * mpmath.pi) * tail
+        else:
+            fast = 1 / (1 + v)  # the initial rise of an overdamped Y takes ~ 1/v
+            cuts = [mpmath.mpf(0)] + [c for c in (fast, 8 * fast) if c < end / 2] + [end / 2, end]
+            integral = mpmath.quad(lambda s: Y(s) ** -beta, cuts)
+        out = (1 + b) ** (-(1 + beta) / 2) * integral
+    return +out if dps <= 15 else mpmath.mpf(out)
+
+
+def hunt_crossley_duration(model, u, dps=15):
+    r"""The scaled duration Theta of a law with a = b (Hunt-Crossley), both criteria, as a quadrature.
+
+    ``X'' = -X^a (1 + u X')`` gives ``X' dX'/(1 + u X') = -X^a dX``: along the path, with ``w = 1 + u X'`` (from
+    ``1 + u`` at the start down to ``w_end = 1 - u eps``, :func:`hunt_crossley_closed`),
+
+        u^2 X^(a+1) / (a + 1) = (1 + u - w) - ln((1 + u) / w) = d - w_end expm1(d),    d = ln(w / w_end),
+
+    the last form by ``w_end - ln w_end = 1 + u - ln(1 + u)``.  ``d Theta = dX'/X'' = -dw / (u w X^a (1 + ...))``
+    ``= dd / (u X^a)`` in ``d`` from 0 to ``D = ln((1 + u)/w_end)``:
+
+        Theta = int_0^D dd / (u X(d)^a).
+
+    ``d`` keeps every digit where ``w_end ~ e^(-(1 + u))`` is far below ``1 + u`` (u of hundreds); near ``d = D``
+    the height is summed as ``(1 + u)(-expm1(-e)) - e``, ``e = D - d``.  The endpoints' singularities
+    ``d^(-a/(a+1))`` are integrable (tanh-sinh).  u = 0 is Hertz's collision, ``Theta_c0``.
+
+    Examples
+    --------
+    >>> print(hunt_crossley_duration("hunt-crossley", 0.0))   # the undamped Hertz collision, Theta_c0
+    3.21806545971904
+    >>> print(hunt_crossley_duration("hunt-crossley", 1.0))
+    3.47568352706797
+    """
+    model = model_from(model)
+    if model.a != model.b:
+        raise InputError(f"model must have a = b, got a = {model.a}, b = {model.b}")
+    u = nonnegative(u, "u")
+    extra = 20 + (max(0, int(-mpmath.log10(u))) if u > 0 else 0)  # the height is u^2 small where u is
+    with mpmath.workdps(dps + extra):
+        a = mpmath.mpf(Fraction(model.a).numerator) / Fraction(model.a).denominator
+        p = a / (a + 1)
+        if u == 0:  # X^(a+1)/(a+1) = (1 - v^2)/2, d Theta = -dv / X^a
+            out = mpmath.quad(lambda v: ((a + 1) * (1 - v * v) / 2) ** -p, [-1, 0, 1])
+        else:
+            u_ = mpmath.mpf(u)
+            w_end = -mpmath.lambertw(-(1 + u_) * mpmath.exp(-(1 + u_)), 0).real
+            D = mpmath.log((1 + u_) / w_end)
+
+            def height(d):  # u^2 X^(a+1) / (a + 1)
+                if d < D / 2:
+                    return d - w_end * mpmath.expm1(d)
+                e = D - d
+                return (1 + u_) * -mpmath.expm1(-e) - e
+
+            out = mpmath.quad(lambda d: ((a + 1) * height(d) / u_**2) ** -p / u_, [0, D / 2, D])
+    return +out if dps <= 15 else mpmath.mpf(out)
+
+
+def collision_closed(model, u, criterion="xi", dps=15):
+    """``(eps, Theta)`` of the scaled collision from the closed forms where the law has them, else None: the
+    scale-free laws (:func:`scale_free_eps`, :func:`scale_free_duration`) and a = b (:func:`hunt_crossley_closed`,
+    :func:`hunt_crossley_duration`, both criteria).  A route independent of the direct integration, at any u and
+    to any digits (``mpmath.inf`` for the duration past a critical damping).
+
+    Examples
+    --------
+    >>> e, t = collision_closed("linear", 1.0)
+    >>> print(e, t)   # exp(-pi / sqrt 3), pi / sqrt(3/4)
+    0.16303353482158 3.62759872846844
+    >>> collision_closed("viscoelastic", 1.0) is None
+    True
+    """
+    model, criterion = model_from(model), criterion_from(criterion)
+    if model.a == model.b:
+        return hunt_crossley_closed(u, dps), hunt_crossley_duration(model, u, dps)
+    if regime(model) == "scale-free":
+        return scale_free_eps(model, u, criterion, dps), scale_free_duration(model, u, criterion, dps)
+    return None
 
 
 def hunt_crossley_closed(u, dps=15):
