@@ -10,6 +10,7 @@ from derivation.arbiter.integration import collide
 from derivation.arbiter.strong_damping import KNOWN, _critical, critical_damping, returns
 from derivation.model import model_from
 from derivation.stages.strong_damping import (
+    collision_closed,
     critical_damping_exact,
     duration_exponent,
     eps_exponent,
@@ -158,21 +159,22 @@ def test_modules_at_strong_damping_against_integration(name, criterion):
     if u_c is not None:
         us = [x for x in us if x < 0.97 * u_c] + [u_c * (1 - float(h)) for h in rng.uniform(0.001, 0.2, 3)]
         us += [u_c * 1.001, 12.0, 50.0]
-    # the durations: as the module's certificate found at its own points (ill-conditioned separation of the force
-    # criterion at u of hundreds: 1e-9 to 1e-6), with room for points between them
-    bound = 5 * m.STRONG_ACCURACY[criterion]["collision_time"] + 1e-12
+    closed = regime(name) == "scale-free" or name == "hunt-crossley"
+    unit = model_from(name).time_unit(1.3, 2.0)
     for u in us:
-        eps, t, _ = integrated(name, u, criterion, g=1.3, k=2.0)
+        if closed:  # the closed forms, exact (checked against the integration above, where it is accurate)
+            e_c, th = collision_closed(name, u, criterion)
+            eps, t = float(e_c), float(th) * unit
+        else:
+            eps, t, _ = integrated(name, u, criterion, g=1.3, k=2.0)
         e_m = float(m.epsilon_u(u, criterion))
         t_m = float(m.collision_time(1.3, _damping(m, u), 2.0, criterion))
         if eps == 0:
             assert e_m == 0.0 and math.isinf(t_m), (u, e_m, t_m)
             continue
-        # relative 1e-12, absolute 5e-15 below eps = 1e-3 (the integration's own error near u_c: 3e-15 here)
-        assert abs(e_m - eps) <= max(1e-12 * eps, 5e-15 if eps < 1e-3 else 0.0), (u, e_m, eps)
-        if regime(name) == "scale-free" and criterion == "xi":  # the exact closed form, a second route
-            assert abs(e_m - float(scale_free_eps(name, u))) <= max(1e-13 * e_m, 1e-16), u
-        assert abs(t_m / t - 1) <= bound, (u, t_m, t, bound)
+        # relative 1e-12, absolute 1e-15 below eps = 1e-3 (CONVENTIONS.md, "Strong damping")
+        assert abs(e_m - eps) <= max(1e-12 * eps, 1e-15 if eps < 1e-3 else 0.0), (u, e_m, eps)
+        assert abs(t_m / t - 1) <= 1e-12, (u, t_m, t)
 
 
 def _damping(m, u):
@@ -264,3 +266,43 @@ def test_hunt_crossley_force_is_xi_at_every_u():
     for f in (m.epsilon_u, m.duration_u):
         assert np.allclose(f(us, "force"), f(us, "xi"), rtol=1e-12, atol=0)
     assert duration_exponent("hunt-crossley", "force") == duration_exponent("hunt-crossley", "xi")
+
+
+def test_fast_manifold_is_invariant():
+    # W' = phi(W) with phi = (1 + b) X'(X) from the series: phi phi' + u phi + (1 + b) W^p = 0 to its digits
+    import mpmath
+
+    from derivation.arbiter.strong_damping import fast_manifold
+
+    b, p, u = mpmath.mpf(0), mpmath.mpf(3) / 2, mpmath.mpf("1.13")
+    with mpmath.workdps(40):
+        def phi(W):
+            return (1 + b) * fast_manifold("hertz-dashpot", u, W ** (1 / (1 + b)), dps=40)
+
+        for W in (mpmath.mpf("1e-4"), mpmath.mpf("1e-3")):
+            # a central difference with a step of 1e-12 W: good to about 1e-24 relative
+            slope = mpmath.diff(phi, W, h=W * mpmath.mpf("1e-12"))
+            residual = phi(W) * slope + u * phi(W) + (1 + b) * W**p
+            assert abs(residual) < mpmath.mpf(10) ** -20 * W, residual
+
+
+@pytest.mark.slow
+def test_trapping_critical_damping_by_shooting_is_known_s():
+    # the shot onto the fast manifold at 16 digits (two matching points inside) against the 30 stored digits,
+    # and both against the double-precision bisection on the return certificate (a third route, 13 digits)
+    import mpmath
+
+    from derivation.arbiter.strong_damping import KNOWN_DIGITS, critical_damping_mp
+
+    value = critical_damping_mp("hertz-dashpot", 16)
+    known = mpmath.mpf(KNOWN_DIGITS["3/2", "0"])
+    assert abs(value - known) < mpmath.mpf("1e-15") * known
+    assert abs(_critical("3/2", "0", known=False) - float(known)) < 1e-12
+
+
+def test_u_critical_to_the_digits_asked():
+    from derivation.interfaces.options import u_critical
+
+    assert u_critical("hertz-dashpot", "xi", 25) == "1.127988135520169216213167"
+    assert u_critical("tsuji", "xi", 20) == "2.2360679774997896964"
+    assert u_critical("viscoelastic", "xi", 20) is None and u_critical("hertz-dashpot", "force", 20) is None

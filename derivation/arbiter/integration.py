@@ -361,7 +361,6 @@ def _outward_near_line(a, b, k, c, m, z2, q2, t2, g, criterion, atol_time, opts)
         with np.errstate(divide="ignore", invalid="ignore"):
             last = solve_ivp(rhs, (z2, z_f), [q2, t2], atol=[1e-300, atol_time], **opts)
         q_f, t_f = last.y[:, -1]
-        v_f = speed(z_f, q_f)
         # onto q = 0: one Newton step in z (dq/dz from the equation), the time moved along with it
         dq, dt = rhs(z_f, [q_f, t_f])
         step = -q_f / dq if dq else 0.0

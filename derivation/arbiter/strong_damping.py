@@ -30,7 +30,8 @@ from ..checks import InputError
 from ..model import criterion_from, model_from
 from ..stages.strong_damping import critical_damping_exact, regime
 
-__all__ = ["critical_damping", "critical_damping_mp", "fast_manifold", "returns"]
+__all__ = ["critical_damping", "critical_damping_digits", "critical_damping_mp", "critical_damping_parts",
+           "fast_manifold", "returns"]
 
 
 def returns(model, u, horizon=1e4):
@@ -61,8 +62,10 @@ def returns(model, u, horizon=1e4):
     return bool(len(sol.t_events[0]) or len(sol.t_events[1]))
 
 
-#: u_c of the named trapping laws, from :func:`_critical` (13 digits; the test suite bisects again)
-KNOWN = {("3/2", "0"): 1.12798813552}
+#: u_c of the named trapping laws to 30 digits, from :func:`critical_damping_mp` (432 s here; its 13-digit
+#: double-precision bisection :func:`_critical` agrees; the test suite shoots again at 16 digits)
+KNOWN_DIGITS = {("3/2", "0"): "1.12798813552016921621316658002"}
+KNOWN = {key: float(value) for key, value in KNOWN_DIGITS.items()}
 
 
 @functools.cache
@@ -172,6 +175,45 @@ def critical_damping_mp(model, dps=30):
         if abs(roots[0] - roots[1]) > abs(roots[1]) * mpmath.mpf(10) ** (3 - dps):
             raise ArithmeticError(f"u_c of {model.name}: the shots at two X* disagree ({roots[0]}, {roots[1]})")
         return +roots[1]
+
+
+def critical_damping_digits(model, digits=15):
+    """u_c to ``digits`` digits as an mpf (None where there is none): exact for the scale-free laws, the
+    30-digit :data:`KNOWN_DIGITS` of the named trapping laws, else :func:`critical_damping_mp` (minutes).
+
+    Examples
+    --------
+    >>> print(mpmath.nstr(critical_damping_digits("hertz-dashpot", 20), 20))
+    1.1279881355201692162
+    >>> print(mpmath.nstr(critical_damping_digits("tsuji", 20), 20))
+    2.2360679774997896964
+    """
+    model = model_from(model)
+    kind = regime(model)
+    if kind == "escaping":
+        return None
+    with mpmath.workdps(digits):
+        if kind == "scale-free":
+            b = Fraction(model.b)
+            return 2 * mpmath.sqrt(1 + mpmath.mpf(b.numerator) / b.denominator)
+        key = (str(Fraction(model.a)), str(Fraction(model.b)))
+        if key in KNOWN_DIGITS and digits <= 30:
+            return +mpmath.mpf(KNOWN_DIGITS[key])
+    return critical_damping_mp(model, digits)
+
+
+def critical_damping_parts(model):
+    """u_c as a pair of floats ``(hi, lo)``, ``hi + lo`` good to 30 digits where known (the generated modules
+    compute ``u_c - u`` as ``(hi - u) + lo``); None where there is none or it is known to 13 digits only."""
+    model = model_from(model)
+    kind = regime(model)
+    key = (str(Fraction(model.a)), str(Fraction(model.b)))
+    if kind == "escaping" or (kind == "trapping" and key not in KNOWN_DIGITS):
+        return None
+    with mpmath.workdps(40):
+        exact = critical_damping_digits(model, 35)
+        hi = float(exact)
+        return hi, float(exact - hi)
 
 
 def critical_damping(model, criterion="xi"):

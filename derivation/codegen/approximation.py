@@ -336,7 +336,8 @@ def strong_grid(approximant):
         u *= 2
     if u_c is not None:
         # into the near-critical pieces, down to where they stop (eps 1e-30 or u_c - u = H_MIN u_c), then past
-        stop = next(p[0] for p in approximant.duration_tail if p[2] == "crit-power")
+        stop = next((p[0] for p in approximant.duration_tail + approximant.eps_tail
+                     if p[2] in ("crit-power", "crit-log")), u_c)  # the linear law's exact pieces: no stop
         hs = [h for h in (0.03, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7) if u_c * (1 - h) < stop]
         hs += [0.5 * (a + b) for a, b in zip(hs, hs[1:], strict=False)]  # and between them
         # past it: not u_c itself, which the bisection knows to 13 digits only (a u within 1e-12 of it still returns,
@@ -368,11 +369,15 @@ def _certify_strong(approximant, reference, unit):
         eps_d, tc_d = reference(u)
         checked += 1
         tc_a = approximant.theta_c0 * unit * f_a
-        if eps_d == 0:
+        if eps_d == 0 and math.isinf(tc_d):  # past u_c (an eps below 1e-308 next to it has a finite duration)
             if eps_a != 0 or not math.isinf(tc_a):
                 e_err = math.inf
             continue
         e_err = max(e_err, abs(eps_a - eps_d) / max(eps_d, 1e-3))
+        if math.isinf(tc_d) or math.isinf(tc_a):  # beyond 1e308 (Tsuji next to u_c): both must have overflowed
+            if not (min(tc_a, tc_d) > 1e307):
+                t_err = math.inf
+            continue
         t_err = max(t_err, abs(tc_a / tc_d - 1))
     return {"strong_eps": float(e_err), "strong_collision_time": float(t_err), "strong_points": checked,
             "strong_u": [min(us), U_FAR]}

@@ -67,7 +67,7 @@ class CGenerator:
     def _array(name, values):
         return f"static const double {name}[] = {{{', '.join(_c(v) for v in values)}}};\n"
 
-    _KINDS = {"const": 0, "scale-free": 1, "cheb-log": 2, "cheb-crit": 3, "crit-power": 4, "power": 5, "power-log": 6}
+    _KINDS = {"const": 0, "scale-free": 1, "cheb-log": 2, "cheb-crit": 3, "crit-power": 4, "power": 5, "power-log": 6, "oscillator": 7, "crit-log": 8}
 
     def _tables(self, criterion, a):
         out = []
@@ -85,12 +85,12 @@ class CGenerator:
             stem = f"derivation_{which}_{criterion}_tail"
             rows = []
             for i, (lo, hi, kind, params, coeffs) in enumerate(tail):
-                q = list(params) + [0.0] * (3 - len(params))
+                q = list(params) + [0.0] * (4 - len(params))
                 out.append(self._array(f"{stem}{i}", coeffs or (0.0,)))
-                rows.append(f"{{{_c(lo)}, {_c(hi)}, {self._KINDS[kind]}, {_c(q[0])}, {_c(q[1])}, {_c(q[2])}, "
+                rows.append(f"{{{_c(lo)}, {_c(hi)}, {self._KINDS[kind]}, {_c(q[0])}, {_c(q[1])}, {_c(q[2])}, {_c(q[3])}, "
                             f"{max(len(coeffs), 1)}, {stem}{i}}}")
             if not rows:
-                rows = ["{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}"]
+                rows = ["{0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 1, derivation_none}"]
             out.append(f"static const derivation_tail {stem}[] = {{{', '.join(rows)}}};\n")
             out.append(f"#define DERIVATION_{which.upper()}_{criterion.upper()}_TAILS {len(tail)}\n")
         return out

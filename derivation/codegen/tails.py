@@ -13,8 +13,10 @@ which :mod:`derivation.stages.strong_damping` shows the quantities to be smooth:
   law with the exponent derived exactly (:func:`derivation.stages.strong_damping.eps_exponent`) and ``c0`` matched
   to the last piece; below ``u_c - u = H_MIN u_c`` the same in ``ln(u_c - u)`` (``"crit-power"``), its slope that
   of the last near-critical piece;
+* ``"crit-log"``: the trapping laws' duration below ``H_MIN``, ``c0 + c1 ln(u_c - u)`` (it diverges logarithmically);
 * ``"const"``: past u_c, eps = 0 and the duration infinite (CONVENTIONS.md, "Strong damping");
-* ``"scale-free"``: for a = 1 + 2b, eps in closed form (the linear oscillator at ``u / sqrt(1 + b)``), exact.
+* ``"scale-free"``: for a = 1 + 2b, eps in closed form (the linear oscillator at ``u / sqrt(1 + b)``), exact;
+* ``"oscillator"``: the linear law's duration factor ``1 / sqrt(1 - u^2/4)`` (criterion xi), exact.
 
 A piece is ``(lo, hi, kind, params, coeffs)``; the runtime evaluates them (:mod:`derivation.codegen.runtime`).
 """
@@ -23,12 +25,13 @@ from __future__ import annotations
 
 import math
 
+import mpmath
 import numpy as np
 
 from ..arbiter.integration import collide
-from ..arbiter.strong_damping import critical_damping
+from ..arbiter.strong_damping import critical_damping, critical_damping_digits, critical_damping_parts
 from ..progress import bar
-from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, regime, scale_free_eps
+from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, regime
 
 __all__ = ["tails", "evaluate_tail", "U_FAR", "H_MIN", "EPS_FLOOR"]
 
@@ -142,18 +145,34 @@ def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
     # near the critical damping: y = ln(u_c - u) from ln(H_CRIT u_c) down a decade at a time to ln(H_MIN u_c), or
     # to where eps falls below EPS_FLOOR (the scale-free laws: eps ~ exp(-pi sqrt(u_c / 2h)); Tsuji's duration
     # grows as fast, 7e19 time units at h = 1e-4)
-    def eps_at(h):  # the scale-free laws' closed form decides without integrating (whose cost grows with 1/eps)
-        u = u_c * (1 - h)
-        return float(scale_free_eps(model, u, criterion)) if kind == "scale-free" else math.exp(at_u(u)[0])
+    # u_c as hi + lo (the modules compute u_c - u as (hi - u) + lo); the closed-form laws' references are taken at
+    # u = u_c - e^y exactly (mpmath), the others' at the float nearest to it
+    parts = critical_damping_parts(model)
+    hi_c, lo_c = parts if parts is not None else (u_c, 0.0)
+    closed_law = collision_closed(model, 1.0, criterion) is not None
+
+    def eps_at(h):  # the closed forms go down to H_MIN: exact, and cheap (the integration's cost grows with 1/eps)
+        if closed_law:
+            return math.inf
+        return math.exp(at_u(u_c * (1 - h))[0])
 
     h = H_CRIT
     while h / 10 >= H_MIN and eps_at(h / 10) > EPS_FLOOR:
         h /= 10
     y_hi, y_lo = math.log(H_CRIT * u_c), math.log(h * u_c)
     cuts = np.linspace(y_hi, y_lo, max(2, round(math.log10(H_CRIT / h)) + 1))
+    near = {}
 
     def at_y(y):
-        return at_u(u_c - math.exp(y))
+        if not closed_law:
+            return at_u(u_c - math.exp(y))
+        if y not in near:
+            with mpmath.workdps(40):
+                u = critical_damping_digits(model, 40) - mpmath.exp(y)
+                e, theta = collision_closed(model, u, criterion, dps=30)
+                # logs in mpmath: the duration outgrows double precision (e^900 at u_c - u = 1e-7 u_c for Tsuji)
+                near[y] = (float(mpmath.log(e)) if e > 0 else -math.inf, float(mpmath.log(theta / theta_c0)))
+        return near[y]
 
     for y1, y0 in zip(cuts, cuts[1:], strict=False):
         lo, hi = u_c - math.exp(y1), u_c - math.exp(y0)
@@ -162,19 +181,37 @@ def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
                 continue
             coeffs, err = _fit(at_y, float(y0), float(y1), tol[what], what)
             worst = max(worst, err)
-            out.append((lo, hi, "cheb-crit", (float(y0), float(y1), u_c), coeffs))
+            out.append((lo, hi, "cheb-crit", (float(y0), float(y1), hi_c, lo_c), coeffs))
     # below H_MIN: continue each near-critical piece's last slope in y (eps -> 0, duration -> infinity)
     for what, out in ((0, eps_pieces), (1, dur_pieces)):
         if what == 0 and kind == "scale-free":
             continue
         h = 1e-4 * (cuts[-2] - cuts[-1])
-        slope = (at_y(y_lo + h)[what] - at_y(y_lo)[what]) / h
-        out.append((u_c - math.exp(y_lo), u_c, "crit-power", (u_c,), (at_y(y_lo)[what] - slope * y_lo, slope)))
+        if what == 1 and kind == "trapping":
+            # the trapping laws' duration diverges as ln(1 / (u_c - u)) (the time spent passing the origin's saddle,
+            # 2.04 per decade for hertz-dashpot), not as a power: f = c0 + c1 y, continuous with the last piece
+            f0, f1 = math.exp(at_y(y_lo)[1]), math.exp(at_y(y_lo + h)[1])
+            slope = (f1 - f0) / h
+            out.append((u_c - math.exp(y_lo), u_c, "crit-log", (hi_c, lo_c), (f0 - slope * y_lo, slope)))
+        else:
+            slope = (at_y(y_lo + h)[what] - at_y(y_lo)[what]) / h
+            out.append((u_c - math.exp(y_lo), u_c, "crit-power", (hi_c, lo_c),
+                        (at_y(y_lo)[what] - slope * y_lo, slope)))
         out.append((u_c, math.inf, "const", (), (0.0 if what == 0 else math.inf,)))
     if kind == "scale-free":
         s = math.sqrt(1 + float(model.b))
         eps_pieces[:] = [(u_lo, math.inf, "scale-free", (s, 0.0), ())]
+        if model.b == 0:  # the linear law's duration, pi / w of pi: f = 1 / sqrt(1 - v^2/4), exact at every u
+            dur_pieces[:] = [(u_lo, math.inf, "oscillator", (s,), ())]
     return tuple(eps_pieces), tuple(dur_pieces), worst
+
+
+def _exp(x):
+    # exp that overflows to infinity, as numpy's and C's do (a near-critical duration beyond 1e308)
+    try:
+        return math.exp(x)
+    except OverflowError:
+        return math.inf
 
 
 def evaluate_tail(piece, u):
@@ -184,22 +221,28 @@ def evaluate_tail(piece, u):
         return coeffs[0]
     if kind == "scale-free":  # the linear oscillator at v = u / sqrt(1 + b), criterion xi
         v = u / params[0]
-        return math.exp(-math.pi * v / math.sqrt(4 - v * v)) if v < 2 else 0.0
+        return _exp(-math.pi * v / math.sqrt(4 - v * v)) if v < 2 else 0.0
+    if kind == "oscillator":  # the linear law's duration factor 1 / w, criterion xi; infinite past v = 2
+        v = u / params[0]
+        return 1 / math.sqrt((1 - v / 2) * (1 + v / 2)) if v < 2 else math.inf
     if kind == "cheb-log":
         t_lo, t_hi = params
         z = (2 * math.log(u) - t_lo - t_hi) / (t_hi - t_lo)
-        return math.exp(_clenshaw(coeffs, z))
+        return _exp(_clenshaw(coeffs, z))
     if kind == "cheb-crit":
-        y_lo, y_hi, u_c = params
-        z = (2 * math.log(u_c - u) - y_lo - y_hi) / (y_hi - y_lo)
-        return math.exp(_clenshaw(coeffs, z))
+        y_lo, y_hi, u_c, u_c_lo = params
+        z = (2 * math.log((u_c - u) + u_c_lo) - y_lo - y_hi) / (y_hi - y_lo)
+        return _exp(_clenshaw(coeffs, z))
     if kind == "crit-power":
-        d = params[0] - u
+        d = (params[0] - u) + params[1]
         if d <= 0:  # at u_c itself
             return 0.0 if coeffs[1] > 0 else math.inf
-        return math.exp(coeffs[0] + coeffs[1] * math.log(d))
+        return _exp(coeffs[0] + coeffs[1] * math.log(d))
+    if kind == "crit-log":
+        d = (params[0] - u) + params[1]
+        return coeffs[0] + coeffs[1] * math.log(d) if d > 0 else math.inf
     if kind == "power":
-        return math.exp(coeffs[0] + coeffs[1] * math.log(u))
+        return _exp(coeffs[0] + coeffs[1] * math.log(u))
     if kind == "power-log":
-        return math.exp(coeffs[0] + coeffs[1] * math.log(u)) * math.log(u)
+        return _exp(coeffs[0] + coeffs[1] * math.log(u)) * math.log(u)
     raise ValueError(f"unknown piece kind {kind!r}")  # pragma: no cover

@@ -10,8 +10,10 @@ from __future__ import annotations
 import os
 import re
 
+import mpmath
+
 from ..applications.materials import rho_identical, rho_wall
-from ..arbiter.strong_damping import critical_damping
+from ..arbiter.strong_damping import KNOWN_DIGITS, critical_damping, critical_damping_digits
 from ..checks import InputError, interval, number_list, positive
 from ..model import CRITERIA, criterion_from, model_from
 from ..stages.strong_damping import critical_damping_exact, eps_closed_form
@@ -169,15 +171,23 @@ def json_strings(doc):
 
 
 def u_critical(model, criterion, digits=15):
-    """The JSON ``"u_critical"`` of ``verify`` and ``coefficients``: the critical damping as a decimal string (to
-    ``digits`` where it is exact, 13 digits for the trapping laws' bisection), None where there is none."""
+    """The JSON ``"u_critical"`` of ``verify`` and ``coefficients``: the critical damping as a decimal string, None
+    where there is none.  To ``digits`` digits where it is exact (scale-free laws) or known (the named trapping
+    laws, 30 digits by shooting, :func:`derivation.arbiter.strong_damping.critical_damping_mp`); 13 digits (the
+    double-precision bisection) for other trapping laws, whose shot at D digits takes minutes: the library's
+    ``critical_damping_digits(model, D)`` gives them."""
     if criterion_from(criterion) == "force":
         return None
     exact = critical_damping_exact(model)
     if exact is not None:
         return str(exact.evalf(digits))
     value = critical_damping(model, criterion)
-    return None if value is None else f"{value:.13g}"
+    if value is None:
+        return None
+    key = (str(model_from(model).a), str(model_from(model).b))
+    if key in KNOWN_DIGITS:
+        return mpmath.nstr(critical_damping_digits(model, min(digits, 30)), min(digits, 30))
+    return f"{value:.13g}"
 
 
 def closed_form_text(model, criterion):

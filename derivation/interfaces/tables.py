@@ -7,6 +7,7 @@ The library returns data (rows, dicts); everything that turns it into tables or 
 from __future__ import annotations
 
 import json
+import math
 
 from ..arbiter.strong_damping import critical_damping
 from ..codegen import model_module
@@ -215,6 +216,11 @@ def strong_damping_rows(names=None):
             row[f"K_{criterion}"] = (None if p is None or module is None
                                      else float(module.epsilon_u(1000.0, criterion)) * 1000.0 ** float(p))
             row[f"duration_{criterion}"] = None if dur is None else f"u^({dur[0]})" + (" ln u" if dur[1] else "")
+            # the duration's constant D of Theta ~ D u^r (ln u): measured at u = 1000 as K is (the ln u forms
+            # converge slowly, with 1/ln u)
+            row[f"D_{criterion}"] = (None if dur is None or module is None else
+                                     float(module.duration_u(1000.0, criterion))
+                                     / (1000.0 ** float(dur[0]) * (math.log(1000.0) if dur[1] else 1.0)))
         rows.append(row)
     return rows
 
@@ -224,13 +230,14 @@ def render_strong_damping(rows):
     def show(x):
         return "-" if x is None else (f"{x:.10g}" if isinstance(x, float) else str(x))
 
-    head = ("model", "a", "b", "regime", "u_c (xi)", "eps xi ~ K u^-p", "eps force ~ K u^-p", "duration xi",
-            "duration force")
+    head = ("model", "a", "b", "regime", "u_c (xi)", "eps xi ~ K u^-p", "eps force ~ K u^-p", "Theta xi ~ D ...",
+            "Theta force ~ D ...")
     lines = ["  ".join(f"{h:<18}" for h in head)]
     for r in rows:
         xi = "0 past u_c" if r["p_xi"] is None else f"{show(r['K_xi'])} u^-{r['p_xi']}"
         force = f"{show(r['K_force'])} u^-{r['p_force']}"
-        cells = (r["model"], r["a"], r["b"], r["regime"], show(r["u_critical"]), xi, force,
-                 show(r["duration_xi"]) if r["duration_xi"] else "inf past u_c", show(r["duration_force"]))
+        d_xi = f"{r['D_xi']:.6g} {r['duration_xi']}" if r["duration_xi"] else "inf past u_c"
+        d_force = f"{r['D_force']:.6g} {r['duration_force']}"
+        cells = (r["model"], r["a"], r["b"], r["regime"], show(r["u_critical"]), xi, force, d_xi, d_force)
         lines.append("  ".join(f"{c:<18}" for c in cells))
     return "\n".join(lines) + "\n"

@@ -174,7 +174,7 @@ def scale_free_eps(model, u, criterion="xi", dps=15):
     model, criterion = model_from(model), criterion_from(criterion)
     if regime(model) != "scale-free":
         raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
-    u = nonnegative(u, "u")
+    u = _u_value(u)
     with mpmath.workdps(dps + 10):
         v = mpmath.mpf(u) / mpmath.sqrt(1 + mpmath.mpf(Fraction(model.b).numerator) / Fraction(model.b).denominator)
         if criterion == "force":
@@ -184,6 +184,15 @@ def scale_free_eps(model, u, criterion="xi", dps=15):
         else:
             out = mpmath.exp(-mpmath.pi * v / mpmath.sqrt(4 - v * v))
     return +out if dps <= 15 else mpmath.mpf(out)
+
+
+def _u_value(u):
+    # u as a checked float, or an mpf kept with all its digits (the near-critical references: u_c - h exactly)
+    if isinstance(u, mpmath.mpf):
+        if not (mpmath.isfinite(u) and u >= 0):
+            raise InputError(f"u must be non-negative and finite, got {u}")
+        return u
+    return nonnegative(u, "u")
 
 
 def _unit_oscillator_end(v, criterion):
@@ -236,7 +245,7 @@ def scale_free_duration(model, u, criterion="xi", dps=15):
     model, criterion = model_from(model), criterion_from(criterion)
     if regime(model) != "scale-free":
         raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
-    u = nonnegative(u, "u")
+    u = _u_value(u)
     with mpmath.workdps(dps + 10):
         b = mpmath.mpf(Fraction(model.b).numerator) / Fraction(model.b).denominator
         beta = b / (1 + b)
@@ -288,7 +297,7 @@ def hunt_crossley_duration(model, u, dps=15):
     model = model_from(model)
     if model.a != model.b:
         raise InputError(f"model must have a = b, got a = {model.a}, b = {model.b}")
-    u = nonnegative(u, "u")
+    u = _u_value(u)
     extra = 20 + (max(0, int(-mpmath.log10(u))) if u > 0 else 0)  # the height is u^2 small where u is
     with mpmath.workdps(dps + extra):
         a = mpmath.mpf(Fraction(model.a).numerator) / Fraction(model.a).denominator
