@@ -39,7 +39,7 @@ typedef struct {
 typedef struct {
     double lo, hi;
     int kind;
-    double q0, q1, q2;
+    double q0, q1, q2, q3;
     int n;
     const double *c;
 } derivation_tail;
@@ -70,9 +70,9 @@ static const double derivation_dur_xi_den1[] = {0.017661369927828848, -0.0460921
 static const derivation_piece derivation_dur_xi[] = {{0.0, 0.25, 7, derivation_dur_xi_num0, 1, derivation_dur_xi_den0}, {0.25, 0.3, 5, derivation_dur_xi_num1, 5, derivation_dur_xi_den1}};
 #define DERIVATION_EPS_XI_PIECES 2
 #define DERIVATION_DUR_XI_PIECES 2
-static const derivation_tail derivation_eps_xi_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+static const derivation_tail derivation_eps_xi_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 1, derivation_none}};
 #define DERIVATION_EPS_XI_TAILS 0
-static const derivation_tail derivation_dur_xi_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+static const derivation_tail derivation_dur_xi_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 1, derivation_none}};
 #define DERIVATION_DUR_XI_TAILS 0
 static const double derivation_eps_force_num0[] = {0.3530536246191763, -1.1471896635313696, 1.1249138948606536, 0.07649070805949139, -0.39089493243800333, -0.5346365709782472, 0.26789500080640455, 0.7981912409965495, 2.382564231156461e-06, -1.153448887661403, 6.099832854460627e-11, 1.0};
 static const double derivation_eps_force_den0[] = {1.0};
@@ -86,9 +86,9 @@ static const double derivation_dur_force_den1[] = {0.027467603647825772, 0.13223
 static const derivation_piece derivation_dur_force[] = {{0.0, 0.25, 11, derivation_dur_force_num0, 1, derivation_dur_force_den0}, {0.25, 0.3, 10, derivation_dur_force_num1, 10, derivation_dur_force_den1}};
 #define DERIVATION_EPS_FORCE_PIECES 2
 #define DERIVATION_DUR_FORCE_PIECES 2
-static const derivation_tail derivation_eps_force_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+static const derivation_tail derivation_eps_force_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 1, derivation_none}};
 #define DERIVATION_EPS_FORCE_TAILS 0
-static const derivation_tail derivation_dur_force_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 1, derivation_none}};
+static const derivation_tail derivation_dur_force_tail[] = {{0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 1, derivation_none}};
 #define DERIVATION_DUR_FORCE_TAILS 0
 /* --- end of data --- */
 
@@ -121,13 +121,20 @@ static inline double derivation_tail_value(const derivation_tail *t, double u) {
     case 2:
         return exp(derivation_chebyshev(t->c, t->n, (2.0 * log(u) - t->q0 - t->q1) / (t->q1 - t->q0)));
     case 3:
-        y = log(t->q2 - u);
+        y = log((t->q2 - u) + t->q3); /* u_c as hi + lo: u_c - u keeps its digits next to u_c */
         return exp(derivation_chebyshev(t->c, t->n, (2.0 * y - t->q0 - t->q1) / (t->q1 - t->q0)));
     case 4:
-        if (!(t->q0 - u > 0.0)) return t->c[1] > 0.0 ? 0.0 : INFINITY; /* at the critical damping itself */
-        return exp(t->c[0] + t->c[1] * log(t->q0 - u));
+        y = (t->q0 - u) + t->q1;
+        if (!(y > 0.0)) return t->c[1] > 0.0 ? 0.0 : INFINITY; /* at the critical damping itself */
+        return exp(t->c[0] + t->c[1] * log(y));
     case 5:
         return exp(t->c[0] + t->c[1] * log(u));
+    case 8: /* the trapping laws' duration next to u_c: logarithmic */
+        y = (t->q0 - u) + t->q1;
+        return y > 0.0 ? t->c[0] + t->c[1] * log(y) : INFINITY;
+    case 7: /* the linear law's duration factor 1 / w, criterion xi */
+        v = u / t->q0;
+        return v < 2.0 ? 1.0 / sqrt((1.0 - 0.5 * v) * (1.0 + 0.5 * v)) : INFINITY;
     default:
         return exp(t->c[0] + t->c[1] * log(u)) * log(u);
     }

@@ -188,13 +188,19 @@ def _strong(tail, u, out):
             elif kind == "scale-free":  # the linear oscillator at v = u / sqrt(1 + b), criterion xi
                 v = x / params[0]
                 value = np.where(v < 2, np.exp(-np.pi * v / np.sqrt(np.maximum(4 - v * v, 0.0))), 0.0)
+            elif kind == "oscillator":  # the linear law's duration factor 1 / w, criterion xi
+                v = x / params[0]
+                value = np.where(v < 2, 1 / np.sqrt(np.maximum((1 - v / 2) * (1 + v / 2), 0.0)), np.inf)
             elif kind == "cheb-log":
                 value = np.exp(_chebyshev(coeffs, (2 * np.log(x) - params[0] - params[1]) / (params[1] - params[0])))
-            elif kind == "cheb-crit":
-                y = np.log(params[2] - x)
+            elif kind == "cheb-crit":  # u_c as hi + lo: u_c - u keeps its digits next to u_c
+                y = np.log((params[2] - x) + params[3])
                 value = np.exp(_chebyshev(coeffs, (2 * y - params[0] - params[1]) / (params[1] - params[0])))
             elif kind == "crit-power":
-                value = np.exp(coeffs[0] + coeffs[1] * np.log(params[0] - x))
+                value = np.exp(coeffs[0] + coeffs[1] * np.log((params[0] - x) + params[1]))
+            elif kind == "crit-log":  # the trapping laws' duration next to u_c: logarithmic
+                d = (params[0] - x) + params[1]
+                value = np.where(d > 0, coeffs[0] + coeffs[1] * np.log(np.maximum(d, 0.0)), np.inf)
             elif kind == "power":
                 value = np.exp(coeffs[0] + coeffs[1] * np.log(x))
             else:  # "power-log"
