@@ -12,6 +12,7 @@ from derivation.model import model_from
 from derivation.stages.strong_damping import (
     collision_closed,
     critical_damping_exact,
+    duration_closed_form,
     duration_exponent,
     eps_exponent,
     hunt_crossley_closed,
@@ -306,3 +307,23 @@ def test_u_critical_to_the_digits_asked():
     assert u_critical("hertz-dashpot", "xi", 25) == "1.127988135520169216213167"
     assert u_critical("tsuji", "xi", 20) == "2.2360679774997896964"
     assert u_critical("viscoelastic", "xi", 20) is None and u_critical("hertz-dashpot", "force", 20) is None
+
+
+@pytest.mark.parametrize("model", ["tsuji", "a=2,b=1/2", "linear"])
+def test_scale_free_duration_gamma_form(model):
+    # the Gamma-function closed form of the xi duration, parsed back from its string, against the quadrature (30
+    # digits) and against direct integration in physical units
+    import mpmath
+    import sympy
+
+    expr = sympy.sympify(str(duration_closed_form(model)), locals={"u": sympy.Symbol("u", positive=True)})
+    f = sympy.lambdify(sympy.Symbol("u", positive=True), expr, "mpmath")
+    m = model_from(model)
+    u_c = float(critical_damping_exact(model))
+    with mpmath.workdps(30):
+        for u in ("0", "0.4", "1.3", str(0.98 * u_c)):
+            q = scale_free_duration(model, mpmath.mpf(u), "xi", dps=30)
+            assert abs(mpmath.re(f(mpmath.mpf(u))) / q - 1) < mpmath.mpf("1e-24"), u
+    for u in (0.4, 1.3):
+        t = integrated(model, u, "xi", g=1.3, k=2.0)[1] / m.time_unit(1.3, 2.0)
+        assert abs(t / float(mpmath.re(f(mpmath.mpf(u)))) - 1) < 2e-13, u

@@ -64,7 +64,7 @@ from ..model import criterion_from, model_from
 
 __all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponent", "scale_free_eps",
            "hunt_crossley_closed", "eps_closed_form", "scale_free_duration", "hunt_crossley_duration",
-           "collision_closed"]
+           "collision_closed", "duration_closed_form"]
 
 
 def regime(model):
@@ -367,6 +367,48 @@ def hunt_crossley_closed(u, dps=15):
         z = -(1 + u) * mpmath.exp(-(1 + u))
         out = (1 + mpmath.lambertw(z, 0).real) / u
     return +out
+
+
+def duration_closed_form(model, criterion="xi"):
+    r"""The scaled duration Theta(u) of a scale-free law (a = 1 + 2b) with the criterion xi, in closed form (sympy, in
+    the symbol ``u``, valid for u < u_c; infinite beyond), or None for other laws and criteria.
+
+    From :func:`scale_free_duration`, ``Theta = (1+b)^(-(1+beta)/2) w^(beta-1) e^(R pi) int_0^pi e^(-R phi)
+    sin(phi)^(-beta) d phi`` with ``beta = b/(1+b)``, ``v = u/sqrt(1+b)``, ``w = sqrt(1 - v^2/4)``,
+    ``R = beta v/(2 w)``.  The integral is the classical
+    ``int_0^pi sin^(nu-1) phi e^(i a phi) d phi = pi e^(i a pi/2) / (2^(nu-1) nu B((nu+1+a)/2, (nu+1-a)/2))`` at
+    ``a = i R``, ``nu = 1 - beta`` (``B(p, conj p) = |Gamma(p)|^2 / Gamma(nu + 1)``), which gives
+
+        Theta = (1+b)^(-(1+beta)/2) pi 2^beta Gamma(1-beta) w^(beta-1) e^(pi R/2) / |Gamma(1 - beta/2 + i R/2)|^2.
+
+    At u = 0 it is ``Theta_c0 = (1+b)^(-(1+beta)/2) pi 2^beta Gamma(1-beta) / Gamma(1-beta/2)^2`` (Hertz's 3.21806...
+    for Tsuji's b = 1/4); the linear law (b = 0) gives pi / w.  Checked against the quadrature to 26 digits and
+    against direct integration in ``tests/test_strong_damping.py``.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> expr = duration_closed_form("tsuji")
+    >>> print(sympy.N(expr.subs(sympy.Symbol("u", positive=True), 0), 15))
+    3.21806545971904
+    >>> duration_closed_form("viscoelastic") is None, duration_closed_form("tsuji", "force") is None
+    (True, True)
+    """
+    import sympy  # heavy: only the closed forms need it
+
+    model, criterion = model_from(model), criterion_from(criterion)
+    if regime(model) != "scale-free" or criterion != "xi":
+        return None
+    u = sympy.Symbol("u", positive=True)
+    b = sympy.Rational(str(model.b))
+    beta = b / (1 + b)
+    v = u / sympy.sqrt(1 + b)
+    w = sympy.sqrt(1 - v**2 / 4)
+    R = beta * v / (2 * w)
+    z = 1 - beta / 2 + sympy.I * R / 2
+    gamma_sq = sympy.gamma(z) * sympy.gamma(sympy.conjugate(z))
+    return ((1 + b) ** (-(1 + beta) / 2) * sympy.pi * 2**beta * sympy.gamma(1 - beta) * w ** (beta - 1)
+            * sympy.exp(sympy.pi * R / 2) / gamma_sq)
 
 
 def eps_closed_form(model, criterion):
