@@ -273,7 +273,7 @@ def test_fast_manifold_is_invariant():
     # W' = phi(W) with phi = (1 + b) X'(X) from the series: phi phi' + u phi + (1 + b) W^p = 0 to its digits
     import mpmath
 
-    from derivation.arbiter.strong_damping import fast_manifold
+    from derivation.arbiter.critical import fast_manifold
 
     b, p, u = mpmath.mpf(0), mpmath.mpf(3) / 2, mpmath.mpf("1.13")
     with mpmath.workdps(40):
@@ -293,7 +293,8 @@ def test_trapping_critical_damping_by_shooting_is_known_s():
     # and both against the double-precision bisection on the return certificate (a third route, 13 digits)
     import mpmath
 
-    from derivation.arbiter.strong_damping import KNOWN_DIGITS, critical_damping_mp
+    from derivation.arbiter.critical import critical_damping_mp
+    from derivation.arbiter.strong_damping import KNOWN_DIGITS
 
     value = critical_damping_mp("hertz-dashpot", 16)
     known = mpmath.mpf(KNOWN_DIGITS["3/2", "0"])

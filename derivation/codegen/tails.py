@@ -28,8 +28,9 @@ import math
 import mpmath
 import numpy as np
 
+from ..arbiter.critical import critical_damping_digits, critical_damping_parts
 from ..arbiter.integration import collide
-from ..arbiter.strong_damping import critical_damping, critical_damping_digits, critical_damping_parts
+from ..arbiter.strong_damping import critical_damping
 from ..progress import bar
 from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, regime
 

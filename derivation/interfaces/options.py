@@ -13,7 +13,8 @@ import re
 import mpmath
 
 from ..applications.materials import rho_identical, rho_wall
-from ..arbiter.strong_damping import KNOWN_DIGITS, critical_damping, critical_damping_digits
+from ..arbiter.critical import critical_damping_digits
+from ..arbiter.strong_damping import KNOWN_DIGITS, critical_damping
 from ..checks import InputError, interval, number_list, positive
 from ..model import CRITERIA, criterion_from, model_from
 from ..stages.strong_damping import critical_damping_exact, eps_closed_form
@@ -173,7 +174,7 @@ def json_strings(doc):
 def u_critical(model, criterion, digits=15):
     """The JSON ``"u_critical"`` of ``verify`` and ``coefficients``: the critical damping as a decimal string, None
     where there is none.  To ``digits`` digits where it is exact (scale-free laws) or known (the named trapping
-    laws, 30 digits by shooting, :func:`derivation.arbiter.strong_damping.critical_damping_mp`); 13 digits (the
+    laws, 30 digits by shooting, :func:`derivation.arbiter.critical.critical_damping_mp`); 13 digits (the
     double-precision bisection) for other trapping laws, whose shot at D digits takes minutes: the library's
     ``critical_damping_digits(model, D)`` gives them."""
     if criterion_from(criterion) == "force":

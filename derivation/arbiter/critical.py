@@ -1,0 +1,149 @@
+r"""The critical damping of a trapping law to any digits: the shot onto the fast manifold of the origin.
+
+:mod:`derivation.arbiter.strong_damping` finds u_c in double precision (bisection on a return certificate, 13
+digits); here the critical path is characterised exactly, as the one that enters ``X = 0`` along the origin's fast
+direction, and u_c is found at mpmath precision by shooting the integrated path onto the series of that curve
+(:func:`critical_damping_mp`).  :func:`critical_damping_digits` and :func:`critical_damping_parts` give u_c at
+the digits a caller needs, from the stored 30 digits of the named laws where they suffice.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath
+
+from ..checks import InputError
+from ..model import model_from
+from ..stages.strong_damping import regime
+from .integration import outward_state_mp
+from .strong_damping import KNOWN_DIGITS, critical_damping
+
+__all__ = ["critical_damping_digits", "critical_damping_mp", "critical_damping_parts", "fast_manifold"]
+
+
+def fast_manifold(model, u, x, dps=30, terms=None):
+    r"""``X'`` on the path that enters ``X = 0`` along the fast direction, at ``X = x`` (a trapping law, damping u).
+
+    In ``W = X^(1+b)`` and ``d tau = X^b d Theta`` the law is ``W'' + u W' + (1+b) W^p = 0``, ``p = (a-b)/(1+b)``
+    (> 1 for a trapping law).  Its origin has a fast direction ``W' = -u W`` and a slow one, the force-free line;
+    the critical path (u = u_c) is the one that enters along the fast one.  That invariant curve is
+    ``W' = W psi(y)``, ``y = W^(p-1)``, with ``psi(psi + (p-1) y psi') + u psi + (1+b) y = 0``: ``psi = -u + sum c_n y^n``,
+
+        c_n = ([chi^2]_n + (p-1) [y chi chi']_n + (1+b) [n = 1]) / (u (1 + (p-1) n)),   chi = psi + u,
+
+    (so ``c_1 = (1+b)/(u p)``).  ``X' = W'/(1+b)``.  The sum runs until its terms fall below ``10^(-dps)``.
+
+    Examples
+    --------
+    >>> print(mpmath.nstr(fast_manifold("hertz-dashpot", 1.12798813552, "0.001"), 12))
+    -0.00110906055635
+    """
+    model = model_from(model)
+    if regime(model) != "trapping":
+        raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}")
+    a, b = Fraction(model.a), Fraction(model.b)
+    with mpmath.workdps(dps + 10):
+        u, x = mpmath.mpf(u), mpmath.mpf(x)
+        bb = mpmath.mpf(b.numerator) / b.denominator
+        q = (a - b) / (1 + b)
+        p = mpmath.mpf(q.numerator) / q.denominator
+        W = x ** (1 + bb)
+        y = W ** (p - 1)
+        c = [mpmath.mpf(0)]
+        total, n = -u, 0
+        tiny = mpmath.mpf(10) ** (-dps - 5)
+        while True:
+            n += 1
+            sq = sum(c[i] * c[n - i] for i in range(1, n))
+            cross = sum(c[i] * (n - i) * c[n - i] for i in range(1, n))
+            c.append((sq + (p - 1) * cross + ((1 + bb) if n == 1 else 0)) / (u * (1 + (p - 1) * n)))
+            term = c[n] * y**n
+            total += term
+            if abs(term) < tiny * abs(total) and n > 2:
+                break
+            if terms is not None and n >= terms or n > 4000:
+                break
+        out = W * total / (1 + bb)
+    return +out
+
+
+def critical_damping_mp(model, dps=30):
+    r"""u_c of a trapping law to ``dps`` digits: the damping whose path enters ``X = 0`` along the fast direction.
+
+    The shot: integrate the path at u (mpmath's Taylor integrator, :func:`derivation.arbiter.integration.outward_state_mp`)
+    down to ``X*`` after its maximum and compare its speed with :func:`fast_manifold` there; the difference
+    vanishes at u_c, with a sign change (below u_c the path is faster and crosses ``X = 0``, above it is slower and
+    is caught on the force-free line).  Secant iterations from the double-precision bisection
+    (:func:`critical_damping`).  ``X*`` is 1e-3 of the undamped maximum, or smaller where the series in
+    ``y = W^(p-1)`` converges slowly; two ``X*`` (a factor 10 apart) must give the same root to ``dps - 3`` digits.
+
+    Examples
+    --------
+    Its result at 30 digits for hertz-dashpot, stored (a run takes minutes; the slow test shoots again at 16):
+
+    >>> KNOWN_DIGITS["3/2", "0"]
+    '1.12798813552016921621316658002'
+    """
+    model = model_from(model)
+    if regime(model) != "trapping":
+        raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}")
+    u0 = critical_damping(model)
+    a, b = float(model.a), float(model.b)
+    p = (a - b) / (1 + b)
+    x_m0 = ((a + 1) / 2) ** (1 / (a + 1))
+    # y* = W*^(p-1) about 0.03 u^2: the series gains more than a digit a term
+    x_star = min(1e-3 * x_m0, (0.03 * u0 * u0) ** (1 / ((p - 1) * (1 + b))))
+    roots = []
+    def shot_at(xs):  # one argument only: findroot takes a function of several as a system
+        return lambda u: outward_state_mp(u, xs, dps + 10, model) - fast_manifold(model, u, xs, dps + 10)
+
+    for xs in (x_star, x_star / 10):
+        shot = shot_at(xs)
+        with mpmath.workdps(dps + 10):
+            root = mpmath.findroot(shot, (mpmath.mpf(u0) * (1 - 1e-10), mpmath.mpf(u0) * (1 + 1e-10)),
+                                   solver="secant", tol=mpmath.mpf(10) ** (-2 * dps - 4), maxsteps=30)
+        roots.append(root)
+    with mpmath.workdps(dps):
+        if abs(roots[0] - roots[1]) > abs(roots[1]) * mpmath.mpf(10) ** (3 - dps):
+            raise ArithmeticError(f"u_c of {model.name}: the shots at two X* disagree ({roots[0]}, {roots[1]})")
+        return +roots[1]
+
+
+def critical_damping_digits(model, digits=15):
+    """u_c to ``digits`` digits as an mpf (None where there is none): exact for the scale-free laws, the
+    30-digit :data:`KNOWN_DIGITS` of the named trapping laws, else :func:`critical_damping_mp` (minutes).
+
+    Examples
+    --------
+    >>> print(mpmath.nstr(critical_damping_digits("hertz-dashpot", 20), 20))
+    1.1279881355201692162
+    >>> print(mpmath.nstr(critical_damping_digits("tsuji", 20), 20))
+    2.2360679774997896964
+    """
+    model = model_from(model)
+    kind = regime(model)
+    if kind == "escaping":
+        return None
+    with mpmath.workdps(digits):
+        if kind == "scale-free":
+            b = Fraction(model.b)
+            return 2 * mpmath.sqrt(1 + mpmath.mpf(b.numerator) / b.denominator)
+        key = (str(Fraction(model.a)), str(Fraction(model.b)))
+        if key in KNOWN_DIGITS and digits <= 30:
+            return +mpmath.mpf(KNOWN_DIGITS[key])
+    return critical_damping_mp(model, digits)
+
+
+def critical_damping_parts(model):
+    """u_c as a pair of floats ``(hi, lo)``, ``hi + lo`` good to 30 digits where known (the generated modules
+    compute ``u_c - u`` as ``(hi - u) + lo``); None where there is none or it is known to 13 digits only."""
+    model = model_from(model)
+    kind = regime(model)
+    key = (str(Fraction(model.a)), str(Fraction(model.b)))
+    if kind == "escaping" or (kind == "trapping" and key not in KNOWN_DIGITS):
+        return None
+    with mpmath.workdps(40):
+        exact = critical_damping_digits(model, 35)
+        hi = float(exact)
+        return hi, float(exact - hi)
