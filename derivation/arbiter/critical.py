@@ -144,6 +144,6 @@ def critical_damping_parts(model):
     if kind == "escaping" or (kind == "trapping" and key not in KNOWN_DIGITS):
         return None
     with mpmath.workdps(40):
-        exact = critical_damping_digits(model, 35)
+        exact = critical_damping_digits(model, 30)  # the stored digits: hi + lo needs about 32
         hi = float(exact)
         return hi, float(exact - hi)

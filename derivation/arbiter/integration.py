@@ -234,7 +234,7 @@ def _integrate(model, g, k, c, u, criterion, rtol):
     if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
         raise InputError(f"g and {model.parameters[1]} give a compression of {xi_m0:.3g} and a time scale of "
                          f"{t_scale:.3g}, outside what double precision integrates in physical units; rescale the units")
-    inward, motion, outward, force = phases(a, b, k, c, m, math.sqrt)
+    inward, motion, outward, _ = phases(a, b, k, c, m, math.sqrt)  # the force: tracked as a state instead
     opts = dict(method="DOP853", rtol=rtol)
     atol_z = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
     atol_t = [rtol * xi_m0 * 1e-3, rtol * g * 1e-3]

@@ -34,7 +34,7 @@ from ..checks import InputError
 from ..model import VISCOELASTIC
 from ..progress import bar
 from ..stages.coefficients import expansion
-from ..stages.strong_damping import collision_closed
+from ..stages.strong_damping import collision_closed, has_closed_collision
 from .tails import U_FAR, evaluate_tail, tails
 
 __all__ = ["Approximant", "build", "certify", "SCHEDULE", "u_max_limit", "terms_for", "U_MAX_LIMIT",
@@ -352,7 +352,7 @@ def _certify_strong(approximant, reference, unit):
     # The laws with closed forms (scale-free, a = b) against those, exact where the integration near a critical
     # damping is not (tests/test_strong_damping.py checks them against the integration where it is)
     m, criterion = approximant.model, approximant.criterion
-    if collision_closed(m, 1.0, criterion) is not None:
+    if has_closed_collision(m):
         def reference(u):
             eps, theta = collision_closed(m, u, criterion)
             return float(eps), float(theta) * unit

@@ -32,7 +32,7 @@ from ..arbiter.critical import critical_damping_digits, critical_damping_parts
 from ..arbiter.integration import collide
 from ..arbiter.strong_damping import critical_damping
 from ..progress import bar
-from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, regime
+from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, has_closed_collision, regime
 
 __all__ = ["tails", "evaluate_tail", "U_FAR", "H_MIN", "EPS_FLOOR"]
 
@@ -150,7 +150,8 @@ def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
     # u = u_c - e^y exactly (mpmath), the others' at the float nearest to it
     parts = critical_damping_parts(model)
     hi_c, lo_c = parts if parts is not None else (u_c, 0.0)
-    closed_law = collision_closed(model, 1.0, criterion) is not None
+    closed_law = has_closed_collision(model)
+    u_c_exact = critical_damping_digits(model, 40) if closed_law else None
 
     def eps_at(h):  # the closed forms go down to H_MIN: exact, and cheap (the integration's cost grows with 1/eps)
         if closed_law:
@@ -169,7 +170,7 @@ def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
             return at_u(u_c - math.exp(y))
         if y not in near:
             with mpmath.workdps(40):
-                u = critical_damping_digits(model, 40) - mpmath.exp(y)
+                u = u_c_exact - mpmath.exp(y)
                 e, theta = collision_closed(model, u, criterion, dps=30)
                 # logs in mpmath: the duration outgrows double precision (e^900 at u_c - u = 1e-7 u_c for Tsuji)
                 near[y] = (float(mpmath.log(e)) if e > 0 else -math.inf, float(mpmath.log(theta / theta_c0)))

@@ -185,7 +185,8 @@ def u_critical(model, criterion, digits=15):
     value = critical_damping(model, criterion)
     if value is None:
         return None
-    key = (str(model_from(model).a), str(model_from(model).b))
+    model = model_from(model)
+    key = (str(model.a), str(model.b))
     if key in KNOWN_DIGITS:
         return mpmath.nstr(critical_damping_digits(model, min(digits, 30)), min(digits, 30))
     return f"{value:.13g}"

@@ -64,7 +64,7 @@ from ..model import criterion_from, model_from
 
 __all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponent", "scale_free_eps",
            "hunt_crossley_closed", "eps_closed_form", "scale_free_duration", "hunt_crossley_duration",
-           "collision_closed", "duration_closed_form"]
+           "collision_closed", "has_closed_collision", "duration_closed_form"]
 
 
 def regime(model):
@@ -319,6 +319,18 @@ def hunt_crossley_duration(model, u, dps=15):
     return +out if dps <= 15 else mpmath.mpf(out)
 
 
+def has_closed_collision(model):
+    """Whether :func:`collision_closed` knows the law: the scale-free laws (a = 1 + 2b) and a = b.
+
+    Examples
+    --------
+    >>> has_closed_collision("tsuji"), has_closed_collision("hunt-crossley"), has_closed_collision("viscoelastic")
+    (True, True, False)
+    """
+    model = model_from(model)
+    return model.a == model.b or regime(model) == "scale-free"
+
+
 def collision_closed(model, u, criterion="xi", dps=15):
     """``(eps, Theta)`` of the scaled collision from the closed forms where the law has them, else None: the
     scale-free laws (:func:`scale_free_eps`, :func:`scale_free_duration`) and a = b (:func:`hunt_crossley_closed`,
@@ -334,11 +346,11 @@ def collision_closed(model, u, criterion="xi", dps=15):
     True
     """
     model, criterion = model_from(model), criterion_from(criterion)
+    if not has_closed_collision(model):
+        return None
     if model.a == model.b:
         return hunt_crossley_closed(u, dps), hunt_crossley_duration(model, u, dps)
-    if regime(model) == "scale-free":
-        return scale_free_eps(model, u, criterion, dps), scale_free_duration(model, u, criterion, dps)
-    return None
+    return scale_free_eps(model, u, criterion, dps), scale_free_duration(model, u, criterion, dps)
 
 
 def hunt_crossley_closed(u, dps=15):
