@@ -14,7 +14,7 @@ import pytest
 from derivation.interfaces import cli
 
 CASES = [
-    ["coefficients", "--order", "3", "--model", "tsuji", "--exact"],
+    ["coefficients", "--order", "6", "--model", "tsuji", "--exact"],
     ["coefficients", "--order", "3", "--model", "a=3/2,b=-1"],
     ["coefficients", "--order", "3", "--model", "a=0,b=0"],
     ["coefficients", "--order", "3", "--model", ""],

@@ -76,7 +76,8 @@ def restitution_series(M, terms, model=VISCOELASTIC):
     zero = one - one
     eps = [one] + [zero] * terms
     lam, gamma, _ = _exponents(model)
-    denominator = ps.divide(M[0] * lam.numerator, lam.denominator)
+    # exact for Fraction exponents; a symbolic one (the general proofs of derivation.stages.exact) multiplies
+    denominator = ps.divide(M[0] * lam.numerator, lam.denominator) if isinstance(lam, Fraction) else M[0] * lam
     for k in range(1, terms + 1):
         w = _minus_u_eps(eps[: k + 1], k, gamma)
         lhs = ps.mul(ps.power(eps[: k + 1], lam, k), ps.compose(M[: k + 1], w, k), k)

@@ -37,7 +37,7 @@ from . import powerseries as ps
 from .closed_forms import half_duration, theta_c0
 from .series import eta_recurrence, model_recurrence
 
-__all__ = ["Kernels", "kernels", "model_eta_coefficients"]
+__all__ = ["Kernels", "kernels", "model_eta_coefficients", "power_table", "Arithmetic", "MPMATH", "sympy_arithmetic"]
 
 
 @dataclass(frozen=True)
@@ -68,55 +68,107 @@ def kernels(model):
     """The kernels for ``model`` (a :class:`derivation.model.Model`): the fast ones where they apply."""
     if model.fast_kernels:
         return Kernels(eta_recurrence, _square_root_table, lambda dps: theta_c0(dps) / 2, 1)
-    return Kernels(functools.partial(model_recurrence, model), functools.partial(_power_table, model=model),
+    return Kernels(functools.partial(model_recurrence, model), functools.partial(power_table, model=model),
                    functools.partial(half_duration, model), 3)
+
+
+@dataclass(frozen=True)
+class Arithmetic:
+    """The numbers a general kernel computes with: mpmath at the ambient precision, or exact (sympy).
+
+    Attributes
+    ----------
+    zero, one : number
+    of : callable
+        A Fraction as such a number.
+    root : callable
+        ``root(c, r)``: ``c ** r`` for a Fraction r.
+    """
+
+    zero: object
+    one: object
+    of: object
+    root: object
+
+
+#: mpmath numbers at the ambient precision (the numeric stages).
+MPMATH = Arithmetic(mpmath.mpf(0), mpmath.mpf(1), lambda f: mpmath.mpf(f.numerator) / f.denominator,
+                    lambda c, r: c ** (mpmath.mpf(r.numerator) / r.denominator))
+
+
+def sympy_arithmetic():
+    """Exact sympy numbers (:mod:`derivation.stages.exact`); sympy is imported only here."""
+    import sympy  # heavy: only the exact forms need it
+
+    def of(f):
+        return sympy.Rational(f.numerator, f.denominator)
+
+    return Arithmetic(sympy.Integer(0), sympy.Integer(1), of, lambda c, r: c ** of(r))
 
 
 class _TaylorPower:
     """``(sum_m A[m] tau^m)^r`` for a Taylor series whose coefficients are u-series, one tau-order at a time
     (Miller's recurrence in tau; ``A[0]`` has a non-zero constant term)."""
 
-    def __init__(self, A, r):
-        self.A, self.r, self.P, self.inv = A, Fraction(r), [], None
+    def __init__(self, A, r, number=MPMATH):
+        self.A, self.r, self.P, self.inv, self.number = A, Fraction(r), [], None, number
 
     def next(self, lu):
         # append the coefficient of tau^m, m = len(P), to u-order lu
-        A, r, m = self.A, self.r, len(self.P)
+        A, r, m, num = self.A, self.r, len(self.P), self.number
         if r == 1:
-            self.P.append(_pad(A[m], lu))
+            self.P.append(_pad(A[m], lu, num))
             return
         if r == 0:
-            self.P.append(_pad([mpmath.mpf(1)] if m == 0 else [], lu))
+            self.P.append(_pad([num.one] if m == 0 else [], lu, num))
             return
         if m == 0:
             c0 = A[0][0]
-            self.inv = ps.inverse(_pad(A[0], lu), lu)
-            self.P.append([(c0 ** (mpmath.mpf(r.numerator) / r.denominator)) * c
-                           for c in ps.power([x / c0 for x in _pad(A[0], lu)], r, lu)])
+            self.inv = ps.inverse(_pad(A[0], lu, num), lu)
+            self.P.append([num.root(c0, r) * c for c in ps.power([x / c0 for x in _pad(A[0], lu, num)], r, lu)])
             return
-        total = [mpmath.mpf(0)] * (lu + 1)
+        total = [num.zero] * (lu + 1)
         for i in range(1, m + 1):
             weight = r * i - (m - i)
             if weight:
-                w = mpmath.mpf(weight.numerator) / weight.denominator
-                prod = ps.mul(_pad(A[i], lu), _pad(self.P[m - i], lu), lu)
+                w = num.of(weight)
+                prod = ps.mul(_pad(A[i], lu, num), _pad(self.P[m - i], lu, num), lu)
                 total = [t + w * p for t, p in zip(total, prod, strict=True)]
         self.P.append([x / m for x in ps.mul(total, self.inv[: lu + 1], lu)])
 
 
-def _pad(a, n):
+def _pad(a, n, number=MPMATH):
     a = list(a[: n + 1])
-    return a + [mpmath.mpf(0)] * (n + 1 - len(a))
+    return a + [number.zero] * (n + 1 - len(a))
 
 
-def _power_table(X, dX, terms, model):
-    """The general table: ``X^a`` and ``X^b`` as Miller powers of the Taylor series about h."""
+def power_table(X, dX, terms, model, number=MPMATH):
+    """The general table ``V[j][n] = x_j^(n)(h)``: ``X^a`` and ``X^b`` as Miller powers of the Taylor series about h.
+
+    Parameters
+    ----------
+    X, dX : list
+        ``x_j(h)`` and ``x_j'(h)``, ``j <= terms`` (``dX[0]`` is set to an exact 0).
+    terms : int
+    model : derivation.model.Model
+    number : Arithmetic
+        :data:`MPMATH` (default) or :func:`sympy_arithmetic` (symbols and exact numbers).
+
+    Examples
+    --------
+    The linear oscillator: ``x_0 = sin``, so ``x_0^(n)(pi/2)`` cycles 1, 0, -1, 0:
+
+    >>> from derivation.model import MODELS
+    >>> one = sympy_arithmetic().one
+    >>> power_table([one, 0 * one], [0 * one, 0 * one], 1, MODELS["linear"], sympy_arithmetic())[0]
+    [1, 0, -1]
+    """
     # X'' = -X^a - u X^b X' as a Taylor recurrence in tau about h: a_m (a u-series) is needed to u-order
     # top - m, so the powers at tau^k, which enter a_(k+2), to u-order top - k - 2
     K = terms
     top = K + 1
-    a = [_pad(X[: K + 1], top), _pad(dX[: K + 1], top)]
-    Pa, Pb = _TaylorPower(a, model.a), _TaylorPower(a, model.b)
+    a = [_pad(X[: K + 1], top, number), _pad(dX[: K + 1], top, number)]
+    Pa, Pb = _TaylorPower(a, model.a, number), _TaylorPower(a, model.b, number)
     slope = []  # Taylor coefficients of X', (i + 1) a_(i+1)
     for m in range(2, top + 1):
         k = m - 2
@@ -124,18 +176,17 @@ def _power_table(X, dX, terms, model):
         Pa.next(lu)
         Pb.next(lu)
         slope.append([(k + 1) * c for c in a[k + 1]])
-        damp_k = [mpmath.mpf(0)] * (lu + 1)
+        damp_k = [number.zero] * (lu + 1)
         for i in range(k + 1):
-            damp_k = [t + p for t, p in zip(damp_k, ps.mul(_pad(Pb.P[i], lu), _pad(slope[k - i], lu), lu),
-                                            strict=True)]
+            damp_k = [t + p for t, p in zip(damp_k, ps.mul(_pad(Pb.P[i], lu, number), _pad(slope[k - i], lu, number),
+                                                             lu), strict=True)]
         damp = ps.shift(damp_k, lu)
         a.append([-(p + q) / ((k + 1) * (k + 2)) for p, q in zip(damp, Pa.P[k], strict=True)])
     V = []
     for j in range(K + 1):
         V.append([a[n][j] * math.factorial(n) for n in range(top - j + 1)])
-    V[0][1] = mpmath.mpf(0)
+    V[0][1] = number.zero
     return V
-
 
 
 def _square_root_table(X, dX, terms):

@@ -89,8 +89,8 @@ def power(a, exponent, terms):
     ----------
     a : list
         Series with constant term 1.
-    exponent : Fraction or int
-        Rational exponent.
+    exponent : Fraction, int or sympy expression
+        Rational exponent, or a symbol (then the coefficients are sympy expressions in it).
     terms : int
         Truncation: terms up to u**terms are kept.
 
@@ -102,8 +102,11 @@ def power(a, exponent, terms):
     """
     if a[0] != 1:
         raise ValueError("the constant term must be 1")
-    r = Fraction(exponent)
-    p, q = r.numerator, r.denominator
+    try:
+        r = Fraction(exponent)
+        p, q = r.numerator, r.denominator
+    except TypeError:  # a symbolic exponent (sympy): the general proofs of derivation.stages.exact
+        p, q = exponent, 1
     one = a[0]
     zero = one - one
     coeffs = list(a) + [zero] * max(0, terms + 1 - len(a))

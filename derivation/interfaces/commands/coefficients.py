@@ -21,6 +21,7 @@ from ...stages.coefficients import (
     exact_expansion,
     expansion,
 )
+from ...stages.exact import SYMBOLS, check_exact, exact_terms
 from ..formatting import expr_latex, fraction_key
 from ..options import (
     call,
@@ -46,7 +47,8 @@ def add_parser(sub):
                    help=f"significant digits, 1 to {MAX_DIGITS} (default 20); requests estimated over 10 minutes are "
                         "refused")
     p.add_argument("--exact", action="store_true",
-                   help=f"add closed forms and exact expressions (K at most {MAX_EXACT_TERMS})")
+                   help=f"add every coefficient as an exact expression, each checked against its value to D digits "
+                        f"(K at most {MAX_EXACT_TERMS})")
     criterion_option(p)
     model_option(p)
     format_option(p)
@@ -68,18 +70,48 @@ def _rows(e, d, out):
         out.write(left + right + "\n")
 
 
+def _exact_forms(K, D, model, criterion):
+    """``eps_exact``, ``duration_exact`` and ``T_0_exact`` (sympy), each checked against its value to D digits."""
+    if K > MAX_EXACT_TERMS:
+        raise InputError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)")
+    e, d, T_0 = exact_terms(model, criterion, K)
+    check_exact(model, criterion, K, D)  # ArithmeticError (an internal error) if any expression is off
+    return e, d, T_0
+
+
+def _exact_json(doc, exact):
+    e, d, T_0 = exact
+    doc.update({"eps_exact": {p: str(v) for p, v in e.items()}, "duration_exact": {p: str(v) for p, v in d.items()},
+                "T_0_exact": str(T_0), "exact_symbols": SYMBOLS})
+
+
+def _exact_text(exact, out, latex=False):
+    import sympy  # heavy: only --exact needs it
+
+    e, d, T_0 = exact
+    show = sympy.latex if latex else str
+    if not latex:
+        out.write(f"\n# exact forms, each checked against the value above ({SYMBOLS})\n")
+    out.write(f"T_0 = {show(T_0)}\n")
+    for p, v in e.items():
+        out.write(f"e_{{{p}}} = {show(v)}\n" if latex else f"e_{p} = {v}\n")
+    for p, v in d.items():
+        out.write(f"d_{{{p}}} = {show(v)}\n" if latex else f"d_{p} = {v}\n")
+
+
 def _family(K, D, args, model, out):
     """Every power p <= K of eps and of the duration of a contact model."""
-    if args.exact:
-        raise InputError(f"--exact is for the model viscoelastic (the model {model.name} has numeric coefficients; "
-                         "hunt-crossley's eps: derivation.stages.closed_forms.hunt_crossley_eps)")
+    exact = _exact_forms(K, D, model, args.criterion) if args.exact else None
     r = call(expansion, K, D, args.criterion, model, rename=_RENAME)
     e, d, T_0 = r.strings()
     if args.format == "json":
-        json.dump({"order": K, "digits": D, "u": model.u_formula, "model": model.as_dict(),
-                   "criterion": args.criterion, "eps_terms": e, "duration_terms": d, "T_0": T_0,
-                   "u_critical": u_critical(model, args.criterion, D),
-                   "closed_form": closed_form_text(model, args.criterion)}, out)
+        doc = {"order": K, "digits": D, "u": model.u_formula, "model": model.as_dict(),
+               "criterion": args.criterion, "eps_terms": e, "duration_terms": d, "T_0": T_0,
+               "u_critical": u_critical(model, args.criterion, D),
+               "closed_form": closed_form_text(model, args.criterion)}
+        if exact:
+            _exact_json(doc, exact)
+        json.dump(doc, out)
         out.write("\n")
         return
     if args.format == "latex":
@@ -87,6 +119,8 @@ def _family(K, D, args, model, out):
         for p in sorted(set(e) | set(d), key=fraction_key):
             parts = ([f"e_{{{p}}} = {e[p]}"] if p in e else []) + ([f"d_{{{p}}} = {d[p]}"] if p in d else [])
             out.write(", \\quad ".join(parts) + "\n")
+        if exact:
+            _exact_text(exact, out, latex=True)
         return
     out.write(f"# model {model.name} (a = {model.a}, b = {model.b}), criterion {args.criterion}\n")
     out.write(f"# eps(u) = 1 + sum_p e_p u^p,  duration = T_0 (1 + sum_p d_p u^p) in the time unit L/g,  "
@@ -95,6 +129,8 @@ def _family(K, D, args, model, out):
         out.write("# u does not contain g: eps does not depend on the impact velocity\n")
     out.write(f"T_0 = {T_0}\n")
     _rows(e, d, out)
+    if exact:
+        _exact_text(exact, out)
 
 
 def _paper(K, D, args, model, out):
@@ -107,6 +143,7 @@ def _paper(K, D, args, model, out):
     r = call(coefficients, K, D, rename=_RENAME)
     C, T, theta = r.strings()
     exact = _paper_exact(K, D, r) if args.exact else None
+    forms = _exact_forms(K, D, model, "xi") if args.exact else None
     if args.format == "json":
         e_terms, d_terms, T_0 = expansion(K, D, "xi", model).strings()
         doc = {
@@ -126,6 +163,7 @@ def _paper(K, D, args, model, out):
         }
         if exact:
             doc["exact"] = exact[0]
+            _exact_json(doc, forms)
         json.dump(doc, out)
         out.write("\n")
         return
@@ -160,6 +198,7 @@ def _paper(K, D, args, model, out):
             out.write(f"C_{k + 1} = {exact['C'][str(k + 1)]}\n")
         for k in range(K):
             out.write(f"T_{k + 1} = {exact['T'][str(k + 1)]}\n")
+        _exact_text(forms, out)
 
 
 def _paper_exact(K, D, r):
@@ -190,6 +229,7 @@ def _paper_force(K, D, args, model, out):
     r = call(expansion, K, D, "force", model, rename=_RENAME)
     e, d, T_0 = r.strings()
     exact = exact_expansion(K, "force") if args.exact else None
+    forms = _exact_forms(K, D, model, "force") if args.exact else None
     if args.format == "json":
         doc = {"order": K, "digits": D, "u": model.u_formula, "model": model.as_dict(),
                "criterion": "force", "eps_terms": e, "duration_terms": d, "T_0": T_0, "u_critical": None,
@@ -198,6 +238,7 @@ def _paper_force(K, D, args, model, out):
             doc["exact"] = {"eps_terms": {k: str(v) for k, v in exact[0].items()},
                             "duration_terms": {k: str(v) for k, v in exact[1].items()},
                             "symbols": "C_k, T_k: the coefficients of the criterion xi; Theta_c0 = T_0"}
+            _exact_json(doc, forms)
         json.dump(doc, out)
         out.write("\n")
         return
@@ -224,4 +265,5 @@ def _paper_force(K, D, args, model, out):
             out.write(f"e_{p} = {v}\n")
         for p, v in exact[1].items():
             out.write(f"d_{p} = {v}\n")
+        _exact_text(forms, out)
 
