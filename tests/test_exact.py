@@ -155,3 +155,36 @@ def test_cli_exact_text_and_refusals():
     assert r.returncode == 0 and "d_2 = 14/675" in r.stdout
     r = run_cli("coefficients", "--order", "6", "--model", "linear", "--exact")
     assert r.returncode == 2 and r.stderr.count("\n") == 1
+
+
+SURVEY = json.loads((__import__("pathlib").Path(__file__).parent / "cases" / "survey.json").read_text())
+FOUND = [r for r in SURVEY["rows"] if r["e_3"] or r["R_3"] or r["d_2"]]
+
+
+@pytest.mark.parametrize("row", FOUND, ids=[r["law"] for r in FOUND])
+def test_survey_relations_hold_to_70_digits(row):
+    # found by PSLQ at 30 digits (tests/cases/generate_survey.py); every one evaluated here at 70
+    from derivation.stages.survey import reversal_form_e3
+
+    m = model_from(row["law"])
+    r = expansion(3, 75, "xi", m)
+    with mpmath.workdps(80):
+        c1, t0 = first_order_loss(m, 80), 2 * half_duration(m, 80)
+        k = reversal_form_e3(m)
+        values = {"e_3": r.eps_terms[Fraction(3)], "d_2": r.duration_terms.get(Fraction(2), mpmath.mpf(0))}
+        values["R_3"] = values["e_3"] - mpmath.mpf(k.numerator) / k.denominator * c1**3
+        for key, value in values.items():
+            if row[key] is None:
+                continue
+            expr = sympy.sympify(row[key].replace("^", "**"), locals={"C_1": sympy.Symbol("C_1"),
+                                                                      "T_0": sympy.Symbol("T_0")})
+            rhs = mpmath.mpf(sympy.N(expr.subs({"C_1": sympy.Float(c1, 80), "T_0": sympy.Float(t0, 80)}), 80))
+            assert abs(value - rhs) < mpmath.mpf(10) ** -70 * max(abs(value), 1), (key, row[key])
+
+
+def test_survey_finds_the_known_relations():
+    rows = {r["law"]: r for r in SURVEY["rows"]}
+    assert rows["a=3/2,b=1/2"]["d_2"] == "2/11*C_1/T_0" and rows["a=3/2,b=1/2"]["R_3"] is None
+    assert rows["a=3/2,b=1/4"]["R_3"] == "-1/10*C_1"  # Tsuji: -C_1/(8(1+b))
+    assert rows["a=2,b=0"]["R_3"] == "-6/25" and rows["a=2,b=1"]["R_3"] == "-3/49"
+    assert rows["a=3/2,b=0"]["R_3"] is None  # hertz-dashpot: a new constant
