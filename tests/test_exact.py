@@ -188,3 +188,11 @@ def test_survey_finds_the_known_relations():
     assert rows["a=3/2,b=1/4"]["R_3"] == "-1/10*C_1"  # Tsuji: -C_1/(8(1+b))
     assert rows["a=2,b=0"]["R_3"] == "-6/25" and rows["a=2,b=1"]["R_3"] == "-3/49"
     assert rows["a=3/2,b=0"]["R_3"] is None  # hertz-dashpot: a new constant
+
+
+def test_every_proof_step_is_checked_by_sympy():
+    from derivation.stages.proofs import equal_exponents_proof, reversal_proof, scale_free_proof
+
+    for proof in (scale_free_proof, equal_exponents_proof, reversal_proof):
+        steps = proof()
+        assert steps and all(s.checked for s in steps), [s.statement for s in steps if not s.checked]

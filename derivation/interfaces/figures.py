@@ -8,6 +8,7 @@ functions.
 from __future__ import annotations
 
 import json
+from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
@@ -457,5 +458,46 @@ def draw_fits(fig, fits, data, best=4):
         ax_r.errorbar(data.g, np.zeros_like(data.g), yerr=yerr, fmt="none", ecolor="0.6", capsize=2)
     ax_r.set_xlabel("impact velocity g (m/s)")
     ax_r.set_ylabel("measured − fit")
+    fig.tight_layout()
+    return fig
+
+
+def figure_survey(rows):
+    """The (a, b) plane of the closed-form search (:mod:`derivation.stages.survey`): where relations were found.
+
+    Lines: the scale-free ``a = 1 + 2b``, ``a = b`` and ``a = b + 1``, and the lines where ``3 gamma`` is an odd
+    integer (``gamma = (2b - a + 1)/(a + 1)``); markers: the laws of ``rows`` by what their ``R_3`` and ``d_2`` are.
+    """
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    a = np.linspace(0.4, 3.2, 50)
+    ax.plot(a, (a - 1) / 2, "-", color="C0", lw=1, label="a = 1 + 2b (scale-free)")
+    ax.plot(a, a, "-", color="C1", lw=1, label="a = b")
+    ax.plot(a, a - 1, "-", color="C2", lw=1, label="a = b + 1")
+    for k, g in enumerate((-1 / 3, 1 / 3, 5 / 3)):
+        ax.plot(a, ((1 + g) * a + g - 1) / 2, ":", color="C3", lw=1, label="3 gamma odd" if k == 0 else None)
+    kinds = {"R_3 rational": ("o", "C3"), "R_3 a multiple of C_1": ("s", "C0"), "d_2 only": ("^", "C2"),
+             "none": ("x", "0.5")}
+    seen = set()
+    for r in rows:
+        x, y = float(Fraction(r["a"])), float(Fraction(r["b"]))
+        R = r["R_3"]
+        if R and "C_1" not in R and "T_0" not in R:
+            kind = "R_3 rational"
+        elif R and R.endswith("*C_1") and R.count("*") == 1:
+            kind = "R_3 a multiple of C_1"
+        elif r["d_2"]:
+            kind = "d_2 only"
+        else:
+            kind = "none"
+        marker, color = kinds[kind]
+        ax.plot(x, y, marker, color=color, ms=7, mfc="none", label=None if kind in seen else kind)
+        seen.add(kind)
+    ax.set_xlim(0.4, 3.2)
+    ax.set_ylim(-0.1, 3.2)
+    ax.set_xlabel("a (spring exponent)")
+    ax.set_ylabel("b (damping exponent)")
+    ax.set_title("Relations found by PSLQ (R_3 = e_3 minus the reversal form's)", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     return fig
