@@ -1,13 +1,16 @@
 """What a user sees does not change by accident: fixed command lines against their recorded output.
 
 The files were written by ``tests/golden/cli/regenerate.py`` on the revision before the restructuring of issue 17
-(one layer at a time, a thin command line) and must stay byte-identical through it.
+(one layer at a time, a thin command line) and must stay identical through it, up to the last bits of numbers that
+come from direct integration, which differ between CPUs (:func:`tests.conftest.same_up_to_rounding`, 1e-12).
 """
 
 import importlib.util
 from pathlib import Path
 
 import pytest
+
+from tests.conftest import same_up_to_rounding
 
 _SCRIPT = Path(__file__).resolve().parent / "golden" / "cli" / "regenerate.py"
 _spec = importlib.util.spec_from_file_location("golden_cli", _SCRIPT)
@@ -30,4 +33,5 @@ def test_every_subcommand_every_model_both_criteria_are_recorded():
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_output_is_byte_identical(name):
     expected = (_SCRIPT.parent / name).read_text(encoding="utf-8")
-    assert golden.run(CASES[name]) == expected
+    got = golden.run(CASES[name])
+    assert same_up_to_rounding(got, expected), (got, expected)

@@ -1,6 +1,7 @@
 """Exact coefficients of every law and the relations among them (issue 20), each checked by a second route."""
 
 import json
+import math
 from fractions import Fraction
 
 import mpmath
@@ -196,3 +197,42 @@ def test_every_proof_step_is_checked_by_sympy():
     for proof in (scale_free_proof, equal_exponents_proof, reversal_proof):
         steps = proof()
         assert steps and all(s.checked for s in steps), [s.statement for s in steps if not s.checked]
+
+
+@pytest.mark.parametrize("law", ["tsuji", "linear", "hunt-crossley"])
+@pytest.mark.parametrize("criterion", ["xi", "force"])
+def test_modules_evaluate_the_closed_forms(law, criterion):
+    # the generated module's fast path (numpy, doubles) against the closed forms in mpmath at 30 digits
+    import numpy as np
+
+    from derivation.codegen import model_module
+    from derivation.stages.strong_damping import critical_damping_exact, hunt_crossley_closed, scale_free_eps
+
+    m = model_module(law)
+    assert m._CLOSED_EPS[criterion] is not None
+    us = np.logspace(-10, 6, 400)
+    if criterion == "xi" and law != "hunt-crossley":  # below 0.99 u_c: beyond, eps's condition number grows
+        us = us[us < 0.99 * float(critical_damping_exact(law))]
+    got = m.epsilon_u(us, criterion)
+    for u, value in zip(us, got, strict=True):
+        ref = hunt_crossley_closed(float(u), 30) if law == "hunt-crossley" else scale_free_eps(law, float(u),
+                                                                                                criterion, 30)
+        assert abs(value - float(ref)) <= 4e-14 * float(ref), (u, value, ref)
+    # the physical wrapper takes the same path
+    p0, p1 = m.PARAMETERS
+    assert m.epsilon(1.0, 0.3 / (m.U_SCALE[0] * 2.0 ** m.U_SCALE[1]), 2.0, criterion) == pytest.approx(
+        float(m.epsilon_u(0.3, criterion)), rel=1e-15)
+
+
+def test_calibration_inverts_the_closed_forms():
+    from derivation.applications.calibration import calibrate
+
+    # Tsuji's law, criterion xi: the DEM codes' formula is the exact inverse
+    r = calibrate(0.5, None, 1e5, "tsuji")
+    L = math.log(0.5)
+    assert r["route"] == "closed form" and r["u"] == pytest.approx(-math.sqrt(5) * L / math.sqrt(math.pi**2 + L**2),
+                                                                   rel=1e-15)
+    assert abs(r["check"] - 0.5) < 1e-12  # direct integration in physical units
+    for law, criterion in (("a=2,b=1/2", "force"), ("hunt-crossley", "xi"), ("a=1,b=1", "force")):
+        r = calibrate(0.3, 1.0, 1e4, law, criterion)
+        assert r["route"] == "closed form" and abs(r["check"] - 0.3) < 1e-11, (law, r["check"])

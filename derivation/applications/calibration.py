@@ -1,8 +1,10 @@
 r"""Calibration: the damping constant of a contact model from one measured restitution coefficient.
 
 Given ``eps(G) = E`` at impact velocity ``G`` and the stiffness, solve ``eps(u) = E`` for ``u`` (``eps``
-decreases monotonically in ``u``; bisection to the last bit on the certified approximant of the model's
-shipped generated module, or for a member ``a=P,b=Q`` without one on direct integration) and turn ``u``
+decreases monotonically in ``u``): from the closed forms where the law has one (the scale-free laws a = 1 + 2b,
+exactly inverted for the criterion xi, and a = b; :func:`derivation.stages.strong_damping.u_for_eps`), else by
+bisection to the last bit on the certified approximant of the model's shipped generated module, or for a member
+``a=P,b=Q`` without one on direct integration; then turn ``u``
 into the model's damping parameter (:meth:`derivation.model.Model.damping_for`): for the paper's law
 ``A = u / ((3/2) rho^(2/5) G^(1/5))``.  Every calibration is checked by direct integration of the collision
 with the value found.
@@ -14,6 +16,7 @@ from ..arbiter.integration import U_MAX, collide
 from ..checks import InputError, interval, positive
 from ..codegen import model_module
 from ..model import VISCOELASTIC, criterion_from, model_from
+from ..stages.strong_damping import u_for_eps
 
 __all__ = ["calibrate", "predict", "solve_u"]
 
@@ -112,7 +115,12 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
 
 
 def _solve(m, model, criterion, E):
-    """``(u, route)`` with ``eps(u) = E``: on the shipped module, or by direct integration where there is none."""
+    """``(u, route)`` with ``eps(u) = E``: from the closed forms where the law has them (exact inverse for the
+    scale-free laws and the criterion xi, else bisection on the closed form), on the shipped module, or by direct
+    integration where there is neither."""
+    closed = u_for_eps(model, E, criterion)
+    if closed is not None:
+        return float(closed), "closed form"
     if m is not None:
         top = m.RANGES[criterion]
         if top == float("inf"):  # every u: bracket by doubling (eps falls to 0 at a critical damping or as a power)

@@ -606,7 +606,7 @@ def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, frict
     --------
     >>> p = lammps_tsuji(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
     >>> [line.split()[:7] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
-    [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0', '0.43628776268675074', '0.3']]
+    [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0', '0.43628776268675096', '0.3']]
     """
     return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
 

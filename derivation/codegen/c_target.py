@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .tails import closed_eps
+
 __all__ = ["CGenerator", "render", "RUNTIME"]
 
 #: The C runtime copied into every header.
@@ -69,6 +71,9 @@ class CGenerator:
 
     _KINDS = {"const": 0, "scale-free": 1, "cheb-log": 2, "cheb-crit": 3, "crit-power": 4, "power": 5, "power-log": 6, "oscillator": 7, "crit-log": 8}
 
+    #: the closed forms of eps, derivation.codegen.tails.closed_eps (0: none)
+    _CLOSED = {"scale-free": 1, "oscillator-force": 2, "equal-exponents": 3}
+
     def _tables(self, criterion, a):
         out = []
         for which, pieces in (("eps", a.eps), ("dur", a.duration)):
@@ -111,6 +116,11 @@ class CGenerator:
         out.append("static const double derivation_none[] = {0.0};\n")
         out += self._tables("xi", a)
         out += self._tables("force", f)
+        closed = {c: closed_eps(a.model, c) for c in ("xi", "force")}
+        for c in ("xi", "force"):
+            out.append(f"#define DERIVATION_CLOSED_{c.upper()} {self._CLOSED[closed[c][0]] if closed[c] else 0}\n")
+        scale = next((x[1][0] for x in closed.values() if x and x[1]), 1.0)
+        out.append(f"#define DERIVATION_CLOSED_S {_c(scale)}\n")
         out.append(_END)
         return "".join(out)
 

@@ -12,6 +12,7 @@ import inspect
 import re
 
 from . import runtime
+from .tails import closed_eps
 
 __all__ = ["PythonGenerator", "render"]
 
@@ -125,6 +126,11 @@ class PythonGenerator:
             if kinds:
                 lines.append(f"    criterion {criterion!r}: u > {approx.u_max!r}: strong-damping pieces from direct "
                              f"integration ({', '.join(kinds)}; derivation.codegen.tails)")
+        for criterion in self.variants:
+            closed = closed_eps(self.model, criterion)
+            if closed:
+                lines.append(f"    criterion {criterion!r}: epsilon is evaluated in closed form for every u instead "
+                             f"({closed[0]}, derivation.codegen.tails.closed_eps): exact to a few units of rounding")
         if all(ap.eps_tail for ap, _ in self.variants.values()):
             lines.append("Range (RANGES): every u >= 0, both criteria (past a critical damping, criterion xi: eps = 0 and "
                          "an infinite duration).")
@@ -189,6 +195,8 @@ class PythonGenerator:
             "#: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see derivation.codegen.tails\n",
             _inf(f"_TAIL_EPS = {({c: ap.eps_tail for c, (ap, _) in v.items()})!r}\n"),
             _inf(f"_TAIL_DUR = {({c: ap.duration_tail for c, (ap, _) in v.items()})!r}\n"),
+            "#: eps in closed form where the law has one (derivation.codegen.tails.closed_eps): (kind, params), else None\n",
+            f"_CLOSED_EPS = {({c: closed_eps(self.model, c) for c in v})!r}\n",
             _inf(f"STRONG_ACCURACY = {strong!r}\n"),
             _END,
         ])

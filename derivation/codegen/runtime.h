@@ -68,6 +68,9 @@ static const derivation_tail derivation_dur_force_tail[] = {{0.0, 0.0, 0, 0.0, 0
 #define DERIVATION_DUR_XI_TAILS 0
 #define DERIVATION_EPS_FORCE_TAILS 0
 #define DERIVATION_DUR_FORCE_TAILS 0
+#define DERIVATION_CLOSED_XI 0
+#define DERIVATION_CLOSED_FORCE 0
+#define DERIVATION_CLOSED_S 1.0
 /* --- end of data --- */
 
 static inline double derivation_fail(void) { errno = EDOM; return NAN; }
@@ -118,6 +121,57 @@ static inline double derivation_tail_value(const derivation_tail *t, double u) {
     }
 }
 
+/* log1p(x) - x for every x > -1, by its series where |x| <= 0.1 (no cancellation) */
+static inline double derivation_log1p_minus(double x) {
+    if (fabs(x) > 0.1) return log1p(x) - x;
+    double total = 0.0, term = x;
+    for (int k = 2; k < 27; k++) {
+        term = -term * x;
+        total += term / k;
+    }
+    return total;
+}
+
+/* eps in closed form (derivation.codegen.tails.closed_eps), every u >= 0: kind 1 the scale-free law, criterion
+ * xi, exp(-pi v / sqrt(4 - v^2)), v = u / s; 2 the scale-free law, criterion force, exp(-v t / 2) at the first zero
+ * t of Y + v Y' of the oscillator; 3 a = b, q = u eps from log1p(-q) + q = log1p(u) - u by Newton's method */
+static inline double derivation_closed_eps(int kind, double s, double u) {
+    const double pi = 3.14159265358979323846;
+    if (kind == 3) {
+        if (u < 1e-8) return 1.0 - u * (2.0 / 3.0 - u * 4.0 / 9.0);
+        double target = derivation_log1p_minus(u);
+        if (u <= 1.0) {
+            double q = fmin(u / (1.0 + 2.0 * u / 3.0), 0.5);
+            for (int i = 0; i < 7; i++) {
+                double next = q - (derivation_log1p_minus(-q) - target) * (1.0 - q) / -q;
+                q = fmin(fmax(next, 0.5 * q), 0.5 * (1.0 + q));
+            }
+            return q / u;
+        }
+        double y = log(0.5);
+        for (int i = 0; i < 8; i++) {
+            double e = exp(y);
+            y -= (y + 1.0 - e - target) / (1.0 - e);
+        }
+        return -expm1(y) / u;
+    }
+    double v = u / s;
+    if (kind == 1) return v < 2.0 ? exp(-pi * v / sqrt((2.0 - v) * (2.0 + v))) : 0.0;
+    double t, q = v * v / 2.0 - 1.0;
+    if (v == 0.0) return 1.0;
+    if (v < 2.0) {
+        double w = sqrt((1.0 - v / 2.0) * (1.0 + v / 2.0));
+        t = atan2(v * w, q) / w;
+    } else if (v == 2.0) {
+        t = 2.0;
+    } else {
+        double r = sqrt((v / 2.0 - 1.0) * (v / 2.0 + 1.0));
+        /* tanh(r t) = v r / q; past v = 4 through 1 - v r / q = 1 / (q (q + v r)), every digit kept */
+        t = (v < 4.0 ? atanh(v * r / q) : log((1.0 + v * r / q) * q * (q + v * r)) / 2.0) / r;
+    }
+    return exp(-v * t / 2.0);
+}
+
 /* the series pieces up to u_max (x = u^power), then the strong-damping pieces; NAN and EDOM for bad u */
 static inline double derivation_value(const derivation_piece *p, int n, const derivation_tail *t, int nt,
                                       double u_max, double power, double u) {
@@ -135,12 +189,17 @@ static inline double derivation_value(const derivation_piece *p, int n, const de
 
 /* coefficient of restitution as a function of the scaled damping u, criterion xi (the compression returns to 0) */
 static inline double derivation_epsilon_u(double u) {
+    if (DERIVATION_CLOSED_XI && u >= 0.0 && !isinf(u) && (DERIVATION_EPS_XI_TAILS > 0 || u <= DERIVATION_U_MAX))
+        return derivation_closed_eps(DERIVATION_CLOSED_XI, DERIVATION_CLOSED_S, u);
     return derivation_value(derivation_eps_xi, DERIVATION_EPS_XI_PIECES, derivation_eps_xi_tail,
                             DERIVATION_EPS_XI_TAILS, DERIVATION_U_MAX, DERIVATION_POWER_XI, u);
 }
 
 /* criterion force: the spheres separate when the contact force first vanishes */
 static inline double derivation_epsilon_u_force(double u) {
+    if (DERIVATION_CLOSED_FORCE && u >= 0.0 && !isinf(u) &&
+        (DERIVATION_EPS_FORCE_TAILS > 0 || u <= DERIVATION_U_MAX_FORCE))
+        return derivation_closed_eps(DERIVATION_CLOSED_FORCE, DERIVATION_CLOSED_S, u);
     return derivation_value(derivation_eps_force, DERIVATION_EPS_FORCE_PIECES, derivation_eps_force_tail,
                             DERIVATION_EPS_FORCE_TAILS, DERIVATION_U_MAX_FORCE, DERIVATION_POWER_FORCE, u);
 }

@@ -34,7 +34,7 @@ from ..arbiter.strong_damping import critical_damping
 from ..progress import bar
 from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, has_closed_collision, regime
 
-__all__ = ["tails", "evaluate_tail", "U_FAR", "H_MIN", "EPS_FLOOR"]
+__all__ = ["tails", "evaluate_tail", "closed_eps", "U_FAR", "H_MIN", "EPS_FLOOR"]
 
 #: The largest u the strong-damping pieces are integrated to; beyond it the asymptotic power law.
 U_FAR = 1000.0
@@ -46,6 +46,28 @@ H_CRIT = 0.05
 #: not certified: the scale-free laws only, within u_c - u < 1e-4 u_c or so).
 EPS_FLOOR = 1e-200
 _MAX_DEGREE = 40
+
+
+def closed_eps(model, criterion):
+    """``(kind, params)`` of the exact fast path of a module's eps where the law has a closed form, else None.
+
+    ``"scale-free"`` (a = 1 + 2b, criterion xi: ``exp(-pi v/sqrt(4 - v^2))``, ``v = u/params[0]``),
+    ``"oscillator-force"`` (a = 1 + 2b, criterion force: ``exp(-v t*/2)``) and ``"equal-exponents"`` (a = b, both
+    criteria: ``u eps = q`` with ``(1 - q) e^q = (1 + u) e^(-u)``, Newton's method); the runtimes evaluate them
+    for every u instead of the pieces (:func:`derivation.stages.strong_damping.eps_closed_form`).
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> closed_eps(model_from("tsuji"), "force"), closed_eps(model_from("viscoelastic"), "xi")
+    (('oscillator-force', (1.118033988749895,)), None)
+    """
+    if model.a == model.b:
+        return ("equal-exponents", ())
+    if regime(model) != "scale-free":
+        return None
+    s = math.sqrt(1 + float(model.b))
+    return ("scale-free", (s,)) if criterion == "xi" else ("oscillator-force", (s,))
 
 
 def _reference(model, g=1.0, k=1.0):

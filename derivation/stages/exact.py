@@ -147,7 +147,8 @@ def _scale_free_eps(model, criterion, terms):
     if criterion == "xi":
         expr = sympy.exp(-sympy.pi * v / (2 * w))
     else:
-        # eps_closed_form's under-damped branch, atan2(v w, 1 - v^2/2) = atan(v w / (1 - v^2/2)) for small v
+        # the oscillator's speed -Y'(t*) at the first zero t* of Y + v Y' (not eps_closed_form's exp(-v t*/2):
+        # a second route), atan2(v w, 1 - v^2/2) = atan(v w / (1 - v^2/2)) for small v
         t = (sympy.pi - sympy.atan(v * w / (1 - v**2 / 2))) / w
         expr = -sympy.exp(-v * t / 2) * (sympy.cos(w * t) - v / (2 * w) * sympy.sin(w * t))
     return _series_coefficients(expr, u, terms)

@@ -53,7 +53,7 @@ def scale_free_proof():
     Examples
     --------
     >>> [s.how for s in scale_free_proof()]
-    ['identity', 'identity', 'identity', 'identity', 'identity', 'numeric']
+    ['identity', 'identity', 'identity', 'identity', 'identity', 'numeric', 'numeric']
     """
     import sympy  # heavy: the proofs are sympy's
 
@@ -92,12 +92,17 @@ def scale_free_proof():
                                                 - X**b / (1 + b) * ((1 + b) * W + u * W_tau))),
                       "identity"))
     # 6. criterion force: at s* = (pi - atan2(v w, 1 - v^2/2))/w, Y + v Y' = 0 (sample v below and at 1.9)
-    star = (sympy.pi - sympy.atan2(v * w, 1 - v**2 / 2)) / w
+    star = sympy.atan2(v * w, v**2 / 2 - 1) / w
     expr = (Y + v * sympy.diff(Y, s)).subs(s, star)
-    steps.append(Step("Y + v Y' = 0 is tan(w s) = -v w/(1 - v^2/2), first at s* = (pi - atan2(v w, 1 - v^2/2))/w, so eps_force = -Y'(s*) "
-                      "(derivation.stages.strong_damping.eps_closed_form)",
-                      _numeric_zero(sympy, expr, [(sympy.Rational(k, 10),) for k in (1, 5, 10, 15, 19)], (v,)),
-                      "numeric"))
+    samples = [(sympy.Rational(k, 10),) for k in (1, 5, 10, 15, 19)]
+    steps.append(Step("Y + v Y' = 0 is tan(w s) = -v w/(1 - v^2/2), first at s* = atan2(v w, v^2/2 - 1)/w",
+                      _numeric_zero(sympy, expr, samples, (v,)), "numeric"))
+    # 7. there sin(w s*) = v w, since (v^2/2 - 1)^2 + v^2 w^2 = 1: eps_force = -Y'(s*) = Y(s*)/v = e^(-v s*/2)
+    steps.append(Step("(v^2/2 - 1)^2 + v^2 w^2 = 1, so sin(w s*) = v w and eps_force = -Y'(s*) = Y(s*)/v = "
+                      "exp(-v s*/2) (derivation.stages.strong_damping.eps_closed_form)",
+                      _zero(sympy, (v**2 / 2 - 1) ** 2 + v**2 * w**2 - 1)
+                      and _numeric_zero(sympy, (-sympy.diff(Y, s) - sympy.exp(-v * s / 2)).subs(s, star), samples,
+                                        (v,)), "numeric"))
     return steps
 
 

@@ -130,37 +130,34 @@ def duration_exponent(model, criterion):
 
 
 def _linear_force_eps(v):
-    # the linear law X'' + v X' + X = 0 from X = 0, X' = 1; the spheres part where X + v X' = 0 (the force) on
-    # the way out.  X' and X + v X' are combinations of the two modes; the first zero of X + v X' after the
-    # start gives the separation time, X' there the eps.
+    # the linear law X'' + v X' + X = 0 from X = 0, X' = 1; the spheres part at the first zero t of X + v X' (the
+    # force), where eps = -X'(t) = X(t)/v.  Under-damped, X = e^(-v t/2) sin(w t)/w and X + v X' = 0 is
+    # tan(w t) = -v w/(1 - v^2/2), so sin(w t) = v w exactly ((1 - v^2/2)^2 + v^2 w^2 = 1): eps = e^(-v t/2).  The
+    # same holds over-damped (sinh(s t) = v s) and at v = 2 (t = 2): eps = exp(-v t/2), a product, every digit kept.
     if v == 0:
         return mpmath.mpf(1)
     disc = 1 - v * v / 4
     if disc > 0:
         w = mpmath.sqrt(disc)
-        # X + v X' = e^(-v t/2) [ (1 - v^2/2) sin(w t)/w + v cos(w t) ] = 0
-        t = (mpmath.pi - mpmath.atan2(v * w, 1 - v * v / 2)) / w
-        xdot = mpmath.exp(-v * t / 2) * (mpmath.cos(w * t) - v / (2 * w) * mpmath.sin(w * t))
+        t = mpmath.atan2(v * w, v * v / 2 - 1) / w  # = (pi - atan2(v w, 1 - v^2/2))/w, without the cancellation
     elif disc == 0:
-        # X = t e^(-t), v = 2: X + 2 X' = e^(-t) (t + 2 - 2 t) = 0 at t = 2
         t = mpmath.mpf(2)
-        xdot = mpmath.exp(-t) * (1 - t)
     else:
         s = mpmath.sqrt(-disc)
-        # X = e^(-v t/2) sinh(s t)/s; X + v X' = e^(-v t/2) [ (1 - v^2/2) sinh(s t)/s + v cosh(s t) ] = 0
         # tanh(s t) = r = v s / (v^2/2 - 1) tends to 1: with q = v^2/2 - 1, 1 - r = 1 / (q (q + v s)) exactly
         # (q^2 - v^2 s^2 = 1), so atanh(r) = ln((1 + r) q (q + v s)) / 2 keeps every digit
         q = v * v / 2 - 1
         t = mpmath.log((1 + v * s / q) * q * (q + v * s)) / (2 * s)
-        xdot = mpmath.exp(-v * t / 2) * (mpmath.cosh(s * t) - v / (2 * s) * mpmath.sinh(s * t))
-    return -xdot
+    return mpmath.exp(-v * t / 2)
 
 
 def scale_free_eps(model, u, criterion="xi", dps=15):
     """eps of a scale-free law (a = 1 + 2b) in closed form, every u >= 0: the linear law's at ``u / sqrt(1+b)``.
 
     Criterion xi: ``exp(-pi v / sqrt(4 - v^2))``, 0 for ``v >= 2``; criterion force: the linear oscillator's
-    speed where ``X + v X'`` first vanishes (``v = u / sqrt(1 + b)``).
+    speed where ``X + v X'`` first vanishes, which is ``exp(-v t*/2)`` at that time t* (``v = u / sqrt(1 + b)``):
+    ``t* = atan2(v w, v^2/2 - 1)/w`` below ``v = 2``, 2 at it, ``atanh(v r/(v^2/2 - 1))/r`` above
+    (``w = sqrt(1 - v^2/4)``, ``r = sqrt(v^2/4 - 1)``).
 
     Examples
     --------
@@ -353,6 +350,53 @@ def collision_closed(model, u, criterion="xi", dps=15):
     return scale_free_eps(model, u, criterion, dps), scale_free_duration(model, u, criterion, dps)
 
 
+def u_for_eps(model, eps, criterion="xi", dps=15):
+    """The u with ``eps(u) = eps`` from the closed forms (the laws of :func:`has_closed_collision`), else None.
+
+    The scale-free laws with the criterion xi invert exactly, ``u = -2 sqrt(1+b) ln(eps)/sqrt(pi^2 + ln^2 eps)``
+    (for Tsuji's law the DEM codes' ``-sqrt 5 ln e/sqrt(pi^2 + ln^2 e)``); the other closed forms are decreasing
+    in u and are solved by bisection on them to ``dps`` digits.
+
+    Examples
+    --------
+    >>> print(u_for_eps("tsuji", 0.5))
+    0.481769257764587
+    >>> print(scale_free_eps("linear", u_for_eps("linear", 0.5, "force"), "force"))
+    0.5
+    >>> print(hunt_crossley_closed(u_for_eps("hunt-crossley", 0.25)))
+    0.25
+    >>> u_for_eps("viscoelastic", 0.5) is None
+    True
+    """
+    model, criterion = model_from(model), criterion_from(criterion)
+    eps = nonnegative(eps, "eps")
+    if not 0 < eps <= 1:
+        raise InputError(f"eps must be in (0, 1], got {eps}")
+    if not has_closed_collision(model):
+        return None
+    with mpmath.workdps(dps + 10):
+        if eps == 1:
+            return mpmath.mpf(0)
+        if regime(model) == "scale-free" and model.a != model.b and criterion == "xi":
+            L = mpmath.log(eps)
+            s = mpmath.sqrt(1 + mpmath.mpf(Fraction(model.b).numerator) / Fraction(model.b).denominator)
+            return +(-2 * s * L / mpmath.sqrt(mpmath.pi**2 + L**2))
+
+        def f(x):
+            if model.a == model.b:
+                return hunt_crossley_closed(x, dps + 10)
+            return scale_free_eps(model, x, criterion, dps + 10)
+
+        lo, hi = mpmath.mpf(0), mpmath.mpf(1)
+        while f(hi) > eps:
+            lo, hi = hi, 2 * hi
+        for _ in range(int((dps + 12) * 3.33) + 8):  # bisection: every step a bit
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if f(mid) > eps else (lo, mid)
+        out = (lo + hi) / 2
+    return +out
+
+
 def hunt_crossley_closed(u, dps=15):
     r"""eps of every law with a = b (Hunt-Crossley), both criteria, in closed form through Lambert's W.
 
@@ -428,7 +472,7 @@ def eps_closed_form(model, criterion):
 
     The scale-free laws (a = 1 + 2b), both criteria: the linear oscillator at ``v = u / sqrt(1 + b)`` (see the
     module docstring), xi: ``exp(-pi v / sqrt(4 - v^2))`` below the critical damping and 0 beyond; force: the
-    speed where ``X + v X'`` first vanishes, under- and overdamped.  The laws with a = b (Hunt-Crossley), both
+    speed where ``X + v X'`` first vanishes, ``exp(-v t*/2)`` at that time t*, under- and overdamped.  The laws with a = b (Hunt-Crossley), both
     criteria: ``(1 + W_0(-(1 + u) e^(-(1 + u)))) / u`` (:func:`hunt_crossley_closed`).  Valid for every u > 0.
 
     Examples
@@ -452,11 +496,9 @@ def eps_closed_form(model, criterion):
     v = u / s
     if criterion == "xi":
         return sympy.Piecewise((sympy.exp(-sympy.pi * v / sympy.sqrt(4 - v**2)), u < 2 * s), (0, True))
+    # the force criterion: eps = exp(-v t*/2) at the first zero t* of X + v X' (see _linear_force_eps)
     w = sympy.sqrt(1 - v**2 / 4)
-    t_under = (sympy.pi - sympy.atan2(v * w, 1 - v**2 / 2)) / w
-    under = -sympy.exp(-v * t_under / 2) * (sympy.cos(w * t_under) - v / (2 * w) * sympy.sin(w * t_under))
+    under = sympy.exp(-v * sympy.atan2(v * w, v**2 / 2 - 1) / (2 * w))
     r = sympy.sqrt(v**2 / 4 - 1)
-    q = v**2 / 2 - 1
-    t_over = sympy.log((1 + v * r / q) * q * (q + v * r)) / (2 * r)
-    over = -sympy.exp(-v * t_over / 2) * (sympy.cosh(r * t_over) - v / (2 * r) * sympy.sinh(r * t_over))
+    over = sympy.exp(-v * sympy.atanh(v * r / (v**2 / 2 - 1)) / (2 * r))
     return sympy.Piecewise((under, u < 2 * s), (sympy.exp(-2), sympy.Eq(u, 2 * s)), (over, True))

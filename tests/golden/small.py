@@ -70,6 +70,8 @@ SERIES_RANGES = {'xi': 0.3, 'force': 0.3}
 #: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see derivation.codegen.tails
 _TAIL_EPS = {'xi': (), 'force': ()}
 _TAIL_DUR = {'xi': (), 'force': ()}
+#: eps in closed form where the law has one (derivation.codegen.tails.closed_eps): (kind, params), else None
+_CLOSED_EPS = {'xi': None, 'force': None}
 STRONG_ACCURACY = {'xi': {'epsilon': float("nan"), 'collision_time': float("nan"), 'points': 0, 'u_far': 0.0}, 'force': {'epsilon': float("nan"), 'collision_time': float("nan"), 'points': 0, 'u_far': 0.0}}
 # --- end of data ---
 
@@ -208,17 +210,84 @@ def _strong(tail, u, out):
             out[mask] = value
 
 
-def _of_u(table, u, criterion, power, tails):
+def _series_log(x):
+    # log1p(x) - x for |x| <= 0.1 by its series (25 terms: below 1e-27 of the sum), without the cancellation
+    total = np.zeros_like(x)
+    term = x  # (-1)^(k+1) x^k
+    for k in range(2, 27):
+        term = -term * x
+        total += term / k
+    return total
+
+
+def _log1p_minus(x):
+    # log1p(x) - x, accurate to rounding for every x > -1
+    small = np.abs(x) <= 0.1
+    out = np.log1p(x) - x
+    if small.any():
+        out[small] = _series_log(x[small])
+    return out
+
+
+def _equal_exponents(u):
+    # a = b: q = u eps solves log1p(-q) + q = log1p(u) - u (the first integral, (1 - q) e^q = (1 + u) e^-u);
+    # Newton in q where q <= 1/2, in y = ln(1 - q) beyond (q -> 1 as u grows: 1 - q ~ (1 + u) e^-(1 + u))
+    out = np.ones_like(u)
+    pos = u > 0
+    x = u[pos]
+    target = _log1p_minus(x)
+    q = np.minimum(x / (1 + 2 * x / 3), 0.5)
+    low = x <= 1.0
+    ql, tl = q[low], target[low]
+    for _ in range(7):  # Newton from this start: relative change 7e-12 after 5 steps, rounding after 6
+        ql = np.clip(ql - (_log1p_minus(-ql) - tl) * (1 - ql) / -ql, ql / 2, (1 + ql) / 2)
+    th = target[~low]
+    y = np.full(th.shape, np.log(0.5))
+    for _ in range(8):  # the same in y = ln(1 - q): rounding after 6 steps for every u > 1
+        e = np.exp(y)
+        y = y - (y + 1 - e - th) / (1 - e)
+    q[low] = ql
+    q[~low] = -np.expm1(y)
+    out[pos] = q / x
+    tiny = pos & (u < 1e-8)  # where log1p(u) - u underflows: the series 1 - 2u/3 + 4u^2/9 (error below 1e-24)
+    out[tiny] = 1 - u[tiny] * (2 / 3 - u[tiny] * 4 / 9)
+    return out
+
+
+def _closed_eps(kind, params, u):
+    # the closed forms of derivation.codegen.tails.closed_eps, for every u >= 0
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        if kind == "equal-exponents":
+            return _equal_exponents(u)
+        v = u / params[0]
+        if kind == "scale-free":  # criterion xi: exp(-pi v / sqrt(4 - v^2)), 0 past u_c
+            return np.where(v < 2, np.exp(-np.pi * v / np.sqrt(np.maximum((2 - v) * (2 + v), 0.0))), 0.0)
+        # criterion force: exp(-v t/2) at the first zero t of Y + v Y' of the oscillator
+        w = np.sqrt(np.maximum((1 - v / 2) * (1 + v / 2), 0.0))
+        r = np.sqrt(np.maximum((v / 2 - 1) * (v / 2 + 1), 0.0))
+        q = v * v / 2 - 1
+        under = np.arctan2(v * w, q) / np.where(w > 0, w, 1.0)
+        # tanh(r t) = v r / q; past v = 4 through 1 - v r/q = 1/(q (q + v r)), every digit kept
+        over = np.where(v < 4, np.arctanh(v * r / np.where(q > 0, q, 1.0)),
+                        np.log((1 + v * r / q) * q * (q + v * r)) / 2) / np.where(r > 0, r, 1.0)
+        t = np.where(v < 2, np.where(v > 0, under, np.pi), np.where(v > 2, over, 2.0))
+        return np.exp(-v * t / 2)
+
+
+def _of_u(table, u, criterion, power, tails, closed=None):
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
         _range("u", a.max(), criterion)
+    if closed is not None and closed[criterion] is not None:
+        kind, params = closed[criterion]
+        return _result(_closed_eps(kind, params, np.asarray(a, dtype=float)), u)
     return _result(_evaluate(pieces, a, power[criterion], tails[criterion]), u)
 
 
 def epsilon_u(u, criterion="xi"):
     """Coefficient of restitution as a function of the scaled parameter u (U_FORMULA), 0 <= u <= RANGES[criterion]."""
-    return _of_u(_EPS, u, criterion, POWER, _TAIL_EPS)
+    return _of_u(_EPS, u, criterion, POWER, _TAIL_EPS, _CLOSED_EPS)
 
 
 def collision_time_u(u, criterion="xi"):
@@ -294,7 +363,8 @@ def _names():
 
 def _epsilon(g, A, rho, criterion="xi"):
     pieces = _EPS[_criterion(criterion)]
-    if (isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
+    closed = _CLOSED_EPS[criterion]
+    if (closed is None and isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
             and isinstance(A, float) and isinstance(rho, float)):
         if np.isfinite(A) and A >= 0 and np.isfinite(rho) and rho > 0:
             out = _fast(np.ascontiguousarray(g), U_SCALE[0] * A * rho ** U_SCALE[1], pieces[0][2], pieces[0][1],
@@ -305,6 +375,8 @@ def _epsilon(g, A, rho, criterion="xi"):
     u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
     if u.size:
         _range(_names(), u.max(), criterion)
+    if closed is not None:
+        return _result(_closed_eps(closed[0], closed[1], np.asarray(u, dtype=float)), g, A, rho)
     return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion], _TAIL_EPS[criterion]), g, A, rho)
 
 

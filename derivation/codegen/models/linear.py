@@ -27,6 +27,8 @@ Method:
     criterion 'force': t_c,     u in [0.25, 1.5]: pade [7/7]
     criterion 'xi': u > 1.0: strong-damping pieces from direct integration (oscillator, scale-free; derivation.codegen.tails)
     criterion 'force': u > 1.5: strong-damping pieces from direct integration (cheb-log, power, power-log; derivation.codegen.tails)
+    criterion 'xi': epsilon is evaluated in closed form for every u instead (scale-free, derivation.codegen.tails.closed_eps): exact to a few units of rounding
+    criterion 'force': epsilon is evaluated in closed form for every u instead (oscillator-force, derivation.codegen.tails.closed_eps): exact to a few units of rounding
 Range (RANGES): every u >= 0, both criteria (past a critical damping, criterion xi: eps = 0 and an infinite duration).
 Accuracy, criterion 'xi': relative error at most 4.6e-14 (epsilon) and 2.9e-14 (t_c)
     against direct numerical integration in physical units at 24 points of (0, RANGES[criterion]]
@@ -76,6 +78,8 @@ SERIES_RANGES = {'xi': 1.0, 'force': 1.5}
 #: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see derivation.codegen.tails
 _TAIL_EPS = {'xi': ((1.0, float("inf"), 'scale-free', (1.0, 0.0), ()),), 'force': ((1.5, 3.0, 'cheb-log', (0.4054651081081644, 1.0986122886681098), (-2.0951072957285097, -0.47201291153721925, -0.015644398378776295, 0.00029049986187936307, 2.1309681512915643e-05, -8.061833663699895e-07, -4.5877811653328065e-08, 2.2747032838628877e-09, 1.1029441198792486e-10, -6.4749457387172435e-12, -2.778730945603609e-13, 1.864233852293407e-14, 9.245301372761314e-16)), (3.0, 6.0, 'cheb-log', (1.0986122886681098, 1.791759469228055), (-3.1501339438784983, -0.5789162186704706, -0.010768971746010502, 0.00046831130686062963, 3.451999710408033e-07, -9.918567613725991e-07, 2.7223581479771176e-08, 1.6931868361674642e-09, -1.1207437217624117e-10, -1.4905527702503375e-12, 3.269501381977963e-13, -3.9280357545897046e-15, -4.1654658928640955e-16)), (6.0, 12.0, 'cheb-log', (1.791759469228055, 2.4849066497880004), (-4.377073372189791, -0.6437215591704178, -0.005629074617394108, 0.0003595880025568218, -1.1147579789661323e-05, -1.5121798237388822e-07, 3.021633434451965e-08, -9.73340425225037e-10, -2.6553956711148877e-11, 3.3027420267904317e-12, -7.518503416479402e-14, -4.371135455641137e-15, 7.98661785327347e-16)), (12.0, 24.0, 'cheb-log', (2.4849066497880004, 3.1780538303479458), (-5.698045161624864, -0.6745488134226089, -0.0023832584131890434, 0.00018660034625478925, -9.249832225453872e-06, 2.3523604840255124e-07, 3.807824053486784e-09, -6.43013662611687e-10, 2.5941782679158653e-11, -8.850504087434542e-14, -4.5303602531363e-14, 2.3556896826567927e-15, 3.417368366080858e-16)), (24.0, 48.0, 'cheb-log', (3.1780538303479458, 3.871201010907891), (-7.060652670115704, -0.6868081417987311, -0.0008736217024120121, 7.664848393301575e-05, -4.6481410523430135e-06, 1.9340216446161878e-07, -4.52809243373785e-09, -4.452960509513596e-11, 9.672130490690713e-12, -4.589582914011079e-13, 9.624500791463537e-15, 6.192204800039088e-16, 6.737135149672184e-16)), (48.0, 96.0, 'cheb-log', (3.871201010907891, 4.564348191467836), (-8.43906821213851, -0.6911268179804331, -0.00029155777936390307, 2.735506445240603e-05, -1.8417302774004836e-06, 9.225199117345966e-08, -3.3741141531407284e-09, 7.711796425481931e-11, 8.108279227430186e-14, -1.0614474405675613e-13, 5.4649338822714795e-15, 1.5357016894965194e-16, 3.7360750990478757e-16)), (96.0, 192.0, 'cheb-log', (4.564348191467836, 5.2574953720277815), (-9.822891831537126, -0.69253200071513, -9.152270919540837e-05, 8.95496140005733e-06, -6.403531549504586e-07, 3.5198520417551445e-08, -1.5137936215640943e-09, 4.996436779738996e-11, -1.1317031163986362e-12)), (192.0, 384.0, 'cheb-log', (5.2574953720277815, 5.950642552587727), (-11.208442211836543, -0.6929657654856772, -2.7568086224086198e-05, 2.773691493568699e-06, -2.0596936951026802e-07, 1.1942959818017185e-08, -5.569792674377825e-10, 2.1089762524041998e-11, -6.370403064524321e-13)), (384.0, 768.0, 'cheb-log', (5.950642552587727, 6.643789733147672), (-12.594518919619192, -0.6930949141567242, -8.066171397742953e-06, 8.276357570488799e-07, -6.303681248923697e-08, 3.7808362495824615e-09, -1.8483805241109813e-10, 7.505636979576588e-12, -2.546535163114114e-13)), (768.0, 1000.0, 'cheb-log', (6.643789733147672, 6.907755278982137), (-13.551578178922398, -0.263957547799855, -4.809158793733844e-07, 1.912859715460212e-08, -5.646692138948272e-10, 1.3154653693366953e-11, -2.517304800126636e-13, 2.8526385640116078e-15, -7.532939497087283e-17)), (1000.0, float("inf"), 'power', (0.0, 1.0), (-2.5631097010148096e-05, -2.0)))}
 _TAIL_DUR = {'xi': ((1.0, float("inf"), 'oscillator', (1.0,), ()),), 'force': ((1.5, 3.0, 'cheb-log', (0.4054651081081644, 1.0986122886681098), (-0.47686963013850026, -0.11922732533106345, -0.005342004959284932, -2.164503692634639e-05, 5.579000074380901e-06, 1.554150996635667e-08, -1.056456732392301e-08, 9.173348356162103e-13, 2.34269356682506e-11)), (3.0, 6.0, 'cheb-log', (1.0986122886681098, 1.791759469228055), (-0.757849060324917, -0.161545013638819, -0.005097177817380419, 5.769741337561821e-05, 3.7354469231201054e-06, -1.6827376555872687e-07, -2.8680289540755505e-09, 3.981430541042348e-10, -3.0804180222198783e-12, -8.039363923152807e-13, 2.5503112986547577e-14, 1.3711904486992086e-15, -3.922557325995874e-17)), (6.0, 12.0, 'cheb-log', (1.791759469228055, 2.4849066497880004), (-1.1189802808336669, -0.1987999307082494, -0.0041600906606891605, 9.012984466111964e-05, 4.44004847456057e-07, -1.3280802673274798e-07, 4.232567545266928e-09, 7.218324358401078e-11, -1.0578190644923841e-11)), (12.0, 24.0, 'cheb-log', (2.4849066497880004, 3.1780538303479458), (-1.5464604975071532, -0.22779860414868217, -0.003105183114637475, 8.163111534982876e-05, -1.1876649240663948e-06, -3.513806402742063e-08, 3.155220744671807e-09, -9.413995086239415e-11, -5.19044573622686e-13)), (24.0, 48.0, 'cheb-log', (3.1780538303479458, 3.871201010907891), (-2.0240462677984254, -0.24907588365369296, -0.002251893654323666, 6.0247065559784876e-05, -1.3383805029650087e-06, 1.109432295616894e-08, 8.832792247985858e-10, -5.7039795089178066e-11, 1.7289427872942632e-12)), (48.0, 96.0, 'cheb-log', (3.871201010907891, 4.564348191467836), (-2.5381663231282543, -0.2645411335692303, -0.0016475907499349917, 4.1321083977463356e-05, -1.0043749553657094e-06, 1.868966631791755e-08, -5.756388224532753e-11, -1.5165426202735603e-11, 8.22914069337228e-13)), (96.0, 192.0, 'cheb-log', (4.564348191467836, 5.2574953720277815), (-3.0790338626566847, -0.275984250215667, -0.0012363525409631467, 2.8065884035404894e-05, -6.665663297305526e-07, 1.446102699636258e-08, -2.2773693628369255e-10, -2.3667285364023797e-13, 2.035620571897587e-13)), (192.0, 384.0, 'cheb-log', (5.2574953720277815, 5.950642552587727), (-3.639941367819228, -0.2846891324556563, -0.0009549519108291172, 1.942515031697135e-05, -4.298560616648293e-07, 9.396626406543227e-09, -1.8249487064982879e-10, 2.4736105040572105e-12, 9.997667331736632e-15)), (384.0, 768.0, 'cheb-log', (5.950642552587727, 6.643789733147672), (-4.216295111745278, -0.2915004076918757, -0.0007576211088184097, 1.3836400211698674e-05, -2.80162876611284e-07, 5.830669803024725e-09, -1.1679169200287576e-10, 2.0477483927086343e-12, -2.4264898394272542e-14)), (768.0, 1000.0, 'cheb-log', (6.643789733147672, 6.907755278982137), (-4.620947061590276, -0.11250293224940978, -9.483054317733727e-05, 6.142339383313813e-07, -4.4409802600852484e-09, 3.351814915392716e-11, -2.5098223980416803e-13, 1.605194167581129e-15, 7.233172116312288e-17)), (1000.0, float("inf"), 'power-log', (0.0, 1.0), (0.24156633050943555, -1.0)))}
+#: eps in closed form where the law has one (derivation.codegen.tails.closed_eps): (kind, params), else None
+_CLOSED_EPS = {'xi': ('scale-free', (1.0,)), 'force': ('oscillator-force', (1.0,))}
 STRONG_ACCURACY = {'xi': {'epsilon': 7.271909188784739e-16, 'collision_time': 2.220446049250313e-16, 'points': 29, 'u_far': 1000.0}, 'force': {'epsilon': 1.7056489124969943e-15, 'collision_time': 2.0250467969162855e-13, 'points': 47, 'u_far': 1000.0}}
 # --- end of data ---
 
@@ -214,17 +218,84 @@ def _strong(tail, u, out):
             out[mask] = value
 
 
-def _of_u(table, u, criterion, power, tails):
+def _series_log(x):
+    # log1p(x) - x for |x| <= 0.1 by its series (25 terms: below 1e-27 of the sum), without the cancellation
+    total = np.zeros_like(x)
+    term = x  # (-1)^(k+1) x^k
+    for k in range(2, 27):
+        term = -term * x
+        total += term / k
+    return total
+
+
+def _log1p_minus(x):
+    # log1p(x) - x, accurate to rounding for every x > -1
+    small = np.abs(x) <= 0.1
+    out = np.log1p(x) - x
+    if small.any():
+        out[small] = _series_log(x[small])
+    return out
+
+
+def _equal_exponents(u):
+    # a = b: q = u eps solves log1p(-q) + q = log1p(u) - u (the first integral, (1 - q) e^q = (1 + u) e^-u);
+    # Newton in q where q <= 1/2, in y = ln(1 - q) beyond (q -> 1 as u grows: 1 - q ~ (1 + u) e^-(1 + u))
+    out = np.ones_like(u)
+    pos = u > 0
+    x = u[pos]
+    target = _log1p_minus(x)
+    q = np.minimum(x / (1 + 2 * x / 3), 0.5)
+    low = x <= 1.0
+    ql, tl = q[low], target[low]
+    for _ in range(7):  # Newton from this start: relative change 7e-12 after 5 steps, rounding after 6
+        ql = np.clip(ql - (_log1p_minus(-ql) - tl) * (1 - ql) / -ql, ql / 2, (1 + ql) / 2)
+    th = target[~low]
+    y = np.full(th.shape, np.log(0.5))
+    for _ in range(8):  # the same in y = ln(1 - q): rounding after 6 steps for every u > 1
+        e = np.exp(y)
+        y = y - (y + 1 - e - th) / (1 - e)
+    q[low] = ql
+    q[~low] = -np.expm1(y)
+    out[pos] = q / x
+    tiny = pos & (u < 1e-8)  # where log1p(u) - u underflows: the series 1 - 2u/3 + 4u^2/9 (error below 1e-24)
+    out[tiny] = 1 - u[tiny] * (2 / 3 - u[tiny] * 4 / 9)
+    return out
+
+
+def _closed_eps(kind, params, u):
+    # the closed forms of derivation.codegen.tails.closed_eps, for every u >= 0
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        if kind == "equal-exponents":
+            return _equal_exponents(u)
+        v = u / params[0]
+        if kind == "scale-free":  # criterion xi: exp(-pi v / sqrt(4 - v^2)), 0 past u_c
+            return np.where(v < 2, np.exp(-np.pi * v / np.sqrt(np.maximum((2 - v) * (2 + v), 0.0))), 0.0)
+        # criterion force: exp(-v t/2) at the first zero t of Y + v Y' of the oscillator
+        w = np.sqrt(np.maximum((1 - v / 2) * (1 + v / 2), 0.0))
+        r = np.sqrt(np.maximum((v / 2 - 1) * (v / 2 + 1), 0.0))
+        q = v * v / 2 - 1
+        under = np.arctan2(v * w, q) / np.where(w > 0, w, 1.0)
+        # tanh(r t) = v r / q; past v = 4 through 1 - v r/q = 1/(q (q + v r)), every digit kept
+        over = np.where(v < 4, np.arctanh(v * r / np.where(q > 0, q, 1.0)),
+                        np.log((1 + v * r / q) * q * (q + v * r)) / 2) / np.where(r > 0, r, 1.0)
+        t = np.where(v < 2, np.where(v > 0, under, np.pi), np.where(v > 2, over, 2.0))
+        return np.exp(-v * t / 2)
+
+
+def _of_u(table, u, criterion, power, tails, closed=None):
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
         _range("u", a.max(), criterion)
+    if closed is not None and closed[criterion] is not None:
+        kind, params = closed[criterion]
+        return _result(_closed_eps(kind, params, np.asarray(a, dtype=float)), u)
     return _result(_evaluate(pieces, a, power[criterion], tails[criterion]), u)
 
 
 def epsilon_u(u, criterion="xi"):
     """Coefficient of restitution as a function of the scaled parameter u (U_FORMULA), 0 <= u <= RANGES[criterion]."""
-    return _of_u(_EPS, u, criterion, POWER, _TAIL_EPS)
+    return _of_u(_EPS, u, criterion, POWER, _TAIL_EPS, _CLOSED_EPS)
 
 
 def collision_time_u(u, criterion="xi"):
@@ -300,7 +371,8 @@ def _names():
 
 def _epsilon(g, A, rho, criterion="xi"):
     pieces = _EPS[_criterion(criterion)]
-    if (isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
+    closed = _CLOSED_EPS[criterion]
+    if (closed is None and isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
             and isinstance(A, float) and isinstance(rho, float)):
         if np.isfinite(A) and A >= 0 and np.isfinite(rho) and rho > 0:
             out = _fast(np.ascontiguousarray(g), U_SCALE[0] * A * rho ** U_SCALE[1], pieces[0][2], pieces[0][1],
@@ -311,6 +383,8 @@ def _epsilon(g, A, rho, criterion="xi"):
     u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
     if u.size:
         _range(_names(), u.max(), criterion)
+    if closed is not None:
+        return _result(_closed_eps(closed[0], closed[1], np.asarray(u, dtype=float)), g, A, rho)
     return _result(_evaluate(pieces, np.asarray(u, dtype=float), POWER[criterion], _TAIL_EPS[criterion]), g, A, rho)
 
 
