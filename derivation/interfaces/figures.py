@@ -8,6 +8,7 @@ functions.
 from __future__ import annotations
 
 import json
+import os
 from fractions import Fraction
 from pathlib import Path
 
@@ -27,6 +28,7 @@ from ..progress import bar
 from ..stages.coefficients import coefficients
 from ..stages.series import evaluate_x
 from ..stages.strong_damping import eps_exponent
+from .options import atomic_output
 
 __all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
            "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL",
@@ -189,7 +191,8 @@ def save_all(directory):
     for name, f in bar(todo, desc="figures"):
         fig = f()
         path = out / f"{name}.png"
-        fig.savefig(path, dpi=110, metadata={"Software": None})
+        with atomic_output(str(path), "-o") as tmp:
+            fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
         plt.close(fig)
         paths.append(path)
     return paths
@@ -433,7 +436,9 @@ def plot_fits(fits, data, path, best=4):
 
     fig = matplotlib.figure.Figure(figsize=(7, 6))
     draw_fits(fig, fits, data, best)
-    fig.savefig(path, dpi=110, metadata={"Software": None})
+    with atomic_output(str(path), "--plot") as tmp:
+        fig.savefig(tmp, format=os.path.splitext(str(path))[1].lstrip(".").lower() or "png", dpi=110,
+                    metadata={"Software": None})
     return path
 
 

@@ -7,8 +7,10 @@ reports it in one line with exit status 2 (:mod:`derivation.interfaces.cli`).
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
+import tempfile
 
 import mpmath
 
@@ -27,7 +29,7 @@ DEFAULT_MODEL = "viscoelastic"
 PAPER_NOTATION = frozenset({"viscoelastic"})
 
 __all__ = ["DEFAULT_MODEL", "PAPER_NOTATION", "notation", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
-           "write_file", "material", "stiffness_from_material", "json_strings"]
+           "write_file", "atomic_output", "material", "stiffness_from_material", "json_strings"]
 
 
 def criterion_option(p, default="xi"):
@@ -111,12 +113,45 @@ def output_dir(path, flag):
     return path
 
 
-def write_file(path, text, flag):
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+@contextlib.contextmanager
+def atomic_output(path, flag):
+    """A temporary path in the folder of ``path``, renamed onto ``path`` when the block ends without an error and
+    removed otherwise: a failure (a full disk, a file-size limit, Ctrl-C) never leaves a partial file and never
+    changes an existing one, and a concurrent reader sees the old file or the new one (``os.replace``).  The new
+    file gets the old one's permissions (a new one: 0666 less the umask).  OSError becomes an InputError naming
+    ``flag`` and the path.
+    """
+    folder = os.path.dirname(os.path.abspath(path))
     try:
-        with open(path, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
+        os.close(fd)
     except OSError as exc:
         raise InputError(f"{flag}: cannot write {path}: {exc.strerror}") from None
+    try:
+        yield tmp
+        mode = os.stat(path).st_mode & 0o777 if os.path.exists(path) else 0o666 & ~_umask()
+        os.chmod(tmp, mode)
+        os.replace(tmp, path)
+    except OSError as exc:
+        raise InputError(f"{flag}: cannot write {path}: {exc.strerror}") from None
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def write_file(path, text, flag):
+    """Write ``text`` to ``path`` atomically (:func:`atomic_output`)."""
+    with atomic_output(path, flag) as tmp:
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
 
 
 def _poisson(x, flag):
