@@ -4,6 +4,7 @@ file or changes an existing one, and a concurrent reader sees the old file or th
 import os
 import resource
 import signal
+import stat
 import subprocess
 import sys
 import threading
@@ -83,3 +84,19 @@ def test_an_unwritable_folder_is_named():
     # /proc takes no new files, not even from root (CI runs as root)
     with pytest.raises(InputError, match="-o: cannot write /proc/derivation-test.txt"):
         options.write_file("/proc/derivation-test.txt", "x", "-o")
+
+
+def test_a_device_is_written_in_place_not_replaced(tmp_path):
+    # -o /dev/null must not put a regular file where the device was (CI runs as root, which could)
+    before = os.stat("/dev/null")
+    options.write_file("/dev/null", "discarded\n", "-o")
+    after = os.stat("/dev/null")
+    assert stat.S_ISCHR(after.st_mode) and after.st_rdev == before.st_rdev
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_text()))
+    reader.start()
+    options.write_file(str(fifo), "through the pipe\n", "-o")
+    reader.join(timeout=10)
+    assert got == ["through the pipe\n"] and stat.S_ISFIFO(os.stat(fifo).st_mode)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import contextlib
 import os
 import re
+import stat
 import tempfile
 
 import mpmath
@@ -124,9 +125,16 @@ def atomic_output(path, flag):
     """A temporary path in the folder of ``path``, renamed onto ``path`` when the block ends without an error and
     removed otherwise: a failure (a full disk, a file-size limit, Ctrl-C) never leaves a partial file and never
     changes an existing one, and a concurrent reader sees the old file or the new one (``os.replace``).  The new
-    file gets the old one's permissions (a new one: 0666 less the umask).  OSError becomes an InputError naming
-    ``flag`` and the path.
+    file gets the old one's permissions (a new one: 0666 less the umask).  A path that is not a regular file (a
+    device, a pipe) is written in place.  OSError becomes an InputError naming ``flag`` and the path.
     """
+    if os.path.exists(path) and not stat.S_ISREG(os.stat(path).st_mode):
+        # a device or a pipe (-o /dev/stdout, a FIFO): written in place, never replaced by a regular file
+        try:
+            yield path
+        except OSError as exc:
+            raise InputError(f"{flag}: cannot write {path}: {exc.strerror}") from None
+        return
     folder = os.path.dirname(os.path.abspath(path))
     try:
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
@@ -151,7 +159,8 @@ def write_file(path, text, flag):
         with open(tmp, "w", encoding="utf-8") as fh:
             fh.write(text)
             fh.flush()
-            os.fsync(fh.fileno())
+            if stat.S_ISREG(os.fstat(fh.fileno()).st_mode):  # on disk before the rename (devices take no fsync)
+                os.fsync(fh.fileno())
 
 
 def _poisson(x, flag):
