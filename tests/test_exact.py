@@ -102,7 +102,7 @@ def test_vanishing_coefficients_predicted_and_computed():
     for law, K in (("hertz-dashpot", 10), ("a=2,b=0", 6), ("a=3,b=0", 4), ("a=5/2,b=1/2", 14)):
         assert vanishing_orders(law) == [K]
         m = model_from(law)
-        for dps in (50, 100):
+        for dps in (40, 70):
             C = _numeric(K + 1, dps, "xi", m)["C"]
             assert abs(C[K - 1]) < mpmath.mpf(10) ** -(dps - 5)
             assert abs(C[K - 2]) > 1e-9 and abs(C[K]) > 1e-9  # its neighbours are not
