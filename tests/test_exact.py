@@ -17,7 +17,7 @@ from derivation.stages.values import values_at_half_time
 from tests.conftest import run_cli
 
 LAWS = ["viscoelastic", "tsuji", "hertz-dashpot", "linear", "hunt-crossley", "a=2,b=1/2", "a=2,b=1", "a=5/2,b=1/3",
-        "a=1,b=1", "a=3,b=0"]
+        "a=1,b=1", "a=3,b=0", "a=1,b=2"]
 
 
 @pytest.mark.parametrize("law", LAWS)
