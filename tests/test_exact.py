@@ -236,3 +236,10 @@ def test_calibration_inverts_the_closed_forms():
     for law, criterion in (("a=2,b=1/2", "force"), ("hunt-crossley", "xi"), ("a=1,b=1", "force")):
         r = calibrate(0.3, 1.0, 1e4, law, criterion)
         assert r["route"] == "closed form" and abs(r["check"] - 0.3) < 1e-11, (law, r["check"])
+
+
+def test_a_law_whose_radicals_sympy_does_not_cancel():
+    # a = 35/12: sympy wrote m = ((a+1)/2)^(1/(a+1)) in two radical forms and m/m stayed a quotient ("the constant
+    # term must be 1", an internal error of coefficients --exact); the stages now run on a symbol for m
+    for criterion in ("xi", "force"):
+        assert check_exact("a=35/12,b=1/12", criterion, 3, 20)["eps"]

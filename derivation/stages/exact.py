@@ -73,12 +73,19 @@ def first_order(model):
     import sympy  # heavy: only the exact forms need it
 
     model = model_from(model)
-    a1, b1 = _R(model.a) + 1, _R(model.b) + 1
+    a1 = _R(model.a) + 1
     m = (a1 / 2) ** (1 / a1)
+    h, C1 = _in_terms_of(model, m)
+    return m, sympy.simplify(h), sympy.simplify(C1)
+
+
+def _in_terms_of(model, m):
+    """``(h, C_1)`` in terms of ``m = x_0(h)`` (a number, or the symbol the stages run on)."""
+    import sympy  # heavy: only the exact forms need it
+
+    a1, b1 = _R(model.a) + 1, _R(model.b) + 1
     beta = lambda p, q: sympy.gamma(p) * sympy.gamma(q) / sympy.gamma(p + q)  # noqa: E731
-    h = sympy.simplify(m * beta(1 / a1, sympy.Rational(1, 2)) / a1)
-    C1 = sympy.simplify(2 * m**b1 * beta(b1 / a1, sympy.Rational(3, 2)) / a1)
-    return m, h, C1
+    return m * beta(1 / a1, sympy.Rational(1, 2)) / a1, 2 * m**b1 * beta(b1 / a1, sympy.Rational(3, 2)) / a1
 
 
 def t2_relation(model):
@@ -112,12 +119,21 @@ def _table(model, terms):
     (:func:`derivation.stages.kernels.power_table` on sympy numbers)."""
     import sympy  # heavy: only the exact forms need it
 
-    m, _, C1 = first_order(model)
+    # m stays the symbol M until the end: sympy does not always cancel m/m for m = ((a+1)/2)^(1/(a+1)) written out
+    # (a = 35/12 gives two different radical forms), and the Taylor recurrence needs x/x = 1 exactly
+    m = _M()
+    _, C1 = _in_terms_of(model, m)
     number = sympy_arithmetic()
     X = [m, -C1 * m / (_R(model.a) + 1)] + [sympy.Symbol(f"x_{j}_0") for j in range(2, terms + 1)]
     dX = [number.zero] + [sympy.Symbol(f"x_{j}_1") for j in range(1, terms + 1)]
     V = power_table(X[: terms + 1], dX, terms, model, number)
     return [[sympy.powsimp(sympy.expand(v)) for v in row] for row in V]
+
+
+def _M():
+    import sympy  # heavy: only the exact forms need it
+
+    return sympy.Symbol("M", positive=True)
 
 
 def _clean(expr):
@@ -216,6 +232,7 @@ def _xi_series(model, terms):
         return e, _equal_exponents_duration(model, terms), 2 * h
     if regime(model) == "scale-free":
         return _scale_free_eps(model, "xi", terms), _scale_free_duration(model, terms), 2 * h
+    h = _in_terms_of(model, _M())[0]  # in the symbol M, as the table (replaced by m in _exact)
     eps, tau = _pipeline(_table(model, terms), terms, h, model)
     C, T = _C_T(eps, tau, h, terms)
     e = {k: (-1) ** k * c for k, c in enumerate(C, 1)}
@@ -240,10 +257,11 @@ def _exact(model, criterion, terms):
                             model=model)
         e = {p: v for p, v in e.items() if p <= terms}
         d = {p: v / T0 for p, v in d.items() if p <= terms}
-    e = {Fraction(p): _clean(v) for p, v in e.items()}
-    d = {Fraction(p): _clean(v) for p, v in d.items()}
+    m = {_M(): first_order(model)[0]}
+    e = {Fraction(p): _clean(sympy.sympify(v).subs(m)) for p, v in e.items()}
+    d = {Fraction(p): _clean(sympy.sympify(v).subs(m)) for p, v in d.items()}
     return ({str(p): v for p, v in sorted(e.items()) if v != 0},
-            {str(p): v for p, v in sorted(d.items()) if v != 0}, _clean(T0))
+            {str(p): v for p, v in sorted(d.items()) if v != 0}, _clean(sympy.sympify(T0).subs(m)))
 
 
 def exact_terms(model, criterion="xi", terms=3):
