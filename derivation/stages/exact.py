@@ -44,7 +44,7 @@ from .closed_forms import hunt_crossley_eps
 from .coefficients import _C_T, MAX_EXACT_TERMS, _pipeline, check_digits, decimal, expansion
 from .kernels import power_table, sympy_arithmetic
 from .separation import departs, force_series
-from .strong_damping import regime
+from .strong_damping import eps_closed_form, regime
 from .values import values_at_half_time
 
 __all__ = ["first_order", "t2_relation", "exact_terms", "exact_strings", "check_exact", "SYMBOLS"]
@@ -158,15 +158,14 @@ def _scale_free_eps(model, criterion, terms):
     import sympy  # heavy: only the exact forms need it
 
     u = sympy.Symbol("u", positive=True)
+    if criterion == "xi":  # the first branch of the closed form, below the critical damping
+        return _series_coefficients(eps_closed_form(model, "xi").args[0][0], u, terms)
     v = u / sympy.sqrt(1 + _R(model.b))
     w = sympy.sqrt(1 - v**2 / 4)
-    if criterion == "xi":
-        expr = sympy.exp(-sympy.pi * v / (2 * w))
-    else:
-        # the oscillator's speed -Y'(t*) at the first zero t* of Y + v Y' (not eps_closed_form's exp(-v t*/2):
-        # a second route), atan2(v w, 1 - v^2/2) = atan(v w / (1 - v^2/2)) for small v
-        t = (sympy.pi - sympy.atan(v * w / (1 - v**2 / 2))) / w
-        expr = -sympy.exp(-v * t / 2) * (sympy.cos(w * t) - v / (2 * w) * sympy.sin(w * t))
+    # the force criterion: the oscillator's speed -Y'(t*) at the first zero t* of Y + v Y' (not eps_closed_form's
+    # exp(-v t*/2): a second route), atan2(v w, 1 - v^2/2) = atan(v w / (1 - v^2/2)) for small v
+    t = (sympy.pi - sympy.atan(v * w / (1 - v**2 / 2))) / w
+    expr = -sympy.exp(-v * t / 2) * (sympy.cos(w * t) - v / (2 * w) * sympy.sin(w * t))
     return _series_coefficients(expr, u, terms)
 
 
