@@ -17,8 +17,10 @@ names defined in it.
 Inputs must be real numbers (Python or numpy ints and floats, or arrays of
 them): bool, str, complex and object values raise ValueError naming the
 argument, as do negative or non-finite ones and values of u beyond
-``U_MAX``.  A 0-d input gives a 0-d result (a Python float for a Python
-scalar, a 0-d array for a 0-d array).
+``U_MAX``; in an array, one such element is enough.  A 0-d input gives a
+0-d result (a Python float for a Python scalar, a 0-d array for a 0-d array).
+Masked arrays (``numpy.ma``) keep their mask: the masked elements are neither
+checked nor computed, and the result is masked wherever an input is.
 
 Examples
 --------
@@ -35,6 +37,14 @@ ValueError: u must be a real number or an array of real numbers, got bool
 Traceback (most recent call last):
 ...
 ValueError: u must be non-negative, got minimum -1.0
+>>> epsilon_u(np.ma.masked_array([0.0, np.inf], mask=[False, True]))
+masked_array(data=[1.0, --],
+             mask=[False,  True],
+       fill_value=1e+20)
+>>> epsilon_u(np.array([0.0, np.inf]))
+Traceback (most recent call last):
+...
+ValueError: u must be finite
 >>> epsilon_u(0.1, criterion="clip")
 Traceback (most recent call last):
 ...
@@ -124,6 +134,27 @@ def _range(name, top, criterion):
     if not top <= RANGES[criterion]:
         raise ValueError(f"u = {U_FORMULA} reaches {float(top)!r} > {RANGES[criterion]!r}: outside the "
                          f"range this module is certified for with criterion {criterion!r} (check {name})")
+
+
+def _masked(fn, args, criterion):
+    # masked arrays keep their mask: the function runs on the elements no input masks (only they are checked),
+    # and the result is masked wherever an input is
+    shape = np.broadcast_shapes(*(np.shape(a) for a in args))
+    mask = np.zeros(shape, dtype=bool)
+    for a in args:
+        if np.ma.isMaskedArray(a):
+            mask |= np.broadcast_to(np.ma.getmaskarray(a), shape)
+    keep = ~mask
+    out = np.ma.masked_all(shape, dtype=float)
+    if keep.any():
+        data = [np.broadcast_to(_real_array(name, np.ma.getdata(a)), shape)[keep]
+                for name, a in zip(_arg_names()[len(args)], args, strict=True)]
+        out[keep] = fn(*data, criterion)
+    return out
+
+
+def _any_masked(*args):
+    return any(isinstance(a, np.ma.MaskedArray) for a in args)
 
 
 def _result(out, *inputs):
@@ -283,6 +314,8 @@ def _closed_eps(kind, params, u):
 
 
 def _of_u(table, u, criterion, power, tails, closed=None):
+    if isinstance(u, np.ma.MaskedArray):
+        return _masked(lambda v, c: _of_u(table, v, c, power, tails, closed), (u,), criterion)
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
@@ -365,11 +398,17 @@ def _physical(g, A, rho, g_zero_ok):
     return _array("g", g, g_zero_ok), _array(PARAMETERS[0], A, True), _array(PARAMETERS[1], rho, False)
 
 
+def _arg_names():
+    return {1: ("u",), 3: ("g", *PARAMETERS)}
+
+
 def _names():
     return f"g, {PARAMETERS[0]} and {PARAMETERS[1]}"
 
 
 def _epsilon(g, A, rho, criterion="xi"):
+    if _any_masked(g, A, rho):
+        return _masked(_epsilon, (g, A, rho), criterion)
     pieces = _EPS[_criterion(criterion)]
     closed = _CLOSED_EPS[criterion]
     if (closed is None and isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
@@ -389,6 +428,8 @@ def _epsilon(g, A, rho, criterion="xi"):
 
 
 def _collision_time(g, A, rho, criterion="xi"):
+    if _any_masked(g, A, rho):
+        return _masked(_collision_time, (g, A, rho), criterion)
     pieces = _DUR[_criterion(criterion)]
     g_, A_, rho_ = _physical(g, A, rho, False)
     x = g_ ** U_SCALE[2]

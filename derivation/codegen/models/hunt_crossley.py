@@ -126,6 +126,27 @@ def _range(name, top, criterion):
                          f"range this module is certified for with criterion {criterion!r} (check {name})")
 
 
+def _masked(fn, args, criterion):
+    # masked arrays keep their mask: the function runs on the elements no input masks (only they are checked),
+    # and the result is masked wherever an input is
+    shape = np.broadcast_shapes(*(np.shape(a) for a in args))
+    mask = np.zeros(shape, dtype=bool)
+    for a in args:
+        if np.ma.isMaskedArray(a):
+            mask |= np.broadcast_to(np.ma.getmaskarray(a), shape)
+    keep = ~mask
+    out = np.ma.masked_all(shape, dtype=float)
+    if keep.any():
+        data = [np.broadcast_to(_real_array(name, np.ma.getdata(a)), shape)[keep]
+                for name, a in zip(_arg_names()[len(args)], args, strict=True)]
+        out[keep] = fn(*data, criterion)
+    return out
+
+
+def _any_masked(*args):
+    return any(isinstance(a, np.ma.MaskedArray) for a in args)
+
+
 def _result(out, *inputs):
     # 0-d in, 0-d out: a Python float when every input was a Python (or numpy) scalar
     if np.ndim(out) == 0:
@@ -283,6 +304,8 @@ def _closed_eps(kind, params, u):
 
 
 def _of_u(table, u, criterion, power, tails, closed=None):
+    if isinstance(u, np.ma.MaskedArray):
+        return _masked(lambda v, c: _of_u(table, v, c, power, tails, closed), (u,), criterion)
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
     if a.size:
@@ -365,11 +388,17 @@ def _physical(g, A, rho, g_zero_ok):
     return _array("g", g, g_zero_ok), _array(PARAMETERS[0], A, True), _array(PARAMETERS[1], rho, False)
 
 
+def _arg_names():
+    return {1: ("u",), 3: ("g", *PARAMETERS)}
+
+
 def _names():
     return f"g, {PARAMETERS[0]} and {PARAMETERS[1]}"
 
 
 def _epsilon(g, A, rho, criterion="xi"):
+    if _any_masked(g, A, rho):
+        return _masked(_epsilon, (g, A, rho), criterion)
     pieces = _EPS[_criterion(criterion)]
     closed = _CLOSED_EPS[criterion]
     if (closed is None and isinstance(g, np.ndarray) and g.dtype == np.float64 and g.ndim and g.size
@@ -389,6 +418,8 @@ def _epsilon(g, A, rho, criterion="xi"):
 
 
 def _collision_time(g, A, rho, criterion="xi"):
+    if _any_masked(g, A, rho):
+        return _masked(_collision_time, (g, A, rho), criterion)
     pieces = _DUR[_criterion(criterion)]
     g_, A_, rho_ = _physical(g, A, rho, False)
     x = g_ ** U_SCALE[2]
