@@ -37,16 +37,50 @@ def _poisson(name, nu):
 def effective_modulus(Y1, nu1, Y2=None, nu2=None):
     """``Y_eff = 1 / ((1 - nu1^2)/Y1 + (1 - nu2^2)/Y2)``; second material defaults to the first.
 
+    Computed in a form that neither overflows nor underflows for any positive double moduli.
+
     Examples
     --------
     >>> effective_modulus(2e11, 0.3) == 2e11 / (2 * (1 - 0.09))
+    True
+    >>> effective_modulus(5e-324, 0.3) > 0
     True
     """
     Y1 = positive(Y1, "Y1")
     nu1 = _poisson("nu1", nu1)
     Y2 = Y1 if Y2 is None else positive(Y2, "Y2")
     nu2 = nu1 if nu2 is None else _poisson("nu2", nu2)
-    return 1.0 / ((1 - nu1 * nu1) / Y1 + (1 - nu2 * nu2) / Y2)
+    direct = _direct(lambda: 1.0 / ((1 - nu1 * nu1) / Y1 + (1 - nu2 * nu2) / Y2))
+    if direct is not None:
+        return direct
+    t = min(Y1, Y2)  # t/Y <= 1: no overflow; the stiffer material's term may underflow, where it does not count
+    return t / ((1 - nu1 * nu1) * (t / Y1) + (1 - nu2 * nu2) * (t / Y2))
+
+
+#: Natural logarithms of the largest and smallest positive normal doubles: what a derived quantity must stay in.
+_LOG_MAX, _LOG_MIN = math.log(1.7976931348623157e308), math.log(2.2250738585072014e-308)
+#: A steel sphere of 1 cm: the reference from which the inputs' shares of an out-of-range result are measured.
+_REFERENCE = {"Y": 2e11, "radius": 0.01, "density": 7800.0}
+
+
+def _direct(formula):
+    """The formula's value where it is a positive normal double, else None (then its logarithm decides)."""
+    try:
+        value = formula()
+    except (OverflowError, ZeroDivisionError):
+        return None
+    return value if 2.2250738585072014e-308 <= value <= 1.7976931348623157e308 else None
+
+
+def _in_range(log_value, what, shares, direct=None):
+    """``direct`` (the formula's own rounding) or ``exp(log_value)`` where ``log_value`` is in double range, or an InputError naming the input whose share (``{name: (value, log share)}``) of
+    ``log_value`` is largest in the direction it left double range."""
+    if _LOG_MIN <= log_value <= _LOG_MAX:
+        return math.exp(log_value) if direct is None else direct
+    up = log_value > _LOG_MAX
+    name = max(shares, key=lambda n: shares[n][1] if up else -shares[n][1])
+    raise InputError(f"{name} = {shares[name][0]!r} gives {what} = 10^{log_value / math.log(10):.1f}, "
+                     f"{'beyond' if up else 'below'} the range of double precision; rescale the units")
 
 
 def sphere_mass(radius, density):
@@ -56,8 +90,16 @@ def sphere_mass(radius, density):
     --------
     >>> round(sphere_mass(0.01, 7800), 6)
     0.032673
+    >>> sphere_mass(1e308, 7800)
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: radius = 1e+308 gives the mass = 10^928.5, beyond the range of double precision; rescale the units
     """
-    return 4.0 / 3.0 * math.pi * positive(radius, "radius") ** 3 * positive(density, "density")
+    R, D = positive(radius, "radius"), positive(density, "density")
+    return _in_range(math.log(4.0 / 3.0 * math.pi) + 3 * math.log(R) + math.log(D), "the mass",
+                     {"radius": (R, 3 * math.log(R / _REFERENCE["radius"])),
+                      "density": (D, math.log(D / _REFERENCE["density"]))},
+                     _direct(lambda: 4.0 / 3.0 * math.pi * R**3 * D))
 
 
 def rho_from_spheres(Y1, nu1, R1, m1, R2=math.inf, m2=math.inf, Y2=None, nu2=None):
@@ -86,21 +128,50 @@ def rho_from_spheres(Y1, nu1, R1, m1, R2=math.inf, m2=math.inf, Y2=None, nu2=Non
     R1, m1 = positive(R1, "R1"), positive(m1, "m1")
     R2 = math.inf if R2 == math.inf else positive(R2, "R2")
     m2 = math.inf if m2 == math.inf else positive(m2, "m2")
-    R_eff = R1 if math.isinf(R2) else R1 * R2 / (R1 + R2)
-    m_eff = m1 if math.isinf(m2) else m1 * m2 / (m1 + m2)
-    return 4.0 * effective_modulus(Y1, nu1, Y2, nu2) * math.sqrt(R_eff) / (3.0 * m_eff)
+
+    def harmonic(x, y):  # x y / (x + y) without overflow or underflow
+        lo, hi = min(x, y), max(x, y)
+        return lo / (1.0 + lo / hi)
+
+    R_eff = R1 if math.isinf(R2) else _direct(lambda: R1 * R2 / (R1 + R2)) or harmonic(R1, R2)
+    m_eff = m1 if math.isinf(m2) else _direct(lambda: m1 * m2 / (m1 + m2)) or harmonic(m1, m2)
+    Y_eff = effective_modulus(Y1, nu1, Y2, nu2)
+    return _in_range(math.log(4.0 / 3.0) + math.log(Y_eff) + 0.5 * math.log(R_eff) - math.log(m_eff), "rho",
+                     {"Y1": (Y1, math.log(Y_eff / _REFERENCE["Y"])), "R1": (R1, 0.5 * math.log(R_eff / 0.01)),
+                      "m1": (m1, -math.log(m_eff / 0.03))},
+                     _direct(lambda: 4.0 * Y_eff * math.sqrt(R_eff) / (3.0 * m_eff)))
+
+
+def _rho_material(Y, nu, radius, density, mass_factor, what):
+    Y, R, D = positive(Y, "Y"), positive(radius, "radius"), positive(density, "density")
+    Y_eff = effective_modulus(Y, nu)
+    # rho = 4 Y_eff sqrt(R_eff) / (3 m_eff), R_eff = f R, m_eff = f 4/3 pi R^3 D (f = 1/2: two like spheres; 1: wall)
+    log_rho = (math.log(4.0 / 3.0) + math.log(Y_eff) + 0.5 * math.log(mass_factor * R)
+               - math.log(mass_factor * 4.0 / 3.0 * math.pi) - 3 * math.log(R) - math.log(D))
+    shares = {"Y": (Y, math.log(Y / _REFERENCE["Y"])), "radius": (R, -2.5 * math.log(R / _REFERENCE["radius"])),
+              "density": (D, -math.log(D / _REFERENCE["density"]))}
+    _in_range(math.log(4.0 / 3.0 * math.pi) + 3 * math.log(R) + math.log(D), "the mass",  # the mass too: the
+              {"radius": (R, -shares["radius"][1] * 1.2), "density": (D, -shares["density"][1])})  # snippets print it
+    m = _direct(lambda: 4.0 / 3.0 * math.pi * R**3 * D)
+    direct = None if m is None else _direct(lambda: 4.0 * Y_eff * math.sqrt(mass_factor * R) / (3.0 * mass_factor * m))
+    return _in_range(log_rho, what, shares, direct)
 
 
 def rho_identical(Y, nu, radius, density):
     """``rho`` for two identical spheres of one material.
 
+    Computed in logarithms: an input whose ``rho`` leaves double precision is named.
+
     Examples
     --------
     >>> f"{rho_identical(2.1e11, 0.3, 0.01, 7800):.4e}"
     '6.6591e+11'
+    >>> rho_identical(1e308, 0.3, 0.01, 7800)
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: Y = 1e+308 gives rho = 10^308.5, beyond the range of double precision; rescale the units
     """
-    m = sphere_mass(radius, density)
-    return rho_from_spheres(Y, nu, radius, m, radius, m)
+    return _rho_material(Y, nu, radius, density, 0.5, "rho")
 
 
 def rho_wall(Y, nu, radius, density, Y_wall=None, nu_wall=None):
@@ -111,6 +182,8 @@ def rho_wall(Y, nu, radius, density, Y_wall=None, nu_wall=None):
     >>> rho_wall(2.1e11, 0.3, 0.01, 7800) / rho_identical(2.1e11, 0.3, 0.01, 7800)  # R_eff x2, m_eff x2
     0.7071067811865476
     """
+    if Y_wall is None and nu_wall is None:
+        return _rho_material(Y, nu, radius, density, 1.0, "rho")
     return rho_from_spheres(Y, nu, radius, sphere_mass(radius, density), Y2=Y_wall, nu2=nu_wall)
 
 

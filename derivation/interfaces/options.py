@@ -201,7 +201,8 @@ def material(args, several_types=False):
 def stiffness_from_material(mat, wall):
     """Hertz's ``rho`` (``k`` of the models with ``a = 3/2``) of two like spheres, or of a sphere on a wall."""
     Y, nu, (R,), D = mat
-    return (rho_wall if wall else rho_identical)(Y, nu, R, D)
+    return call(rho_wall if wall else rho_identical, Y, nu, R, D,
+                rename={"Y": "--young", "nu": "--poisson", "radius": "--radius", "density": "--density"})
 
 
 def json_strings(doc):
