@@ -81,7 +81,7 @@ BAD = [
     ("g,eps\n0,0.5\n", "line 2: g must be positive"),
     ("g,eps\n-1,0.5\n", "line 2: g must be positive"),
     ("g,eps\n1,nan\n", "not finite"),
-    ("g,eps,sigma\n1,0.5,0\n", "sigma must be positive"),
+    ("g,eps,sigma\n1,0.5,0\n", "sigma must lie in [1e-15, 1]"),
     ("g,eps\n1,0.5,7\n", "line 2: 3 cells for 2 columns"),
     ('[{"g": 1, "eps": 0.5}, {"g": 2}]', "entry 2: column 'eps' is missing"),
     ('[{"g": 1, "eps": 0.5, "sigma": 0.1}, {"g": 2, "eps": 0.4}]', "entry 2: sigma is missing"),

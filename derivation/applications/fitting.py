@@ -59,14 +59,35 @@ class Data:
     source: str
 
 
-def _number(text, column, line, source):
+def _short(value, limit=40):
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit] + f"... ({len(text)} characters)"
+
+
+def _number(text, column, line, source, label="line"):
+    if isinstance(text, bool) or not isinstance(text, (str, int, float)):  # JSON true, [1], {"x": 1}: not numbers
+        raise InputError(f"{source}, {label} {line}: column {column!r} is not a number: {json.dumps(text)[:40]}")
     try:
         value = float(text)
-    except (TypeError, ValueError):
-        raise InputError(f"{source}, line {line}: column {column!r} is not a number: {text!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"{source}, {label} {line}: column {column!r} is not a number: {_short(text)}") from None
     if not math.isfinite(value):
-        raise InputError(f"{source}, line {line}: column {column!r} is not finite: {text!r}")
+        raise InputError(f"{source}, {label} {line}: column {column!r} is not finite: {_short(text)}")
     return value
+
+
+#: The standard deviations a table may give: eps lies in (0, 1], so a larger sigma says nothing, and one below
+#: 1e-15 is below the rounding of eps in double precision (its weight 1/sigma^2 would also leave double range).
+SIGMA_RANGE = (1e-15, 1.0)
+#: The largest table file read (bytes).
+MAX_DATA_BYTES = 64 * 2**20
+
+
+def _cells(line, n, source):
+    try:
+        return next(csv.reader(io.StringIO(line)))
+    except csv.Error as exc:  # a cell beyond the csv module's field limit (131072 characters), a stray NUL
+        raise InputError(f"{source}, line {n}: not a CSV row ({exc})") from None
 
 
 def parse_data(text, source="data", fmt=None):
@@ -85,6 +106,7 @@ def parse_data(text, source="data", fmt=None):
     ...
     derivation.checks.InputError: data, line 2: eps must be in (0, 1], got 1.2
     """
+    text = text.removeprefix("\ufeff")  # a UTF-8 byte-order mark (spreadsheet exports) is not part of the header
     if fmt is None:
         fmt = "json" if text.lstrip().startswith(("[", "{")) else "csv"
     rows = []  # (line, {column: text})
@@ -93,6 +115,8 @@ def parse_data(text, source="data", fmt=None):
             doc = json.loads(text)
         except json.JSONDecodeError as exc:
             raise InputError(f"{source}, line {exc.lineno}: not valid JSON ({exc.msg})") from None
+        except RecursionError:
+            raise InputError(f"{source}: JSON nested too deeply (a table is a list of objects with keys g, eps)") from None
         if not isinstance(doc, list):
             raise InputError(f"{source}: JSON data must be a list of objects with keys g, eps (and sigma)")
         for i, item in enumerate(doc, 1):
@@ -110,7 +134,7 @@ def parse_data(text, source="data", fmt=None):
         if not content:
             raise InputError(f"{source}: empty (no header line and no data)")
         n0, header_line = content[0]
-        header = [h.strip().lower() for h in next(csv.reader([header_line]))]
+        header = [h.strip().lower() for h in _cells(header_line, n0, source)]
         seen = set()
         for h in header:
             if h in seen:
@@ -122,7 +146,7 @@ def parse_data(text, source="data", fmt=None):
                                  f"(and optionally sigma), got {header_line.strip()!r}")
         has_sigma = "sigma" in header
         for n, line in content[1:]:
-            cells = next(csv.reader(io.StringIO(line)))
+            cells = _cells(line, n, source)
             if len(cells) != len(header):
                 raise InputError(f"{source}, line {n}: {len(cells)} cells for {len(header)} columns")
             rows.append((n, dict(zip(header, cells, strict=True))))
@@ -135,16 +159,17 @@ def parse_data(text, source="data", fmt=None):
         for column in ("g", "eps") + (("sigma",) if has_sigma else ()):
             if column not in r or r[column] is None or (isinstance(r[column], str) and not r[column].strip()):
                 raise InputError(f"{place}: column {column!r} is missing")
-        gv = _number(r["g"], "g", n, source)
-        ev = _number(r["eps"], "eps", n, source)
+        gv = _number(r["g"], "g", n, source, label)
+        ev = _number(r["eps"], "eps", n, source, label)
         if not gv > 0:
             raise InputError(f"{place}: g must be positive, got {gv!r}")
         if not 0 < ev <= 1:
             raise InputError(f"{place}: eps must be in (0, 1], got {ev!r}")
         if has_sigma:
-            sv = _number(r["sigma"], "sigma", n, source)
-            if not sv > 0:
-                raise InputError(f"{place}: sigma must be positive, got {sv!r}")
+            sv = _number(r["sigma"], "sigma", n, source, label)
+            if not SIGMA_RANGE[0] <= sv <= SIGMA_RANGE[1]:
+                raise InputError(f"{place}: sigma must lie in [{SIGMA_RANGE[0]:g}, {SIGMA_RANGE[1]:g}] (a standard "
+                                 f"deviation of eps, which lies in (0, 1], above its rounding), got {sv!r}")
             sigma.append(sv)
         g.append(gv)
         eps.append(ev)
@@ -154,13 +179,21 @@ def parse_data(text, source="data", fmt=None):
 
 def read_data(path):
     """:func:`parse_data` of a file (``.json`` as JSON, anything else as CSV)."""
-    if not os.path.isfile(path):
+    if os.path.isdir(path):
+        raise InputError(f"data: {path} is a folder, not a file")
+    if not os.path.exists(path):
         raise InputError(f"data: no such file: {path}")
     try:
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"data: cannot read {path}: {exc}") from None
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_DATA_BYTES + 1)  # bounded: /dev/zero or a huge file is refused, not read to the end
+    except OSError as exc:
+        raise InputError(f"data: cannot read {path}: {exc.strerror or exc}") from None
+    if len(raw) > MAX_DATA_BYTES:
+        raise InputError(f"data: {path} is larger than {MAX_DATA_BYTES // 2**20} MiB; a table of measurements is smaller")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"data: {path} is not UTF-8 text (byte {exc.start})") from None
     return parse_data(text, os.path.basename(path), "json" if path.lower().endswith(".json") else None)
 
 

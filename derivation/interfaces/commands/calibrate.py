@@ -116,6 +116,8 @@ def run(args, out):
         raise InputError(f"give --{p_stiffness}, or all of --young --poisson --radius --density")
     if args.wall and mat is None:
         raise InputError(f"--wall needs the material data (--young --poisson --radius --density), not --{p_stiffness}")
+    if args.eps_tol is not None and not snippets:
+        raise InputError("--eps-tol goes with --for (the timestep of a DEM code's snippet)")
     if args.friction is not None and not snippets:
         raise InputError("--friction goes with --for (it sets the DEM code's tangential model)")
     if snippets:
@@ -135,7 +137,11 @@ def run(args, out):
                          f"a = {model.a}: give --k")
     stiffness = stiffness_from_material(mat, args.wall) if mat is not None else positive(given, f"--{p_stiffness}")
     if args.code:
-        out.write(render_code_comparison(code_comparison(writer[0], model, eps, criterion), args.format))
+        comparison = code_comparison(writer[0], model, eps, criterion)
+        if comparison["u_exact"] is None:  # nothing to compare: the target is out of the law's reach
+            raise InputError(f"--eps {eps}: no damping of the model {model.name} gives this eps with the criterion "
+                             f"{criterion}, so no setting of {comparison['code']} can")
+        out.write(render_code_comparison(comparison, args.format))
         return
     r = call(calibrate, eps, g, stiffness, model, criterion, at,
              rename={"eps": "--eps", "g": "--g", p_stiffness: f"--{p_stiffness}", "at": "--at"})
@@ -201,9 +207,11 @@ def _family_text(r):
 
 def _data(args, criterion, criterion_given, out):
     """``calibrate --data FILE``: weighted least squares of the damping on the certified evaluators."""
-    for flag, value in (("--eps", args.eps), ("--g", args.g), ("--for", args.code), ("--at", args.at)):
+    for flag, value in (("--eps", args.eps), ("--g", args.g), ("--for", args.code), ("--at", args.at),
+                        ("--friction", args.friction), ("--eps-tol", args.eps_tol)):
         if value is not None:
-            raise InputError(f"{flag} does not go with --data (the table gives the measurements)")
+            raise InputError(f"{flag} does not go with --data (the table gives the measurements; {flag} belongs to "
+                             "one measurement or --for)")
     plot = output_file(args.plot, "--plot") if args.plot is not None else None
     if plot is not None and not plot.lower().endswith(".png"):
         raise InputError(f"--plot must name a .png file, got {plot}")
@@ -214,6 +222,9 @@ def _data(args, criterion, criterion_given, out):
     if len(given) + (mat is not None) != 1:
         raise InputError("--data needs exactly one of --rho, --k or the material data (--young --poisson --radius "
                          "--density); the other models use k = rho")
+    if args.wall and mat is None:
+        raise InputError("--wall needs the material data (--young --poisson --radius --density): with --rho or --k "
+                         "the stiffness is already that of the collision measured")
     if mat is not None:
         rho = stiffness_from_material(mat, args.wall)
     else:
