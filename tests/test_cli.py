@@ -144,6 +144,7 @@ def test_latex_output_parses_in_mathtext():
 
 
 def test_progress_bars_only_when_enabled_on_a_terminal(monkeypatch):
+    import os
     import sys
 
     from derivation import progress
@@ -151,6 +152,9 @@ def test_progress_bars_only_when_enabled_on_a_terminal(monkeypatch):
     class Tty:
         def isatty(self):
             return True
+
+        def fileno(self):
+            return 99
 
         def write(self, text):
             pass
@@ -160,9 +164,39 @@ def test_progress_bars_only_when_enabled_on_a_terminal(monkeypatch):
 
     assert progress.bar([1, 2]) == [1, 2]  # off by default: the library stays silent
     monkeypatch.setattr(sys, "stderr", Tty())
+    monkeypatch.setattr(progress.os, "get_terminal_size", lambda fd: os.terminal_size((80, 24)))
     progress.enable()
     try:
         bar = progress.bar([1, 2], desc="work")
         assert type(bar).__name__ == "tqdm" and list(bar) == [1, 2]
     finally:
         progress.enable(False)
+
+
+def test_long_work_shows_progress_on_a_terminal():
+    """Issue 21: an accepted request that takes more than 2 s shows that it works, on a terminal (here a pty that
+    reports no width, where tqdm draws nothing: the heartbeat line does), and the line is erased at the end."""
+    import os
+    import pty
+    import sys
+    import time
+
+    script = ("import time; from derivation.interfaces import cli; from derivation.interfaces.commands import series\n"
+              "def slow(args, out):\n    time.sleep(3.5); out.write('done\\n')\n"
+              "series.run = slow; import sys; sys.argv = ['derivation', 'series', '--order', '2']; cli.main_entry()")
+    pid, fd = pty.fork()
+    if pid == 0:  # pragma: no cover - the child
+        os.execv(sys.executable, [sys.executable, "-c", script])
+    seen, start = b"", time.monotonic()
+    while time.monotonic() - start < 60:
+        try:
+            chunk = os.read(fd, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        seen += chunk
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0
+    assert b"derivation series: working, 2 s" in seen or b"derivation series: working, 3 s" in seen, seen
+    assert seen.rstrip().endswith(b"done") and b"\r\x1b[K" in seen  # erased before the answer

@@ -22,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import importlib
 import os
@@ -31,6 +32,7 @@ from pathlib import Path
 
 from ..checks import InputError, choice, integer, interval
 from ..model import VISCOELASTIC, model_from
+from ..progress import busy
 from ..version import __version__
 from . import c_target, python_target
 from .approximation import (
@@ -179,8 +181,10 @@ def _variants(jobs):
             multiprocessing = None
         if multiprocessing is not None:
             pool = multiprocessing.get_context("fork").Pool(len(jobs))
+            stack = contextlib.ExitStack()
             try:
                 pending = {job[-1]: pool.apply_async(_variant, job) for job in jobs}
+                stack.enter_context(busy())  # the workers draw their bars on the terminal
                 while not all(r.ready() for r in pending.values()):
                     for r in pending.values():
                         if r.ready() and not r.successful():
@@ -188,6 +192,7 @@ def _variants(jobs):
                     time.sleep(0.02)
                 return {criterion: r.get() for criterion, r in pending.items()}
             finally:
+                stack.close()
                 pool.terminate()
                 pool.join()
     return {job[-1]: _variant(*job) for job in jobs}

@@ -2,27 +2,52 @@
 
 Each subcommand is a module of :mod:`derivation.interfaces.commands`; this one builds the parser from them and
 maps what can go wrong to the exit statuses of CONVENTIONS.md: 0 on success; 2 on bad usage or bad input,
-which is a :class:`derivation.checks.InputError` and nothing else (one line on standard error); 1 on an
-internal failure, any other exception, reported in one line that says so; 130 after Ctrl-C.
+which is a :class:`derivation.checks.InputError` (one line on standard error); 1 on an internal failure, any
+other exception, reported in one line that says so; 130 after Ctrl-C.
+
+What is checked here, once for every subcommand:
+
+- every message is printed as one line: control characters in an echoed argument are escaped, and an echo
+  longer than :data:`MAX_ECHO` characters is cut;
+- a warning (numpy's, scipy's) never reaches the user: inside a command every warning is an error, and a
+  floating-point failure (overflow, underflow to zero, division by zero) is reported as bad input naming the
+  option whose value caused it (:func:`_numeric_culprit`);
+- a message naming a library variable that is not an option (``m1 must be positive``) names the option typed;
+- a closed or full standard output (also for ``--help``) is exit 2 with one line on standard error; a closed
+  standard error leaves the exit status alone.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import os
+import re
 import sys
+import warnings
 
 from ..checks import InputError
-from ..progress import enable
+from ..progress import enable, heartbeat
 from ..version import __version__
 from .commands import COMMANDS
 
-__all__ = ["main", "main_entry"]
+__all__ = ["main", "main_entry", "one_line", "MAX_ECHO"]
+
+#: The longest message printed; a longer one (an echoed argument of megabytes) is cut, and says so.
+MAX_ECHO = 400
+
+#: Where ``--help`` and ``--version`` write (the stream ``main`` was given), so that a failure to write shows.
+_HELP = {"out": None}
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit 2
         raise InputError(message)
+
+    def _print_message(self, message, file=None):
+        # argparse swallows write errors (--help >/dev/full would exit 0): write to main's stream and let them show
+        if message:
+            (_HELP["out"] or sys.stdout).write(message)
 
 
 def parser():
@@ -34,6 +59,94 @@ def parser():
     for command in COMMANDS.values():
         command.add_parser(sub)
     return p
+
+
+def one_line(text, limit=MAX_ECHO):
+    r"""``text`` as one printable line: control characters escaped, cut after ``limit`` characters.
+
+    Examples
+    --------
+    >>> one_line("--model: unknown 'a=1\nb=2'")
+    "--model: unknown 'a=1\\nb=2'"
+    >>> len(one_line("x" * 10_000)) <= 400 + 40
+    True
+    """
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in str(text))
+    if len(text) > limit:
+        text = text[:limit] + f"... ({len(text) - limit} more characters)"
+    return text
+
+
+class _Erasing:
+    """The output stream, erasing the progress line before each write (both may be the same terminal)."""
+
+    def __init__(self, stream, clear):
+        self._stream, self._clear = stream, clear
+
+    def write(self, text):
+        self._clear()
+        return self._stream.write(text)
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
+
+
+class _Sink:
+    """Standard error when it is closed: nothing can be said, the exit status still tells."""
+
+    def write(self, text):
+        return len(text)
+
+    def flush(self):
+        pass
+
+
+def _typed_numbers(argv):
+    """``[(flag, text, |log10 x|)]`` of the options typed with a numeric value (comma lists: their extreme item)."""
+    found = []
+    argv = [str(a) for a in argv]
+    for i, token in enumerate(argv):
+        if not token.startswith("--"):
+            continue
+        flag, eq, value = token.partition("=")
+        if not eq:
+            if i + 1 >= len(argv):
+                continue
+            value = argv[i + 1]
+        sizes = []
+        for item in value.split(","):
+            try:
+                x = abs(float(item))
+            except ValueError:
+                continue
+            if math.isfinite(x):
+                sizes.append(abs(math.log10(x)) if x > 0 else math.inf)
+        if sizes:
+            found.append((flag, value, max(sizes)))
+    return found
+
+
+def _numeric_culprit(argv):
+    """The option (``--radius=1e+308``) most likely to have caused a floating-point failure: the typed number
+    farthest from 1 in orders of magnitude; all numeric options when none stands out."""
+    found = _typed_numbers(argv)
+    if not found:
+        return "the values given"
+    worst = max(size for _, _, size in found)
+    if worst >= 30:
+        return ", ".join(f"{flag}={value}" for flag, value, size in found if size == worst)
+    return "the values of " + ", ".join(f"{flag}={value}" for flag, value, _ in found)
+
+
+#: A message about a library variable (``m1 must ...``, ``u must ...``) rather than an option.
+_LIBRARY_NAME = re.compile(r"^([A-Za-z_]\w*) (must|is|has) ")
+
+
+def _name_the_option(message, argv):
+    """A message that starts with a library variable, which the user never typed, gets the option named."""
+    if _LIBRARY_NAME.match(message) and "--" not in message:
+        return f"{_numeric_culprit(argv)}: {message} (computed from the values given)"
+    return message
 
 
 def main(argv=None, out=None, err=None):
@@ -50,46 +163,84 @@ def main(argv=None, out=None, err=None):
     >>> main(["series", "--order", "1e1"], err=io.StringIO())
     2
     """
-    out = out or sys.stdout
-    err = err or sys.stderr
+    out = sys.stdout if out is None else out
+    err = sys.stderr if err is None else err
+    err = _Sink() if err is None else err
+    argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
+
+    def say(text):
+        try:
+            err.write(one_line(text) + "\n")
+            err.flush()
+        except (OSError, ValueError):  # standard error full or closed: the exit status still tells
+            pass
+
+    if out is None:  # started with standard output closed (>&-)
+        say("derivation: error: standard output is closed")
+        return 2
+    _HELP["out"] = out
     try:
-        args = parser().parse_args(argv)
-        COMMANDS[args.command].run(args, out)
-        out.flush()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # numpy's and scipy's warnings are failures to check for, never printed
+            try:
+                args = parser().parse_args(argv)
+                with heartbeat(f"derivation {args.command}") as clear:  # on a terminal: a line after 2 s of work
+                    COMMANDS[args.command].run(args, _Erasing(out, clear))
+            except SystemExit as exc:  # --help / --version: what they wrote must reach the output
+                out.flush()
+                return int(exc.code or 0)
+            out.flush()
         return 0
     except InputError as exc:
-        err.write(f"derivation: error: {exc}\n")
+        say(f"derivation: error: {_name_the_option(str(exc), argv)}")
         return 2
-    except SystemExit as exc:  # --help / --version
-        return int(exc.code or 0)
     except KeyboardInterrupt:
-        err.write("derivation: interrupted\n")
+        say("derivation: interrupted")
         return 130
-    except BrokenPipeError:  # pragma: no cover - the reader went away (| head)
+    except BrokenPipeError:  # the reader went away (| head)
         return 0
-    except OSError as exc:  # standard output full or closed
-        err.write(f"derivation: error: cannot write the output: {exc.strerror or exc}\n")
+    except (OverflowError, ZeroDivisionError, FloatingPointError, RuntimeWarning) as exc:
+        # a number beyond double precision, computed from one of the inputs: bad input, named
+        what = str(exc).strip("()") or type(exc).__name__
+        say(f"derivation: error: {_numeric_culprit(argv)}: the values give a number beyond double precision "
+            f"({type(exc).__name__}: {what})")
         return 2
-    except Exception as exc:  # an internal failure: one line that says so, never a traceback
-        err.write(f"derivation: internal error: {type(exc).__name__}: {exc}\n")
+    except OSError as exc:  # standard output full or closed
+        say(f"derivation: error: cannot write the output: {exc.strerror or exc}")
+        return 2
+    except RecursionError as exc:  # pragma: no cover - a nested input the readers did not refuse
+        say(f"derivation: internal error: RecursionError: {exc}")
         return 1
+    except Exception as exc:  # an internal failure: one line that says so, never a traceback
+        say(f"derivation: internal error: {type(exc).__name__}: {exc}")
+        return 1
+    finally:
+        _HELP["out"] = None
 
 
 def main_entry():  # pragma: no cover - console script
     """Entry point of the ``derivation`` console script: progress bars on a terminal, clean exits."""
     enable()
     status = main()
-    try:
-        sys.stdout.flush()
-    except BrokenPipeError:
-        status = 0
-    except OSError as exc:
-        sys.stderr.write(f"derivation: error: cannot write the output: {exc.strerror or exc}\n")
-        status = 2
+    if sys.stdout is not None:
+        try:
+            sys.stdout.flush()
+        except BrokenPipeError:
+            status = 0
+        except (OSError, ValueError) as exc:
+            if sys.stderr is not None:
+                try:
+                    sys.stderr.write(f"derivation: error: cannot write the output: {getattr(exc, 'strerror', None) or exc}\n")
+                    sys.stderr.flush()
+                except (OSError, ValueError):
+                    pass
+            status = 2
     # nothing left for the interpreter to flush at exit (no second error message)
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-    except (OSError, ValueError):
-        pass
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            if stream is not None:
+                devnull = os.open(os.devnull, os.O_WRONLY)
+                os.dup2(devnull, stream.fileno())
+        except (OSError, ValueError):
+            pass
     sys.exit(status)
