@@ -34,6 +34,8 @@ from .kernels import kernels
 from .separation import departs, force_series
 from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
 from .values import derivative_table, values_at_half_time
+from .values import estimated_seconds as values_seconds
+from .values import slow_rows
 
 __all__ = [
     "MAX_TERMS",
@@ -49,6 +51,7 @@ __all__ = [
     "check_terms",
     "check_digits",
     "estimated_seconds",
+    "estimated_minutes",
 ]
 
 #: Largest K accepted by :func:`coefficients` (C_1..C_60 take about a minute).
@@ -252,6 +255,30 @@ def estimated_seconds(terms, digits):
     return 2.2 * (terms / 20) ** 2.6 * (effective / 90) ** 2.8
 
 
+def estimated_minutes(model, terms, digits, criterion="xi"):
+    """Predicted run time of :func:`expansion` in minutes, made before the work (requests over
+    :data:`MAX_MINUTES` are refused at once).
+
+    The fit of :func:`estimated_seconds` times the model's kernel cost, plus for the force criterion its
+    exact departure series (54 s for u^60 on this machine, growing like q^4.7), plus for members whose
+    Theta-series converges slowly (the probe of :func:`derivation.stages.values.truncation_probe`, a fraction of
+    a second) the predicted time of that series at the truncation they need, in both confirming runs.
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> estimated_minutes(model_from("a=6,b=6"), 40, 60) > MAX_MINUTES > estimated_minutes(model_from("a=2,b=1"), 20, 30)
+    True
+    """
+    model = model_from(model)
+    extra = 54 * ((4 * terms // 5) / 48) ** 4.7 if criterion_from(criterion) == "force" else 0
+    seconds = estimated_seconds(terms, digits) * kernels(model).cost + extra
+    if not model.fast_kernels and slow_rows(model):  # the fit above holds for the others
+        guard = 10 + terms // 2
+        seconds += sum(values_seconds(model, terms, d) for d in (digits + guard, digits + 2 * guard))
+    return seconds / 60
+
+
 @functools.lru_cache(maxsize=32)
 def _coefficients(terms, digits):
     r = _confirmed(terms, digits, "xi", VISCOELASTIC)
@@ -336,12 +363,10 @@ def expansion(max_power, digits=20, criterion="xi", model=VISCOELASTIC):
         raise InputError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
     digits = check_digits(digits)
     terms = int(top)
-    # the force criterion adds its exact departure series (54 s for u^60 on this machine, growing like q^4.7)
-    extra = 54 * ((4 * terms // 5) / 48) ** 4.7 if criterion == "force" else 0
-    minutes = (estimated_seconds(terms, digits) * kernels(model).cost + extra) / 60
+    minutes = estimated_minutes(model, terms, digits, criterion)
     if minutes > MAX_MINUTES:
         raise InputError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
-                         f"(limit {MAX_MINUTES}); lower max_power or digits")
+                         f"(limit {MAX_MINUTES}) for the model {model.name}; lower max_power or digits")
     # with a <= b both criteria end the collision at the same moment (separation.departs)
     force = criterion == "force" and departs(model)
     r = _confirmed(terms, digits, "force" if force else "xi", model)

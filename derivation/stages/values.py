@@ -19,7 +19,9 @@ Two steps, both at a working precision fixed locally:
 
 from __future__ import annotations
 
+import functools
 import math
+import time
 from operator import mul
 
 import mpmath
@@ -28,7 +30,7 @@ from ..model import VISCOELASTIC
 from .kernels import kernels
 from .series import _weights
 
-__all__ = ["values_at_half_time", "derivative_table"]
+__all__ = ["values_at_half_time", "derivative_table", "truncation_probe", "slow_rows", "predicted_truncation", "estimated_seconds"]
 
 
 def values_at_half_time(terms, dps, truncation=None, model=VISCOELASTIC):
@@ -74,14 +76,76 @@ def values_at_half_time(terms, dps, truncation=None, model=VISCOELASTIC):
     if truncation is not None:
         return _values_at_half_time(terms, dps, truncation, model)
     # w at h over the radius (2h)^(a+1): 2^(-(a+1)) per term; rows of high j converge more slowly for some
-    # models (their coefficients grow like a power of n), so the truncation is raised until the tail is small
-    truncation = int(math.ceil((dps + 8) / (float(model.a + 1) * math.log10(2.0)))) + 8
+    # models (their coefficients grow like a power of n), so the truncation is raised until the tail is small;
+    # for those the probe's prediction is where it starts (a=6,b=6 at 45 digits: 384 terms instead of 34)
+    truncation = _base_truncation(model, dps)
+    if not model.fast_kernels:
+        truncation = max(truncation, predicted_truncation(model, terms, dps))
     for _ in range(5):
         try:
             return _values_at_half_time(terms, dps, truncation, model)
         except ArithmeticError:
             truncation = truncation * 3 // 2
     return _values_at_half_time(terms, dps, truncation, model)
+
+
+def _base_truncation(model, dps):
+    return int(math.ceil((dps + 8) / (float(model.a + 1) * math.log10(2.0)))) + 8
+
+
+#: The probe's size: rows ``j <= PROBE_TERMS`` at ``PROBE_DIGITS`` digits (a fraction of a second for any member).
+PROBE_TERMS, PROBE_DIGITS = 4, 20
+
+
+@functools.lru_cache(maxsize=64)
+def truncation_probe(model):
+    """``(N, seconds)``: the truncation the Theta-series of ``model`` needs for its rows ``j <= 4`` at 20 digits
+    (raised by 1/4 from the textbook value until the tail is small), and the time of that last evaluation.
+
+    The rows' coefficients grow like a power of ``n`` that rises with ``j``; how much more than the
+    textbook truncation the low rows need measures it, before any real work (:func:`predicted_truncation`).
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> truncation_probe(model_from("a=2,b=1"))[0], truncation_probe(model_from("a=6,b=6"))[0]
+    (40, 121)
+    """
+    truncation = _base_truncation(model, PROBE_DIGITS)
+    while True:
+        start = time.perf_counter()
+        try:
+            _values_at_half_time(PROBE_TERMS, PROBE_DIGITS, truncation, model)
+            return truncation, time.perf_counter() - start
+        except ArithmeticError:
+            truncation = truncation * 5 // 4
+
+
+def slow_rows(model):
+    """Whether the probe needed more than the textbook truncation (rows that converge slowly)."""
+    return truncation_probe(model)[0] > _base_truncation(model, PROBE_DIGITS)
+
+
+def predicted_truncation(model, terms, dps):
+    """The truncation the Theta-series of ``model`` is predicted to need for ``terms`` rows at ``dps`` digits.
+
+    The probe's excess over the textbook truncation, grown with the rows like ``(terms/4)^0.35`` and with the
+    digits like ``dps + 8`` (fit to a=6,b=6, a=5,b=0, a=2,b=1, a=1/12,b=0 at 4 to 30 rows; a=6,b=6 needs 384
+    at 30 rows and 45 digits, predicted 436).
+    """
+    probe, _ = truncation_probe(model)
+    grow = max(1.0, terms / PROBE_TERMS) ** 0.35 if slow_rows(model) else 1.0
+    return max(_base_truncation(model, dps), int(probe * grow * (dps + 8) / (PROBE_DIGITS + 8)))
+
+
+def estimated_seconds(model, terms, dps):
+    """Predicted time of :func:`values_at_half_time` (its last, converged evaluation) from the probe: quadratic
+    in the rows, like ``N^1.6`` in the truncation (measured on a=6,b=6: 114 s at 30 rows, N = 384, 45 digits)
+    and like the working digits to the power 1.5."""
+    probe, seconds = truncation_probe(model)
+    n = predicted_truncation(model, terms, dps)
+    return (seconds * (max(terms, PROBE_TERMS) / PROBE_TERMS) ** 2 * (n / probe) ** 1.6
+            * ((dps + 20) / (PROBE_DIGITS + 20)) ** 1.5)
 
 
 def _values_at_half_time(terms, dps, truncation, model):
