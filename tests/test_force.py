@@ -123,3 +123,18 @@ def test_cli_verify_and_series_take_the_criterion(cli):
     assert all(abs(float(x["eps_error"])) < 1e-12 for x in rows)
     s = json.loads(cli("series", "--order", "5", "--criterion", "force", "--format", "json").stdout)
     assert s["criterion"] == "force" and s["departure"]["F"]["1"] == "4/15" and s["departure"]["phi"]["1"] == "4/35"
+
+
+@pytest.mark.parametrize("u", [0.04, 0.05, 0.06])
+def test_force_event_is_found_when_the_step_also_reaches_contact_end(u):
+    # a = 2, b = 1: the force xi (k xi + c xi') also vanishes at xi = 0, and at u = 0.05 DOP853 spanned both zeros
+    # with one step of phase 3, which showed no change of sign: the collision ran on to xi = 0 (eps 2e-5 low,
+    # t_c 1.6e-2 long) and codegen's certification of the member failed.  The series is the second route.
+    from derivation.model import model_from
+
+    model, g, k = model_from("a=2,b=1"), 1.3, 2.0
+    r = expansion(20, 20, "force", model)
+    eps = 1 + sum(float(v) * u ** float(p) for p, v in r.eps_terms.items())
+    t = float(r.T_0) * model.time_unit(g, k) * (1 + sum(float(v) * u ** float(p) for p, v in r.duration_terms.items()))
+    eps_d, t_d, _ = collide(g, model.damping_for(u, g, k), k, criterion="force", model=model)
+    assert abs(eps / eps_d - 1) < 1e-12 and abs(t / t_d - 1) < 1e-12

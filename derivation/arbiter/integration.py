@@ -304,7 +304,11 @@ def _integrate(model, g, k, c, u, criterion, rtol):
         return [dP, dt, rate(xi, -math.sqrt(max(y[0], 0.0)), y[2]) * dt]
 
     def free(z, y):
-        return y[2]
+        # the force per xi^b, k xi^(a-b) + c xi': with b > 0 the force itself also vanishes at xi = 0, and a step
+        # that spans its zero and the end (DOP853 takes one for a = 2, b = 1 at u = 0.05) shows no change of sign
+        if not b:
+            return y[2]
+        return y[2] / z ** (m * b) if z > 0 else -1.0
 
     free.terminal = True
     force_3 = tracked and criterion == "force"
