@@ -155,3 +155,53 @@ def test_low_eps_once_refused_is_calibrated(argv):
     assert cli.main(argv, out=out, err=err) == 0, err.getvalue()
     assert "check by direct integration" in out.getvalue()
 
+
+
+def _run(args, **streams):
+    return subprocess.run([sys.executable, "-m", "derivation", *args], text=True, **streams)
+
+
+@pytest.mark.parametrize("args", [["coefficients", "--order", "3"], ["--help"], ["--version"], ["codegen", "--help"]])
+def test_closed_or_full_streams(args):
+    # closed standard output (>&-): one line on standard error, exit 2; full (>/dev/full), --help included
+    closed = subprocess.run(["sh", "-c", f'"$0" -m derivation {" ".join(args)} >&-', sys.executable],
+                            stderr=subprocess.PIPE, text=True)
+    assert closed.returncode == 2 and closed.stderr.count("\n") == 1, closed.stderr
+    assert closed.stderr.startswith("derivation: error: ") and "Traceback" not in closed.stderr
+    with open("/dev/full", "w") as full:
+        r = _run(args, stdout=full, stderr=subprocess.PIPE)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "No space" in r.stderr, r.stderr
+
+
+def test_closed_standard_error_still_gives_the_status():
+    # nothing can be written: the exit status alone tells, and no traceback tries to reach the closed stream
+    r = subprocess.run(["sh", "-c", '"$0" -m derivation coefficients --order 0 2>&-', sys.executable],
+                       stdout=subprocess.PIPE, text=True)
+    assert r.returncode == 2 and r.stdout == ""
+    r = subprocess.run(["sh", "-c", '"$0" -m derivation coefficients --order 2 2>&-', sys.executable],
+                       stdout=subprocess.PIPE, text=True)
+    assert r.returncode == 0 and "C_2" in r.stdout
+
+
+@pytest.mark.parametrize("model,words", [("a=5,b=0", ("--u-max", "trapping law")), ("a=6,b=6", ("minutes",))])
+def test_codegen_refuses_before_the_work(model, words, tmp_path):
+    # a trapping law too close to its critical damping, or a module estimated beyond 10 minutes: refused by an
+    # estimate before the work (measured after the work before: 48 s and 47 s), and no file is written
+    err = io.StringIO()
+    start = time.perf_counter()
+    assert cli.main(["codegen", "--model", model, "-o", str(tmp_path / "m.py")], out=io.StringIO(), err=err) == 2
+    assert time.perf_counter() - start < 4.0
+    assert err.getvalue().count("\n") == 1 and all(w in err.getvalue() for w in words), err.getvalue()
+    assert not (tmp_path / "m.py").exists()
+
+
+def test_codegen_trap_check_against_the_critical_damping():
+    # the coarse check decides as the bisection for u_c does, on either side of TRAP_MARGIN u_c
+    from derivation.arbiter.strong_damping import critical_damping, returns
+    from derivation.codegen import TRAP_MARGIN
+
+    for model in ("a=5,b=0", "a=2,b=0", "hertz-dashpot"):
+        u_c = critical_damping(model)
+        assert returns(model, 0.95 * u_c, floor=1e-12, rtol=1e-9)
+        assert not returns(model, 1.05 * u_c, floor=1e-12, rtol=1e-9)
+    assert 0 < TRAP_MARGIN < 1

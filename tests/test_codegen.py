@@ -333,3 +333,25 @@ def test_every_value_up_to_the_range_end_is_evaluated():
             below = np.nextafter(top, 0.0)
             for f in (m.epsilon_u, m.collision_time_u):
                 assert abs(f(top, criterion) / f(below, criterion) - 1) < 1e-12, (m.MODEL, criterion)
+
+
+@pytest.mark.parametrize("name", ["viscoelastic", "tsuji", "linear"])
+def test_masked_arrays_keep_their_mask_and_non_finite_elements_are_refused(name):
+    # the generated modules and derivation.epsilon alike (issue 21): masked elements are not checked and come
+    # back masked; any non-finite unmasked element raises ValueError naming the argument, as a scalar does
+    import numpy as np
+
+    import derivation
+    from derivation.codegen import model_module
+
+    m = model_module(name)
+    args = (1e-6, 6.3e11) if name == "viscoelastic" else (0.1, 1e5)
+    g = np.ma.masked_array([1.0, np.inf, 2.0], mask=[False, True, False])
+    for f in (m.epsilon, m.collision_time) + ((derivation.epsilon,) if name == "viscoelastic" else ()):
+        out = f(g, *args)
+        assert isinstance(out, np.ma.MaskedArray) and list(out.mask) == [False, True, False]
+        assert out[0] == f(1.0, *args) and out[2] == f(2.0, *args)
+        with pytest.raises(ValueError, match="g"):
+            f(np.array([1.0, np.inf]), *args)
+        with pytest.raises(ValueError, match="g"):
+            f(np.ma.masked_array([1.0, np.nan], mask=[False, False]), *args)

@@ -30,9 +30,12 @@ from ..stages.strong_damping import critical_damping_exact, regime
 __all__ = ["critical_damping", "returns", "KNOWN_DIGITS"]
 
 
-def returns(model, u, horizon=1e4):
+def returns(model, u, horizon=1e4, floor=1e-150, rtol=1e-12):
     """Whether the scaled path of ``model`` at damping ``u`` is certain to return to X = 0 (criterion xi): it
-    meets ``(1 + b) X' + u X^(1+b) < 0`` after the maximum within ``horizon`` scaled times."""
+    meets ``(1 + b) X' + u X^(1+b) < 0`` after the maximum within ``horizon`` scaled times, before X falls
+    below ``floor`` on the way out (then it counts as caught on the force-free line).  A coarse ``floor`` and
+    ``rtol`` (1e-12, 1e-9) answer in milliseconds where the default takes seconds, and decide the same away
+    from u_c (``codegen`` checks its range so before the work)."""
     from scipy.integrate import solve_ivp  # heavy
 
     model = model_from(model)
@@ -49,11 +52,11 @@ def returns(model, u, horizon=1e4):
         return y[0]
 
     def caught(t, y):  # on the force-free line, 150 decades below the maximum: it never returns
-        return y[0] - 1e-150 if y[1] < 0 else 1.0
+        return y[0] - floor if y[1] < 0 else 1.0
 
     certain.terminal = back.terminal = caught.terminal = True
     certain.direction = back.direction = caught.direction = -1
-    sol = solve_ivp(rhs, (0.0, horizon), [1e-300, 1.0], method="DOP853", rtol=1e-12, atol=1e-300,
+    sol = solve_ivp(rhs, (0.0, horizon), [1e-300, 1.0], method="DOP853", rtol=rtol, atol=1e-300,
                     events=[certain, back, caught], first_step=1e-6)
     return bool(len(sol.t_events[0]) or len(sol.t_events[1]))
 

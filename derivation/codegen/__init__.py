@@ -28,6 +28,7 @@ import importlib
 import os
 import time
 import types
+from fractions import Fraction
 from pathlib import Path
 
 from ..checks import InputError, choice, integer, interval
@@ -48,7 +49,7 @@ from .approximation import (
 
 __all__ = ["TARGETS", "MODEL_TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "SCHEDULE", "default_module",
            "load_module", "DEFAULT_FILE", "regenerate_command", "model_module", "options", "shipped_variants",
-           "SHIPPED", "shipped_path"]
+           "SHIPPED", "shipped_path", "refuse_before_work"]
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
 #: The targets each model is generated for (the C target: the paper's law only, for now); default: python.
@@ -165,9 +166,76 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     if shipped is not None:
         variants = shipped_variants(shipped, model)
     else:
+        refuse_before_work(model, u_max, terms, u_max_force, terms_force)
         variants = _variants(((u_max, terms, tol, certify_points, model, "xi"),
                               (u_max_force, terms_force, tol, certify_points, model, "force")))
     return TARGETS[target](variants, __version__, regenerate_command(target, *chosen, model))
+
+
+#: A trapping law's module (criterion xi) is refused where ``u_max`` exceeds this fraction of its critical
+#: damping u_c: measured, a=5,b=0 fails its certification at u_max = 0.89 u_c (0.52) and a=2,b=0 passes at 0.67 u_c.
+TRAP_MARGIN = 0.8
+#: Minutes the strong-damping pieces and the certification add to a model's expansion (measured: 1 to 5 min for
+#: the members tried, ``a=2,b=1/2`` to ``a=1/2,b=0``), in the estimate that refuses a module before the work.
+TAIL_MINUTES = 2.0
+#: The longest a module computed afresh may be estimated to take (minutes).
+MAX_MINUTES = 10
+#: Laws with ``a - b`` below this (criterion force) get the economized series alone, ``u_max_force`` at most
+#: :data:`SOFT_U_MAX_FORCE`: their force series converges on a small disc (a=1/12,b=0: radius about 0.72, the
+#: coefficients growing as 0.72^-k past the departure at u^13), and its Pade piece was measured to miss 1e-12 by far
+#: (8e-8 at u_max_force 0.45, after 247 s); a=1/4,b=0 passes at the default 0.6.  Below 0.25 the truncation of
+#: 30 terms is (0.25 / 0.72)^30 = 2e-14.
+SOFT_A_MINUS_B = Fraction(1, 4)
+SOFT_U_MAX_FORCE = 0.25
+
+
+def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
+    """Refuse, in about a second and before the work, a module that would be refused after it or run too long.
+
+    Three checks: a law with a small ``a - b`` (:data:`SOFT_A_MINUS_B`) beyond :data:`SOFT_U_MAX_FORCE` for the
+    criterion force, a trapping law whose path at ``u_max / TRAP_MARGIN`` no longer returns to ``xi = 0`` (a coarse
+    integration, :func:`derivation.arbiter.strong_damping.returns`), and the estimated time of the two
+    expansions (:func:`derivation.stages.coefficients.estimated_minutes`) plus :data:`TAIL_MINUTES` against
+    :data:`MAX_MINUTES`.
+
+    Raises
+    ------
+    derivation.checks.InputError
+        Naming ``u_max`` or the model.
+
+    Examples
+    --------
+    >>> refuse_before_work(model_from("a=5,b=0"), 0.6, 30, 0.6, 30)
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: u_max = 0.6 is too close to the critical damping of the trapping law a=5,b=0: its path no longer returns to xi = 0 at u = 0.75 (1.25 times it), and its eps cannot be certified that close to u_c (the spheres never separate beyond it); give a smaller value
+    >>> refuse_before_work(model_from("a=6,b=6"), 0.6, 30, 0.6, 30)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: the module of the model a=6,b=6 would take about ... minutes (its series' Theta rows converge slowly: 121 terms), beyond the limit of 10; lower the order (terms, terms_force)
+    """
+    from ..arbiter.strong_damping import returns  # heavy (scipy): only for a module computed afresh
+    from ..stages.coefficients import estimated_minutes
+    from ..stages.strong_damping import regime
+    from ..stages.values import truncation_probe
+
+    if regime(model) == "trapping" and not returns(model, u_max / TRAP_MARGIN, floor=1e-12, rtol=1e-9):
+        raise InputError(f"u_max = {u_max!r} is too close to the critical damping of the trapping law {model.name}: "
+                         f"its path no longer returns to xi = 0 at u = {u_max / TRAP_MARGIN:.3g} ({1 / TRAP_MARGIN:g} times "
+                         "it), and its eps cannot be certified that close to u_c (the spheres never separate beyond "
+                         "it); give a smaller value")
+    if model.a > model.b and model.a - model.b < SOFT_A_MINUS_B and u_max_force > SOFT_U_MAX_FORCE:
+        raise InputError(f"u_max_force = {u_max_force!r} is beyond what the force criterion's series of {model.name} "
+                         f"certifies: with a - b < {SOFT_A_MINUS_B} it converges on a small disc (a=1/12,b=0: radius "
+                         f"0.72) and its Pade piece misses 1e-12 (8e-8 measured at 0.45); give at most "
+                         f"{SOFT_U_MAX_FORCE:g}, where the economized series alone holds")
+    digits = 30  # derivation.codegen.approximation.build
+    minutes = max(estimated_minutes(model, terms, digits, "xi"),
+                  estimated_minutes(model, terms_force, digits, "force")) + TAIL_MINUTES
+    if minutes > MAX_MINUTES:
+        raise InputError(f"the module of the model {model.name} would take about {minutes:.0f} minutes (its series' "
+                         f"Theta rows converge slowly: {truncation_probe(model)[0]} terms), beyond the limit of "
+                         f"{MAX_MINUTES}; lower the order (terms, terms_force)")
 
 
 def _variants(jobs):

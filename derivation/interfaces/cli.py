@@ -52,7 +52,13 @@ class _Parser(argparse.ArgumentParser):
 
 def parser():
     """The argument parser of every subcommand (the CLI reference is generated from it)."""
-    p = _Parser(prog="derivation", description="Coefficient of restitution of viscoelastic spheres, derived to any order.")
+    p = _Parser(prog="derivation", description="Coefficient of restitution of viscoelastic spheres, derived to any order.",
+                epilog="Every command exits 0, or 2 with one line on standard error naming the option at fault "
+                       "(bad values, numbers beyond double precision computed from them, unreadable files, closed "
+                       "or full output); a request refused is refused before the work, within about 2 s, by an "
+                       "estimate (10 minutes at most for coefficients and codegen); on a terminal, work past 2 s "
+                       "shows a progress bar or a line that counts the seconds.  Files are written whole or not "
+                       "at all.")
     p.add_argument("--version", action="version", version=f"derivation {__version__}")
     sub = p.add_subparsers(dest="command", parser_class=_Parser)
     sub.required = True

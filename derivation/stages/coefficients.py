@@ -33,9 +33,8 @@ from .inverse_collision import duration_series, restitution_series
 from .kernels import kernels
 from .separation import departs, force_series
 from .turning_point import shift_of_maximum, symbolic_table, value_at_maximum
-from .values import derivative_table, values_at_half_time
+from .values import derivative_table, slow_rows, values_at_half_time
 from .values import estimated_seconds as values_seconds
-from .values import slow_rows
 
 __all__ = [
     "MAX_TERMS",

@@ -6,7 +6,18 @@ flags typed here.
 
 from __future__ import annotations
 
-from ...codegen import MAX_SERIES_TERMS, TARGETS, TOL_MIN, U_MAX_LIMIT, generate
+from ...codegen import (
+    MAX_MINUTES,
+    MAX_SERIES_TERMS,
+    SOFT_A_MINUS_B,
+    SOFT_U_MAX_FORCE,
+    TAIL_MINUTES,
+    TARGETS,
+    TOL_MIN,
+    TRAP_MARGIN,
+    U_MAX_LIMIT,
+    generate,
+)
 from ..options import call, model_of, model_option, output_file, write_file
 
 NAME = "codegen"
@@ -33,8 +44,14 @@ def add_parser(sub):
     p.add_argument("--tol", default=None, help=f"design tolerance, {TOL_MIN:g} to 1e-3 (default 3e-13)")
     p.add_argument("--recompute", action="store_true",
                    help="compute even the default module afresh (otherwise it is the shipped one; other options "
-                        "always recompute: 5 to 25 s)")
+                        "always recompute: 1 to 5 minutes, with a progress bar on a terminal)")
     model_option(p)
+    p.epilog = (f"Limits: a module computed afresh is refused at once, before the work, where it is estimated to take "
+                f"more than {MAX_MINUTES} minutes (the expansions' estimate plus {TAIL_MINUTES:g} for the strong-damping "
+                f"pieces and the certification), and for a trapping law (a > 1 + 2b, criterion xi) where --u-max "
+                f"exceeds {TRAP_MARGIN:g} of its critical damping, and for a law with a - b < {SOFT_A_MINUS_B} where "
+                f"--u-max-force exceeds {SOFT_U_MAX_FORCE:g}.  A module is written only once it is certified "
+                "against direct integration to 1e-12; otherwise nothing is written.")
     return p
 
 
