@@ -1,0 +1,80 @@
+"""The command-line fuzzer (issue 21): the contract of CONVENTIONS.md on generated and on recorded input.
+
+Three parts:
+
+- a fast profile in the default suite: command lines of every subcommand built from the parser's own
+  options (:mod:`fuzz`), and malformed data tables for ``calibrate --data``;
+- a long profile (thousands of cases), marked slow and run only with ``DERIVATION_FUZZ_LONG=N`` (N cases), whose
+  figures the README reports;
+- the regression cases ``tests/cases/fuzz_regressions.json``: every failure the fuzzer or a reviewer found,
+  each with the exit status expected and the words the message must contain (the option the user typed).
+"""
+
+import json
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import fuzz  # noqa: E402
+
+CASES = json.loads((Path(__file__).resolve().parent / "cases" / "fuzz_regressions.json").read_text(encoding="utf-8"))
+
+
+def fast(n):
+    """The fast profile's settings: ``n`` cases, the same ones every run (derandomized, no database)."""
+    return settings(max_examples=n, deadline=None, database=None, derandomize=True,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
+                                           HealthCheck.filter_too_much])
+
+
+@fast(40)
+@given(args=fuzz.argv())
+def test_command_lines_meet_the_contract(args):
+    with tempfile.TemporaryDirectory() as folder:
+        fuzz.check(*fuzz.prepare(args, folder))
+
+
+@fast(40)
+@given(args=fuzz.mutated())
+def test_mutated_requests_meet_the_contract(args):
+    with tempfile.TemporaryDirectory() as folder:
+        fuzz.check(*fuzz.prepare(args, folder))
+
+
+@fast(30)
+@given(data=fuzz.table(), kind=st.sampled_from(["csv", "json"]),
+       extra=st.sampled_from([[], ["--model", "linear"], ["--criterion", "force"], ["--format", "json"]]))
+def test_data_tables_meet_the_contract(data, kind, extra):
+    with tempfile.TemporaryDirectory() as folder:
+        fuzz.check(*fuzz.prepare(["calibrate", "--data", f"{{tmp}}/table.{kind}", *extra], folder, data))
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not os.environ.get("DERIVATION_FUZZ_LONG"),
+                    reason="the long profile: DERIVATION_FUZZ_LONG=3000 python -m pytest tests/test_fuzz.py")
+def test_long_profile():
+    stats, broken = fuzz.long_run(int(os.environ["DERIVATION_FUZZ_LONG"]))
+    assert not broken, broken[:3]
+
+
+def _data(case):
+    data = case.get("data")
+    if isinstance(data, dict):  # a generated table: {"repeat": text, "times": n, "head": ..., "tail": ...}
+        data = data.get("head", "") + data["repeat"] * data["times"] + data.get("tail", "")
+    return data
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c["id"] for c in CASES])
+def test_regression_cases(case):
+    with tempfile.TemporaryDirectory() as folder:
+        args, before = fuzz.prepare(case["args"], folder, _data(case))
+        status, err = fuzz.check(args, before, keep_stderr=True)
+    assert status == case["status"], err
+    for words in case.get("names", []):
+        assert words in err, (words, err)
