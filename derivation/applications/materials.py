@@ -63,6 +63,11 @@ _LOG_MAX, _LOG_MIN = math.log(1.7976931348623157e308), math.log(2.22507385850720
 _REFERENCE = {"Y": 2e11, "radius": 0.01, "density": 7800.0}
 
 
+def _log_ratio(x, reference):
+    """``log(x / reference)`` without the quotient (which underflows for a subnormal ``x``)."""
+    return math.log(x) - math.log(reference)
+
+
 def _direct(formula):
     """The formula's value where it is a positive normal double, else None (then its logarithm decides)."""
     try:
@@ -97,8 +102,8 @@ def sphere_mass(radius, density):
     """
     R, D = positive(radius, "radius"), positive(density, "density")
     return _in_range(math.log(4.0 / 3.0 * math.pi) + 3 * math.log(R) + math.log(D), "the mass",
-                     {"radius": (R, 3 * math.log(R / _REFERENCE["radius"])),
-                      "density": (D, math.log(D / _REFERENCE["density"]))},
+                     {"radius": (R, 3 * _log_ratio(R, _REFERENCE["radius"])),
+                      "density": (D, _log_ratio(D, _REFERENCE["density"]))},
                      _direct(lambda: 4.0 / 3.0 * math.pi * R**3 * D))
 
 
@@ -129,17 +134,21 @@ def rho_from_spheres(Y1, nu1, R1, m1, R2=math.inf, m2=math.inf, Y2=None, nu2=Non
     R2 = math.inf if R2 == math.inf else positive(R2, "R2")
     m2 = math.inf if m2 == math.inf else positive(m2, "m2")
 
-    def harmonic(x, y):  # x y / (x + y) without overflow or underflow
+    def log_harmonic(x, y):  # log(x y / (x + y)) without overflow or underflow
+        if math.isinf(y):
+            return math.log(x)
         lo, hi = min(x, y), max(x, y)
-        return lo / (1.0 + lo / hi)
+        return math.log(lo) - math.log1p(lo / hi)
 
-    R_eff = R1 if math.isinf(R2) else _direct(lambda: R1 * R2 / (R1 + R2)) or harmonic(R1, R2)
-    m_eff = m1 if math.isinf(m2) else _direct(lambda: m1 * m2 / (m1 + m2)) or harmonic(m1, m2)
+    log_R, log_m = log_harmonic(R1, R2), log_harmonic(m1, m2)
+    R_eff = R1 if math.isinf(R2) else _direct(lambda: R1 * R2 / (R1 + R2))
+    m_eff = m1 if math.isinf(m2) else _direct(lambda: m1 * m2 / (m1 + m2))
     Y_eff = effective_modulus(Y1, nu1, Y2, nu2)
-    return _in_range(math.log(4.0 / 3.0) + math.log(Y_eff) + 0.5 * math.log(R_eff) - math.log(m_eff), "rho",
-                     {"Y1": (Y1, math.log(Y_eff / _REFERENCE["Y"])), "R1": (R1, 0.5 * math.log(R_eff / 0.01)),
-                      "m1": (m1, -math.log(m_eff / 0.03))},
-                     _direct(lambda: 4.0 * Y_eff * math.sqrt(R_eff) / (3.0 * m_eff)))
+    direct = None if R_eff is None or m_eff is None else _direct(lambda: 4.0 * Y_eff * math.sqrt(R_eff) / (3.0 * m_eff))
+    return _in_range(math.log(4.0 / 3.0) + math.log(Y_eff) + 0.5 * log_R - log_m, "rho",
+                     {"Y1": (Y1, _log_ratio(Y_eff, _REFERENCE["Y"])), "R1": (R1, 0.5 * (log_R - math.log(0.01))),
+                      "m1": (m1, -(log_m - math.log(0.03)))},
+                     direct)
 
 
 def _rho_material(Y, nu, radius, density, mass_factor, what):
@@ -148,8 +157,8 @@ def _rho_material(Y, nu, radius, density, mass_factor, what):
     # rho = 4 Y_eff sqrt(R_eff) / (3 m_eff), R_eff = f R, m_eff = f 4/3 pi R^3 D (f = 1/2: two like spheres; 1: wall)
     log_rho = (math.log(4.0 / 3.0) + math.log(Y_eff) + 0.5 * math.log(mass_factor * R)
                - math.log(mass_factor * 4.0 / 3.0 * math.pi) - 3 * math.log(R) - math.log(D))
-    shares = {"Y": (Y, math.log(Y / _REFERENCE["Y"])), "radius": (R, -2.5 * math.log(R / _REFERENCE["radius"])),
-              "density": (D, -math.log(D / _REFERENCE["density"]))}
+    shares = {"Y": (Y, _log_ratio(Y, _REFERENCE["Y"])), "radius": (R, -2.5 * _log_ratio(R, _REFERENCE["radius"])),
+              "density": (D, -_log_ratio(D, _REFERENCE["density"]))}
     _in_range(math.log(4.0 / 3.0 * math.pi) + 3 * math.log(R) + math.log(D), "the mass",  # the mass too: the
               {"radius": (R, -shares["radius"][1] * 1.2), "density": (D, -shares["density"][1])})  # snippets print it
     m = _direct(lambda: 4.0 / 3.0 * math.pi * R**3 * D)
