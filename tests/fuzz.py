@@ -248,6 +248,7 @@ def long_run(n, seed=0):  # pragma: no cover - the README's figures: python test
     import tempfile
 
     from hypothesis import HealthCheck, given, settings
+    from hypothesis import seed as seeded
 
     stats = {"cases": 0, "exit 0": 0, "exit 2": 0, "broken": 0, "max refusal s": 0.0, "max accepted s": 0.0}
     broken = []
@@ -272,7 +273,7 @@ def long_run(n, seed=0):  # pragma: no cover - the README's figures: python test
         stats[key] = max(stats[key], round(seconds, 2))
 
     start = time.perf_counter()
-    case()
+    (seeded(seed)(case) if seed else case)()
     stats["seconds"] = round(time.perf_counter() - start)
     print(json.dumps(stats))
     return stats, broken
@@ -280,4 +281,5 @@ def long_run(n, seed=0):  # pragma: no cover - the README's figures: python test
 
 if __name__ == "__main__":  # pragma: no cover
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    long_run(int(sys.argv[1]) if len(sys.argv) > 1 else 3000)
+    # python tests/fuzz.py N [SEED]: N cases, the fixed sequence (SEED 0) or a random one from SEED
+    long_run(int(sys.argv[1]) if len(sys.argv) > 1 else 3000, int(sys.argv[2]) if len(sys.argv) > 2 else 0)

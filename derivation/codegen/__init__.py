@@ -180,6 +180,11 @@ TRAP_MARGIN = 0.8
 TAIL_MINUTES = 2.0
 #: The longest a module computed afresh may be estimated to take (minutes).
 MAX_MINUTES = 10
+#: Members whose Theta-series needs more terms than this at the probe of
+#: :func:`derivation.stages.values.truncation_probe` are refused whatever the time estimate says: the estimate
+#: scales with the probe's own fraction of a second, which a loaded machine stretches or shrinks, while such a
+#: member's module takes far longer (a=6,b=6, probe 121: still computing its strong-damping pieces after 32 min).
+MAX_PROBE_TERMS = 100
 #: Laws with ``a - b`` below this (criterion force) get the economized series alone, ``u_max_force`` at most
 #: :data:`SOFT_U_MAX_FORCE`: their force series converges on a small disc (a=1/12,b=0: radius about 0.72, the
 #: coefficients growing as 0.72^-k past the departure at u^13), and its Pade piece was measured to miss 1e-12 by far
@@ -212,7 +217,7 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
     >>> refuse_before_work(model_from("a=6,b=6"), 0.6, 30, 0.6, 30)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    derivation.checks.InputError: the module of the model a=6,b=6 would take about ... minutes (its series' Theta rows converge slowly: 121 terms), beyond the limit of 10; lower the order (terms, terms_force)
+    derivation.checks.InputError: the module of the model a=6,b=6 would take more than 10 minutes (estimate ...; its series' Theta rows converge slowly: 121 terms at the probe, at most 100 are computed afresh); use the series (coefficients) instead
     """
     from ..arbiter.strong_damping import returns  # heavy (scipy): only for a module computed afresh
     from ..stages.coefficients import estimated_minutes
@@ -232,10 +237,11 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
     digits = 30  # derivation.codegen.approximation.build
     minutes = max(estimated_minutes(model, terms, digits, "xi"),
                   estimated_minutes(model, terms_force, digits, "force")) + TAIL_MINUTES
-    if minutes > MAX_MINUTES:
-        raise InputError(f"the module of the model {model.name} would take about {minutes:.0f} minutes (its series' "
-                         f"Theta rows converge slowly: {truncation_probe(model)[0]} terms), beyond the limit of "
-                         f"{MAX_MINUTES}; lower the order (terms, terms_force)")
+    probe = truncation_probe(model)[0]
+    if minutes > MAX_MINUTES or probe > MAX_PROBE_TERMS:
+        raise InputError(f"the module of the model {model.name} would take more than {MAX_MINUTES} minutes (estimate "
+                         f"{minutes:.0f}; its series' Theta rows converge slowly: {probe} terms at the probe, at most "
+                         f"{MAX_PROBE_TERMS} are computed afresh); use the series (coefficients) instead")
 
 
 def _variants(jobs):

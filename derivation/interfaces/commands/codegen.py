@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ...codegen import (
     MAX_MINUTES,
+    MAX_PROBE_TERMS,
     MAX_SERIES_TERMS,
     SOFT_A_MINUS_B,
     SOFT_U_MAX_FORCE,
@@ -48,7 +49,8 @@ def add_parser(sub):
     model_option(p)
     p.epilog = (f"Limits: a module computed afresh is refused at once, before the work, where it is estimated to take "
                 f"more than {MAX_MINUTES} minutes (the expansions' estimate plus {TAIL_MINUTES:g} for the strong-damping "
-                f"pieces and the certification), and for a trapping law (a > 1 + 2b, criterion xi) where --u-max "
+                f"pieces and the certification) or where its Theta-series needs more than {MAX_PROBE_TERMS} terms at the "
+                f"probe (a=6,b=6), and for a trapping law (a > 1 + 2b, criterion xi) where --u-max "
                 f"exceeds {TRAP_MARGIN:g} of its critical damping, and for a law with a - b < {SOFT_A_MINUS_B} where "
                 f"--u-max-force exceeds {SOFT_U_MAX_FORCE:g}.  A module is written only once it is certified "
                 "against direct integration to 1e-12; otherwise nothing is written.")
