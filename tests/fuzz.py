@@ -130,14 +130,14 @@ NEAR_VALID = ["1e-300", "1e300", "5e-324", "1.7976931348623157e308", "0.99999999
 def _bases():
     """The recorded command lines of the golden outputs (``tests/golden/cli/regenerate.py``): a well-formed
     request of every subcommand, each mutated by :func:`mutated`."""
+    import importlib.util
     import shlex
 
     here = Path(__file__).resolve().parent
-    sys.path.insert(0, str(here / "golden" / "cli"))
-    try:
-        import regenerate
-    finally:
-        sys.path.pop(0)
+    # loaded under its own name: tests/golden/regenerate.py is another module "regenerate" (test_codegen.py)
+    spec = importlib.util.spec_from_file_location("golden_cli_commands", here / "golden" / "cli" / "regenerate.py")
+    regenerate = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(regenerate)
     data = str(here.parent / "derivation" / "data" / "synthetic_steel.csv")
     out = []
     for line in regenerate.commands():

@@ -31,9 +31,13 @@ import types
 from fractions import Fraction
 from pathlib import Path
 
+from ..arbiter.strong_damping import returns
 from ..checks import InputError, choice, integer, interval
 from ..model import VISCOELASTIC, model_from
 from ..progress import busy
+from ..stages.coefficients import estimated_minutes
+from ..stages.strong_damping import regime
+from ..stages.values import truncation_probe
 from ..version import __version__
 from . import c_target, python_target
 from .approximation import (
@@ -219,11 +223,6 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
     ...
     derivation.checks.InputError: the module of the model a=6,b=6 would take more than 10 minutes (estimate ...; its series' Theta rows converge slowly: 121 terms at the probe, at most 100 are computed afresh); use the series (coefficients) instead
     """
-    from ..arbiter.strong_damping import returns  # heavy (scipy): only for a module computed afresh
-    from ..stages.coefficients import estimated_minutes
-    from ..stages.strong_damping import regime
-    from ..stages.values import truncation_probe
-
     if regime(model) == "trapping" and not returns(model, u_max / TRAP_MARGIN, floor=1e-12, rtol=1e-9):
         raise InputError(f"u_max = {u_max!r} is too close to the critical damping of the trapping law {model.name}: "
                          f"its path no longer returns to xi = 0 at u = {u_max / TRAP_MARGIN:.3g} ({1 / TRAP_MARGIN:g} times "
