@@ -200,8 +200,8 @@ def test_codegen_trap_check_against_the_critical_damping():
     from derivation.arbiter.strong_damping import critical_damping, returns
     from derivation.codegen import TRAP_MARGIN
 
-    for model in ("a=5,b=0", "a=2,b=0", "hertz-dashpot"):
+    for model in ("a=5,b=0", "a=3,b=0", "a=2,b=0", "a=5/4,b=0", "hertz-dashpot"):
         u_c = critical_damping(model)
-        assert returns(model, 0.95 * u_c, floor=1e-12, rtol=1e-9)
-        assert not returns(model, 1.05 * u_c, floor=1e-12, rtol=1e-9)
+        assert returns(model, 0.99 * u_c, horizon=100, floor=1e-12, rtol=1e-9)
+        assert not returns(model, 1.01 * u_c, horizon=100, floor=1e-12, rtol=1e-9)
     assert 0 < TRAP_MARGIN < 1

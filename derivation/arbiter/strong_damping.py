@@ -33,9 +33,10 @@ __all__ = ["critical_damping", "returns", "KNOWN_DIGITS"]
 def returns(model, u, horizon=1e4, floor=1e-150, rtol=1e-12):
     """Whether the scaled path of ``model`` at damping ``u`` is certain to return to X = 0 (criterion xi): it
     meets ``(1 + b) X' + u X^(1+b) < 0`` after the maximum within ``horizon`` scaled times, before X falls
-    below ``floor`` on the way out (then it counts as caught on the force-free line).  A coarse ``floor`` and
-    ``rtol`` (1e-12, 1e-9) answer in milliseconds where the default takes seconds, and decide the same away
-    from u_c (``codegen`` checks its range so before the work)."""
+    below ``floor`` on the way out (then it counts as caught on the force-free line).  A coarse ``horizon``,
+    ``floor`` and ``rtol`` (100, 1e-12, 1e-9) answer in about 0.02 s where the default takes up to seconds, and
+    decide the same 1 % on either side of u_c for the trapping laws tried (``codegen`` checks its range so
+    before the work; ``tests/test_cli_errors.py``)."""
     from scipy.integrate import solve_ivp  # heavy
 
     model = model_from(model)

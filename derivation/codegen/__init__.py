@@ -223,7 +223,7 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
     ...
     derivation.checks.InputError: the module of the model a=6,b=6 would take more than 10 minutes (estimate ...; its series' Theta rows converge slowly: 121 terms at the probe, at most 100 are computed afresh); use the series (coefficients) instead
     """
-    if regime(model) == "trapping" and not returns(model, u_max / TRAP_MARGIN, floor=1e-12, rtol=1e-9):
+    if regime(model) == "trapping" and not returns(model, u_max / TRAP_MARGIN, horizon=100, floor=1e-12, rtol=1e-9):
         raise InputError(f"u_max = {u_max!r} is too close to the critical damping of the trapping law {model.name}: "
                          f"its path no longer returns to xi = 0 at u = {u_max / TRAP_MARGIN:.3g} ({1 / TRAP_MARGIN:g} times "
                          "it), and its eps cannot be certified that close to u_c (the spheres never separate beyond "
