@@ -42,6 +42,8 @@ Accuracy, criterion 'force': relative error at most 1.8e-13 (epsilon) and 3.4e-1
 Inputs: real numbers or arrays of them (bool, str, complex raise ValueError); 0-d in, 0-d out.
 """
 
+import sys
+
 import numpy as np
 
 __all__ = ["epsilon", "epsilon_u", "collision_time", "collision_time_u", "duration_u", "U_MAX", "RANGES", "THETA_C0",
@@ -142,7 +144,9 @@ def _masked(fn, args, criterion):
 
 
 def _any_masked(*args):
-    return any(isinstance(a, np.ma.MaskedArray) for a in args)
+    # numpy imports numpy.ma on first use (12 ms): until a caller has, no argument can be a masked array
+    ma = sys.modules.get("numpy.ma")
+    return ma is not None and any(isinstance(a, ma.MaskedArray) for a in args)
 
 
 def _result(out, *inputs):
@@ -302,7 +306,7 @@ def _closed_eps(kind, params, u):
 
 
 def _of_u(table, u, criterion, power, tails, closed=None):
-    if isinstance(u, np.ma.MaskedArray):
+    if _any_masked(u):
         return _masked(lambda v, c: _of_u(table, v, c, power, tails, closed), (u,), criterion)
     pieces = table[_criterion(criterion)]
     a = _array("u", u, True)
