@@ -221,7 +221,7 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
     >>> refuse_before_work(model_from("a=6,b=6"), 0.6, 30, 0.6, 30)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    derivation.checks.InputError: the module of the model a=6,b=6 would take more than 10 minutes (estimate ...; its series' Theta rows converge slowly: 121 terms at the probe, at most 100 are computed afresh); use the series (coefficients) instead
+    derivation.checks.InputError: the module of the model a=6,b=6 is not computed afresh: its series' Theta rows converge slowly (121 terms at the probe, at most 100) and it is estimated at ... minutes of expansion and certification at least (limit 10); use the series (coefficients) instead
     """
     if regime(model) == "trapping" and not returns(model, u_max / TRAP_MARGIN, horizon=100, floor=1e-12, rtol=1e-9):
         raise InputError(f"u_max = {u_max!r} is too close to the critical damping of the trapping law {model.name}: "
@@ -238,9 +238,10 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
                   estimated_minutes(model, terms_force, digits, "force")) + TAIL_MINUTES
     probe = truncation_probe(model)[0]
     if minutes > MAX_MINUTES or probe > MAX_PROBE_TERMS:
-        raise InputError(f"the module of the model {model.name} would take more than {MAX_MINUTES} minutes (estimate "
-                         f"{minutes:.0f}; its series' Theta rows converge slowly: {probe} terms at the probe, at most "
-                         f"{MAX_PROBE_TERMS} are computed afresh); use the series (coefficients) instead")
+        raise InputError(f"the module of the model {model.name} is not computed afresh: its series' Theta rows converge "
+                         f"slowly ({probe} terms at the probe, at most {MAX_PROBE_TERMS}) and it is estimated at "
+                         f"{minutes:.0f} minutes of expansion and certification at least (limit {MAX_MINUTES}); use the "
+                         "series (coefficients) instead")
 
 
 def _variants(jobs):

@@ -35,7 +35,8 @@ from ..options import (
 )
 
 NAME = "coefficients"
-_RENAME = {"max_power": "--order", "order": "--order", "digits": "--digits"}
+_RENAME = {"max_power": "--order", "order": "--order", "digits": "--digits", "terms ": "--order",
+           "digits ": "--digits"}
 
 
 def add_parser(sub):
