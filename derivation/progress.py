@@ -92,18 +92,18 @@ def heartbeat(label):
         yield _nothing
         return
     stop = threading.Event()
-    shown = []
+    shown = [False]  # whether the line is on the terminal now
     lock = threading.Lock()
 
     def clear():  # erase the line (before other output reaches the terminal)
         with lock:
-            if shown and shown[-1]:
+            if shown[0]:
                 try:
                     sys.stderr.write("\r\x1b[K")
                     sys.stderr.flush()
                 except (OSError, ValueError):
                     pass
-                shown.append(False)
+                shown[0] = False
 
     def beat():
         start = time.monotonic()
@@ -115,7 +115,7 @@ def heartbeat(label):
                     try:
                         sys.stderr.write(f"\r{label}: working, {time.monotonic() - start:.0f} s\x1b[K")
                         sys.stderr.flush()
-                        shown.append(True)
+                        shown[0] = True
                     except (OSError, ValueError):
                         return
             stop.wait(1.0)
