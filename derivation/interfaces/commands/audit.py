@@ -41,7 +41,10 @@ def run(args, out):
         return
     out.write("# eps each code's own conversion gives for a target: predicted (the exact eps of the law it simulates) "
               "and measured (run here)\n")
-    out.write(f"{'code':10s} {'version':28s} {'setting':52s} {'law':12s} {'crit':5s} {'target':>7s} {'predicted':>10s} "
+    # the columns are as wide as their longest entry: a version or setting is never cut (it names what was read)
+    wv = max([len("version")] + [len(r["version"]) for r in rows])
+    ws = max([len("setting")] + [len(r["setting"]) for r in rows])
+    out.write(f"{'code':10s} {'version':{wv}s} {'setting':{ws}s} {'law':12s} {'crit':5s} {'target':>7s} {'predicted':>10s} "
               f"{'measured':>10s}\n")
     if args.measure:
         missing = sorted({r["code"] for r in rows} & {"lammps", "liggghts", "yade"} - {c for c in ("lammps", "liggghts",
@@ -51,5 +54,5 @@ def run(args, out):
     for r in rows:
         p = "-" if r["predicted"] is None else f"{r['predicted']:.6f}"
         m = "-" if r["measured"] is None else f"{r['measured']:.6f}"
-        out.write(f"{r['code']:10s} {r['version'][:28]:28s} {r['setting'][:52]:52s} {r['law']:12s} {r['criterion']:5s} "
+        out.write(f"{r['code']:10s} {r['version']:{wv}s} {r['setting']:{ws}s} {r['law']:12s} {r['criterion']:5s} "
                   f"{r['target']:7g} {p:>10s} {m:>10s}\n")
