@@ -1,5 +1,5 @@
 """Strategies and the property of the command-line fuzzer (issue 21), shared by ``tests/test_fuzz.py`` and the
-long run ``python tests/fuzz.py N`` (which prints the figures the README reports).
+long run ``python tests/fuzz.py N`` (which prints the figures docs/development.md reports).
 
 The argument lists are built from the parser itself: every subcommand, every option it declares, its kind
 (a flag, a choice, a value) and, for values, edge values chosen by what the option holds (an integer count,
@@ -30,7 +30,7 @@ from hypothesis import strategies as st
 from derivation.interfaces import cli
 
 #: A refusal must come within this many seconds (the issue asks 2 s; the slack is for a loaded CI machine
-#: running two test workers, and the README reports the largest time seen).
+#: running two test workers, and docs/development.md reports the largest time seen).
 REFUSAL_BUDGET = 4.0
 #: An accepted cheap request must finish within this many seconds.
 ACCEPTED_BUDGET = 60.0
@@ -243,7 +243,7 @@ def check(args, before, keep_stderr=False):
     return (status, text) if keep_stderr else (status, seconds)
 
 
-def long_run(n, seed=0):  # pragma: no cover - the README's figures: python tests/fuzz.py 3000
+def long_run(n, seed=0):  # pragma: no cover - the figures of docs/development.md: python tests/fuzz.py 3000
     """Run ``n`` cases (command lines and tables), print each case that broke the contract and the figures."""
     import tempfile
 

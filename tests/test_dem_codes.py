@@ -324,18 +324,6 @@ def test_lammps_tsuji_random_pairs():
             assert abs(r["eps"] - eps) < TOL, (criterion, pair, eps, r)
 
 
-def test_the_readme_audit_table_is_the_library_s():
-    from pathlib import Path
-
-    from derivation.applications.conversions import audit
-    from derivation.interfaces.figures import AUDIT_MEASURED
-    from derivation.interfaces.tables import render_audit_markdown
-
-    doc = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
-    assert render_audit_markdown(audit(targets=(0.5, 0.1)), doc["rows"]) in readme
-
-
 @pytest.mark.parametrize("code, criterion", [("lammps", "xi"), ("lammps", "force"), ("liggghts", "xi"),
                                              ("liggghts", "force")])
 def test_linear_snippets_give_the_target_for_pairs_and_walls(code, criterion):

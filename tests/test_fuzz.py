@@ -5,7 +5,7 @@ Three parts:
 - a fast profile in the default suite: command lines of every subcommand built from the parser's own
   options (:mod:`fuzz`), and malformed data tables for ``calibrate --data``;
 - a long profile (thousands of cases), marked slow and run only with ``DERIVATION_FUZZ_LONG=N`` (N cases), whose
-  figures the README reports;
+  figures docs/development.md reports;
 - the regression cases ``tests/cases/fuzz_regressions.json``: every failure the fuzzer or a reviewer found,
   each with the exit status expected and the words the message must contain (the option the user typed).
 """

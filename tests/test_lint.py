@@ -8,6 +8,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
 def test_ruff_clean():
-    r = subprocess.run([sys.executable, "-m", "ruff", "check", "derivation", "tests", "benchmarks"], cwd=ROOT,
+    r = subprocess.run([sys.executable, "-m", "ruff", "check", "derivation", "tests", "benchmarks", "docs"], cwd=ROOT,
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

@@ -15,7 +15,8 @@ from ..model import MODELS, VISCOELASTIC, model_from
 from ..stages.strong_damping import duration_exponent, eps_exponent, regime
 
 __all__ = ["render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
-           "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "render_audit_markdown"]
+           "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "render_audit_markdown",
+           "audit_markdown_rows"]
 
 
 def render_comparison_mp(digits, rows, model=VISCOELASTIC):
@@ -168,19 +169,32 @@ def render_code_comparison(comparison, fmt="text"):
     return "\n".join(lines) + "\n"
 
 
-def render_audit_markdown(rows, measured, targets=(0.5, 0.1)):
-    """The README's table of the conversion audit: every row with its version, the eps predicted and, for the
-    installed releases, the eps measured in the code, at ``targets``.
+def audit_markdown_rows(rows, measured, targets=(0.5, 0.1)):
+    """The cells of the audit table: every row with its version, the eps predicted and, for the installed
+    releases, the eps measured in the code, at ``targets``.
 
     ``rows`` are :func:`derivation.applications.conversions.audit` rows at ``targets``; ``measured`` the rows of
     ``derivation/data/audit_measured.json``.
+
+    Returns
+    -------
+    header : list of str
+    cells : list of list of str
+        One list per code, version, setting and law (the setting in backquotes).
+
+    Examples
+    --------
+    >>> from derivation.applications.conversions import audit
+    >>> header, cells = audit_markdown_rows(audit(code="lammps", targets=(0.5, 0.1)), [])
+    >>> header[-2:], cells[0][4:]
+    (['eps predicted', 'eps measured here'], ['0.5000 / 0.1000', 'not run (read from source)'])
     """
     def cell(values):
         return " / ".join("-" if v is None else f"{v:.4f}" for v in values)
 
     got = {(r["code"], r["version"], r["setting"], r["target"]): r["measured"] for r in measured}
-    lines = ["| code | version | setting | law, end of contact | eps predicted | eps measured here |",
-             "|---|---|---|---|---|---|"]
+    header = ["code", "version", "setting", "law, end of contact", "eps predicted", "eps measured here"]
+    cells = []
     seen = []
     for r in rows:
         key = (r["code"], r["version"], r["setting"], r["law"], r["criterion"])
@@ -194,8 +208,15 @@ def render_audit_markdown(rows, measured, targets=(0.5, 0.1)):
             run = "no conversion: the damping is given"
         else:
             run = cell(values) if any(v is not None for v in values) else "not run (read from source)"
-        lines.append(f"| {r['code']} | {r['version']} | `{r['setting']}` | {r['law']}, {r['criterion']} | {predicted} | "
-                     f"{run} |")
+        cells.append([r["code"], r["version"], f"`{r['setting']}`", f"{r['law']}, {r['criterion']}", predicted, run])
+    return header, cells
+
+
+def render_audit_markdown(rows, measured, targets=(0.5, 0.1)):
+    """The audit table (:func:`audit_markdown_rows`) in Markdown."""
+    header, cells = audit_markdown_rows(rows, measured, targets)
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(c) + " |" for c in cells]
     return "\n".join(lines) + "\n"
 
 

@@ -433,7 +433,7 @@ def duration_closed_form(model, criterion="xi"):
     sin(phi)^(-beta) d phi`` with ``beta = b/(1+b)``, ``v = u/sqrt(1+b)``, ``w = sqrt(1 - v^2/4)``,
     ``R = beta v/(2 w)``.  The integral is the classical
     ``int_0^pi sin^(nu-1) phi e^(i a phi) d phi = pi e^(i a pi/2) / (2^(nu-1) nu B((nu+1+a)/2, (nu+1-a)/2))`` at
-    ``a = i R``, ``nu = 1 - beta`` (``B(p, conj p) = |Gamma(p)|^2 / Gamma(nu + 1)``), which gives
+    ``a = i R``, ``nu = 1 - beta`` (``B(p, conj p) = |Gamma(p)|^2 / Gamma(nu + 1)``), which gives::
 
         Theta = (1+b)^(-(1+beta)/2) pi 2^beta Gamma(1-beta) w^(beta-1) e^(pi R/2) / |Gamma(1 - beta/2 + i R/2)|^2.
 

@@ -1,0 +1,440 @@
+"""Sphinx extension of the documentation: every page that states what the library or the command line does is
+made here, at build time, from the library itself, so that the site cannot drift from the code.
+
+- ``config-inited``: writes one API page per public module (``docs/api/<module>.rst``, not committed) from a walk
+  of the package, every name of the module's ``__all__`` documented by autodoc (numpydoc style);
+- ``derivation-cli``: the CLI reference, from the argparse parser itself (:func:`derivation.interfaces.cli.parser`):
+  every subcommand, its usage, every option with its help (the limits), default and choices, and the epilogs;
+- ``derivation-run``: runs a command of the CLI in process (or a Python snippet) while the page is built and shows
+  its real output; a command whose exit status differs from the one expected fails the build;
+- ``derivation-errata``: the errata of the paper from :data:`derivation.arbiter.errata.ERRATA`, each check run now;
+- ``derivation-audit``: the audit of the DEM codes' conversions, predicted by the library and measured in the
+  installed codes (``derivation/data/audit_measured.json``), with the findings;
+- ``derivation-benchmarks``: every benchmark script, what it measures and its last recorded figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import importlib
+import io
+import json
+import os
+import pkgutil
+import shlex
+import tempfile
+import textwrap
+from pathlib import Path
+
+from docutils import nodes
+from docutils.parsers.rst import directives
+from docutils.statemachine import StringList
+from sphinx.errors import ExtensionError
+from sphinx.util.docutils import SphinxDirective
+from sphinx.util.nodes import nested_parse_with_titles
+
+ROOT = Path(__file__).resolve().parents[2]
+
+#: Modules that are not documented one by one: the template every generated module carries (its API is that of
+#: ``derivation.codegen.restitution_default``), the shipped modules of the other models (the same API, listed on the
+#: page of ``derivation.codegen.models``) and the entry point.
+SKIPPED = ("derivation.codegen.runtime", "derivation.__main__")
+
+
+#: Generated modules, whose docstring is shown as the plain text it is.
+GENERATED = ("derivation.codegen.restitution_default",)
+
+
+def public_modules():
+    """The modules documented in the API reference, in the order of the package's layers."""
+    import derivation
+
+    names = ["derivation"]
+    for info in pkgutil.walk_packages(derivation.__path__, "derivation."):
+        name = info.name
+        if name in SKIPPED or name.startswith("derivation.codegen.models.") or name.endswith(".__main__"):
+            continue
+        names.append(name)
+    return names
+
+
+def public_names(module_name):
+    """The names a module declares public (its ``__all__``; for a package without one, none)."""
+    module = importlib.import_module(module_name)
+    return list(getattr(module, "__all__", []))
+
+
+LAYERS = ("derivation", "derivation.model", "derivation.checks", "derivation.version", "derivation.progress",
+          "derivation.stages", "derivation.arbiter", "derivation.codegen", "derivation.applications",
+          "derivation.interfaces")
+
+
+def _layer_key(name):
+    for i, layer in enumerate(LAYERS):
+        if name == layer or name.startswith(layer + "."):
+            return (i, name)
+    return (len(LAYERS), name)
+
+
+def write_api_pages(app, config):
+    """Write ``docs/api/<module>.rst`` for every public module, and remove pages of modules that are gone."""
+    folder = Path(app.srcdir) / "api"
+    folder.mkdir(exist_ok=True)
+    modules = sorted(public_modules(), key=_layer_key)
+    wanted = set()
+    for name in modules:
+        page = folder / f"{name}.rst"
+        wanted.add(page.name)
+        text = _api_page(name)
+        if not page.exists() or page.read_text(encoding="utf-8") != text:  # unchanged pages are not re-read
+            page.write_text(text, encoding="utf-8")
+    for page in folder.glob("derivation*.rst"):
+        if page.name not in wanted:
+            page.unlink()
+    listing = folder / "modules.txt"
+    text = "\n".join(modules) + "\n"
+    if not listing.exists() or listing.read_text(encoding="utf-8") != text:
+        listing.write_text(text, encoding="utf-8")
+
+
+def _api_page(name):
+    title = f"``{name}``"
+    lines = [".. This page is written by docs/_ext/derivation_docs.py at every build; do not edit.", "",
+             title, "=" * len(title), ""]
+    if name in GENERATED:  # a generated module's header is plain text (its own format, shipped byte for byte)
+        header = importlib.import_module(name).__doc__ or ""
+        lines += [f".. module:: {name}", "", "A generated module, shipped in the package; its header:", "", "::", "",
+                  textwrap.indent(header.strip(), "   "), ""]
+    else:
+        lines += [f".. automodule:: {name}", "   :no-members:", ""]
+    members = public_names(name)
+    if members:
+        lines += [".. rubric:: Public names", "", ".. autosummary::", ""]
+        lines += [f"   {m}" for m in members if m != "__version__"]
+        lines += [""]
+        for m in members:
+            if m == "__version__":
+                continue
+            obj = getattr(importlib.import_module(name), m)
+            kind = ("autoclass" if isinstance(obj, type) else
+                    "autofunction" if callable(obj) and hasattr(obj, "__code__") else "autodata")
+            lines += [f".. {kind}:: {name}.{m}"]
+            if kind == "autoclass":
+                lines += ["   :members:", "   :undoc-members:"]
+            elif kind == "autodata":
+                lines += ["   :no-value:"] if _long_value(obj) else []
+            lines += [""]
+    if name == "derivation.codegen.models":
+        lines += _shipped_models()
+    return "\n".join(lines) + "\n"
+
+
+def _long_value(obj):
+    return len(repr(obj)) > 120
+
+
+def _shipped_models():
+    from derivation.codegen import SHIPPED
+
+    lines = [".. rubric:: Shipped modules", "",
+             "Each is a generated module with the API of :mod:`derivation.codegen.restitution_default` "
+             "(``epsilon_u``, ``duration_u`` and ``epsilon``, ``collision_time`` in the model's parameters), "
+             "certified against direct integration; its header records how it was made.", ""]
+    for model, relative in SHIPPED.items():
+        name = "derivation.codegen" + relative
+        module = importlib.import_module(name)
+        doc = (module.__doc__ or "").strip().splitlines()
+        lines += [f"- ``{name}`` (``--model {model}``): {_rst_escape(doc[0]) if doc else ''}"]
+    return lines + [""]
+
+
+# --------------------------------------------------------------------------------------------- the CLI reference
+
+def _subparsers(parser):
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            helps = {a.dest: a.help for a in action._choices_actions}
+            return [(name, sub, helps.get(name)) for name, sub in action.choices.items()]
+    return []
+
+
+def cli_anchor(command, option):
+    """The label of an option's entry in the CLI reference (``cli-calibrate-young``; labels are lower case, so
+    ``--A`` of ``verify`` is ``cli-verify-a``: :func:`cli_lines` refuses two options with one label)."""
+    return f"cli-{command}-{option.lstrip('-')}".replace("_", "-").lower()
+
+
+def _option_lines(command, action):
+    names = ", ".join(f"``{o}``" for o in action.option_strings) or f"``{action.dest}``"
+    if action.option_strings and action.nargs != 0:
+        metavar = action.metavar or action.dest.upper()
+        names += f" *{metavar}*"
+    facts = []
+    if action.required:
+        facts.append("required")
+    if action.choices is not None and not isinstance(action, argparse._SubParsersAction):
+        facts.append("one of " + ", ".join(f"``{c}``" for c in action.choices))
+    if action.default not in (None, False, argparse.SUPPRESS) and action.nargs != 0:
+        facts.append(f"default ``{action.default}``")
+    anchor = cli_anchor(command, (action.option_strings or [action.dest])[-1])
+    text = (action.help or "").replace("%%", "%").replace("%(default)s", str(action.default))
+    lines = [f".. _{anchor}:", "", names, f"   {_rst_escape(text)}" if text else "   (no description)"]
+    if facts:
+        lines += ["", "   " + "; ".join(facts) + "."]
+    return lines + [""]
+
+
+def _rst_escape(text):
+    return " ".join(text.replace("\\", "\\\\").replace("*", "\\*").replace("`", "\\`").replace("|", "\\|").split())
+
+
+def cli_lines():
+    """The CLI reference as reStructuredText lines, from :func:`derivation.interfaces.cli.parser`."""
+    from derivation.interfaces.cli import parser
+
+    p = parser()
+    lines = ["Usage:", "", "::", "", textwrap.indent(p.format_usage().strip(), "   "), "",
+             _rst_escape(p.description or ""), "", _rst_escape(p.epilog or ""), ""]
+    for action in p._actions:
+        if action.option_strings:
+            lines += _option_lines("derivation", action)
+    for name, sub, summary in _subparsers(p):
+        title = f"derivation {name}"
+        lines += [f".. _cli-{name}:", "", title, "-" * len(title), ""]
+        if summary:
+            lines += [_rst_escape(summary[0].upper() + summary[1:]) + ".", ""]
+        lines += ["::", "", textwrap.indent(sub.format_usage().strip(), "   "), ""]
+        if sub.description:
+            lines += [_rst_escape(sub.description), ""]
+        labels = set()
+        for action in sub._actions:
+            if isinstance(action, argparse._HelpAction):
+                continue
+            label = cli_anchor(name, (action.option_strings or [action.dest])[-1])
+            if label in labels:
+                raise ExtensionError(f"two options of {name} share the label {label} in the CLI reference")
+            labels.add(label)
+            lines += _option_lines(name, action)
+        if sub.epilog:
+            lines += [".. rubric:: Limits and notes", "", _rst_escape(sub.epilog), ""]
+    return lines
+
+
+class CliDirective(SphinxDirective):
+    """``.. derivation-cli::`` -- the whole CLI reference."""
+
+    def run(self):
+        return _parse(self, cli_lines(), titles=True)
+
+
+def _parse(directive, lines, titles=False):
+    node = nodes.section() if titles else nodes.container()
+    node.document = directive.state.document
+    content = StringList(lines, source="derivation_docs")
+    if titles:
+        nested_parse_with_titles(directive.state, content, node)
+    else:
+        directive.state.nested_parse(content, directive.content_offset, node)
+    return node.children
+
+
+# ------------------------------------------------------------------------------------------- commands, run now
+
+class RunDirective(SphinxDirective):
+    """``.. derivation-run::`` with one ``derivation ...`` command per line, or Python code with ``:python:``: runs
+    each in process, in a working folder shared by the page, and shows it with its output.
+
+    Options: ``:status:`` the exit status expected (default 0); ``:python:`` the content is Python code, run with
+    ``exec`` and shown with what it printed; ``:lines:`` show only the first N lines of each output; ``:cwd: root``
+    runs in the repository's root (to read its files; the default is the page's own temporary folder, which the
+    Python snippets import from).
+    """
+
+    has_content = True
+    option_spec = {"status": directives.nonnegative_int, "python": directives.flag,
+                   "lines": directives.nonnegative_int, "cwd": lambda v: directives.choice(v, ("page", "root"))}
+
+    def run(self):
+        folder = str(ROOT) if self.options.get("cwd") == "root" else _page_folder(self.env)
+        limit = self.options.get("lines")
+        shown = []
+        if "python" in self.options:
+            code = "\n".join(self.content)
+            printed = "\n".join(_cut(_run_python(code, folder, self.get_location()), limit))
+            source = nodes.literal_block(code, code)
+            source["language"] = "python"
+            output = nodes.literal_block(printed, printed)
+            output["language"] = "text"
+            output["classes"].append("derivation-output")
+            return [source, nodes.paragraph(text="It prints:"), output]
+        expected = self.options.get("status", 0)
+        for command in self.content:
+            if not command.strip():
+                continue
+            printed = _run_command(command, folder, expected, self.get_location())
+            shown += [f"$ {command}"] + _cut(printed, limit)
+        block = nodes.literal_block("\n".join(shown), "\n".join(shown))
+        block["language"] = "text"
+        return [block]
+
+
+def _cut(text, limit):
+    lines = text.rstrip("\n").splitlines()
+    if limit is not None and len(lines) > limit:
+        lines = lines[:limit] + [f"... ({len(lines) - limit} more lines)"]
+    return lines
+
+
+def _page_folder(env):
+    folders = env.app.__dict__.setdefault("_derivation_folders", {})
+    if env.docname not in folders:
+        folders[env.docname] = tempfile.TemporaryDirectory(prefix="derivation-docs-")
+    return folders[env.docname].name
+
+
+@contextlib.contextmanager
+def _inside(folder):
+    old = os.getcwd()
+    os.chdir(folder)
+    try:
+        yield
+    finally:
+        os.chdir(old)
+
+
+def _run_command(command, folder, expected, where):
+    from derivation.interfaces.cli import main
+
+    argv = shlex.split(command)
+    if argv[:1] != ["derivation"]:
+        raise ExtensionError(f"{where}: derivation-run runs derivation commands only, not {command!r}")
+    out, err = io.StringIO(), io.StringIO()
+    with _inside(folder):
+        status = main(argv[1:], out=out, err=err)
+    if status != expected:
+        raise ExtensionError(f"{where}: {command!r} exited {status}, expected {expected}: {err.getvalue().strip()}")
+    return out.getvalue() + err.getvalue()
+
+
+def _run_python(code, folder, where):
+    import sys
+
+    out = io.StringIO()
+    before = set(sys.modules)
+    sys.path.insert(0, folder)  # a module the page wrote is imported as a reader would, from the folder it is in
+    try:
+        with _inside(folder), contextlib.redirect_stdout(out):
+            exec(compile(code, f"<{where}>", "exec"), {"__name__": "__docs__"})
+    except Exception as exc:  # the build fails, naming the page
+        raise ExtensionError(f"{where}: the Python example failed: {exc!r}") from exc
+    finally:
+        sys.path.remove(folder)
+        for name in set(sys.modules) - before:
+            if str(getattr(sys.modules[name], "__file__", "") or "").startswith(folder):
+                del sys.modules[name]
+    return out.getvalue()
+
+
+# ------------------------------------------------------------------------------------------------- the errata
+
+class ErrataDirective(SphinxDirective):
+    """``.. derivation-errata::`` -- every erratum of the paper, its correction and its check, run now."""
+
+    def run(self):
+        from derivation.arbiter.errata import ERRATA, check
+
+        lines = []
+        for i, entry in enumerate(ERRATA, 1):
+            evidence = check(entry)
+            status = {True: "confirmed by its check, run while this page was built",
+                      False: "**not confirmed** by its check",
+                      None: "a reading of the text; nothing to compute"}[evidence.get("confirmed")]
+            title = f"{i}. {entry['where']}"
+            lines += [f".. _erratum-{entry['id']}:", "", title, "~" * len(title), "",
+                      f"- **printed:** ``{entry['paper']}``",
+                      f"- **corrected:** {_rst_escape(entry['corrected'])}"]
+            if entry["check"] is not None:
+                fn = entry["check"]
+                lines += [f"- **check:** ``{fn.__module__}.{fn.__name__}()`` -- {status}"]
+            else:
+                lines += [f"- **check:** {status}"]
+            lines += ["- **entry:** ``derivation.arbiter.errata.ERRATA`` id ``" + entry["id"] + "``", ""]
+        return _parse(self, lines, titles=True)
+
+
+# -------------------------------------------------------------------------------------------- the DEM audit
+
+class AuditDirective(SphinxDirective):
+    """``.. derivation-audit::`` -- what each DEM code's own eps-to-damping conversion gives, predicted by the library
+    and measured in the installed releases; then the findings of the audit."""
+
+    option_spec = {"targets": directives.unchanged}
+
+    def run(self):
+        from derivation.applications.conversions import FINDINGS, audit
+        from derivation.interfaces.figures import AUDIT_MEASURED
+        from derivation.interfaces.tables import audit_markdown_rows
+
+        targets = tuple(float(t) for t in self.options.get("targets", "0.5,0.1").split(","))
+        measured = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
+        header, rows = audit_markdown_rows(audit(targets=targets), measured["rows"], targets=targets)
+        lines = [".. list-table::", "   :header-rows: 1", ""]
+        for row in [header] + rows:
+            cells = [_cell(c) for c in row]
+            lines += ["   * - " + cells[0]] + [f"     - {c}" for c in cells[1:]]
+        lines += ["", f"Targets: {', '.join(str(t) for t in targets)}.  Measured rows: "
+                      f"``derivation/data/audit_measured.json`` ({_measured_provenance(measured)}).", "",
+                  ".. rubric:: Findings", ""]
+        for f in FINDINGS:
+            lines += [f"- **{_rst_escape(f['where'])}**: {_rst_escape(f['what'])}.  Corrected: "
+                      f"{_rst_escape(f['corrected'])}.  Shown by ``{f['computation']}``."]
+        return _parse(self, lines)
+
+
+def _cell(text):
+    """A table cell: Markdown's `code` becomes a literal, anything else is escaped."""
+    if len(text) > 1 and text.startswith("`") and text.endswith("`") and "`" not in text[1:-1]:
+        return f"``{text[1:-1]}``"
+    return _rst_escape(text)
+
+
+def _measured_provenance(doc):
+    parts = [f"{k}: {doc[k]}" for k in ("written_by", "generated_by", "date", "machine") if k in doc]
+    versions = doc.get("versions")
+    if isinstance(versions, dict):
+        parts.append("versions: " + ", ".join(f"{k} {v}" for k, v in versions.items()))
+    return _rst_escape("; ".join(parts)) or "see the file"
+
+
+# ------------------------------------------------------------------------------------------- the benchmarks
+
+class BenchmarksDirective(SphinxDirective):
+    """``.. derivation-benchmarks::`` -- each script of ``benchmarks/``: its docstring and its last recorded figures
+    (``benchmarks/results/<name>.txt``, written by ``python benchmarks/run_all.py``)."""
+
+    def run(self):
+        import ast
+
+        lines = []
+        for script in sorted((ROOT / "benchmarks").glob("bench_*.py")):
+            doc = ast.get_docstring(ast.parse(script.read_text(encoding="utf-8"))) or ""
+            title = f"``{script.name}``"
+            lines += [title, "~" * len(title), "", "::", "", textwrap.indent(doc, "   "), ""]
+            result = ROOT / "benchmarks" / "results" / f"{script.stem}.txt"
+            if result.exists():
+                lines += ["Last recorded figures:", "", "::", "",
+                          textwrap.indent(result.read_text(encoding="utf-8").rstrip(), "   "), ""]
+            else:
+                lines += ["No recorded figures yet (``python benchmarks/run_all.py`` writes them).", ""]
+        return _parse(self, lines, titles=True)
+
+
+def setup(app):
+    app.connect("config-inited", write_api_pages)
+    app.add_directive("derivation-cli", CliDirective)
+    app.add_directive("derivation-run", RunDirective)
+    app.add_directive("derivation-errata", ErrataDirective)
+    app.add_directive("derivation-audit", AuditDirective)
+    app.add_directive("derivation-benchmarks", BenchmarksDirective)
+    return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}

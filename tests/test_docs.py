@@ -1,0 +1,249 @@
+"""The documentation site, checked as a reader would check it, and the README as the front door.
+
+The slow test builds the site from scratch with warnings as errors (``python -m sphinx -W -b html docs OUT``, the
+command the README gives), then reads the HTML: a page for every public module with an entry for every name of its
+``__all__``, an entry for every subcommand and option of the parser, every notebook page with an image in each
+cell that draws a figure, the errata with their checks, the audit table the library renders, and every internal
+link and image resolving (external links are not followed: no network).  The fast tests run the README's examples.
+"""
+
+import argparse
+import doctest
+import html
+import importlib
+import io
+import os
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
+
+import pytest
+
+from derivation.interfaces.cli import main, parser
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCS = ROOT / "docs"
+README = ROOT / "README.md"
+NEEDED = ("sphinx", "myst_nb", "furo", "numpydoc", "sphinx_copybutton")
+FIGURE_CALL = re.compile(r"^\s*fig\w* = figure_\w+\(", re.M)
+
+
+def _extension():
+    sys.path.insert(0, str(DOCS / "_ext"))
+    try:
+        return importlib.import_module("derivation_docs")
+    finally:
+        sys.path.remove(str(DOCS / "_ext"))
+
+
+def _subcommands():
+    for action in parser()._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return action.choices
+    raise AssertionError("no subcommands")
+
+
+# ----------------------------------------------------------------------------------------------- the README
+
+def _blocks(language):
+    return re.findall(rf"^```{language}\n(.*?)^```", README.read_text(encoding="utf-8"), re.M | re.S)
+
+
+def test_readme_starts_with_the_two_set_up_commands():
+    sh = _blocks("sh")
+    assert sh[0].strip().endswith("pip install . && derivation coefficients --order 20 --digits 50")
+    assert sh[1].strip().endswith('pip install ".[test]" && python -m pytest')
+    assert README.read_text(encoding="utf-8").index(sh[1]) < README.read_text(encoding="utf-8").index("## ")
+
+
+def test_readme_python_examples_print_what_they_say():
+    text = "\n".join(_blocks("python"))
+    test = doctest.DocTestParser().get_doctest(text, {}, "README", str(README), 0)
+    assert test.examples, "no Python example in the README"
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    out = io.StringIO()
+    runner.run(test, out=out.write)
+    assert runner.failures == 0, out.getvalue()
+
+
+def test_readme_command_examples_run(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    commands = [line for block in _blocks("sh")[2:] for line in block.splitlines() if line.startswith("derivation ")]
+    assert len(commands) >= 3
+    for command in commands:
+        err = io.StringIO()
+        assert main(shlex.split(command, comments=True)[1:], out=io.StringIO(), err=err) == 0, (command, err.getvalue())
+
+
+def test_readme_links_resolve_in_the_repository():
+    links = re.findall(r"\]\(([^)]+)\)", README.read_text(encoding="utf-8"))
+    local = [unquote(urlsplit(link).path) for link in links if not urlsplit(link).scheme]
+    assert len(local) >= 15
+    for path in local:
+        assert (ROOT / path).exists(), path
+
+
+# ------------------------------------------------------------------------------- the pages made from the code
+
+def test_cli_reference_source_names_every_subcommand_and_option():
+    """The reStructuredText the CLI page is made of (no build): every subcommand, option and epilog."""
+    text = "\n".join(_extension().cli_lines())
+    for name, sub in _subcommands().items():
+        assert f".. _cli-{name}:" in text
+        for action in sub._actions:
+            for option in action.option_strings:
+                assert f"``{option}``" in text, (name, option)
+        if sub.epilog:
+            assert " ".join(sub.epilog.split())[:60].replace("*", "\\*") in text, name
+
+
+def test_api_pages_cover_every_public_module():
+    ext = _extension()
+    import pkgutil
+
+    import derivation
+
+    found = {m.name for m in pkgutil.walk_packages(derivation.__path__, "derivation.")}
+    documented = set(ext.public_modules())
+    skipped = {n for n in found if n in ext.SKIPPED or n.startswith("derivation.codegen.models.")
+               or n.endswith("__main__")}
+    assert found - skipped <= documented
+    assert "derivation.stages.series" in documented and "derivation.codegen.runtime" not in documented
+
+
+# --------------------------------------------------------------------------------------------------- the build
+
+def _missing():
+    return [name for name in NEEDED if importlib.util.find_spec(name) is None]
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory):
+    missing = _missing()
+    if missing:
+        if os.environ.get("CI"):
+            pytest.fail(f"the docs extra is not installed (missing {', '.join(missing)}): pip install '.[docs]'")
+        pytest.skip(f"the docs extra is not installed: {', '.join(missing)}")
+    out = tmp_path_factory.mktemp("site")
+    env = dict(os.environ, PYTHONWARNINGS="")
+    run = subprocess.run([sys.executable, "-m", "sphinx", "-W", "-E", "-b", "html", "-d", str(out / "doctrees"),
+                          str(DOCS), str(out / "html")], capture_output=True, text=True, cwd=ROOT, env=env,
+                         timeout=1500)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-6000:]
+    return out / "html"
+
+
+def _read(path):
+    return path.read_text(encoding="utf-8")
+
+
+def _ids(text):
+    return set(re.findall(r'\bid="([^"]+)"', text))
+
+
+@pytest.mark.slow
+def test_every_public_name_has_its_entry_in_the_api_reference(site):
+    ext = _extension()
+    for module in ext.public_modules():
+        page = site / "api" / f"{module}.html"
+        assert page.exists(), module
+        ids = _ids(_read(page))
+        for name in ext.public_names(module):
+            if name != "__version__":
+                assert f"{module}.{name}" in ids, f"{module}.{name}"
+    index = _read(site / "api" / "index.html")
+    assert all(f'href="{m}.html"' in index for m in ext.public_modules())
+    # the doctests are shown: an example of a function, as the docstring writes it
+    series = _read(site / "api" / "derivation.stages.series.html")
+    assert "&gt;&gt;&gt;" in series or "gp\">&gt;&gt;&gt;" in series
+
+
+@pytest.mark.slow
+def test_every_subcommand_and_option_has_its_entry_in_the_cli_reference(site):
+    text = _read(site / "cli.html")
+    ids = _ids(text)
+    ext = _extension()
+    for name, sub in _subcommands().items():
+        assert f"cli-{name}" in ids, name
+        for action in sub._actions:
+            if action.option_strings and not isinstance(action, argparse._HelpAction):
+                assert ext.cli_anchor(name, action.option_strings[-1]) in ids, (name, action.option_strings)
+                for option in action.option_strings:
+                    assert f">{html.escape(option)}<" in text, (name, option)
+    # a limit stated by the parser is on the page: the highest order of coefficients
+    assert "Limits and notes" in text
+
+
+@pytest.mark.slow
+def test_every_notebook_page_shows_its_figures(site):
+    import nbformat
+
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        page = site / "notebooks" / f"{path.stem}.html"
+        assert page.exists(), path.name
+        text = _read(page)
+        code = [c for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code"]
+        cells = re.split(r'<div class="cell docutils container">', text)[1:]
+        assert len(cells) == len(code), (path.name, len(cells), len(code))
+        for cell, html_cell in zip(code, cells, strict=True):
+            if FIGURE_CALL.search(cell.source):
+                images = re.findall(r'<img[^>]+src="([^"]+)"', html_cell)
+                assert images, f"{path.name}: no figure shown by {cell.source[:80]!r}"
+                for src in images:
+                    image = (page.parent / unquote(src)).resolve()
+                    assert image.exists() and image.stat().st_size > 2000, (path.name, src)
+                    assert image.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", (path.name, src)
+
+
+@pytest.mark.slow
+def test_errata_and_audit_pages_are_the_library_s(site):
+    from derivation.applications.conversions import audit
+    from derivation.arbiter.errata import ERRATA
+
+    errata = _read(site / "errata.html")
+    for entry in ERRATA:
+        assert f"erratum-{entry['id']}" in _ids(errata)
+    assert errata.count("confirmed by its check, run while this page was built") == sum(
+        e["check"] is not None for e in ERRATA)
+    assert "not confirmed" not in errata
+    import json
+
+    from derivation.interfaces.figures import AUDIT_MEASURED
+    from derivation.interfaces.tables import audit_markdown_rows
+
+    page = _read(site / "dem-audit.html")
+    body = page[page.index("<tbody>"):page.index("</tbody>")]
+    shown = [[html.unescape(re.sub(r"<[^>]+>", "", c)).strip() for c in re.findall(r"<td>(.*?)</td>", row, re.S)]
+             for row in re.findall(r"<tr[^>]*>(.*?)</tr>", body, re.S)]
+    measured = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))["rows"]
+    _, cells = audit_markdown_rows(audit(targets=(0.5, 0.1)), measured)
+    assert shown == [[c.strip("`") for c in row] for row in cells]
+    # the measured column holds what the installed codes gave: a number for every row of an installed release
+    assert sum("not run" not in row[-1] and "no conversion" not in row[-1] for row in shown) >= 12
+
+
+@pytest.mark.slow
+def test_every_internal_link_and_image_resolves(site):
+    pages = sorted(site.rglob("*.html"))
+    assert len(pages) > 60
+    ids = {}
+    broken = []
+    for page in pages:
+        text = _read(page)
+        for target in re.findall(r'(?:href|src)="([^"]+)"', text):
+            parts = urlsplit(html.unescape(target))
+            if parts.scheme or target.startswith(("//", "mailto:", "data:")):
+                continue
+            where = page if not parts.path else (page.parent / unquote(parts.path)).resolve()
+            if not where.exists():
+                broken.append(f"{page.relative_to(site)} -> {target}")
+                continue
+            if parts.fragment and where.suffix == ".html":
+                if where not in ids:
+                    ids[where] = _ids(_read(where))
+                if unquote(parts.fragment) not in ids[where]:
+                    broken.append(f"{page.relative_to(site)} -> {target} (no such anchor)")
+    assert not broken, "\n".join(broken[:40])
