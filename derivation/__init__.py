@@ -38,11 +38,14 @@ __all__ = ["coefficients", "exact_coefficients", "eta_terms", "x_terms", "epsilo
 def epsilon(g, A, rho, criterion="xi"):
     """Coefficient of restitution ``eps(g)`` for dissipative constant A and rho.
 
-    Runs the shipped, certified module (:func:`derivation.codegen.default_module`):
-    relative error below 1e-12 for ``u = (3/2) A rho^(2/5) g^(1/5) <= 2`` with the
-    criterion ``"xi"`` (the paper's) and ``u <= 4`` with ``"force"`` (the spheres
-    part when the contact force vanishes); larger u raise ValueError, so do
-    negative, non-finite or non-real inputs.
+    Runs the shipped, certified module (:func:`derivation.codegen.default_module`) for
+    every ``u = (3/2) A rho^(2/5) g^(1/5) >= 0``: relative error below 1e-12 against
+    direct integration for ``u <= 2`` with the criterion ``"xi"`` (the paper's) and
+    ``u <= 4`` with ``"force"`` (the spheres part when the contact force vanishes),
+    from the series; beyond, strong-damping pieces fitted to direct integration up to
+    u = 1000 (within about 1e-13, the module's header says how much), then the derived
+    power laws.  Negative, non-finite or non-real inputs raise ValueError naming the
+    argument.
 
     Parameters
     ----------

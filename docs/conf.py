@@ -57,7 +57,9 @@ myst_heading_anchors = 3
 
 html_theme = "furo"
 html_title = f"derivation {release}"
-html_static_path = []
+html_static_path = ["_static"]
+html_css_files = ["derivation.css"]
+highlight_language = "none"
 
 # MathJax comes from its CDN (jsDelivr), as with every Sphinx site.  For a site read offline (or screenshots taken on
 # a machine without a network), DERIVATION_DOCS_MATHJAX=/path/to/mathjax/es5 (MathJax 3, e.g. ``npm install
@@ -71,7 +73,7 @@ if _mathjax:
     _static.mkdir(parents=True, exist_ok=True)
     if not (_static / "mathjax").exists():
         (_static / "mathjax").symlink_to(_es5, target_is_directory=True)
-    html_static_path = [str(_static)]
+    html_static_path = ["_static", str(_static)]
     mathjax_path = "mathjax/tex-chtml.js"
 html_show_sourcelink = False
 html_last_updated_fmt = None

@@ -114,6 +114,24 @@ def test_api_pages_cover_every_public_module():
     assert "derivation.stages.series" in documented and "derivation.codegen.runtime" not in documented
 
 
+def test_every_public_function_and_class_is_in_its_module_s_all():
+    """What the API reference documents is ``__all__``: a function or class of a module without a leading
+    underscore must be listed there, or it would be public and undocumented."""
+    import inspect
+
+    ext = _extension()
+    missing = []
+    for name in ext.public_modules():
+        module = importlib.import_module(name)
+        listed = set(getattr(module, "__all__", ()))
+        for key, value in vars(module).items():
+            if key.startswith("_") or getattr(value, "__module__", None) != name:
+                continue
+            if (inspect.isfunction(value) or inspect.isclass(value)) and key not in listed:
+                missing.append(f"{name}.{key}")
+    assert not missing, missing
+
+
 # --------------------------------------------------------------------------------------------------- the build
 
 def _missing():
@@ -220,7 +238,7 @@ def test_errata_and_audit_pages_are_the_library_s(site):
              for row in re.findall(r"<tr[^>]*>(.*?)</tr>", body, re.S)]
     measured = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))["rows"]
     _, cells = audit_markdown_rows(audit(targets=(0.5, 0.1)), measured)
-    assert shown == [[c.strip("`") for c in row] for row in cells]
+    assert shown == [[f"{row[0]} {row[1]}"] + [c.strip("`") for c in row[2:]] for row in cells]
     # the measured column holds what the installed codes gave: a number for every row of an installed release
     assert sum("not run" not in row[-1] and "no conversion" not in row[-1] for row in shown) >= 12
 

@@ -38,7 +38,7 @@ from ..stages.strong_damping import collision_closed, has_closed_collision
 from .tails import U_FAR, evaluate_tail, tails
 
 __all__ = ["Approximant", "build", "certify", "SCHEDULE", "u_max_limit", "terms_for", "U_MAX_LIMIT",
-           "MODEL_U_MAX_LIMIT"]
+           "MODEL_U_MAX_LIMIT", "Piece", "strong_grid"]
 
 #: Per model and criterion: ``(largest u_max accepted, ((u_max up to, series terms), ...))``; the default
 #: range is the last entry's.  The paper's law: beyond about 2 (xi) the Padé approximants of degree <= 24

@@ -31,7 +31,7 @@ from ..progress import enable, heartbeat
 from ..version import __version__
 from .commands import COMMANDS
 
-__all__ = ["main", "main_entry", "one_line", "MAX_ECHO"]
+__all__ = ["main", "main_entry", "one_line", "MAX_ECHO", "parser"]
 
 #: The longest message printed; a longer one (an echoed argument of megabytes) is cut, and says so.
 MAX_ECHO = 400

@@ -32,7 +32,8 @@ from .options import atomic_output
 
 __all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
            "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL",
-           "plot_fits", "draw_fits", "figure_dem_measured", "figure_integrator_error", "AUDIT_MEASURED"]
+           "plot_fits", "draw_fits", "figure_dem_measured", "figure_integrator_error", "AUDIT_MEASURED",
+           "FIGURES", "figure_strong_damping", "figure_survey", "cooling_setup"]
 
 #: The audit rows run in the installed codes (written by tests/cases/measure_audit.py)
 AUDIT_MEASURED = Path(__file__).resolve().parents[1] / "data" / "audit_measured.json"
@@ -175,6 +176,15 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
     return fig
 
 
+#: The figures :func:`save_all` writes: file name (without ``.png``) and the function that draws it.
+FIGURES = (("fig1_trajectory", "figure_trajectory"), ("fig2_inverse_collision", "figure_inverse"),
+           ("fig3_restitution", "figure_restitution"), ("fig4_cooling", "figure_cooling"),
+           ("fig5_delayed_recovery", "figure_delayed_recovery"), ("fig6_criteria", "figure_criteria"),
+           ("fig7_pade_anchors", "figure_pade_anchors"), ("fig8_contact_models", "figure_models"),
+           ("fig9_code_conversions", "figure_conversions"), ("fig10_dem_measured", "figure_dem_measured"),
+           ("fig11_integrator_error", "figure_integrator_error"), ("fig12_strong_damping", "figure_strong_damping"))
+
+
 def save_all(directory):
     """Write ``fig1_trajectory.png`` ... ``fig12_strong_damping.png`` into ``directory``; returns the paths."""
     plt = _plt()
@@ -182,14 +192,8 @@ def save_all(directory):
     out.mkdir(parents=True, exist_ok=True)
     paths = []
 
-    todo = (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
-            ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling),
-            ("fig5_delayed_recovery", figure_delayed_recovery), ("fig6_criteria", figure_criteria),
-            ("fig7_pade_anchors", figure_pade_anchors), ("fig8_contact_models", figure_models),
-            ("fig9_code_conversions", figure_conversions), ("fig10_dem_measured", figure_dem_measured),
-            ("fig11_integrator_error", figure_integrator_error), ("fig12_strong_damping", figure_strong_damping))
-    for name, f in bar(todo, desc="figures"):
-        fig = f()
+    for name, function in bar(FIGURES, desc="figures"):
+        fig = globals()[function]()
         path = out / f"{name}.png"
         with atomic_output(str(path), "-o") as tmp:
             fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})

@@ -30,7 +30,7 @@ DEFAULT_MODEL = "viscoelastic"
 PAPER_NOTATION = frozenset({"viscoelastic"})
 
 __all__ = ["DEFAULT_MODEL", "PAPER_NOTATION", "notation", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
-           "write_file", "atomic_output", "material", "stiffness_from_material", "json_strings"]
+           "write_file", "atomic_output", "material", "stiffness_from_material", "json_strings", "u_critical", "closed_form_text"]
 
 
 def criterion_option(p, default="xi"):

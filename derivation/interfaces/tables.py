@@ -16,7 +16,7 @@ from ..stages.strong_damping import duration_exponent, eps_exponent, regime
 
 __all__ = ["render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
            "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "render_audit_markdown",
-           "audit_markdown_rows"]
+           "audit_markdown_rows", "strong_damping_rows", "render_strong_damping"]
 
 
 def render_comparison_mp(digits, rows, model=VISCOELASTIC):

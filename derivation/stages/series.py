@@ -51,6 +51,7 @@ __all__ = [
     "parse_power",
     "evaluate_x",
     "residual_powers",
+    "eta_recurrence",
 ]
 
 #: Largest order (power of Theta) accepted by the public functions.  Order 150

@@ -64,7 +64,7 @@ from ..model import criterion_from, model_from
 
 __all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponent", "scale_free_eps",
            "hunt_crossley_closed", "eps_closed_form", "scale_free_duration", "hunt_crossley_duration",
-           "collision_closed", "has_closed_collision", "duration_closed_form"]
+           "collision_closed", "has_closed_collision", "duration_closed_form", "u_for_eps"]
 
 
 def regime(model):

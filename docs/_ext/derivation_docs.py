@@ -203,7 +203,7 @@ def cli_lines():
         title = f"derivation {name}"
         lines += [f".. _cli-{name}:", "", title, "-" * len(title), ""]
         if summary:
-            lines += [_rst_escape(summary[0].upper() + summary[1:]) + ".", ""]
+            lines += [_rst_escape(summary) + ".", ""]
         lines += ["::", "", textwrap.indent(sub.format_usage().strip(), "   "), ""]
         if sub.description:
             lines += [_rst_escape(sub.description), ""]
@@ -379,9 +379,9 @@ class AuditDirective(SphinxDirective):
         targets = tuple(float(t) for t in self.options.get("targets", "0.5,0.1").split(","))
         measured = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
         header, rows = audit_markdown_rows(audit(targets=targets), measured["rows"], targets=targets)
-        lines = [".. list-table::", "   :header-rows: 1", ""]
-        for row in [header] + rows:
-            cells = [_cell(c) for c in row]
+        lines = [".. list-table::", "   :header-rows: 1", "   :widths: auto", "   :class: derivation-audit", ""]
+        for row in [header] + rows:  # the code and its version in one column, so that the table fits the page
+            cells = [_cell(f"{row[0]} {row[1]}")] + [_cell(c) for c in row[2:]]
             lines += ["   * - " + cells[0]] + [f"     - {c}" for c in cells[1:]]
         lines += ["", f"Targets: {', '.join(str(t) for t in targets)}.  Measured rows: "
                       f"``derivation/data/audit_measured.json`` ({_measured_provenance(measured)}).", "",
@@ -396,7 +396,8 @@ def _cell(text):
     """A table cell: Markdown's `code` becomes a literal, anything else is escaped."""
     if len(text) > 1 and text.startswith("`") and text.endswith("`") and "`" not in text[1:-1]:
         return f"``{text[1:-1]}``"
-    return _rst_escape(text)
+    text = _rst_escape(text)
+    return "\\" + text if text[:1] in "-+*#" else text  # not a list
 
 
 def _measured_provenance(doc):
@@ -430,6 +431,24 @@ class BenchmarksDirective(SphinxDirective):
         return _parse(self, lines, titles=True)
 
 
+class FiguresDirective(SphinxDirective):
+    """``.. derivation-figures::`` -- every figure ``derivation figures`` writes
+    (:data:`derivation.interfaces.figures.FIGURES`), from ``notebooks/figures``, captioned by its function's docstring."""
+
+    def run(self):
+        from derivation.interfaces import figures
+
+        lines = []
+        for name, function in figures.FIGURES:
+            path = ROOT / "notebooks" / "figures" / f"{name}.png"
+            if not path.exists():
+                raise ExtensionError(f"{path} is missing: derivation figures -o notebooks/figures")
+            doc = (getattr(figures, function).__doc__ or "").strip().split("\n\n")[0]
+            lines += [f".. figure:: /notebooks/figures/{name}.png", f"   :alt: {name}", "",
+                      f"   ``{name}.png``: {_rst_escape(doc)} (:func:`derivation.interfaces.figures.{function}`)", ""]
+        return _parse(self, lines)
+
+
 def setup(app):
     app.connect("config-inited", write_api_pages)
     app.add_directive("derivation-cli", CliDirective)
@@ -437,4 +456,5 @@ def setup(app):
     app.add_directive("derivation-errata", ErrataDirective)
     app.add_directive("derivation-audit", AuditDirective)
     app.add_directive("derivation-benchmarks", BenchmarksDirective)
+    app.add_directive("derivation-figures", FiguresDirective)
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -11,10 +11,14 @@ from ...applications.runners import available
 from ...checks import number_list
 from ..options import call, format_option
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "audit"
 
 
 def add_parser(sub):
+    """Add ``derivation audit`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="the eps each DEM code's own conversion gives, predicted and (--measure) run in the "
                                   "installed codes, with the version every row holds for")
     p.add_argument("--code", default=None, help="one code only: lammps, liggghts, yade or mercurydpm")
@@ -31,6 +35,7 @@ def _text(v):
 
 
 def run(args, out):
+    """Run ``derivation audit`` with the parsed ``args``, writing its output to the stream ``out``."""
     targets = number_list(args.targets, "--targets")
     rows = call(audit, args.code, targets, args.measure, rename={"code": "--code", "targets": "--targets"})
     if args.format == "json":

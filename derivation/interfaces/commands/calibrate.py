@@ -30,6 +30,9 @@ from ..options import (
 )
 from ..tables import fit_as_json, render_code_comparison, render_fits
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "calibrate"
 #: the stiffness flags of the two parameter conventions, and what to say when one is given to the other
 _FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes --rho or the material data",
@@ -37,6 +40,7 @@ _FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes 
 
 
 def add_parser(sub):
+    """Add ``derivation calibrate`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="the dissipative constant A for which epsilon(G) = E")
     p.add_argument("--data", default=None,
                    help="fit to a table of measurements instead: CSV with a header naming g, eps and optionally sigma "
@@ -78,6 +82,7 @@ def add_parser(sub):
 
 
 def run(args, out):
+    """Run ``derivation calibrate`` with the parsed ``args``, writing its output to the stream ``out``."""
     criterion_given = args.criterion is not None
     criterion = criterion_from(args.criterion or "xi", "--criterion")
     if args.data is not None:

@@ -21,12 +21,16 @@ from ...codegen import (
 )
 from ..options import call, model_of, model_option, output_file, write_file
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "codegen"
 _RENAME = {"target ": "--target", "terms_force": "--order-force", "terms": "--order", "u_max_force": "--u-max-force",
            "u_max": "--u-max", "tol": "--tol"}
 
 
 def add_parser(sub):
+    """Add ``derivation codegen`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="write a generated numeric module (numpy only, or a C header)")
     p.add_argument("-o", "--output", default=None, help="file to write (default: standard output)")
     p.add_argument("--target", choices=tuple(sorted(TARGETS)), default="python", help="python module or C header")
@@ -58,6 +62,7 @@ def add_parser(sub):
 
 
 def run(args, out):
+    """Run ``derivation codegen`` with the parsed ``args``, writing its output to the stream ``out``."""
     path = output_file(args.output, "--output")
     model = model_of(args)
     source = call(generate, args.target, u_max=args.u_max, terms=args.order, tol=args.tol,

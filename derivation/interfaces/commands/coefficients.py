@@ -34,12 +34,16 @@ from ..options import (
     u_critical,
 )
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "coefficients"
 _RENAME = {"max_power": "--order", "order": "--order", "digits": "--digits", "terms ": "--order",
            "digits ": "--digits"}
 
 
 def add_parser(sub):
+    """Add ``derivation coefficients`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="C_1..C_K and T_1..T_K to D significant digits")
     p.add_argument("--order", required=True,
                    help=f"K, the number of coefficients, 1 to {MAX_TERMS} (K = 20 at 50 digits: 2 s; K = 60 at 20 digits: "
@@ -57,6 +61,7 @@ def add_parser(sub):
 
 
 def run(args, out):
+    """Run ``derivation coefficients`` with the parsed ``args``, writing its output to the stream ``out``."""
     K = integer(args.order, "--order", 1, MAX_TERMS)
     D = integer(args.digits, "--digits", 1, MAX_DIGITS)
     model = model_of(args)

@@ -5,16 +5,21 @@ from __future__ import annotations
 from ..figures import save_all
 from ..options import output_dir
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "figures"
 
 
 def add_parser(sub):
+    """Add ``derivation figures`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="write the figures (PNG) of the notebooks; needs matplotlib (about 30 s)")
     p.add_argument("-o", "--output", default="figures", help="directory, created if missing (default: ./figures)")
     return p
 
 
 def run(args, out):
+    """Run ``derivation figures`` with the parsed ``args``, writing its output to the stream ``out``."""
     path = output_dir(args.output, "--output")
     for written in save_all(path):
         out.write(f"{written}\n")

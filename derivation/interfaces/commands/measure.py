@@ -10,10 +10,14 @@ from ...applications.runners import RUNNERS, measure
 from ...checks import InputError, integer, number_list, positive
 from ..options import call, format_option
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "measure"
 
 
 def add_parser(sub):
+    """Add ``derivation measure`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="run one head-on collision in a real DEM code (LAMMPS, LIGGGHTS, Yade) with a "
                                   "snippet's settings and report the eps it gives")
     p.add_argument("--for", dest="code", required=True, choices=tuple(RUNNERS), help="the DEM code to run")
@@ -41,6 +45,7 @@ def _read(path):
 
 
 def run(args, out):
+    """Run ``derivation measure`` with the parsed ``args``, writing its output to the stream ``out``."""
     g = positive(args.g, "--g")
     radii = [positive(x, "--radius") for x in number_list(args.radius, "--radius")]
     densities = [positive(x, "--density") for x in number_list(args.density, "--density")]

@@ -18,6 +18,9 @@ from ...stages.series import eta_terms, parse_power, x_terms
 from ..formatting import frac_latex, terms_latex, terms_text
 from ..options import call, criterion_option, format_option, model_of, model_option, notation
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "series"
 
 #: Largest --order of `series` for the other models (the general kernel is slower than the paper's).
@@ -25,6 +28,7 @@ FAMILY_MAX_ORDER = 40
 
 
 def add_parser(sub):
+    """Add ``derivation series`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="sqrt(Theta) series of eta and x with exact coefficients")
     p.add_argument("--order", required=True,
                    help="highest power of Theta: a multiple of 1/2 from 1/2 to 150, e.g. 5.5 (150 takes about a minute); "
@@ -36,6 +40,7 @@ def add_parser(sub):
 
 
 def run(args, out):
+    """Run ``derivation series`` with the parsed ``args``, writing its output to the stream ``out``."""
     model = model_of(args)
     {"paper": _paper, "family": _family}[notation(model)](args, model, out)
 

@@ -25,12 +25,16 @@ from ..options import (
 )
 from ..tables import render_comparison, render_comparison_mp, render_family_comparison, render_paper_fit
 
+__all__ = ["NAME", "add_parser", "run"]
+
+#: The subcommand this module implements.
 NAME = "verify"
 #: every parameter flag of every model (the dest of ``--A`` is ``A``)
 _PARAMETERS = ("A", "rho", "c", "k")
 
 
 def add_parser(sub):
+    """Add ``derivation verify`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help="compare the series with direct integration in physical units")
     p.add_argument("--A", dest="A", default=None, help="dissipative constant A (s) (model viscoelastic)")
     p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)) (model viscoelastic)")
@@ -52,6 +56,7 @@ def add_parser(sub):
 
 
 def run(args, out):
+    """Run ``derivation verify`` with the parsed ``args``, writing its output to the stream ``out``."""
     model = model_of(args)
     p0, p1 = model.parameters
     flags = f"--{p0} and --{p1}"
