@@ -4,7 +4,7 @@ Measures, in one run:
 1. cold CLI calls (interpreter start included), best of three:
    ``derivation coefficients --order 20 --digits 50`` (goal <= 10 s) and
    ``--order 8 --digits 30`` (goal <= 2 s);
-2. in process, the growth of the time with K at D = 50 and with D at K = 20
+2. each in a fresh process (import excluded), the growth of the time with K at D = 50 and with D at K = 20
    (each call includes the confirming second run at higher precision).
 
 Run:  python benchmarks/bench_coefficients.py
@@ -14,8 +14,6 @@ import math
 import subprocess
 import sys
 import time
-
-from derivation.stages.coefficients import coefficients
 
 
 def cli_seconds(K, D, repeat=3):
@@ -29,9 +27,12 @@ def cli_seconds(K, D, repeat=3):
 
 
 def seconds(K, D):
-    t = time.perf_counter()
-    coefficients(K, D)
-    return time.perf_counter() - t
+    """One computation in a fresh process (import excluded): the library caches results and tables, so a second
+    call in the same process (K = 20, D = 50 of both series) would time a cache hit."""
+    code = ("import time\nfrom derivation.stages.coefficients import coefficients\nt = time.perf_counter()\n"
+            f"coefficients({K}, {D})\nprint(time.perf_counter() - t)")
+    run = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    return float(run.stdout)
 
 
 def slope(xs, ys):
