@@ -108,26 +108,50 @@ def _api_page(name):
                   textwrap.indent(header.strip(), "   "), ""]
     else:
         lines += [f".. automodule:: {name}", "   :no-members:", ""]
-    members = public_names(name)
-    if members:
-        lines += [".. rubric:: Public names", "", ".. autosummary::", ""]
-        lines += [f"   {m}" for m in members if m != "__version__"]
+    module = importlib.import_module(name)
+    members = [m for m in public_names(name) if m != "__version__"]
+    kinds = {m: _kind(getattr(module, m)) for m in members}
+    code = [m for m in members if kinds[m] != "data"]
+    if code:
+        lines += [".. rubric:: Functions and classes", "", ".. autosummary::", ""]
+        lines += [f"   {m}" for m in code] + [""]
+    comments = _attribute_comments(name)
+    for m in members:
+        obj = getattr(module, m)
+        if kinds[m] == "data":  # a constant: its #: comment, never the docstring of its type
+            lines += [f".. py:data:: {m}", f"   :module: {name}"]
+            if not _long_value(obj):
+                lines += [f"   :value: {_one_line_repr(obj)}"]
+            lines += [""] + [f"   {line}" for line in comments.get(m, ["(no description)"])] + [""]
+            continue
+        lines += [f".. auto{kinds[m]}:: {name}.{m}"]
+        if kinds[m] == "class":
+            lines += ["   :members:", "   :undoc-members:"]
         lines += [""]
-        for m in members:
-            if m == "__version__":
-                continue
-            obj = getattr(importlib.import_module(name), m)
-            kind = ("autoclass" if isinstance(obj, type) else
-                    "autofunction" if callable(obj) and hasattr(obj, "__code__") else "autodata")
-            lines += [f".. {kind}:: {name}.{m}"]
-            if kind == "autoclass":
-                lines += ["   :members:", "   :undoc-members:"]
-            elif kind == "autodata":
-                lines += ["   :no-value:"] if _long_value(obj) else []
-            lines += [""]
     if name == "derivation.codegen.models":
         lines += _shipped_models()
     return "\n".join(lines) + "\n"
+
+
+def _kind(obj):
+    if isinstance(obj, type):
+        return "class"
+    return "function" if callable(obj) and hasattr(obj, "__code__") else "data"
+
+
+def _attribute_comments(name):
+    """The ``#:`` comments (and docstrings after assignments) of a module's attributes, as Sphinx reads them."""
+    from sphinx.pycode import ModuleAnalyzer, PycodeError
+
+    try:
+        docs = ModuleAnalyzer.for_module(name).find_attr_docs()
+    except PycodeError:
+        return {}
+    return {attr: [line for line in lines if line.strip()] for (space, attr), lines in docs.items() if space == ""}
+
+
+def _one_line_repr(obj):
+    return " ".join(repr(obj).split())
 
 
 def _long_value(obj):
@@ -449,8 +473,14 @@ class FiguresDirective(SphinxDirective):
         return _parse(self, lines)
 
 
+def _clean_folders(app, exception):
+    for folder in app.__dict__.pop("_derivation_folders", {}).values():
+        folder.cleanup()
+
+
 def setup(app):
     app.connect("config-inited", write_api_pages)
+    app.connect("build-finished", _clean_folders)
     app.add_directive("derivation-cli", CliDirective)
     app.add_directive("derivation-run", RunDirective)
     app.add_directive("derivation-errata", ErrataDirective)
