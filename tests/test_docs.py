@@ -239,8 +239,15 @@ def test_errata_and_audit_pages_are_the_library_s(site):
     measured = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))["rows"]
     _, cells = audit_markdown_rows(audit(targets=(0.5, 0.1)), measured)
     assert shown == [[f"{row[0]} {row[1]}"] + [c.strip("`") for c in row[2:]] for row in cells]
-    # the measured column holds what the installed codes gave: a number for every row of an installed release
-    assert sum("not run" not in row[-1] and "no conversion" not in row[-1] for row in shown) >= 12
+    # the measured column holds what the installed codes gave: a number for every row of an installed release that
+    # has a conversion, and says "not run" for every other version
+    installed = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))["versions"]
+    for row, raw in zip(shown, cells, strict=True):
+        code, version, measured_cell = raw[0], raw[1], row[-1]
+        if measured_cell.startswith("no conversion"):
+            continue
+        assert (installed.get(code) == version) == (not measured_cell.startswith("not run")), row
+    assert sum(installed.get(r[0]) == r[1] for r in cells) >= 11
 
 
 @pytest.mark.slow

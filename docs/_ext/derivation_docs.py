@@ -255,7 +255,8 @@ class CliDirective(SphinxDirective):
 def _parse(directive, lines, titles=False):
     node = nodes.section() if titles else nodes.container()
     node.document = directive.state.document
-    content = StringList(lines, source="derivation_docs")
+    # one line per entry: an entry may hold several (an indented block)
+    content = StringList([part for line in lines for part in line.split("\n")], source="derivation_docs")
     if titles:
         nested_parse_with_titles(directive.state, content, node)
     else:
