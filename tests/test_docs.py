@@ -100,6 +100,24 @@ def test_cli_reference_source_names_every_subcommand_and_option():
             assert " ".join(sub.epilog.split())[:60].replace("*", "\\*") in text, name
 
 
+def test_a_command_shown_on_a_page_that_fails_fails_the_build(tmp_path):
+    """The output the guides show is run while the site is built: an exit status other than the one the page
+    expects stops the build, naming the page and the command."""
+    if importlib.util.find_spec("sphinx") is None:
+        pytest.skip("the docs extra is not installed")
+    from sphinx.errors import ExtensionError
+
+    ext = _extension()
+    import derivation
+
+    assert ext._run_command("derivation --version", str(tmp_path), 0, "page.md:2") == f"derivation {derivation.__version__}\n"
+    with pytest.raises(ExtensionError, match=r"page\.md:3: 'derivation coefficients --order 0' exited 2, expected 0"):
+        ext._run_command("derivation coefficients --order 0", str(tmp_path), 0, "page.md:3")
+    with pytest.raises(ExtensionError, match="runs derivation commands only"):
+        ext._run_command("rm -rf /", str(tmp_path), 0, "page.md:4")
+    assert ext._run_command("derivation coefficients --order 0", str(tmp_path), 2, "page.md:5").startswith("derivation")
+
+
 def test_api_pages_cover_every_public_module():
     ext = _extension()
     import pkgutil
