@@ -235,6 +235,18 @@ def test_every_notebook_page_shows_its_figures(site):
 
 
 @pytest.mark.slow
+def test_the_figures_page_shows_every_figure_the_library_draws(site):
+    from derivation.interfaces.figures import FIGURES
+
+    page = site / "figures.html"
+    images = re.findall(r'<img[^>]+src="([^"]+)"', _read(page))
+    assert [Path(unquote(src)).stem for src in images] == [name for name, _ in FIGURES]
+    for src in images:
+        assert (page.parent / unquote(src)).resolve().read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", src
+    assert ".. figure::" not in _read(page) and ":func:" not in _read(page)
+
+
+@pytest.mark.slow
 def test_errata_and_audit_pages_are_the_library_s(site):
     from derivation.applications.conversions import audit
     from derivation.arbiter.errata import ERRATA

@@ -245,14 +245,39 @@ def cli_lines():
     return lines
 
 
-class CliDirective(SphinxDirective):
-    """``.. derivation-cli::`` -- the whole CLI reference."""
+class _GeneratedDirective(SphinxDirective):
+    """A directive whose output comes from the code: its page is read again at every build (see
+    :func:`_outdated`), so that an incremental build never shows what an older revision of the code printed."""
 
     def run(self):
+        self.env.__dict__.setdefault("derivation_pages", set()).add(self.env.docname)
+        return self.generate()
+
+
+def _outdated(app, env, added, changed, removed):
+    return sorted(env.__dict__.get("derivation_pages", set()) - set(removed))
+
+
+def _purge(app, env, docname):
+    env.__dict__.get("derivation_pages", set()).discard(docname)
+
+
+def _merge(app, env, docnames, other):
+    mine = env.__dict__.setdefault("derivation_pages", set())
+    mine |= other.__dict__.get("derivation_pages", set()) & set(docnames)
+
+
+class CliDirective(_GeneratedDirective):
+    """``.. derivation-cli::`` -- the whole CLI reference."""
+
+    def generate(self):
         return _parse(self, cli_lines(), titles=True)
 
 
 def _parse(directive, lines, titles=False):
+    if type(directive.state).__module__.startswith("myst_parser"):  # it would read the reST below as Markdown
+        raise ExtensionError(f"{directive.get_location()}: {directive.name} writes reStructuredText; use it in an "
+                             ".rst page")
     node = nodes.section() if titles else nodes.container()
     node.document = directive.state.document
     # one line per entry: an entry may hold several (an indented block)
@@ -266,7 +291,7 @@ def _parse(directive, lines, titles=False):
 
 # ------------------------------------------------------------------------------------------- commands, run now
 
-class RunDirective(SphinxDirective):
+class RunDirective(_GeneratedDirective):
     """``.. derivation-run::`` with one ``derivation ...`` command per line, or Python code with ``:python:``: runs
     each in process, in a working folder shared by the page, and shows it with its output.
 
@@ -280,7 +305,7 @@ class RunDirective(SphinxDirective):
     option_spec = {"status": directives.nonnegative_int, "python": directives.flag,
                    "lines": directives.nonnegative_int, "cwd": lambda v: directives.choice(v, ("page", "root"))}
 
-    def run(self):
+    def generate(self):
         folder = str(ROOT) if self.options.get("cwd") == "root" else _page_folder(self.env)
         limit = self.options.get("lines")
         shown = []
@@ -363,10 +388,10 @@ def _run_python(code, folder, where):
 
 # ------------------------------------------------------------------------------------------------- the errata
 
-class ErrataDirective(SphinxDirective):
+class ErrataDirective(_GeneratedDirective):
     """``.. derivation-errata::`` -- every erratum of the paper, its correction and its check, run now."""
 
-    def run(self):
+    def generate(self):
         from derivation.arbiter.errata import ERRATA, check
 
         lines = []
@@ -390,13 +415,13 @@ class ErrataDirective(SphinxDirective):
 
 # -------------------------------------------------------------------------------------------- the DEM audit
 
-class AuditDirective(SphinxDirective):
+class AuditDirective(_GeneratedDirective):
     """``.. derivation-audit::`` -- what each DEM code's own eps-to-damping conversion gives, predicted by the library
     and measured in the installed releases; then the findings of the audit."""
 
     option_spec = {"targets": directives.unchanged}
 
-    def run(self):
+    def generate(self):
         from derivation.applications.conversions import FINDINGS, audit
         from derivation.interfaces.figures import AUDIT_MEASURED
         from derivation.interfaces.tables import audit_markdown_rows
@@ -435,11 +460,11 @@ def _measured_provenance(doc):
 
 # ------------------------------------------------------------------------------------------- the benchmarks
 
-class BenchmarksDirective(SphinxDirective):
+class BenchmarksDirective(_GeneratedDirective):
     """``.. derivation-benchmarks::`` -- each script of ``benchmarks/``: its docstring and its last recorded figures
     (``benchmarks/results/<name>.txt``, written by ``python benchmarks/run_all.py``)."""
 
-    def run(self):
+    def generate(self):
         import ast
 
         lines = []
@@ -456,11 +481,11 @@ class BenchmarksDirective(SphinxDirective):
         return _parse(self, lines, titles=True)
 
 
-class FiguresDirective(SphinxDirective):
+class FiguresDirective(_GeneratedDirective):
     """``.. derivation-figures::`` -- every figure ``derivation figures`` writes
-    (:data:`derivation.interfaces.figures.FIGURES`), from ``notebooks/figures``, captioned by its function's docstring."""
+    (:data:`derivation.interfaces.figures.FIGURES`), from ``notebooks/figures``, captioned by the first paragraph of its function's docstring (reStructuredText)."""
 
-    def run(self):
+    def generate(self):
         from derivation.interfaces import figures
 
         lines = []
@@ -470,7 +495,7 @@ class FiguresDirective(SphinxDirective):
                 raise ExtensionError(f"{path} is missing: derivation figures -o notebooks/figures")
             doc = (getattr(figures, function).__doc__ or "").strip().split("\n\n")[0]
             lines += [f".. figure:: /notebooks/figures/{name}.png", f"   :alt: {name}", "",
-                      f"   ``{name}.png``: {_rst_escape(doc)} (:func:`derivation.interfaces.figures.{function}`)", ""]
+                      f"   ``{name}.png``: {' '.join(doc.split())} (:func:`derivation.interfaces.figures.{function}`)", ""]
         return _parse(self, lines)
 
 
@@ -482,6 +507,9 @@ def _clean_folders(app, exception):
 def setup(app):
     app.connect("config-inited", write_api_pages)
     app.connect("build-finished", _clean_folders)
+    app.connect("env-get-outdated", _outdated)
+    app.connect("env-purge-doc", _purge)
+    app.connect("env-merge-info", _merge)
     app.add_directive("derivation-cli", CliDirective)
     app.add_directive("derivation-run", RunDirective)
     app.add_directive("derivation-errata", ErrataDirective)
