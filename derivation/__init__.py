@@ -52,10 +52,18 @@ def epsilon(g, A, rho, criterion="xi"):
     g, A, rho : float or numpy array
         Impact velocity, dissipative constant, and rho (consistent units).
     criterion : {"xi", "force"}
+        ``"xi"``: the collision ends when the compression returns to 0 (the paper); ``"force"``: when the contact
+        force first vanishes (delayed recovery, as in DEM codes that clip the force at zero).
 
     Returns
     -------
     float or numpy array
+        eps in [0, 1]; 1 at g = 0.
+
+    Raises
+    ------
+    ValueError
+        Naming the argument, for a negative, non-finite or non-real input, or an unknown criterion.
 
     Examples
     --------
@@ -70,9 +78,31 @@ def epsilon(g, A, rho, criterion="xi"):
 def collision_time(g, A, rho, criterion="xi"):
     """Duration ``t_c`` of the collision (for ``"force"``, until the spheres part); see :func:`epsilon`.
 
+    ``t_c = Theta_c0 rho^(-2/5) g^(-1/5) (1 + T_1 u + T_2 u^2 + ...)``, from the same shipped module and with the
+    same accuracy as :func:`epsilon` (relative error below 1e-12 against direct integration for ``u <= 2``, criterion
+    ``"xi"``, and ``u <= 4``, criterion ``"force"``); past a critical damping it is infinite.
+
+    Parameters
+    ----------
+    g, A, rho : float or numpy array
+        Impact velocity (positive), dissipative constant, and rho (consistent units: SI gives seconds).
+    criterion : {"xi", "force"}
+        ``"xi"``: until the compression returns to 0 (the paper); ``"force"``: until the contact force vanishes.
+
+    Returns
+    -------
+    float or numpy array
+
+    Raises
+    ------
+    ValueError
+        Naming the argument, for g <= 0 or a negative, non-finite or non-real input.
+
     Examples
     --------
     >>> print(f"{collision_time(1.0, 1e-6, 6.3e11):.10e}")
     6.1937831338e-05
+    >>> print(f"{collision_time(1.0, 1e-6, 6.3e11, criterion='force'):.10e}")  # direct integration: 6.04375467071e-05
+    6.0437546707e-05
     """
     return default_module().collision_time(g, A, rho, criterion)

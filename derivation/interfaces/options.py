@@ -34,18 +34,21 @@ __all__ = ["DEFAULT_MODEL", "PAPER_NOTATION", "notation", "criterion_option", "m
 
 
 def criterion_option(p, default="xi"):
+    """Add ``--criterion xi|force`` (how the collision ends) to the parser ``p``."""
     p.add_argument("--criterion", choices=CRITERIA, default=default,
                    help="how the collision ends: xi (default, the paper: the compression returns to 0) or force "
                         "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
 
 
 def model_option(p):
+    """Add ``--model NAME|a=P,b=Q`` (the contact law; default the paper's) to the parser ``p``."""
     p.add_argument("--model", default=DEFAULT_MODEL,
                    help="contact model xi'' + k xi^a + c xi^b xi' = 0: viscoelastic (default, the paper), tsuji, "
                         "hertz-dashpot, linear, hunt-crossley, or a=P,b=Q for any other member (P, Q rationals)")
 
 
 def format_option(p, choices=("text", "json", "latex")):
+    """Add ``--format`` with ``choices`` (default ``text``) to the parser ``p``."""
     p.add_argument("--format", choices=choices, default="text", help="output format (default: text)")
 
 
