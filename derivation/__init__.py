@@ -92,6 +92,7 @@ def collision_time(g, A, rho, criterion="xi"):
     Returns
     -------
     float or numpy array
+        The duration, in the time unit of the inputs; ``inf`` past a critical damping.
 
     Raises
     ------

@@ -118,6 +118,19 @@ def test_a_command_shown_on_a_page_that_fails_fails_the_build(tmp_path):
     assert ext._run_command("derivation coefficients --order 0", str(tmp_path), 2, "page.md:5").startswith("derivation")
 
 
+def test_the_top_level_functions_are_documented_in_full():
+    """What most readers call first (``derivation.__all__``) has every numpydoc section: each parameter, the
+    returns and their description, and examples (numpydoc's own validator)."""
+    validate = pytest.importorskip("numpydoc.validate").validate
+    import derivation
+
+    wanted = {"GL08", "SS01", "PR01", "PR02", "PR07", "RT01", "RT03", "EX01"}
+    for name in derivation.__all__:
+        if name != "__version__":
+            errors = [(c, m) for c, m in validate(f"derivation.{name}")["errors"] if c in wanted]
+            assert not errors, (name, errors)
+
+
 def test_api_pages_cover_every_public_module():
     ext = _extension()
     import pkgutil

@@ -215,6 +215,8 @@ def coefficients(terms, digits=20):
     Returns
     -------
     Coefficients
+        ``C``, ``T`` (tuples of ``mpmath.mpf``, ``C[k - 1]`` is ``C_k``), ``theta_c0``; ``strings()`` gives them
+        as decimal strings of ``digits`` significant digits.
 
     Raises
     ------

@@ -431,6 +431,7 @@ def x_terms(max_power) -> list[Term]:
     Returns
     -------
     list of Term
+        Sorted by power of Theta, then of alpha; each with its exact rational coefficient.
 
     Examples
     --------
