@@ -44,6 +44,10 @@ def commit():
 
 def main(names):
     scripts = [HERE / f"{n.removesuffix('.py')}.py" for n in names] or sorted(HERE.glob("bench_*.py"))
+    unknown = [s.stem for s in scripts if not (s.exists() and s.stem.startswith("bench_"))]
+    if unknown:
+        print(f"run_all.py: no such benchmark: {', '.join(unknown)} (they are bench_*.py in {HERE})", file=sys.stderr)
+        return 2
     (HERE / "results").mkdir(exist_ok=True)
     status = 0
     for script in scripts:

@@ -31,8 +31,7 @@ extensions = [
 
 source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
 root_doc = "index"
-exclude_patterns = ["_build", "notebooks/figures", "notebooks/.ipynb_checkpoints", "api/modules.txt",
-                    "**/.ipynb_checkpoints"]
+exclude_patterns = ["_build", "notebooks/figures", "notebooks/.ipynb_checkpoints", "**/.ipynb_checkpoints"]
 nitpicky = False
 
 # the API reference: the numpydoc docstrings, every name of each module's __all__ (pages written by the extension)

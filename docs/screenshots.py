@@ -26,9 +26,12 @@ FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
 def shoot(pages=PAGES, width=1280, height=1800):
     browser = shutil.which("chromium") or shutil.which("chromium-browser")
     if browser is None:
-        raise SystemExit("chromium is not installed (apt-get install chromium)")
+        _refuse("chromium is not installed (apt-get install chromium)")
     if not (SITE / "index.html").exists():
-        raise SystemExit(f"no built site in {SITE}: python -m sphinx -W -b html docs docs/_build/html")
+        _refuse(f"no built site in {SITE}: python -m sphinx -W -b html docs docs/_build/html")
+    missing = [page for page in pages if not (SITE / page).is_file()]
+    if missing:
+        _refuse(f"not in the built site {SITE}: {', '.join(missing)}")
     OUT.mkdir(parents=True, exist_ok=True)
     handler = functools.partial(_Quiet, directory=str(SITE))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
@@ -46,6 +49,11 @@ def shoot(pages=PAGES, width=1280, height=1800):
     finally:
         server.shutdown()
     return written
+
+
+def _refuse(message):  # one line and exit status 2, as the project's commands do for bad input
+    print(f"screenshots.py: {message}", file=sys.stderr)
+    raise SystemExit(2)
 
 
 class _Quiet(http.server.SimpleHTTPRequestHandler):

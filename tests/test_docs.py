@@ -205,9 +205,15 @@ def test_every_public_name_has_its_entry_in_the_api_reference(site):
                 assert f"{module}.{name}" in ids, f"{module}.{name}"
     index = _read(site / "api" / "index.html")
     assert all(f'href="{m}.html"' in index for m in ext.public_modules())
+    # listed in the order of the layers, the paper's stages in the order of its argument
+    order = ["derivation.model", "derivation.stages.series", "derivation.stages.turning_point",
+             "derivation.stages.inverse_collision", "derivation.stages.coefficients", "derivation.arbiter.integration",
+             "derivation.codegen.approximation", "derivation.applications.dem", "derivation.interfaces.cli"]
+    positions = [index.index(f'href="{m}.html"') for m in order]
+    assert positions == sorted(positions)
     # the doctests are shown: an example of a function, as the docstring writes it
     series = _read(site / "api" / "derivation.stages.series.html")
-    assert "&gt;&gt;&gt;" in series or "gp\">&gt;&gt;&gt;" in series
+    assert "&gt;&gt;&gt;" in series
 
 
 @pytest.mark.slow
@@ -273,14 +279,14 @@ def test_errata_and_audit_pages_are_the_library_s(site):
     import json
 
     from derivation.interfaces.figures import AUDIT_MEASURED
-    from derivation.interfaces.tables import audit_markdown_rows
+    from derivation.interfaces.tables import audit_table_cells
 
     page = _read(site / "dem-audit.html")
     body = page[page.index("<tbody>"):page.index("</tbody>")]
     shown = [[html.unescape(re.sub(r"<[^>]+>", "", c)).strip() for c in re.findall(r"<td>(.*?)</td>", row, re.S)]
              for row in re.findall(r"<tr[^>]*>(.*?)</tr>", body, re.S)]
     measured = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))["rows"]
-    _, cells = audit_markdown_rows(audit(targets=(0.5, 0.1)), measured)
+    _, cells = audit_table_cells(audit(targets=(0.5, 0.1)), measured)
     assert shown == [[f"{row[0]} {row[1]}"] + [c.strip("`") for c in row[2:]] for row in cells]
     # the measured column holds what the installed codes gave: a number for every row of an installed release that
     # has a conversion, and says "not run" for every other version

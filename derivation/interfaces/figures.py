@@ -176,15 +176,6 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
     return fig
 
 
-#: The figures :func:`save_all` writes: file name (without ``.png``) and the function that draws it.
-FIGURES = (("fig1_trajectory", "figure_trajectory"), ("fig2_inverse_collision", "figure_inverse"),
-           ("fig3_restitution", "figure_restitution"), ("fig4_cooling", "figure_cooling"),
-           ("fig5_delayed_recovery", "figure_delayed_recovery"), ("fig6_criteria", "figure_criteria"),
-           ("fig7_pade_anchors", "figure_pade_anchors"), ("fig8_contact_models", "figure_models"),
-           ("fig9_code_conversions", "figure_conversions"), ("fig10_dem_measured", "figure_dem_measured"),
-           ("fig11_integrator_error", "figure_integrator_error"), ("fig12_strong_damping", "figure_strong_damping"))
-
-
 def save_all(directory):
     """Write ``fig1_trajectory.png`` ... ``fig12_strong_damping.png`` into ``directory``; returns the paths."""
     plt = _plt()
@@ -193,7 +184,7 @@ def save_all(directory):
     paths = []
 
     for name, function in bar(FIGURES, desc="figures"):
-        fig = globals()[function]()
+        fig = function()
         path = out / f"{name}.png"
         with atomic_output(str(path), "-o") as tmp:
             fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
@@ -510,3 +501,12 @@ def figure_survey(rows):
     ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     return fig
+
+
+#: The figures :func:`save_all` writes: file name (without ``.png``) and the function that draws it.
+FIGURES = (("fig1_trajectory", figure_trajectory), ("fig2_inverse_collision", figure_inverse),
+           ("fig3_restitution", figure_restitution), ("fig4_cooling", figure_cooling),
+           ("fig5_delayed_recovery", figure_delayed_recovery), ("fig6_criteria", figure_criteria),
+           ("fig7_pade_anchors", figure_pade_anchors), ("fig8_contact_models", figure_models),
+           ("fig9_code_conversions", figure_conversions), ("fig10_dem_measured", figure_dem_measured),
+           ("fig11_integrator_error", figure_integrator_error), ("fig12_strong_damping", figure_strong_damping))

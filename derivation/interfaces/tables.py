@@ -15,8 +15,8 @@ from ..model import MODELS, VISCOELASTIC, model_from
 from ..stages.strong_damping import duration_exponent, eps_exponent, regime
 
 __all__ = ["render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
-           "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "render_audit_markdown",
-           "audit_markdown_rows", "strong_damping_rows", "render_strong_damping"]
+           "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "audit_table_cells",
+           "strong_damping_rows", "render_strong_damping"]
 
 
 def render_comparison_mp(digits, rows, model=VISCOELASTIC):
@@ -169,7 +169,7 @@ def render_code_comparison(comparison, fmt="text"):
     return "\n".join(lines) + "\n"
 
 
-def audit_markdown_rows(rows, measured, targets=(0.5, 0.1)):
+def audit_table_cells(rows, measured, targets=(0.5, 0.1)):
     """The cells of the audit table: every row with its version, the eps predicted and, for the installed
     releases, the eps measured in the code, at ``targets``.
 
@@ -180,12 +180,13 @@ def audit_markdown_rows(rows, measured, targets=(0.5, 0.1)):
     -------
     header : list of str
     cells : list of list of str
-        One list per code, version, setting and law (the setting in backquotes).
+        One list per code, version, setting and law (the setting in backquotes, as Markdown and the docs'
+        audit page show code).
 
     Examples
     --------
     >>> from derivation.applications.conversions import audit
-    >>> header, cells = audit_markdown_rows(audit(code="lammps", targets=(0.5, 0.1)), [])
+    >>> header, cells = audit_table_cells(audit(code="lammps", targets=(0.5, 0.1)), [])
     >>> header[-2:], cells[0][4:]
     (['eps predicted', 'eps measured here'], ['0.5000 / 0.1000', 'not run (read from source)'])
     """
@@ -210,14 +211,6 @@ def audit_markdown_rows(rows, measured, targets=(0.5, 0.1)):
             run = cell(values) if any(v is not None for v in values) else "not run (read from source)"
         cells.append([r["code"], r["version"], f"`{r['setting']}`", f"{r['law']}, {r['criterion']}", predicted, run])
     return header, cells
-
-
-def render_audit_markdown(rows, measured, targets=(0.5, 0.1)):
-    """The audit table (:func:`audit_markdown_rows`) in Markdown."""
-    header, cells = audit_markdown_rows(rows, measured, targets)
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(c) + " |" for c in cells]
-    return "\n".join(lines) + "\n"
 
 
 def strong_damping_rows(names=None):

@@ -70,15 +70,22 @@ LAYERS = ("derivation", "derivation.model", "derivation.checks", "derivation.ver
           "derivation.interfaces")
 
 
+#: Within the stages: the package, then the paper's argument in its order, then the rest by name.
+STAGES = ("derivation.stages", "derivation.stages.series", "derivation.stages.values", "derivation.stages.turning_point",
+          "derivation.stages.inverse_collision", "derivation.stages.separation", "derivation.stages.coefficients")
+
+
 def _layer_key(name):
-    for i, layer in enumerate(LAYERS):
-        if name == layer or name.startswith(layer + "."):
-            return (i, name)
-    return (len(LAYERS), name)
+    """Sort key: the layer a module belongs to (the longest entry of :data:`LAYERS` it is or lies under), its place
+    in :data:`STAGES`, then its name."""
+    index = max((i for i, layer in enumerate(LAYERS) if name == layer or name.startswith(layer + ".")),
+                key=lambda i: len(LAYERS[i]))
+    return (index, STAGES.index(name) if name in STAGES else len(STAGES), name)
 
 
 def write_api_pages(app, config):
-    """Write ``docs/api/<module>.rst`` for every public module, and remove pages of modules that are gone."""
+    """Write ``docs/api/<module>.rst`` for every public module and ``docs/api/toctree.inc``, the list of them in
+    the order of the layers; remove the pages of modules that are gone."""
     folder = Path(app.srcdir) / "api"
     folder.mkdir(exist_ok=True)
     modules = sorted(public_modules(), key=_layer_key)
@@ -92,10 +99,11 @@ def write_api_pages(app, config):
     for page in folder.glob("derivation*.rst"):
         if page.name not in wanted:
             page.unlink()
-    listing = folder / "modules.txt"
-    text = "\n".join(modules) + "\n"
-    if not listing.exists() or listing.read_text(encoding="utf-8") != text:
-        listing.write_text(text, encoding="utf-8")
+    # the index's table of contents, in the order of the layers (docs/api/index.rst includes it)
+    toc = folder / "toctree.inc"
+    text = ".. toctree::\n   :maxdepth: 1\n\n" + "".join(f"   {name}\n" for name in modules)
+    if not toc.exists() or toc.read_text(encoding="utf-8") != text:
+        toc.write_text(text, encoding="utf-8")
 
 
 def _api_page(name):
@@ -424,11 +432,11 @@ class AuditDirective(_GeneratedDirective):
     def generate(self):
         from derivation.applications.conversions import FINDINGS, audit
         from derivation.interfaces.figures import AUDIT_MEASURED
-        from derivation.interfaces.tables import audit_markdown_rows
+        from derivation.interfaces.tables import audit_table_cells
 
         targets = tuple(float(t) for t in self.options.get("targets", "0.5,0.1").split(","))
         measured = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
-        header, rows = audit_markdown_rows(audit(targets=targets), measured["rows"], targets=targets)
+        header, rows = audit_table_cells(audit(targets=targets), measured["rows"], targets=targets)
         lines = [".. list-table::", "   :header-rows: 1", "   :widths: auto", "   :class: derivation-audit", ""]
         for row in [header] + rows:  # the code and its version in one column, so that the table fits the page
             cells = [_cell(f"{row[0]} {row[1]}")] + [_cell(c) for c in row[2:]]
@@ -451,11 +459,7 @@ def _cell(text):
 
 
 def _measured_provenance(doc):
-    parts = [f"{k}: {doc[k]}" for k in ("written_by", "generated_by", "date", "machine") if k in doc]
-    versions = doc.get("versions")
-    if isinstance(versions, dict):
-        parts.append("versions: " + ", ".join(f"{k} {v}" for k, v in versions.items()))
-    return _rst_escape("; ".join(parts)) or "see the file"
+    return _rst_escape("versions run: " + ", ".join(f"{code} {version}" for code, version in doc["versions"].items()))
 
 
 # ------------------------------------------------------------------------------------------- the benchmarks
@@ -483,7 +487,8 @@ class BenchmarksDirective(_GeneratedDirective):
 
 class FiguresDirective(_GeneratedDirective):
     """``.. derivation-figures::`` -- every figure ``derivation figures`` writes
-    (:data:`derivation.interfaces.figures.FIGURES`), from ``notebooks/figures``, captioned by the first paragraph of its function's docstring (reStructuredText)."""
+    (:data:`derivation.interfaces.figures.FIGURES`), from ``notebooks/figures``, captioned by the first paragraph
+    of its function's docstring (reStructuredText)."""
 
     def generate(self):
         from derivation.interfaces import figures
@@ -493,9 +498,10 @@ class FiguresDirective(_GeneratedDirective):
             path = ROOT / "notebooks" / "figures" / f"{name}.png"
             if not path.exists():
                 raise ExtensionError(f"{path} is missing: derivation figures -o notebooks/figures")
-            doc = (getattr(figures, function).__doc__ or "").strip().split("\n\n")[0]
+            doc = (function.__doc__ or "").strip().split("\n\n")[0]
             lines += [f".. figure:: /notebooks/figures/{name}.png", f"   :alt: {name}", "",
-                      f"   ``{name}.png``: {' '.join(doc.split())} (:func:`derivation.interfaces.figures.{function}`)", ""]
+                      f"   ``{name}.png``: {' '.join(doc.split())} "
+                      f"(:func:`derivation.interfaces.figures.{function.__name__}`)", ""]
         return _parse(self, lines)
 
 
