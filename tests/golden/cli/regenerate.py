@@ -1,7 +1,7 @@
 """Record the output of a fixed set of command lines: ``python tests/golden/cli/regenerate.py``.
 
 Every subcommand, every named model and ``a=P,b=Q``, both criteria, text and JSON (LaTeX where a
-subcommand has it), and a few refusals.  Each case is one file ``NNN.txt``: the command line, the exit
+subcommand has it), and a few refusals.  Each case is one file named for its command line (:func:`file_name`): the command line, the exit
 status, then standard output and standard error as the command line wrote them.  ``tests/test_cli_golden.py``
 runs the same commands and compares byte for byte, so that a change of the library's structure that changes
 what a user sees fails.  Review the diff before committing new files.
@@ -9,6 +9,7 @@ what a user sees fails.  Review the diff before committing new files.
 
 import io
 import os
+import re
 import shlex
 import sys
 from pathlib import Path
@@ -108,8 +109,23 @@ def run(command):
     return f"$ derivation {command}\n# exit {code}\n# stdout\n{out.getvalue()}# stderr\n{err.getvalue()}"
 
 
+def file_name(command):
+    """The file a command line is recorded in, named for what it runs: ``calibrate_eps-0.9_g-1_rho-6.3e11.txt``."""
+    words = [w.lstrip("-") or "-" for w in argv(command.replace("{data}", "data"))] or ["none"]
+    slug = "_".join(re.sub(r"[^A-Za-z0-9.,=+@-]+", "-", w).strip("-") or "empty" for w in words)
+    return slug[:180] + ".txt"
+
+
 def cases():
-    return {f"{i:03d}.txt": command for i, command in enumerate(commands())}
+    """``{file name: command line}``; a name used twice (two lines that differ only in punctuation) gets a suffix."""
+    out = {}
+    for command in commands():
+        name = file_name(command)
+        stem, n = name[:-4], 2
+        while name in out:
+            name, n = f"{stem}_{n}.txt", n + 1
+        out[name] = command
+    return out
 
 
 if __name__ == "__main__":
