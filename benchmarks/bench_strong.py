@@ -10,7 +10,8 @@ import time
 
 import numpy as np
 
-from derivation.codegen import SHIPPED, model_module
+from derivation.codegen import model_module, shipped_models
+from derivation.model import model_from
 
 
 def best(f, n=5):
@@ -25,8 +26,8 @@ def best(f, n=5):
 def main(n=10**6):
     rng = np.random.default_rng(0)
     print(f"{'module, criterion':32s} {'series':>9s} {'strong':>9s} {'ratio':>6s}   (epsilon_u, then collision_time_u; {n} values)")
-    for name in SHIPPED:
-        m = model_module(name)
+    for name in shipped_models():
+        m = model_module(model_from(name))
         for criterion in m.CRITERIA:
             top = m.SERIES_RANGES[criterion]
             weak = rng.uniform(0.0, top, n)

@@ -19,6 +19,7 @@ Fraction(1, 5)
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -26,11 +27,41 @@ import mpmath
 
 from .checks import InputError, choice, rational
 
-__all__ = ["Model", "VISCOELASTIC", "MODELS", "CRITERIA", "model_from", "criterion_from", "scaled_velocity",
+__all__ = ["Model", "Criterion", "Entry", "REGISTRY", "GENERIC", "entry", "VISCOELASTIC", "MODELS", "CRITERIA", "model_from", "criterion_from", "member", "scaled_velocity",
            "velocities_for"]
 
-#: Separation criteria (CONVENTIONS.md, "Two ways a collision ends").
-CRITERIA = ("xi", "force")
+class Criterion(str, enum.Enum):
+    """How a collision ends (CONVENTIONS.md, "Two ways a collision ends"): a typed value that is also its name.
+
+    ``XI``: when the compression ``xi`` returns to 0 (the paper); ``FORCE``: when the contact force first vanishes
+    (delayed recovery, as in DEM codes that clip the normal force at zero).  Made from a string once, at the edge
+    (:func:`criterion_from`); each member equals, hashes, prints and serialises as its name, so tables keyed
+    ``"xi"`` and JSON output take it as they take the string.
+
+    Examples
+    --------
+    >>> criterion_from("force") is Criterion.FORCE, f"{Criterion.XI}", repr(Criterion.FORCE)
+    (True, 'xi', "'force'")
+    >>> import json; json.dumps({"criterion": Criterion.XI})
+    '{"criterion": "xi"}'
+    """
+    XI = "xi"
+    FORCE = "force"
+
+    __hash__ = str.__hash__
+
+    def __str__(self):
+        return self.value
+
+    def __repr__(self):
+        return repr(self.value)
+
+    def __format__(self, spec):
+        return format(self.value, spec)
+
+
+#: Separation criteria (CONVENTIONS.md, "Two ways a collision ends"), in their order everywhere.
+CRITERIA = (Criterion.XI, Criterion.FORCE)
 
 
 @dataclass(frozen=True)
@@ -51,6 +82,17 @@ class Model:
       whether material data (Hertz theory) give its stiffness (:attr:`hertzian`);
     * whether the fast square-root kernels of the stages apply (:attr:`fast_kernels`).
 
+    Parameters
+    ----------
+    name : str
+        The model's name (``"tsuji"``), or ``"a=P,b=Q"`` for a member without one.
+    a, b : Fraction
+        The exponents of the elastic and the damping force, ``a > 0``, ``b >= 0``.
+    parameters : tuple of str
+        The names of its two physical parameters, damping first (default ``("c", "k")``).
+    damping_scale, damping_power : Fraction
+        ``c = damping_scale * P0 * P1**damping_power`` (default 1 and 0: ``c = P0``).
+
     Examples
     --------
     >>> m = MODELS["hertz-dashpot"]
@@ -69,6 +111,10 @@ class Model:
     #: ``c = damping_scale * P0 * P1**damping_power``
     damping_scale: Fraction = Fraction(1)
     damping_power: Fraction = Fraction(0)
+
+    def __str__(self):
+        """Its name (``"tsuji"``, ``"a=2,b=1/3"``): what ``--model`` takes for it."""
+        return self.name
 
     @property
     def velocity_exponent(self):
@@ -205,14 +251,90 @@ class Model:
 #: The paper's law: ``xi'' + rho (xi^(3/2) + (3/2) A sqrt(xi) xi') = 0``, parameters A and rho.
 VISCOELASTIC = Model("viscoelastic", Fraction(3, 2), Fraction(1, 2), ("A", "rho"), Fraction(3, 2), Fraction(1))
 
-#: The named models of CONVENTIONS.md.
-MODELS = {
-    "viscoelastic": VISCOELASTIC,
-    "tsuji": Model("tsuji", Fraction(3, 2), Fraction(1, 4)),
-    "hertz-dashpot": Model("hertz-dashpot", Fraction(3, 2), Fraction(0)),
-    "linear": Model("linear", Fraction(1), Fraction(0)),
-    "hunt-crossley": Model("hunt-crossley", Fraction(3, 2), Fraction(3, 2)),
+
+@dataclass(frozen=True, eq=False)
+class Entry:
+    """Every fact of a named model, in one record of :data:`REGISTRY` (members ``a=P,b=Q`` get :data:`GENERIC`).
+
+    Adding a named model is adding one entry: its :class:`Model`, a one-line summary, the notation its results
+    are printed in, and what its shipped module was generated with.
+
+    Attributes
+    ----------
+    model : Model
+        The law as data (``None`` for :data:`GENERIC`).
+    summary : str
+        One line: the law and where DEM codes use it.
+    notation : {"paper", "family"}
+        ``"paper"``: results printed in the paper's notation (alpha and v, C_k and T_k, A and rho); ``"family"``:
+        the family's (u, e_p and d_p, T_0, c and k).
+    shipped : str or None
+        The module name (relative to :mod:`derivation.codegen`) of its shipped, certified module.
+    schedule : dict
+        Per criterion: ``(largest u_max accepted, ((u_max up to, series terms), ...))``; the module's default range
+        is the last pair's.
+    certify_at : tuple
+        ``(g, stiffness)`` in physical units at which the module's certification integrates.
+    targets : tuple
+        The code-generation targets the model is generated for.
+    critical_digits : str or None
+        The critical damping u_c of a trapping law to 30 digits (:func:`derivation.arbiter.critical.critical_damping_mp`,
+        432 s here; the double-precision bisection agrees to its 13 digits).
+    """
+    model: Model | None
+    summary: str
+    notation: str = "family"
+    shipped: str | None = None
+    schedule: dict = None
+    certify_at: tuple = (1.3, 2.0)
+    targets: tuple = ("c", "python")
+    critical_digits: str | None = None
+
+
+#: The named models of CONVENTIONS.md, one entry each.  The schedules: the paper's law, beyond about 2 (xi) the
+#: Pade approximants of degree <= 24 built from 50 coefficients no longer agree with each other to 1e-12, and the
+#: force criterion's series in s = u^(1/2) reaches u = 4 (eps = 0.093) with degree 31; the other named models, the
+#: largest round u_max whose Pade approximants agree to the default tolerance (found by trying; hertz-dashpot's
+#: series, criterion xi, converges on the smallest disc), up to 1.5, where their 30 to 40 terms still reach.
+REGISTRY = {
+    "viscoelastic": Entry(
+        VISCOELASTIC, "the paper's law: Hertz's force and the viscoelastic damping (3/2) A rho xi^(1/2) xi' "
+        "(Brilliantov et al. 1996)", notation="paper", shipped=".restitution_default",
+        schedule={"xi": (2.0, ((1.0, 30), (1.5, 40), (2.0, 50))), "force": (4.0, ((2.0, 30), (4.0, 40)))},
+        certify_at=(1.0, 1.0)),
+    "tsuji": Entry(
+        Model("tsuji", Fraction(3, 2), Fraction(1, 4)), "Hertz's force and the damping c xi^(1/4) xi', proportional to "
+        "sqrt(m k_n) (Tsuji, Tanaka and Ishida 1992)",
+        shipped=".models.tsuji", schedule={"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))}),
+    "hertz-dashpot": Entry(
+        Model("hertz-dashpot", Fraction(3, 2), Fraction(0)), "Hertz's force and a constant dashpot c xi'",
+        shipped=".models.hertz_dashpot", schedule={"xi": (1.5, ((0.7, 40),)), "force": (1.5, ((1.0, 30),))},
+        critical_digits="1.12798813552016921621316658002"),
+    "linear": Entry(
+        Model("linear", Fraction(1), Fraction(0)), "the linear spring-dashpot k xi + c xi'", shipped=".models.linear",
+        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))}),
+    "hunt-crossley": Entry(
+        Model("hunt-crossley", Fraction(3, 2), Fraction(3, 2)), "Hertz's force and the damping c xi^(3/2) xi', proportional to "
+        "it (Hunt and Crossley 1975)", shipped=".models.hunt_crossley",
+        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))}),
 }
+
+#: What a member ``a=P,b=Q`` without an entry of its own gets.
+GENERIC = Entry(None, "a member of the family", schedule={"xi": (1.5, ((0.6, 30),)), "force": (1.5, ((0.6, 30),))})
+
+#: The named models, by name (the :attr:`Entry.model` of each :data:`REGISTRY` entry).
+MODELS = {name: e.model for name, e in REGISTRY.items()}
+
+
+def entry(model):
+    """The :class:`Entry` of ``model`` (a :class:`Model`): its registry record, or :data:`GENERIC`.
+
+    Examples
+    --------
+    >>> entry(MODELS["tsuji"]).shipped, entry(model_from("a=2,b=1")) is GENERIC
+    ('.models.tsuji', True)
+    """
+    return REGISTRY.get(model.name, GENERIC)
 
 #: Largest denominator of a or b accepted (the powers of Theta grow with it, and with them the work).
 MAX_DENOMINATOR = 12
@@ -274,6 +396,18 @@ def model_from(spec, name="model"):
         raise InputError(f"{name} must be one of {names} or a=P,b=Q, got {spec!r}")
     a, b = rational(parts["a"], f"{name}: a"), rational(parts["b"], f"{name}: b")
     _check_exponents(a, b, name)
+    return member(a, b)
+
+
+def member(a, b):
+    """The member of exponents ``a``, ``b`` (rationals): its named model where it has one, else ``a=P,b=Q``.
+
+    Examples
+    --------
+    >>> member(Fraction(3, 2), Fraction(1, 4)).name, member(2, Fraction(1, 3)).name
+    ('tsuji', 'a=2,b=1/3')
+    """
+    a, b = Fraction(a), Fraction(b)
     for known in MODELS.values():
         if (known.a, known.b) == (a, b):
             return known
@@ -303,7 +437,9 @@ def criterion_from(value, name="criterion"):
     ...
     derivation.checks.InputError: criterion must be one of 'xi', 'force', got 'clip'
     """
-    return choice(value, name, CRITERIA)
+    if isinstance(value, Criterion):
+        return value
+    return Criterion(choice(value, name, CRITERIA))
 
 
 def scaled_velocity(g, A, rho):

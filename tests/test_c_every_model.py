@@ -8,7 +8,8 @@ import subprocess
 
 import pytest
 
-from derivation.codegen import SHIPPED, model_module
+from derivation.codegen import model_module, shipped_models
+from derivation.model import model_from
 from tests.conftest import run_cli
 
 PROGRAM = r"""
@@ -43,13 +44,13 @@ def _compilers():
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None or shutil.which("g++") is None, reason="needs gcc and g++")
-@pytest.mark.parametrize("name", sorted(SHIPPED))
+@pytest.mark.parametrize("name", sorted(shipped_models()))
 def test_header_compiles_and_agrees_with_the_module(name, tmp_path):
     header = tmp_path / "restitution.h"
     r = run_cli("codegen", "--target", "c", "--model", name, "-o", str(header))
     assert r.returncode == 0, r.stderr
     (tmp_path / "main.c").write_text(PROGRAM)
-    m = model_module(name)
+    m = model_module(model_from(name))
     rows = [(u, 1.3, 0.0, 2.0) for u in US]
     # the physical wrappers at the same u, and bad input
     p0, p1 = m.PARAMETERS

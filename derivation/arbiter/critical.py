@@ -14,10 +14,9 @@ from fractions import Fraction
 import mpmath
 
 from ..checks import InputError
-from ..model import model_from
 from ..stages.strong_damping import regime
 from .integration import outward_state_mp
-from .strong_damping import KNOWN_DIGITS, critical_damping
+from .strong_damping import critical_damping, known_digits
 
 __all__ = ["critical_damping_digits", "critical_damping_mp", "critical_damping_parts", "fast_manifold"]
 
@@ -36,10 +35,10 @@ def fast_manifold(model, u, x, dps=30, terms=None):
 
     Examples
     --------
-    >>> print(mpmath.nstr(fast_manifold("hertz-dashpot", 1.12798813552, "0.001"), 12))
+    >>> from derivation.model import model_from
+    >>> print(mpmath.nstr(fast_manifold(model_from("hertz-dashpot"), 1.12798813552, "0.001"), 12))
     -0.00110906055635
     """
-    model = model_from(model)
     if regime(model) != "trapping":
         raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}")
     a, b = Fraction(model.a), Fraction(model.b)
@@ -82,10 +81,10 @@ def critical_damping_mp(model, dps=30):
     --------
     Its result at 30 digits for hertz-dashpot, stored (a run takes minutes; the slow test shoots again at 16):
 
-    >>> KNOWN_DIGITS["3/2", "0"]
+    >>> from derivation.model import MODELS
+    >>> known_digits(MODELS["hertz-dashpot"])
     '1.12798813552016921621316658002'
     """
-    model = model_from(model)
     if regime(model) != "trapping":
         raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}")
     u0 = critical_damping(model)
@@ -112,16 +111,16 @@ def critical_damping_mp(model, dps=30):
 
 def critical_damping_digits(model, digits=15):
     """u_c to ``digits`` digits as an mpf (None where there is none): exact for the scale-free laws, the
-    30-digit :data:`KNOWN_DIGITS` of the named trapping laws, else :func:`critical_damping_mp` (minutes).
+    30 digits stored for the named trapping laws (:func:`derivation.arbiter.strong_damping.known_digits`), else :func:`critical_damping_mp` (minutes).
 
     Examples
     --------
-    >>> print(mpmath.nstr(critical_damping_digits("hertz-dashpot", 20), 20))
+    >>> from derivation.model import model_from
+    >>> print(mpmath.nstr(critical_damping_digits(model_from("hertz-dashpot"), 20), 20))
     1.1279881355201692162
-    >>> print(mpmath.nstr(critical_damping_digits("tsuji", 20), 20))
+    >>> print(mpmath.nstr(critical_damping_digits(model_from("tsuji"), 20), 20))
     2.2360679774997896964
     """
-    model = model_from(model)
     kind = regime(model)
     if kind == "escaping":
         return None
@@ -129,19 +128,16 @@ def critical_damping_digits(model, digits=15):
         if kind == "scale-free":
             b = Fraction(model.b)
             return 2 * mpmath.sqrt(1 + mpmath.mpf(b.numerator) / b.denominator)
-        key = (str(Fraction(model.a)), str(Fraction(model.b)))
-        if key in KNOWN_DIGITS and digits <= 30:
-            return +mpmath.mpf(KNOWN_DIGITS[key])
+        if known_digits(model) is not None and digits <= 30:
+            return +mpmath.mpf(known_digits(model))
     return critical_damping_mp(model, digits)
 
 
 def critical_damping_parts(model):
     """u_c as a pair of floats ``(hi, lo)``, ``hi + lo`` good to 30 digits where known (the generated modules
     compute ``u_c - u`` as ``(hi - u) + lo``); None where there is none or it is known to 13 digits only."""
-    model = model_from(model)
     kind = regime(model)
-    key = (str(Fraction(model.a)), str(Fraction(model.b)))
-    if kind == "escaping" or (kind == "trapping" and key not in KNOWN_DIGITS):
+    if kind == "escaping" or (kind == "trapping" and known_digits(model) is None):
         return None
     with mpmath.workdps(40):
         exact = critical_damping_digits(model, 30)  # the stored digits: hi + lo needs about 32

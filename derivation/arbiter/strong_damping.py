@@ -13,9 +13,10 @@ precision gets only within 3e-3 of u_c (from below), and the exact ``2 sqrt(1 + 
 
 Examples
 --------
->>> round(critical_damping("hertz-dashpot"), 10)
+>>> from derivation.model import model_from
+>>> round(critical_damping(model_from("hertz-dashpot")), 10)
 1.1279881355
->>> critical_damping("viscoelastic") is None, round(critical_damping("linear"), 12)
+>>> critical_damping(model_from("viscoelastic")) is None, round(critical_damping(model_from("linear")), 12)
 (True, 2.0)
 """
 
@@ -24,10 +25,10 @@ from __future__ import annotations
 import functools
 from fractions import Fraction
 
-from ..model import criterion_from, model_from
+from ..model import entry, member
 from ..stages.strong_damping import critical_damping_exact, regime
 
-__all__ = ["critical_damping", "returns", "KNOWN_DIGITS"]
+__all__ = ["critical_damping", "returns", "known_digits"]
 
 
 def returns(model, u, horizon=1e4, floor=1e-150, rtol=1e-12):
@@ -39,7 +40,6 @@ def returns(model, u, horizon=1e4, floor=1e-150, rtol=1e-12):
     before the work; ``tests/test_cli_errors.py``)."""
     from scipy.integrate import solve_ivp  # heavy
 
-    model = model_from(model)
     a, b = float(model.a), float(model.b)
 
     def rhs(t, y):
@@ -62,17 +62,26 @@ def returns(model, u, horizon=1e4, floor=1e-150, rtol=1e-12):
     return bool(len(sol.t_events[0]) or len(sol.t_events[1]))
 
 
-#: u_c of the named trapping laws to 30 digits, from :func:`derivation.arbiter.critical.critical_damping_mp` (432 s here; its 13-digit
-#: double-precision bisection :func:`_critical` agrees; the test suite shoots again at 16 digits)
-KNOWN_DIGITS = {("3/2", "0"): "1.12798813552016921621316658002"}
-KNOWN = {key: float(value) for key, value in KNOWN_DIGITS.items()}
+def known_digits(model):
+    """u_c of a named trapping law to 30 digits as its registry entry stores it
+    (:attr:`derivation.model.Entry.critical_digits`, from :func:`derivation.arbiter.critical.critical_damping_mp`;
+    the double-precision bisection of :func:`critical_damping` agrees to its 13 digits, and the test suite shoots
+    again at 16), else None.
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> known_digits(MODELS["hertz-dashpot"]), known_digits(MODELS["tsuji"])
+    ('1.12798813552016921621316658002', None)
+    """
+    return entry(member(model.a, model.b)).critical_digits
 
 
 @functools.cache
 def _critical(a, b, known=True):
-    if known and (a, b) in KNOWN:
-        return KNOWN[a, b]
-    model = model_from(f"a={a},b={b}")
+    model = member(Fraction(a), Fraction(b))
+    if known and known_digits(model) is not None:
+        return float(known_digits(model))
     lo, hi = 0.0, 1.0
     while returns(model, hi):
         lo, hi = hi, 2 * hi
@@ -95,7 +104,6 @@ def critical_damping(model, criterion="xi"):
     Scale-free laws: ``2 sqrt(1 + b)`` exactly; trapping laws: by bisection on :func:`returns` (about 12 digits);
     escaping laws and the criterion force: None (eps > 0 for every u).
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     if criterion == "force":
         return None
     kind = regime(model)

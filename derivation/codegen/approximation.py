@@ -31,38 +31,23 @@ import numpy as np
 from ..arbiter.integration import collide
 from ..arbiter.strong_damping import critical_damping
 from ..checks import InputError
-from ..model import VISCOELASTIC
+from ..model import VISCOELASTIC, entry
 from ..progress import bar
 from ..stages.coefficients import expansion
 from ..stages.strong_damping import collision_closed, has_closed_collision
 from .tails import U_FAR, evaluate_tail, tails
 
-__all__ = ["Approximant", "build", "certify", "SCHEDULE", "u_max_limit", "terms_for", "U_MAX_LIMIT",
+__all__ = ["Approximant", "build", "certify", "u_max_limit", "terms_for", "U_MAX_LIMIT",
            "MODEL_U_MAX_LIMIT", "Piece", "strong_grid"]
 
-#: Per model and criterion: ``(largest u_max accepted, ((u_max up to, series terms), ...))``; the default
-#: range is the last entry's.  The paper's law: beyond about 2 (xi) the Padé approximants of degree <= 24
-#: built from 50 coefficients no longer agree with each other to 1e-12; the force criterion's series in
-#: s = u^(1/2) reaches u = 4 (eps = 0.093) with degree 31.  The other named models: the largest round
-#: u_max whose Padé approximants agree to the default tolerance (found by trying; hertz-dashpot's series,
-#: criterion xi, converges on the smallest disc), up to 1.5, where their 30 to 40 terms still reach.
-#: Members given as a=P,b=Q get ``SCHEDULE[None]``.
-SCHEDULE = {
-    "viscoelastic": {"xi": (2.0, ((1.0, 30), (1.5, 40), (2.0, 50))), "force": (4.0, ((2.0, 30), (4.0, 40)))},
-    "tsuji": {"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))},
-    "hertz-dashpot": {"xi": (1.5, ((0.7, 40),)), "force": (1.5, ((1.0, 30),))},
-    "linear": {"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))},
-    "hunt-crossley": {"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))},
-    None: {"xi": (1.5, ((0.6, 30),)), "force": (1.5, ((0.6, 30),))},
-}
-#: The paper's law's limits (``SCHEDULE["viscoelastic"]``), and those of the other models.
-U_MAX_LIMIT = {c: SCHEDULE["viscoelastic"][c][0] for c in ("xi", "force")}
+#: The paper's law's limits (its :attr:`derivation.model.Entry.schedule`), and those of the other models.
+U_MAX_LIMIT = {c: entry(VISCOELASTIC).schedule[c][0] for c in ("xi", "force")}
 MODEL_U_MAX_LIMIT = 1.5
 _U_LOW = 0.25
 
 
 def _schedule(model, criterion):
-    return SCHEDULE.get(model.name, SCHEDULE[None])[criterion]
+    return entry(model).schedule[criterion]
 
 
 def u_max_limit(model, criterion):
@@ -287,10 +272,6 @@ def _in_u(piece, power, lo, hi):
     return Piece(float(lo), float(hi), piece.num, piece.den, piece.kind + f" in s = u^(1/{round(1 / power)})")
 
 
-#: Where the certification integrates, per model, ``(g, stiffness)`` in physical units (default: ``_CERTIFY_AT[None]``).
-_CERTIFY_AT = {"viscoelastic": (1.0, 1.0), None: (1.3, 2.0)}
-
-
 def certify(approximant, points=24, at=None):
     """Maximum relative errors of ``eps`` and ``t_c`` against direct integration.
 
@@ -305,7 +286,7 @@ def certify(approximant, points=24, at=None):
     """
     m, criterion = approximant.model, approximant.criterion
     # physical units, not the scaled ones
-    g, stiffness = at or _CERTIFY_AT.get(m.name, _CERTIFY_AT[None])
+    g, stiffness = at or entry(m).certify_at
     unit = m.time_unit(g, stiffness)
 
     def reference(u):

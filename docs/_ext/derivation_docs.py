@@ -167,14 +167,16 @@ def _long_value(obj):
 
 
 def _shipped_models():
-    from derivation.codegen import SHIPPED
+    from derivation.model import REGISTRY
 
     lines = [".. rubric:: Shipped modules", "",
              "Each is a generated module with the API of :mod:`derivation.codegen.restitution_default` "
              "(``epsilon_u``, ``duration_u`` and ``epsilon``, ``collision_time`` in the model's parameters), "
              "certified against direct integration; its header records how it was made.", ""]
-    for model, relative in SHIPPED.items():
-        name = "derivation.codegen" + relative
+    for model, entry in REGISTRY.items():
+        if entry.shipped is None:
+            continue
+        name = "derivation.codegen" + entry.shipped
         module = importlib.import_module(name)
         doc = (module.__doc__ or "").strip().splitlines()
         lines += [f"- ``{name}`` (``--model {model}``): {_rst_escape(doc[0]) if doc else ''}"]
