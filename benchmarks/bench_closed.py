@@ -13,6 +13,7 @@ import time
 import numpy as np
 
 from derivation.codegen import model_module
+from derivation.model import model_from
 from derivation.stages.strong_damping import critical_damping_exact, hunt_crossley_closed, scale_free_eps
 
 
@@ -30,14 +31,14 @@ def main():
     u = rng.uniform(0.0, 3.0, 10**6)
     print(f"{'module':14s} {'criterion':9s} {'closed s':>9s} {'pieces s':>9s} {'ratio':>6s} "
           f"{'closed err':>10s} {'pieces err':>10s}")
-    for law in ("tsuji", "linear", "hunt-crossley"):
-        m = model_module(law)
+    for law in ("tsuji", "linear", model_from("hunt-crossley")):
+        m = model_module(model_from(law))
         for criterion in ("xi", "force"):
             sample = u[:2000]
             if criterion == "xi" and law != "hunt-crossley":
-                sample = sample[sample < 0.99 * float(critical_damping_exact(law))]
+                sample = sample[sample < 0.99 * float(critical_damping_exact(model_from(law)))]
             ref = np.array([float(hunt_crossley_closed(float(x), 30)) if law == "hunt-crossley"
-                            else float(scale_free_eps(law, float(x), criterion, 30)) for x in sample])
+                            else float(scale_free_eps(model_from(law), float(x), criterion, 30)) for x in sample])
             closed = m._CLOSED_EPS[criterion]
             t_closed = best(lambda m=m, c=criterion: m.epsilon_u(u, c))
             e_closed = float(np.max(np.abs(m.epsilon_u(sample, criterion) / ref - 1)))

@@ -12,6 +12,7 @@ import time
 import pytest
 
 from derivation.interfaces import cli
+from derivation.model import model_from
 
 CASES = [
     ["coefficients", "--order", "6", "--model", "tsuji", "--exact"],
@@ -187,6 +188,7 @@ def test_closed_standard_error_still_gives_the_status():
 def test_codegen_refuses_before_the_work(model, words, tmp_path):
     # a trapping law too close to its critical damping, or a module estimated beyond 10 minutes: refused by an
     # estimate before the work (measured after the work before: 48 s and 47 s), and no file is written
+    model = model_from(model)
     err = io.StringIO()
     start = time.perf_counter()
     assert cli.main(["codegen", "--model", model, "-o", str(tmp_path / "m.py")], out=io.StringIO(), err=err) == 2
@@ -200,7 +202,7 @@ def test_codegen_trap_check_against_the_critical_damping():
     from derivation.arbiter.strong_damping import critical_damping, returns
     from derivation.codegen import TRAP_MARGIN
 
-    for model in ("a=5,b=0", "a=3,b=0", "a=2,b=0", "a=5/4,b=0", "hertz-dashpot"):
+    for model in map(model_from, ("a=5,b=0", "a=3,b=0", "a=2,b=0", "a=5/4,b=0", "hertz-dashpot")):
         u_c = critical_damping(model)
         assert returns(model, 0.99 * u_c, horizon=100, floor=1e-12, rtol=1e-9)
         assert not returns(model, 1.01 * u_c, horizon=100, floor=1e-12, rtol=1e-9)

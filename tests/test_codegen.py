@@ -15,6 +15,7 @@ import pytest
 from derivation.applications.materials import rho_pairs
 from derivation.arbiter.integration import collide
 from derivation.codegen import generate
+from derivation.model import model_from
 from tests.conftest import run_cli, same_up_to_rounding
 
 GOLDEN = pathlib.Path(__file__).resolve().parent / "golden"
@@ -327,7 +328,7 @@ def test_every_value_up_to_the_range_end_is_evaluated():
     from derivation.codegen import load_module, model_module
 
     golden = load_module((pathlib.Path(__file__).parent / "golden" / "small.py").read_text(encoding="utf-8"))
-    for m in (golden, model_module("tsuji"), model_module("hertz-dashpot")):
+    for m in (golden, model_module(model_from("tsuji")), model_module(model_from("hertz-dashpot"))):
         for criterion in m.CRITERIA:
             top = getattr(m, "SERIES_RANGES", m.RANGES)[criterion]  # where the series pieces end
             below = np.nextafter(top, 0.0)
@@ -344,7 +345,7 @@ def test_masked_arrays_keep_their_mask_and_non_finite_elements_are_refused(name)
     import derivation
     from derivation.codegen import model_module
 
-    m = model_module(name)
+    m = model_module(model_from(name))
     args = (1e-6, 6.3e11) if name == "viscoelastic" else (0.1, 1e5)
     g = np.ma.masked_array([1.0, np.inf, 2.0], mask=[False, True, False])
     for f in (m.epsilon, m.collision_time) + ((derivation.epsilon,) if name == "viscoelastic" else ()):

@@ -10,6 +10,7 @@ import pytest
 
 from derivation.applications.conversions import CONVERSIONS, audit_row, eps_of_u, marshall_tsuji
 from derivation.arbiter.integration import collide
+from derivation.model import model_from
 
 
 def _conversion(setting, version=None):
@@ -25,9 +26,9 @@ def test_lammps_hertz_coeff_restitution_in_physical_units():
     damp = -math.sqrt(1.5) * 2 * math.sqrt(5 / 6) * L / math.sqrt(math.pi**2 + L * L)  # gran_sub_mod_damping.cpp:181
     k_lammps, R, m = 2.0e9, 5e-3, 2e-3
     K = k_lammps * math.sqrt(R) / m  # per unit mass: xi'' + K xi^(3/2) + damp sqrt(K) xi^(1/4) xi' = 0
-    eps, _, _ = collide(0.8, damp * math.sqrt(K), K, criterion="xi", model="tsuji")
+    eps, _, _ = collide(0.8, damp * math.sqrt(K), K, criterion="xi", model=model_from("tsuji"))
     assert abs(eps - e) < 1e-10  # exact for the Tsuji law with criterion xi (Antypov and Elliott 2011)
-    eps_f, _, _ = collide(0.8, damp * math.sqrt(K), K, criterion="force", model="tsuji")
+    eps_f, _, _ = collide(0.8, damp * math.sqrt(K), K, criterion="force", model=model_from("tsuji"))
     assert abs(eps_f - audit_row(_conversion("hertz + coeff_restitution + limit_damping"), e)["eps_produced"]) < 1e-10
     assert eps_f > 0.55
 
@@ -43,7 +44,7 @@ def test_lammps_tsuji_polynomial_with_hooke_is_off():
 def test_input_that_gives_the_target(setting):
     c = _conversion(setting)
     row = audit_row(c, 0.7)
-    assert abs(eps_of_u(c.model, c.formula(row["input_for_target"]), c.criterion) - 0.7) < 1e-9
+    assert abs(eps_of_u(model_from(c.model), c.formula(row["input_for_target"]), c.criterion) - 0.7) < 1e-9
 
 
 def test_cli_for_code_with_model(cli):

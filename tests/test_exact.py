@@ -24,7 +24,7 @@ LAWS = ["viscoelastic", "tsuji", "hertz-dashpot", "linear", "hunt-crossley", "a=
 @pytest.mark.parametrize("criterion", ["xi", "force"])
 def test_every_exact_coefficient_is_its_computed_value(law, criterion):
     # route 1: the exact stages and closed forms; route 2: the mpmath stages (their own two-run check)
-    r = check_exact(law, criterion, 4, 25)
+    r = check_exact(model_from(law), criterion, 4, 25)
     assert r["eps"] and r["duration"]
 
 
@@ -39,23 +39,23 @@ def test_first_order_closed_forms_are_the_energy_integrals():
 
 def test_closed_forms_at_the_named_laws():
     # the linear law: exp(-pi u / sqrt(4 - u^2)) expanded by hand
-    e, d, T0 = exact_terms("linear", "xi", 4)
+    e, d, T0 = exact_terms(model_from("linear"), "xi", 4)
     pi = sympy.pi
     hand = {"1": -pi / 2, "2": pi**2 / 8, "3": -pi / 16 - pi**3 / 48, "4": pi**2 / 32 + pi**4 / 384}
     assert set(e) == set(hand) and all(sympy.simplify(e[k] - hand[k]) == 0 for k in hand)
     assert d == {"2": sympy.Rational(1, 8), "4": sympy.Rational(3, 128)} and T0 == sympy.pi
     # Tsuji: C_1 = pi/sqrt 5, C_2 = pi^2/10 (the DEM codes' sqrt 5 formula, expanded)
-    e, d, T0 = exact_terms("tsuji", "xi", 2)
+    e, d, T0 = exact_terms(model_from("tsuji"), "xi", 2)
     assert sympy.simplify(e["1"] + sympy.pi / sympy.sqrt(5)) == 0 and e["2"] == sympy.pi**2 / 10
     assert sympy.simplify(d["1"] - sympy.sqrt(5) * sympy.pi / 50) == 0
 
 
 def test_hunt_crossley_duration_is_rational():
     # derived through the first integral; the rationals were first identified by PSLQ on the 80-digit series
-    e, d, _ = exact_terms("hunt-crossley", "xi", 5)
+    e, d, _ = exact_terms(model_from("hunt-crossley"), "xi", 5)
     assert d == {"1": sympy.Rational(1, 15), "2": sympy.Rational(14, 675), "3": sympy.Rational(-44, 3375),
                  "4": sympy.Rational(3332, 320625), "5": sympy.Rational(-77044, 8859375)}
-    num = expansion(5, 40, "xi", "hunt-crossley").duration_terms
+    num = expansion(5, 40, "xi", model_from("hunt-crossley")).duration_terms
     with mpmath.workdps(40):
         for p, v in d.items():
             assert abs(num[Fraction(p)] - mpmath.mpf(v.p) / v.q) < mpmath.mpf(10) ** -38
@@ -64,7 +64,7 @@ def test_hunt_crossley_duration_is_rational():
 @pytest.mark.parametrize("law", ["linear", "tsuji", "a=2,b=1/2"])
 def test_scale_free_force_criterion_two_routes(law):
     # the separation stage on the exact series of xi against the Taylor series of the force closed form
-    e, _, _ = exact_terms(law, "force", 4)
+    e, _, _ = exact_terms(model_from(law), "force", 4)
     closed = _scale_free_eps(model_from(law), "force", 4)
     for k, v in closed.items():
         assert sympy.simplify(e[str(k)] - v) == 0
@@ -93,21 +93,21 @@ def test_reversal_relations_by_naive_substitution():
 @pytest.mark.parametrize("law,terms", [("hertz-dashpot", 16), ("viscoelastic", 8), ("tsuji", 8), ("a=2,b=0", 8),
                                        ("a=3,b=1/2", 9), ("a=7/4,b=1/4", 6)])
 def test_the_computed_series_obey_the_reversal(law, terms):
-    r = check_relations(law, terms, 30)
+    r = check_relations(model_from(law), terms, 30)
     assert max(r.values()) < 1e-29, r
 
 
 def test_vanishing_coefficients_predicted_and_computed():
     # hertz-dashpot's C_10 (K = -2/gamma = 10), a=2,b=0's C_6, a=3,b=0's C_4: zero at every precision tried
     for law, K in (("hertz-dashpot", 10), ("a=2,b=0", 6), ("a=3,b=0", 4), ("a=5/2,b=1/2", 14)):
-        assert vanishing_orders(law) == [K]
+        assert vanishing_orders(model_from(law)) == [K]
         m = model_from(law)
         for dps in (40, 70):
             C = _numeric(K + 1, dps, "xi", m)["C"]
             assert abs(C[K - 1]) < mpmath.mpf(10) ** -(dps - 5)
             assert abs(C[K - 2]) > 1e-9 and abs(C[K]) > 1e-9  # its neighbours are not
     # an odd K forces nothing: a=5/2,b=1/4 has K = 7 (no vanishing), and C_7 is not zero
-    assert vanishing_orders("a=5/2,b=1/4") == []
+    assert vanishing_orders(model_from("a=5/2,b=1/4")) == []
     assert abs(_numeric(7, 40, "xi", model_from("a=5/2,b=1/4"))["C"][6]) > 1e-8
 
 
@@ -122,7 +122,7 @@ def test_t2_relation_to_twice_the_digits_it_was_found_with(law):
 
 def test_t2_reduction_identity_numerically():
     # what the T_2 relation reduces to at a = b + 1: x_2'(h) - a x_1(h) x_1'(h)/m = m^a C_1/(2(3a+1))
-    for law in ("viscoelastic", "a=2,b=1", "a=3,b=2"):
+    for law in ("viscoelastic", "a=2,b=1", model_from("a=3,b=2")):
         m = model_from(law)
         X, dX, _ = values_at_half_time(2, 60, model=m)
         with mpmath.workdps(60):
@@ -208,14 +208,14 @@ def test_modules_evaluate_the_closed_forms(law, criterion):
     from derivation.codegen import model_module
     from derivation.stages.strong_damping import critical_damping_exact, hunt_crossley_closed, scale_free_eps
 
-    m = model_module(law)
+    m = model_module(model_from(law))
     assert m._CLOSED_EPS[criterion] is not None
     us = np.logspace(-10, 6, 400)
     if criterion == "xi" and law != "hunt-crossley":  # below 0.99 u_c: beyond, eps's condition number grows
-        us = us[us < 0.99 * float(critical_damping_exact(law))]
+        us = us[us < 0.99 * float(critical_damping_exact(model_from(law)))]
     got = m.epsilon_u(us, criterion)
     for u, value in zip(us, got, strict=True):
-        ref = hunt_crossley_closed(float(u), 30) if law == "hunt-crossley" else scale_free_eps(law, float(u),
+        ref = hunt_crossley_closed(float(u), 30) if law == "hunt-crossley" else scale_free_eps(model_from(law), float(u),
                                                                                                 criterion, 30)
         assert abs(value - float(ref)) <= 4e-14 * float(ref), (u, value, ref)
     # the physical wrapper takes the same path
@@ -228,13 +228,13 @@ def test_calibration_inverts_the_closed_forms():
     from derivation.applications.calibration import calibrate
 
     # Tsuji's law, criterion xi: the DEM codes' formula is the exact inverse
-    r = calibrate(0.5, None, 1e5, "tsuji")
+    r = calibrate(0.5, None, 1e5, model_from("tsuji"))
     L = math.log(0.5)
     assert r["route"] == "closed form" and r["u"] == pytest.approx(-math.sqrt(5) * L / math.sqrt(math.pi**2 + L**2),
                                                                    rel=1e-15)
     assert abs(r["check"] - 0.5) < 1e-12  # direct integration in physical units
     for law, criterion in (("a=2,b=1/2", "force"), ("hunt-crossley", "xi"), ("a=1,b=1", "force")):
-        r = calibrate(0.3, 1.0, 1e4, law, criterion)
+        r = calibrate(0.3, 1.0, 1e4, model_from(law), criterion)
         assert r["route"] == "closed form" and abs(r["check"] - 0.3) < 1e-11, (law, r["check"])
 
 
@@ -242,4 +242,4 @@ def test_a_law_whose_radicals_sympy_does_not_cancel():
     # a = 35/12: sympy wrote m = ((a+1)/2)^(1/(a+1)) in two radical forms and m/m stayed a quotient ("the constant
     # term must be 1", an internal error of coefficients --exact); the stages now run on a symbol for m
     for criterion in ("xi", "force"):
-        assert check_exact("a=35/12,b=1/12", criterion, 3, 20)["eps"]
+        assert check_exact(model_from("a=35/12,b=1/12"), criterion, 3, 20)["eps"]

@@ -32,10 +32,7 @@ def test_save_all_refuses_nothing_silently(tmp_path, monkeypatch):
         ax.plot([0, 1], [0, 1])
         return fig
 
-    for name in ("figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling",
-                 "figure_delayed_recovery", "figure_criteria", "figure_pade_anchors", "figure_models",
-                 "figure_conversions", "figure_dem_measured", "figure_integrator_error", "figure_strong_damping"):
-        monkeypatch.setattr(figures, name, tiny)
+    monkeypatch.setattr(figures, "FIGURES", tuple((name, tiny) for name, _ in figures.FIGURES))
     paths = figures.save_all(tmp_path / "out")
     assert [p.name for p in paths] == ["fig1_trajectory.png", "fig2_inverse_collision.png", "fig3_restitution.png",
                                        "fig4_cooling.png", "fig5_delayed_recovery.png", "fig6_criteria.png",

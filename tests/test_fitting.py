@@ -10,6 +10,7 @@ import pytest
 
 from derivation.applications.fitting import Data, fit, fit_all, parse_data
 from derivation.arbiter.integration import collide
+from derivation.model import model_from
 
 RHO, A_TRUE = 1e10, 3e-6
 G = np.geomspace(0.05, 5.0, 20)
@@ -55,7 +56,7 @@ def test_coverage_over_200_seeds(truth):
 def test_ranking_picks_the_generating_model():
     # Hertz with a linear dashpot: eps depends on g in the opposite direction from the viscoelastic law
     k, c = RHO, 150.0
-    eps = np.array([collide(float(g), c, k, criterion="force", model="hertz-dashpot")[0] for g in G])
+    eps = np.array([collide(float(g), c, k, criterion="force", model=model_from("hertz-dashpot"))[0] for g in G])
     rng = np.random.default_rng(11)
     data = _data(eps + rng.normal(0, 0.002, len(G)), 0.002)
     fits, _ = fit_all(data, k)
@@ -66,7 +67,7 @@ def test_ranking_picks_the_generating_model():
 
 def test_g_independent_models_cannot_be_told_apart(truth):
     fits, _ = fit_all(_data(np.full(len(G), 0.8), 0.01), RHO)
-    flat = [r for r in fits if r["model"].name in ("tsuji", "linear")]
+    flat = [r for r in fits if r["model"].name in ("tsuji", model_from("linear"))]
     assert all(r["indistinguishable"] for r in flat)
 
 

@@ -11,6 +11,7 @@ import mpmath
 import pytest
 import sympy
 
+import derivation
 from derivation.arbiter.integration import collide, collide_scaled_mp
 from derivation.stages.coefficients import coefficients, exact_expansion, expansion
 from derivation.stages.separation import departure_series, energy_estimate
@@ -83,9 +84,11 @@ def test_xi_expansion_is_the_C_and_T():
 
 
 def test_bad_arguments():
-    for args in ((0, 10, "force"), (61, 10, "force"), (3, 10, "clip"), (3, 0, "force")):
+    for args in ((0, 10, "force"), (61, 10, "force"), (3, 0, "force")):
         with pytest.raises(ValueError):
             expansion(*args)
+    with pytest.raises(ValueError, match="^criterion"):  # parsed at the edge, the public function
+        derivation.coefficients(3, 10, criterion="clip")
 
 
 def test_cli_coefficients_force_contract(cli):

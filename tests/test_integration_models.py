@@ -16,6 +16,7 @@ import mpmath
 import pytest
 
 from derivation.arbiter.integration import collide, collide_scaled_mp
+from derivation.model import model_from
 
 
 def linear_closed_form(u, criterion):
@@ -34,7 +35,7 @@ def test_linear_spring_dashpot(u, criterion):
     eps, t = linear_closed_form(u, criterion)
     # in physical units: k = 3e5 /s^2, c = u sqrt(k), g = 0.7 m/s (u does not depend on g for this model)
     k = 3e5
-    e_d, t_d, _ = collide(0.7, u * math.sqrt(k), k, criterion=criterion, model="linear")
+    e_d, t_d, _ = collide(0.7, u * math.sqrt(k), k, criterion=criterion, model=model_from("linear"))
     assert abs(e_d / eps - 1) < 1e-11 and abs(t_d * math.sqrt(k) / t - 1) < 1e-11
 
 
@@ -45,7 +46,7 @@ def test_hunt_crossley_implicit_relation(u):
         rhs = 1 - mpmath.log(1 + uu) / uu
         exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - uu * e) / uu - rhs, 0.9 - uu / 4)
     for criterion in ("xi", "force"):  # the force stays repulsive, so both criteria agree
-        e_d, _, _ = collide(2.0, u * 5e4 / 2.0, 5e4, criterion=criterion, model="hunt-crossley")  # u = (c/k) g
+        e_d, _, _ = collide(2.0, u * 5e4 / 2.0, 5e4, criterion=criterion, model=model_from("hunt-crossley"))  # u = (c/k) g
         assert abs(e_d / float(exact) - 1) < 1e-11
 
 
@@ -56,5 +57,5 @@ def test_hunt_crossley_at_high_precision():
         u = mpmath.mpf("0.5")
         rhs = 1 - mpmath.log(1 + u) / u
         exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - u * e) / u - rhs, 0.75)
-        e_mp, _ = collide_scaled_mp("0.5", 20, model="hunt-crossley")
+        e_mp, _ = collide_scaled_mp("0.5", 20, model=model_from("hunt-crossley"))
         assert abs(e_mp - exact) < mpmath.mpf(10) ** -18

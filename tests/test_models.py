@@ -52,7 +52,7 @@ def _mp_terms(e, top):
 def test_hunt_crossley_rational_coefficients_to_30_digits():
     exact = hunt_crossley_eps(12)
     for criterion in ("xi", "force"):
-        got = _mp_terms(expansion(12, 32, criterion, "hunt-crossley"), 12)
+        got = _mp_terms(expansion(12, 32, criterion, model_from("hunt-crossley")), 12)
         with mpmath.workdps(40):
             for g, x in zip(got, exact, strict=True):
                 assert abs(g - mpmath.mpf(x.numerator) / x.denominator) < mpmath.mpf(10) ** -30
@@ -78,7 +78,7 @@ def test_linear_spring_dashpot_closed_forms_to_30_digits():
     eps_f = _taylor(lambda u: force_end(u)[1], n)
     dur_f = _taylor(lambda u: force_end(u)[0] / mpmath.pi, n)
     for criterion, e_ref, d_ref in (("xi", eps_xi, dur_xi), ("force", eps_f, dur_f)):
-        r = expansion(n, 32, criterion, "linear")
+        r = expansion(n, 32, criterion, model_from("linear"))
         with mpmath.workdps(40):
             assert abs(r.T_0 - mpmath.pi) < mpmath.mpf(10) ** -30
             for k in range(1, n + 1):
@@ -103,7 +103,7 @@ def _series(terms, u):
 
 # hunt-crossley and a=2,b=1/3 take over 5 s each (their general kernels at 20 digits): in the slow set
 @pytest.mark.parametrize("name", [n for n in NAMES if n != "hunt-crossley"]
-                         + [pytest.param(n, marks=pytest.mark.slow) for n in ("hunt-crossley", "a=2,b=1/3")])
+                         + [pytest.param(n, marks=pytest.mark.slow) for n in ("hunt-crossley", model_from("a=2,b=1/3"))])
 @pytest.mark.parametrize("criterion", ["xi", "force"])
 def test_series_against_direct_integration(name, criterion):
     model = model_from(name)
@@ -119,12 +119,12 @@ def test_series_against_direct_integration(name, criterion):
 
 
 def test_force_powers_of_the_models():
-    got = {name: [str(p) for p in list(expansion(3, 10, "force", name).eps_terms)[:4]] for name in NAMES}
+    got = {name: [str(p) for p in list(expansion(3, 10, "force", model_from(name)).eps_terms)[:4]] for name in NAMES}
     assert got["viscoelastic"] == ["1", "2", "5/2", "3"]
     assert got["hertz-dashpot"] == ["1", "5/3", "2", "8/3"]
     assert got["tsuji"] == ["1", "2", "3"]  # q = u^2: eps_force has integer powers, its duration u^(4/5)
     assert got["hunt-crossley"] == ["1", "2", "3"]  # a = b: the force never vanishes first
-    d = expansion(3, 10, "force", "tsuji").duration_terms
+    d = expansion(3, 10, "force", model_from("tsuji")).duration_terms
     assert Fraction(4, 5) in d
 
 
@@ -149,8 +149,8 @@ def test_tsuji_closed_form_found_here():
     # at the same w.  Checked here on the engine's coefficients to 30 digits.
     n = 10
     t = _taylor(lambda u: mpmath.exp(-mpmath.pi * u / mpmath.sqrt(5 - u * u)), n)
-    xi = expansion(n, 32, "xi", "tsuji")
-    force, linear = expansion(n, 32, "force", "tsuji"), expansion(n, 32, "force", "linear")
+    xi = expansion(n, 32, "xi", model_from("tsuji"))
+    force, linear = expansion(n, 32, "force", model_from("tsuji")), expansion(n, 32, "force", model_from("linear"))
     with mpmath.workdps(40):
         w = 2 / mpmath.sqrt(5)
         for k in range(1, n + 1):

@@ -15,7 +15,7 @@ import pytest
 from derivation.applications.calibration import calibrate
 from derivation.arbiter.integration import collide
 from derivation.codegen import generate, model_module
-from derivation.model import MODELS
+from derivation.model import MODELS, model_from
 from tests.conftest import same_up_to_rounding
 
 OTHERS = [name for name in MODELS if name != "viscoelastic"]
@@ -24,7 +24,7 @@ OTHERS = [name for name in MODELS if name != "viscoelastic"]
 @pytest.mark.parametrize("name", OTHERS)
 @pytest.mark.parametrize("criterion", ["xi", "force"])
 def test_shipped_module_against_integration(name, criterion):
-    m, model = model_module(name), MODELS[name]
+    m, model = model_module(model_from(name)), MODELS[name]
     a, b, gamma = float(model.a), float(model.b), float(model.velocity_exponent)
     k, g = 3.7e4, 0.83
     worst = 0.0
@@ -37,7 +37,7 @@ def test_shipped_module_against_integration(name, criterion):
 
 
 def test_linear_module_against_closed_forms():
-    m = model_module("linear")
+    m = model_module(model_from("linear"))
     for u in (0.1, 0.5, 0.9):
         w = math.sqrt(1 - u * u / 4)
         assert abs(m.epsilon_u(u) / math.exp(-u * math.pi / (2 * w)) - 1) < 1e-12
@@ -45,7 +45,7 @@ def test_linear_module_against_closed_forms():
 
 
 def test_hunt_crossley_module_against_implicit_relation():
-    m = model_module("hunt-crossley")
+    m = model_module(model_from("hunt-crossley"))
     for u in (0.2, 0.6, 1.0):
         with mpmath.workdps(30):
             uu = mpmath.mpf(u)
@@ -56,7 +56,7 @@ def test_hunt_crossley_module_against_implicit_relation():
 
 
 def test_module_bad_input():
-    m = model_module("tsuji")
+    m = model_module(model_from("tsuji"))
     with pytest.raises(ValueError, match="^c must be non-negative"):
         m.epsilon(1.0, -1.0, 1e5)
     with pytest.raises(ValueError, match="^k must be positive"):
@@ -84,7 +84,7 @@ def test_calibrate_model_recovers_the_damping(name, criterion):
 def test_linear_calibration_is_the_closed_form():
     # eps = exp(-pi u / sqrt(4 - u^2))  <=>  u = 2 |ln e| / sqrt(pi^2 + ln^2 e)
     for e in (0.2, 0.5, 0.9):
-        r = calibrate(e, None, 1.0, "linear")
+        r = calibrate(e, None, 1.0, model_from("linear"))
         assert abs(r["u"] - 2 * abs(math.log(e)) / math.sqrt(math.pi**2 + math.log(e) ** 2)) < 1e-12
 
 
@@ -111,12 +111,12 @@ def test_cli_calibrate_and_codegen(cli, tmp_path):
     assert abs(float(doc["eps_direct_integration"]) - 0.7) < 1e-11
     out = tmp_path / "tsuji.py"
     assert cli("codegen", "--model", "tsuji", "-o", out).returncode == 0
-    shipped = pathlib.Path(model_module("tsuji").__file__).read_text(encoding="utf-8")
+    shipped = pathlib.Path(model_module(model_from("tsuji")).__file__).read_text(encoding="utf-8")
     assert out.read_text(encoding="utf-8") == shipped
 
 
 @pytest.mark.slow
 def test_shipped_model_module_regenerates_byte_for_byte():
     # up to the last bits of what direct integration gives on this CPU (tests.conftest.same_up_to_rounding)
-    assert same_up_to_rounding(generate(model="linear", use_shipped=False),
-                               pathlib.Path(model_module("linear").__file__).read_text(encoding="utf-8"))
+    assert same_up_to_rounding(generate(model=model_from("linear"), use_shipped=False),
+                               pathlib.Path(model_module(model_from("linear")).__file__).read_text(encoding="utf-8"))

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from derivation.arbiter.integration import collide
-from derivation.arbiter.strong_damping import KNOWN, _critical, critical_damping, returns
+from derivation.arbiter.strong_damping import _critical, critical_damping, known_digits, returns
 from derivation.model import model_from
 from derivation.stages.strong_damping import (
     collision_closed,
@@ -33,6 +33,7 @@ def integrated(model, u, criterion, g=1.0, k=1.0):
 def test_scale_free_closed_form_is_the_integration(model, criterion):
     # W = X^(1+b) in the time d tau = X^b d Theta obeys the linear oscillator: eps at every u, both criteria,
     # under- and overdamped, from the closed form and from the integration of the law as it stands
+    model = model_from(model)
     u_c = float(critical_damping_exact(model))
     for u in (0.3, 0.9 * u_c, 0.999 * u_c, 1.5 * u_c, 6.0, 40.0):
         closed = float(scale_free_eps(model, u, criterion))
@@ -49,6 +50,7 @@ def test_scale_free_closed_form_is_the_integration(model, criterion):
 def test_scale_free_duration_quadrature_is_the_integration(model, criterion):
     # the duration through the linear oscillator (a quadrature of W^(-b/(1+b)) in tau) against the law integrated
     # as it stands in physical units, to u = 900 for the force criterion (its separation tracked as a state)
+    model = model_from(model)
     m = model_from(model)
     u_c = float(critical_damping_exact(model))
     us = (0.3, 0.7 * u_c, 0.95 * u_c) if criterion == "xi" else (0.3, 0.95 * u_c, 1.5 * u_c, 6.0, 40.0, 300.0, 900.0)
@@ -63,6 +65,7 @@ def test_scale_free_duration_quadrature_is_the_integration(model, criterion):
 
 @pytest.mark.parametrize("model", ["hunt-crossley", "a=2,b=2"])
 def test_hunt_crossley_duration_quadrature_is_the_integration(model):
+    model = model_from(model)
     m = model_from(model)
     for u in (0.1, 1.0, 5.0, 30.0, 300.0):
         t = integrated(model, u, "xi", g=1.3, k=2.0)[1] / m.time_unit(1.3, 2.0)
@@ -76,6 +79,7 @@ def test_hunt_crossley_duration_quadrature_is_the_integration(model):
 def test_force_separation_is_well_conditioned_at_strong_damping(model):
     # the separation time at u of hundreds: three unit systems and two tolerances agree to 3e-13 (with F computed
     # from (xi, xi') they spread by 2.6e-7 for hertz-dashpot at u = 300, the grazing crossing of the force-free line)
+    model = model_from(model)
     m = model_from(model)
     for u in (100.0, 900.0):
         runs = [collide(g, m.damping_for(u, g, k), k, rtol=rtol, criterion="force", model=m)
@@ -88,8 +92,8 @@ def test_force_separation_is_well_conditioned_at_strong_damping(model):
 
 
 def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():
-    assert str(critical_damping_exact("tsuji")) == "sqrt(5)" and critical_damping_exact("linear") == 2
-    assert critical_damping_exact("viscoelastic") is None
+    assert str(critical_damping_exact(model_from("tsuji"))) == "sqrt(5)" and critical_damping_exact(model_from("linear")) == 2
+    assert critical_damping_exact(model_from("viscoelastic")) is None
     # the bisection on the return certificate, a second route to the exact value: from below, and only within
     # 5e-3 (eps vanishes faster than any power of u_c - u: the paths that still return do so 1e-150 below X_m)
     for (a, b), exact in ((("1", "0"), 2.0), (("3/2", "1/4"), math.sqrt(5.0))):
@@ -97,21 +101,24 @@ def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():
 
 
 def test_trapping_critical_damping_is_bisected_again():
-    for (a, b), value in KNOWN.items():
-        assert abs(_critical(a, b, known=False) - value) < 1e-10
-    u_c = critical_damping("hertz-dashpot")
+    from derivation.model import REGISTRY
+
+    for e in REGISTRY.values():
+        if e.critical_digits is not None:
+            assert abs(_critical(str(e.model.a), str(e.model.b), known=False) - float(e.critical_digits)) < 1e-10
+    u_c = critical_damping(model_from("hertz-dashpot"))
     # just below: the spheres come back, slowly; just above: never (eps = 0, infinite duration)
     eps, t, _ = integrated("hertz-dashpot", 0.98 * u_c, "xi")
     assert 0 < eps < 0.01 and t > 5
     assert integrated("hertz-dashpot", 1.02 * u_c, "xi")[:2] == (0.0, math.inf)
-    assert returns("hertz-dashpot", 0.999 * u_c) and not returns("hertz-dashpot", 1.001 * u_c)
+    assert returns(model_from("hertz-dashpot"), 0.999 * u_c) and not returns(model_from("hertz-dashpot"), 1.001 * u_c)
 
 
 def test_regimes():
-    kinds = {n: regime(n) for n in ("viscoelastic", "tsuji", "linear", "hertz-dashpot", "hunt-crossley")}
+    kinds = {n: regime(model_from(n)) for n in ("viscoelastic", "tsuji", "linear", "hertz-dashpot", "hunt-crossley")}
     assert kinds == {"viscoelastic": "escaping", "tsuji": "scale-free", "linear": "scale-free",
                      "hertz-dashpot": "trapping", "hunt-crossley": "escaping"}
-    assert critical_damping("viscoelastic") is None and critical_damping("tsuji", "force") is None
+    assert critical_damping(model_from("viscoelastic")) is None and critical_damping(model_from("tsuji"), "force") is None
 
 
 @pytest.mark.parametrize("u", [0.5, 1.0, 4.0, 16.0, 60.0])
@@ -126,6 +133,7 @@ def test_hunt_crossley_lambert_w_is_the_integration(u):
     ("linear", "force"), ("hertz-dashpot", "force"), ("a=2,b=3/4", "xi"), ("a=2,b=3/4", "force")])
 def test_asymptotic_exponents_are_the_integration_s(model, criterion):
     # the local slope d ln eps / d ln u between u = 300 and 600 against the derived exponent
+    model = model_from(model)
     p = float(eps_exponent(model, criterion))
     e1, t1, _ = integrated(model, 300.0, criterion)
     e2, t2, _ = integrated(model, 600.0, criterion)
@@ -152,19 +160,19 @@ MODULE_CASES = [(name, criterion) for name in ("viscoelastic", "tsuji", "hertz-d
 def test_modules_at_strong_damping_against_integration(name, criterion):
     from derivation.codegen import model_module
 
-    m = model_module(name)
+    m = model_module(model_from(name))
     rng = np.random.default_rng(sum(map(ord, name + criterion)))
     top = m.SERIES_RANGES[criterion]
     us = sorted(float(x) for x in np.exp(rng.uniform(np.log(top), np.log(900.0), 6)))
-    u_c = critical_damping(name, criterion)
+    u_c = critical_damping(model_from(name), criterion)
     if u_c is not None:
         us = [x for x in us if x < 0.97 * u_c] + [u_c * (1 - float(h)) for h in rng.uniform(0.001, 0.2, 3)]
         us += [u_c * 1.001, 12.0, 50.0]
-    closed = regime(name) == "scale-free" or name == "hunt-crossley"
+    closed = regime(model_from(name)) == "scale-free" or name == "hunt-crossley"
     unit = model_from(name).time_unit(1.3, 2.0)
     for u in us:
         if closed:  # the closed forms, exact (checked against the integration above, where it is accurate)
-            e_c, th = collision_closed(name, u, criterion)
+            e_c, th = collision_closed(model_from(name), u, criterion)
             eps, t = float(e_c), float(th) * unit
         else:
             eps, t, _ = integrated(name, u, criterion, g=1.3, k=2.0)
@@ -186,13 +194,13 @@ def _damping(m, u):
 def test_every_u_is_accepted_and_past_u_c_is_zero():
     from derivation.codegen import model_module
 
-    for name in ("linear", "tsuji", "hertz-dashpot"):
-        m = model_module(name)
-        u_c = critical_damping(name)
+    for name in ("linear", "tsuji", model_from("hertz-dashpot")):
+        m = model_module(model_from(name))
+        u_c = critical_damping(model_from(name))
         e = m.epsilon_u(np.array([1.0001 * u_c, 10 * u_c, 1e300]))
         t = m.duration_u(np.array([1.0001 * u_c, 1e300]))
         assert (e == 0).all() and np.isinf(t).all()
-    m = model_module("viscoelastic")
+    m = model_module(model_from("viscoelastic"))
     assert 0 < m.epsilon_u(1e6) < 1e-29 and 0 < m.epsilon_u(1e6, "force") < 1e-9
 
 
@@ -202,7 +210,7 @@ def test_calibration_reaches_low_eps(name, criterion):
     from derivation.applications.calibration import calibrate
 
     target = 0.02 if criterion == "xi" else 0.01
-    r = calibrate(target, 1.0, 1e6, name, criterion)
+    r = calibrate(target, 1.0, 1e6, model_from(name), criterion)
     assert abs(r["check"] / target - 1) < 1e-10, r
 
 
@@ -212,17 +220,18 @@ def test_what_a_clipped_code_cannot_reach_is_one_line(code, model, lowest):
     # with the force clipped at zero the codes' log formula damps at most u = sqrt(1 + b) 2 (e -> 0): the
     # scale-free map's linear oscillator at critical damping, whose force criterion gives eps = e^-2; LIGGGHTS
     # refuses coefficientRestitution <= 0.05 (its sanity check), which gives eps 0.21370 at most damping
+    model = model_from(model)
     from tests.conftest import run_cli
 
     r = run_cli("calibrate", "--model", model, "--eps", "0.1", "--g", "1", "--young", "2e11", "--poisson", "0.3",
                 "--radius", "0.01", "--density", "7800", "--criterion", "force", "--for", code)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and lowest in r.stderr, r.stderr
-    assert abs(float(scale_free_eps("linear", 2.0, "force")) - math.exp(-2)) < 1e-15
+    assert abs(float(scale_free_eps(model_from("linear"), 2.0, "force")) - math.exp(-2)) < 1e-15
 
 
 def test_trapping_eps_vanishes_linearly_at_u_c():
     # near X = 0 the spring is negligible: a path crosses zero at the speed u (X' + u X), linear in u_c - u
-    u_c = critical_damping("hertz-dashpot")
+    u_c = critical_damping(model_from("hertz-dashpot"))
     ratios = [integrated("hertz-dashpot", u_c * (1 - h), "xi")[0] / (u_c * h) for h in (1e-3, 1e-4, 1e-5)]
     assert abs(ratios[2] / ratios[1] - 1) < 0.02 and abs(ratios[1] / ratios[0] - 1) < 0.05, ratios
 
@@ -253,7 +262,7 @@ def test_no_closed_form_is_claimed_where_none_is_known():
 
     from tests.conftest import run_cli
 
-    for name in ("viscoelastic", "hertz-dashpot", "a=2,b=1/3"):
+    for name in ("viscoelastic", "hertz-dashpot", model_from("a=2,b=1/3")):
         r = run_cli("coefficients", "--order", "2", "--model", name, "--format", "json")
         assert json.loads(r.stdout)["closed_form"] is None
 
@@ -262,11 +271,11 @@ def test_hunt_crossley_force_is_xi_at_every_u():
     # a = b: the force stays repulsive until X = 0, so both criteria are one collision, asymptotic pieces included
     from derivation.codegen import model_module
 
-    m = model_module("hunt-crossley")
+    m = model_module(model_from("hunt-crossley"))
     us = np.array([0.5, 3.0, 40.0, 900.0, 5000.0, 1e6])
     for f in (m.epsilon_u, m.duration_u):
         assert np.allclose(f(us, "force"), f(us, "xi"), rtol=1e-12, atol=0)
-    assert duration_exponent("hunt-crossley", "force") == duration_exponent("hunt-crossley", "xi")
+    assert duration_exponent(model_from("hunt-crossley"), "force") == duration_exponent(model_from("hunt-crossley"), "xi")
 
 
 def test_fast_manifold_is_invariant():
@@ -278,7 +287,7 @@ def test_fast_manifold_is_invariant():
     b, p, u = mpmath.mpf(0), mpmath.mpf(3) / 2, mpmath.mpf("1.13")
     with mpmath.workdps(40):
         def phi(W):
-            return (1 + b) * fast_manifold("hertz-dashpot", u, W ** (1 / (1 + b)), dps=40)
+            return (1 + b) * fast_manifold(model_from("hertz-dashpot"), u, W ** (1 / (1 + b)), dps=40)
 
         for W in (mpmath.mpf("1e-4"), mpmath.mpf("1e-3")):
             # a central difference with a step of 1e-12 W: good to about 1e-24 relative
@@ -294,10 +303,8 @@ def test_trapping_critical_damping_by_shooting_is_known_s():
     import mpmath
 
     from derivation.arbiter.critical import critical_damping_mp
-    from derivation.arbiter.strong_damping import KNOWN_DIGITS
-
-    value = critical_damping_mp("hertz-dashpot", 16)
-    known = mpmath.mpf(KNOWN_DIGITS["3/2", "0"])
+    value = critical_damping_mp(model_from("hertz-dashpot"), 16)
+    known = mpmath.mpf(known_digits(model_from("hertz-dashpot")))
     assert abs(value - known) < mpmath.mpf("1e-15") * known
     assert abs(_critical("3/2", "0", known=False) - float(known)) < 1e-12
 
@@ -305,15 +312,17 @@ def test_trapping_critical_damping_by_shooting_is_known_s():
 def test_u_critical_to_the_digits_asked():
     from derivation.interfaces.options import u_critical
 
-    assert u_critical("hertz-dashpot", "xi", 25) == "1.127988135520169216213167"
-    assert u_critical("tsuji", "xi", 20) == "2.2360679774997896964"
-    assert u_critical("viscoelastic", "xi", 20) is None and u_critical("hertz-dashpot", "force", 20) is None
+    hertz_dashpot = model_from("hertz-dashpot")
+    assert u_critical(hertz_dashpot, "xi", 25) == "1.127988135520169216213167"
+    assert u_critical(model_from("tsuji"), "xi", 20) == "2.2360679774997896964"
+    assert u_critical(model_from("viscoelastic"), "xi", 20) is None and u_critical(hertz_dashpot, "force", 20) is None
 
 
 @pytest.mark.parametrize("model", ["tsuji", "a=2,b=1/2", "linear"])
 def test_scale_free_duration_gamma_form(model):
     # the Gamma-function closed form of the xi duration, parsed back from its string, against the quadrature (30
     # digits) and against direct integration in physical units
+    model = model_from(model)
     import mpmath
     import sympy
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 from ..arbiter.integration import U_MAX, collide
 from ..checks import InputError, interval, positive
 from ..codegen import model_module
-from ..model import VISCOELASTIC, criterion_from, model_from
+from ..model import VISCOELASTIC
 from ..stages.strong_damping import u_for_eps
 
 __all__ = ["calibrate", "predict", "solve_u"]
@@ -70,12 +70,11 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     >>> r = calibrate(0.9, 1.0, 6.3e11, criterion="force")
     >>> r["A"] > 1.1725820537e-06, abs(r["check"] - 0.9) < 1e-11
     (True, True)
-    >>> r = calibrate(0.5, None, 1e6, "linear")
+    >>> from derivation.model import model_from
+    >>> r = calibrate(0.5, None, 1e6, model_from("linear"))
     >>> round(r["u"], 12), r["g_independent"]       # 2 |ln e| / sqrt(pi^2 + ln^2 e)
     (0.430907523932, True)
     """
-    model = model_from(model)
-    criterion = criterion_from(criterion)
     p_damping, p_stiffness = model.parameters
     E = interval(eps, "eps", 0, 1, lo_open=True)
     k = positive(stiffness, p_stiffness)
@@ -186,8 +185,6 @@ def predict(damping, stiffness, velocities, criterion="xi", model=VISCOELASTIC):
     >>> [round(p["eps"], 6) for p in predict(1e-6, 6.3e11, [1.0, 10.0])]
     [0.913953, 0.867653]
     """
-    model = model_from(model)
-    criterion = criterion_from(criterion)
     m = model_module(model)
     rows = []
     for v in velocities:

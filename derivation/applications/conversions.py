@@ -77,7 +77,7 @@ import numpy as np
 from ..arbiter.integration import collide
 from ..checks import InputError, interval
 from ..codegen import default_module, model_module
-from ..model import model_from
+from ..model import MODELS
 from ..progress import bar
 from ..stages.coefficients import expansion
 from .calibration import solve_u
@@ -177,6 +177,11 @@ class Conversion:
     #: the smallest input the code accepts, exclusive (0: any e > 0); LIGGGHTS-PUBLIC 3.8.0 refuses
     #: coefficientRestitution <= 0.05 (src/global_properties.cpp:488, run here)
     e_min: float = 0.0
+
+    @property
+    def law(self):
+        """The :class:`~derivation.model.Model` it simulates (its registry entry's, by the name :attr:`model`)."""
+        return MODELS[self.model]
 
 
 def _marshall_tsuji_2025(e):
@@ -311,10 +316,10 @@ def eps_of_u(model, u, criterion):
 
     Examples
     --------
-    >>> round(eps_of_u("linear", 0.5, "xi"), 12) == round(math.exp(-0.5 * math.pi / math.sqrt(4 - 0.25)), 12)
+    >>> from derivation.model import model_from
+    >>> round(eps_of_u(model_from("linear"), 0.5, "xi"), 12) == round(math.exp(-0.5 * math.pi / math.sqrt(4 - 0.25)), 12)
     True
     """
-    model = model_from(model)
     m = model_module(model)
     if m is not None and u <= m.RANGES[criterion]:
         return float(m.epsilon_u(u, criterion))
@@ -326,15 +331,15 @@ def exact_u(model, eps, criterion):
 
     Examples
     --------
-    >>> round(exact_u("linear", 0.5, "xi"), 12) == round(_log_linear(0.5), 12)
+    >>> from derivation.model import model_from
+    >>> round(exact_u(model_from("linear"), 0.5, "xi"), 12) == round(_log_linear(0.5), 12)
     True
     """
     hi = 0.25
     while eps_of_u(model, hi, criterion) > eps:
         hi *= 2  # eps falls to 0 at a critical damping (criterion xi), or as a power of u
         if hi > _U_CAP:
-            name = model_from(model).name
-            raise InputError(f"eps = {eps} is out of reach for the model {name} with the criterion {criterion}: the "
+            raise InputError(f"eps = {eps} is out of reach for the model {model.name} with the criterion {criterion}: the "
                              f"lowest eps it reaches (u <= {_U_CAP:g}) is {eps_of_u(model, _U_CAP, criterion):.4g}")
     return solve_u(lambda x: eps_of_u(model, x, criterion), eps, hi)
 
@@ -360,7 +365,7 @@ def _input_for(conversion, u_exact):
         except (ArithmeticError, ValueError):
             continue
     if not u_exact < u_sup:
-        lowest = eps_of_u(conversion.model, u_sup, conversion.criterion)
+        lowest = eps_of_u(conversion.law, u_sup, conversion.criterion)
         where = f"e = {e_min:g}, its smallest input" if conversion.e_min else "e -> 0"
         raise InputError(f"eps: {conversion.code} {conversion.setting} ({conversion.version}) reaches eps > "
                          f"{lowest:.5f} only (its damping at {where}, u = {u_sup:.6g}; this target needs u = "
@@ -380,7 +385,7 @@ def _input_for(conversion, u_exact):
 def audit_row(conversion, target):
     """One cell of the audit: the code's u, the eps it produces, the exact u and the input that would give target."""
     try:
-        u_exact = exact_u(conversion.model, target, conversion.criterion)
+        u_exact = exact_u(conversion.law, target, conversion.criterion)
     except InputError:  # a member without a module, beyond the integrated u
         u_exact = None
     row = {"code": conversion.code, "setting": conversion.setting, "model": conversion.model,
@@ -394,7 +399,7 @@ def audit_row(conversion, target):
         wanted = None if u_exact is None else _input_for(conversion, u_exact)
     except InputError:
         wanted = None
-    row.update(u_code=u_code, eps_produced=eps_of_u(conversion.model, u_code, conversion.criterion),
+    row.update(u_code=u_code, eps_produced=eps_of_u(conversion.law, u_code, conversion.criterion),
                input_for_target=wanted)
     return row
 
@@ -414,7 +419,6 @@ def code_comparison(code, model, eps, criterion):
         reaches the target with this end of contact) and ``rows`` (:func:`audit_row` of each of the code's
         conversions for the model).
     """
-    model = model_from(model)
     name = {"lammps": "LAMMPS", "yade": "Yade", "mercurydpm": "MercuryDPM"}[code]
     matching = [c for c in CONVERSIONS if c.code == name and c.model == model.name]
     try:
@@ -519,7 +523,7 @@ def audit(code=None, targets=AUDIT_TARGETS, run=False):
         for t in targets:
             t = interval(t, "targets", 0, 1, lo_open=True)
             try:
-                predicted = None if c.formula is None else eps_of_u(c.model, c.formula(t), c.criterion)
+                predicted = None if c.formula is None else eps_of_u(c.law, c.formula(t), c.criterion)
             except InputError:  # no end of contact at that damping (the linear spring beyond u = 2)
                 predicted = None
             measured = None

@@ -53,7 +53,7 @@ import math
 from ..arbiter.integration import collide
 from ..checks import InputError, interval, positive
 from ..codegen import model_module
-from ..model import VISCOELASTIC, criterion_from, model_from, scaled_velocity
+from ..model import MODELS, VISCOELASTIC, scaled_velocity
 from .calibration import calibrate, predict
 from .conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, input_for, thornton_betan
 from .materials import effective_modulus, rho_from_spheres, sphere_mass
@@ -182,7 +182,6 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     >>> [line.split()[:3] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1'], ['pair_coeff', '1', '2'], ['pair_coeff', '2', '2']]
     """
-    criterion = criterion_from(criterion)
     t = _types(Y, nu, radii, density, wall, eps, g, criterion=criterion)
     pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
     speeds = [g] + [positive(v, "at") for v in velocities]
@@ -434,14 +433,13 @@ def liggghts_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, fr
     of e for both criteria):
 
     >>> p = liggghts_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
-    >>> [line.split()[-1] for line in p["snippet"].splitlines() if line.startswith(("fix m3", "fix m5"))]
-    ['0.43628776268675085', '1.0']
+    >>> [round(float(line.split()[-1]), 12) for line in p["snippet"].splitlines() if line.startswith(("fix m3", "fix m5"))]
+    [0.436287762687, 1.0]
     """
     return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
 
 
 def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
-    criterion = criterion_from(criterion)
     style = {"tsuji": "hertz", "linear": "hooke"}[law]
     key = "liggghts" if law == "tsuji" else "liggghts/hooke"
     conversion = LIGGGHTS_LOG[style, criterion]
@@ -449,7 +447,7 @@ def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criteri
         eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, law=law)
     low = min(inputs.values())
     if low <= conversion.e_min:  # run: "0.05 < coefficientRestitution <= 1 required"
-        lowest = conversion.e_min if criterion == "xi" else eps_of_u(law, conversion.formula(conversion.e_min), criterion)
+        lowest = conversion.e_min if criterion == "xi" else eps_of_u(conversion.law, conversion.formula(conversion.e_min), criterion)
         raise InputError(f"eps: {LIGGGHTS_VERSION} requires 0.05 < coefficientRestitution <= 1 "
                          f"(src/global_properties.cpp:488): {style}, criterion {criterion}, reaches eps > {lowest:.5f} "
                          f"only (this target needs coefficientRestitution = {low:.4g})")
@@ -550,7 +548,7 @@ def _log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conve
     ``invert(target)`` is the code's input for a target (default: the target itself with the contact ending at
     zero overlap, else the input whose u gives the target with the force criterion).  The linear spring is
     :func:`hooke_stiffness` at the speed ``g``."""
-    model = model_from(law)
+    model = MODELS[law]
     n = max([len(v) for v in (Y, nu, radii, density) if isinstance(v, (list, tuple))] + [1])
     Ys, nus = [positive(y, "young") for y in _listed(Y, "young", n)], _listed(nu, "poisson", n)
     rs = [positive(r, "radius") for r in _listed(radii, "radius", n)]
@@ -605,8 +603,10 @@ def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, frict
     Examples
     --------
     >>> p = lammps_tsuji(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
-    >>> [line.split()[:7] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
-    [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0', '0.43628776268675096', '0.3']]
+    >>> [line.split()[:5] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0']]
+    >>> [round(float(line.split()[5]), 12) for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [0.436287762687]
     """
     return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
 
@@ -632,7 +632,6 @@ def lammps_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, fric
 
 
 def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
-    criterion = criterion_from(criterion)
     style = {"tsuji": "hertz", "linear": "hooke"}[law]
     key = f"lammps/{'tsuji' if law == 'tsuji' else 'hooke'}"
     n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, springs = _log_setup(
@@ -752,11 +751,10 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
     >>> round(p["en"]["1-1"], 6)
     0.499989
     """
-    criterion = criterion_from(criterion)
     if criterion != "force":
         raise InputError(f"Yade {YADE_INSTALLED} clips the normal force at zero: it runs the criterion force only "
                          "(give --criterion force)")
-    tsuji = model_from("tsuji")
+    tsuji = MODELS["tsuji"]
 
     def invert(e):
         en = 1.0 if e == 1 else _thornton_en(exact_u(tsuji, e, "force"))

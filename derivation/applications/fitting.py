@@ -38,7 +38,7 @@ import numpy as np
 
 from ..checks import InputError, positive
 from ..codegen import model_module
-from ..model import CRITERIA, MODELS, VISCOELASTIC, criterion_from, model_from
+from ..model import CRITERIA, MODELS, VISCOELASTIC
 from ..stages.separation import departs
 
 __all__ = ["EXAMPLE_DATA", "Data", "read_data", "parse_data", "fit", "fit_all"]
@@ -228,8 +228,6 @@ def fit(data, k, model=VISCOELASTIC, criterion="xi"):
     """
     from scipy.optimize import minimize_scalar  # heavy: scipy's import costs more than most calls
 
-    model = model_from(model)
-    criterion = criterion_from(criterion)
     k = positive(k, "rho")
     n = len(data.g)
     if n < 2:
@@ -302,12 +300,12 @@ def fit_all(data, k, criteria=CRITERIA):
     Points a model cannot reach exclude that model (reported under ``excluded``).
     """
     fits, excluded = [], []
-    for name in MODELS:
+    for name, model in MODELS.items():
         for criterion in criteria:
-            if criterion == "force" and not departs(MODELS[name]) and "xi" in criteria:
+            if criterion == "force" and not departs(model) and "xi" in criteria:
                 continue  # a <= b: the same curve as xi (hunt-crossley)
             try:
-                fits.append(fit(data, k, name, criterion))
+                fits.append(fit(data, k, model, criterion))
             except InputError as exc:
                 excluded.append({"model": name, "criterion": criterion, "reason": str(exc)})
     if not fits:

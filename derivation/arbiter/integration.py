@@ -52,7 +52,7 @@ import mpmath
 import numpy as np
 
 from ..checks import InputError, nonnegative, positive
-from ..model import VISCOELASTIC, criterion_from, model_from
+from ..model import VISCOELASTIC
 from .strong_damping import critical_damping
 
 __all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "force_rate", "outward_state_mp",
@@ -194,12 +194,11 @@ def collide(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTI
 
     The undamped linear spring lasts ``pi / sqrt(k)``:
 
-    >>> eps, t, x = collide(1.0, 0.0, 1.0, model="linear")
+    >>> from derivation.model import model_from
+    >>> eps, t, x = collide(1.0, 0.0, 1.0, model=model_from("linear"))
     >>> round(eps, 12), round(t, 12), round(x, 12)
     (1.0, 3.14159265359, 1.0)
     """
-    model = model_from(model)
-    criterion = criterion_from(criterion)
     p_damping, p_stiffness = model.parameters
     g = positive(g, "g")
     damping = nonnegative(damping, p_damping)
@@ -478,8 +477,6 @@ def collide_scaled_mp(u, dps=30, criterion="xi", model=VISCOELASTIC):
     >>> print(mpmath.nstr(tau, 16))
     3.218065459719043
     """
-    model = model_from(model)
-    criterion = criterion_from(criterion)
     runs = [_collide_scaled_mp_once(u, d, criterion, model) for d in (dps, dps + 8)]
     with mpmath.workdps(dps):
         close = lambda x, y: all(abs(p - q) <= abs(q) * mpmath.mpf(10) ** (3 - dps) for p, q in zip(x, y, strict=True))  # noqa: E731
@@ -499,10 +496,10 @@ def outward_state_mp(u, x_star, dps=30, model=VISCOELASTIC):
 
     Examples
     --------
-    >>> print(mpmath.nstr(outward_state_mp(0, "0.01", 20, "linear"), 15))   # X'^2 = 1 - X^2 undamped
+    >>> from derivation.model import model_from
+    >>> print(mpmath.nstr(outward_state_mp(0, "0.01", 20, model_from("linear")), 15))   # X'^2 = 1 - X^2 undamped
     -0.999949998749937
     """
-    model = model_from(model)
     with mpmath.workdps(dps):
         return _collide_scaled_mp_once(u, dps, "xi", model, mpmath.mpf(x_star))
 

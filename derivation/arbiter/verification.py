@@ -15,7 +15,7 @@ import mpmath
 import numpy as np
 
 from ..checks import InputError
-from ..model import VISCOELASTIC, criterion_from, model_from
+from ..model import VISCOELASTIC
 from ..progress import bar
 from ..stages.coefficients import coefficients, decimal, expansion
 from .integration import U_MAX, collide, collide_scaled_mp
@@ -112,7 +112,6 @@ def default_velocities(damping, stiffness, model=VISCOELASTIC):
     >>> [round(g, 4) for g in default_velocities(0.01, 1.0)[:2]]
     [0.1317, 4.214]
     """
-    model = model_from(model)
     if model.g_independent:
         return [1.0]
     return [model.velocity_for(u, damping, stiffness) for u in _U_DEFAULT]
@@ -149,8 +148,6 @@ def compare(damping, stiffness, velocities, terms=30, criterion="xi", model=VISC
     >>> row["u"], abs(row["eps_error"]) < 1e-12
     (0.015, True)
     """
-    model = model_from(model)
-    criterion = criterion_from(criterion)
     g = np.asarray(velocities, dtype=float)
     with np.errstate(all="ignore"):
         u = model.u(g, damping, stiffness) * np.ones_like(g)
@@ -203,8 +200,6 @@ def compare_mp(damping, stiffness, velocities, digits, terms=None, criterion="xi
     >>> abs(float(row["eps_error"])) < 1e-16
     True
     """
-    model = model_from(model)
-    criterion = criterion_from(criterion)
     dps = digits + 10
     radius = radius_of_convergence(_RADIUS_TERMS, criterion=criterion, model=model)[0]
     rows = []

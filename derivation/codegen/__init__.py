@@ -33,7 +33,7 @@ from pathlib import Path
 
 from ..arbiter.strong_damping import returns
 from ..checks import InputError, choice, integer, interval
-from ..model import VISCOELASTIC, model_from
+from ..model import REGISTRY, VISCOELASTIC, entry
 from ..progress import busy
 from ..stages.coefficients import estimated_minutes
 from ..stages.strong_damping import regime
@@ -41,7 +41,6 @@ from ..stages.values import truncation_probe
 from ..version import __version__
 from . import c_target, python_target
 from .approximation import (
-    SCHEDULE,
     U_MAX_LIMIT,
     Approximant,
     Piece,
@@ -51,16 +50,14 @@ from .approximation import (
     u_max_limit,
 )
 
-__all__ = ["TARGETS", "MODEL_TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "SCHEDULE", "default_module",
+__all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module",
            "load_module", "DEFAULT_FILE", "regenerate_command", "model_module", "options", "shipped_variants",
-           "SHIPPED", "shipped_path", "refuse_before_work"]
+           "shipped_models", "shipped_path", "refuse_before_work"]
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
-#: The targets each model is generated for (the C target: the paper's law only, for now); default: python.
-MODEL_TARGETS = {"viscoelastic": ("c", "python"), None: ("c", "python")}
 
 #: Default options of the paper's law: certified to 1e-12 for u <= 2 (criterion xi, eps >= 0.095) and
-#: u <= 4 (force, eps >= 0.093); every model's come from :data:`SCHEDULE`.
+#: u <= 4 (force, eps >= 0.093); every model's come from its :attr:`derivation.model.Entry.schedule`.
 DEFAULTS = {"u_max": 2.0, "terms": 50, "tol": 3e-13, "u_max_force": 4.0, "terms_force": 40}
 #: The shipped default module (generated; regenerate with ``python -m derivation codegen -o`` this path).
 DEFAULT_FILE = Path(__file__).with_name("restitution_default.py")
@@ -75,7 +72,7 @@ _TOL = 3e-13
 def options(model, u_max=None, terms=None, tol=None, u_max_force=None, terms_force=None):
     """The checked options of a module of ``model``: ``(u_max, terms, tol, u_max_force, terms_force)``.
 
-    What is not given comes from :data:`SCHEDULE`: the model's default range, and for a range given the
+    What is not given comes from the model's schedule (:attr:`derivation.model.Entry.schedule`): its default range, and for a range given the
     series terms it needs.
 
     Examples
@@ -113,9 +110,9 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     Parameters
     ----------
     target : str
-        A key of :data:`TARGETS` that the model is generated for (:data:`MODEL_TARGETS`).
+        A key of :data:`TARGETS` that the model is generated for (its :attr:`derivation.model.Entry.targets`).
     u_max : float, optional
-        Upper end of the range of u for the criterion ``xi`` (default and limit: :data:`SCHEDULE`; the
+        Upper end of the range of u for the criterion ``xi`` (default and limit: the model's schedule; the
         paper's law: 2.0, at most 2).
     terms : int, optional
         Number of series coefficients for ``xi`` (default from u_max).
@@ -156,12 +153,10 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     derivation.checks.InputError: terms must be between 2 and 60, got 1
     """
     choice(target, "target", tuple(sorted(TARGETS)))
-    model = model_from(model)
-    targets = MODEL_TARGETS.get(model.name, MODEL_TARGETS[None])
+    targets = entry(model).targets
     if target not in targets:
-        having = " and ".join(name for name, t in MODEL_TARGETS.items() if name and target in t)
-        raise InputError(f"target {target} is generated for the model {having} only; use target "
-                         f"{' or '.join(targets)} for the model {model.name}")
+        raise InputError(f"target {target} is not generated for the model {model.name}; use target "
+                         f"{' or '.join(targets)}")
     chosen = options(model, u_max, terms, tol, u_max_force, terms_force)
     u_max, terms, tol, u_max_force, terms_force = chosen
     shipped = model_module(model) if use_shipped and certify_points == 24 and chosen == options(model) else None
@@ -214,6 +209,7 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
 
     Examples
     --------
+    >>> from derivation.model import model_from
     >>> refuse_before_work(model_from("a=5,b=0"), 0.6, 30, 0.6, 30)
     Traceback (most recent call last):
     ...
@@ -326,24 +322,30 @@ def model_module(model):
 
     Examples
     --------
-    >>> m = model_module("tsuji")
+    >>> from derivation.model import model_from
+    >>> m = model_module(model_from("tsuji"))
     >>> m.MODEL["b"], m.PARAMETERS, round(m.epsilon_u(0.5), 9)
     ('1/4', ('c', 'k'), 0.486396675)
     """
-    model = model_from(model)
-    name = SHIPPED.get(model.name)
+    name = entry(model).shipped
     return None if name is None else importlib.import_module(name, __name__)
 
 
 def shipped_path(model):
     """The file of the shipped module of ``model`` (None for members given as ``a=P,b=Q``)."""
-    name = SHIPPED.get(model_from(model).name)
+    name = entry(model).shipped
     return None if name is None else Path(__file__).parent.joinpath(*name.lstrip(".").split(".")).with_suffix(".py")
 
 
-#: The shipped certified module of each named model (relative module names).
-SHIPPED = {"viscoelastic": ".restitution_default", "tsuji": ".models.tsuji", "hertz-dashpot": ".models.hertz_dashpot",
-            "linear": ".models.linear", "hunt-crossley": ".models.hunt_crossley"}
+def shipped_models():
+    """The names of the models that have a shipped, certified module (their :attr:`derivation.model.Entry.shipped`).
+
+    Examples
+    --------
+    >>> shipped_models()
+    ('viscoelastic', 'tsuji', 'hertz-dashpot', 'linear', 'hunt-crossley')
+    """
+    return tuple(name for name, e in REGISTRY.items() if e.shipped)
 
 
 def shipped_variants(m=None, model=VISCOELASTIC):

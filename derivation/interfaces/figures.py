@@ -22,7 +22,7 @@ from ..arbiter.integration import collide, trajectory
 from ..arbiter.strong_damping import critical_damping
 from ..arbiter.verification import radius_of_convergence
 from ..checks import InputError
-from ..codegen import SHIPPED, default_module, model_module
+from ..codegen import default_module, model_module, shipped_models
 from ..model import MODELS, scaled_velocity
 from ..progress import bar
 from ..stages.coefficients import coefficients
@@ -275,8 +275,8 @@ def figure_models(u_max=1.0):
     """eps(u) of every named contact model, both criteria, from the shipped certified modules."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for i, name in enumerate(MODELS):
-        m = model_module(name)
+    for i, (name, model) in enumerate(MODELS.items()):
+        m = model_module(model)
         color = f"C{i}"
         for criterion, style in (("xi", "-"), ("force", "--")):
             u = np.linspace(0.0, min(u_max, m.RANGES[criterion]), 300)
@@ -389,18 +389,19 @@ def figure_strong_damping(u_max=1e4, points=400):
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(10.5, 4.4))
     us = np.logspace(-2, np.log10(u_max), points)
-    for i, name in enumerate(SHIPPED):
-        m = model_module(name)
+    for i, name in enumerate(shipped_models()):
+        model = MODELS[name]
+        m = model_module(model)
         for criterion, style in (("xi", "-"), ("force", "--")):
             eps = np.asarray(m.epsilon_u(us, criterion))
             dur = np.asarray(m.duration_u(us, criterion))
             label = f"{name}, {criterion}"
             axes[0].loglog(us[eps > 0], eps[eps > 0], style, color=f"C{i}", lw=1, label=label)
             axes[1].loglog(us[np.isfinite(dur)], dur[np.isfinite(dur)], style, color=f"C{i}", lw=1, label=label)
-            u_c = critical_damping(name, criterion)
+            u_c = critical_damping(model, criterion)
             if u_c is not None:
                 axes[0].axvline(u_c, color=f"C{i}", lw=0.6, ls=":")
-            p = eps_exponent(name, criterion)
+            p = eps_exponent(model, criterion)
             if p is not None:  # K u^-p through the module's value at u = 1000
                 tail = us[us > 30]
                 K = float(m.epsilon_u(1000.0, criterion)) * 1000.0 ** float(p)

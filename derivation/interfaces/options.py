@@ -17,27 +17,30 @@ import mpmath
 
 from ..applications.materials import rho_identical, rho_wall
 from ..arbiter.critical import critical_damping_digits
-from ..arbiter.strong_damping import KNOWN_DIGITS, critical_damping
+from ..arbiter.strong_damping import critical_damping, known_digits
 from ..checks import InputError, interval, number_list, positive
-from ..model import CRITERIA, criterion_from, model_from
+from ..model import CRITERIA, criterion_from, entry, model_from
 from ..stages.strong_damping import critical_damping_exact, eps_closed_form
 
 #: The model of every subcommand that takes ``--model``, when it is not given.
 DEFAULT_MODEL = "viscoelastic"
-#: The models whose results are printed in the paper's notation, as CONVENTIONS.md fixes it (alpha, v and Theta in
-#: the series; C_k, T_k and Theta_c0 in the coefficients; A and rho as parameters); every other model is printed
-#: in the family's notation (u, e_p, d_p, T_0; c and k).
-PAPER_NOTATION = frozenset({"viscoelastic"})
 
-__all__ = ["DEFAULT_MODEL", "PAPER_NOTATION", "notation", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
+__all__ = ["DEFAULT_MODEL", "notation", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
            "write_file", "atomic_output", "material", "stiffness_from_material", "json_strings", "u_critical", "closed_form_text"]
 
 
 def criterion_option(p, default="xi"):
     """Add ``--criterion xi|force`` (how the collision ends) to the parser ``p``."""
-    p.add_argument("--criterion", choices=CRITERIA, default=default,
+    p.add_argument("--criterion", choices=CRITERIA, default=None if default is None else criterion_from(default),
+                   type=_criterion_type,
                    help="how the collision ends: xi (default, the paper: the compression returns to 0) or force "
                         "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
+
+
+def _criterion_type(text):
+    """``--criterion``'s value as a :class:`~derivation.model.Criterion` (parsed once, here); any other text is
+    left for argparse's check of the choices, which refuses it in its own words."""
+    return criterion_from(text) if text in CRITERIA else text
 
 
 def model_option(p):
@@ -77,8 +80,10 @@ def call(fn, *args, rename=None, **kwargs):
 
 
 def notation(model):
-    """``"paper"`` or ``"family"``: the notation a model's results are printed in (:data:`PAPER_NOTATION`)."""
-    return "paper" if model.name in PAPER_NOTATION else "family"
+    """``"paper"`` or ``"family"``: the notation a model's results are printed in, as CONVENTIONS.md fixes it
+    (its :attr:`derivation.model.Entry.notation`: the paper's law in alpha, v and Theta in the series, C_k, T_k and
+    Theta_c0 in the coefficients, A and rho as parameters; the others in u, e_p, d_p, T_0, c and k)."""
+    return entry(model).notation
 
 
 def model_of(args):
@@ -225,7 +230,7 @@ def u_critical(model, criterion, digits=15):
     laws, 30 digits by shooting, :func:`derivation.arbiter.critical.critical_damping_mp`); 13 digits (the
     double-precision bisection) for other trapping laws, whose shot at D digits takes minutes: the library's
     ``critical_damping_digits(model, D)`` gives them."""
-    if criterion_from(criterion) == "force":
+    if criterion == "force":
         return None
     exact = critical_damping_exact(model)
     if exact is not None:
@@ -233,9 +238,7 @@ def u_critical(model, criterion, digits=15):
     value = critical_damping(model, criterion)
     if value is None:
         return None
-    model = model_from(model)
-    key = (str(model.a), str(model.b))
-    if key in KNOWN_DIGITS:
+    if known_digits(model) is not None:
         return mpmath.nstr(critical_damping_digits(model, min(digits, 30)), min(digits, 30))
     return f"{value:.13g}"
 

@@ -27,7 +27,7 @@ from fractions import Fraction
 import mpmath
 
 from ..checks import InputError, integer, rational
-from ..model import VISCOELASTIC, criterion_from, model_from
+from ..model import VISCOELASTIC
 from ..progress import bar
 from .inverse_collision import duration_series, restitution_series
 from .kernels import kernels
@@ -40,7 +40,6 @@ __all__ = [
     "MAX_TERMS",
     "MAX_DIGITS",
     "MAX_EXACT_TERMS",
-    "Coefficients",
     "coefficients",
     "exact_coefficients",
     "Expansion",
@@ -101,32 +100,6 @@ def decimal(x, digits):
     if x == 0:
         return "0." + "0" * (digits - 1) if digits > 1 else "0"
     return mpmath.libmp.to_str(x._mpf_, digits, strip_zeros=False, min_fixed=-math.inf, max_fixed=math.inf)
-
-
-@dataclass(frozen=True)
-class Coefficients:
-    """``C_1..C_K``, ``T_1..T_K`` and ``Theta_c0`` with ``digits`` correct digits.
-
-    Attributes
-    ----------
-    terms, digits : int
-    C, T : tuple of mpmath.mpf
-        ``C[k - 1]`` is ``C_k``.
-    theta_c0 : mpmath.mpf
-    info : dict
-        Working precision and truncation used by the accepted computation.
-    """
-    terms: int
-    digits: int
-    C: tuple
-    T: tuple
-    theta_c0: object
-    info: dict = field(default_factory=dict, compare=False)
-
-    def strings(self):
-        """The numbers as decimal strings: ``(C, T, theta_c0)``."""
-        d = self.digits
-        return ([decimal(c, d) for c in self.C], [decimal(t, d) for t in self.T], decimal(self.theta_c0, d))
 
 
 def _pipeline(V, terms, h, model=VISCOELASTIC):
@@ -214,9 +187,10 @@ def coefficients(terms, digits=20):
 
     Returns
     -------
-    Coefficients
-        ``C``, ``T`` (tuples of ``mpmath.mpf``, ``C[k - 1]`` is ``C_k``), ``theta_c0``; ``strings()`` gives them
-        as decimal strings of ``digits`` significant digits.
+    Expansion
+        The paper's law, criterion xi; in the paper's notation ``C``, ``T`` (tuples of ``mpmath.mpf``,
+        ``C[k - 1]`` is ``C_k``) and ``theta_c0``; ``paper_strings()`` gives them as decimal strings of
+        ``digits`` significant digits.
 
     Raises
     ------
@@ -226,7 +200,7 @@ def coefficients(terms, digits=20):
     Examples
     --------
     >>> r = coefficients(3, 25)
-    >>> C, T, theta = r.strings()
+    >>> C, T, theta = r.paper_strings()
     >>> C
     ['1.153448858095288799130567', '0.7982665609447954062502613', '0.5228825680884149638984915']
     >>> T[0], theta
@@ -271,8 +245,7 @@ def estimated_minutes(model, terms, digits, criterion="xi"):
     >>> estimated_minutes(model_from("a=6,b=6"), 40, 60) > MAX_MINUTES > estimated_minutes(model_from("a=2,b=1"), 20, 30)
     True
     """
-    model = model_from(model)
-    extra = 54 * ((4 * terms // 5) / 48) ** 4.7 if criterion_from(criterion) == "force" else 0
+    extra = 54 * ((4 * terms // 5) / 48) ** 4.7 if criterion == "force" else 0
     seconds = estimated_seconds(terms, digits) * kernels(model).cost + extra
     if not model.fast_kernels and slow_rows(model):  # the fit above holds for the others
         guard = 10 + terms // 2
@@ -282,26 +255,46 @@ def estimated_minutes(model, terms, digits, criterion="xi"):
 
 @functools.lru_cache(maxsize=32)
 def _coefficients(terms, digits):
-    r = _confirmed(terms, digits, "xi", VISCOELASTIC)
-    return Coefficients(terms, digits, tuple(r["C"]), tuple(r["T"]), r["theta"], r["info"])
+    return _xi_expansion(Fraction(terms), digits, "xi", VISCOELASTIC, _confirmed(terms, digits, "xi", VISCOELASTIC))
+
+
+def _xi_expansion(top, digits, criterion, model, r):
+    e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r["C"], 1)}
+    d = {Fraction(k): t for k, t in enumerate(r["T"], 1)}
+    return Expansion(model, criterion, top, digits, e, d, r["theta"], r["info"])
 
 
 @dataclass(frozen=True)
 class Expansion:
     """``eps(u) = 1 + sum_p e_p u^p`` and ``duration(u) = T_0 (1 + sum_p d_p u^p)`` for a model and a criterion.
 
-    Attributes
+    The paper's notation is a view of the same numbers (criterion xi, integer powers): ``C_k = (-1)^k e_k``,
+    ``T_k = d_k`` and ``Theta_c0 = T_0`` (:attr:`C`, :attr:`T`, :attr:`theta_c0`, :meth:`paper_strings`).
+
+    Parameters
     ----------
     model : derivation.model.Model
+        The contact model.
     criterion : str
+        How the collision ends, ``"xi"`` or ``"force"``.
     max_power : Fraction
         Every power ``p <= max_power`` is present.
     digits : int
+        The checked significant digits of every value.
     eps_terms, duration_terms : dict
         ``{p: value}`` (Fraction powers, signed mpmath values with ``digits``
         checked digits).
     T_0 : mpmath.mpf
         The undamped duration in scaled time (``Theta_c0``).
+    info : dict
+        Working precision and truncation of the accepted computation.
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> r = expansion(2, 12, model=model_from("tsuji"))
+    >>> r.paper_strings()[0], r.terms
+    (['1.40496294621', '0.986960440109'], 2)
     """
     model: object
     criterion: str
@@ -310,12 +303,45 @@ class Expansion:
     eps_terms: dict
     duration_terms: dict
     T_0: object
+    info: dict = field(default_factory=dict, compare=False)
 
     def strings(self):
         """``(eps_terms, duration_terms, T_0)`` with exact rational keys ("5/2") and decimal strings."""
         d = self.digits
         return ({str(p): decimal(v, d) for p, v in self.eps_terms.items()},
                 {str(p): decimal(v, d) for p, v in self.duration_terms.items()}, decimal(self.T_0, d))
+
+    @property
+    def terms(self):
+        """K, the highest integer power of u present."""
+        return int(self.max_power)
+
+    def _integer_powers(self):
+        if self.criterion != "xi":
+            raise InputError(f"criterion: C_k and T_k are the coefficients of the criterion xi; the criterion "
+                             f"{self.criterion} has fractional powers (use eps_terms and duration_terms)")
+        return range(1, self.terms + 1)
+
+    @property
+    def C(self):
+        """``(C_1, ..., C_K)``, ``eps = 1 - C_1 u + C_2 u^2 - ...`` (criterion xi)."""
+        return tuple(_negated(self.eps_terms[Fraction(k)]) if k % 2 else self.eps_terms[Fraction(k)]
+                     for k in self._integer_powers())
+
+    @property
+    def T(self):
+        """``(T_1, ..., T_K)``, ``t_c = Theta_c0 (1 + T_1 u + T_2 u^2 + ...)`` in scaled time (criterion xi)."""
+        return tuple(self.duration_terms[Fraction(k)] for k in self._integer_powers())
+
+    @property
+    def theta_c0(self):
+        """``Theta_c0``, the undamped duration in scaled time (:attr:`T_0`)."""
+        return self.T_0
+
+    def paper_strings(self):
+        """``(C, T, theta_c0)`` as decimal strings of :attr:`digits` significant digits (criterion xi)."""
+        d = self.digits
+        return [decimal(c, d) for c in self.C], [decimal(t, d) for t in self.T], decimal(self.T_0, d)
 
 
 def expansion(max_power, digits=20, criterion="xi", model=VISCOELASTIC):
@@ -354,11 +380,10 @@ def expansion(max_power, digits=20, criterion="xi", model=VISCOELASTIC):
     Hunt-Crossley's eps has rational coefficients (its relation separates), ``1 - 2u/3 + 4u^2/9 - ...``
     (:func:`derivation.stages.closed_forms.hunt_crossley_eps`):
 
-    >>> expansion(2, 12, model="hunt-crossley").strings()[0]
+    >>> from derivation.model import model_from
+    >>> expansion(2, 12, model=model_from("hunt-crossley")).strings()[0]
     {'1': '-0.666666666667', '2': '0.444444444444'}
     """
-    criterion = criterion_from(criterion)
-    model = model_from(model)
     top = rational(max_power, "max_power")
     if not 1 <= top <= MAX_TERMS:
         raise InputError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
@@ -375,9 +400,8 @@ def expansion(max_power, digits=20, criterion="xi", model=VISCOELASTIC):
         e = {p: v for p, v in r["eps_terms"].items() if p <= top}
         d = {p: v for p, v in r["duration_terms"].items() if p <= top}
     else:
-        e = {Fraction(k): c if k % 2 == 0 else _negated(c) for k, c in enumerate(r["C"], 1)}
-        d = {Fraction(k): t for k, t in enumerate(r["T"], 1)}
-    return Expansion(model, criterion, top, digits, e, d, r["theta"])
+        return _xi_expansion(top, digits, criterion, model, r)
+    return Expansion(model, criterion, top, digits, e, d, r["theta"], r["info"])
 
 
 def exact_expansion(max_power, criterion="xi"):
@@ -395,7 +419,6 @@ def exact_expansion(max_power, criterion="xi"):
     """
     import sympy  # heavy: only the exact expressions need it
 
-    criterion = criterion_from(criterion)
     top = rational(max_power, "max_power")
     terms = int(top)
     C = sympy.symbols(f"C_1:{terms + 1}")

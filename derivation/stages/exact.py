@@ -24,10 +24,11 @@ numeric series (:func:`derivation.stages.coefficients.expansion`) to D digits.
 
 Examples
 --------
->>> e, d, T0 = exact_terms("tsuji", "xi", 3)
+>>> from derivation.model import model_from
+>>> e, d, T0 = exact_terms(model_from("tsuji"), "xi", 3)
 >>> e["2"], d["1"]
 (pi**2/10, sqrt(5)*pi/50)
->>> exact_terms("hunt-crossley", "force", 3)[0]
+>>> exact_terms(model_from("hunt-crossley"), "force", 3)[0]
 {'1': -2/3, '2': 4/9, '3': -44/135}
 """
 
@@ -39,7 +40,6 @@ from fractions import Fraction
 import mpmath
 
 from ..checks import integer
-from ..model import criterion_from, model_from
 from .closed_forms import hunt_crossley_eps
 from .coefficients import _C_T, MAX_EXACT_TERMS, _pipeline, check_digits, decimal, expansion
 from .kernels import power_table, sympy_arithmetic
@@ -66,13 +66,13 @@ def first_order(model):
 
     Examples
     --------
-    >>> m, h, C1 = first_order("linear")
+    >>> from derivation.model import model_from
+    >>> m, h, C1 = first_order(model_from("linear"))
     >>> m, h, C1
     (1, pi/2, pi/2)
     """
     import sympy  # heavy: only the exact forms need it
 
-    model = model_from(model)
     a1 = _R(model.a) + 1
     m = (a1 / 2) ** (1 / a1)
     h, C1 = _in_terms_of(model, m)
@@ -97,13 +97,13 @@ def t2_relation(model):
     Examples
     --------
     >>> import sympy
-    >>> _, h, C1 = first_order("viscoelastic")
-    >>> sympy.simplify(t2_relation("viscoelastic") - 2 * C1 / (11 * 2 * h))
+    >>> from derivation.model import model_from
+    >>> _, h, C1 = first_order(model_from("viscoelastic"))
+    >>> sympy.simplify(t2_relation(model_from("viscoelastic")) - 2 * C1 / (11 * 2 * h))
     0
-    >>> t2_relation("tsuji") is None
+    >>> t2_relation(model_from("tsuji")) is None
     True
     """
-    model = model_from(model)
     if model.a != model.b + 1:
         return None
     import sympy  # heavy: only the exact forms need it
@@ -284,7 +284,8 @@ def exact_terms(model, criterion="xi", terms=3):
     --------
     Every law: ``e_2 = (1+b)/(1+a) e_1^2`` (the paper's ``C_2 = 3 C_1^2/5``):
 
-    >>> e, d, T0 = exact_terms("viscoelastic", "xi", 2)
+    >>> from derivation.model import model_from
+    >>> e, d, T0 = exact_terms(model_from("viscoelastic"), "xi", 2)
     >>> e["1"]
     -10*2**(4/5)*5**(3/5)*sqrt(pi)*gamma(3/5)/(11*gamma(1/10))
     >>> import sympy
@@ -293,13 +294,12 @@ def exact_terms(model, criterion="xi", terms=3):
 
     The linear spring, both criteria (the force criterion's ``e_2 = pi^2/8 + 1/2``):
 
-    >>> e, d, T0 = exact_terms("linear", "xi", 2)
+    >>> e, d, T0 = exact_terms(model_from("linear"), "xi", 2)
     >>> e, d, T0
     ({'1': -pi/2, '2': pi**2/8}, {'2': 1/8}, pi)
-    >>> exact_terms("linear", "force", 2)[0]
+    >>> exact_terms(model_from("linear"), "force", 2)[0]
     {'1': -pi/2, '2': 1/2 + pi**2/8}
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     terms = integer(terms, "terms", 1, MAX_EXACT_TERMS)
     return _exact(model, criterion, terms)
 
@@ -311,7 +311,8 @@ def exact_strings(model, criterion="xi", terms=3):
     --------
     Hunt-Crossley's duration is rational too (the first integral, :func:`_equal_exponents_duration`):
 
-    >>> exact_strings("hunt-crossley", "xi", 2)[:2]
+    >>> from derivation.model import model_from
+    >>> exact_strings(model_from("hunt-crossley"), "xi", 2)[:2]
     ({'1': '-2/3', '2': '4/9'}, {'1': '1/15', '2': '14/675'})
     """
     e, d, T0 = exact_terms(model, criterion, terms)
@@ -332,13 +333,13 @@ def check_exact(model, criterion="xi", terms=3, digits=20):
 
     Examples
     --------
-    >>> r = check_exact("tsuji", "xi", 2, 15)
+    >>> from derivation.model import model_from
+    >>> r = check_exact(model_from("tsuji"), "xi", 2, 15)
     >>> r["eps"]["2"]
     ('0.986960440108936', '0.986960440108936')
     """
     import sympy  # heavy: only the exact forms need it
 
-    model, criterion = model_from(model), criterion_from(criterion)
     terms = integer(terms, "terms", 1, MAX_EXACT_TERMS)
     digits = check_digits(digits)
     e, d, T0 = exact_terms(model, criterion, terms)

@@ -41,7 +41,8 @@ Examples
 >>> rel = reversal_relations(4)
 >>> sympy.factor(rel["e_2"]), rel["d_1"]
 (e_1**2*(gamma + 1)/2, e_1*mu/2)
->>> vanishing_orders("hertz-dashpot")
+>>> from derivation.model import model_from
+>>> vanishing_orders(model_from("hertz-dashpot"))
 [10]
 """
 
@@ -53,7 +54,6 @@ from types import SimpleNamespace
 import mpmath
 
 from ..checks import integer
-from ..model import model_from
 from . import powerseries as ps
 from .coefficients import _pipeline, expansion
 from .exact import t2_relation
@@ -162,12 +162,12 @@ def vanishing_orders(model, up_to=60):
 
     Examples
     --------
-    >>> vanishing_orders("a=2,b=0"), vanishing_orders("viscoelastic"), vanishing_orders("a=3,b=1/2")
+    >>> from derivation.model import model_from
+    >>> vanishing_orders(model_from("a=2,b=0")), vanishing_orders(model_from("viscoelastic")), vanishing_orders(model_from("a=3,b=1/2"))
     ([6], [], [8])
-    >>> vanishing_orders("a=5/2,b=0")  # K = 14/3: no coefficient is forced to vanish
+    >>> vanishing_orders(model_from("a=5/2,b=0"))  # K = 14/3: no coefficient is forced to vanish
     []
     """
-    model = model_from(model)
     up_to = integer(up_to, "up_to", 1, 10**4)
     gamma = model.velocity_exponent
     if gamma >= 0:
@@ -186,10 +186,10 @@ def residue_relations(model, up_to=30):
 
     Examples
     --------
-    >>> residue_relations("hertz-dashpot", 25)
+    >>> from derivation.model import model_from
+    >>> residue_relations(model_from("hertz-dashpot"), 25)
     [(1, 10), (2, 15), (3, 20), (4, 25)]
     """
-    model = model_from(model)
     up_to = integer(up_to, "up_to", 1, 10**4)
     gamma = model.velocity_exponent
     out = []
@@ -215,7 +215,8 @@ def check_relations(model, terms, digits):
 
     Examples
     --------
-    >>> r = check_relations("hertz-dashpot", 12, 30)
+    >>> from derivation.model import model_from
+    >>> r = check_relations(model_from("hertz-dashpot"), 12, 30)
     >>> len(r), max(r.values()) < 1e-29
     (13, True)
     >>> [k for k in r if not k.startswith("reversal")]
@@ -223,7 +224,6 @@ def check_relations(model, terms, digits):
     """
     import sympy  # heavy: only the exact forms need it
 
-    model = model_from(model)
     r = expansion(terms, digits, "xi", model)
     e = {int(p): v for p, v in r.eps_terms.items()}
     d = {int(p): v for p, v in r.duration_terms.items()}

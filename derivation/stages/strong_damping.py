@@ -45,7 +45,7 @@ integration at large u (:mod:`derivation.arbiter.strong_damping`), which also ch
 Examples
 --------
 >>> from derivation.model import model_from
->>> [regime(model_from(n)) for n in ("viscoelastic", "tsuji", "hertz-dashpot")]
+>>> [regime(model_from(n)) for n in ("viscoelastic", model_from("tsuji"), model_from("hertz-dashpot"))]
 ['escaping', 'scale-free', 'trapping']
 >>> str(eps_exponent(model_from("viscoelastic"), "xi")), str(eps_exponent(model_from("viscoelastic"), "force"))
 ('5', '5/3')
@@ -60,7 +60,6 @@ from fractions import Fraction
 import mpmath
 
 from ..checks import InputError, nonnegative
-from ..model import criterion_from, model_from
 
 __all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponent", "scale_free_eps",
            "hunt_crossley_closed", "eps_closed_form", "scale_free_duration", "hunt_crossley_duration",
@@ -69,7 +68,6 @@ __all__ = ["regime", "critical_damping_exact", "eps_exponent", "duration_exponen
 
 def regime(model):
     """``"scale-free"`` (a = 1 + 2b), ``"trapping"`` (a > 1 + 2b) or ``"escaping"`` (a < 1 + 2b)."""
-    model = model_from(model)
     d = Fraction(model.a) - 1 - 2 * Fraction(model.b)
     return "scale-free" if d == 0 else ("trapping" if d > 0 else "escaping")
 
@@ -79,7 +77,6 @@ def critical_damping_exact(model):
     trapping: computed by integration, :func:`derivation.arbiter.strong_damping.critical_damping`)."""
     import sympy  # heavy: only the exact form needs it
 
-    model = model_from(model)
     if regime(model) != "scale-free":
         return None
     return 2 * sympy.sqrt(1 + sympy.Rational(str(model.b)))
@@ -90,10 +87,10 @@ def eps_exponent(model, criterion):
 
     Examples
     --------
-    >>> str(eps_exponent("hunt-crossley", "xi")), eps_exponent("linear", "xi"), str(eps_exponent("linear", "force"))
+    >>> from derivation.model import model_from
+    >>> str(eps_exponent(model_from("hunt-crossley"), "xi")), eps_exponent(model_from("linear"), "xi"), str(eps_exponent(model_from("linear"), "force"))
     ('1', None, '2')
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     a, b = Fraction(model.a), Fraction(model.b)
     if criterion == "force":
         return 1 + (a - b) / (b + 1)
@@ -113,10 +110,10 @@ def duration_exponent(model, criterion):
 
     Examples
     --------
-    >>> duration_exponent("viscoelastic", "xi"), duration_exponent("hunt-crossley", "xi")
+    >>> from derivation.model import model_from
+    >>> duration_exponent(model_from("viscoelastic"), "xi"), duration_exponent(model_from("hunt-crossley"), "xi")
     ((Fraction(1, 1), True), (Fraction(3, 5), False))
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     a, b = Fraction(model.a), Fraction(model.b)
     if criterion == "force" and a != b:  # a = b: the force criterion is the xi collision (hunt_crossley_closed)
         return (-1 / (b + 1), True)
@@ -161,14 +158,14 @@ def scale_free_eps(model, u, criterion="xi", dps=15):
 
     Examples
     --------
-    >>> print(scale_free_eps("tsuji", 1.0))   # exp(-pi / 2)
+    >>> from derivation.model import model_from
+    >>> print(scale_free_eps(model_from("tsuji"), 1.0))   # exp(-pi / 2)
     0.207879576350762
-    >>> print(scale_free_eps("linear", 3.0))   # overdamped: never back at X = 0
+    >>> print(scale_free_eps(model_from("linear"), 3.0))   # overdamped: never back at X = 0
     0.0
-    >>> print(scale_free_eps("linear", 3.0, "force"))
+    >>> print(scale_free_eps(model_from("linear"), 3.0, "force"))
     0.0755883093649561
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     if regime(model) != "scale-free":
         raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
     u = _u_value(u)
@@ -232,14 +229,14 @@ def scale_free_duration(model, u, criterion="xi", dps=15):
 
     Examples
     --------
-    >>> print(scale_free_duration("linear", 0.0))   # pi, the undamped half period
+    >>> from derivation.model import model_from
+    >>> print(scale_free_duration(model_from("linear"), 0.0))   # pi, the undamped half period
     3.14159265358979
-    >>> print(scale_free_duration("tsuji", 0.0))   # Hertz's undamped Theta_c0
+    >>> print(scale_free_duration(model_from("tsuji"), 0.0))   # Hertz's undamped Theta_c0
     3.21806545971904
-    >>> scale_free_duration("tsuji", 3.0)
+    >>> scale_free_duration(model_from("tsuji"), 3.0)
     mpf('+inf')
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     if regime(model) != "scale-free":
         raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
     u = _u_value(u)
@@ -286,12 +283,12 @@ def hunt_crossley_duration(model, u, dps=15):
 
     Examples
     --------
-    >>> print(hunt_crossley_duration("hunt-crossley", 0.0))   # the undamped Hertz collision, Theta_c0
+    >>> from derivation.model import model_from
+    >>> print(hunt_crossley_duration(model_from("hunt-crossley"), 0.0))   # the undamped Hertz collision, Theta_c0
     3.21806545971904
-    >>> print(hunt_crossley_duration("hunt-crossley", 1.0))
+    >>> print(hunt_crossley_duration(model_from("hunt-crossley"), 1.0))
     3.47568352706797
     """
-    model = model_from(model)
     if model.a != model.b:
         raise InputError(f"model must have a = b, got a = {model.a}, b = {model.b}")
     u = _u_value(u)
@@ -321,10 +318,10 @@ def has_closed_collision(model):
 
     Examples
     --------
-    >>> has_closed_collision("tsuji"), has_closed_collision("hunt-crossley"), has_closed_collision("viscoelastic")
+    >>> from derivation.model import model_from
+    >>> has_closed_collision(model_from("tsuji")), has_closed_collision(model_from("hunt-crossley")), has_closed_collision(model_from("viscoelastic"))
     (True, True, False)
     """
-    model = model_from(model)
     return model.a == model.b or regime(model) == "scale-free"
 
 
@@ -336,13 +333,13 @@ def collision_closed(model, u, criterion="xi", dps=15):
 
     Examples
     --------
-    >>> e, t = collision_closed("linear", 1.0)
+    >>> from derivation.model import model_from
+    >>> e, t = collision_closed(model_from("linear"), 1.0)
     >>> print(e, t)   # exp(-pi / sqrt 3), pi / sqrt(3/4)
     0.16303353482158 3.62759872846844
-    >>> collision_closed("viscoelastic", 1.0) is None
+    >>> collision_closed(model_from("viscoelastic"), 1.0) is None
     True
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     if not has_closed_collision(model):
         return None
     if model.a == model.b:
@@ -359,16 +356,16 @@ def u_for_eps(model, eps, criterion="xi", dps=15):
 
     Examples
     --------
-    >>> print(u_for_eps("tsuji", 0.5))
+    >>> from derivation.model import model_from
+    >>> print(u_for_eps(model_from("tsuji"), 0.5))
     0.481769257764587
-    >>> print(scale_free_eps("linear", u_for_eps("linear", 0.5, "force"), "force"))
+    >>> print(scale_free_eps(model_from("linear"), u_for_eps(model_from("linear"), 0.5, "force"), "force"))
     0.5
-    >>> print(hunt_crossley_closed(u_for_eps("hunt-crossley", 0.25)))
+    >>> print(hunt_crossley_closed(u_for_eps(model_from("hunt-crossley"), 0.25)))
     0.25
-    >>> u_for_eps("viscoelastic", 0.5) is None
+    >>> u_for_eps(model_from("viscoelastic"), 0.5) is None
     True
     """
-    model, criterion = model_from(model), criterion_from(criterion)
     eps = nonnegative(eps, "eps")
     if not 0 < eps <= 1:
         raise InputError(f"eps must be in (0, 1], got {eps}")
@@ -444,15 +441,15 @@ def duration_closed_form(model, criterion="xi"):
     Examples
     --------
     >>> import sympy
-    >>> expr = duration_closed_form("tsuji")
+    >>> from derivation.model import model_from
+    >>> expr = duration_closed_form(model_from("tsuji"))
     >>> print(sympy.N(expr.subs(sympy.Symbol("u", positive=True), 0), 15))
     3.21806545971904
-    >>> duration_closed_form("viscoelastic") is None, duration_closed_form("tsuji", "force") is None
+    >>> duration_closed_form(model_from("viscoelastic")) is None, duration_closed_form(model_from("tsuji"), "force") is None
     (True, True)
     """
     import sympy  # heavy: only the closed forms need it
 
-    model, criterion = model_from(model), criterion_from(criterion)
     if regime(model) != "scale-free" or criterion != "xi":
         return None
     u = sympy.Symbol("u", positive=True)
@@ -477,16 +474,16 @@ def eps_closed_form(model, criterion):
 
     Examples
     --------
-    >>> eps_closed_form("tsuji", "xi")
+    >>> from derivation.model import model_from
+    >>> eps_closed_form(model_from("tsuji"), "xi")
     Piecewise((exp(-2*sqrt(5)*pi*u/(5*sqrt(4 - 4*u**2/5))), u < sqrt(5)), (0, True))
-    >>> eps_closed_form("hunt-crossley", "force")
+    >>> eps_closed_form(model_from("hunt-crossley"), "force")
     (LambertW((-u - 1)*exp(-u - 1)) + 1)/u
-    >>> eps_closed_form("viscoelastic", "xi") is None
+    >>> eps_closed_form(model_from("viscoelastic"), "xi") is None
     True
     """
     import sympy  # heavy: only the closed forms need it
 
-    model, criterion = model_from(model), criterion_from(criterion)
     u = sympy.Symbol("u", positive=True)
     if model.a == model.b:
         return (1 + sympy.LambertW(-(1 + u) * sympy.exp(-(1 + u)))) / u

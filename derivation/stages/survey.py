@@ -38,10 +38,11 @@ D = 30 (``tests/cases/survey.json``, written by ``tests/cases/generate_survey.py
 
 Examples
 --------
->>> row = survey_law("tsuji", 30)
+>>> from derivation.model import model_from
+>>> row = survey_law(model_from("tsuji"), 30)
 >>> row["e_3"]
 '-1/10*C_1 + -1/6*C_1^3'
->>> survey_law("viscoelastic", 20)["e_3"] is None
+>>> survey_law(model_from("viscoelastic"), 20)["e_3"] is None
 True
 """
 
@@ -53,7 +54,7 @@ from fractions import Fraction
 import mpmath
 
 from ..checks import integer
-from ..model import model_from
+from ..model import member
 from .closed_forms import first_order_loss, half_duration
 from .coefficients import expansion
 from .strong_damping import regime
@@ -61,7 +62,8 @@ from .strong_damping import regime
 __all__ = ["survey_law", "survey", "reversal_form_e3", "GRID"]
 
 #: The grid of the notebook's search: a in {1, 5/4, 3/2, 2, 5/2, 3}, b in {0, 1/4, 1/2, 1, 3/2, 2}.
-GRID = tuple(f"a={a},b={b}" for a in ("1", "5/4", "3/2", "2", "5/2", "3") for b in ("0", "1/4", "1/2", "1", "3/2", "2"))
+GRID = tuple(member(Fraction(a), Fraction(b)) for a in ("1", "5/4", "3/2", "2", "5/2", "3")
+             for b in ("0", "1/4", "1/2", "1", "3/2", "2"))
 
 #: the monomials ``C_1^j / T_0^i``, ``i + j <= 3``
 _POWERS = tuple((j, i) for i in range(4) for j in range(4 - i))
@@ -98,10 +100,11 @@ def reversal_form_e3(model):
 
     Examples
     --------
-    >>> reversal_form_e3("tsuji"), reversal_form_e3("hunt-crossley")
+    >>> from derivation.model import model_from
+    >>> reversal_form_e3(model_from("tsuji")), reversal_form_e3(model_from("hunt-crossley"))
     (Fraction(-1, 6), Fraction(-1, 1))
     """
-    g = model_from(model).velocity_exponent
+    g = model.velocity_exponent
     return -(1 + g) * (1 + 2 * g) / 6
 
 
@@ -141,7 +144,6 @@ def survey_law(model, digits=30):
         ``{"law", "a", "b", "regime", "basis", "e_3", "R_3", "d_2"}``: relations as strings in the names of the basis
         (``"1/15"``, ``"-1/10*C_1 + -1/6*C_1^3"``), ``basis`` the names used.
     """
-    model = model_from(model)
     digits = integer(digits, "digits", 20, 100)
     r = expansion(3, 2 * digits, "xi", model)
     keep = _independent(model, 2 * digits)
@@ -163,7 +165,8 @@ def survey(laws=GRID, digits=30):
 
     Examples
     --------
-    >>> [r["d_2"] for r in survey(["a=1,b=1", "a=3,b=2"], 30)]
+    >>> from derivation.model import model_from
+    >>> [r["d_2"] for r in survey([model_from("a=1,b=1"), model_from("a=3,b=2")], 30)]
     ['1/24', '1/10*C_1/T_0']
     """
     return [survey_law(law, digits) for law in laws]

@@ -7,9 +7,10 @@ checks every relation in the file to 70 digits, a second time and with more than
 import json
 import pathlib
 
+from derivation.model import model_from
 from derivation.stages.survey import GRID, survey
 
-EXTRA = ("a=1/2,b=1", "a=1,b=7/3", "a=2,b=3/2")
+EXTRA = tuple(model_from(spec) for spec in ("a=1/2,b=1", "a=1,b=7/3", model_from("a=2,b=3/2")))
 
 if __name__ == "__main__":
     rows = survey(GRID + EXTRA, digits=30)
