@@ -19,91 +19,45 @@ The package follows the argument of Schwager and Pöschel, Phys. Rev. E 57, 650
 and :mod:`derivation.checks` (argument checks), :mod:`derivation.model` (the problem description),
 :mod:`derivation.progress` (progress bars).
 
+The public API (CONVENTIONS.md, "The public API") takes any contact model and criterion, as a name
+(``"viscoelastic"``, ``"tsuji"``, ``"a=2,b=1/3"``) or a :class:`Model`, in SI units: :func:`stiffness` (or a
+:class:`Pair` or :class:`Wall` of :class:`Material` values), :func:`calibrate`, :func:`epsilon`,
+:func:`collision_time` and :func:`coefficients`.
+
 Examples
 --------
+Glass beads (E = 63 GPa, nu = 0.24, R = 1 mm, density 2500 kg/m^3) whose eps is 0.7 at 0.5 m/s, Tsuji's law:
+
 >>> import derivation
->>> C, T, theta = derivation.coefficients(2, 12).strings()
+>>> k = derivation.stiffness(63e9, 0.24, 1e-3, 2500.0, model="tsuji")
+>>> c = derivation.calibrate(0.7, 0.5, k, model="tsuji")
+>>> derivation.epsilon([0.5, 1.0, 3.0], c, k, model="tsuji").round(9).tolist()   # eps does not depend on g
+[0.7, 0.7, 0.7]
+>>> A = derivation.calibrate(0.7, 0.5, k)                  # the paper's law: eps falls as g grows
+>>> derivation.epsilon([0.5, 1.0, 3.0], A, k).round(6).tolist()
+[0.7, 0.664624, 0.602555]
+>>> C, T, theta = derivation.coefficients(2, 12).paper_strings()
 >>> C
 ['1.15344885810', '0.798266560945']
 """
 
-from .codegen import default_module
-from .stages.coefficients import coefficients, exact_coefficients
-from .stages.series import eta_terms, x_terms
+import importlib
+
 from .version import __version__
 
-__all__ = ["coefficients", "exact_coefficients", "eta_terms", "x_terms", "epsilon", "collision_time", "__version__"]
+#: The public names, each loaded from :mod:`derivation.api` on first use (PEP 562): importing the package (which
+#: every ``derivation`` command does) costs nothing until a name is used.
+__all__ = ["Model", "Material", "Pair", "Wall", "Expansion", "stiffness", "calibrate", "epsilon", "collision_time",
+           "coefficients", "exact_coefficients", "eta_terms", "x_terms", "__version__"]
 
 
-def epsilon(g, A, rho, criterion="xi"):
-    """Coefficient of restitution ``eps(g)`` for dissipative constant A and rho.
-
-    Runs the shipped, certified module (:func:`derivation.codegen.default_module`) for
-    every ``u = (3/2) A rho^(2/5) g^(1/5) >= 0``: relative error below 1e-12 against
-    direct integration for ``u <= 2`` with the criterion ``"xi"`` (the paper's) and
-    ``u <= 4`` with ``"force"`` (the spheres part when the contact force vanishes),
-    from the series; beyond, strong-damping pieces fitted to direct integration up to
-    u = 1000 (within about 1e-13, the module's header says how much), then the derived
-    power laws.  Negative, non-finite or non-real inputs raise ValueError naming the
-    argument.
-
-    Parameters
-    ----------
-    g, A, rho : float or numpy array
-        Impact velocity, dissipative constant, and rho (consistent units).
-    criterion : {"xi", "force"}
-        ``"xi"``: the collision ends when the compression returns to 0 (the paper); ``"force"``: when the contact
-        force first vanishes (delayed recovery, as in DEM codes that clip the force at zero).
-
-    Returns
-    -------
-    float or numpy array
-        eps in [0, 1]; 1 at g = 0.
-
-    Raises
-    ------
-    ValueError
-        Naming the argument, for a negative, non-finite or non-real input, or an unknown criterion.
-
-    Examples
-    --------
-    >>> round(epsilon(1.0, 1e-6, 6.3e11), 12)
-    0.913953289051
-    >>> round(epsilon(1.0, 1e-6, 6.3e11, criterion="force"), 11)  # direct integration: 0.914358011936433
-    0.91435801194
-    """
-    return default_module().epsilon(g, A, rho, criterion)
+def __getattr__(name):
+    if name in __all__:
+        value = getattr(importlib.import_module(".api", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def collision_time(g, A, rho, criterion="xi"):
-    """Duration ``t_c`` of the collision (for ``"force"``, until the spheres part); see :func:`epsilon`.
-
-    ``t_c = Theta_c0 rho^(-2/5) g^(-1/5) (1 + T_1 u + T_2 u^2 + ...)``, from the same shipped module and with the
-    same accuracy as :func:`epsilon` (relative error below 1e-12 against direct integration for ``u <= 2``, criterion
-    ``"xi"``, and ``u <= 4``, criterion ``"force"``); past a critical damping it is infinite.
-
-    Parameters
-    ----------
-    g, A, rho : float or numpy array
-        Impact velocity (positive), dissipative constant, and rho (consistent units: SI gives seconds).
-    criterion : {"xi", "force"}
-        ``"xi"``: until the compression returns to 0 (the paper); ``"force"``: until the contact force vanishes.
-
-    Returns
-    -------
-    float or numpy array
-        The duration, in the time unit of the inputs; ``inf`` past a critical damping.
-
-    Raises
-    ------
-    ValueError
-        Naming the argument, for g <= 0 or a negative, non-finite or non-real input.
-
-    Examples
-    --------
-    >>> print(f"{collision_time(1.0, 1e-6, 6.3e11):.10e}")
-    6.1937831338e-05
-    >>> print(f"{collision_time(1.0, 1e-6, 6.3e11, criterion='force'):.10e}")  # direct integration: 6.04375467071e-05
-    6.0437546707e-05
-    """
-    return default_module().collision_time(g, A, rho, criterion)
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
