@@ -41,13 +41,28 @@ t = time.perf_counter(); coefficients(30, 50); print(time.perf_counter() - t)
 """,
     "expansion(20, 30, tsuji, force)": """
 import time
+from derivation.model import model_from
 from derivation.stages.coefficients import expansion
-t = time.perf_counter(); expansion(20, 30, "force", "tsuji"); print(time.perf_counter() - t)
+tsuji = model_from("tsuji")
+t = time.perf_counter(); expansion(20, 30, "force", tsuji); print(time.perf_counter() - t)
 """,
     "cold first derivation.epsilon": """
 import subprocess, sys, time
 t = time.perf_counter()
 subprocess.run([sys.executable, "-c", "import derivation; derivation.epsilon(1.0, 1e-6, 6.3e11)"], check=True)
+print(time.perf_counter() - t)
+""",
+    "cold CLI --help": """
+import subprocess, sys, time
+t = time.perf_counter()
+subprocess.run([sys.executable, "-m", "derivation", "--help"], check=True, capture_output=True)
+print(time.perf_counter() - t)
+""",
+    "cold CLI calibrate --eps 0.9 --g 1 --rho 6.3e11": """
+import subprocess, sys, time
+t = time.perf_counter()
+subprocess.run([sys.executable, "-m", "derivation", "calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11"],
+               check=True, capture_output=True)
 print(time.perf_counter() - t)
 """,
     "cold CLI coefficients --order 20 --digits 50": """

@@ -29,7 +29,7 @@ import warnings
 from ..checks import InputError
 from ..progress import enable, heartbeat
 from ..version import __version__
-from .commands import COMMANDS
+from .commands import SUMMARIES, command
 
 __all__ = ["main", "main_entry", "one_line", "MAX_ECHO", "parser"]
 
@@ -50,8 +50,12 @@ class _Parser(argparse.ArgumentParser):
             (_HELP["out"] or sys.stdout).write(message)
 
 
-def parser():
-    """The argument parser of every subcommand (the CLI reference is generated from it)."""
+def parser(only=None):
+    """The argument parser of every subcommand (the CLI reference is generated from it).
+
+    With ``only`` (a subcommand's name, or ``""`` for none) the other subcommands are listed by name and summary
+    without their options, and their modules are not imported: what :func:`main` parses with.
+    """
     p = _Parser(prog="derivation", description="Coefficient of restitution of viscoelastic spheres, derived to any order.",
                 epilog="Every command exits 0, or 2 with one line on standard error naming the option at fault "
                        "(bad values, numbers beyond double precision computed from them, unreadable files, closed "
@@ -62,9 +66,22 @@ def parser():
     p.add_argument("--version", action="version", version=f"derivation {__version__}")
     sub = p.add_subparsers(dest="command", parser_class=_Parser)
     sub.required = True
-    for command in COMMANDS.values():
-        command.add_parser(sub)
+    for name, summary in SUMMARIES.items():
+        if only is None or name == only:
+            command(name).add_parser(sub)
+        else:
+            sub.add_parser(name, help=summary)
     return p
+
+
+def _chosen(argv):
+    """The subcommand ``argv`` names (its first word that is not an option), ``""`` for none."""
+    for token in argv:
+        if not token.startswith("-"):
+            return token if token in SUMMARIES else ""
+        if token == "--":
+            return ""
+    return ""
 
 
 def one_line(text, limit=MAX_ECHO):
@@ -189,9 +206,9 @@ def main(argv=None, out=None, err=None):
         with warnings.catch_warnings():
             warnings.simplefilter("error")  # numpy's and scipy's warnings are failures to check for, never printed
             try:
-                args = parser().parse_args(argv)
+                args = parser(_chosen(argv)).parse_args(argv)
                 with heartbeat(f"derivation {args.command}") as clear:  # on a terminal: a line after 2 s of work
-                    COMMANDS[args.command].run(args, _Erasing(out, clear))
+                    command(args.command).run(args, _Erasing(out, clear))
             except SystemExit as exc:  # --help / --version: what they wrote must reach the output
                 out.flush()
                 return int(exc.code or 0)

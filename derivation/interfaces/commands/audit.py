@@ -10,6 +10,7 @@ from ...applications.conversions import AUDIT_TARGETS, audit
 from ...applications.runners import available
 from ...checks import number_list
 from ..options import call, format_option
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -19,8 +20,7 @@ NAME = "audit"
 
 def add_parser(sub):
     """Add ``derivation audit`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="the eps each DEM code's own conversion gives, predicted and (--measure) run in the "
-                                  "installed codes, with the version every row holds for")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("--code", default=None, help="one code only: lammps, liggghts, yade or mercurydpm")
     p.add_argument("--targets", default=",".join(str(t) for t in AUDIT_TARGETS),
                    help="comma-separated target eps in (0, 1] (default 0.1,0.5,0.9)")

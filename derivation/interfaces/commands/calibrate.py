@@ -29,6 +29,7 @@ from ..options import (
     stiffness_from_material,
 )
 from ..tables import fit_as_json, render_code_comparison, render_fits
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -41,7 +42,7 @@ _FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes 
 
 def add_parser(sub):
     """Add ``derivation calibrate`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="the dissipative constant A for which epsilon(G) = E")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("--data", default=None,
                    help="fit to a table of measurements instead: CSV with a header naming g, eps and optionally sigma "
                         "(# comments) or JSON, a list of objects with those keys; --model all ranks every model")
@@ -158,7 +159,7 @@ def run(args, out):
 
 
 def _paper_json(r):
-    return {"A": repr(r["A"]), "rho": repr(r["rho"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": repr(r["g"]),
+    return {"model": r["model"].as_dict(), "A": repr(r["A"]), "rho": repr(r["rho"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": repr(r["g"]),
             "collision_time": repr(r["collision_time"]), "eps_direct_integration": repr(r["check"]),
             "check": r["check_route"], "criterion": r["criterion"],
             "predictions": [{k: repr(v) for k, v in p.items()} for p in r["predictions"]]}

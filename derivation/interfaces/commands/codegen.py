@@ -20,6 +20,7 @@ from ...codegen import (
     generate,
 )
 from ..options import call, model_of, model_option, output_file, write_file
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -31,7 +32,7 @@ _RENAME = {"target ": "--target", "terms_force": "--order-force", "terms": "--or
 
 def add_parser(sub):
     """Add ``derivation codegen`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="write a generated numeric module (numpy only, or a C header)")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("-o", "--output", default=None, help="file to write (default: standard output)")
     p.add_argument("--target", choices=tuple(sorted(TARGETS)), default="python", help="python module or C header")
     p.add_argument("--u-max", default=None,

@@ -33,6 +33,7 @@ from ..options import (
     notation,
     u_critical,
 )
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -44,7 +45,7 @@ _RENAME = {"max_power": "--order", "order": "--order", "digits": "--digits", "te
 
 def add_parser(sub):
     """Add ``derivation coefficients`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="C_1..C_K and T_1..T_K to D significant digits")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("--order", required=True,
                    help=f"K, the number of coefficients, 1 to {MAX_TERMS} (K = 20 at 50 digits: 2 s; K = 60 at 20 digits: "
                         "about a minute)")
@@ -147,7 +148,7 @@ def _paper(K, D, args, model, out):
         _paper_force(K, D, args, model, out)
         return
     r = call(coefficients, K, D, rename=_RENAME)
-    C, T, theta = r.strings()
+    C, T, theta = r.paper_strings()
     exact = _paper_exact(K, D, r) if args.exact else None
     forms = _exact_forms(K, D, model, "xi") if args.exact else None
     if args.format == "json":

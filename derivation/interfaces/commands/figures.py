@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..figures import save_all
 from ..options import output_dir
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -13,7 +14,7 @@ NAME = "figures"
 
 def add_parser(sub):
     """Add ``derivation figures`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="write the figures (PNG) of the notebooks; needs matplotlib (about 30 s)")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("-o", "--output", default="figures", help="directory, created if missing (default: ./figures)")
     return p
 

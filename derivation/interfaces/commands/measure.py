@@ -9,6 +9,7 @@ import sys
 from ...applications.runners import RUNNERS, measure
 from ...checks import InputError, integer, number_list, positive
 from ..options import call, format_option
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -18,8 +19,7 @@ NAME = "measure"
 
 def add_parser(sub):
     """Add ``derivation measure`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="run one head-on collision in a real DEM code (LAMMPS, LIGGGHTS, Yade) with a "
-                                  "snippet's settings and report the eps it gives")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("--for", dest="code", required=True, choices=tuple(RUNNERS), help="the DEM code to run")
     p.add_argument("snippet", help="file with the code's input, one placeholder line where the box and the particles "
                                    "go (as calibrate --for prints it); - reads standard input")

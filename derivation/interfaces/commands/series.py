@@ -17,6 +17,7 @@ from ...stages.separation import departs, departure_series, force_powers
 from ...stages.series import eta_terms, parse_power, x_terms
 from ..formatting import frac_latex, terms_latex, terms_text
 from ..options import call, criterion_option, format_option, model_of, model_option, notation
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -29,7 +30,7 @@ FAMILY_MAX_ORDER = 40
 
 def add_parser(sub):
     """Add ``derivation series`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="sqrt(Theta) series of eta and x with exact coefficients")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("--order", required=True,
                    help="highest power of Theta: a multiple of 1/2 from 1/2 to 150, e.g. 5.5 (150 takes about a minute); "
                         f"other models: any positive rational up to {FAMILY_MAX_ORDER}")
@@ -66,7 +67,7 @@ def _paper(args, model, out):
         departure = {"q": "u^(5/2) eps^(1/2)", "phi": {str(k): str(c) for k, c in enumerate(phi)},
                      "F": {str(k): str(c) for k, c in enumerate(F)}}
     if args.format == "json":
-        doc = {"order": str(order), "criterion": args.criterion, "x": [t.as_dict() for t in x],
+        doc = {"order": str(order), "model": model.as_dict(), "criterion": args.criterion, "x": [t.as_dict() for t in x],
                "eta": [t.as_dict() for t in eta]}
         if departure:
             doc["departure"] = departure

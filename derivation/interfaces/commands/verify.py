@@ -24,6 +24,7 @@ from ..options import (
     u_critical,
 )
 from ..tables import render_comparison, render_comparison_mp, render_family_comparison, render_paper_fit
+from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
@@ -35,7 +36,7 @@ _PARAMETERS = ("A", "rho", "c", "k")
 
 def add_parser(sub):
     """Add ``derivation verify`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
-    p = sub.add_parser(NAME, help="compare the series with direct integration in physical units")
+    p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("--A", dest="A", default=None, help="dissipative constant A (s) (model viscoelastic)")
     p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)) (model viscoelastic)")
     p.add_argument("--c", dest="c", default=None, help="damping constant c of another model (units of k, b)")
@@ -102,7 +103,7 @@ def run(args, out):
 def _paper_json(model, A, rho, K, criterion, rows, fit, digits, mp_rows, out):
     keep = ("g", "u", "beyond_radius", "eps_series", "eps_direct", "eps_error", "tc_series", "tc_direct",
             "tc_relative_error")
-    doc = {"A": repr(A), "rho": repr(rho), "order": K, "criterion": criterion, "u_critical": u_critical(model, criterion),
+    doc = {"model": model.as_dict(), "A": repr(A), "rho": repr(rho), "order": K, "criterion": criterion, "u_critical": u_critical(model, criterion),
            "rows": [{k: (r[k] if r[k] is None or isinstance(r[k], bool) else repr(r[k])) for k in keep} for r in rows]}
     if fit:
         doc["paper_fit"] = json_strings(fit)
