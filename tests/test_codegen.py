@@ -79,7 +79,9 @@ def test_shipped_module_regenerates_byte_for_byte():
     from derivation.codegen import DEFAULT_FILE
 
     code = "import sys; from derivation.codegen import generate; sys.stdout.write(generate(use_shipped=False))"
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    # a guard against a hang, not a speed target (benchmarks/ measures speed): on this project's 2-core machine the
+    # generation took 769 s alone and 822 s beside the rest of the suite on 2026-12-18, under 600 s before
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, r.stderr
     # up to the last bits of what direct integration gives on this CPU (tests.conftest.same_up_to_rounding)
     assert same_up_to_rounding(r.stdout, DEFAULT_FILE.read_text(encoding="utf-8"))
