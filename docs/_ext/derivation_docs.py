@@ -132,6 +132,11 @@ def _api_page(name):
                 lines += [f"   :value: {_one_line_repr(obj)}"]
             lines += [""] + [f"   {line}" for line in comments.get(m, ["(no description)"])] + [""]
             continue
+        if kinds[m] == "class" and obj.__module__ != name:  # re-exported (the package face): one entry, at home
+            summary = (obj.__doc__ or "").strip().splitlines()[0] if obj.__doc__ else ""
+            lines += [f".. py:class:: {m}", f"   :module: {name}", "",
+                      f"   :class:`{obj.__module__}.{obj.__qualname__}`, here as ``{name}.{m}``: {summary}", ""]
+            continue
         lines += [f".. auto{kinds[m]}:: {name}.{m}"]
         if kinds[m] == "class":
             lines += ["   :members:", "   :undoc-members:"]
