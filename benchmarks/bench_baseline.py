@@ -75,10 +75,10 @@ print(time.perf_counter() - t)
 }
 
 MODULE = """
-import importlib.util, json, sys, time
+import json, time
 import numpy as np
-spec = importlib.util.spec_from_file_location("m", sys.argv[1]); m = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(m)
+from derivation.codegen import default_module
+m = default_module()
 g = np.random.default_rng(0).uniform(0.01, 10.0, 10**7)
 A, rho = 1e-6, 6.3e11
 def best(f, n=5):
@@ -119,8 +119,7 @@ def main(rev="3ad705b", repeat=3):
                 for case, code in CASES.items():
                     value = float(run(tree, code))
                     best[name][case] = min(best[name].get(case, float("inf")), value)
-                module = tree / "derivation" / "codegen" / "restitution_default.py"
-                for case, value in json.loads(run(tree, MODULE, str(module))).items():
+                for case, value in json.loads(run(tree, MODULE)).items():
                     best[name][case] = min(best[name].get(case, float("inf")), value)
     print(f"baseline {rev} against the working tree (best of {repeat}, alternating):")
     for case in best["now"]:

@@ -269,7 +269,8 @@ class Entry:
         ``"paper"``: results printed in the paper's notation (alpha and v, C_k and T_k, A and rho); ``"family"``:
         the family's (u, e_p and d_p, T_0, c and k).
     shipped : str or None
-        The module name (relative to :mod:`derivation.codegen`) of its shipped, certified module.
+        The stem of its shipped, certified approximants: ``derivation/data/approximants/<stem>.json``, loaded as
+        the module ``derivation.codegen.models.<stem>`` (:mod:`derivation.codegen.store`).
     schedule : dict
         Per criterion: ``(largest u_max accepted, ((u_max up to, series terms), ...))``; the module's default range
         is the last pair's.
@@ -299,23 +300,23 @@ class Entry:
 REGISTRY = {
     "viscoelastic": Entry(
         VISCOELASTIC, "the paper's law: Hertz's force and the viscoelastic damping (3/2) A rho xi^(1/2) xi' "
-        "(Brilliantov et al. 1996)", notation="paper", shipped=".restitution_default",
+        "(Brilliantov et al. 1996)", notation="paper", shipped="viscoelastic",
         schedule={"xi": (2.0, ((1.0, 30), (1.5, 40), (2.0, 50))), "force": (4.0, ((2.0, 30), (4.0, 40)))},
         certify_at=(1.0, 1.0)),
     "tsuji": Entry(
         Model("tsuji", Fraction(3, 2), Fraction(1, 4)), "Hertz's force and the damping c xi^(1/4) xi', proportional to "
         "sqrt(m k_n) (Tsuji, Tanaka and Ishida 1992)",
-        shipped=".models.tsuji", schedule={"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))}),
+        shipped="tsuji", schedule={"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))}),
     "hertz-dashpot": Entry(
         Model("hertz-dashpot", Fraction(3, 2), Fraction(0)), "Hertz's force and a constant dashpot c xi'",
-        shipped=".models.hertz_dashpot", schedule={"xi": (1.5, ((0.7, 40),)), "force": (1.5, ((1.0, 30),))},
+        shipped="hertz_dashpot", schedule={"xi": (1.5, ((0.7, 40),)), "force": (1.5, ((1.0, 30),))},
         critical_digits="1.12798813552016921621316658002"),
     "linear": Entry(
-        Model("linear", Fraction(1), Fraction(0)), "the linear spring-dashpot k xi + c xi'", shipped=".models.linear",
+        Model("linear", Fraction(1), Fraction(0)), "the linear spring-dashpot k xi + c xi'", shipped="linear",
         schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))}),
     "hunt-crossley": Entry(
         Model("hunt-crossley", Fraction(3, 2), Fraction(3, 2)), "Hertz's force and the damping c xi^(3/2) xi', proportional to "
-        "it (Hunt and Crossley 1975)", shipped=".models.hunt_crossley",
+        "it (Hunt and Crossley 1975)", shipped="hunt_crossley",
         schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))}),
 }
 
@@ -332,7 +333,7 @@ def entry(model):
     Examples
     --------
     >>> entry(MODELS["tsuji"]).shipped, entry(model_from("a=2,b=1")) is GENERIC
-    ('.models.tsuji', True)
+    ('tsuji', True)
     """
     return REGISTRY.get(model.name, GENERIC)
 

@@ -75,8 +75,9 @@ def test_header_is_self_describing(module_path):
 
 @pytest.mark.slow
 def test_shipped_module_regenerates_byte_for_byte():
-    # recompute from scratch (series, approximants, certification by integration) in a fresh process
-    from derivation.codegen import DEFAULT_FILE
+    # recompute from scratch (series, approximants, certification by integration) in a fresh process, and render
+    # the module from it and from the shipped data
+    from derivation.codegen import generate
 
     code = "import sys; from derivation.codegen import generate; sys.stdout.write(generate(use_shipped=False))"
     # a guard against a hang, not a speed target (benchmarks/ measures speed): on this project's 2-core machine the
@@ -84,13 +85,13 @@ def test_shipped_module_regenerates_byte_for_byte():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, r.stderr
     # up to the last bits of what direct integration gives on this CPU (tests.conftest.same_up_to_rounding)
-    assert same_up_to_rounding(r.stdout, DEFAULT_FILE.read_text(encoding="utf-8"))
+    assert same_up_to_rounding(r.stdout, generate())
 
 
 def test_cli_codegen_default_is_the_shipped_module(module_path):
-    from derivation.codegen import DEFAULT_FILE
+    from derivation.codegen import generate
 
-    assert module_path.read_bytes() == DEFAULT_FILE.read_bytes()
+    assert module_path.read_text(encoding="utf-8") == generate()
 
 
 def test_golden_files():
@@ -106,11 +107,11 @@ def test_golden_files():
 
 def test_runtime_is_copied_verbatim():
     # every line of the runtime below its data block stands in the generated module, in order
-    from derivation.codegen import DEFAULT_FILE, runtime
+    from derivation.codegen import generate, runtime
 
     src = pathlib.Path(runtime.__file__).read_text(encoding="utf-8")
     tail = src.split("# --- end of data ---\n", 1)[1]
-    assert DEFAULT_FILE.read_text(encoding="utf-8").endswith(tail)
+    assert generate().endswith(tail)
 
 
 @pytest.mark.parametrize("bad", [True, "1", 1j, np.array([1 + 1j]), [object()], np.array(["1"]), None,

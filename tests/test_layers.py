@@ -92,14 +92,14 @@ def test_no_import_goes_up_a_layer():
     assert not bad, "\n".join(bad)
 
 
-#: The runtime of the generated modules and the shipped generated modules are standalone programs (numpy only,
-#: no layer of the package), copied verbatim into every generated file; their lazy imports (``os`` and
-#: ``concurrent.futures``) serve only their thread pool and are left as the generated files have them.
-STANDALONE = {"derivation.codegen.runtime", "derivation.codegen.restitution_default"}
+#: The runtime of the generated modules is a standalone program (numpy only, no layer of the package), copied
+#: verbatim into every generated file; its lazy imports (``os`` and ``concurrent.futures``) serve only its thread
+#: pool and are left as the generated files have them.
+STANDALONE = {"derivation.codegen.runtime"}
 
 
 def _standalone(dotted):
-    return dotted in STANDALONE or (dotted.startswith("derivation.codegen.models.") and not dotted.endswith("__main__"))
+    return dotted in STANDALONE
 
 
 def test_imports_inside_functions_are_heavy_third_party_with_a_reason():

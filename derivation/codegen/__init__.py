@@ -5,11 +5,11 @@ approximant (:mod:`derivation.codegen.approximation`) and its certificate as a
 header, a data block and a runtime copied verbatim (``runtime.py``,
 ``runtime.h``).
 
-The certified default module ships inside the package as the generated file
-``derivation/codegen/restitution_default.py`` (:func:`default_module` imports
-it; a test regenerates it and compares bytes).  :func:`generate` with the
-default options returns it, or renders the C target from its data, without
-recomputing anything.
+The certified approximants of every named model ship inside the package as data
+(``derivation/data/approximants/<model>.json``, :mod:`derivation.codegen.store`;
+a test recomputes them and compares): :func:`model_module` evaluates them with
+the runtime, and :func:`generate` with a model's default options renders its
+``.py`` or ``.h`` from them without recomputing anything.
 
 Examples
 --------
@@ -24,12 +24,10 @@ from __future__ import annotations
 
 import contextlib
 import functools
-import importlib
 import os
 import time
 import types
 from fractions import Fraction
-from pathlib import Path
 
 from ..arbiter.strong_damping import returns
 from ..checks import InputError, choice, integer, interval
@@ -39,28 +37,23 @@ from ..stages.coefficients import estimated_minutes
 from ..stages.strong_damping import regime
 from ..stages.values import truncation_probe
 from ..version import __version__
-from . import c_target, python_target
+from . import c_target, python_target, store
 from .approximation import (
     U_MAX_LIMIT,
-    Approximant,
-    Piece,
     build,
     certify,
     terms_for,
     u_max_limit,
 )
 
-__all__ = ["TARGETS", "generate", "DEFAULTS", "U_MAX_LIMIT", "default_module",
-           "load_module", "DEFAULT_FILE", "regenerate_command", "model_module", "options", "shipped_variants",
-           "shipped_models", "shipped_path", "refuse_before_work"]
+__all__ = ["TARGETS", "generate", "approximants", "DEFAULTS", "U_MAX_LIMIT", "default_module",
+           "load_module", "regenerate_command", "model_module", "options", "shipped_models", "refuse_before_work"]
 
 TARGETS = {"python": python_target.render, "c": c_target.render}
 
 #: Default options of the paper's law: certified to 1e-12 for u <= 2 (criterion xi, eps >= 0.095) and
 #: u <= 4 (force, eps >= 0.093); every model's come from its :attr:`derivation.model.Entry.schedule`.
 DEFAULTS = {"u_max": 2.0, "terms": 50, "tol": 3e-13, "u_max_force": 4.0, "terms_force": 40}
-#: The shipped default module (generated; regenerate with ``python -m derivation codegen -o`` this path).
-DEFAULT_FILE = Path(__file__).with_name("restitution_default.py")
 _CLAIM = 1e-12
 #: Below this design tolerance the direct integration that certifies the module cannot confirm it.
 TOL_MIN = 1e-13
@@ -157,18 +150,34 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     if target not in targets:
         raise InputError(f"target {target} is not generated for the model {model.name}; use target "
                          f"{' or '.join(targets)}")
+    data = approximants(u_max, terms, tol, certify_points, use_shipped, u_max_force, terms_force, model)
+    chosen = options(model, u_max, terms, tol, u_max_force, terms_force)
+    return TARGETS[target](store.variants(data, model), data["version"], regenerate_command(target, *chosen, model))
+
+
+def approximants(u_max=None, terms=None, tol=None, certify_points=24, use_shipped=True, u_max_force=None,
+                 terms_force=None, model=VISCOELASTIC):
+    """The approximants of ``model`` and their certificates as data (:func:`derivation.codegen.store.as_data`).
+
+    Parameters as :func:`generate`.  With the model's default options and ``use_shipped`` they are the shipped
+    data file's (:func:`derivation.codegen.store.read`), else computed afresh and certified by direct integration.
+
+    Examples
+    --------
+    >>> data = approximants()
+    >>> data["model"]["name"], data["criteria"]["xi"]["certificate"]["points"]
+    ('viscoelastic', 24)
+    """
     chosen = options(model, u_max, terms, tol, u_max_force, terms_force)
     u_max, terms, tol, u_max_force, terms_force = chosen
-    shipped = model_module(model) if use_shipped and certify_points == 24 and chosen == options(model) else None
-    if shipped is not None and target == "python":
-        return Path(shipped.__file__).read_text(encoding="utf-8")
-    if shipped is not None:
-        variants = shipped_variants(shipped, model)
-    else:
-        refuse_before_work(model, u_max, terms, u_max_force, terms_force)
-        variants = _variants(((u_max, terms, tol, certify_points, model, "xi"),
-                              (u_max_force, terms_force, tol, certify_points, model, "force")))
-    return TARGETS[target](variants, __version__, regenerate_command(target, *chosen, model))
+    if use_shipped and certify_points == 24 and chosen == options(model):
+        shipped = store.read(model)
+        if shipped is not None:
+            return shipped
+    refuse_before_work(model, u_max, terms, u_max_force, terms_force)
+    variants = _variants(((u_max, terms, tol, certify_points, model, "xi"),
+                          (u_max_force, terms_force, tol, certify_points, model, "force")))
+    return store.as_data(variants, __version__, regenerate_command("python", *chosen, model))
 
 
 #: A trapping law's module (criterion xi) is refused where ``u_max`` exceeds this fraction of its critical
@@ -306,19 +315,22 @@ def _certify(approx, points):
 
 
 def default_module():
-    """The shipped default module (the paper's law), imported: certified to 1e-12 for ``u <= 2`` (xi) and
-    ``u <= 4`` (force).
+    """The shipped module of the paper's law (:func:`model_module` of it): certified to 1e-12 for every
+    ``u >= 0``, both criteria.
 
-    This is the code path behind :func:`derivation.epsilon` and
-    :func:`derivation.collision_time`; it costs one import.
+    This is the code path behind :func:`derivation.epsilon` and :func:`derivation.collision_time` for the paper's
+    law.
     """
     return model_module(VISCOELASTIC)
 
 
 def model_module(model):
-    """The shipped generated module of a named contact model (``derivation/codegen/models/``), imported, or None.
+    """The shipped approximants of a named contact model as a module (:func:`derivation.codegen.store.module`),
+    or None.
 
-    For ``viscoelastic`` it is :func:`default_module`; members given as ``a=P,b=Q`` have none.
+    The module has the API of a file that :func:`generate` writes: ``epsilon_u``, ``duration_u``,
+    ``collision_time_u`` and ``epsilon`` and ``collision_time`` in the model's parameters.  Members given as
+    ``a=P,b=Q`` have none.
 
     Examples
     --------
@@ -327,18 +339,11 @@ def model_module(model):
     >>> m.MODEL["b"], m.PARAMETERS, round(m.epsilon_u(0.5), 9)
     ('1/4', ('c', 'k'), 0.486396675)
     """
-    name = entry(model).shipped
-    return None if name is None else importlib.import_module(name, __name__)
-
-
-def shipped_path(model):
-    """The file of the shipped module of ``model`` (None for members given as ``a=P,b=Q``)."""
-    name = entry(model).shipped
-    return None if name is None else Path(__file__).parent.joinpath(*name.lstrip(".").split(".")).with_suffix(".py")
+    return store.module(model)
 
 
 def shipped_models():
-    """The names of the models that have a shipped, certified module (their :attr:`derivation.model.Entry.shipped`).
+    """The names of the models that have shipped, certified approximants (their :attr:`derivation.model.Entry.shipped`).
 
     Examples
     --------
@@ -346,30 +351,6 @@ def shipped_models():
     ('viscoelastic', 'tsuji', 'hertz-dashpot', 'linear', 'hunt-crossley')
     """
     return tuple(name for name, e in REGISTRY.items() if e.shipped)
-
-
-def shipped_variants(m=None, model=VISCOELASTIC):
-    """``{criterion: (Approximant, certificate)}`` read back from a shipped module's data (default: the paper's)."""
-    m = m or default_module()
-    out = {}
-    for c in m.CRITERIA:
-        def pieces(table, kinds):
-            return tuple(Piece(lo, hi, num, den, kind) for (lo, hi, num, den), kind in zip(table, kinds, strict=True))
-
-        o = m.OPTIONS[c]
-        tails = getattr(m, "_TAIL_EPS", {}).get(c, ()), getattr(m, "_TAIL_DUR", {}).get(c, ())
-        approx = Approximant(o["u_max"], o["terms"], o["digits"], o["tol"], pieces(m._EPS[c], m.METHOD[c]["epsilon"]),
-                             pieces(m._DUR[c], m.METHOD[c]["collision_time"]), m.THETA_C0, m.C, m.T, c,
-                             m.POWER[c], model,
-                             None if m.DURATION_POWER[c] == m.POWER[c] else m.DURATION_POWER[c], *tails)
-        cert = {"eps": m.ACCURACY[c]["epsilon"], "collision_time": m.ACCURACY[c]["collision_time"],
-                "points": m.POINTS[c]}
-        strong = getattr(m, "STRONG_ACCURACY", {}).get(c)
-        if tails[0] and strong:
-            cert.update({"strong_eps": strong["epsilon"], "strong_collision_time": strong["collision_time"],
-                         "strong_points": strong["points"], "strong_u": [o["u_max"], strong.get("u_far", 1000.0)]})
-        out[c] = (approx, cert)
-    return out
 
 
 def load_module(source, name="derivation_generated"):

@@ -84,6 +84,20 @@ def _family_docstrings(m):
 DESCRIPTIONS = {"paper": (_paper_description, _paper_docstrings), "family": (_family_description, _family_docstrings)}
 
 
+#: The comment lines above some names of the data block.
+_COMMENTS = {
+    "PARAMETERS": "#: the physical wrappers' parameters; u = U_SCALE[0] * P0 * P1**U_SCALE[1] * g**U_SCALE[2] and\n"
+                  "#: t_c = THETA_C0 * P1**TIME_SCALE[0] * g**TIME_SCALE[1] * collision_time_u(u)\n",
+    "C": "#: C_1.. and T_1.. (rounded to doubles; exact digits: derivation coefficients)\n",
+    "_EPS": "# pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first\n",
+    "SERIES_RANGES": "#: where the series pieces end; beyond, the strong-damping pieces\n",
+    "_TAIL_EPS": "#: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see "
+                 "derivation.codegen.tails\n",
+    "_CLOSED_EPS": "#: eps in closed form where the law has one (derivation.codegen.tails.closed_eps): (kind, params), "
+                   "else None\n",
+}
+
+
 class PythonGenerator:
     """Printer of a generated Python module (one method per part, as pydy's code generators).
 
@@ -153,7 +167,8 @@ class PythonGenerator:
         lines += ["", "Inputs: real numbers or arrays of them (bool, str, complex raise ValueError); 0-d in, 0-d out."]
         return lines
 
-    def data(self):
+    def values(self):
+        """The data block as ``{name: value}``, in the block's order: what the runtime reads."""
         def pieces(ps):
             return tuple((p.lo, p.hi, p.num, p.den) for p in ps)
 
@@ -165,41 +180,40 @@ class PythonGenerator:
                       "points": cert.get("strong_points", 0),
                       "u_far": cert.get("strong_u", [0.0, 0.0])[1]} for c, (_, cert) in v.items()}
         us, ts = self.model.scales
-        return "".join([
-            _BEGIN,
-            f"MODEL = {self.model.as_dict()!r}\n",
-            "#: the physical wrappers' parameters; u = U_SCALE[0] * P0 * P1**U_SCALE[1] * g**U_SCALE[2] and\n",
-            "#: t_c = THETA_C0 * P1**TIME_SCALE[0] * g**TIME_SCALE[1] * collision_time_u(u)\n",
-            f"PARAMETERS = {self.model.parameters!r}\n",
-            f"U_FORMULA = {self.model.u_formula!r}\n",
-            f"U_SCALE = {us!r}\n",
-            f"TIME_SCALE = {ts!r}\n",
-            f"U_MAX = {a.u_max!r}\n",
-            f"THETA_C0 = {a.theta_c0!r}\n",
-            "#: C_1.. and T_1.. (rounded to doubles; exact digits: derivation coefficients)\n",
-            f"C = {a.C!r}\n",
-            f"T = {a.T!r}\n",
-            f"CRITERIA = {tuple(v)!r}\n",
-            _inf(f"RANGES = {({c: (float('inf') if ap.eps_tail else ap.u_max) for c, (ap, _) in v.items()})!r}\n"),
-            f"POWER = {({c: ap.power for c, (ap, _) in v.items()})!r}\n",
-            f"DURATION_POWER = {({c: ap.power_of['duration'] for c, (ap, _) in v.items()})!r}\n",
-            f"OPTIONS = {({c: dict(terms=ap.terms, u_max=ap.u_max, tol=ap.tol, digits=ap.digits) for c, (ap, _) in v.items()})!r}\n",
-            f"METHOD = {({c: dict(epsilon=tuple(p.kind for p in ap.eps), collision_time=tuple(p.kind for p in ap.duration)) for c, (ap, _) in self.variants.items()})!r}\n",
-            f"POINTS = {({c: cert['points'] for c, (_, cert) in self.variants.items()})!r}\n",
-            f"ACCURACY = {accuracy!r}\n",
-            "# pieces per criterion: (u_lo, u_hi, numerator, denominator), coefficients highest power first\n",
-            f"_EPS = {({c: pieces(ap.eps) for c, (ap, _) in self.variants.items()})!r}\n",
-            f"_DUR = {({c: pieces(ap.duration) for c, (ap, _) in self.variants.items()})!r}\n",
-            "#: where the series pieces end; beyond, the strong-damping pieces\n",
-            f"SERIES_RANGES = {({c: ap.u_max for c, (ap, _) in v.items()})!r}\n",
-            "#: strong-damping pieces per criterion: (u_lo, u_hi, kind, params, coefficients), see derivation.codegen.tails\n",
-            _inf(f"_TAIL_EPS = {({c: ap.eps_tail for c, (ap, _) in v.items()})!r}\n"),
-            _inf(f"_TAIL_DUR = {({c: ap.duration_tail for c, (ap, _) in v.items()})!r}\n"),
-            "#: eps in closed form where the law has one (derivation.codegen.tails.closed_eps): (kind, params), else None\n",
-            f"_CLOSED_EPS = {({c: closed_eps(self.model, c) for c in v})!r}\n",
-            _inf(f"STRONG_ACCURACY = {strong!r}\n"),
-            _END,
-        ])
+        return {
+            "MODEL": self.model.as_dict(),
+            "PARAMETERS": self.model.parameters,
+            "U_FORMULA": self.model.u_formula,
+            "U_SCALE": us,
+            "TIME_SCALE": ts,
+            "U_MAX": a.u_max,
+            "THETA_C0": a.theta_c0,
+            "C": a.C,
+            "T": a.T,
+            "CRITERIA": tuple(v),
+            "RANGES": {c: (float("inf") if ap.eps_tail else ap.u_max) for c, (ap, _) in v.items()},
+            "POWER": {c: ap.power for c, (ap, _) in v.items()},
+            "DURATION_POWER": {c: ap.power_of["duration"] for c, (ap, _) in v.items()},
+            "OPTIONS": {c: dict(terms=ap.terms, u_max=ap.u_max, tol=ap.tol, digits=ap.digits) for c, (ap, _) in v.items()},
+            "METHOD": {c: dict(epsilon=tuple(p.kind for p in ap.eps), collision_time=tuple(p.kind for p in ap.duration))
+                       for c, (ap, _) in v.items()},
+            "POINTS": {c: cert["points"] for c, (_, cert) in v.items()},
+            "ACCURACY": accuracy,
+            "_EPS": {c: pieces(ap.eps) for c, (ap, _) in v.items()},
+            "_DUR": {c: pieces(ap.duration) for c, (ap, _) in v.items()},
+            "SERIES_RANGES": {c: ap.u_max for c, (ap, _) in v.items()},
+            "_TAIL_EPS": {c: ap.eps_tail for c, (ap, _) in v.items()},
+            "_TAIL_DUR": {c: ap.duration_tail for c, (ap, _) in v.items()},
+            "_CLOSED_EPS": {c: closed_eps(self.model, c) for c in v},
+            "STRONG_ACCURACY": strong,
+        }
+
+    def data(self):
+        """The data block's text: :meth:`values` written out, between the two marker lines."""
+        lines = [_BEGIN]
+        for name, value in self.values().items():
+            lines.append(_COMMENTS.get(name, "") + _inf(f"{name} = {value!r}\n"))
+        return "".join(lines + [_END])
 
     @staticmethod
     def runtime():

@@ -36,14 +36,13 @@ from sphinx.util.nodes import nested_parse_with_titles
 
 ROOT = Path(__file__).resolve().parents[2]
 
-#: Modules that are not documented one by one: the template every generated module carries (its API is that of
-#: ``derivation.codegen.restitution_default``), the shipped modules of the other models (the same API, listed on the
-#: page of ``derivation.codegen.models``) and the entry point.
-SKIPPED = ("derivation.codegen.runtime", "derivation.__main__")
+#: Modules that are not documented one by one: the entry point (the shipped models' modules are not files: they
+#: are listed on the page of ``derivation.codegen.models``).
+SKIPPED = ("derivation.__main__",)
 
 
 #: Generated modules, whose docstring is shown as the plain text it is.
-GENERATED = ("derivation.codegen.restitution_default",)
+GENERATED = ()
 
 
 def public_modules():
@@ -175,14 +174,14 @@ def _shipped_models():
     from derivation.model import REGISTRY
 
     lines = [".. rubric:: Shipped modules", "",
-             "Each is a generated module with the API of :mod:`derivation.codegen.restitution_default` "
+             "Each is a data file evaluated by the runtime :mod:`derivation.codegen.runtime` "
              "(``epsilon_u``, ``duration_u`` and ``epsilon``, ``collision_time`` in the model's parameters), "
              "certified against direct integration; its header records how it was made.", ""]
     for model, entry in REGISTRY.items():
         if entry.shipped is None:
             continue
-        name = "derivation.codegen" + entry.shipped
-        module = importlib.import_module(name)
+        name = "derivation.codegen.models." + entry.shipped
+        module = getattr(importlib.import_module("derivation.codegen.models"), entry.shipped)
         doc = (module.__doc__ or "").strip().splitlines()
         lines += [f"- ``{name}`` (``--model {model}``): {_rst_escape(doc[0]) if doc else ''}"]
     return lines + [""]

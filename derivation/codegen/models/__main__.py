@@ -1,8 +1,10 @@
-"""Regenerate the shipped module of every named model: ``python -m derivation.codegen.models``."""
+"""Recompute and certify the shipped approximants of every named model: ``python -m derivation.codegen.models``."""
 
-from derivation.codegen import SHIPPED, generate, shipped_path
+from derivation.codegen import approximants, store
+from derivation.model import REGISTRY
 
-for name in SHIPPED:
-    path = shipped_path(name)
-    path.write_text(generate(model=name, use_shipped=False), encoding="utf-8")
-    print(path)
+for e in REGISTRY.values():
+    if e.shipped:
+        path = store.path(e.model)
+        store.write(path, approximants(model=e.model, use_shipped=False))
+        print(path)
