@@ -116,7 +116,7 @@ def calibrate(eps, g, k, model="viscoelastic", criterion="xi"):
     >>> round(c / 1e3, 9)                               # 2 |ln e| sqrt(k) / sqrt(pi^2 + ln^2 e)
     0.430907524
     """
-    return _calibration.calibrate(eps, g, k, model_from(model), criterion_from(criterion))["value"]
+    return _calibration.calibrate(eps, g, k, model_from(model), criterion_from(criterion)).damping
 
 
 def epsilon(g, c=None, k=None, criterion="xi", model="viscoelastic", *, A=None, rho=None):

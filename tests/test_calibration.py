@@ -17,17 +17,17 @@ CASES = [(1e-6, 6.3e11, 1.0), (4e-7, 6.3e11, 25.0), (2e-5, 2e9, 0.3), (0.3, 1.0,
 def test_recovers_A_from_direct_integration(A, rho, g):
     eps = collide(g, A, rho)[0]
     r = calibrate(eps, g, rho)
-    assert abs(r["A"] / A - 1) < 1e-9
-    assert abs(r["check"] - eps) < 1e-12
+    assert abs(r.damping / A - 1) < 1e-9
+    assert abs(r.check - eps) < 1e-12
 
 
 def test_round_trip_and_predictions():
     r = calibrate(0.8, 2.0, 1e10, at=[0.5, 2.0, 8.0])
-    p = {row["g"]: row for row in r["predictions"]}
-    assert abs(p[2.0]["eps"] - 0.8) < 1e-12
-    assert p[0.5]["eps"] > 0.8 > p[8.0]["eps"]
-    assert abs(p[8.0]["eps"] - collide(8.0, r["A"], 1e10)[0]) < 1e-12
-    assert abs(p[8.0]["collision_time"] / collide(8.0, r["A"], 1e10)[1] - 1) < 1e-12
+    p = {row.g: row for row in r.predictions}
+    assert abs(p[2.0].eps - 0.8) < 1e-12
+    assert p[0.5].eps > 0.8 > p[8.0].eps
+    assert abs(p[8.0].eps - collide(8.0, r.damping, 1e10)[0]) < 1e-12
+    assert abs(p[8.0].collision_time / collide(8.0, r.damping, 1e10)[1] - 1) < 1e-12
 
 
 @pytest.mark.parametrize("kwargs,name", [({"eps": 1.5}, "eps"), ({"eps": 0.0}, "eps"), ({"eps": math.nan}, "eps"),

@@ -47,7 +47,7 @@ def test_lammps_law_reproduces_eps(eps, g, at):
     force = _lammps_force(p, MAT["Y"], MAT["nu"])
     for v in (g, at):
         got = _integrate(force, p["m_eff"], v, 10 * p["collision_time_min"] * (g / v) ** 0.2 + 1e-3)
-        want = calibrate(eps, g, p["rho"], at=[v])["predictions"][0]["eps"]
+        want = calibrate(eps, g, p["rho"], at=[v]).predictions[0].eps
         assert abs(got - want) < 1e-8
     assert f"hertz/material {MAT['Y']!r} {p['eta_n0']!r} {MAT['nu']!r}" in p["snippet"]
     assert "damping viscoelastic" in p["snippet"]

@@ -84,7 +84,7 @@ def test_wall_snippet_gives_the_target(friction):
     for wall in (1, 2):
         r = measure("lammps", p["snippet"], 1.2, [0.01, 0.02], [7800.0, 7800.0], wall=wall)
         c = [c for c in p["walls"] if c["i"] == wall][0]  # type 1 on the wall is the measurement: eps 0.7
-        want = predict(c["A"], c["rho"], [1.2])[0]["eps"]
+        want = predict(c["A"], c["rho"], [1.2])[0].eps
         assert abs(r["eps"] - want) < TOL and (wall == 2 or abs(want - 0.7) < 1e-12), (wall, r)
 
 
@@ -93,7 +93,7 @@ def test_other_velocities_keep_the_tolerance():
     # --at: the timestep is chosen for every velocity given, and the code's eps there is the prediction
     need("lammps")
     p = lammps(0.9, 1.0, 2e11, 0.3, [0.01], 7800.0, velocities=[20.0])
-    want = predict(p["A"], p["rho"], [20.0])[0]["eps"]
+    want = predict(p["A"], p["rho"], [20.0])[0].eps
     r = measure("lammps", p["snippet"], 20.0, [0.01], [7800.0])
     assert abs(r["eps"] - want) < TOL
 

@@ -230,12 +230,12 @@ def test_calibration_inverts_the_closed_forms():
     # Tsuji's law, criterion xi: the DEM codes' formula is the exact inverse
     r = calibrate(0.5, None, 1e5, model_from("tsuji"))
     L = math.log(0.5)
-    assert r["route"] == "closed form" and r["u"] == pytest.approx(-math.sqrt(5) * L / math.sqrt(math.pi**2 + L**2),
+    assert r.route == "closed form" and r.u == pytest.approx(-math.sqrt(5) * L / math.sqrt(math.pi**2 + L**2),
                                                                    rel=1e-15)
-    assert abs(r["check"] - 0.5) < 1e-12  # direct integration in physical units
+    assert abs(r.check - 0.5) < 1e-12  # direct integration in physical units
     for law, criterion in (("a=2,b=1/2", "force"), ("hunt-crossley", "xi"), ("a=1,b=1", "force")):
         r = calibrate(0.3, 1.0, 1e4, model_from(law), criterion)
-        assert r["route"] == "closed form" and abs(r["check"] - 0.3) < 1e-11, (law, r["check"])
+        assert r.route == "closed form" and abs(r.check - 0.3) < 1e-11, (law, r.check)
 
 
 def test_a_law_whose_radicals_sympy_does_not_cancel():

@@ -211,7 +211,7 @@ def test_calibration_reaches_low_eps(name, criterion):
 
     target = 0.02 if criterion == "xi" else 0.01
     r = calibrate(target, 1.0, 1e6, model_from(name), criterion)
-    assert abs(r["check"] / target - 1) < 1e-10, r
+    assert abs(r.check / target - 1) < 1e-10, r
 
 
 @pytest.mark.parametrize("code, model, lowest", [("lammps", "tsuji", "0.13534"), ("lammps", "linear", "0.13534"),

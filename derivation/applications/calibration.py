@@ -12,13 +12,75 @@ with the value found.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ..arbiter.integration import U_MAX, collide
 from ..checks import InputError, interval, positive
 from ..codegen import model_module
 from ..model import VISCOELASTIC
 from ..stages.strong_damping import u_for_eps
 
-__all__ = ["calibrate", "predict", "solve_u"]
+__all__ = ["Calibration", "Prediction", "calibrate", "predict", "solve_u"]
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """eps and the duration of one collision: impact speed ``g``, ``u``, ``eps``, ``collision_time``."""
+    g: float
+    u: float
+    eps: float
+    collision_time: float
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """The damping of a model for a measured eps (:func:`calibrate`), its check and its predictions.
+
+    Attributes
+    ----------
+    model : derivation.model.Model
+    criterion : derivation.model.Criterion
+    damping, stiffness : float
+        The model's two parameters (``model.parameters``: ``A`` and ``rho`` for the paper's law, ``c`` and ``k``
+        otherwise).
+    u, eps : float
+        The dimensionless damping and the target.
+    g : float or None
+        The impact speed of the measurement (None where eps does not depend on g).
+    collision_time : float or None
+        The duration at ``g`` (None without g).
+    route : str
+        Where ``eps(u) = E`` was solved: ``"closed form"``, ``"certified module"`` or direct integration.
+    check : float
+        eps of a direct integration with the damping found (nan where u is beyond what is integrated).
+    check_route : str
+        In which units it was integrated.
+    predictions : tuple of Prediction
+        At the further speeds asked for.
+    """
+    model: object
+    criterion: str
+    damping: float
+    stiffness: float
+    u: float
+    eps: float
+    g: float | None
+    collision_time: float | None
+    route: str
+    check: float
+    check_route: str
+    predictions: tuple = ()
+
+    @property
+    def parameters(self):
+        """``{name: value}`` of the model's two parameters, by their names (``{"A": ..., "rho": ...}``)."""
+        p, q = self.model.parameters
+        return {p: self.damping, q: self.stiffness}
+
+    @property
+    def g_independent(self):
+        """Whether eps of the model depends on the impact speed at all (tsuji, linear: it does not)."""
+        return self.model.g_independent
 
 #: Largest u solved by direct integration for a member without a shipped module (the arbiter's limit).
 _U_DIRECT = U_MAX
@@ -50,12 +112,7 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
 
     Returns
     -------
-    dict
-        ``model``, ``criterion``, ``parameter`` (the damping parameter's name), ``value``, the same value
-        and the stiffness under the model's parameter names (``A`` and ``rho``, or ``c`` and ``k``), ``u``,
-        ``eps``, ``g``, ``g_independent``, ``collision_time`` at ``g`` (None without g), ``route`` (where
-        ``eps(u) = E`` was solved), ``check`` (eps from direct integration with the value found),
-        ``check_route`` (in which units it was integrated) and ``predictions``.
+    Calibration
 
     Raises
     ------
@@ -65,17 +122,17 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     Examples
     --------
     >>> r = calibrate(0.9, 1.0, 6.3e11)
-    >>> f"{r['A']:.10e}", abs(r["check"] - 0.9) < 1e-11
-    ('1.1725820537e-06', True)
+    >>> f"{r.damping:.10e}", abs(r.check - 0.9) < 1e-11, sorted(r.parameters)
+    ('1.1725820537e-06', True, ['A', 'rho'])
     >>> r = calibrate(0.9, 1.0, 6.3e11, criterion="force")
-    >>> r["A"] > 1.1725820537e-06, abs(r["check"] - 0.9) < 1e-11
+    >>> r.damping > 1.1725820537e-06, abs(r.check - 0.9) < 1e-11
     (True, True)
     >>> from derivation.model import model_from
     >>> r = calibrate(0.5, None, 1e6, model_from("linear"))
-    >>> round(r["u"], 12), r["g_independent"]       # 2 |ln e| / sqrt(pi^2 + ln^2 e)
+    >>> round(r.u, 12), r.g_independent       # 2 |ln e| / sqrt(pi^2 + ln^2 e)
     (0.430907523932, True)
     """
-    p_damping, p_stiffness = model.parameters
+    p_stiffness = model.parameters[1]
     E = interval(eps, "eps", 0, 1, lo_open=True)
     k = positive(stiffness, p_stiffness)
     if g is None and not model.g_independent:
@@ -94,23 +151,9 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
         else:
             check = collide(1.0, model.damping_for(u, 1.0, 1.0), 1.0, criterion=criterion, model=model)[0]
             check_route = f"scaled units, {p_stiffness} = g = 1"
-    return {
-        "model": model,
-        "criterion": criterion,
-        "parameter": p_damping,
-        "value": value,
-        p_damping: value,
-        p_stiffness: k,
-        "u": u,
-        "eps": E,
-        "g": g,
-        "g_independent": model.g_independent,
-        "collision_time": None if g is None else _duration(m, model, g, value, k, criterion),
-        "route": route,
-        "check": check,
-        "check_route": check_route,
-        "predictions": predict(value, k, at, criterion, model),
-    }
+    return Calibration(model, criterion, value, k, u, E, g,
+                       None if g is None else _duration(m, model, g, value, k, criterion), route, check, check_route,
+                       predict(value, k, at, criterion, model))
 
 
 def _solve(m, model, criterion, E):
@@ -175,14 +218,14 @@ def solve_u(epsilon_u, eps, u_max):
 
 
 def predict(damping, stiffness, velocities, criterion="xi", model=VISCOELASTIC):
-    """``eps`` and the duration at each velocity: a list of dicts ``g, u, eps, collision_time``.
+    """``eps`` and the duration at each velocity: a tuple of :class:`Prediction`.
 
     On the model's shipped module (a u beyond its range raises InputError naming ``at``), or by direct
     integration for a member without one.
 
     Examples
     --------
-    >>> [round(p["eps"], 6) for p in predict(1e-6, 6.3e11, [1.0, 10.0])]
+    >>> [round(p.eps, 6) for p in predict(1e-6, 6.3e11, [1.0, 10.0])]
     [0.913953, 0.867653]
     """
     m = model_module(model)
@@ -197,5 +240,5 @@ def predict(damping, stiffness, velocities, criterion="xi", model=VISCOELASTIC):
             e, t = m.epsilon(v, damping, stiffness, criterion), m.collision_time(v, damping, stiffness, criterion)
         else:
             e, t, _ = collide(v, damping, stiffness, criterion=criterion, model=model)
-        rows.append({"g": v, "u": u, "eps": e, "collision_time": t})
-    return rows
+        rows.append(Prediction(v, u, float(e), float(t)))
+    return tuple(rows)

@@ -107,11 +107,11 @@ def _types(Y, nu, radii, density, wall, eps, g, criterion="xi"):
             raise InputError(f"eps: several materials need one measured eps per pair of types, in the order {order}")
         cal = calibrate(eps_list[0], g, measured["rho"], criterion=criterion)
         for c in contacts:
-            c["A"], c["eps"] = cal["A"], None
+            c["A"], c["eps"] = cal.damping, None
         measured["eps"] = eps_list[0]
     elif len(eps_list) == len(contacts):
         for c, e in zip(contacts, eps_list, strict=True):
-            c["A"], c["eps"] = calibrate(e, g, c["rho"], criterion=criterion)["A"], e
+            c["A"], c["eps"] = calibrate(e, g, c["rho"], criterion=criterion).damping, e
     else:
         raise InputError(f"eps must give one value or one per pair ({len(contacts)}), got {len(eps_list)}")
     return {"n": n, "radii": radii, "masses": masses, "Y": Ys, "nu": nus, "density": dens, "kinds": kinds,
@@ -136,13 +136,13 @@ def _measurement_lines(t, eps, g, comment, criterion):
 def _durations(speeds, contacts, criterion):
     # the collision time of every contact at every speed, on the certified module (a speed beyond its range
     # is bad input, named "at")
-    return [p["collision_time"] for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
+    return [p.collision_time for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
 
 
 def _measured_timestep(code, contacts, speeds, criterion, eps_tol):
     """``(shortest collision, timestep, expected error)``: the largest timestep (four significant digits, rounded
     down) that keeps the code's error in eps below ``eps_tol`` for every contact at every speed."""
-    rows = [(p["collision_time"], p["eps"]) for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
+    rows = [(p.collision_time, p.eps) for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
     dt = _round_down(min(t / steps_per_collision(code, e, eps_tol, criterion) for t, e in rows))
     return min(t for t, _ in rows), dt, max(expected_error(code, e, t / dt, criterion) for t, e in rows)
 
@@ -249,7 +249,7 @@ def mercurydpm(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
     pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
     rho = measured["rho"]
     A = measured["A"]
-    A_model = calibrate(measured["eps"] if measured["eps"] is not None else eps, g, rho)["A"]
+    A_model = calibrate(measured["eps"] if measured["eps"] is not None else eps, g, rho).damping
     rows = []
     for v in velocities:
         v = positive(v, "at")

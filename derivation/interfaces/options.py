@@ -26,7 +26,7 @@ from ..stages.strong_damping import critical_damping_exact, eps_closed_form
 DEFAULT_MODEL = "viscoelastic"
 
 __all__ = ["DEFAULT_MODEL", "notation", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
-           "write_file", "atomic_output", "material", "stiffness_from_material", "json_strings", "u_critical", "closed_form_text"]
+           "write_file", "atomic_output", "material", "stiffness_from_material", "u_critical", "closed_form_text"]
 
 
 def criterion_option(p, default="xi"):
@@ -211,17 +211,6 @@ def stiffness_from_material(mat, wall):
     Y, nu, (R,), D = mat
     return call(rho_wall if wall else rho_identical, Y, nu, R, D,
                 rename={"Y": "--young", "nu": "--poisson", "radius": "--radius", "density": "--density"})
-
-
-def json_strings(doc):
-    """The JSON number rule: reals as decimal strings, counts as integers (CONVENTIONS.md)."""
-    if isinstance(doc, dict):
-        return {k: json_strings(v) for k, v in doc.items()}
-    if isinstance(doc, (list, tuple)):
-        return [json_strings(v) for v in doc]
-    if isinstance(doc, float):
-        return repr(doc)
-    return doc
 
 
 def u_critical(model, criterion, digits=15):

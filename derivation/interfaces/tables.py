@@ -8,15 +8,118 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import asdict
 
 from ..arbiter.strong_damping import critical_damping
 from ..codegen import model_module
-from ..model import MODELS, VISCOELASTIC, model_from
+from ..model import MODELS, VISCOELASTIC, entry, model_from
 from ..stages.strong_damping import duration_exponent, eps_exponent, regime
 
-__all__ = ["render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
+__all__ = ["paper_view", "json_strings", "calibration_json", "render_calibration", "comparison_json", "render_verification",
+           "render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
            "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "audit_table_cells",
            "strong_damping_rows", "render_strong_damping"]
+
+
+def paper_view(model):
+    """Whether ``model``'s results are printed in the paper's notation (its :attr:`derivation.model.Entry.notation`:
+    alpha, v and Theta in the series, C_k, T_k and Theta_c0 in the coefficients, A and rho as parameters), else in
+    the family's (u, e_p, d_p, T_0, c and k).  The one place the text renderings ask."""
+    return entry(model).notation == "paper"
+
+
+def _real(x):
+    return None if x is None else repr(x)
+
+
+def calibration_json(r):
+    """The JSON document of one :class:`derivation.applications.calibration.Calibration`, the same keys for every
+    model: the two parameters under the model's own names (``A`` and ``rho``, or ``c`` and ``k``), reals as
+    decimal strings."""
+    p, q = r.model.parameters
+    return {"model": r.model.as_dict(), "criterion": r.criterion, "parameter": p, p: repr(r.damping),
+            q: repr(r.stiffness), "u": repr(r.u), "eps": repr(r.eps), "g": _real(r.g), "g_independent": r.g_independent,
+            "collision_time": _real(r.collision_time), "eps_direct_integration": repr(r.check),
+            "check": r.check_route, "route": r.route,
+            "predictions": [{k: repr(v) for k, v in asdict(x).items()} for x in r.predictions]}
+
+
+def _check_line(r):
+    if r.check != r.check:  # NaN: u beyond what the arbiter integrates (the module's asymptotic piece)
+        return f"no check by direct integration: {r.check_route} (target {r.eps})"
+    return f"check by direct integration ({r.check_route}): eps = {r.check:.13f} (target {r.eps})"
+
+
+def render_calibration(r):
+    """The text report of one :class:`derivation.applications.calibration.Calibration`."""
+    model, g = r.model, r.g
+    if paper_view(model):
+        lines = ["# criterion force: the spheres part when the contact force first vanishes (as in MercuryDPM, Yade)"
+                 ] if r.criterion == "force" else []
+        lines += [f"A = {r.damping!r} s   (u = {r.u:.12g} at g = {g:g} m/s)",
+                  f"rho = {r.stiffness!r} m^(-1/2) s^(-2)",
+                  f"collision time at g: {r.collision_time:.6e} s",
+                  _check_line(r)]
+        unit = " s"
+    else:
+        lines = [f"# model {model.name}: xi'' + k xi^({model.a}) + c xi^({model.b}) xi' = 0 per unit effective mass, "
+                 f"criterion {r.criterion}"]
+        if r.g_independent:
+            lines.append(f"# eps does not depend on g for this model: u = c / sqrt(k) = {r.u:.15g} fixes it"
+                         + (" (--g is not needed)" if g is None else ""))
+        lines.append(f"c = {r.damping!r}   (u = {r.u:.12g}, k = {r.stiffness!r})")
+        if r.collision_time is not None:
+            lines.append(f"collision time at g = {g:g}: {r.collision_time:.6e}")
+        lines.append(f"{_check_line(r)}; solved on the {r.route}")
+        unit = ""
+    for x in r.predictions:
+        lines.append(f"  g = {x.g:<10g} u = {x.u:<10.6f} eps = {x.eps:.12f}   t_c = {x.collision_time:.6e}{unit}")
+    return "\n".join(lines) + "\n"
+
+
+#: The keys of a row of ``verify``'s JSON: those of :func:`derivation.arbiter.verification.compare`, and the same
+#: durations and relative error under the names the other models' rows had (``t_series``, ``t_direct``,
+#: ``t_rel_error``).
+_ROW_KEYS = (("g", "g"), ("u", "u"), ("beyond_radius", "beyond_radius"), ("eps_series", "eps_series"),
+             ("eps_direct", "eps_direct"), ("eps_error", "eps_error"), ("eps_rel_error", "eps_rel_error"),
+             ("tc_series", "tc_series"), ("tc_direct", "tc_direct"), ("tc_relative_error", "tc_relative_error"),
+             ("t_series", "tc_series"), ("t_direct", "tc_direct"), ("t_rel_error", "tc_relative_error"))
+
+
+def comparison_json(model, damping, stiffness, order, criterion, rows, u_critical, fit=None, digits=None,
+                    mp_rows=None):
+    """The JSON document of ``verify``, the same keys for every model (the parameters under the model's names)."""
+    p, q = model.parameters
+
+    def cell(x):
+        return x if x is None or isinstance(x, bool) else repr(x)
+
+    doc = {"model": model.as_dict(), "criterion": criterion, "u_critical": u_critical, p: repr(damping),
+           q: repr(stiffness), "order": order,
+           "rows": [{name: cell(r[key]) for name, key in _ROW_KEYS} for r in rows]}
+    if fit:
+        doc["paper_fit"] = json_strings(fit)
+    if mp_rows:
+        doc["high_precision"] = {"digits": digits, "rows": mp_rows}
+    return doc
+
+
+def json_strings(doc):
+    """The JSON number rule: reals as decimal strings, counts as integers (CONVENTIONS.md)."""
+    if isinstance(doc, dict):
+        return {k: json_strings(v) for k, v in doc.items()}
+    if isinstance(doc, (list, tuple)):
+        return [json_strings(v) for v in doc]
+    return repr(doc) if isinstance(doc, float) else doc
+
+
+def render_verification(model, damping, stiffness, order, criterion, rows):
+    """The text table of ``verify`` (:func:`derivation.arbiter.verification.compare` rows): absolute errors in
+    the paper's notation, relative ones in the family's."""
+    if not paper_view(model):
+        return render_family_comparison(model, damping, stiffness, order, criterion, rows)
+    head = "# criterion force: the spheres part when the contact force first vanishes\n" if criterion == "force" else ""
+    return head + render_comparison(damping, stiffness, order, rows)
 
 
 def render_comparison_mp(digits, rows, model=VISCOELASTIC):

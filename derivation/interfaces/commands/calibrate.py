@@ -14,21 +14,26 @@ from ...applications.conversions import code_comparison
 from ...applications.dem import TIMESTEP_CODES, snippet_writer, yade_2023
 from ...applications.fitting import fit, fit_all, read_data
 from ...checks import InputError, interval, number_list, positive
-from ...model import criterion_from
+from ...model import Criterion, criterion_from
 from ..figures import plot_fits
 from ..options import (
     call,
     criterion_option,
     format_option,
-    json_strings,
     material,
     model_of,
     model_option,
-    notation,
     output_file,
     stiffness_from_material,
 )
-from ..tables import fit_as_json, render_code_comparison, render_fits
+from ..tables import (
+    calibration_json,
+    fit_as_json,
+    json_strings,
+    render_calibration,
+    render_code_comparison,
+    render_fits,
+)
 from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
@@ -136,7 +141,7 @@ def run(args, out):
                              "integrator error is measured here)")
         if writer[4]:
             options["criterion"] = criterion
-        _dem(writer[2], eps, g, mat, args.wall, friction, at, args.format, out, options)
+        _dem(writer[2], eps, g, mat, args.wall, friction, at, args.format, out, options, model)
         return
     if mat is not None and not model.hertzian:
         raise InputError(f"the material data give a Hertz stiffness (a = 3/2); the model {model.name} has "
@@ -152,63 +157,10 @@ def run(args, out):
     r = call(calibrate, eps, g, stiffness, model, criterion, at,
              rename={"eps": "--eps", "g": "--g", p_stiffness: f"--{p_stiffness}", "at": "--at"})
     if args.format == "json":
-        json.dump({"paper": _paper_json, "family": _family_json}[notation(model)](r), out)
+        json.dump(calibration_json(r), out)
         out.write("\n")
         return
-    out.write({"paper": _paper_text, "family": _family_text}[notation(model)](r))
-
-
-def _paper_json(r):
-    return {"model": r["model"].as_dict(), "A": repr(r["A"]), "rho": repr(r["rho"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": repr(r["g"]),
-            "collision_time": repr(r["collision_time"]), "eps_direct_integration": repr(r["check"]),
-            "check": r["check_route"], "criterion": r["criterion"],
-            "predictions": [{k: repr(v) for k, v in p.items()} for p in r["predictions"]]}
-
-
-def _family_json(r):
-    g = r["g"]
-    return {"model": r["model"].as_dict(), "criterion": r["criterion"], "parameter": "c", "c": repr(r["c"]),
-            "k": repr(r["k"]), "u": repr(r["u"]), "eps": repr(r["eps"]), "g": None if g is None else repr(g),
-            "g_independent": r["g_independent"],
-            "collision_time": None if r["collision_time"] is None else repr(r["collision_time"]),
-            "eps_direct_integration": repr(r["check"]), "route": r["route"],
-            "predictions": [{key: repr(v) for key, v in p.items()} for p in r["predictions"]]}
-
-
-def _check_line(r):
-    if r["check"] != r["check"]:  # NaN: u beyond what the arbiter integrates (the module's asymptotic piece)
-        return f"no check by direct integration: {r['check_route']} (target {r['eps']})"
-    return f"check by direct integration ({r['check_route']}): eps = {r['check']:.13f} (target {r['eps']})"
-
-
-def _paper_text(r):
-    lines = []
-    if r["criterion"] == "force":
-        lines.append("# criterion force: the spheres part when the contact force first vanishes (as in MercuryDPM, Yade)")
-    lines += [f"A = {r['A']!r} s   (u = {r['u']:.12g} at g = {r['g']:g} m/s)",
-              f"rho = {r['rho']!r} m^(-1/2) s^(-2)",
-              f"collision time at g: {r['collision_time']:.6e} s",
-              _check_line(r)]
-    for p in r["predictions"]:
-        lines.append(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e} s")
-    return "\n".join(lines) + "\n"
-
-
-def _family_text(r):
-    model, g = r["model"], r["g"]
-    lines = [f"# model {model.name}: xi'' + k xi^({model.a}) + c xi^({model.b}) xi' = 0 per unit effective mass, "
-             f"criterion {r['criterion']}"]
-    if r["g_independent"]:
-        lines.append(f"# eps does not depend on g for this model: u = c / sqrt(k) = {r['u']:.15g} fixes it"
-                     + (" (--g is not needed)" if g is None else ""))
-    lines.append(f"c = {r['c']!r}   (u = {r['u']:.12g}, k = {r['k']!r})")
-    if r["collision_time"] is not None:
-        lines.append(f"collision time at g = {g:g}: {r['collision_time']:.6e}")
-    lines.append(f"{_check_line(r)}; "
-                 f"solved on the {r['route']}")
-    for p in r["predictions"]:
-        lines.append(f"  g = {p['g']:<10g} u = {p['u']:<10.6f} eps = {p['eps']:.12f}   t_c = {p['collision_time']:.6e}")
-    return "\n".join(lines) + "\n"
+    out.write(render_calibration(r))
 
 
 def _data(args, criterion, criterion_given, out):
@@ -256,7 +208,7 @@ def _data(args, criterion, criterion_given, out):
         out.write(f"# plot: {plot}\n")
 
 
-def _dem(write, eps, g, mat, wall, friction, at, fmt, out, options):
+def _dem(write, eps, g, mat, wall, friction, at, fmt, out, options, model):
     Y, nu, radii, D = mat
 
     def one(v):
@@ -266,7 +218,9 @@ def _dem(write, eps, g, mat, wall, friction, at, fmt, out, options):
              rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
                      "radius": "--radius", "density": "--density"})
     if fmt == "json":
-        json.dump(json_strings(dict(p.items())), out)
+        # the writers without a criterion option calibrate for the code's clipped force (MercuryDPM, Yade's vn)
+        head = {"model": model.as_dict(), "criterion": options.get("criterion", Criterion.FORCE)}
+        json.dump(json_strings({**head, **dict(p.items())}), out)
         out.write("\n")
     else:
         out.write(p["snippet"] + "\n")

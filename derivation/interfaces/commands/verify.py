@@ -12,18 +12,8 @@ from ...arbiter.verification import compare, compare_mp, default_velocities, pap
 from ...checks import InputError, integer, number_list, positive
 from ...model import VISCOELASTIC
 from ...stages.coefficients import MAX_TERMS
-from ..options import (
-    DEFAULT_MODEL,
-    call,
-    criterion_option,
-    format_option,
-    json_strings,
-    model_of,
-    model_option,
-    notation,
-    u_critical,
-)
-from ..tables import render_comparison, render_comparison_mp, render_family_comparison, render_paper_fit
+from ..options import DEFAULT_MODEL, call, criterion_option, format_option, model_of, model_option, u_critical
+from ..tables import comparison_json, render_comparison_mp, render_paper_fit, render_verification
 from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
@@ -89,48 +79,12 @@ def run(args, out):
         mp_rows = call(compare_mp, getattr(args, p0).strip(), getattr(args, p1).strip(), texts, digits, None,
                        args.criterion, model, rename=rename)
     if args.format == "json":
-        json_of = {"paper": _paper_json, "family": _family_json}[notation(model)]
-        json_of(model, damping, stiffness, K, args.criterion, rows, fit, digits, mp_rows, out)
+        json.dump(comparison_json(model, damping, stiffness, K, args.criterion, rows, u_critical(model, args.criterion),
+                                  fit, digits, mp_rows), out)
+        out.write("\n")
         return
-    text = {"paper": _paper_text, "family": _family_text}[notation(model)]
-    out.write(text(model, damping, stiffness, K, args.criterion, rows))
+    out.write(render_verification(model, damping, stiffness, K, args.criterion, rows))
     if mp_rows:
         out.write("\n" + render_comparison_mp(digits, mp_rows, model))
     if fit:
         out.write("\n" + render_paper_fit(fit))
-
-
-def _paper_json(model, A, rho, K, criterion, rows, fit, digits, mp_rows, out):
-    keep = ("g", "u", "beyond_radius", "eps_series", "eps_direct", "eps_error", "tc_series", "tc_direct",
-            "tc_relative_error")
-    doc = {"model": model.as_dict(), "A": repr(A), "rho": repr(rho), "order": K, "criterion": criterion, "u_critical": u_critical(model, criterion),
-           "rows": [{k: (r[k] if r[k] is None or isinstance(r[k], bool) else repr(r[k])) for k in keep} for r in rows]}
-    if fit:
-        doc["paper_fit"] = json_strings(fit)
-    if mp_rows:
-        doc["high_precision"] = {"digits": digits, "rows": mp_rows}
-    json.dump(doc, out)
-    out.write("\n")
-
-
-def _family_json(model, c, k, K, criterion, rows, fit, digits, mp_rows, out):
-    names = (("g", "g"), ("u", "u"), ("eps_series", "eps_series"), ("eps_direct", "eps_direct"),
-             ("eps_rel_error", "eps_rel_error"), ("t_series", "tc_series"), ("t_direct", "tc_direct"),
-             ("t_rel_error", "tc_relative_error"))
-    doc = {"model": model.as_dict(), "criterion": criterion, "u_critical": u_critical(model, criterion),
-           "c": repr(c), "k": repr(k), "order": K,
-           "rows": [{name: (None if r[key] is None else repr(r[key])) for name, key in names} for r in rows]}
-    if mp_rows:
-        doc["high_precision"] = {"digits": digits, "rows": mp_rows}
-    json.dump(doc, out)
-    out.write("\n")
-
-
-def _paper_text(model, A, rho, K, criterion, rows):
-    head = "# criterion force: the spheres part when the contact force first vanishes\n" if criterion == "force" else ""
-    return head + render_comparison(A, rho, K, rows)
-
-
-def _family_text(model, c, k, K, criterion, rows):
-    return render_family_comparison(model, c, k, K, criterion, rows)
-
