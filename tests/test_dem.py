@@ -8,7 +8,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from derivation.applications.calibration import calibrate
-from derivation.applications.dem import lammps, mercurydpm
+from derivation.applications.dem.lammps import lammps
+from derivation.applications.dem.mercurydpm import mercurydpm
 from derivation.applications.materials import sphere_mass
 
 MAT = dict(Y=2.1e11, nu=0.3, radius=0.01, density=7800.0)
@@ -110,7 +111,7 @@ def _yade_vstar(en):
 
 
 def test_yade_law_reproduces_eps():
-    from derivation.applications.dem import yade
+    from derivation.applications.dem.yade import yade
 
     eps, g = 0.8, 3.0
     Y, nu, R1, dens = MAT["Y"], MAT["nu"], MAT["radius"], MAT["density"]

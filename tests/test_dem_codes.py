@@ -11,7 +11,9 @@ import numpy as np
 import pytest
 
 from derivation.applications.calibration import predict
-from derivation.applications.dem import YADE_INSTALLED, lammps, liggghts, yade_2023
+from derivation.applications.dem.lammps import lammps
+from derivation.applications.dem.liggghts import liggghts
+from derivation.applications.dem.yade import YADE_INSTALLED, yade_2023
 from derivation.applications.runners import available, measure, version
 from derivation.applications.timestep import measured_version
 from tests.conftest import run_cli
@@ -303,7 +305,7 @@ def test_lammps_tsuji_snippet_gives_the_target(criterion, wall):
     # hertz/material + damping coeff_restitution is the Tsuji law: e = target without limit_damping, the input
     # from derivation's force series with it
     need("lammps")
-    from derivation.applications.dem import lammps_tsuji
+    from derivation.applications.dem.lammps import lammps_tsuji
 
     p = lammps_tsuji(0.45, 2.5, 2e11, 0.3, [0.01], 7800.0, wall=wall, criterion=criterion)
     r = measure("lammps", p["snippet"], 2.5, [0.01], [7800.0], wall=1 if wall else None, phase=0.2)
@@ -313,7 +315,7 @@ def test_lammps_tsuji_snippet_gives_the_target(criterion, wall):
 @pytest.mark.slow
 def test_lammps_tsuji_random_pairs():
     need("lammps")
-    from derivation.applications.dem import lammps_tsuji
+    from derivation.applications.dem.lammps import lammps_tsuji
 
     rng = np.random.default_rng(400)
     targets, radii, dens, Y, nu, g = two_random_types(rng, 0.35, 0.95)
@@ -330,7 +332,8 @@ def test_linear_snippets_give_the_target_for_pairs_and_walls(code, criterion):
     # hooke + coeff_restitution (LAMMPS) and gran model hooke (LIGGGHTS) are the linear law: e = target with the
     # contact ending at zero overlap, the input from derivation's force series with the force clipped; two
     # materials, one eps per pair and per wall, friction on
-    from derivation.applications.dem import lammps_linear, liggghts_linear
+    from derivation.applications.dem.lammps import lammps_linear
+    from derivation.applications.dem.liggghts import liggghts_linear
 
     need(code)
     rng = np.random.default_rng(500 + 2 * (code == "liggghts") + (criterion == "force"))
@@ -349,7 +352,8 @@ def test_the_lammps_spring_is_liggghts_s():
     # the same k_n gives the same contact duration (to the step), and both the one of the linear law at that k_n
     need("lammps")
     need("liggghts")
-    from derivation.applications.dem import lammps_linear, liggghts_linear
+    from derivation.applications.dem.lammps import lammps_linear
+    from derivation.applications.dem.liggghts import liggghts_linear
 
     args = (0.7, 1.7, [7e10, 2e11], [0.25, 0.3], [0.004, 0.007], [2500.0, 7800.0])
     durations = []
@@ -380,7 +384,7 @@ def test_liggghts_walls_give_their_targets(criterion):
 def test_liggghts_near_its_lowest_eps(law, criterion, target):
     # LIGGGHTS-PUBLIC 3.8.0 refuses coefficientRestitution <= 0.05 (run: "0.05 < coefficientRestitution <= 1
     # required"); just above it the snippets still give the target, below it calibrate refuses in one line
-    from derivation.applications.dem import liggghts_linear
+    from derivation.applications.dem.liggghts import liggghts_linear
 
     need("liggghts")
     write = liggghts if law == "tsuji" else liggghts_linear

@@ -15,7 +15,9 @@ import re
 import sys
 from pathlib import Path
 
-from derivation.applications.dem import lammps, lammps_linear, lammps_tsuji, liggghts, liggghts_linear, yade_2023
+from derivation.applications.dem.lammps import lammps, lammps_linear, lammps_tsuji
+from derivation.applications.dem.liggghts import liggghts, liggghts_linear
+from derivation.applications.dem.yade import yade_2023
 from derivation.applications.runners import measure, version
 
 OUT = Path(__file__).resolve().parents[2] / "derivation" / "data" / "integrator_error.json"

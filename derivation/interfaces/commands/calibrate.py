@@ -11,7 +11,7 @@ import json
 
 from ...applications.calibration import calibrate
 from ...applications.conversions import code_comparison
-from ...applications.dem import TIMESTEP_CODES, snippet_writer, yade_2023
+from ...applications.dem import TIMESTEP_CODES, target
 from ...applications.fitting import fit, fit_all, read_data
 from ...checks import InputError, interval, number_list, positive
 from ...model import Criterion, criterion_from
@@ -105,12 +105,13 @@ def run(args, out):
         raise InputError(_FOREIGN[foreign].format(name=model.name))
     if args.g is None and not model.g_independent:
         raise InputError("calibrate needs --g (the impact velocity of the measurement)")
-    writer = call(snippet_writer, args.code, model.name, rename={"for": "--for"}) if args.code is not None else None
-    if writer is not None and model.name not in writer[3] and writer[5]:  # a version whose snippets are other laws'
-        hint = " --criterion force" if writer[4] and writer[2] is yade_2023 and criterion != "force" else ""
-        raise InputError(f"--for {args.code} writes snippets for the model{'s' * (len(writer[3]) > 1)} {', '.join(writer[3])} only "
-                         f"({writer[5]}): give --model {writer[3][0]}{hint}")
-    snippets = writer is not None and model.name in writer[3]
+    writer = call(target, args.code, model.name, rename={"for": "--for"}) if args.code is not None else None
+    if writer is not None and model.name not in writer.models and writer.note:  # a version that writes other laws
+        # Yade 2023.02a runs the criterion force only
+        hint = " --criterion force" if writer.code == "yade" and writer.default and criterion != "force" else ""
+        raise InputError(f"--for {args.code} writes snippets for the model{'s' * (len(writer.models) > 1)} "
+                         f"{', '.join(writer.models)} only ({writer.note}): give --model {writer.models[0]}{hint}")
+    snippets = writer is not None and model.name in writer.models
     if snippets:  # one measured eps, or one per pair of particle types (several materials)
         eps = [interval(x, "--eps", 0, 1, lo_open=True) for x in number_list(args.eps, "--eps")]
         eps = eps[0] if len(eps) == 1 else eps
@@ -136,19 +137,19 @@ def run(args, out):
             raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}")
         friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
         options = {} if args.eps_tol is None else {"eps_tol": interval(args.eps_tol, "--eps-tol", 1e-7, 1e-2)}
-        if options and (writer[0] not in TIMESTEP_CODES or not writer[5] and writer[0] == "yade"):
+        if options and not writer.timestep_measured:
             raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes and versions whose "
                              "integrator error is measured here)")
-        if writer[4]:
+        if writer.takes_criterion:
             options["criterion"] = criterion
-        _dem(writer[2], eps, g, mat, args.wall, friction, at, args.format, out, options, model)
+        _dem(writer.writer, eps, g, mat, args.wall, friction, at, args.format, out, options, model)
         return
     if mat is not None and not model.hertzian:
         raise InputError(f"the material data give a Hertz stiffness (a = 3/2); the model {model.name} has "
                          f"a = {model.a}: give --k")
     stiffness = stiffness_from_material(mat, args.wall) if mat is not None else positive(given, f"--{p_stiffness}")
     if args.code:
-        comparison = code_comparison(writer[0], model, eps, criterion)
+        comparison = code_comparison(writer.code, model, eps, criterion)
         if comparison["u_exact"] is None:  # nothing to compare: the target is out of the law's reach
             raise InputError(f"--eps {eps}: no damping of the model {model.name} gives this eps with the criterion "
                              f"{criterion}, so no setting of {comparison['code']} can")

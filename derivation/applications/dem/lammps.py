@@ -1,0 +1,219 @@
+"""LAMMPS (``pip install "lammps[mpi]"``, 22 Jul 2025): ``pair_style granular`` snippets for the viscoelastic law
+(``hertz/material`` + ``damping viscoelastic``), the Tsuji law and the linear law (``damping coeff_restitution``).
+
+The viscoelastic law's force ``m_eff rho (xi^(3/2) + (3/2) A sqrt(xi) xi')`` is LAMMPS's ``hertz/material E eta_n0
+nu`` with ``damping viscoelastic`` (doc/src/pair_granular.rst): elastic force ``(4/3) E_eff R^(1/2) delta^(3/2)``,
+damping force ``eta_n0 m_eff a delta'`` with contact radius ``a = sqrt(R delta)``, so ``eta_n0 = (3/2) A rho /
+sqrt(R_eff) = 2 A E_eff / m_eff``, one value per pair of atom types.  LAMMPS lets the normal force become
+attractive at the end of the contact unless ``limit_damping`` is given: without it the contact ends at
+``delta = 0`` (the criterion xi), with it when the force vanishes (force).
+"""
+
+from __future__ import annotations
+
+from ...checks import interval, positive
+from ..conversions import CONVERSIONS
+from ..materials import effective_modulus
+from ..timestep import expected_error, measured_version, steps_per_collision
+from .common import friction_text, log_setup, measured_timestep, measurement_lines, round_down, type_lines, types_of
+
+__all__ = ["lammps", "lammps_tsuji", "lammps_linear", "LAMMPS_LOG", "TARGETS"]
+
+
+def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, eps_tol=1e-4, criterion="xi"):
+    """LAMMPS ``pair_style granular`` input, one atom type per entry of the material lists.
+
+    Every type pair gets its own ``pair_coeff i j`` with ``eta_n0 = 2 A E_eff / m_eff`` from that pair's
+    effective mass, modulus and A (LAMMPS's default mixing of ``eta_n0`` between types is a geometric mean,
+    which is wrong when the masses differ).  For a pair of unlike materials the ``E`` given to
+    ``hertz/material`` is ``2 (1 - nu^2) E_eff`` with the pair's mean ``nu``, so that LAMMPS's
+    ``E / (2 (1 - nu^2))`` is the pair's true ``E_eff`` (an explicit ``pair_coeff i j`` overrides LAMMPS's
+    mixing).  With ``wall`` one ``fix wall/gran`` per type, ``m_eff`` = the sphere's mass.  ``eps``: see
+    :func:`types_of`.  The timestep keeps the error that LAMMPS's integrator adds to eps below ``eps_tol`` for
+    every contact at every velocity given (:mod:`derivation.applications.timestep`, measured in the installed
+    LAMMPS).
+
+    Returns
+    -------
+    dict
+        ``A``, ``rho`` (measured pair), ``pairs`` (``eta_n0`` per pair), ``snippet``.
+
+    Examples
+    --------
+    >>> p = lammps(0.9, 1.0, 2.1e11, 0.3, [0.01, 0.02], 7800)
+    >>> [line.split()[:3] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1'], ['pair_coeff', '1', '2'], ['pair_coeff', '2', '2']]
+    """
+    t = types_of(Y, nu, radii, density, wall, eps, g, criterion=criterion)
+    pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
+    speeds = [g] + [positive(v, "at") for v in velocities]
+    tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
+                  else f"tangential mindlin NULL 1.0 {friction!r}")
+    # limit_damping clips the normal force at zero: the criterion force (LAMMPS's default: the contact ends at zero
+    # overlap, the criterion xi)
+    limit = " limit_damping" if criterion == "force" else ""
+    for c in pairs + walls:
+        c["eta_n0"] = 2 * c["A"] * c["E_eff"] / c["m_eff"]
+        c["E_lammps"] = c["Y"] if c["Y"] is not None else 2 * (1 - c["nu"] ** 2) * c["E_eff"]
+    tmin, dt, worst = measured_timestep("lammps", pairs + walls, speeds, criterion, eps_tol)
+    lines = measurement_lines(t, eps, g, "#", criterion) + type_lines(t, "#") + [
+        "# eta_n0 = 2 A E_eff / m_eff for each pair of types.  LAMMPS mixes eta_n0 between types geometrically,",
+        "# which is wrong when the masses differ: every pair is therefore given explicitly."
+        + ("  Keep the default (no" if criterion == "xi" else ""),
+        ("# limit_damping): the contact then ends at zero overlap, as in this model (criterion xi)." if criterion == "xi"
+         else "# limit_damping clips the normal force at zero: the contact ends when it vanishes (criterion force)."),
+        friction_text(friction, "#"),
+        f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep {dt!r} s: every contact gets at "
+        "least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of LAMMPS {measured_version('lammps')} in eps measured as K(eps)/N (N steps "
+        "per collision); expected",
+        f"# error in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol; derivation.applications.timestep)",
+        f"# run as printed in LAMMPS {measured_version('lammps')} (pip install \"lammps[mpi]\"); needs the GRANULAR "
+        "package: pair_style granular, damping viscoelastic",
+        "units si               # before the box is created",
+        "atom_style sphere",
+        "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
+    ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
+         if walls else []) + [
+        "# ... create the box and the atoms here (one atom type per entry above) ...",
+        "pair_style granular",
+    ]
+    for c in pairs:
+        lines.append(f"pair_coeff {c['i']} {c['j']} hertz/material {c['E_lammps']!r} {c['eta_n0']!r} {c['nu']!r} "
+                     f"{tangential} damping viscoelastic{limit}")
+    for w in walls:
+        lines += [f"group type{w['i']} type {w['i']}",
+                  f"fix wall{w['i']} type{w['i']} wall/gran granular hertz/material {w['E_lammps']!r} {w['eta_n0']!r} "
+                  f"{w['nu']!r} {tangential} damping viscoelastic{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
+    if walls:
+        lines.append("# the wall has the material of each sphere type; see LAMMPS issue 4141 on moduli in fix wall/gran")
+    lines.append(f"timestep {dt!r}")
+    return {"code": "lammps", "timestep": dt, "expected_error": worst, "A": measured["A"], "rho": measured["rho"], "eta_n0": measured["eta_n0"],
+            "E_eff": measured["E_eff"], "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
+            "pairs": pairs, "walls": walls, "collision_time_min": tmin, "snippet": "\n".join(lines)}
+
+
+def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
+                 eps_tol=1e-4):
+    """LAMMPS input for the Tsuji law: ``hertz/material`` with ``damping coeff_restitution`` (and ``limit_damping``
+    for the criterion force), one ``pair_coeff i j`` per pair of types.
+
+    LAMMPS 22 Jul 2025's coeff_restitution with hertz/material is the Tsuji law with ``u = sqrt(5) |beta|`` (the
+    audit measures it): with the contact ending at zero overlap the target is exact; with ``limit_damping`` the
+    input e is the one whose u gives the target with the force criterion.
+
+    Examples
+    --------
+    >>> p = lammps_tsuji(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
+    >>> [line.split()[:5] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0']]
+    >>> [round(float(line.split()[5]), 12) for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [0.436287762687]
+    """
+    return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
+
+
+def lammps_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
+                  eps_tol=1e-4):
+    """LAMMPS input for the linear law: ``hooke k_n e`` with ``damping coeff_restitution`` (and ``limit_damping``
+    for the criterion force), one ``pair_coeff i j`` per pair of types.
+
+    LAMMPS 22 Jul 2025's coeff_restitution with hooke damps with ``2 |ln e| / sqrt(ln^2 e + pi^2) sqrt(m_eff
+    k_n)`` (src/GRANULAR/gran_sub_mod_damping.cpp:175-183): the linear law with that u, whose eps is e exactly
+    when the contact ends at zero overlap.  ``k_n`` is :func:`hooke_stiffness` at the speed ``g`` (LIGGGHTS's
+    rule: Hertz's maximum overlap at g); eps does not depend on it.  With ``limit_damping`` the input e is the
+    one whose u gives the target with the force clipped.
+
+    Examples
+    --------
+    >>> p = lammps_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
+    >>> [line.split()[:6] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1', 'hooke', '37792751.339908645', '0.5']]
+    """
+    return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
+
+
+def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
+    style = {"tsuji": "hertz", "linear": "hooke"}[law]
+    key = f"lammps/{'tsuji' if law == 'tsuji' else 'hooke'}"
+    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, springs = log_setup(
+        eps, g, Y, nu, radii, density, velocities, wall, criterion, LAMMPS_LOG[style, criterion], law=law)
+    dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in contacts))
+    worst = max(expected_error(key, e, t / dt, criterion) for t, e in contacts)
+    limit = " limit_damping" if criterion == "force" else ""
+    tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
+                  else f"tangential mindlin NULL 1.0 {interval(friction, 'friction', 0, 10)!r}")
+
+    def modulus(i, j):
+        # the E for which LAMMPS's E / (2 (1 - nu^2)) is the pair's E_eff (nu: the mean of the two)
+        if j is None or (Ys[i], nus[i]) == (Ys[j], nus[j]):
+            return Ys[i], nus[i]
+        v = 0.5 * (nus[i] + nus[j])
+        return 2 * (1 - v * v) * effective_modulus(Ys[i], nus[i], Ys[j], nus[j]), v
+
+    def normal(i, j):
+        if springs:  # mindlin's NULL stiffness needs hertz/material's E and nu: linear_history, k_t = 2/7 k_n
+            friction_model = ("" if friction is None else
+                              f" tangential linear_history {2.0 / 7.0 * springs[i, j]!r} 0.0 {float(friction)!r}")
+            return f"hooke {springs[i, j]!r} {inputs[i, j]!r}" + (friction_model or f" {tangential}")
+        E, v = modulus(i, j)
+        return f"hertz/material {E!r} {inputs[i, j]!r} {v!r} {tangential}"
+
+    name = {"tsuji": "the Tsuji law (hertz/material", "linear": "the linear law (hooke"}[law]
+    lines = [
+        f"# derivation calibrate --for lammps: {name} + damping coeff_restitution), criterion "
+        f"{criterion}" + (" (limit_damping: the normal force is clipped at zero)" if limit else " (no limit_damping)"),
+        ("# damping coeff_restitution e = the target: exact for this law when the contact ends at zero overlap"
+         if criterion == "xi" else "# the e below is the input whose u gives the target with the force clipped"),
+    ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
+         for k in range(n)] + [
+        f"# {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, e = {inputs[i, j]!r}"
+        for (i, j), e in zip(pairs, targets, strict=True)]
+    if springs:
+        lines.append(f"# k_n (N/m) of each pair: Hertz's maximum overlap at g = {g!r} m/s (LIGGGHTS's characteristic "
+                     "velocity rule; eps does not depend on k_n, the duration does)")
+    if springs and friction is not None:
+        lines.append("# tangential linear_history: k_t = 2/7 k_n, no tangential damping (a head-on eps does not "
+                     "depend on them)")
+    lines += [
+        friction_text(friction, "#"),
+        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: every "
+        "contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of LAMMPS {measured_version(key)} in eps measured as K(eps)/N; "
+        f"expected error in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"# run as printed in LAMMPS {measured_version(key)} (pip install \"lammps[mpi]\")",
+        "units si               # before the box is created",
+        "atom_style sphere",
+        "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
+    ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
+         if wall else []) + [
+        "# ... create the box and the atoms here (one atom type per entry above) ...",
+        "pair_style granular",
+    ]
+    for i, j in pairs:
+        if j is not None:
+            lines.append(f"pair_coeff {i + 1} {j + 1} {normal(i, j)} damping coeff_restitution{limit}")
+        else:
+            lines += [f"group type{i + 1} type {i + 1}",
+                      f"fix wall{i + 1} type{i + 1} wall/gran granular {normal(i, j)} damping "
+                      f"coeff_restitution{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
+    lines.append(f"timestep {dt!r}")
+    return {"code": "lammps", "model": law, "criterion": criterion, "timestep": dt, "expected_error": worst,
+            "inputs": {f"{i + 1}-{'wall' if j is None else j + 1}": e for (i, j), e in inputs.items()},
+            **({"k_n": {f"{i + 1}-{'wall' if j is None else j + 1}": k for (i, j), k in springs.items()}}
+               if springs else {}),
+            "snippet": "\n".join(lines)}
+
+
+#: LAMMPS 22 Jul 2025's damping coeff_restitution (without, with limit_damping), by normal model and criterion
+LAMMPS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz", "hooke")
+              if c.code == "LAMMPS" and "coeff_restitution" in c.setting and style in c.setting}
+
+
+#: The snippets of this module: ``(version, writer, models, takes_criterion, note)``; the first is ``--for lammps``'s
+#: default law.
+TARGETS = (
+    (None, lammps, ("viscoelastic",), True, None),
+    (None, lammps_tsuji, ("tsuji",), True, None),
+    (None, lammps_linear, ("linear",), True, None),
+)

@@ -1,0 +1,159 @@
+"""LIGGGHTS (the OS package ``liggghts``, LIGGGHTS-PUBLIC 3.8.0): ``pair_style gran model hertz`` (the Tsuji law)
+and ``model hooke`` (the linear law), whose damping converts a ``coefficientRestitution`` itself.
+
+LIGGGHTS has no viscoelastic damping; its ``hertz`` model is the Tsuji law with ``u = sqrt(5) |beta|``,
+``beta = ln e / sqrt(ln^2 e + pi^2)`` (src/normal_model_hertz.h:237), its ``hooke`` model the linear law with
+``u = 2 |beta|``; ``limitForce on`` clips the normal force at zero (the criterion force).
+"""
+
+from __future__ import annotations
+
+from ...checks import InputError, interval
+from ..conversions import CONVERSIONS, eps_of_u
+from ..timestep import expected_error, measured_version, steps_per_collision
+from .common import friction_text, log_setup, round_down
+
+__all__ = ["liggghts", "liggghts_linear", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS"]
+
+#: The LIGGGHTS release whose input syntax the snippets use (the OS package ``liggghts``).
+LIGGGHTS_VERSION = "LIGGGHTS-PUBLIC 3.8.0"
+
+
+def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi", eps_tol=1e-4):
+    """LIGGGHTS input for the Tsuji law, ``pair_style gran model hertz``, one atom type per material entry.
+
+    LIGGGHTS's ``hertz`` model damps with ``gamma_n = -2 sqrt(5/6) beta sqrt(S_n m_eff)``,
+    ``beta = ln e / sqrt(ln^2 e + pi^2)``, ``S_n = 2 E_eff sqrt(R_eff xi)`` (LIGGGHTS-PUBLIC 3.8.0,
+    src/normal_model_hertz.h:237): the Tsuji law (b = 1/4) with ``u = c / sqrt(k) = sqrt(5) |beta|`` whatever
+    the material and the speed.  With criterion ``xi`` (the default, LIGGGHTS's ``limitForce off``) its eps is
+    ``exp(-pi u / sqrt(5 - u^2)) = e`` exactly, so ``coefficientRestitution`` is the target; with ``force``
+    (``limitForce on``: the normal force is clipped at zero, line 258) the input ``e`` is the one whose u
+    gives the target with the force criterion (:func:`derivation.applications.conversions.exact_u`).
+    ``eps``: one value for every pair, or one per pair of types in the order 1-1, 1-2, ..., 2-2, ... (then
+    1-wall, 2-wall, ... with ``wall``).  The timestep keeps the error LIGGGHTS's integrator adds to eps below
+    ``eps_tol`` at every velocity given (:mod:`derivation.applications.timestep`).
+
+    Examples
+    --------
+    >>> p = liggghts(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
+    >>> [line for line in p["snippet"].splitlines() if line.startswith("fix m3")]
+    ['fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5']
+    """
+    return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
+
+
+def liggghts_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
+                    eps_tol=1e-4):
+    """LIGGGHTS input for the linear law, ``pair_style gran model hooke``, one atom type per material entry.
+
+    LIGGGHTS's ``hooke`` model (LIGGGHTS-PUBLIC 3.8.0, src/normal_model_hooke.h:269-289) has the spring
+    :func:`hooke_stiffness` at its ``characteristicVelocity`` (printed as the ``g`` given) and the dashpot
+    ``gamma_n = sqrt(4 m_eff k_n ln^2 e / (ln^2 e + pi^2))``: the linear law with
+    ``u = c / sqrt(k) = 2 |ln e| / sqrt(ln^2 e + pi^2)``, whose eps ``exp(-pi u / sqrt(4 - u^2)) = e`` is exact
+    when the contact ends at zero overlap (``limitForce off``).  With ``limitForce on`` (criterion force) the
+    input e is the one whose u gives the target with the force clipped.  The rest as :func:`liggghts`.
+
+    Examples
+    --------
+    With the force clipped the input for eps = 0.5 is the Tsuji law's (the two laws' eps are the same function
+    of e for both criteria):
+
+    >>> p = liggghts_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
+    >>> [round(float(line.split()[-1]), 12) for line in p["snippet"].splitlines() if line.startswith(("fix m3", "fix m5"))]
+    [0.436287762687, 1.0]
+    """
+    return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
+
+
+def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
+    style = {"tsuji": "hertz", "linear": "hooke"}[law]
+    key = "liggghts" if law == "tsuji" else "liggghts/hooke"
+    conversion = LIGGGHTS_LOG[style, criterion]
+    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, springs = log_setup(
+        eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, law=law)
+    low = min(inputs.values())
+    if low <= conversion.e_min:  # run: "0.05 < coefficientRestitution <= 1 required"
+        lowest = conversion.e_min if criterion == "xi" else eps_of_u(conversion.law, conversion.formula(conversion.e_min), criterion)
+        raise InputError(f"eps: {LIGGGHTS_VERSION} requires 0.05 < coefficientRestitution <= 1 "
+                         f"(src/global_properties.cpp:488): {style}, criterion {criterion}, reaches eps > {lowest:.5f} "
+                         f"only (this target needs coefficientRestitution = {low:.4g})")
+    dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in contacts))
+    worst = max(expected_error(key, e, t / dt, criterion) for t, e in contacts)
+    # a wall is a material of its own in LIGGGHTS: type n + i is the wall that the spheres of type i meet, of
+    # their material, its coefficientRestitution with type i the i-wall input (the other entries never meet)
+    types = n + (n if wall else 0)
+    mat = list(range(n)) + (list(range(n)) if wall else [])
+
+    def entry(a, b):
+        i, j = min(a, b), max(a, b)
+        return inputs[i, j] if j < n else inputs[j - n, None]  # j: a wall type
+
+    matrix = " ".join(repr(entry(a, b)) for a in range(types) for b in range(types))
+    mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
+    limit = " limitForce on" if criterion == "force" else ""
+    name = {"tsuji": "the Tsuji law", "linear": "the linear law"}[law]
+    formula = {"tsuji": "u = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2)", "linear": "u = 2 |ln e| / sqrt(ln^2 e + pi^2)"}
+    exact = {"tsuji": "eps = exp(-pi u/sqrt(5 - u^2))", "linear": "eps = exp(-pi u/sqrt(4 - u^2))"}
+    lines = [
+        f"# derivation calibrate --for liggghts: {name} (pair_style gran model {style}), criterion {criterion}"
+        + (" (limitForce on: the normal force is clipped at zero)" if limit else " (limitForce off)"),
+        f"# its eps does not depend on the speed or the material: {formula[law]} for the input e",
+        (f"# coefficientRestitution = the target: exact for this law when the contact ends at zero overlap "
+         f"({exact[law]})" if criterion == "xi" else
+         "# coefficientRestitution = the input e whose u gives the target with the force clipped (not the target)"),
+    ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
+         for k in range(n)] + [
+        f"# type {n + k + 1}: the wall z = 0 that type {k + 1} meets (its material)" for k in range(n) if wall] + [
+        f"# pair {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, coefficientRestitution = {inputs[i, j]!r}"
+        for (i, j), e in zip(pairs, targets, strict=True)]
+    if springs:
+        lines.append(f"# characteristicVelocity = g = {g!r} m/s: LIGGGHTS's k_n then gives Hertz's maximum overlap at g "
+                     "(eps does not depend on it); k_n per pair: " + ", ".join(
+                         f"{i + 1}-{'wall' if j is None else j + 1} {k:.6g} N/m" for (i, j), k in springs.items()))
+    lines += [
+        friction_text(friction, "#"),
+        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: "
+        "every contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of {measured_version(key)} in eps measured as K(eps)/N; expected error "
+        f"in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
+        "atom_style granular",
+        "atom_modify map array",
+        "communicate single vel yes",
+        "newton off",
+        "units si",
+        "hard_particles yes    # LIGGGHTS refuses Young's moduli above 1e9 Pa in SI units without it",
+        "# ... create the box and the atoms here (one atom type per entry above) ...",
+        f"neighbor {0.1 * min(rs)!r} bin",
+        "neigh_modify delay 0",
+        "fix m1 all property/global youngsModulus peratomtype " + " ".join(repr(Ys[k]) for k in mat),
+        "fix m2 all property/global poissonsRatio peratomtype " + " ".join(repr(nus[k]) for k in mat),
+        f"fix m3 all property/global coefficientRestitution peratomtypepair {types} {matrix}",
+        f"fix m4 all property/global coefficientFriction peratomtypepair {types} " + " ".join([repr(mu)] * types**2),
+    ] + ([f"fix m5 all property/global characteristicVelocity scalar {g!r}"] if springs else []) + [
+        f"pair_style gran model {style} tangential history{limit}",
+        "pair_coeff * *",
+    ]
+    for k in range(n if wall else 0):
+        lines += [f"group type{k + 1} type {k + 1}",
+                  f"fix wall{k + 1} type{k + 1} wall/gran model {style} tangential history primitive "
+                  f"type {n + k + 1} zplane 0.0{limit}   # the wall's plane: adapt"
+                  + (" (limitForce after it: LIGGGHTS reads it there)" if limit else "")]
+    lines.append(f"timestep {dt!r}")
+    return {"code": "liggghts", "model": law, "criterion": criterion,
+            "inputs": {f"{i + 1}-{'wall' if j is None else j + 1}": e for (i, j), e in inputs.items()},
+            "timestep": dt, "expected_error": worst, "snippet": "\n".join(lines)}
+
+
+#: LIGGGHTS's own conversion of e, by its model (hertz: the Tsuji law, hooke: linear) and criterion (limitForce
+#: off, on)
+LIGGGHTS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz", "hooke")
+                if c.code == "LIGGGHTS" and style in c.setting}
+
+
+#: The snippets of this module (see :data:`derivation.applications.dem.lammps.TARGETS`).
+TARGETS = (
+    (None, liggghts, ("tsuji",), True,
+     "its hertz model is the Tsuji law, its hooke the linear one; LIGGGHTS-PUBLIC 3.8.0 has no viscoelastic damping"),
+    (None, liggghts_linear, ("linear",), True, None),
+)

@@ -1,0 +1,212 @@
+"""Yade: ``Ip2_FrictMat_FrictMat_MindlinPhys`` with ``en`` and ``vn`` (2024.02a and later: the viscoelastic law)
+or ``en`` alone (2023.02a, the OS package: the Tsuji law through Thornton's fit), the normal force clipped at zero.
+
+``Law2_ScGeom_MindlinPhys_Mindlin`` (pkg/dem/HertzMindlin.cpp): normal force ``kno delta^(3/2) + cn delta'`` with
+``kno = (4/3) E_eff sqrt(R)``, ``cn = (2/3) beta (kno/m_eff)^(-2/5) (3/2) kno sqrt(delta)``, so ``(3/2) A = beta
+rho^(-2/5)`` with ``rho = kno / m_eff``: ``beta = (3/2) A rho^(2/5)``.  With ``vn`` Yade sets ``beta = v*^2
+vn^(-1/5)`` where ``v*`` solves ``R(v*) = en`` for its Pade fit ``R`` of the restitution function (Mueller and
+Poeschel 2011): :func:`yade` calibrates A for the force criterion and prints the ``en`` whose inversion returns
+exactly that A.  Without ``vn`` ``en`` is a constant restitution (Thornton's fit): the Tsuji law with the force
+clipped, which :func:`yade_2023` writes.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ...arbiter.integration import collide
+from ...checks import InputError, interval, positive
+from ...model import MODELS, VISCOELASTIC, scaled_velocity
+from ..conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, thornton_betan
+from ..timestep import expected_error, measured_version, steps_per_collision
+from .common import friction_text, log_setup, measurement_lines, round_down, timestep_of, type_lines, types_of
+
+__all__ = ["yade", "yade_2023", "yade_restitution", "YADE_INSTALLED", "YADE_VN", "TARGETS"]
+
+_YADE_NUM, _YADE_DEN = YADE_PADE_3_6
+
+
+def yade_restitution(v_star):
+    """Yade's ``restitutionCoefficient(v*)``, the fit it inverts to turn ``en`` into ``beta``.
+
+    Examples
+    --------
+    >>> yade_restitution(0.0)
+    1.0
+    """
+    num = sum(c * v_star**k for k, c in enumerate(_YADE_NUM))
+    den = sum(c * v_star**k for k, c in enumerate(_YADE_DEN))
+    return num / den
+
+
+#: The Yade release the tests run (the OS package ``yade``); ``yade@2024.02a`` is the first with ``vn``.
+YADE_INSTALLED = "2023.02a"
+YADE_VN = "2024.02a"
+
+
+def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
+    """Yade ``Ip2_FrictMat_FrictMat_MindlinPhys(en, vn)`` parameters (force criterion, see module doc).
+
+    Yade's damping ``beta`` comes from one ``en`` and ``vn`` per material pair (``MatchMaker``), so each
+    pair of materials is exact; sizes of one material share ``beta`` and hence get another A (the snippet
+    says by how much).  Several materials: one ``FrictMat`` per type, ``en`` per pair.
+
+    Examples
+    --------
+    >>> p = yade(0.9, 1.0, 2.1e11, 0.3, 0.01, 7800)
+    >>> abs(p["en"] - 0.9) < 0.01, p["vn"]
+    (True, 1.0)
+    """
+    t = types_of(Y, nu, radii, density, wall, eps, g, criterion="force")
+    pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
+    rho, A = measured["rho"], measured["A"]
+    for c in pairs + walls:
+        c["beta"] = scaled_velocity(1.0, c["A"], c["rho"])  # Yade's beta: u = beta vn^(1/5)
+        c["en"] = yade_restitution((c["beta"] * g**0.2) ** 0.5)
+    beta, en = measured["beta"], measured["en"]
+    velocities = [positive(v, "at") for v in velocities]
+    rows = [{"g": v, "eps": collide(v, A, rho, criterion="force")[0]} for v in velocities]
+    tmin, dt = timestep_of([collide(v, VISCOELASTIC.damping_for(beta, 1.0, c["rho"]), c["rho"], criterion="force")[1]
+                          for v in [g] + velocities for c in pairs + walls])
+    mu = 0.0 if friction is None else friction
+    angle = math.atan(mu)
+    lines = measurement_lines(t, eps, g, "#", "force") + type_lines(t, "#") + [
+        "# Yade clips the normal force at zero: A is calibrated for the criterion force (the spheres part when the",
+        "# contact force vanishes) on derivation's certified evaluator, checked by direct integration.",
+        "# en below is not the measured eps: it is the value whose inversion by Yade's Pade fit (getVstar) gives",
+        "# exactly the calibrated beta = (3/2) A rho^(2/5), so the collisions are exact.",
+        "# Keep vn: without it Yade reads en as a constant restitution (Thornton's fit), a different law.",
+    ]
+    if t["single"] and len(pairs) + len(walls) > 1:
+        others = [c for c in pairs + walls if c is not measured]
+        ratio = [(measured["rho"] / c["rho"]) ** 0.4 for c in others]
+        lines.append(f"# the other pairs (sizes, walls) share beta, so their A differs from the measured pair's by a "
+                     f"factor {min(ratio):.4g} to {max(ratio):.4g} (A ~ rho^(-2/5))")
+    lines += [
+        friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
+        f"# shortest collision at the velocities given: {tmin:.4e} s -> O.dt = {dt:.3e} s (1/50 of it)",
+        "# needs Yade 2024.02a or later (vn of Ip2_FrictMat_FrictMat_MindlinPhys); not run here (the Yade the tests",
+        f"# run is {YADE_INSTALLED}, without vn): written from pkg/dem/HertzMindlin.cpp (c61292558/yade4deepin @d99fdd05)",
+    ]
+    n_mat = 1 if t["single"] else t["n"]
+    for k in range(n_mat):
+        lines.append(f"mat{k + 1} = O.materials.append(FrictMat(young={t['Y'][k]!r}, poisson={t['nu'][k]!r}, "
+                     f"density={t['density'][k]!r}, frictionAngle={angle!r}))")
+    if t["single"]:
+        lines.append(f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}), "
+                     f"vn=MatchMaker(algo='val', val={g!r}))")
+    else:
+        matches = ", ".join(f"(mat{c['i']}, mat{c['j']}, {c['en']!r})" for c in pairs)
+        lines.append(f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(matches=({matches},)), "
+                     f"vn=MatchMaker(algo='val', val={g!r}))")
+        if walls:
+            lines.append("# walls: give each wall its own FrictMat and add (wall material, mat_i, en) with the en of the "
+                         "i-wall contact: " + ", ".join(f"{w['i']}-wall {w['en']!r}" for w in walls))
+    lines += ["law = Law2_ScGeom_MindlinPhys_Mindlin()",
+              "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(hertzian=True)]  # hertzian: the wall's R_eff",
+              "# ... create the bodies here; O.engines = [..., InteractionLoop(geoms, [ip2], [law]), ...] ...",
+              f"O.dt = {dt:.3e}"]
+    return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": measured["E_eff"],
+            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"], "predictions": rows, "pairs": pairs,
+            "snippet": "\n".join(lines)}
+
+
+def _thornton_en(u):
+    # the en whose Thornton betan gives u = sqrt(6) betan, on the branch where betan decreases (en up to 0.9999)
+    lo, hi = 1e-6, 0.9999
+    if math.sqrt(6.0) * thornton_betan(hi) > u:
+        return None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if math.sqrt(6.0) * thornton_betan(mid) > u:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="force",
+              eps_tol=1e-4):
+    """Yade 2023.02a input for the Tsuji law: ``Ip2_FrictMat_FrictMat_MindlinPhys(en=...)``, force clipped.
+
+    Yade 2023.02a has no ``vn``: its ``en`` is a constant restitution whose ``betan`` comes from Thornton et al.'s
+    (2013) fit (:func:`derivation.applications.conversions.thornton_betan`), with the normal damping ``betan``
+    times the critical one of the tangent Hertz stiffness and the normal force clipped at zero: the Tsuji law
+    with ``u = sqrt(6) betan``, criterion force.  The printed ``en`` of each pair is the one for which that law
+    gives the target (not the target itself: Thornton's fit is off by up to 1.1 % at en = 0.99, and no en
+    below 1 gives eps above 0.98454).  One ``FrictMat`` per type, ``en`` per pair; ``geoms`` with the wall's
+    functor.
+
+    Examples
+    --------
+    >>> p = yade_2023(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
+    >>> round(p["en"]["1-1"], 6)
+    0.499989
+    """
+    if criterion != "force":
+        raise InputError(f"Yade {YADE_INSTALLED} clips the normal force at zero: it runs the criterion force only "
+                         "(give --criterion force)")
+    tsuji = MODELS["tsuji"]
+
+    def invert(e):
+        en = 1.0 if e == 1 else _thornton_en(exact_u(tsuji, e, "force"))
+        if en is None:
+            raise InputError(f"eps = {e} is out of reach in Yade {YADE_INSTALLED}: its en (Thornton's fit) gives at "
+                             f"most eps = {eps_of_u(tsuji, math.sqrt(6.0) * thornton_betan(0.9999), 'force'):.5f} "
+                             "below en = 1 (no damping)")
+        return en
+
+    thornton = next(c for c in CONVERSIONS if c.code == "Yade" and c.version == YADE_INSTALLED)
+    n, Ys, nus, rs, ds, pairs, targets, ens, contacts, _ = log_setup(eps, g, Y, nu, radii, density, velocities,
+                                                                    wall, "force", thornton, invert)
+    dt = round_down(min(t / steps_per_collision("yade", e, eps_tol, "force") for t, e in contacts))
+    worst = max(expected_error("yade", e, t / dt, "force") for t, e in contacts)
+    mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
+    angle = math.atan(mu)
+    lines = [
+        f"# derivation calibrate --for yade (Yade {YADE_INSTALLED}): the Tsuji law, criterion force (Yade clips the "
+        "normal force at zero)",
+        f"# Yade {YADE_INSTALLED}'s en is a constant restitution through Thornton et al.'s (2013) fit of betan; the en "
+        "below is the one whose",
+        "# betan gives the target (u = sqrt(6) betan), not the target itself",
+    ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
+         for k in range(n)] + [
+        f"# {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, en = {ens[i, j]!r}"
+        for (i, j), e in zip(pairs, targets, strict=True)] + [
+        friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
+        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> O.dt = {dt!r} s: every "
+        "contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of Yade {measured_version('yade')}'s integrator in eps measured as K(eps)/N; expected error in "
+        f"eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"# run as printed in Yade {YADE_INSTALLED} (apt-get install yade); for the viscoelastic law see --for "
+        f"yade@{YADE_VN} (vn)",
+    ] + [f"mat{k + 1} = O.materials.append(FrictMat(young={Ys[k]!r}, poisson={nus[k]!r}, density={ds[k]!r}, "
+         f"frictionAngle={angle!r}))" for k in range(n)]
+    matches = ", ".join(f"(mat{i + 1}, mat{j + 1}, {ens[i, j]!r})" for i, j in pairs if j is not None)
+    lines += [
+        "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()]",
+        (f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={ens[0, 0]!r}))" if n == 1 and not wall
+         else f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(matches=({matches},), algo='val', "
+              f"val={ens[0, 0]!r}))"),
+        "law = Law2_ScGeom_MindlinPhys_Mindlin()",
+        "# ... create the bodies here (a wall is a body with one of the materials above) ...",
+        f"O.dt = {dt!r}",
+    ]
+    if wall:
+        lines.insert(-2, "# sphere-wall contacts: the wall's material is that of the sphere type it meets here; en per "
+                         "i-wall contact: " + ", ".join(f"{i + 1}-wall {ens[i, None]!r}" for i in range(n)))
+    return {"code": "yade", "version": YADE_INSTALLED, "model": "tsuji", "criterion": "force", "timestep": dt,
+            "expected_error": worst, "en": {f"{i + 1}-{'wall' if j is None else j + 1}": v for (i, j), v in ens.items()},
+            "snippet": "\n".join(lines)}
+
+
+#: The snippets of this module (see :data:`derivation.applications.dem.lammps.TARGETS`): the installed release
+#: (the default of ``--for yade``) and the first with ``vn``.
+TARGETS = (
+    (YADE_INSTALLED, yade_2023, ("tsuji",), True,
+     f"Yade {YADE_INSTALLED} has no vn: its en is a constant restitution (Thornton's fit), the Tsuji law with the "
+     "force clipped; the viscoelastic law needs --for yade@" + YADE_VN),
+    (YADE_VN, yade, ("viscoelastic",), False, None),
+)
+#: The version ``--for yade`` means without ``@VERSION``.
+DEFAULT_VERSION = YADE_INSTALLED
