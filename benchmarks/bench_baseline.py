@@ -1,6 +1,6 @@
 """The viscoelastic path (and one other model's) against a baseline revision, in the same run.
 
-Issue 12 asked for no more than 10 % slower, issue 17 (the restructuring) for no more than 5 %.
+The target of a change that is not about speed: no case more than 5 % slower than the revision before it.
 
 The baseline revision is exported with ``git archive`` into a temporary folder; every measurement runs
 in a fresh subprocess with ``PYTHONPATH`` on one tree or the other, the two trees alternating, and the
@@ -8,13 +8,14 @@ best of several runs is kept for each:
 
 1. the series engine to Theta^50 (stage 1), in process;
 2. ``coefficients(30, 50)`` (every stage, two confirming runs), in process;
-3. the cold command ``derivation coefficients --order 20 --digits 50``;
-4. the shipped generated module: ``epsilon(g, A, rho)`` on 10^7 doubles, both criteria, and
+3. the cold first ``derivation.epsilon`` and the cold commands ``derivation --help``, ``derivation calibrate``
+   and ``derivation coefficients --order 20 --digits 50``;
+4. the shipped module of the paper's law: ``epsilon(g, A, rho)`` on 10^7 doubles, both criteria, and
    ``collision_time``.
 
-Run:  python benchmarks/bench_baseline.py [REV [REPEAT]]   (default REV: 3ad705b, the last commit before issue 17;
-REPEAT 3).  Issue 19 compared with ae183e4 (the commit before it), REPEAT 8, with and without
-``PYTHONDONTWRITEBYTECODE`` (this machine sets it: every cold start then compiles the sources it imports).
+Run:  python benchmarks/bench_baseline.py [REV [REPEAT]]   (default REV: 3ad705b; REPEAT 3).  Pass the revision
+before the change measured.  With ``PYTHONDONTWRITEBYTECODE`` set every cold start compiles the sources it
+imports; the figures differ with and without it.
 """
 
 import json

@@ -1,4 +1,4 @@
-"""The closed-form fast path of the modules (issue 20) against their own pieces, in the same run.
+"""The closed-form fast path of the modules against their own pieces, in the same run.
 
 For the shipped modules whose law has a closed form of eps (Tsuji, linear: a = 1 + 2b; Hunt-Crossley: a = b),
 ``epsilon_u`` on 10^6 values of u in [0, 3] with the closed form (what the module does now) and with the

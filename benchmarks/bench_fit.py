@@ -1,6 +1,6 @@
 """Benchmark of ``calibrate --data``: the cold command on 20 points (interpreter start included), best of five.
 
-Goal (issue 13): one model <= 2 s.  Also ``--model all`` (every named model and criterion) and ``--plot``.
+Goal: one model <= 2 s.  Also ``--model all`` (every named model and criterion) and ``--plot``.
 
 Run:  python benchmarks/bench_fit.py
 """

@@ -1,4 +1,4 @@
-"""The strong-damping pieces of the shipped modules against their series pieces (issue 19: at most 2x).
+"""The strong-damping pieces of the shipped modules against their series pieces (target: at most 2x).
 
 ``epsilon_u`` and ``collision_time_u`` of every shipped module on 10^6 values of u drawn in the series range and
 in the strong-damping range (log-uniform from the end of the series to 1000), best of 5, in one process.

@@ -27,8 +27,8 @@ _NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
 
 def same_up_to_rounding(a, b, tol=1e-12):
     """Whether two texts are identical except for numbers that differ by at most ``tol`` (relative above 1,
-    absolute below): what direct integration gives differs in its last bits between CPUs (seen in December 2026:
-    the shipped modules' certificates and Chebyshev tails, recomputed on another machine, moved by 1e-15), and the
+    absolute below): what direct integration gives differs in its last bits between CPUs (the
+    shipped modules' certificates and Chebyshev tails, recomputed on another machine, moved by 1e-15), and the
     recorded outputs must not depend on the machine that wrote them.
 
     >>> same_up_to_rounding("eps = 0.8000000000001 (u = 2)", "eps = 0.8000000000000 (u = 2)")

@@ -1,4 +1,4 @@
-"""Strategies and the property of the command-line fuzzer (issue 21), shared by ``tests/test_fuzz.py`` and the
+"""Strategies and the property of the command-line fuzzer, shared by ``tests/test_fuzz.py`` and the
 long run ``python tests/fuzz.py N`` (which prints the figures docs/development.md reports).
 
 The argument lists are built from the parser itself: every subcommand, every option it declares, its kind

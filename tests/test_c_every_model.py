@@ -1,4 +1,4 @@
-"""The C header of every model (issue 19): C99 and C++17 without a warning, the Python module's values to 1e-14
+"""The C header of every model: C99 and C++17 without a warning, the Python module's values to 1e-14
 at every u >= 0 of both criteria (strong damping and past a critical damping included), NAN and EDOM for bad
 input."""
 

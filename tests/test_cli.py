@@ -174,7 +174,7 @@ def test_progress_bars_only_when_enabled_on_a_terminal(monkeypatch):
 
 
 def test_long_work_shows_progress_on_a_terminal():
-    """Issue 21: an accepted request that takes more than 2 s shows that it works, on a terminal (here a pty that
+    """An accepted request that takes more than 2 s shows that it works, on a terminal (here a pty that
     reports no width, where tqdm draws nothing: the heartbeat line does), and the line is erased at the end."""
     import os
     import pty

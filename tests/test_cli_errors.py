@@ -150,8 +150,8 @@ def test_help_states_the_limits():
 @pytest.mark.parametrize("argv", [["calibrate", "--model", "tsuji", "--eps", "0.01", "--k", "1e5"],
                                   ["calibrate", "--eps", "0.05", "--g", "1", "--rho", "6.3e11"],
                                   ["calibrate", "--model", "hunt-crossley", "--eps", "0.3", "--g", "1", "--k", "1e5"]])
-def test_low_eps_once_refused_is_calibrated(argv):
-    # issue 19: every eps a law reaches is calibrated (the modules cover every u >= 0)
+def test_low_eps_is_calibrated(argv):
+    # every eps a law reaches is calibrated (the modules cover every u >= 0)
     out, err = io.StringIO(), io.StringIO()
     assert cli.main(argv, out=out, err=err) == 0, err.getvalue()
     assert "check by direct integration" in out.getvalue()

@@ -1,7 +1,7 @@
 """What a user sees does not change by accident: fixed command lines against their recorded output.
 
-The files were written by ``tests/golden/cli/regenerate.py`` on the revision before the restructuring of issue 17
-(one layer at a time, a thin command line) and must stay identical through it, up to the last bits of numbers that
+The files were written by ``tests/golden/cli/regenerate.py``; a change of the output is a change of the files
+(regenerated, and said in the changelog).  They must stay identical up to the last bits of numbers that
 come from direct integration, which differ between CPUs (:func:`tests.conftest.same_up_to_rounding`, 1e-12).
 """
 

@@ -80,8 +80,8 @@ def test_shipped_module_regenerates_byte_for_byte():
     from derivation.codegen import generate
 
     code = "import sys; from derivation.codegen import generate; sys.stdout.write(generate(use_shipped=False))"
-    # a guard against a hang, not a speed target (benchmarks/ measures speed): on this project's 2-core machine the
-    # generation took 769 s alone and 822 s beside the rest of the suite on 2026-12-18, under 600 s before
+    # a guard against a hang, not a speed target (benchmarks/ measures speed): on a slow 2-core machine the
+    # generation takes 13 to 14 minutes
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, r.stderr
     # up to the last bits of what direct integration gives on this CPU (tests.conftest.same_up_to_rounding)
@@ -341,7 +341,7 @@ def test_every_value_up_to_the_range_end_is_evaluated():
 
 @pytest.mark.parametrize("name", ["viscoelastic", "tsuji", "linear"])
 def test_masked_arrays_keep_their_mask_and_non_finite_elements_are_refused(name):
-    # the generated modules and derivation.epsilon alike (issue 21): masked elements are not checked and come
+    # the generated modules and derivation.epsilon alike: masked elements are not checked and come
     # back masked; any non-finite unmasked element raises ValueError naming the argument, as a scalar does
     import numpy as np
 

@@ -142,7 +142,8 @@ def test_api_pages_cover_every_public_module():
     skipped = {n for n in found if n in ext.SKIPPED or n.startswith("derivation.codegen.models.")
                or n.endswith("__main__")}
     assert found - skipped <= documented
-    assert "derivation.stages.series" in documented and "derivation.codegen.runtime" not in documented
+    # the runtime is documented: its API is that of every shipped and generated module
+    assert "derivation.stages.series" in documented and "derivation.codegen.runtime" in documented
 
 
 def test_every_public_function_and_class_is_in_its_module_s_all():

@@ -1,4 +1,4 @@
-"""Exact coefficients of every law and the relations among them (issue 20), each checked by a second route."""
+"""Exact coefficients of every law and the relations among them, each checked by a second route."""
 
 import json
 import math

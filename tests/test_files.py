@@ -1,4 +1,4 @@
-"""Every file the project writes is written atomically (issue 21, deliverable 3): a failure never leaves a partial
+"""Every file the project writes is written atomically: a failure never leaves a partial
 file or changes an existing one, and a concurrent reader sees the old file or the new one."""
 
 import os

@@ -98,7 +98,7 @@ def test_bad_tables(text, message):
 
 
 def test_cli_bad_input_one_line(cli, tmp_path):
-    # (eps = 0.01, once refused below the certified range, is reached since issue 19: not an error any more)
+    # (eps = 0.01 is reached: the modules cover every u >= 0, so it is not an error)
     cases = {"missing.csv": None, "few.csv": "g,eps\n1,0.9\n", "dup.csv": "g,g,eps\n1,1,0.9\n"}
     for name, text in cases.items():
         path = tmp_path / name

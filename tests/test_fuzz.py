@@ -1,4 +1,4 @@
-"""The command-line fuzzer (issue 21): the contract of CONVENTIONS.md on generated and on recorded input.
+"""The command-line fuzzer: the contract of CONVENTIONS.md on generated and on recorded input.
 
 Three parts:
 

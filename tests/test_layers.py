@@ -1,4 +1,4 @@
-"""One way down: ground -> stages -> arbiter -> codegen -> applications -> interfaces (issue 17).
+"""One way down: ground -> stages -> arbiter -> codegen -> applications -> interfaces.
 
 Every import in the package, at the top of a module or inside a function, goes to the same layer or a lower one.
 Imports inside functions are kept for heavy third-party modules only (sympy, scipy, matplotlib and the notebook

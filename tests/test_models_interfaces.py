@@ -61,7 +61,7 @@ def test_module_bad_input():
     with pytest.raises(ValueError, match="^k must be positive"):
         m.epsilon(1.0, 1.0, 0.0)
     with pytest.raises(ValueError, match="^u must be finite"):
-        m.epsilon_u(float("inf"))  # every finite u >= 0 is in range (issue 19)
+        m.epsilon_u(float("inf"))  # every finite u >= 0 is in range
     with pytest.raises(ValueError, match="criterion"):
         m.duration_u(0.1, criterion="clip")
 

@@ -1,4 +1,4 @@
-"""Strong damping (issue 19): the regimes, the closed forms of the scale-free laws and of a = b, the critical
+"""Strong damping: the regimes, the closed forms of the scale-free laws and of a = b, the critical
 dampings and the asymptotic exponents, each against direct integration in physical units."""
 
 import math
@@ -310,7 +310,7 @@ def test_trapping_critical_damping_by_shooting_is_known_s():
 
 
 def test_u_critical_to_the_digits_asked():
-    from derivation.interfaces.options import u_critical
+    from derivation.arbiter.critical import u_critical
 
     hertz_dashpot = model_from("hertz-dashpot")
     assert u_critical(hertz_dashpot, "xi", 25) == "1.127988135520169216213167"

@@ -1,4 +1,4 @@
-r"""What the DEM codes' own eps-to-damping conversions really give (issue 12's audit).
+r"""What the DEM codes' own eps-to-damping conversions really give (the audit).
 
 Each code turns a target restitution coefficient ``e`` into its damping parameter
 with a formula of its own, then simulates its own force law with its own end of
@@ -146,7 +146,7 @@ def _yade_thornton(e):
 
 
 def _yade_pade(e):
-    # Yade en + vn: v* with [3/6](v*) = e (Mueller and Poeschel 2011), u = v*^2 (issue 11)
+    # Yade en + vn: v* with [3/6](v*) = e (Mueller and Poeschel 2011), u = v*^2
     lo, hi = 0.0, 4.0
     for _ in range(200):
         mid = 0.5 * (lo + hi)

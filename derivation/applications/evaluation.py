@@ -18,13 +18,18 @@ Examples
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..arbiter.integration import U_MAX, collide
+from ..arbiter.strong_damping import critical_damping
 from ..checks import InputError
 from ..codegen import model_module
+from ..model import MODELS
+from ..stages.strong_damping import duration_exponent, eps_exponent, regime
 
-__all__ = ["epsilon", "collision_time", "route"]
+__all__ = ["epsilon", "collision_time", "route", "strong_damping_map"]
 
 
 def route(model):
@@ -111,3 +116,42 @@ def _integrated(g, damping, stiffness, criterion, model, which):
     if out.ndim == 0 and not any(isinstance(x, np.ndarray) for x in (g, damping, stiffness)):
         return float(out)
     return out
+
+
+def strong_damping_map(models=None):
+    """The strong-damping map of the named laws (or of the :class:`~derivation.model.Model` values ``models``):
+    regime, critical damping (criterion xi) and the derived exponents of eps ~ K u^(-p) and of the duration, with
+    K measured on the shipped modules at u = 1000 (where they come from direct integration).
+
+    Returns
+    -------
+    list of dict
+        One row per model: ``model``, ``a``, ``b``, ``regime``, ``u_critical`` and per criterion ``p_``, ``K_``,
+        ``duration_``, ``D_`` (None where a law has no such power law or no shipped module).
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> row = strong_damping_map([MODELS["linear"]])[0]
+    >>> row["regime"], row["u_critical"], row["p_xi"], row["p_force"]     # eps = 0 past u_c = 2 (xi)
+    ('scale-free', 2.0, None, '2')
+    """
+    rows = []
+    for model in models or MODELS.values():
+        module = model_module(model)
+        row = {"model": model.name, "a": str(model.a), "b": str(model.b), "regime": regime(model),
+               "u_critical": critical_damping(model, "xi")}
+        for criterion in ("xi", "force"):
+            p = eps_exponent(model, criterion)
+            dur = duration_exponent(model, criterion)
+            row[f"p_{criterion}"] = None if p is None else str(p)
+            row[f"K_{criterion}"] = (None if p is None or module is None
+                                     else float(module.epsilon_u(1000.0, criterion)) * 1000.0 ** float(p))
+            row[f"duration_{criterion}"] = None if dur is None else f"u^({dur[0]})" + (" ln u" if dur[1] else "")
+            # the duration's constant D of Theta ~ D u^r (ln u): measured at u = 1000 as K is (the ln u forms
+            # converge slowly, with 1/ln u)
+            row[f"D_{criterion}"] = (None if dur is None or module is None else
+                                     float(module.duration_u(1000.0, criterion))
+                                     / (1000.0 ** float(dur[0]) * (math.log(1000.0) if dur[1] else 1.0)))
+        rows.append(row)
+    return rows

@@ -14,11 +14,11 @@ from fractions import Fraction
 import mpmath
 
 from ..checks import InputError
-from ..stages.strong_damping import regime
+from ..stages.strong_damping import critical_damping_exact, regime
 from .integration import outward_state_mp
 from .strong_damping import critical_damping, known_digits
 
-__all__ = ["critical_damping_digits", "critical_damping_mp", "critical_damping_parts", "fast_manifold"]
+__all__ = ["critical_damping_digits", "critical_damping_mp", "critical_damping_parts", "fast_manifold", "u_critical"]
 
 
 def fast_manifold(model, u, x, dps=30, terms=None):
@@ -143,3 +143,28 @@ def critical_damping_parts(model):
         exact = critical_damping_digits(model, 30)  # the stored digits: hi + lo needs about 32
         hi = float(exact)
         return hi, float(exact - hi)
+
+
+def u_critical(model, criterion, digits=15):
+    """The critical damping u_c of ``model`` (criterion xi) as a decimal string, None where there is none (the
+    ``"u_critical"`` of the JSON of ``verify`` and ``coefficients``).  To ``digits`` digits where it is exact (scale-free laws) or known (the named trapping
+    laws, 30 digits by shooting, :func:`critical_damping_mp`); 13 digits (the double-precision bisection) for
+    other trapping laws, whose shot at D digits takes minutes: :func:`critical_damping_digits` gives them.
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> u_critical(model_from("tsuji"), "xi", 20), u_critical(model_from("tsuji"), "force")
+    ('2.2360679774997896964', None)
+    """
+    if criterion == "force":
+        return None
+    exact = critical_damping_exact(model)
+    if exact is not None:
+        return str(exact.evalf(digits))
+    value = critical_damping(model, criterion)
+    if value is None:
+        return None
+    if known_digits(model) is not None:
+        return mpmath.nstr(critical_damping_digits(model, min(digits, 30)), min(digits, 30))
+    return f"{value:.13g}"

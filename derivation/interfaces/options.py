@@ -13,20 +13,16 @@ import re
 import stat
 import tempfile
 
-import mpmath
-
 from ..applications.materials import rho_identical, rho_wall
-from ..arbiter.critical import critical_damping_digits
-from ..arbiter.strong_damping import critical_damping, known_digits
 from ..checks import InputError, interval, number_list, positive
-from ..model import CRITERIA, criterion_from, entry, model_from
-from ..stages.strong_damping import critical_damping_exact, eps_closed_form
+from ..model import CRITERIA, criterion_from, model_from
+from ..stages.strong_damping import eps_closed_form
 
 #: The model of every subcommand that takes ``--model``, when it is not given.
 DEFAULT_MODEL = "viscoelastic"
 
-__all__ = ["DEFAULT_MODEL", "notation", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
-           "write_file", "atomic_output", "material", "stiffness_from_material", "u_critical", "closed_form_text"]
+__all__ = ["DEFAULT_MODEL", "criterion_option", "model_option", "format_option", "model_of", "call", "output_file", "output_dir",
+           "write_file", "atomic_output", "material", "stiffness_from_material", "closed_form_text"]
 
 
 def criterion_option(p, default="xi"):
@@ -77,13 +73,6 @@ def call(fn, *args, rename=None, **kwargs):
         if msg == str(exc):
             raise
         raise InputError(msg) from None
-
-
-def notation(model):
-    """``"paper"`` or ``"family"``: the notation a model's results are printed in, as CONVENTIONS.md fixes it
-    (its :attr:`derivation.model.Entry.notation`: the paper's law in alpha, v and Theta in the series, C_k, T_k and
-    Theta_c0 in the coefficients, A and rho as parameters; the others in u, e_p, d_p, T_0, c and k)."""
-    return entry(model).notation
 
 
 def model_of(args):
@@ -211,25 +200,6 @@ def stiffness_from_material(mat, wall):
     Y, nu, (R,), D = mat
     return call(rho_wall if wall else rho_identical, Y, nu, R, D,
                 rename={"Y": "--young", "nu": "--poisson", "radius": "--radius", "density": "--density"})
-
-
-def u_critical(model, criterion, digits=15):
-    """The JSON ``"u_critical"`` of ``verify`` and ``coefficients``: the critical damping as a decimal string, None
-    where there is none.  To ``digits`` digits where it is exact (scale-free laws) or known (the named trapping
-    laws, 30 digits by shooting, :func:`derivation.arbiter.critical.critical_damping_mp`); 13 digits (the
-    double-precision bisection) for other trapping laws, whose shot at D digits takes minutes: the library's
-    ``critical_damping_digits(model, D)`` gives them."""
-    if criterion == "force":
-        return None
-    exact = critical_damping_exact(model)
-    if exact is not None:
-        return str(exact.evalf(digits))
-    value = critical_damping(model, criterion)
-    if value is None:
-        return None
-    if known_digits(model) is not None:
-        return mpmath.nstr(critical_damping_digits(model, min(digits, 30)), min(digits, 30))
-    return f"{value:.13g}"
 
 
 def closed_form_text(model, criterion):

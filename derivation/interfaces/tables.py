@@ -7,18 +7,14 @@ The library returns data (rows, dicts); everything that turns it into tables or 
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import asdict
 
-from ..arbiter.strong_damping import critical_damping
-from ..codegen import model_module
-from ..model import MODELS, VISCOELASTIC, entry, model_from
-from ..stages.strong_damping import duration_exponent, eps_exponent, regime
+from ..model import VISCOELASTIC, entry
 
 __all__ = ["paper_view", "json_strings", "calibration_json", "render_calibration", "comparison_json", "render_verification",
            "render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
            "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "audit_table_cells",
-           "strong_damping_rows", "render_strong_damping"]
+           "render_strong_damping"]
 
 
 def paper_view(model):
@@ -316,34 +312,8 @@ def audit_table_cells(rows, measured, targets=(0.5, 0.1)):
     return header, cells
 
 
-def strong_damping_rows(names=None):
-    """The strong-damping map of the named laws (or of ``names``): regime, critical damping (criterion xi) and
-    the derived exponents of eps ~ K u^(-p) and of the duration, with K measured on the shipped modules at
-    u = 1000 (where they come from direct integration)."""
-    rows = []
-    for name in names or MODELS:
-        model = model_from(name)
-        module = model_module(model)
-        row = {"model": model.name, "a": str(model.a), "b": str(model.b), "regime": regime(model),
-               "u_critical": critical_damping(model, "xi")}
-        for criterion in ("xi", "force"):
-            p = eps_exponent(model, criterion)
-            dur = duration_exponent(model, criterion)
-            row[f"p_{criterion}"] = None if p is None else str(p)
-            row[f"K_{criterion}"] = (None if p is None or module is None
-                                     else float(module.epsilon_u(1000.0, criterion)) * 1000.0 ** float(p))
-            row[f"duration_{criterion}"] = None if dur is None else f"u^({dur[0]})" + (" ln u" if dur[1] else "")
-            # the duration's constant D of Theta ~ D u^r (ln u): measured at u = 1000 as K is (the ln u forms
-            # converge slowly, with 1/ln u)
-            row[f"D_{criterion}"] = (None if dur is None or module is None else
-                                     float(module.duration_u(1000.0, criterion))
-                                     / (1000.0 ** float(dur[0]) * (math.log(1000.0) if dur[1] else 1.0)))
-        rows.append(row)
-    return rows
-
-
 def render_strong_damping(rows):
-    """A text table of :func:`strong_damping_rows`."""
+    """A text table of :func:`derivation.applications.evaluation.strong_damping_map`."""
     def show(x):
         return "-" if x is None else (f"{x:.10g}" if isinstance(x, float) else str(x))
 

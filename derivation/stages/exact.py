@@ -40,14 +40,14 @@ from fractions import Fraction
 import mpmath
 
 from ..checks import integer
-from .closed_forms import hunt_crossley_eps
-from .coefficients import _C_T, MAX_EXACT_TERMS, _pipeline, check_digits, decimal, expansion
+from .closed_forms import c1_expr, hunt_crossley_eps, max_compression_expr, t2, theta_c0_expr
+from .coefficients import _C_T, MAX_EXACT_TERMS, _pipeline, check_digits, decimal, exact_coefficients, expansion
 from .kernels import power_table, sympy_arithmetic
 from .separation import departs, force_series
 from .strong_damping import eps_closed_form, regime
 from .values import values_at_half_time
 
-__all__ = ["first_order", "t2_relation", "exact_terms", "exact_strings", "check_exact", "SYMBOLS"]
+__all__ = ["first_order", "t2_relation", "exact_terms", "exact_strings", "check_exact", "paper_exact_forms", "SYMBOLS"]
 
 #: What the symbols of the exact expressions mean (the JSON ``"exact_symbols"`` of ``coefficients --exact``).
 SYMBOLS = ("x_j_0 = x_j(h), x_j_1 = x_j'(h): the value and slope at h = T_0/2 of the u^j coefficient x_j(Theta) of the "
@@ -367,3 +367,50 @@ def check_exact(model, criterion="xi", terms=3, digits=20):
             out[key][p] = pair(exact.get(p, zero), numeric.get(p, 0), f"{key} term u^{p} of {model.name}")
     out["T_0"] = pair(T0, r.T_0, "T_0")
     return out
+
+
+def paper_exact_forms(terms, digits, expansion_xi):
+    """The paper's law in its own notation, exactly: Theta_c0, x_0(h), C_1 in closed form, the relations of C_2
+    and T_2 found, and every C_k and T_k as an exact expression.
+
+    Parameters
+    ----------
+    terms, digits : int
+        K and the digits the T_2 relation is checked to.
+    expansion_xi : derivation.stages.coefficients.Expansion
+        The paper's law's coefficients to ``digits`` digits (:func:`derivation.stages.coefficients.coefficients`),
+        against which the T_2 relation (found by PSLQ, :func:`derivation.stages.closed_forms.search_closed_form`)
+        is checked.
+
+    Returns
+    -------
+    tuple
+        ``(forms, (C, T))``: ``forms`` the strings of ``derivation coefficients --exact --format json``'s
+        ``"exact"`` (``h``, ``Theta_c0``, ``x_0(h)``, ``x_0''(h)``, ``C_1_closed_form``, ``C_2_relation``,
+        ``T_2_relation``, ``C`` and ``T`` by k), and the sympy expressions of the C_k and T_k.
+
+    Examples
+    --------
+    >>> from derivation.stages.coefficients import coefficients
+    >>> forms, _ = paper_exact_forms(2, 20, coefficients(2, 20))
+    >>> forms["C_2_relation"], forms["T_2_relation"][:27]
+    ('C_2 = 3/5 * C_1**2', 'T_2 = 2/11 * C_1 / Theta_c0')
+    """
+    import sympy  # heavy: only the exact forms need it
+
+    Ce, Te = exact_coefficients(terms)[:2]
+    t2_closed = t2(digits + 10)
+    forms = {
+        "h": "Theta_c0/2",
+        "Theta_c0": str(theta_c0_expr()),
+        "x_0(h)": str(max_compression_expr()),
+        "x_0''(h)": "-x_0(h)**(3/2)",
+        "C_1_closed_form": str(c1_expr()),
+        "C_2_relation": f"C_2 = {sympy.simplify(Ce[1] / Ce[0] ** 2)} * C_1**2" if terms >= 2 else "",
+        # found by PSLQ, checked here to the digits asked for
+        "T_2_relation": (f"T_2 = 2/11 * C_1 / Theta_c0 (PSLQ; agrees to {digits} digits here, not proven)"
+                         if terms >= 2 and decimal(expansion_xi.T[1], digits) == decimal(t2_closed, digits) else ""),
+        "C": {str(k + 1): str(e) for k, e in enumerate(Ce)},
+        "T": {str(k + 1): str(e) for k, e in enumerate(Te)},
+    }
+    return forms, (Ce, Te)

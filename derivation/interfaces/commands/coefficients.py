@@ -9,19 +9,17 @@ from __future__ import annotations
 
 import json
 
+from ...arbiter.critical import u_critical
 from ...checks import InputError, integer
-from ...stages.closed_forms import c1_expr, max_compression_expr, t2, theta_c0_expr
 from ...stages.coefficients import (
     MAX_DIGITS,
     MAX_EXACT_TERMS,
     MAX_TERMS,
     coefficients,
-    decimal,
-    exact_coefficients,
     exact_expansion,
     expansion,
 )
-from ...stages.exact import SYMBOLS, check_exact, exact_terms
+from ...stages.exact import SYMBOLS, check_exact, exact_terms, paper_exact_forms
 from ..formatting import expr_latex, fraction_key
 from ..options import (
     call,
@@ -30,9 +28,8 @@ from ..options import (
     format_option,
     model_of,
     model_option,
-    notation,
-    u_critical,
 )
+from ..tables import paper_view
 from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
@@ -66,7 +63,7 @@ def run(args, out):
     K = integer(args.order, "--order", 1, MAX_TERMS)
     D = integer(args.digits, "--digits", 1, MAX_DIGITS)
     model = model_of(args)
-    {"paper": _paper, "family": _family}[notation(model)](K, D, args, model, out)
+    (_paper if paper_view(model) else _family)(K, D, args, model, out)
 
 
 def _rows(e, d, out):
@@ -210,23 +207,7 @@ def _paper(K, D, args, model, out):
 
 def _paper_exact(K, D, r):
     """The exact forms of ``--exact`` (JSON) and the LaTeX of the C_k and T_k."""
-    import sympy  # heavy: only --exact needs it
-
-    Ce, Te, h = exact_coefficients(K)
-    t2_closed = t2(D + 10)
-    exact = {
-        "h": "Theta_c0/2",
-        "Theta_c0": str(theta_c0_expr()),
-        "x_0(h)": str(max_compression_expr()),
-        "x_0''(h)": "-x_0(h)**(3/2)",
-        "C_1_closed_form": str(c1_expr()),
-        "C_2_relation": f"C_2 = {sympy.simplify(Ce[1] / Ce[0] ** 2)} * C_1**2" if K >= 2 else "",
-        # found by derivation.stages.closed_forms.search_closed_form (PSLQ), checked here to D digits
-        "T_2_relation": (f"T_2 = 2/11 * C_1 / Theta_c0 (PSLQ; agrees to {D} digits here, not proven)"
-                         if K >= 2 and decimal(r.T[1], D) == decimal(t2_closed, D) else ""),
-        "C": {str(k + 1): str(e) for k, e in enumerate(Ce)},
-        "T": {str(k + 1): str(e) for k, e in enumerate(Te)},
-    }
+    exact, (Ce, Te) = paper_exact_forms(K, D, r)
     latex = {k: expr_latex(e) for k, e in enumerate(Ce, 1)}, {k: expr_latex(e) for k, e in enumerate(Te, 1)}
     return exact, latex
 

@@ -16,7 +16,8 @@ from ...stages.kernels import model_eta_coefficients
 from ...stages.separation import departs, departure_series, force_powers
 from ...stages.series import eta_terms, parse_power, x_terms
 from ..formatting import frac_latex, terms_latex, terms_text
-from ..options import call, criterion_option, format_option, model_of, model_option, notation
+from ..options import call, criterion_option, format_option, model_of, model_option
+from ..tables import paper_view
 from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
@@ -43,7 +44,7 @@ def add_parser(sub):
 def run(args, out):
     """Run ``derivation series`` with the parsed ``args``, writing its output to the stream ``out``."""
     model = model_of(args)
-    {"paper": _paper, "family": _family}[notation(model)](args, model, out)
+    (_paper if paper_view(model) else _family)(args, model, out)
 
 
 def _departure_lines(departure, out, latex):

@@ -8,11 +8,12 @@ from __future__ import annotations
 
 import json
 
+from ...arbiter.critical import u_critical
 from ...arbiter.verification import compare, compare_mp, default_velocities, paper_fit
 from ...checks import InputError, integer, number_list, positive
 from ...model import VISCOELASTIC
 from ...stages.coefficients import MAX_TERMS
-from ..options import DEFAULT_MODEL, call, criterion_option, format_option, model_of, model_option, u_critical
+from ..options import DEFAULT_MODEL, call, criterion_option, format_option, model_of, model_option
 from ..tables import comparison_json, render_comparison_mp, render_paper_fit, render_verification
 from . import SUMMARIES
 

@@ -70,7 +70,7 @@ def commands():
           "calibrate --eps 0.9 --rho 1e10", "calibrate --model tsuji --eps 0.9 --rho 1e10",
           "codegen --model tsuji --target c", "codegen --u-max 9", "calibrate --data /nonexistent.csv --rho 1",
           "figures -o ''", "--version"]
-    # added with issue 18 (the real DEM codes): the versions and codes the snippets are written for
+    # the versions and codes the snippets are written for
     for fmt in ("text", "json"):
         c += [f"calibrate --eps 0.85 --g 2 {STEEL} --for yade@2024.02a --format {fmt}",
               f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --criterion force --for yade --format {fmt}",
