@@ -32,7 +32,8 @@ import math
 import numbers
 from fractions import Fraction
 
-__all__ = ["InputError", "show", "real", "positive", "nonnegative", "integer", "number_list", "choice", "rational", "interval"]
+__all__ = ["InputError", "show", "real", "positive", "nonnegative", "integer", "number_list", "positive_list", "choice",
+           "rational", "interval"]
 
 
 class InputError(ValueError):
@@ -238,3 +239,27 @@ def choice(value, name, choices):
     if not isinstance(value, str) or value not in choices:
         raise InputError(f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {show(value)}")
     return value
+
+
+def positive_list(values, name):
+    """A sequence of positive finite numbers (a list, tuple or 1-d array) as a list of floats; a string, a scalar
+    or a mapping is refused rather than iterated.
+
+    Examples
+    --------
+    >>> positive_list((1, 2.5), "at")
+    [1.0, 2.5]
+    >>> positive_list("12", "at")
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: at must be a sequence of positive numbers, got '12'
+    >>> positive_list(5, "at")
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: at must be a sequence of positive numbers, got 5
+    """
+    if isinstance(values, (str, bytes, bytearray, memoryview, dict)) or not hasattr(values, "__iter__"):
+        raise InputError(f"{name} must be a sequence of positive numbers, got {show(values)}")
+    if getattr(values, "ndim", 1) != 1:
+        raise InputError(f"{name} must be a sequence of positive numbers, got an array of {values.ndim} dimensions")
+    return [positive(v, name) for v in values]

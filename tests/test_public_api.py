@@ -163,6 +163,14 @@ def test_coefficients_of_every_model_are_one_type():
     (lambda: derivation.calibrate(1.5, 1.0, 6.3e11), "eps"),
     (lambda: derivation.calibrate(0.5, None, 6.3e11), "g"),
     (lambda: derivation.coefficients(0, 10), "max_power"),
+    # an element the scalar path refuses is refused in an array too, whatever the fast path takes
+    (lambda: derivation.epsilon(np.array([np.inf]), 0.0, 1.0), "g"),
+    (lambda: derivation.epsilon(np.array([1.0, np.nan]), 0.0, 1.0), "g"),
+    (lambda: derivation.epsilon(np.ones(3), np.ones(2), 6.3e11), "g, A and rho"),
+    (lambda: derivation.collision_time(np.ones(3), 1e-6, np.ones(2)), "g, A and rho"),
+    (lambda: derivation.epsilon(np.ones(3), np.ones(2), 1e5, model="tsuji"), "g, c and k"),
+    (lambda: derivation.epsilon(bytearray(b"\x01"), 1e-6, 6.3e11), "g"),
+    (lambda: derivation.epsilon(1.0, memoryview(b"\x01"), 6.3e11), "A"),
 ])
 def test_bad_input_raises_value_error_naming_the_argument(call, name):
     with pytest.raises(ValueError, match=f"^{name}"):
@@ -174,3 +182,22 @@ def test_every_named_model_is_served_by_its_module():
 
     assert {route(m) for m in MODELS.values()} == {"shipped module"}
     assert route(model_from("a=2,b=1/3")) == "direct integration"
+
+
+@pytest.mark.parametrize("at", [5, "12", b"12", {1.0: 2.0}])
+def test_the_speeds_to_predict_at_must_be_a_sequence(at):
+    from derivation.applications.calibration import calibrate
+
+    with pytest.raises(ValueError, match="^at must be a sequence"):
+        calibrate(0.9, 1.0, 6.3e11, at=at)
+
+
+@pytest.mark.parametrize("name", ["viscoelastic", "tsuji", "hertz-dashpot", "linear"])
+def test_an_overflowing_u_is_the_strong_damping_limit_without_a_warning(name):
+    # u overflows to inf for c = k = 1e308 (the suite turns warnings into errors): eps is its limit 0, the
+    # duration its limit (inf for the criterion xi of these laws, which stop at a critical damping)
+    model = model_from(name)
+    assert derivation.epsilon(1.0, 1e308, 1e308, model=model) == 0.0
+    assert derivation.epsilon(np.array([1.0, 2.0]), 1e308, 1e308, model=model).tolist() == [0.0, 0.0]
+    assert derivation.collision_time(1.0, 1e308, 1e308, model=model) == math.inf
+    assert not math.isnan(derivation.collision_time(1.0, 1e308, 1e308, "force", model=model))

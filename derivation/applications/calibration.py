@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..arbiter.integration import U_MAX, collide
-from ..checks import InputError, interval, positive
+from ..checks import InputError, interval, positive, positive_list
 from ..codegen import model_module
 from ..model import VISCOELASTIC
 from ..stages.strong_damping import u_for_eps
@@ -138,7 +138,7 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     if g is None and not model.g_independent:
         raise InputError(f"g is needed: eps of the model {model.name} depends on the impact velocity")
     g = None if g is None else positive(g, "g")
-    at = [positive(v, "at") for v in at]
+    at = positive_list(at, "at")
     m = model_module(model)
     u, route = _solve(m, model, criterion, E)
     g_phys = 1.0 if g is None else g
@@ -230,8 +230,7 @@ def predict(damping, stiffness, velocities, criterion="xi", model=VISCOELASTIC):
     """
     m = model_module(model)
     rows = []
-    for v in velocities:
-        v = positive(v, "at")
+    for v in positive_list(velocities, "at"):
         u = model.u(v, damping, stiffness)
         if m is not None:
             if not u <= m.RANGES[criterion]:

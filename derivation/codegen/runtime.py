@@ -109,7 +109,7 @@ def _criterion(criterion):
 
 
 def _real_array(name, x):
-    if isinstance(x, (bool, np.bool_, str, bytes, complex, np.complexfloating)):
+    if isinstance(x, (bool, np.bool_, str, bytes, bytearray, memoryview, complex, np.complexfloating)):
         raise ValueError(f"{name} must be a real number or an array of real numbers, got {type(x).__name__}")
     try:
         a = np.asarray(x)
@@ -248,8 +248,9 @@ def _strong(tail, u, out):
                 value = np.where(d > 0, coeffs[0] + coeffs[1] * np.log(np.maximum(d, 0.0)), np.inf)
             elif kind == "power":
                 value = np.exp(coeffs[0] + coeffs[1] * np.log(x))
-            else:  # "power-log"
+            else:  # "power-log": its limit at u = inf (an overflowed u) is 0 for a negative power, else inf
                 value = np.exp(coeffs[0] + coeffs[1] * np.log(x)) * np.log(x)
+                value = np.where(np.isinf(x), 0.0 if coeffs[1] < 0 else np.inf, value)
             out[mask] = value
 
 
@@ -384,7 +385,7 @@ def _fast(g, k, coeffs, top, power):
     n = len(coeffs) - 1
     kp = k ** power
     scaled = [c * kp ** (n - i) for i, c in enumerate(coeffs)]
-    x_top = top ** power / kp if k > 0 else np.inf
+    x_top = top ** power / kp if k > 0 else np.finfo(float).max  # inf and NaN take the general path
     flat = g.reshape(-1)
     out = np.empty_like(flat)
     pool, workers = _workers() if flat.size >= 8 * _CHUNK else (None, 1)
@@ -399,7 +400,19 @@ def _fast(g, k, coeffs, top, power):
 
 
 def _physical(g, A, rho, g_zero_ok):
-    return _array("g", g, g_zero_ok), _array(PARAMETERS[0], A, True), _array(PARAMETERS[1], rho, False)
+    out = _array("g", g, g_zero_ok), _array(PARAMETERS[0], A, True), _array(PARAMETERS[1], rho, False)
+    try:
+        np.broadcast_shapes(*(a.shape for a in out))
+    except ValueError:
+        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(("g", *PARAMETERS), out, strict=True))
+        raise ValueError(f"{_names()} must broadcast to one shape, got shapes {shapes}") from None
+    return out
+
+
+def _u(g_, A_, rho_):
+    # u = inf where the product overflows (A = rho = 1e308): eps 0 and an infinite duration, as u grows without bound
+    with np.errstate(over="ignore"):
+        return U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
 
 
 def _arg_names():
@@ -423,7 +436,7 @@ def _epsilon(g, A, rho, criterion="xi"):
             if out is not None:
                 return out
     g_, A_, rho_ = _physical(g, A, rho, U_SCALE[2] >= 0)
-    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
+    u = _u(g_, A_, rho_)
     if u.size:
         _range(_names(), u.max(), criterion)
     if closed is not None:
@@ -437,7 +450,7 @@ def _collision_time(g, A, rho, criterion="xi"):
     pieces = _DUR[_criterion(criterion)]
     g_, A_, rho_ = _physical(g, A, rho, False)
     x = g_ ** U_SCALE[2]
-    u = U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * x
+    u = _u(g_, A_, rho_)
     if np.size(u):
         _range(_names(), np.max(u), criterion)
     scale = THETA_C0 * rho_ ** TIME_SCALE[0]
