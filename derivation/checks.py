@@ -41,7 +41,43 @@ class InputError(ValueError):
 
     A :class:`ValueError`, so that callers of the library catch it as such; the command line reports it in
     one line with exit status 2 (any other exception there is an internal error, exit status 1).
+
+    Parameters
+    ----------
+    message : str
+        The one line the user reads; it starts with ``name`` where there is one.
+    name : str, optional
+        The argument the error is about (``"g"``), so that the command line can name the option the user typed
+        instead (:meth:`renamed`).
+    also : tuple of str
+        Further arguments the message names, each as a word of its own (``... with digits = 90 ...``).
+
+    Examples
+    --------
+    >>> e = InputError("terms = 70 with digits = 90 would take too long", name="terms", also=("digits",))
+    >>> str(e.renamed({"terms": "--order", "digits": "--digits"}))
+    '--order = 70 with --digits = 90 would take too long'
+    >>> e.renamed({"g": "--g"}) is e
+    True
     """
+
+    def __init__(self, message, name=None, also=()):
+        super().__init__(message)
+        self.name = name
+        self.also = tuple(also)
+
+    def renamed(self, flags):
+        """The same error with the arguments it is about named by ``flags[name]`` (the options the user typed),
+        or itself where ``flags`` names none of them."""
+        text = str(self)
+        if self.name in flags and text.startswith(self.name):
+            text = flags[self.name] + text[len(self.name):]
+        for other in self.also:  # quoted as a word of its own: " k = 2", " k give"
+            if other in flags:
+                text = text.replace(f" {other} ", f" {flags[other]} ")
+        if text == str(self):
+            return self
+        return InputError(text, flags.get(self.name, self.name), tuple(flags.get(o, o) for o in self.also))
 
 
 def show(value):
@@ -75,22 +111,22 @@ def real(value, name):
     derivation.checks.InputError: x must be a real number, got True
     """
     if isinstance(value, bool) or isinstance(value, complex):
-        raise InputError(f"{name} must be a real number, got {show(value)}")
+        raise InputError(f"{name} must be a real number, got {show(value)}", name=name)
     if isinstance(value, str):
         text = value.strip()
         if not text:
-            raise InputError(f"{name} must be a number, got an empty value")
+            raise InputError(f"{name} must be a number, got an empty value", name=name)
         try:
             x = float(text)
         except ValueError:
-            raise InputError(f"{name} must be a number, got {value!r}") from None
+            raise InputError(f"{name} must be a number, got {value!r}", name=name) from None
     else:
         try:
             x = float(value)
         except (TypeError, ValueError):
-            raise InputError(f"{name} must be a real number, got {show(value)}") from None
+            raise InputError(f"{name} must be a real number, got {show(value)}", name=name) from None
     if not math.isfinite(x):
-        raise InputError(f"{name} must be finite, got {show(value) if not isinstance(value, str) else repr(value)}")
+        raise InputError(f"{name} must be finite, got {show(value) if not isinstance(value, str) else repr(value)}", name=name)
     return x
 
 
@@ -98,7 +134,7 @@ def positive(value, name):
     """A finite float ``> 0``."""
     x = _real_or_sign_error(value, name, "positive")
     if not x > 0:
-        raise InputError(f"{name} must be positive and finite, got {show(x)}")
+        raise InputError(f"{name} must be positive and finite, got {show(x)}", name=name)
     return x
 
 
@@ -112,7 +148,7 @@ def nonnegative(value, name):
     """
     x = _real_or_sign_error(value, name, "non-negative")
     if not x >= 0:
-        raise InputError(f"{name} must be non-negative and finite, got {show(x)}")
+        raise InputError(f"{name} must be non-negative and finite, got {show(x)}", name=name)
     return x
 
 
@@ -121,7 +157,7 @@ def _real_or_sign_error(value, name, kind):
         return real(value, name)
     except InputError as exc:
         if "finite" in str(exc):
-            raise InputError(f"{name} must be {kind} and finite, got {str(exc).split('got ', 1)[1]}") from None
+            raise InputError(f"{name} must be {kind} and finite, got {str(exc).split('got ', 1)[1]}", name=name) from None
         raise
 
 
@@ -141,7 +177,7 @@ def interval(value, name, lo, hi, *, lo_open=False, hi_open=False):
     ok = (x > lo if lo_open else x >= lo) and (x < hi if hi_open else x <= hi)
     if not ok:
         left, right = "(" if lo_open else "[", ")" if hi_open else "]"
-        raise InputError(f"{name} must lie in {left}{show(lo)}, {show(hi)}{right}, got {show(x)}")
+        raise InputError(f"{name} must lie in {left}{show(lo)}, {show(hi)}{right}, got {show(x)}", name=name)
     return x
 
 
@@ -158,21 +194,21 @@ def integer(value, name, lo, hi):
     derivation.checks.InputError: order must be an integer, got 2.0
     """
     if isinstance(value, bool):
-        raise InputError(f"{name} must be an integer, got {value!r}")
+        raise InputError(f"{name} must be an integer, got {value!r}", name=name)
     if isinstance(value, numbers.Integral):
         n = int(value)
     elif isinstance(value, str):
         text = value.strip()
         if not text:
-            raise InputError(f"{name} must be an integer, got an empty value")
+            raise InputError(f"{name} must be an integer, got an empty value", name=name)
         try:
             n = int(text, 10)
         except ValueError:
-            raise InputError(f"{name} must be an integer, got {value!r}") from None
+            raise InputError(f"{name} must be an integer, got {value!r}", name=name) from None
     else:
-        raise InputError(f"{name} must be an integer, got {show(value)}")
+        raise InputError(f"{name} must be an integer, got {show(value)}", name=name)
     if not lo <= n <= hi:
-        raise InputError(f"{name} must be between {lo} and {hi}, got {n}")
+        raise InputError(f"{name} must be between {lo} and {hi}, got {n}", name=name)
     return n
 
 
@@ -189,22 +225,22 @@ def rational(value, name):
     derivation.checks.InputError: b must be a rational number such as 3/2 or 1.5, got 'x'
     """
     if isinstance(value, bool):
-        raise InputError(f"{name} must be a rational number, got {value!r}")
+        raise InputError(f"{name} must be a rational number, got {value!r}", name=name)
     if isinstance(value, (numbers.Rational, Fraction)):
         return Fraction(value)
     if isinstance(value, float):
         if not math.isfinite(value):
-            raise InputError(f"{name} must be finite, got {show(value)}")
+            raise InputError(f"{name} must be finite, got {show(value)}", name=name)
         return Fraction(value)
     text = str(value).strip()
     if not text:
-        raise InputError(f"{name} must be a number, got an empty value")
+        raise InputError(f"{name} must be a number, got an empty value", name=name)
     try:
         if "e" in text.lower():  # "1e1" is not how an exact order or exponent is written
             raise ValueError
         q = Fraction(text)
     except (ValueError, ZeroDivisionError):
-        raise InputError(f"{name} must be a rational number such as 3/2 or 1.5, got {value!r}") from None
+        raise InputError(f"{name} must be a rational number such as 3/2 or 1.5, got {value!r}", name=name) from None
     return q
 
 
@@ -217,10 +253,10 @@ def number_list(text, name):
     ['0.1', '1', '10']
     """
     if text is None or not str(text).strip():
-        raise InputError(f"{name} must list at least one number, got an empty value")
+        raise InputError(f"{name} must list at least one number, got an empty value", name=name)
     items = [s.strip() for s in str(text).split(",")]
     if any(not s for s in items):
-        raise InputError(f"{name} has an empty item: {text!r}")
+        raise InputError(f"{name} has an empty item: {text!r}", name=name)
     return items
 
 
@@ -237,7 +273,7 @@ def choice(value, name, choices):
     derivation.checks.InputError: criterion must be one of 'xi', got 'x'
     """
     if not isinstance(value, str) or value not in choices:
-        raise InputError(f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {show(value)}")
+        raise InputError(f"{name} must be one of {', '.join(repr(c) for c in choices)}, got {show(value)}", name=name)
     return value
 
 
@@ -259,7 +295,7 @@ def positive_list(values, name):
     derivation.checks.InputError: at must be a sequence of positive numbers, got 5
     """
     if isinstance(values, (str, bytes, bytearray, memoryview, dict)) or not hasattr(values, "__iter__"):
-        raise InputError(f"{name} must be a sequence of positive numbers, got {show(values)}")
+        raise InputError(f"{name} must be a sequence of positive numbers, got {show(values)}", name=name)
     if getattr(values, "ndim", 1) != 1:
-        raise InputError(f"{name} must be a sequence of positive numbers, got an array of {values.ndim} dimensions")
+        raise InputError(f"{name} must be a sequence of positive numbers, got an array of {values.ndim} dimensions", name=name)
     return [positive(v, name) for v in values]

@@ -387,14 +387,14 @@ def model_from(spec, name="model"):
         _check_exponents(Fraction(spec.a), Fraction(spec.b), name)
         return spec
     if not isinstance(spec, str):
-        raise InputError(f"{name} must be a model name or a=P,b=Q, got {spec!r}")
+        raise InputError(f"{name} must be a model name or a=P,b=Q, got {spec!r}", name=name)
     text = spec.strip().lower()
     if text in MODELS:
         return MODELS[text]
     parts = dict(p.split("=", 1) for p in text.replace(" ", "").split(",") if "=" in p)
     if set(parts) != {"a", "b"} or text.replace(" ", "").count(",") != 1:
         names = ", ".join(MODELS)
-        raise InputError(f"{name} must be one of {names} or a=P,b=Q, got {spec!r}")
+        raise InputError(f"{name} must be one of {names} or a=P,b=Q, got {spec!r}", name=name)
     a, b = rational(parts["a"], f"{name}: a"), rational(parts["b"], f"{name}: b")
     _check_exponents(a, b, name)
     return member(a, b)
@@ -418,12 +418,12 @@ def member(a, b):
 def _check_exponents(a, b, name):
     if a <= 0:
         raise InputError(f"{name}: a must be > 0 (xi^a with a <= 0 is no restoring force that vanishes at contact), "
-                         f"got {a}")
+                         f"got {a}", name=name)
     if b < 0:
-        raise InputError(f"{name}: b must be >= 0 (a damping force xi^b xi' with b < 0 is infinite at contact), got {b}")
+        raise InputError(f"{name}: b must be >= 0 (a damping force xi^b xi' with b < 0 is infinite at contact), got {b}", name=name)
     if max(a, b) > MAX_EXPONENT or max(a.denominator, b.denominator) > MAX_DENOMINATOR:
         raise InputError(f"{name}: a and b must be at most {MAX_EXPONENT} with denominators at most {MAX_DENOMINATOR} "
-                         f"(the series would be impractically long), got a={a}, b={b}")
+                         f"(the series would be impractically long), got a={a}, b={b}", name=name)
 
 
 def criterion_from(value, name="criterion"):

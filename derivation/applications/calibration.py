@@ -136,7 +136,7 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     E = interval(eps, "eps", 0, 1, lo_open=True)
     k = positive(stiffness, p_stiffness)
     if g is None and not model.g_independent:
-        raise InputError(f"g is needed: eps of the model {model.name} depends on the impact velocity")
+        raise InputError(f"g is needed: eps of the model {model.name} depends on the impact velocity", name="g")
     g = None if g is None else positive(g, "g")
     at = positive_list(at, "at")
     m = model_module(model)
@@ -170,11 +170,11 @@ def _solve(m, model, criterion, E):
             while m.epsilon_u(top, criterion) > E:
                 top *= 2
                 if top > 1e300:  # pragma: no cover - eps > 0 at every double u: not a law of the family
-                    raise InputError(f"eps = {E} is not reached by the model {model.name} (criterion {criterion!r})")
+                    raise InputError(f"eps = {E} is not reached by the model {model.name} (criterion {criterion!r})", name="eps")
         lowest = m.epsilon_u(top, criterion)
         if E < lowest:
             raise InputError(f"eps = {E} is below {lowest:.4f} = epsilon(u = {top}), the end of the certified range "
-                             f"of the model {model.name} (criterion {criterion!r})")
+                             f"of the model {model.name} (criterion {criterion!r})", name="eps")
         return solve_u(lambda x: m.epsilon_u(x, criterion), E, top), "certified module"
     from scipy.optimize import brentq  # heavy: scipy's import costs more than most calls
 
@@ -185,7 +185,7 @@ def _solve(m, model, criterion, E):
     while eps_u(top) > E:
         if top * 2 > _U_DIRECT:
             raise InputError(f"eps = {E} needs u > {_U_DIRECT:g} for the model {model.name}: beyond what is solved "
-                             "here for a member without a shipped module")
+                             "here for a member without a shipped module", name="eps")
         top *= 2
     u = brentq(lambda x: eps_u(x) - E, 0.0, top, xtol=1e-15, rtol=1e-15)
     return u, "direct integration (no shipped module for this member)"
@@ -235,7 +235,7 @@ def predict(damping, stiffness, velocities, criterion="xi", model=VISCOELASTIC):
         if m is not None:
             if not u <= m.RANGES[criterion]:
                 raise InputError(f"at: g = {v!r} gives u = {u:.6g}, beyond {m.RANGES[criterion]!r}, the end of the "
-                                 f"certified range (criterion {criterion!r})")
+                                 f"certified range (criterion {criterion!r})", name="at")
             e, t = m.epsilon(v, damping, stiffness, criterion), m.collision_time(v, damping, stiffness, criterion)
         else:
             e, t, _ = collide(v, damping, stiffness, criterion=criterion, model=model)

@@ -75,7 +75,7 @@ def _harmonic(x, y):
 
 def _material(value, name):
     if not isinstance(value, Material):
-        raise InputError(f"{name} must be a derivation.Material, got {type(value).__name__}")
+        raise InputError(f"{name} must be a derivation.Material, got {type(value).__name__}", name=name)
     return value
 
 
@@ -122,7 +122,7 @@ def stiffness_of(contact, model):
     """The stiffness of ``contact`` for the (parsed) ``model``: see :meth:`Contact.stiffness`."""
     if not model.hertzian:
         raise InputError(f"model: the {model.name} law (a={model.a}) takes its stiffness from the DEM code (a spring "
-                         "constant per unit effective mass), not from Hertz theory; give k directly")
+                         "constant per unit effective mass), not from Hertz theory; give k directly", name="model")
     return contact._rho
 
 

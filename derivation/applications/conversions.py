@@ -340,7 +340,7 @@ def exact_u(model, eps, criterion):
         hi *= 2  # eps falls to 0 at a critical damping (criterion xi), or as a power of u
         if hi > _U_CAP:
             raise InputError(f"eps = {eps} is out of reach for the model {model.name} with the criterion {criterion}: the "
-                             f"lowest eps it reaches (u <= {_U_CAP:g}) is {eps_of_u(model, _U_CAP, criterion):.4g}")
+                             f"lowest eps it reaches (u <= {_U_CAP:g}) is {eps_of_u(model, _U_CAP, criterion):.4g}", name="eps")
     return solve_u(lambda x: eps_of_u(model, x, criterion), eps, hi)
 
 
@@ -369,7 +369,7 @@ def _input_for(conversion, u_exact):
         where = f"e = {e_min:g}, its smallest input" if conversion.e_min else "e -> 0"
         raise InputError(f"eps: {conversion.code} {conversion.setting} ({conversion.version}) reaches eps > "
                          f"{lowest:.5f} only (its damping at {where}, u = {u_sup:.6g}; this target needs u = "
-                         f"{u_exact:.6g})")
+                         f"{u_exact:.6g})", name="eps")
     lo, hi = e_min, 1.0
     for _ in range(1100):  # to the last bit of any e >= 1e-300
         mid = 0.5 * (lo + hi)
@@ -511,7 +511,7 @@ def audit(code=None, targets=AUDIT_TARGETS, run=False):
     """
     codes = sorted({c.code for c in CONVERSIONS})
     if code is not None and code.lower() not in [c.lower() for c in codes]:
-        raise InputError(f"code must be one of {', '.join(c.lower() for c in codes)}, got {code!r}")
+        raise InputError(f"code must be one of {', '.join(c.lower() for c in codes)}, got {code!r}", name="code")
     installed = {}
     rows = []
     for c in bar(CONVERSIONS, desc="running the codes" if run else "audit"):  # a bar on a terminal only

@@ -72,18 +72,18 @@ def collision_time(g, damping, stiffness, criterion, model):
 
 def _real(name, x, zero_ok):
     if isinstance(x, (bool, np.bool_, str, bytes, bytearray, memoryview, complex, np.complexfloating)):
-        raise InputError(f"{name} must be a real number or an array of real numbers, got {type(x).__name__}")
+        raise InputError(f"{name} must be a real number or an array of real numbers, got {type(x).__name__}", name=name)
     try:
         a = np.asarray(x)
     except (TypeError, ValueError):
-        raise InputError(f"{name} must be a real number or an array of real numbers") from None
+        raise InputError(f"{name} must be a real number or an array of real numbers", name=name) from None
     if a.dtype.kind not in "iuf":
-        raise InputError(f"{name} must be a real number or an array of real numbers, got dtype {a.dtype}")
+        raise InputError(f"{name} must be a real number or an array of real numbers, got dtype {a.dtype}", name=name)
     a = a.astype(float)
     if a.size and not np.all(np.isfinite(a)):
-        raise InputError(f"{name} must be finite")
+        raise InputError(f"{name} must be finite", name=name)
     if a.size and (a.min() < 0 or (a.min() == 0 and not zero_ok)):
-        raise InputError(f"{name} must be {'non-negative' if zero_ok else 'positive'}, got minimum {float(a.min())!r}")
+        raise InputError(f"{name} must be {'non-negative' if zero_ok else 'positive'}, got minimum {float(a.min())!r}", name=name)
     return a
 
 

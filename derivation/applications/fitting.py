@@ -116,9 +116,9 @@ def parse_data(text, source="data", fmt=None):
         except json.JSONDecodeError as exc:
             raise InputError(f"{source}, line {exc.lineno}: not valid JSON ({exc.msg})") from None
         except RecursionError:
-            raise InputError(f"{source}: JSON nested too deeply (a table is a list of objects with keys g, eps)") from None
+            raise InputError(f"{source}: JSON nested too deeply (a table is a list of objects with keys g, eps)", name=source) from None
         if not isinstance(doc, list):
-            raise InputError(f"{source}: JSON data must be a list of objects with keys g, eps (and sigma)")
+            raise InputError(f"{source}: JSON data must be a list of objects with keys g, eps (and sigma)", name=source)
         for i, item in enumerate(doc, 1):
             if not isinstance(item, dict):
                 raise InputError(f"{source}, entry {i}: not an object with keys g, eps")
@@ -132,7 +132,7 @@ def parse_data(text, source="data", fmt=None):
         lines = text.splitlines()
         content = [(n, line) for n, line in enumerate(lines, 1) if line.strip() and not line.lstrip().startswith("#")]
         if not content:
-            raise InputError(f"{source}: empty (no header line and no data)")
+            raise InputError(f"{source}: empty (no header line and no data)", name=source)
         n0, header_line = content[0]
         header = [h.strip().lower() for h in _cells(header_line, n0, source)]
         seen = set()
@@ -152,24 +152,24 @@ def parse_data(text, source="data", fmt=None):
             rows.append((n, dict(zip(header, cells, strict=True))))
         label = "line"
     if not rows:
-        raise InputError(f"{source}: no data points")
+        raise InputError(f"{source}: no data points", name=source)
     g, eps, sigma, where = [], [], [], []
     for n, r in rows:
         place = f"{source}, {label} {n}"
         for column in ("g", "eps") + (("sigma",) if has_sigma else ()):
             if column not in r or r[column] is None or (isinstance(r[column], str) and not r[column].strip()):
-                raise InputError(f"{place}: column {column!r} is missing")
+                raise InputError(f"{place}: column {column!r} is missing", name=place)
         gv = _number(r["g"], "g", n, source, label)
         ev = _number(r["eps"], "eps", n, source, label)
         if not gv > 0:
-            raise InputError(f"{place}: g must be positive, got {gv!r}")
+            raise InputError(f"{place}: g must be positive, got {gv!r}", name=place)
         if not 0 < ev <= 1:
-            raise InputError(f"{place}: eps must be in (0, 1], got {ev!r}")
+            raise InputError(f"{place}: eps must be in (0, 1], got {ev!r}", name=place)
         if has_sigma:
             sv = _number(r["sigma"], "sigma", n, source, label)
             if not SIGMA_RANGE[0] <= sv <= SIGMA_RANGE[1]:
                 raise InputError(f"{place}: sigma must lie in [{SIGMA_RANGE[0]:g}, {SIGMA_RANGE[1]:g}] (a standard "
-                                 f"deviation of eps, which lies in (0, 1], above its rounding), got {sv!r}")
+                                 f"deviation of eps, which lies in (0, 1], above its rounding), got {sv!r}", name=place)
             sigma.append(sv)
         g.append(gv)
         eps.append(ev)
@@ -180,27 +180,27 @@ def parse_data(text, source="data", fmt=None):
 def read_data(path):
     """:func:`parse_data` of a file (``.json`` as JSON, anything else as CSV)."""
     if os.path.isdir(path):
-        raise InputError(f"data: {path} is a folder, not a file")
+        raise InputError(f"data: {path} is a folder, not a file", name="data")
     if not os.path.exists(path):
-        raise InputError(f"data: no such file: {path}")
+        raise InputError(f"data: no such file: {path}", name="data")
     try:
         with open(path, "rb") as fh:
             raw = fh.read(MAX_DATA_BYTES + 1)  # bounded: /dev/zero or a huge file is refused, not read to the end
     except OSError as exc:
-        raise InputError(f"data: cannot read {path}: {exc.strerror or exc}") from None
+        raise InputError(f"data: cannot read {path}: {exc.strerror or exc}", name="data") from None
     if len(raw) > MAX_DATA_BYTES:
-        raise InputError(f"data: {path} is larger than {MAX_DATA_BYTES // 2**20} MiB; a table of measurements is smaller")
+        raise InputError(f"data: {path} is larger than {MAX_DATA_BYTES // 2**20} MiB; a table of measurements is smaller", name="data")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise InputError(f"data: {path} is not UTF-8 text (byte {exc.start})") from None
+        raise InputError(f"data: {path} is not UTF-8 text (byte {exc.start})", name="data") from None
     return parse_data(text, os.path.basename(path), "json" if path.lower().endswith(".json") else None)
 
 
 def _evaluator(model):
     m = model_module(model)
     if m is None:
-        raise InputError(f"model {model.name}: fitting needs a shipped certified module (the named models)")
+        raise InputError(f"model {model.name}: fitting needs a shipped certified module (the named models)", name="model")
     return m
 
 
@@ -231,7 +231,7 @@ def fit(data, k, model=VISCOELASTIC, criterion="xi"):
     k = positive(k, "rho")
     n = len(data.g)
     if n < 2:
-        raise InputError(f"data: {n} point(s) for one parameter and its uncertainty; give at least 2")
+        raise InputError(f"data: {n} point(s) for one parameter and its uncertainty; give at least 2", name="data")
     m = _evaluator(model)
     top = m.RANGES[criterion]
     if top == float("inf"):  # a module for every u: search up to where eps is half the lowest measured
@@ -245,7 +245,7 @@ def fit(data, k, model=VISCOELASTIC, criterion="xi"):
                              f"model {model.name} (criterion {criterion!r}) in its certified range: no damping fits it")
     s = model.u(data.g, 1.0, k)  # u = p * s(g) for the damping parameter p
     if not (np.all(np.isfinite(s)) and np.all(s > 0)):
-        raise InputError(f"rho = {k!r} and the velocities give a scale of u outside double precision; rescale the units")
+        raise InputError(f"rho = {k!r} and the velocities give a scale of u outside double precision; rescale the units", name="rho")
     # the parameter in units of the largest one that keeps every point in the certified range, q = p / p_max in
     # [0, 1], so that the search and the Jacobian are of order one whatever the units
     p_max = top / float(np.max(s))

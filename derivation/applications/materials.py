@@ -85,7 +85,7 @@ def _in_range(log_value, what, shares, direct=None):
     up = log_value > _LOG_MAX
     name = max(shares, key=lambda n: shares[n][1] if up else -shares[n][1])
     raise InputError(f"{name} = {shares[name][0]!r} gives {what} = 10^{log_value / math.log(10):.1f}, "
-                     f"{'beyond' if up else 'below'} the range of double precision; rescale the units")
+                     f"{'beyond' if up else 'below'} the range of double precision; rescale the units", name=name)
 
 
 def sphere_mass(radius, density):
@@ -215,7 +215,7 @@ def rho_pairs(Y, nu, radii, density):
     """
     R = np.asarray(radii, dtype=float)
     if R.ndim != 1 or not np.all(np.isfinite(R)) or np.any(R <= 0):
-        raise InputError("radii must be a 1-d array of positive finite numbers")
+        raise InputError("radii must be a 1-d array of positive finite numbers", name="radii")
     m = 4.0 / 3.0 * np.pi * R**3 * positive(density, "density")
     R_eff = np.outer(R, R) / (R[:, None] + R[None, :])
     m_eff = np.outer(m, m) / (m[:, None] + m[None, :])
@@ -259,5 +259,5 @@ def dissipative_constant(eta1, eta2, Y, nu):
     Y = positive(Y, "Y")
     nu = _poisson("nu", nu)
     if nu <= 0:
-        raise InputError(f"nu must be positive for this formula, got {nu!r}")
+        raise InputError(f"nu must be positive for this formula, got {nu!r}", name="nu")
     return (3 * eta2 - eta1) ** 2 / (3 * (3 * eta2 + 2 * eta1)) * (1 - nu * nu) * (1 - 2 * nu) / (Y * nu * nu)

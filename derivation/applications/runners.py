@@ -52,7 +52,7 @@ def placeholder(snippet, comment):
     marks = [i for i, line in enumerate(snippet.splitlines()) if line.strip().startswith(comment + " ...")]
     if len(marks) != 1:
         raise InputError(f"snippet must have exactly one placeholder line starting with '{comment} ...' (where the "
-                         f"box and the particles go), found {len(marks)}")
+                         f"box and the particles go), found {len(marks)}", name="snippet")
     return marks[0]
 
 
@@ -156,7 +156,7 @@ def _run(cmd, stdin, timeout, code):
         r = subprocess.run(cmd, input=stdin, capture_output=True, text=True, encoding="utf-8", errors="replace",
                            timeout=timeout)
     except subprocess.TimeoutExpired:
-        raise InputError(f"snippet: {code} did not finish the collision within {timeout} s") from None
+        raise InputError(f"snippet: {code} did not finish the collision within {timeout} s", name="snippet") from None
     except FileNotFoundError:
         raise CodeUnavailable(f"{code} is not installed here ({_INSTALL[code]})") from None
     return r
@@ -169,7 +169,7 @@ def _last_json(r, code):
     lines = r.stderr.strip().splitlines() + r.stdout.strip().splitlines()
     errors = [line.split("ERROR", 1)[1].lstrip(": ") for line in lines if "ERROR" in line]
     tail = errors[0] if errors else (lines or ["no output"])[-1]
-    raise InputError(f"snippet: {code} stopped with: {' '.join(tail.split())[:300]}")
+    raise InputError(f"snippet: {code} stopped with: {' '.join(tail.split())[:300]}", name="snippet")
 
 
 def _lammps(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
@@ -255,18 +255,18 @@ def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
             errors = [line for line in r.stdout.splitlines() + r.stderr.splitlines() if "ERROR" in line]
             if r.returncode or errors:
                 tail = (errors or (r.stderr + r.stdout).strip().splitlines() or ["no output"])[0]
-                raise InputError(f"snippet: liggghts stopped with: {' '.join(tail.split('ERROR', 1)[-1].split()).lstrip(': ')[:300]}")
+                raise InputError(f"snippet: liggghts stopped with: {' '.join(tail.split('ERROR', 1)[-1].split()).lstrip(': ')[:300]}", name="snippet")
             with open(out, encoding="utf-8") as fh:
                 rows = [[float(x) for x in line.split()] for line in fh if line.strip() and not line.startswith("#")]
             if not any(_overlap(r, geometry) > 0 for r in rows):
                 if steps >= max_steps:
                     raise InputError("snippet: the particles never touched: is the placeholder where the box and "
-                                     "atoms go?")
+                                     "atoms go?", name="snippet")
             done = _contact_of(rows, geometry)
             if done is not None:
                 return {"version": _liggghts_version(), "eps": done[0], "steps": done[1], "dt": dt}
             if steps >= max_steps:
-                raise InputError(f"snippet: the contact did not end within {steps} steps")
+                raise InputError(f"snippet: the contact did not end within {steps} steps", name="snippet")
             steps *= 10
 
 
@@ -356,7 +356,7 @@ def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     lines = [x for x in (r.stderr + "\n" + r.stdout).splitlines() if x.strip()]
     errors = [x for x in lines if "Error" in x or "error" in x or "SystemExit" in x]
     tail = (errors or lines or ["no output"])[-1]
-    raise InputError(f"snippet: yade stopped with: {' '.join(tail.split())[:300]}")
+    raise InputError(f"snippet: yade stopped with: {' '.join(tail.split())[:300]}", name="snippet")
 
 
 RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade}
@@ -417,13 +417,13 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
         ``code``, ``version``, ``eps``, ``duration``, ``steps_per_collision``.
     """
     if code not in RUNNERS:
-        raise InputError(f"code must be one of {', '.join(RUNNERS)}, got {code!r}")
+        raise InputError(f"code must be one of {', '.join(RUNNERS)}, got {code!r}", name="code")
     g = positive(g, "g")
     radii = [positive(r, "radius") for r in radii]
     densities = [positive(d, "density") for d in densities]
     if len(radii) != len(densities):
         raise InputError(f"radius and density must give one value per particle type, got {len(radii)} and "
-                         f"{len(densities)}")
+                         f"{len(densities)}", name="radius")
     ntypes = len(radii)
     if wall is not None and pair is not None:
         raise InputError("give pair or wall, not both")
@@ -452,5 +452,5 @@ def _timestep_of(snippet, code):
                 return positive(words[1], "timestep")
             except InputError:
                 break
-    raise InputError(f"snippet must set the timestep ({keys[code]} ...)")
+    raise InputError(f"snippet must set the timestep ({keys[code]} ...)", name="snippet")
 

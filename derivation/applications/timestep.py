@@ -38,7 +38,7 @@ SAFETY = 1.5
 
 def _envelope(code, criterion):
     if code not in MEASURED or criterion not in MEASURED[code]:
-        raise InputError(f"code: the integrator error of {code} (criterion {criterion}) has not been measured here")
+        raise InputError(f"code: the integrator error of {code} (criterion {criterion}) has not been measured here", name="code")
     return sorted((float(t), k) for t, k in MEASURED[code][criterion]["K"].items())
 
 

@@ -40,7 +40,7 @@ def fast_manifold(model, u, x, dps=30, terms=None):
     -0.00110906055635
     """
     if regime(model) != "trapping":
-        raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}")
+        raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}", name="model")
     a, b = Fraction(model.a), Fraction(model.b)
     with mpmath.workdps(dps + 10):
         u, x = mpmath.mpf(u), mpmath.mpf(x)
@@ -86,7 +86,7 @@ def critical_damping_mp(model, dps=30):
     '1.12798813552016921621316658002'
     """
     if regime(model) != "trapping":
-        raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}")
+        raise InputError(f"model must be a trapping law (a > 1 + 2b), got a = {model.a}, b = {model.b}", name="model")
     u0 = critical_damping(model)
     a, b = float(model.a), float(model.b)
     p = (a - b) / (1 + b)

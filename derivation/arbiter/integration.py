@@ -55,7 +55,7 @@ from ..checks import InputError, nonnegative, positive
 from ..model import VISCOELASTIC
 from .strong_damping import critical_damping
 
-__all__ = ["collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "force_rate", "outward_state_mp",
+__all__ = ["physical_scales", "collide", "collide_scaled_mp", "collide_many", "trajectory", "phases", "force_rate", "outward_state_mp",
            "U_MAX"]
 
 #: Largest u integrated (for the paper's law u = (3/2) A rho^(2/5) g^(1/5)): eps of the paper's law is ~ 5.2 u^(-5)
@@ -151,6 +151,30 @@ def _switch_point(inward, g, z_quarter, atol, opts):
     return float(one.t_events[0][0]) if len(one.t_events[0]) else z_quarter
 
 
+def physical_scales(g, stiffness, model=VISCOELASTIC):
+    """``(xi_m0, t_scale)``: the undamped maximum compression and ``xi_m0 / g``, the scales of a collision in
+    physical units; an InputError naming ``g`` and the stiffness where double precision cannot integrate it.
+
+    Examples
+    --------
+    >>> physical_scales(1.0, 1.25)
+    (1.0, 1.0)
+    >>> physical_scales(1e-300, 6.3e11)
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: g and rho give a compression of 0 and a time scale of 0, outside what double precision integrates in physical units; rescale the units
+    """
+    a = float(model.a)
+    with np.errstate(all="ignore"):
+        xi_m0 = ((a + 1) * g * g / (2 * stiffness)) ** (1 / (a + 1))  # undamped maximum compression
+        t_scale = xi_m0 / g
+    if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
+        q = model.parameters[1]
+        raise InputError(f"g and {q} give a compression of {xi_m0:.3g} and a time scale of {t_scale:.3g}, outside "
+                         "what double precision integrates in physical units; rescale the units", name="g", also=(q,))
+    return float(xi_m0), float(t_scale)
+
+
 def collide(g, damping, stiffness, rtol=3e-14, criterion="xi", model=VISCOELASTIC):
     """Integrate one collision in physical units; return ``(eps, duration, xi_max)``.
 
@@ -227,12 +251,7 @@ def _integrate(model, g, k, c, u, criterion, rtol):
 
     a, b = float(model.a), float(model.b)
     m = _denominator(model.a, model.b)
-    with np.errstate(all="ignore"):
-        xi_m0 = ((a + 1) * g * g / (2 * k)) ** (1 / (a + 1))  # undamped maximum compression
-        t_scale = xi_m0 / g
-    if not (1e-250 < xi_m0 < 1e250 and 1e-250 < t_scale < 1e250 and g * g > 1e-290):
-        raise InputError(f"g and {model.parameters[1]} give a compression of {xi_m0:.3g} and a time scale of "
-                         f"{t_scale:.3g}, outside what double precision integrates in physical units; rescale the units")
+    xi_m0, t_scale = physical_scales(g, k, model)
     inward, motion, outward, _ = phases(a, b, k, c, m, math.sqrt)  # the force: tracked as a state instead
     opts = dict(method="DOP853", rtol=rtol)
     atol_z = [rtol * g * g * 1e-3, rtol * t_scale * 1e-3]
@@ -415,7 +434,7 @@ def trajectory(g, A, rho, points=400, velocity=False):
     rho = positive(rho, "rho")
     A = float(A)
     if not math.isfinite(A):
-        raise InputError(f"A must be finite, got {A!r}")
+        raise InputError(f"A must be finite, got {A!r}", name="A")
     t_scale = rho**-0.4 * g**-0.2
     xi_m0 = (5 * g * g / (4 * rho)) ** 0.4
 
@@ -536,7 +555,7 @@ def _collide_scaled_mp_once(u, dps, criterion, model, x_star=None):
         if x_star is not None:
             z_star = x_star ** (mpmath.mpf(1) / m)
             if not 0 < z_star < zs:
-                raise InputError(f"x_star must lie in (0, {mpmath.nstr(zs**m, 6)}), got {x_star}")
+                raise InputError(f"x_star must lie in (0, {mpmath.nstr(zs**m, 6)}), got {x_star}", name="x_star")
             return -mpmath.sqrt(out(zs - z_star)[0])
         if criterion == "force":
             g_f = lambda s: (zs - s) ** pab - u * mpmath.sqrt(out(s)[0])  # noqa: E731

@@ -18,7 +18,7 @@ from ..checks import InputError
 from ..model import VISCOELASTIC
 from ..progress import bar
 from ..stages.coefficients import coefficients, decimal, expansion
-from .integration import U_MAX, collide, collide_scaled_mp
+from .integration import U_MAX, collide, collide_scaled_mp, physical_scales
 
 __all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "default_velocities", "paper_fit",
            "PAPER_VALUES"]
@@ -154,7 +154,9 @@ def compare(damping, stiffness, velocities, terms=30, criterion="xi", model=VISC
     for gi, ui in zip(g, u, strict=True):  # before any work: every velocity must be one the integrator treats
         if not ui <= U_MAX:
             raise InputError(f"g = {float(gi)!r} gives u = {model.u_formula} = {ui:.4g} > {U_MAX:g}: beyond "
-                             "the direct integration (the collision is overdamped there)")
+                             "the direct integration (the collision is overdamped there)", name="g")
+    for gi in g:  # and one that double precision integrates in physical units
+        physical_scales(float(gi), stiffness, model)
     eps_s, f_s, theta = series_values(u, terms, criterion=criterion, model=model)
     radius = radius_of_convergence(_RADIUS_TERMS, criterion=criterion, model=model)[0] if np.any(u > 1.0) else None
     rows = []
@@ -210,7 +212,7 @@ def compare_mp(damping, stiffness, velocities, digits, terms=None, criterion="xi
             u = model.u(g_, damping_, stiffness_)
             if float(u) >= 0.8 * radius:
                 raise InputError(f"g = {g} gives u = {float(u):.4g}, too close to the series' radius {radius:.3f} "
-                                 "for a comparison at this many digits (u < 0.8 R)")
+                                 "for a comparison at this many digits (u < 0.8 R)", name="g")
             K = terms or min(60, max(5, math.ceil(digits / -math.log10(float(u) / radius)) + 5))
             r = expansion(K, digits + 5, criterion, model)
             eps_s = 1 + sum(v * u ** (mpmath.mpf(p.numerator) / p.denominator) for p, v in r.eps_terms.items())

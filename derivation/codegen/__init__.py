@@ -149,7 +149,7 @@ def generate(target="python", u_max=None, terms=None, tol=None, certify_points=2
     targets = entry(model).targets
     if target not in targets:
         raise InputError(f"target {target} is not generated for the model {model.name}; use target "
-                         f"{' or '.join(targets)}")
+                         f"{' or '.join(targets)}", name="target")
     data = approximants(u_max, terms, tol, certify_points, use_shipped, u_max_force, terms_force, model)
     chosen = options(model, u_max, terms, tol, u_max_force, terms_force)
     return TARGETS[target](store.variants(data, model), data["version"], regenerate_command(target, *chosen, model))
@@ -232,12 +232,12 @@ def refuse_before_work(model, u_max, terms, u_max_force, terms_force):
         raise InputError(f"u_max = {u_max!r} is too close to the critical damping of the trapping law {model.name}: "
                          f"its path no longer returns to xi = 0 at u = {u_max / TRAP_MARGIN:.3g} ({1 / TRAP_MARGIN:g} times "
                          "it), and its eps cannot be certified that close to u_c (the spheres never separate beyond "
-                         "it); give a smaller value")
+                         "it); give a smaller value", name="u_max")
     if model.a > model.b and model.a - model.b < SOFT_A_MINUS_B and u_max_force > SOFT_U_MAX_FORCE:
         raise InputError(f"u_max_force = {u_max_force!r} is beyond what the force criterion's series of {model.name} "
                          f"certifies: with a - b < {SOFT_A_MINUS_B} it converges on a small disc (a=1/12,b=0: radius "
                          f"0.72) and its Pade piece misses 1e-12 (8e-8 measured at 0.45); give at most "
-                         f"{SOFT_U_MAX_FORCE:g}, where the economized series alone holds")
+                         f"{SOFT_U_MAX_FORCE:g}, where the economized series alone holds", name="u_max_force")
     digits = 30  # derivation.codegen.approximation.build
     minutes = max(estimated_minutes(model, terms, digits, "xi"),
                   estimated_minutes(model, terms_force, digits, "force")) + TAIL_MINUTES
@@ -283,7 +283,7 @@ def _variant(u_max, terms, tol, certify_points, model, criterion):
     except ArithmeticError as exc:
         name = "terms" if criterion == "xi" else "terms_force"
         raise InputError(f"{name} = {terms} series coefficients are too few for u_max = {u_max!r} (criterion "
-                         f"{criterion!r}) at tol = {tol!r} ({exc}); use more terms or the default") from None
+                         f"{criterion!r}) at tol = {tol!r} ({exc}); use more terms or the default", name=name) from None
     if certify_points:
         cert = _certify(approx, certify_points)
         claim = max(_CLAIM, 3 * tol)

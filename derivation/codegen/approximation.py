@@ -238,7 +238,7 @@ def build(u_max=1.0, terms=50, tol=1e-13, criterion="xi", model=VISCOELASTIC, st
     limit = u_max_limit(model, criterion)
     if not (0 < u_max <= limit):
         raise InputError(f"u_max must be in (0, {limit}] for the model {model.name} and the criterion "
-                         f"{criterion!r}, got {u_max}")
+                         f"{criterion!r}, got {u_max}", name="u_max")
     digits = 30
     with mpmath.workdps(digits):
         x = expansion(terms, digits, criterion, model)

@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import re
 import sys
 import warnings
 
@@ -161,13 +160,13 @@ def _numeric_culprit(argv):
     return "the values of " + ", ".join(f"{flag}={value}" for flag, value, _ in found)
 
 
-#: A message about a library variable (``m1 must ...``, ``u must ...``) rather than an option.
-_LIBRARY_NAME = re.compile(r"^([A-Za-z_]\w*) (must|is|has) ")
-
-
-def _name_the_option(message, argv):
-    """A message that starts with a library variable, which the user never typed, gets the option named."""
-    if _LIBRARY_NAME.match(message) and "--" not in message:
+def _name_the_option(exc, argv):
+    """An error about a library variable (``m1 must be positive``: its :attr:`~derivation.checks.InputError.name`
+    is not an option), which the user never typed, gets the options it was computed from named."""
+    message = str(exc)
+    name = exc.name
+    if name and not name.startswith("-") and "--" not in message \
+            and message.startswith(tuple(f"{name} {verb} " for verb in ("must", "is", "has"))):
         return f"{_numeric_culprit(argv)}: {message} (computed from the values given)"
     return message
 
@@ -215,7 +214,7 @@ def main(argv=None, out=None, err=None):
             out.flush()
         return 0
     except InputError as exc:
-        say(f"derivation: error: {_name_the_option(str(exc), argv)}")
+        say(f"derivation: error: {_name_the_option(exc, argv)}")
         return 2
     except KeyboardInterrupt:
         say("derivation: interrupted")

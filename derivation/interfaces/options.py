@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import re
 import stat
 import tempfile
 
@@ -52,27 +51,20 @@ def format_option(p, choices=("text", "json", "latex")):
 
 
 def call(fn, *args, rename=None, **kwargs):
-    """Call a library function; the names in its InputError messages become the flags the user typed.
+    """Call a library function; an InputError about one of its arguments names the option the user typed.
 
-    A message starts with the name of the argument it is about (``"g must be positive ..."``); that name
-    becomes its flag (``"--g must be positive ..."``).  A name given as ``"target "`` (with the space) is a
-    word the message uses as an option with its value, and every such use is renamed.  Only
-    :class:`~derivation.checks.InputError` is translated: any other exception is an internal error and
-    passes through.
+    ``rename`` maps the library's argument names to the flags (``{"g": "--g"}``); the error's
+    :attr:`~derivation.checks.InputError.name` (and ``also``) say which argument it is about
+    (:meth:`~derivation.checks.InputError.renamed`).  Only :class:`~derivation.checks.InputError` is translated:
+    any other exception is an internal error and passes through.
     """
     try:
         return fn(*args, **kwargs)
     except InputError as exc:
-        msg = str(exc)
-        for name, flag in (rename or {}).items():
-            if name.endswith(" "):
-                msg = re.sub(rf"\b{re.escape(name)}", flag + " ", msg)
-            elif msg.startswith(name + " ") or msg.startswith(name + ":"):
-                msg = flag + msg[len(name):]
-                break
-        if msg == str(exc):
+        renamed = exc.renamed(rename or {})
+        if renamed is exc:
             raise
-        raise InputError(msg) from None
+        raise renamed from None
 
 
 def model_of(args):
@@ -85,29 +77,29 @@ def output_file(path, flag):
     if path is None:
         return None
     if not path.strip():
-        raise InputError(f"{flag} must name a file, got an empty value")
+        raise InputError(f"{flag} must name a file, got an empty value", name=flag)
     if os.path.isdir(path):
-        raise InputError(f"{flag}: {path} is a directory")
+        raise InputError(f"{flag}: {path} is a directory", name=flag)
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
-        raise InputError(f"{flag}: the folder {folder} does not exist")
+        raise InputError(f"{flag}: the folder {folder} does not exist", name=flag)
     if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
-        raise InputError(f"{flag}: cannot write {path}")
+        raise InputError(f"{flag}: cannot write {path}", name=flag)
     return path
 
 
 def output_dir(path, flag):
     """Create (if needed) and check a writable output folder before any work."""
     if not path.strip():
-        raise InputError(f"{flag} must name a folder, got an empty value")
+        raise InputError(f"{flag} must name a folder, got an empty value", name=flag)
     if os.path.exists(path) and not os.path.isdir(path):
-        raise InputError(f"{flag}: {path} exists and is not a folder")
+        raise InputError(f"{flag}: {path} exists and is not a folder", name=flag)
     try:
         os.makedirs(path, exist_ok=True)
     except OSError as exc:
-        raise InputError(f"{flag}: cannot create {path}: {exc.strerror}") from None
+        raise InputError(f"{flag}: cannot create {path}: {exc.strerror}", name=flag) from None
     if not os.access(path, os.W_OK):
-        raise InputError(f"{flag}: cannot write into {path}")
+        raise InputError(f"{flag}: cannot write into {path}", name=flag)
     return path
 
 
@@ -130,21 +122,21 @@ def atomic_output(path, flag):
         try:
             yield path
         except OSError as exc:
-            raise InputError(f"{flag}: cannot write {path}: {exc.strerror}") from None
+            raise InputError(f"{flag}: cannot write {path}: {exc.strerror}", name=flag) from None
         return
     folder = os.path.dirname(os.path.abspath(path))
     try:
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
         os.close(fd)
     except OSError as exc:
-        raise InputError(f"{flag}: cannot write {path}: {exc.strerror}") from None
+        raise InputError(f"{flag}: cannot write {path}: {exc.strerror}", name=flag) from None
     try:
         yield tmp
         mode = os.stat(path).st_mode & 0o777 if os.path.exists(path) else 0o666 & ~_umask()
         os.chmod(tmp, mode)
         os.replace(tmp, path)
     except OSError as exc:
-        raise InputError(f"{flag}: cannot write {path}: {exc.strerror}") from None
+        raise InputError(f"{flag}: cannot write {path}: {exc.strerror}", name=flag) from None
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
@@ -187,7 +179,7 @@ def material(args, several_types=False):
         n = max(len(Y), len(nu), len(radii), len(D))
         for values, flag in ((Y, "--young"), (nu, "--poisson"), (radii, "--radius"), (D, "--density")):
             if len(values) not in (1, n):
-                raise InputError(f"{flag} must give one value or one per particle type ({n}), got {len(values)}")
+                raise InputError(f"{flag} must give one value or one per particle type ({n}), got {len(values)}", name=flag)
         return Y, nu, radii, D
     Y = positive(args.young, "--young")
     nu = _poisson(args.poisson, "--poisson")

@@ -210,7 +210,8 @@ def coefficients(terms, digits=20):
     minutes = estimated_seconds(terms, digits) / 60
     if minutes > MAX_MINUTES:
         raise InputError(f"terms = {terms} with digits = {digits} would take about {minutes:.0f} minutes "
-                         f"(limit {MAX_MINUTES}); lower the number of terms or the digits")
+                         f"(limit {MAX_MINUTES}); lower the number of terms or the digits", name="terms",
+                         also=("digits",))
     return _coefficients(terms, digits)
 
 
@@ -319,7 +320,7 @@ class Expansion:
     def _integer_powers(self):
         if self.criterion != "xi":
             raise InputError(f"criterion: C_k and T_k are the coefficients of the criterion xi; the criterion "
-                             f"{self.criterion} has fractional powers (use eps_terms and duration_terms)")
+                             f"{self.criterion} has fractional powers (use eps_terms and duration_terms)", name="criterion")
         return range(1, self.terms + 1)
 
     @property
@@ -386,13 +387,14 @@ def expansion(max_power, digits=20, criterion="xi", model=VISCOELASTIC):
     """
     top = rational(max_power, "max_power")
     if not 1 <= top <= MAX_TERMS:
-        raise InputError(f"max_power must be between 1 and {MAX_TERMS}, got {top}")
+        raise InputError(f"max_power must be between 1 and {MAX_TERMS}, got {top}", name="max_power")
     digits = check_digits(digits)
     terms = int(top)
     minutes = estimated_minutes(model, terms, digits, criterion)
     if minutes > MAX_MINUTES:
         raise InputError(f"max_power = {top} with digits = {digits} would take about {minutes:.0f} minutes "
-                         f"(limit {MAX_MINUTES}) for the model {model.name}; lower max_power or digits")
+                         f"(limit {MAX_MINUTES}) for the model {model.name}; lower one of them", name="max_power",
+                         also=("digits",))
     # with a <= b both criteria end the collision at the same moment (separation.departs)
     force = criterion == "force" and departs(model)
     r = _confirmed(terms, digits, "force" if force else "xi", model)

@@ -153,9 +153,9 @@ def departure_series(q_terms, model=VISCOELASTIC):
     [Fraction(1, 1), Fraction(1, 2)]
     """
     if isinstance(q_terms, bool) or not isinstance(q_terms, int) or q_terms < 0:
-        raise InputError(f"q_terms must be a non-negative integer, got {q_terms!r}")
+        raise InputError(f"q_terms must be a non-negative integer, got {q_terms!r}", name="q_terms")
     if not departs(model):
-        raise InputError(f"model {model.name}: the force never vanishes before xi = 0 at small u (a <= b)")
+        raise InputError(f"model {model.name}: the force never vanishes before xi = 0 at small u (a <= b)", name="model")
     phi, F = _departure(q_terms, model)
     return list(phi), list(F)
 

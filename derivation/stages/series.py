@@ -129,11 +129,11 @@ def parse_power(max_power, name: str = "max_power") -> Fraction:
     """
     value = rational(max_power, name)
     if value <= 0:
-        raise InputError(f"{name} must be positive, got {value}")
+        raise InputError(f"{name} must be positive, got {value}", name=name)
     if (2 * value).denominator != 1:
-        raise InputError(f"{name} must be a multiple of 1/2, got {value}")
+        raise InputError(f"{name} must be a multiple of 1/2, got {value}", name=name)
     if value > MAX_POWER:
-        raise InputError(f"{name} must be at most {MAX_POWER}, got {value}")
+        raise InputError(f"{name} must be at most {MAX_POWER}, got {value}", name=name)
     return value
 
 
@@ -183,7 +183,7 @@ def eta_recurrence(nmax, dot=_exact_dot, scale=None, one=Fraction(1), shift_s=No
             return x * num / den
     jmax = len(nmax) - 1
     if any(nmax[j + 1] > nmax[j] for j in range(jmax)):
-        raise InputError("nmax must not increase with j")
+        raise InputError("nmax must not increase with j", name="nmax")
     zero = one - one
     Q = [[zero] * (nmax[j] + 1) for j in range(jmax + 1)]
     S = [[zero] * (nmax[j] + 1) for j in range(jmax + 1)]
@@ -285,7 +285,7 @@ def model_recurrence(model, nmax, dot=_exact_dot, scale=None, one=Fraction(1), s
             return x * num / den
     jmax = len(nmax) - 1
     if any(nmax[j + 1] > nmax[j] for j in range(jmax)):
-        raise InputError("nmax must not increase with j")
+        raise InputError("nmax must not increase with j", name="nmax")
     WB, WA, L = _weights(model)
     zero = one - one
 

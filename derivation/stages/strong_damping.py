@@ -167,7 +167,7 @@ def scale_free_eps(model, u, criterion="xi", dps=15):
     0.0755883093649561
     """
     if regime(model) != "scale-free":
-        raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
+        raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}", name="model")
     u = _u_value(u)
     with mpmath.workdps(dps + 10):
         v = mpmath.mpf(u) / mpmath.sqrt(1 + mpmath.mpf(Fraction(model.b).numerator) / Fraction(model.b).denominator)
@@ -184,7 +184,7 @@ def _u_value(u):
     # u as a checked float, or an mpf kept with all its digits (the near-critical references: u_c - h exactly)
     if isinstance(u, mpmath.mpf):
         if not (mpmath.isfinite(u) and u >= 0):
-            raise InputError(f"u must be non-negative and finite, got {u}")
+            raise InputError(f"u must be non-negative and finite, got {u}", name="u")
         return u
     return nonnegative(u, "u")
 
@@ -238,7 +238,7 @@ def scale_free_duration(model, u, criterion="xi", dps=15):
     mpf('+inf')
     """
     if regime(model) != "scale-free":
-        raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}")
+        raise InputError(f"model must be scale-free (a = 1 + 2b), got a = {model.a}, b = {model.b}", name="model")
     u = _u_value(u)
     with mpmath.workdps(dps + 10):
         b = mpmath.mpf(Fraction(model.b).numerator) / Fraction(model.b).denominator
@@ -290,7 +290,7 @@ def hunt_crossley_duration(model, u, dps=15):
     3.47568352706797
     """
     if model.a != model.b:
-        raise InputError(f"model must have a = b, got a = {model.a}, b = {model.b}")
+        raise InputError(f"model must have a = b, got a = {model.a}, b = {model.b}", name="model")
     u = _u_value(u)
     extra = 20 + (max(0, int(-mpmath.log10(u))) if u > 0 else 0)  # the height is u^2 small where u is
     with mpmath.workdps(dps + extra):
@@ -368,7 +368,7 @@ def u_for_eps(model, eps, criterion="xi", dps=15):
     """
     eps = nonnegative(eps, "eps")
     if not 0 < eps <= 1:
-        raise InputError(f"eps must be in (0, 1], got {eps}")
+        raise InputError(f"eps must be in (0, 1], got {eps}", name="eps")
     if not has_closed_collision(model):
         return None
     with mpmath.workdps(dps + 10):

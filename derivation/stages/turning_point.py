@@ -32,7 +32,7 @@ def _check_table(V, terms, need):
             try:
                 V[j][n]
             except (IndexError, KeyError, TypeError):
-                raise InputError(f"V must hold x_j^(n)(h) for j + n <= {need}; missing V[{j}][{n}]") from None
+                raise InputError(f"V must hold x_j^(n)(h) for j + n <= {need}; missing V[{j}][{n}]", name="V") from None
     if V[0][1] != 0:
         raise InputError("V[0][1] = x_0'(h) must be exactly zero")
 

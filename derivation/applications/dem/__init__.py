@@ -102,7 +102,7 @@ def target(spec, model=None):
     """
     code, _, version = str(spec).partition("@")
     if code not in CODES:
-        raise InputError(f"for must be one of {', '.join(CODES)} (yade@2024.02a for the vn of later Yade), got {spec!r}")
+        raise InputError(f"for must be one of {', '.join(CODES)} (yade@2024.02a for the vn of later Yade), got {spec!r}", name="for")
     mine = [t for t in TARGETS if t.code == code]
     chosen = [t for t in mine if (t.version == version if version else t.default)]
     if not chosen:

@@ -27,9 +27,9 @@ __all__ = ["listed", "types_of", "type_lines", "measurement_lines", "durations",
 def listed(value, name, n=None):
     items = list(value) if isinstance(value, (list, tuple)) else [value]
     if not items:
-        raise InputError(f"{name} must list at least one value")
+        raise InputError(f"{name} must list at least one value", name=name)
     if n is not None and len(items) not in (1, n):
-        raise InputError(f"{name} must give one value or one per particle type ({n}), got {len(items)}")
+        raise InputError(f"{name} must give one value or one per particle type ({n}), got {len(items)}", name=name)
     return items * n if (n is not None and len(items) == 1) else items
 
 
@@ -65,7 +65,7 @@ def types_of(Y, nu, radii, density, wall, eps, g, criterion="xi"):
     if len(eps_list) == 1:
         if len(set(kinds)) > 1:
             order = ", ".join(f"{p['i']}-{p['j']}" for p in pairs) + "".join(f", {w['i']}-wall" for w in walls)
-            raise InputError(f"eps: several materials need one measured eps per pair of types, in the order {order}")
+            raise InputError(f"eps: several materials need one measured eps per pair of types, in the order {order}", name="eps")
         cal = calibrate(eps_list[0], g, measured["rho"], criterion=criterion)
         for c in contacts:
             c["A"], c["eps"] = cal.damping, None
@@ -74,7 +74,7 @@ def types_of(Y, nu, radii, density, wall, eps, g, criterion="xi"):
         for c, e in zip(contacts, eps_list, strict=True):
             c["A"], c["eps"] = calibrate(e, g, c["rho"], criterion=criterion).damping, e
     else:
-        raise InputError(f"eps must give one value or one per pair ({len(contacts)}), got {len(eps_list)}")
+        raise InputError(f"eps must give one value or one per pair ({len(contacts)}), got {len(eps_list)}", name="eps")
     return {"n": n, "radii": radii, "masses": masses, "Y": Ys, "nu": nus, "density": dens, "kinds": kinds,
             "pairs": pairs, "walls": walls, "measured": measured, "single": len(eps_list) == 1}
 
@@ -161,7 +161,7 @@ def log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conver
     pairs = [(i, j) for i in range(n) for j in range(i, n)] + ([(i, None) for i in range(n)] if wall else [])
     targets = list(eps) if isinstance(eps, (list, tuple)) else [eps] * len(pairs)
     if len(targets) != len(pairs):
-        raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}")
+        raise InputError(f"eps must give one value or one per pair of types ({len(pairs)}), got {len(targets)}", name="eps")
     targets = [interval(e, "eps", 0, 1, lo_open=True) for e in targets]
     inputs = {}
     for (i, j), e in zip(pairs, targets, strict=True):

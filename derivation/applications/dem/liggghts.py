@@ -76,7 +76,7 @@ def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criteri
         lowest = conversion.e_min if criterion == "xi" else eps_of_u(conversion.law, conversion.formula(conversion.e_min), criterion)
         raise InputError(f"eps: {LIGGGHTS_VERSION} requires 0.05 < coefficientRestitution <= 1 "
                          f"(src/global_properties.cpp:488): {style}, criterion {criterion}, reaches eps > {lowest:.5f} "
-                         f"only (this target needs coefficientRestitution = {low:.4g})")
+                         f"only (this target needs coefficientRestitution = {low:.4g})", name="eps")
     dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in contacts))
     worst = max(expected_error(key, e, t / dt, criterion) for t, e in contacts)
     # a wall is a material of its own in LIGGGHTS: type n + i is the wall that the spheres of type i meet, of

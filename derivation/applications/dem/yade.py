@@ -153,7 +153,7 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
         if en is None:
             raise InputError(f"eps = {e} is out of reach in Yade {YADE_INSTALLED}: its en (Thornton's fit) gives at "
                              f"most eps = {eps_of_u(tsuji, math.sqrt(6.0) * thornton_betan(0.9999), 'force'):.5f} "
-                             "below en = 1 (no damping)")
+                             "below en = 1 (no damping)", name="eps")
         return en
 
     thornton = next(c for c in CONVERSIONS if c.code == "Yade" and c.version == YADE_INSTALLED)

@@ -95,7 +95,7 @@ def run(args, out):
         _data(args, criterion, criterion_given, out)
         return
     if args.plot is not None:
-        raise InputError("--plot goes with --data")
+        raise InputError("--plot goes with --data", name="--plot")
     if args.eps is None:
         raise InputError("calibrate needs --eps (one measurement) or --data FILE (a table of them)")
     model = model_of(args)
@@ -110,7 +110,7 @@ def run(args, out):
         # Yade 2023.02a runs the criterion force only
         hint = " --criterion force" if writer.code == "yade" and writer.default and criterion != "force" else ""
         raise InputError(f"--for {args.code} writes snippets for the model{'s' * (len(writer.models) > 1)} "
-                         f"{', '.join(writer.models)} only ({writer.note}): give --model {writer.models[0]}{hint}")
+                         f"{', '.join(writer.models)} only ({writer.note}): give --model {writer.models[0]}{hint}", name="--for")
     snippets = writer is not None and model.name in writer.models
     if snippets:  # one measured eps, or one per pair of particle types (several materials)
         eps = [interval(x, "--eps", 0, 1, lo_open=True) for x in number_list(args.eps, "--eps")]
@@ -127,19 +127,19 @@ def run(args, out):
     if given is None and mat is None:
         raise InputError(f"give --{p_stiffness}, or all of --young --poisson --radius --density")
     if args.wall and mat is None:
-        raise InputError(f"--wall needs the material data (--young --poisson --radius --density), not --{p_stiffness}")
+        raise InputError(f"--wall needs the material data (--young --poisson --radius --density), not --{p_stiffness}", name="--wall")
     if args.eps_tol is not None and not snippets:
-        raise InputError("--eps-tol goes with --for (the timestep of a DEM code's snippet)")
+        raise InputError("--eps-tol goes with --for (the timestep of a DEM code's snippet)", name="--eps-tol")
     if args.friction is not None and not snippets:
-        raise InputError("--friction goes with --for (it sets the DEM code's tangential model)")
+        raise InputError("--friction goes with --for (it sets the DEM code's tangential model)", name="--friction")
     if snippets:
         if mat is None:
-            raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}")
+            raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}", name="--for")
         friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
         options = {} if args.eps_tol is None else {"eps_tol": interval(args.eps_tol, "--eps-tol", 1e-7, 1e-2)}
         if options and not writer.timestep_measured:
             raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes and versions whose "
-                             "integrator error is measured here)")
+                             "integrator error is measured here)", name="--eps-tol")
         if writer.takes_criterion:
             options["criterion"] = criterion
         _dem(writer.writer, eps, g, mat, args.wall, friction, at, args.format, out, options, model)
@@ -152,7 +152,7 @@ def run(args, out):
         comparison = code_comparison(writer.code, model, eps, criterion)
         if comparison["u_exact"] is None:  # nothing to compare: the target is out of the law's reach
             raise InputError(f"--eps {eps}: no damping of the model {model.name} gives this eps with the criterion "
-                             f"{criterion}, so no setting of {comparison['code']} can")
+                             f"{criterion}, so no setting of {comparison['code']} can", name="--eps")
         out.write(render_code_comparison(comparison, args.format))
         return
     r = call(calibrate, eps, g, stiffness, model, criterion, at,
@@ -170,20 +170,20 @@ def _data(args, criterion, criterion_given, out):
                         ("--friction", args.friction), ("--eps-tol", args.eps_tol)):
         if value is not None:
             raise InputError(f"{flag} does not go with --data (the table gives the measurements; {flag} belongs to "
-                             "one measurement or --for)")
+                             "one measurement or --for)", name=flag)
     plot = output_file(args.plot, "--plot") if args.plot is not None else None
     if plot is not None and not plot.lower().endswith(".png"):
-        raise InputError(f"--plot must name a .png file, got {plot}")
+        raise InputError(f"--plot must name a .png file, got {plot}", name="--plot")
     all_models = args.model.strip().lower() == "all"
     model = None if all_models else model_of(args)
     mat = material(args)
     given = [x for x in (args.rho, args.k) if x is not None]
     if len(given) + (mat is not None) != 1:
         raise InputError("--data needs exactly one of --rho, --k or the material data (--young --poisson --radius "
-                         "--density); the other models use k = rho")
+                         "--density); the other models use k = rho", name="--data")
     if args.wall and mat is None:
         raise InputError("--wall needs the material data (--young --poisson --radius --density): with --rho or --k "
-                         "the stiffness is already that of the collision measured")
+                         "the stiffness is already that of the collision measured", name="--wall")
     if mat is not None:
         rho = stiffness_from_material(mat, args.wall)
     else:
@@ -198,7 +198,7 @@ def _data(args, criterion, criterion_given, out):
         try:
             plot_fits(fits, data, plot)
         except ImportError:  # pragma: no cover
-            raise InputError("--plot needs matplotlib: pip install \".[notebooks]\" from the repository") from None
+            raise InputError("--plot needs matplotlib: pip install \".[notebooks]\" from the repository", name="--plot") from None
     if args.format == "json":
         doc = fit_as_json(fits[0]) if not all_models else {"fits": [fit_as_json(r) for r in fits], "excluded": excluded}
         json.dump(doc, out)

@@ -26,7 +26,7 @@ __all__ = ["NAME", "add_parser", "run"]
 
 #: The subcommand this module implements.
 NAME = "codegen"
-_RENAME = {"target ": "--target", "terms_force": "--order-force", "terms": "--order", "u_max_force": "--u-max-force",
+_RENAME = {"target": "--target", "terms_force": "--order-force", "terms": "--order", "u_max_force": "--u-max-force",
            "u_max": "--u-max", "tol": "--tol"}
 
 

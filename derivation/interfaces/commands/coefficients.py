@@ -36,8 +36,7 @@ __all__ = ["NAME", "add_parser", "run"]
 
 #: The subcommand this module implements.
 NAME = "coefficients"
-_RENAME = {"max_power": "--order", "order": "--order", "digits": "--digits", "terms ": "--order",
-           "digits ": "--digits"}
+_RENAME = {"max_power": "--order", "order": "--order", "digits": "--digits", "terms": "--order"}
 
 
 def add_parser(sub):
@@ -77,7 +76,7 @@ def _rows(e, d, out):
 def _exact_forms(K, D, model, criterion):
     """``eps_exact``, ``duration_exact`` and ``T_0_exact`` (sympy), each checked against its value to D digits."""
     if K > MAX_EXACT_TERMS:
-        raise InputError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)")
+        raise InputError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)", name="--exact")
     e, d, T_0 = exact_terms(model, criterion, K)
     check_exact(model, criterion, K, D)  # ArithmeticError (an internal error) if any expression is off
     return e, d, T_0
@@ -140,7 +139,7 @@ def _family(K, D, args, model, out):
 def _paper(K, D, args, model, out):
     """The paper's law: C_k, T_k and Theta_c0 (criterion xi), or the force criterion in C_k, T_k."""
     if args.exact and K > MAX_EXACT_TERMS:
-        raise InputError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)")
+        raise InputError(f"--exact supports --order up to {MAX_EXACT_TERMS} (the expressions grow too large beyond)", name="--exact")
     if args.criterion == "force":
         _paper_force(K, D, args, model, out)
         return

@@ -39,9 +39,9 @@ def _read(path):
         with open(path, encoding="utf-8") as fh:
             return fh.read()
     except OSError as exc:
-        raise InputError(f"snippet: cannot read {path}: {exc.strerror}") from None
+        raise InputError(f"snippet: cannot read {path}: {exc.strerror}", name="snippet") from None
     except UnicodeDecodeError:
-        raise InputError(f"snippet: {path} is not a text file") from None
+        raise InputError(f"snippet: {path} is not a text file", name="snippet") from None
 
 
 def run(args, out):
@@ -62,7 +62,7 @@ def run(args, out):
     elif args.pair is not None:
         items = number_list(args.pair, "--pair")
         if len(items) != 2:
-            raise InputError(f"--pair must name two particle types I,J, got {args.pair!r}")
+            raise InputError(f"--pair must name two particle types I,J, got {args.pair!r}", name="--pair")
         pair = tuple(integer(x, "--pair", 1, n) for x in items)
     snippet = _read(args.snippet)
     r = call(measure, args.code, snippet, g, radii, densities, pair, wall,

@@ -91,7 +91,7 @@ def _family(args, model, out):
     """The family's notation: the exact double series of eta in u and Theta, ``X = Theta (1 + eta)``."""
     order = call(rational, args.order, "--order")
     if not 0 < order <= FAMILY_MAX_ORDER:
-        raise InputError(f"--order must be in (0, {FAMILY_MAX_ORDER}] for the model {model.name}, got {order}")
+        raise InputError(f"--order must be in (0, {FAMILY_MAX_ORDER}] for the model {model.name}, got {order}", name="--order")
     wb, wa = model.weights
     c = model_eta_coefficients(model, max_power=order)
     eta = sorted(((j * wb + n * wa, j, v) for (j, n), v in c.items() if v != 0))

@@ -60,7 +60,7 @@ def run(args, out):
         where = "" if args.model == DEFAULT_MODEL else f" --model {model.name}"
         raise InputError(f"verify{where} needs {flags}{hint}")
     if args.paper_fit and model != VISCOELASTIC:  # the paper's own check, its fit at alpha = 0.05, is of its law
-        raise InputError("--paper-fit is the paper's own check, of the model viscoelastic")
+        raise InputError("--paper-fit is the paper's own check, of the model viscoelastic", name="--paper-fit")
     damping = positive(getattr(args, p0), f"--{p0}")
     stiffness = positive(getattr(args, p1), f"--{p1}")
     K = integer(args.order, "--order", 1, MAX_TERMS)
@@ -70,7 +70,7 @@ def run(args, out):
     if args.digits is not None:
         digits = integer(args.digits, "--digits", 16, 40)
         if len(gs) > 10:
-            raise InputError("--digits takes at most 10 velocities (give them with --g)")
+            raise InputError("--digits takes at most 10 velocities (give them with --g)", name="--digits")
     rename = {"g": "--g", p0: f"--{p0}", p1: f"--{p1}"}
     rows = call(compare, damping, stiffness, gs, K, args.criterion, model, rename=rename)
     fit = paper_fit() if args.paper_fit else None
