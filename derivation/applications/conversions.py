@@ -123,7 +123,7 @@ def thornton_betan(e):
 
     As in ``pkg/dem/HertzMindlin.cpp``, ``Ip2_FrictMat_FrictMat_MindlinPhys::go``, branch "constant coefficient of
     restitution" (read in the copy c61292558/yade4deepin @d99fdd05); the installed Yade 2023.02a prints the same
-    ``betan`` to every digit (``tests/test_dem_codes.py``).  The normal damping is then ``betan`` times the
+    ``betan`` to every digit (``tests/applications/test_dem_codes.py``).  The normal damping is then ``betan`` times the
     critical ``2 sqrt(m_eff k_n)`` with the tangent stiffness ``k_n = (3/2) k xi^(1/2)``: the Tsuji law with
     ``u = sqrt(6) betan``, and the force is clipped at zero (criterion force).
 
@@ -292,12 +292,12 @@ FINDINGS = (
              "later Yade) the rebound is faster",
      "corrected": "target 0.5 gives 0.5503, target 0.1 gives 0.2527; eps below about 0.2 is out of reach; the input "
                   "that gives the target is audit_row(...)['input_for_target'] (0.4363 for 0.5)",
-     "computation": "tests/test_conversions.py::test_lammps_hertz_coeff_restitution_in_physical_units"},
+     "computation": "tests/applications/test_conversions.py::test_lammps_hertz_coeff_restitution_in_physical_units"},
     {"where": "LAMMPS damping tsuji with the hooke normal model (gran_sub_mod_damping.cpp:143-148)",
      "what": "Tsuji's alpha(e) belongs to the Hertz law; with hooke the same damp gives the linear spring",
      "corrected": "eps = exp(-pi u / sqrt(4 - u^2)) with u = sqrt 2 poly(e): 0.4584 for a target of 0.5, 0.0624 for "
                   "0.1; coeff_restitution is exact with hooke",
-     "computation": "tests/test_conversions.py::test_lammps_tsuji_polynomial_with_hooke_is_off"},
+     "computation": "tests/applications/test_conversions.py::test_lammps_tsuji_polynomial_with_hooke_is_off"},
     {"where": "CONVENTIONS.md, 'Two ways a collision ends': MercuryDPM simulates the force criterion",
      "what": "in the MercuryDPM source read here HertzianViscoelasticInteraction::computeNormalForce does not clip "
              "the normal force (criterion xi); HertzianBSHPViscoelasticInteraction clips it (max(0, F): force)",

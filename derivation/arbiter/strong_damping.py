@@ -37,7 +37,7 @@ def returns(model, u, horizon=1e4, floor=1e-150, rtol=1e-12):
     below ``floor`` on the way out (then it counts as caught on the force-free line).  A coarse ``horizon``,
     ``floor`` and ``rtol`` (100, 1e-12, 1e-9) answer in about 0.02 s where the default takes up to seconds, and
     decide the same 1 % on either side of u_c for the trapping laws tried (``codegen`` checks its range so
-    before the work; ``tests/test_cli_errors.py``)."""
+    before the work; ``tests/interfaces/test_cli_errors.py``)."""
     from scipy.integrate import solve_ivp  # heavy
 
     a, b = float(model.a), float(model.b)

@@ -331,7 +331,7 @@ def _certify_strong(approximant, reference, unit):
     # eps: relative error, or absolute 1e-15 where eps < 1e-3 (CONVENTIONS.md); durations: relative; past u_c
     # eps must be exactly 0 and the duration infinite; beyond U_FAR (not integrated) only the finite check.
     # The laws with closed forms (scale-free, a = b) against those, exact where the integration near a critical
-    # damping is not (tests/test_strong_damping.py checks them against the integration where it is)
+    # damping is not (tests/stages/test_strong_damping.py checks them against the integration where it is)
     m, criterion = approximant.model, approximant.criterion
     if has_closed_collision(m):
         def reference(u):

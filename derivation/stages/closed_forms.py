@@ -316,7 +316,7 @@ def search_closed_form(value, dps, maxcoeff=10**4):
 
     Examples
     --------
-    ``C_2 = 3/5 C_1^2`` is found (``tests/test_coefficients.py`` also finds ``T_2 = 2/11 C_1 / Theta_c0``
+    ``C_2 = 3/5 C_1^2`` is found (``tests/stages/test_coefficients.py`` also finds ``T_2 = 2/11 C_1 / Theta_c0``
     and that ``C_3`` has no such form):
 
     >>> from derivation.stages.coefficients import coefficients

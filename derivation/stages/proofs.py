@@ -3,7 +3,7 @@ r"""The proofs of the family's closed forms and relations, step by step, each st
 Every function returns a list of :class:`Step`: a statement and whether sympy verified it (``checked``), with
 how (``how``: ``"identity"`` where an expression simplified to zero, ``"numeric"`` where sympy evaluated both
 sides at sample points to 40 digits because it does not simplify the identity).  The notebook
-``10_closed_forms.ipynb`` prints them; ``tests/test_exact.py`` asserts that every step is checked.
+``10_closed_forms.ipynb`` prints them; ``tests/stages/test_exact.py`` asserts that every step is checked.
 
 1. :func:`scale_free_proof`: a = 1 + 2b is the linear oscillator, so
    ``eps_xi = exp(-pi v/sqrt(4 - v^2))``, ``v = u/sqrt(1 + b)``, and the force criterion's eps is the linear

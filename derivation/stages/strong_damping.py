@@ -436,7 +436,7 @@ def duration_closed_form(model, criterion="xi"):
 
     At u = 0 it is ``Theta_c0 = (1+b)^(-(1+beta)/2) pi 2^beta Gamma(1-beta) / Gamma(1-beta/2)^2`` (Hertz's 3.21806...
     for Tsuji's b = 1/4); the linear law (b = 0) gives pi / w.  Checked against the quadrature to 26 digits and
-    against direct integration in ``tests/test_strong_damping.py``.
+    against direct integration in ``tests/stages/test_strong_damping.py``.
 
     Examples
     --------

@@ -1,6 +1,6 @@
 """Write ``survey.json``: the relations of e_3, R_3 and d_2 over the grid of ``derivation.stages.survey`` (D = 30).
 
-Run from the repository root: ``python tests/cases/generate_survey.py`` (about two minutes).  ``tests/test_exact.py``
+Run from the repository root: ``python tests/cases/generate_survey.py`` (about two minutes).  ``tests/stages/test_exact.py``
 checks every relation in the file to 70 digits, a second time and with more than twice the digits.
 """
 

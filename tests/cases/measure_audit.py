@@ -1,7 +1,7 @@
 """Run every audit row of the installed DEM codes at ten targets: ``python tests/cases/measure_audit.py``.
 
 Writes ``derivation/data/audit_measured.json`` (the versions, and for every row the target, what the project
-predicts and what the code gave), which figure 10 of notebook 07 draws; ``tests/test_dem_codes.py`` measures again
+predicts and what the code gave), which figure 10 of notebook 07 draws; ``tests/applications/test_dem_codes.py`` measures again
 at other targets.  About a minute; needs LAMMPS, LIGGGHTS and Yade.
 """
 

@@ -2,7 +2,7 @@
 
 Both targets render one small fixed approximant (u <= 0.3, 20 series terms,
 tolerance 1e-10) with a fixed certificate, so that the files change only when
-a generator or the runtime it copies changes; ``tests/test_codegen.py``
+a generator or the runtime it copies changes; ``tests/codegen/test_codegen.py``
 compares fresh renderings with them byte for byte.  Review the diff before
 committing new golden files.
 """

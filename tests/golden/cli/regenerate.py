@@ -2,7 +2,7 @@
 
 Every subcommand, every named model and ``a=P,b=Q``, both criteria, text and JSON (LaTeX where a
 subcommand has it), and a few refusals.  Each case is one file named for its command line (:func:`file_name`): the command line, the exit
-status, then standard output and standard error as the command line wrote them.  ``tests/test_cli_golden.py``
+status, then standard output and standard error as the command line wrote them.  ``tests/interfaces/test_cli_golden.py``
 runs the same commands and compares byte for byte, so that a change of the library's structure that changes
 what a user sees fails.  Review the diff before committing new files.
 """

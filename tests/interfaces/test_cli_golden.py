@@ -12,7 +12,7 @@ import pytest
 
 from tests.conftest import same_up_to_rounding
 
-_SCRIPT = Path(__file__).resolve().parent / "golden" / "cli" / "regenerate.py"
+_SCRIPT = Path(__file__).resolve().parents[1] / "golden" / "cli" / "regenerate.py"
 _spec = importlib.util.spec_from_file_location("golden_cli", _SCRIPT)
 golden = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(golden)

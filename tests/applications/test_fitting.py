@@ -136,7 +136,7 @@ def test_shipped_example_table_is_its_generators_output(tmp_path, monkeypatch):
 
     from derivation.applications.fitting import EXAMPLE_DATA, read_data
 
-    script = pathlib.Path(__file__).resolve().parents[1] / "examples" / "make_synthetic_data.py"
+    script = pathlib.Path(__file__).resolve().parents[2] / "examples" / "make_synthetic_data.py"
     if not script.exists():
         pytest.skip("examples/ is not installed with the package")
     before = pathlib.Path(EXAMPLE_DATA).read_bytes()

@@ -24,7 +24,7 @@ import pytest
 
 from derivation.interfaces.cli import main, parser
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DOCS = ROOT / "docs"
 README = ROOT / "README.md"
 NEEDED = ("sphinx", "myst_nb", "furo", "numpydoc", "sphinx_copybutton")

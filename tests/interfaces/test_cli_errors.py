@@ -207,3 +207,58 @@ def test_codegen_trap_check_against_the_critical_damping():
         assert returns(model, 0.99 * u_c, horizon=100, floor=1e-12, rtol=1e-9)
         assert not returns(model, 1.01 * u_c, horizon=100, floor=1e-12, rtol=1e-9)
     assert 0 < TRAP_MARGIN < 1
+
+
+def _refused(argv, stdin=None):
+    r = subprocess.run([sys.executable, "-m", "derivation", *argv], stdin=stdin, capture_output=True, timeout=30)
+    err = r.stderr.decode("utf-8", "replace")
+    assert r.returncode == 2 and err.count("\n") == 1 and err.startswith("derivation: error: "), err
+    assert "Traceback" not in err and r.stdout == b""
+    return err
+
+
+def test_special_files_are_refused_at_once(tmp_path):
+    # a FIFO would block the read (or the write) until killed, /dev/zero never ends: regular files only
+    import os
+
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    start = time.perf_counter()
+    assert "not a regular file" in _refused(["calibrate", "--data", str(fifo), "--rho", "1e10"])
+    assert "not a regular file" in _refused(["measure", "--for", "lammps", "--g", "1", "--radius", "0.01",
+                                             "--density", "2700", "/dev/zero"])
+    assert "nothing reads" in _refused(["codegen", "-o", str(fifo)])
+    assert time.perf_counter() - start < 20
+
+
+def test_standard_input_closed_or_not_text():
+    measure = ["measure", "--for", "lammps", "--g", "1", "--radius", "0.01", "--density", "2700", "-"]
+    r = subprocess.run(["sh", "-c", '"$0" -m derivation "$@" <&-', sys.executable, *measure], capture_output=True,
+                       timeout=30)
+    assert r.returncode == 2 and b"standard input is closed" in r.stderr
+    r = subprocess.run([sys.executable, "-m", "derivation", *measure], input=b"\xe9\x00", capture_output=True,
+                       timeout=30)
+    assert r.returncode == 2 and b"not UTF-8" in r.stderr
+
+
+def test_a_json_number_python_will_not_convert(tmp_path):
+    big = tmp_path / "big.json"
+    big.write_text('[{"g": 1, "eps": ' + "1" * 5000 + "}]", encoding="utf-8")
+    assert "too many digits" in _refused(["calibrate", "--data", str(big), "--rho", "1e10"])
+
+
+@pytest.mark.parametrize("inside", ["\x0b", "\x0c", "\x1c", "\x85", "\u2028", "\u2029"])
+def test_tables_split_lines_at_newlines_only(tmp_path, inside):
+    # a character str.splitlines() takes for a line end, inside a cell or after it, does not split the table
+    from derivation.applications.fitting import parse_data
+
+    d = parse_data(f"# drop tests{inside} of glass\ng,eps{inside}\n1,0.9\r\n2,0.85\r3,0.8{inside}\n")
+    assert d.g.tolist() == [1.0, 2.0, 3.0] and d.lines == [3, 4, 5]
+
+
+def test_an_output_name_at_the_file_name_limit(tmp_path):
+    # the temporary file beside the target keeps its name within 255 bytes
+    target = tmp_path / ("m" * 250 + ".py")
+    out = io.StringIO()
+    assert cli.main(["codegen", "-o", str(target)], out=out, err=io.StringIO()) == 0
+    assert target.read_text(encoding="utf-8").startswith('"""') and len(list(tmp_path.iterdir())) == 1

@@ -12,7 +12,7 @@ from derivation.stages.closed_forms import c1, c1_expr, derive_c1, derive_theta_
 from derivation.stages.coefficients import MAX_EXACT_TERMS, coefficients, decimal, exact_coefficients
 from derivation.stages.values import values_at_half_time
 
-REFERENCE = json.loads((pathlib.Path(__file__).parent / "cases" / "reference.json").read_text())
+REFERENCE = json.loads((pathlib.Path(__file__).resolve().parents[1] / "cases" / "reference.json").read_text())
 
 
 def test_c1_against_closed_form_60_digits():

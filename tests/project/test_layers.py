@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-PACKAGE = Path(__file__).resolve().parents[1] / "derivation"
+PACKAGE = Path(__file__).resolve().parents[2] / "derivation"
 
 #: the package's layers, lowest first; the package face (``derivation/__init__.py``, ``__main__``) is on top
 LAYERS = ("ground", "stages", "arbiter", "codegen", "applications", "interfaces", "face")

@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fuzz  # noqa: E402
 
-CASES = json.loads((Path(__file__).resolve().parent / "cases" / "fuzz_regressions.json").read_text(encoding="utf-8"))
+CASES = json.loads((Path(__file__).resolve().parents[1] / "cases" / "fuzz_regressions.json").read_text(encoding="utf-8"))
 
 
 def fast(n):
@@ -57,7 +57,7 @@ def test_data_tables_meet_the_contract(data, kind, extra):
 
 @pytest.mark.slow
 @pytest.mark.skipif(not os.environ.get("DERIVATION_FUZZ_LONG"),
-                    reason="the long profile: DERIVATION_FUZZ_LONG=3000 python -m pytest tests/test_fuzz.py")
+                    reason="the long profile: DERIVATION_FUZZ_LONG=3000 python -m pytest tests/interfaces/test_fuzz.py")
 def test_long_profile():
     stats, broken = fuzz.long_run(int(os.environ["DERIVATION_FUZZ_LONG"]))
     assert not broken, broken[:3]

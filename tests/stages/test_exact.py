@@ -158,7 +158,7 @@ def test_cli_exact_text_and_refusals():
     assert r.returncode == 2 and r.stderr.count("\n") == 1
 
 
-SURVEY = json.loads((__import__("pathlib").Path(__file__).parent / "cases" / "survey.json").read_text())
+SURVEY = json.loads((__import__("pathlib").Path(__file__).resolve().parents[1] / "cases" / "survey.json").read_text())
 FOUND = [r for r in SURVEY["rows"] if r["e_3"] or r["R_3"] or r["d_2"]]
 
 

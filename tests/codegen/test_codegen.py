@@ -18,7 +18,7 @@ from derivation.codegen import generate
 from derivation.model import model_from
 from tests.conftest import run_cli, same_up_to_rounding
 
-GOLDEN = pathlib.Path(__file__).resolve().parent / "golden"
+GOLDEN = pathlib.Path(__file__).resolve().parents[1] / "golden"
 
 
 @pytest.fixture(scope="module")
@@ -330,7 +330,7 @@ def test_every_value_up_to_the_range_end_is_evaluated():
     # runtime returned an unset 0.0 there; piece ends are now exact and the last piece takes the rest
     from derivation.codegen import load_module, model_module
 
-    golden = load_module((pathlib.Path(__file__).parent / "golden" / "small.py").read_text(encoding="utf-8"))
+    golden = load_module((pathlib.Path(__file__).resolve().parents[1] / "golden" / "small.py").read_text(encoding="utf-8"))
     for m in (golden, model_module(model_from("tsuji")), model_module(model_from("hertz-dashpot"))):
         for criterion in m.CRITERIA:
             top = getattr(m, "SERIES_RANGES", m.RANGES)[criterion]  # where the series pieces end

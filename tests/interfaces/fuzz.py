@@ -1,5 +1,5 @@
-"""Strategies and the property of the command-line fuzzer, shared by ``tests/test_fuzz.py`` and the
-long run ``python tests/fuzz.py N`` (which prints the figures docs/development.md reports).
+"""Strategies and the property of the command-line fuzzer, shared by ``tests/interfaces/test_fuzz.py`` and the
+long run ``python tests/interfaces/fuzz.py N`` (which prints the figures docs/development.md reports).
 
 The argument lists are built from the parser itself: every subcommand, every option it declares, its kind
 (a flag, a choice, a value) and, for values, edge values chosen by what the option holds (an integer count,
@@ -133,7 +133,7 @@ def _bases():
     import importlib.util
     import shlex
 
-    here = Path(__file__).resolve().parent
+    here = Path(__file__).resolve().parents[1]
     # loaded under its own name: tests/golden/regenerate.py is another module "regenerate" (test_codegen.py)
     spec = importlib.util.spec_from_file_location("golden_cli_commands", here / "golden" / "cli" / "regenerate.py")
     regenerate = importlib.util.module_from_spec(spec)
@@ -243,7 +243,7 @@ def check(args, before, keep_stderr=False):
     return (status, text) if keep_stderr else (status, seconds)
 
 
-def long_run(n, seed=0):  # pragma: no cover - the figures of docs/development.md: python tests/fuzz.py 3000
+def long_run(n, seed=0):  # pragma: no cover - the figures of docs/development.md: python tests/interfaces/fuzz.py 3000
     """Run ``n`` cases (command lines and tables), print each case that broke the contract and the figures."""
     import tempfile
 
@@ -280,6 +280,6 @@ def long_run(n, seed=0):  # pragma: no cover - the figures of docs/development.m
 
 
 if __name__ == "__main__":  # pragma: no cover
-    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    # python tests/fuzz.py N [SEED]: N cases, the fixed sequence (SEED 0) or a random one from SEED
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+    # python tests/interfaces/fuzz.py N [SEED]: N cases, the fixed sequence (SEED 0) or a random one from SEED
     long_run(int(sys.argv[1]) if len(sys.argv) > 1 else 3000, int(sys.argv[2]) if len(sys.argv) > 2 else 0)
