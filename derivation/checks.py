@@ -30,10 +30,13 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
+import stat
 from fractions import Fraction
 
 __all__ = ["InputError", "show", "real", "positive", "nonnegative", "integer", "number_list", "positive_list", "choice",
-           "rational", "interval"]
+           "rational", "interval", "read_regular", "read_stream",
+           "table_lines"]
 
 
 class InputError(ValueError):
@@ -299,3 +302,69 @@ def positive_list(values, name):
     if getattr(values, "ndim", 1) != 1:
         raise InputError(f"{name} must be a sequence of positive numbers, got an array of {values.ndim} dimensions", name=name)
     return [positive(v, name) for v in values]
+
+
+def read_regular(path, name, max_bytes):
+    """The UTF-8 text of the regular file ``path``, at most ``max_bytes`` long: a folder, a missing file, a FIFO,
+    a device or a socket (which could block or never end), a larger file or one that is not UTF-8 is refused,
+    naming ``name``, before anything is read past the limit.
+
+    Examples
+    --------
+    >>> read_regular("/dev/zero", "data", 100)
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: data: /dev/zero is not a regular file (a device, a pipe or a socket); give a file
+    """
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise InputError(f"{name}: no such file: {path}", name=name) from None
+    except OSError as exc:
+        raise InputError(f"{name}: cannot read {path}: {exc.strerror or exc}", name=name) from None
+    if stat.S_ISDIR(mode):
+        raise InputError(f"{name}: {path} is a folder, not a file", name=name)
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{name}: {path} is not a regular file (a device, a pipe or a socket); give a file", name=name)
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read(max_bytes + 1)
+    except OSError as exc:
+        raise InputError(f"{name}: cannot read {path}: {exc.strerror or exc}", name=name) from None
+    return _text(raw, f"{path}", name, max_bytes)
+
+
+def _text(raw, what, name, max_bytes):
+    if len(raw) > max_bytes:
+        size = f"{max_bytes // 2**20} MiB" if max_bytes >= 2**20 else f"{max_bytes} bytes"
+        raise InputError(f"{name}: {what} is larger than {size}", name=name)
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{name}: {what} is not UTF-8 text (byte {exc.start})", name=name) from None
+
+
+def read_stream(stream, name, max_bytes):
+    """The UTF-8 text of a stream (standard input), at most ``max_bytes`` long; a closed or missing stream, a
+    longer text or one that is not UTF-8 is refused, naming ``name``."""
+    if stream is None or getattr(stream, "closed", False):
+        raise InputError(f"{name}: standard input is closed", name=name)
+    try:
+        raw = getattr(stream, "buffer", stream).read(max_bytes + 1)
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{name}: cannot read standard input: {exc}", name=name) from None
+    if isinstance(raw, str):
+        raw = raw.encode("utf-8", "surrogateescape")
+    return _text(raw, "standard input", name, max_bytes)
+
+
+def table_lines(text):
+    """The lines of a table: split at ``\\n``, ``\\r\\n`` and ``\\r`` only (not at the other characters that
+    :meth:`str.splitlines` takes for line ends, such as form feeds or U+2028, which may stand inside a cell).
+
+    Examples
+    --------
+    >>> table_lines("g,eps\\r\\n1,0.9\\r2,0.8\\x0c\\n")
+    ['g,eps', '1,0.9', '2,0.8\\x0c', '']
+    """
+    return text.replace("\r\n", "\n").replace("\r", "\n").split("\n")

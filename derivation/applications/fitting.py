@@ -36,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..checks import InputError, positive
+from ..checks import InputError, positive, read_regular, table_lines
 from ..codegen import model_module
 from ..model import CRITERIA, MODELS, VISCOELASTIC
 from ..stages.separation import departs
@@ -68,7 +68,7 @@ def _number(text, column, line, source, label="line"):
     if isinstance(text, bool) or not isinstance(text, (str, int, float)):  # JSON true, [1], {"x": 1}: not numbers
         raise InputError(f"{source}, {label} {line}: column {column!r} is not a number: {json.dumps(text)[:40]}")
     try:
-        value = float(text)
+        value = float(text.strip() if isinstance(text, str) else text)  # str.strip's whitespace, as the header's
     except (TypeError, ValueError, OverflowError):
         raise InputError(f"{source}, {label} {line}: column {column!r} is not a number: {_short(text)}") from None
     if not math.isfinite(value):
@@ -115,6 +115,8 @@ def parse_data(text, source="data", fmt=None):
             doc = json.loads(text)
         except json.JSONDecodeError as exc:
             raise InputError(f"{source}, line {exc.lineno}: not valid JSON ({exc.msg})") from None
+        except ValueError:  # a number Python will not convert (an integer of more than 4300 digits)
+            raise InputError(f"{source}: a number in the JSON has too many digits", name=source) from None
         except RecursionError:
             raise InputError(f"{source}: JSON nested too deeply (a table is a list of objects with keys g, eps)", name=source) from None
         if not isinstance(doc, list):
@@ -129,7 +131,7 @@ def parse_data(text, source="data", fmt=None):
             raise InputError(f"{source}, entry {first}: sigma is missing (give it for every point or none)")
         label = "entry"
     else:
-        lines = text.splitlines()
+        lines = table_lines(text)
         content = [(n, line) for n, line in enumerate(lines, 1) if line.strip() and not line.lstrip().startswith("#")]
         if not content:
             raise InputError(f"{source}: empty (no header line and no data)", name=source)
@@ -179,21 +181,7 @@ def parse_data(text, source="data", fmt=None):
 
 def read_data(path):
     """:func:`parse_data` of a file (``.json`` as JSON, anything else as CSV)."""
-    if os.path.isdir(path):
-        raise InputError(f"data: {path} is a folder, not a file", name="data")
-    if not os.path.exists(path):
-        raise InputError(f"data: no such file: {path}", name="data")
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_DATA_BYTES + 1)  # bounded: /dev/zero or a huge file is refused, not read to the end
-    except OSError as exc:
-        raise InputError(f"data: cannot read {path}: {exc.strerror or exc}", name="data") from None
-    if len(raw) > MAX_DATA_BYTES:
-        raise InputError(f"data: {path} is larger than {MAX_DATA_BYTES // 2**20} MiB; a table of measurements is smaller", name="data")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"data: {path} is not UTF-8 text (byte {exc.start})", name="data") from None
+    text = read_regular(path, "data", MAX_DATA_BYTES)  # bounded: /dev/zero, a FIFO or a huge file is refused
     return parse_data(text, os.path.basename(path), "json" if path.lower().endswith(".json") else None)
 
 

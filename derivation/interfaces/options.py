@@ -85,6 +85,12 @@ def output_file(path, flag):
         raise InputError(f"{flag}: the folder {folder} does not exist", name=flag)
     if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
         raise InputError(f"{flag}: cannot write {path}", name=flag)
+    if os.path.exists(path) and stat.S_ISFIFO(os.stat(path).st_mode):
+        # a pipe without a reader would block the write until killed: refused unless something reads it now
+        try:
+            os.close(os.open(path, os.O_WRONLY | os.O_NONBLOCK))
+        except OSError:
+            raise InputError(f"{flag}: {path} is a pipe that nothing reads", name=flag) from None
     return path
 
 
@@ -126,7 +132,8 @@ def atomic_output(path, flag):
         return
     folder = os.path.dirname(os.path.abspath(path))
     try:
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
+        # the temporary name stays within the file-name limit (255 bytes) whatever the target's length
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)[:100]}.", suffix=".tmp")
         os.close(fd)
     except OSError as exc:
         raise InputError(f"{flag}: cannot write {path}: {exc.strerror}", name=flag) from None

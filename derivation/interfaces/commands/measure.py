@@ -7,12 +7,14 @@ import json
 import sys
 
 from ...applications.runners import RUNNERS, measure
-from ...checks import InputError, integer, number_list, positive
+from ...checks import InputError, integer, number_list, positive, read_regular, read_stream
 from ..options import call, format_option
 from . import SUMMARIES
 
 __all__ = ["NAME", "add_parser", "run"]
 
+#: The longest snippet read (a printed snippet is a few kB).
+MAX_SNIPPET_BYTES = 2**20
 #: The subcommand this module implements.
 NAME = "measure"
 
@@ -33,15 +35,10 @@ def add_parser(sub):
 
 
 def _read(path):
+    # a snippet is a few kB: standard input or a regular file, at most MAX_SNIPPET_BYTES
     if path == "-":
-        return sys.stdin.read()
-    try:
-        with open(path, encoding="utf-8") as fh:
-            return fh.read()
-    except OSError as exc:
-        raise InputError(f"snippet: cannot read {path}: {exc.strerror}", name="snippet") from None
-    except UnicodeDecodeError:
-        raise InputError(f"snippet: {path} is not a text file", name="snippet") from None
+        return read_stream(sys.stdin, "snippet", MAX_SNIPPET_BYTES)
+    return read_regular(path, "snippet", MAX_SNIPPET_BYTES)
 
 
 def run(args, out):
