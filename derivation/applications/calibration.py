@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..arbiter.integration import U_MAX, collide
+from ..arbiter.integration import U_MAX, collide, physical_scales
 from ..checks import InputError, interval, positive, positive_list
 from ..codegen import model_module
 from ..model import VISCOELASTIC
@@ -140,6 +140,8 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     g = None if g is None else positive(g, "g")
     at = positive_list(at, "at")
     m = model_module(model)
+    if m is None and g is not None:  # its duration is integrated in physical units: refused before the solve
+        physical_scales(g, k, model)
     u, route = _solve(m, model, criterion, E)
     g_phys = 1.0 if g is None else g
     value = model.damping_for(u, g_phys, k)

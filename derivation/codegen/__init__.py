@@ -25,6 +25,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import os
+import signal
 import time
 import types
 from fractions import Fraction
@@ -259,7 +260,9 @@ def _variants(jobs):
         except ImportError:  # pragma: no cover
             multiprocessing = None
         if multiprocessing is not None:
-            pool = multiprocessing.get_context("fork").Pool(len(jobs))
+            # Ctrl-C is the parent's: the workers ignore it (no traceback of theirs) and are terminated below
+            pool = multiprocessing.get_context("fork").Pool(len(jobs), initializer=signal.signal,
+                                                            initargs=(signal.SIGINT, signal.SIG_IGN))
             stack = contextlib.ExitStack()
             try:
                 pending = {job[-1]: pool.apply_async(_variant, job) for job in jobs}

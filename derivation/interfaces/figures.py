@@ -7,7 +7,9 @@ functions.
 
 from __future__ import annotations
 
+import importlib
 import json
+import logging
 import os
 from fractions import Fraction
 from pathlib import Path
@@ -42,12 +44,27 @@ AUDIT_MEASURED = Path(__file__).resolve().parents[1] / "data" / "audit_measured.
 STEEL = {"Y": 2.1e11, "nu": 0.3, "sigma": 1e-3, "density": 7800.0, "A": 1e-7}
 
 
-def _plt():
+def _matplotlib(name):
+    """Import ``matplotlib.pyplot`` or ``matplotlib.figure`` as the plots need it: a missing matplotlib and an
+    ``MPLBACKEND`` that names no backend are bad input (one line), and what matplotlib logs while it imports (an
+    unwritable ``HOME``: "created a temporary cache directory") is kept out of the output, the plots being
+    unaffected."""
+    log = logging.getLogger("matplotlib")
+    level = log.level
+    log.setLevel(logging.ERROR)
     try:
-        import matplotlib.pyplot as plt  # no backend is chosen here: Jupyter's inline one, the user's, or Agg
+        return importlib.import_module(name)  # no backend is chosen here: Jupyter's inline one, the user's, or Agg
     except ImportError as exc:  # pragma: no cover
         raise InputError('figures need matplotlib: pip install ".[notebooks]" (from the repository)') from exc
-    return plt
+    except ValueError:  # matplotlib validates MPLBACKEND when pyplot is imported
+        raise InputError(f"MPLBACKEND={os.environ.get('MPLBACKEND', '')!r} is not a matplotlib backend: unset it or "
+                         "set it to agg", name="MPLBACKEND") from None
+    finally:
+        log.setLevel(level)
+
+
+def _plt():
+    return _matplotlib("matplotlib.pyplot")
 
 
 def figure_trajectory(u=0.3, max_power=60):
@@ -178,9 +195,13 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
 
 def save_all(directory):
     """Write ``fig1_trajectory.png`` ... ``fig12_strong_damping.png`` into ``directory``; returns the paths."""
-    plt = _plt()
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
+    for name, _ in FIGURES:  # every target checked before the first figure is computed
+        target = out / f"{name}.png"
+        if target.exists() and not target.is_file():
+            raise InputError(f"-o: {target} exists and is not a file", name="-o")
+    plt = _plt()
     paths = []
 
     for name, function in bar(FIGURES, desc="figures"):
@@ -428,9 +449,7 @@ def figure_fit(fits, data, best=4):
 
 def plot_fits(fits, data, path, best=4):
     """Data with error bars, the fitted curves of the (best few) models and the residuals, written to ``path``."""
-    import matplotlib.figure  # heavy: only the plots need matplotlib
-
-    fig = matplotlib.figure.Figure(figsize=(7, 6))
+    fig = _matplotlib("matplotlib.figure").Figure(figsize=(7, 6))
     draw_fits(fig, fits, data, best)
     with atomic_output(str(path), "--plot") as tmp:
         fig.savefig(tmp, format=os.path.splitext(str(path))[1].lstrip(".").lower() or "png", dpi=110,

@@ -83,6 +83,9 @@ def output_file(path, flag):
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
         raise InputError(f"{flag}: the folder {folder} does not exist", name=flag)
+    if len(os.fsencode(os.path.basename(path))) > os.pathconf(folder, "PC_NAME_MAX"):
+        raise InputError(f"{flag}: the file name is longer than the {os.pathconf(folder, 'PC_NAME_MAX')} bytes "
+                         "the folder's file system allows", name=flag)
     if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
         raise InputError(f"{flag}: cannot write {path}", name=flag)
     if os.path.exists(path) and stat.S_ISFIFO(os.stat(path).st_mode):

@@ -262,3 +262,47 @@ def test_an_output_name_at_the_file_name_limit(tmp_path):
     out = io.StringIO()
     assert cli.main(["codegen", "-o", str(target)], out=out, err=io.StringIO()) == 0
     assert target.read_text(encoding="utf-8").startswith('"""') and len(list(tmp_path.iterdir())) == 1
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["calibrate", "--eps", "0.5", "--g", "1e300", "--k", "1e300", "--model", "a=5/2,b=0"], ("--g", "--k")),
+    (["coefficients", "--order", "5", "--exact", "--digits", "1000", "--model", "a=6,b=6"], ("--order", "--digits")),
+    (["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1e-300"], ("--g", "--rho")),
+])
+def test_refused_by_a_check_before_the_work(argv, words):
+    start = time.perf_counter()
+    err = _refused(argv)
+    assert time.perf_counter() - start < 10 and all(w in err for w in words), err
+
+
+def test_outputs_checked_before_the_work(tmp_path):
+    (tmp_path / "fig1_trajectory.png").mkdir()
+    start = time.perf_counter()
+    assert "is not a file" in _refused(["figures", "-o", str(tmp_path)])
+    assert "longer than" in _refused(["codegen", "-o", str(tmp_path / ("m" * 300))])
+    assert time.perf_counter() - start < 10
+
+
+def test_an_unknown_matplotlib_backend_is_bad_input(tmp_path):
+    data = tmp_path / "d.csv"
+    data.write_text("g,eps\n1,0.9\n2,0.85\n3,0.8\n", encoding="utf-8")
+    r = subprocess.run([sys.executable, "-m", "derivation", "calibrate", "--data", str(data), "--rho", "1e10",
+                        "--plot", str(tmp_path / "p.png")], capture_output=True, text=True, timeout=60,
+                       env={**__import__("os").environ, "MPLBACKEND": "nosuchbackend"})
+    assert r.returncode == 2 and r.stderr.startswith("derivation: error: MPLBACKEND") and r.stderr.count("\n") == 1
+
+
+@pytest.mark.slow
+def test_ctrl_c_on_the_whole_process_group_prints_one_line(tmp_path):
+    # a terminal's Ctrl-C reaches the workers of codegen --recompute too: they ignore it, the parent says so once
+    import os
+    import signal
+
+    p = subprocess.Popen([sys.executable, "-m", "derivation", "codegen", "--recompute", "--model", "linear", "-o",
+                          str(tmp_path / "m.py")], stderr=subprocess.PIPE, start_new_session=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(8)
+    os.killpg(p.pid, signal.SIGINT)
+    err = p.communicate(timeout=60)[1].decode()
+    assert p.returncode == 130 and err == "derivation: interrupted\n", err
+    assert not (tmp_path / "m.py").exists()

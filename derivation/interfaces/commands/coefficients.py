@@ -104,8 +104,8 @@ def _exact_text(exact, out, latex=False):
 
 def _family(K, D, args, model, out):
     """Every power p <= K of eps and of the duration of a contact model."""
+    r = call(expansion, K, D, args.criterion, model, rename=_RENAME)  # its estimate refuses before any work
     exact = _exact_forms(K, D, model, args.criterion) if args.exact else None
-    r = call(expansion, K, D, args.criterion, model, rename=_RENAME)
     e, d, T_0 = r.strings()
     if args.format == "json":
         doc = {"order": K, "digits": D, "u": model.u_formula, "model": model.as_dict(),
