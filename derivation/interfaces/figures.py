@@ -11,6 +11,7 @@ import importlib
 import json
 import logging
 import os
+import sys
 from fractions import Fraction
 from pathlib import Path
 
@@ -52,11 +53,16 @@ def _matplotlib(name):
     log = logging.getLogger("matplotlib")
     level = log.level
     log.setLevel(logging.ERROR)
+    loaded = set(sys.modules)
     try:
         return importlib.import_module(name)  # no backend is chosen here: Jupyter's inline one, the user's, or Agg
     except ImportError as exc:  # pragma: no cover
         raise InputError('figures need matplotlib: pip install ".[notebooks]" (from the repository)') from exc
-    except ValueError:  # matplotlib validates MPLBACKEND when pyplot is imported
+    except ValueError:  # matplotlib validates MPLBACKEND as it is imported
+        # what the failed import left behind would break the next attempt (a half-initialised package)
+        for module in set(sys.modules) - loaded:
+            if module.split(".")[0] == "matplotlib":
+                del sys.modules[module]
         raise InputError(f"MPLBACKEND={os.environ.get('MPLBACKEND', '')!r} is not a matplotlib backend: unset it or "
                          "set it to agg", name="MPLBACKEND") from None
     finally:

@@ -91,9 +91,11 @@ def _value(kind, choices, flag):
     if kind == "model":
         return st.sampled_from(MODELS)
     if kind == "path":
+        # special files (a FIFO, an endless device) and names at and past the file-name limit among them
         return st.sampled_from(["{tmp}/out.py" if flag == "--output" else "{tmp}/fit.png" if flag == "--plot"
                                 else "{tmp}/table.csv", "{tmp}", "{missing}/x", "", "/dev/full", "/proc/x",
-                                "{tmp}/existing", "{tmp}/table.json", "/dev/null"])
+                                "{tmp}/existing", "{tmp}/table.json", "/dev/null", "{fifo}", "/dev/zero",
+                                "{tmp}/" + "n" * 250 + ".py", "{tmp}/" + "n" * 300])
     return st.one_of(st.sampled_from(REALS), st.floats(allow_nan=True, allow_infinity=True).map(repr),
                      st.lists(st.sampled_from(REALS[:12]), min_size=1, max_size=3).map(",".join))
 
@@ -188,7 +190,14 @@ def table(draw):
     if draw(st.booleans()):
         header = draw(st.sampled_from(["g,eps", "g,eps,sigma", "\ufeffg,eps", "G, EPS", "g,g", "eps", "", "# c"]))
         rows = draw(st.lists(st.lists(cells, min_size=1, max_size=4).map(",".join), max_size=6))
-        return "\n".join([header, *rows]) + draw(st.sampled_from(["", "\n", "\r\n"]))
+        # every line end a table may have (\n, \r\n, \r), and the other characters str.splitlines() would split at
+        # inside lines, comments and cells
+        end = draw(st.sampled_from(["\n", "\r\n", "\r"]))
+        odd = st.sampled_from(["", "", "\x0b", "\x0c", "\x1c", "\x1d", "\x1e", "\x85", "\u2028", "\u2029"])
+        lines = [header + draw(odd), *(r + draw(odd) for r in rows)]
+        if draw(st.booleans()):
+            lines.insert(draw(st.integers(0, len(lines))), "# note" + draw(odd) + " here")
+        return end.join(lines) + draw(st.sampled_from(["", end]))
     point = st.dictionaries(st.sampled_from(["g", "eps", "sigma", "x"]),
                             st.one_of(st.floats(), st.booleans(), st.none(), st.text(max_size=4),
                                       st.integers(), st.lists(st.integers(), max_size=2)), max_size=4)
@@ -208,14 +217,17 @@ def prepare(args, folder, data=None):
         fh.write(good if data is None else data)
     with open(os.path.join(folder, "table.json"), "w", encoding="utf-8") as fh:
         fh.write(json.dumps([{"g": 1, "eps": 0.9}, {"g": 2, "eps": 0.88}]) if data is None else data)
+    fifo = os.path.join(folder, "fifo")
+    if any("{fifo}" in a for a in args) and not os.path.exists(fifo):
+        os.mkfifo(fifo)  # nothing ever writes or reads it: a reader or writer that opens it blocks
     out = [a.replace("{tmp}", os.path.join(folder, "sub")).replace("{missing}", os.path.join(folder, "missing"))
-           for a in args]
+           .replace("{fifo}", fifo) for a in args]
     out = [a.replace(os.path.join(folder, "sub", "existing"), os.path.join(folder, "existing"))
            .replace(os.path.join(folder, "sub", "table"), os.path.join(folder, "table")) for a in out]
     before = {}
     for a in out:
         path = a.split("=", 1)[1] if a.startswith("--") and "=" in a else a
-        if path.startswith(folder) and not os.path.isdir(path):
+        if path.startswith(folder) and not os.path.isdir(path) and path != fifo:
             before[path] = Path(path).read_bytes() if os.path.exists(path) else None
     return out, before
 

@@ -55,6 +55,19 @@ def test_data_tables_meet_the_contract(data, kind, extra):
         fuzz.check(*fuzz.prepare(["calibrate", "--data", f"{{tmp}}/table.{kind}", *extra], folder, data))
 
 
+@fast(12)
+@given(env=st.sampled_from([{"MPLBACKEND": "nosuchbackend"}, {"MPLBACKEND": ""}, {"HOME": "/proc"},
+                            {"MPLCONFIGDIR": "/proc/x"}, {"HOME": "/nonexistent", "MPLBACKEND": "agg"}]),
+       args=st.sampled_from([["calibrate", "--data", "{tmp}/table.csv", "--rho", "1e10", "--plot", "{tmp}/fit.png"],
+                             ["calibrate", "--eps", "0.9", "--g", "1", "--rho", "6.3e11"]]))
+def test_the_environment_meets_the_contract(env, args):
+    # the variables matplotlib and the command line read: what they hold is bad input at worst, never a traceback
+    with pytest.MonkeyPatch.context() as mp, tempfile.TemporaryDirectory() as folder:
+        for name, value in env.items():
+            mp.setenv(name, value)
+        fuzz.check(*fuzz.prepare(args, folder))
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(not os.environ.get("DERIVATION_FUZZ_LONG"),
                     reason="the long profile: DERIVATION_FUZZ_LONG=3000 python -m pytest tests/interfaces/test_fuzz.py")
