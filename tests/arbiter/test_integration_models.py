@@ -59,3 +59,16 @@ def test_hunt_crossley_at_high_precision():
         exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - u * e) / u - rhs, 0.75)
         e_mp, _ = collide_scaled_mp("0.5", 20, model=model_from("hunt-crossley"))
         assert abs(e_mp - exact) < mpmath.mpf(10) ** -18
+
+
+@pytest.mark.parametrize("g", [3.7037037037037037e-05, 0.0002962962962962963, 0.004629629629629629])
+def test_force_criterion_of_a_law_whose_force_vanishes_with_xi(g):
+    # a=2, b=1: the force xi (k xi + c xi') also vanishes at xi = 0; a step of phase 3 spanning both zeros once hid
+    # the separation, and the collision ran on to xi = 0 (verify --model a=2,b=1 --criterion force --c 0.3 --k 1
+    # showed 1.3e-6 at g = 3e-4, u = 0.02: the xi criterion's eps).  Against the series, a second route.
+    from derivation.arbiter.verification import compare
+
+    model = model_from("a=2,b=1")
+    row = compare(0.3, 1.0, [g], 30, "force", model)[0]
+    assert abs(row["eps_rel_error"]) < 1e-13 and abs(row["tc_relative_error"]) < 1e-12, row
+    assert row["eps_direct"] > collide(g, 0.3, 1.0, criterion="xi", model=model)[0] + 1e-8  # the two criteria differ
