@@ -391,10 +391,11 @@ def _physical(g, A, rho, g_zero_ok):
     return out
 
 
-def _u(g_, A_, rho_):
-    # u = inf where the product overflows (A = rho = 1e308): eps 0 and an infinite duration, as u grows without bound
+def _u(x, A_, rho_):
+    # u from x = g^U_SCALE[2]; inf where the product overflows (A = rho = 1e308): eps 0 and an infinite duration,
+    # as u grows without bound
     with np.errstate(over="ignore"):
-        return U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * g_ ** U_SCALE[2]
+        return U_SCALE[0] * A_ * rho_ ** U_SCALE[1] * x
 
 
 def _arg_names():
@@ -418,7 +419,7 @@ def _epsilon(g, A, rho, criterion="xi"):
             if out is not None:
                 return out
     g_, A_, rho_ = _physical(g, A, rho, U_SCALE[2] >= 0)
-    u = _u(g_, A_, rho_)
+    u = _u(g_ ** U_SCALE[2], A_, rho_)
     if u.size:
         _range(_names(), u.max(), criterion)
     if closed is not None:
@@ -432,7 +433,7 @@ def _collision_time(g, A, rho, criterion="xi"):
     pieces = _DUR[_criterion(criterion)]
     g_, A_, rho_ = _physical(g, A, rho, False)
     x = g_ ** U_SCALE[2]
-    u = _u(g_, A_, rho_)
+    u = _u(x, A_, rho_)
     if np.size(u):
         _range(_names(), np.max(u), criterion)
     scale = THETA_C0 * rho_ ** TIME_SCALE[0]
