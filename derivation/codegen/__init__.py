@@ -23,6 +23,7 @@ Examples
 from __future__ import annotations
 
 import contextlib
+import copy
 import functools
 import os
 import signal
@@ -174,7 +175,7 @@ def approximants(u_max=None, terms=None, tol=None, certify_points=24, use_shippe
     if use_shipped and certify_points == 24 and chosen == options(model):
         shipped = store.read(model)
         if shipped is not None:
-            return shipped
+            return copy.deepcopy(shipped)  # the parsed file is cached for the shipped modules: callers get their own
     refuse_before_work(model, u_max, terms, u_max_force, terms_force)
     variants = _variants(((u_max, terms, tol, certify_points, model, "xi"),
                           (u_max_force, terms_force, tol, certify_points, model, "force")))

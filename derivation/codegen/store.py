@@ -145,7 +145,7 @@ def read(model):
 
 
 def write(file, data):
-    """Write ``data`` (:func:`as_data`) to ``file`` as the shipped files are written: sorted keys, one line."""
+    """Write ``data`` (:func:`as_data`) to ``file`` as the shipped files are written: strict JSON on one line."""
     Path(file).write_text(json.dumps(data, allow_nan=False) + "\n", encoding="utf-8")
 
 

@@ -63,9 +63,9 @@ def test_hunt_crossley_at_high_precision():
 
 @pytest.mark.parametrize("g", [3.7037037037037037e-05, 0.0002962962962962963, 0.004629629629629629])
 def test_force_criterion_of_a_law_whose_force_vanishes_with_xi(g):
-    # a=2, b=1: the force xi (k xi + c xi') also vanishes at xi = 0; a step of phase 3 spanning both zeros once hid
-    # the separation, and the collision ran on to xi = 0 (verify --model a=2,b=1 --criterion force --c 0.3 --k 1
-    # showed 1.3e-6 at g = 3e-4, u = 0.02: the xi criterion's eps).  Against the series, a second route.
+    # a=2, b=1: the force xi (k xi + c xi') also vanishes at xi = 0, so a step of phase 3 may span both zeros; the
+    # separation must still be found (not the end at xi = 0, the xi criterion's eps, 1e-6 away at u = 0.02).
+    # Against the series, a second route (the rows of verify --model a=2,b=1 --criterion force --c 0.3 --k 1).
     from derivation.arbiter.verification import compare
 
     model = model_from("a=2,b=1")
