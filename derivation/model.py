@@ -279,8 +279,9 @@ class Entry:
     targets : tuple
         The code-generation targets the model is generated for.
     critical_digits : str or None
-        The critical damping u_c of a trapping law to 30 digits (:func:`derivation.arbiter.critical.critical_damping_mp`,
-        432 s here; the double-precision bisection agrees to its 13 digits).
+        The critical damping u_c of a trapping law to 30 digits, shot with mpmath's odefun (the test suite shoots
+        again with :func:`derivation.arbiter.critical.critical_damping_mp`, a second route, to 28 digits; the
+        double-precision bisection agrees to its 13 digits).
     """
     model: Model | None
     summary: str

@@ -64,9 +64,9 @@ def returns(model, u, horizon=1e4, floor=1e-150, rtol=1e-12):
 
 def known_digits(model):
     """u_c of a named trapping law to 30 digits as its registry entry stores it
-    (:attr:`derivation.model.Entry.critical_digits`, from :func:`derivation.arbiter.critical.critical_damping_mp`;
-    the double-precision bisection of :func:`critical_damping` agrees to its 13 digits, and the test suite shoots
-    again at 16), else None.
+    (:attr:`derivation.model.Entry.critical_digits`; the double-precision bisection of :func:`critical_damping`
+    agrees to its 13 digits, and the test suite shoots again with :func:`derivation.arbiter.critical.critical_damping_mp`
+    to 28), else None.
 
     Examples
     --------

@@ -268,6 +268,7 @@ def test_an_output_name_at_the_file_name_limit(tmp_path):
     (["calibrate", "--eps", "0.5", "--g", "1e300", "--k", "1e300", "--model", "a=5/2,b=0"], ("--g", "--k")),
     (["coefficients", "--order", "5", "--exact", "--digits", "1000", "--model", "a=6,b=6"], ("--order", "--digits")),
     (["verify", "--A", "1e-6", "--rho", "6.3e11", "--g", "1e-300"], ("--g", "--rho")),
+    (["coefficients", "--order", "1", "--digits", "400", "--model", "a=3,b=0", "--format", "json"], ("--digits",)),
 ])
 def test_refused_by_a_check_before_the_work(argv, words):
     start = time.perf_counter()

@@ -296,17 +296,30 @@ def test_fast_manifold_is_invariant():
             assert abs(residual) < mpmath.mpf(10) ** -20 * W, residual
 
 
-@pytest.mark.slow
-def test_trapping_critical_damping_by_shooting_is_known_s():
-    # the shot onto the fast manifold at 16 digits (two matching points inside) against the 30 stored digits,
-    # and both against the double-precision bisection on the return certificate (a third route, 13 digits)
+def test_trapping_critical_damping_by_shooting_is_known():
+    # the shot onto the fast manifold at 28 digits (the fixed-point Taylor integrator, two matching points inside)
+    # against the 30 stored digits (shot with mpmath's odefun through the phases)
     import mpmath
 
     from derivation.arbiter.critical import critical_damping_mp
-    value = critical_damping_mp(model_from("hertz-dashpot"), 16)
-    known = mpmath.mpf(known_digits(model_from("hertz-dashpot")))
-    assert abs(value - known) < mpmath.mpf("1e-15") * known
-    assert abs(_critical("3/2", "0", known=False) - float(known)) < 1e-12
+    value = critical_damping_mp(model_from("hertz-dashpot"), 28)
+    with mpmath.workdps(35):
+        known = mpmath.mpf(known_digits(model_from("hertz-dashpot")))
+        assert abs(value - known) < mpmath.mpf("1e-27") * known
+
+
+@pytest.mark.slow
+def test_u_critical_of_an_unnamed_trapping_law_s():
+    # a=3,b=0 to 25 digits, correctly rounded, against an independent 26-digit value (an arbitrary-precision Taylor
+    # integrator written apart from this project: 0.70390496901133884180791339...) and the bisection; the stored
+    # digits of hertz-dashpot against the double-precision bisection on the return certificate (13 digits)
+    from derivation.arbiter.critical import u_critical
+
+    model = model_from("a=3,b=0")
+    assert u_critical(model, "xi", 25) == "0.7039049690113388418079134"
+    assert u_critical(model, "xi", 13) == "0.7039049690113"
+    assert abs(_critical("3", "0") - 0.70390496901133884) < 1e-12
+    assert abs(_critical("3/2", "0", known=False) - float(known_digits(model_from("hertz-dashpot")))) < 1e-12
 
 
 def test_u_critical_to_the_digits_asked():

@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import json
 
-from ...arbiter.critical import u_critical
+from ...arbiter.critical import critical_damping_minutes, u_critical
 from ...checks import InputError, integer
 from ...stages.coefficients import (
     MAX_DIGITS,
     MAX_EXACT_TERMS,
+    MAX_MINUTES,
     MAX_TERMS,
     coefficients,
     exact_expansion,
@@ -62,6 +63,11 @@ def run(args, out):
     K = integer(args.order, "--order", 1, MAX_TERMS)
     D = integer(args.digits, "--digits", 1, MAX_DIGITS)
     model = model_of(args)
+    if args.format == "json" and args.criterion == "xi":  # the JSON's u_critical: its estimate before any work
+        minutes = critical_damping_minutes(model, D)
+        if minutes > MAX_MINUTES:
+            raise InputError(f"u_critical of {model.name} to {D} digits would take about {minutes:.0f} minutes "
+                             f"(over {MAX_MINUTES}); ask for fewer --digits", name="--digits")
     (_paper if paper_view(model) else _family)(K, D, args, model, out)
 
 

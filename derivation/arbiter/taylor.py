@@ -1,0 +1,246 @@
+r"""Taylor-series integration of the scaled law ``X'' + X^a + u X^b X' = 0`` at any precision, in integers.
+
+A second high-precision integrator beside mpmath's ``odefun`` (:func:`derivation.arbiter.integration.collide_scaled_mp`),
+written for the law alone so that it is fast enough for u_c to any digits
+(:func:`derivation.arbiter.critical.critical_damping_mp`).  Numbers are fixed-point integers ``round(x 2^B)``
+(Python integers: an addition is an addition, a product one multiplication and a shift), which is some tens of
+times faster than mpf arithmetic for the few hundred operations of a Taylor coefficient.
+
+Two phases, as in :func:`derivation.arbiter.integration.phases`:
+
+1. ``X = 0`` to ``X_s``: with ``z = X^(1/m)`` (``m a``, ``m b`` integers) and ``P = X'^2`` the law is
+   ``dP/dz = -2 m z^(m-1) (z^(m a) + u z^(m b) sqrt(P))``, polynomial in z, smooth at the start.
+2. From ``X_s`` on, in time: ``X' = V``, ``V' = -X^a - u X^b V``, with the Taylor coefficients of ``X^a`` from the
+   recurrence ``X (X^a)' = a X' X^a`` (X > 0 here).
+
+Each step computes the Taylor coefficients of the solution at its start scaled by the step, ``c_n h^n``, to order
+``N``, and shortens the step (by rescaling those, ``c_n (s h)^n``, without recomputing them) until the last few
+of them are below the tolerance.  ``X_s`` is a quarter of the undamped maximum compression, or the end of the first step
+where the speed has halved (strong damping).
+
+Examples
+--------
+The undamped linear spring, ``X = sin(t)``: back at ``X = 0.6`` after the maximum with ``X' = -0.8``:
+
+>>> from derivation.model import model_from
+>>> print(mpmath.nstr(speeds_on_the_way_out(model_from("linear"), 0, ["0.6"], dps=30)[0], 30))
+-0.8
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import mpmath
+
+__all__ = ["speeds_on_the_way_out"]
+
+
+class _Fixed:
+    """Fixed-point arithmetic with ``bits`` fraction bits on Python integers."""
+
+    def __init__(self, bits):
+        self.bits = bits
+        self.one = 1 << bits
+
+    def of(self, x):
+        """An mpf (or anything mpmath takes) as a fixed-point integer."""
+        with mpmath.workprec(self.bits + 20):
+            return int(mpmath.nint(mpmath.ldexp(mpmath.mpf(x), self.bits)))
+
+    def mpf(self, n):
+        with mpmath.workprec(self.bits + 20):
+            return mpmath.ldexp(mpmath.mpf(n), -self.bits)
+
+    def mul(self, x, y):
+        return (x * y) >> self.bits
+
+    def div(self, x, y):
+        return (x << self.bits) // y
+
+    def sqrt(self, x):
+        return math.isqrt(x << self.bits)
+
+    def power(self, x, q):
+        """``x^q`` for a fixed-point ``x > 0`` and a rational ``q``."""
+        if q.denominator == 1 and q >= 0:
+            out = self.one
+            for _ in range(int(q)):
+                out = self.mul(out, x)
+            return out
+        with mpmath.workprec(self.bits + 20):
+            return self.of(self.mpf(x) ** (mpmath.mpf(q.numerator) / q.denominator))
+
+
+def _time_step(F, x0, v0, h, u, a, b, order):
+    """Scaled Taylor coefficients (``c_n h^n``) of X and V at ``(x0, v0)`` for the step ``h``."""
+    xs, vs = [x0], [v0]
+    pa, pb = [F.power(x0, a)], [F.power(x0, b) if b else F.one]
+    na, da = (a + 1).numerator, (a + 1).denominator
+    nb, db = (b + 1).numerator, (b + 1).denominator
+    for n in range(order):
+        # next coefficients of X^a and X^b (from those of X up to n)
+        if n:
+            acc_a = sum((na * j - n * da) * xs[j] * pa[n - j] for j in range(1, n + 1))
+            pa.append(_ratio(acc_a, da * n * xs[0]))
+            if b:
+                acc_b = sum((nb * j - n * db) * xs[j] * pb[n - j] for j in range(1, n + 1))
+                pb.append(_ratio(acc_b, db * n * xs[0]))
+            else:
+                pb.append(0)
+        damp = sum(pb[j] * vs[n - j] for j in range(n + 1)) >> F.bits
+        xs.append(F.mul(h, vs[n]) // (n + 1))
+        vs.append(-F.mul(h, pa[n] + F.mul(u, damp)) // (n + 1))
+    return xs, vs
+
+
+def _ratio(acc, den):
+    """``acc / den`` for an ``acc`` carrying two fixed-point factors over one: the result has one."""
+    return acc // den if acc >= 0 else -((-acc) // den)
+
+
+def _polynomial(F, c, s):
+    out = 0
+    for coefficient in reversed(c):
+        out = F.mul(out, s) + coefficient
+    return out
+
+
+def _shrink(F, series, tol, order, tail=3):
+    """The factor ``s <= 1`` that brings the last ``tail`` scaled coefficients of every series below ``tol``
+    (phase 1 looks at the upper half: at ``z = 0`` its series has gaps, runs of zero coefficients)."""
+    log_tol, log_s = math.log2(tol), 0.0
+    for c in series:
+        for n in range(order + 1 - tail, order + 1):
+            log_size = c[n].bit_length() - F.bits  # log2 |c_n| to within 1
+            if log_size > log_tol:
+                log_s = min(log_s, (log_tol - log_size) / n)
+    return 0.9 * 2.0**log_s if log_s < 0 else 1.0
+
+
+def _rescale(F, c, s):
+    out, power = [], F.one
+    for coefficient in c:
+        out.append(F.mul(coefficient, power))
+        power = F.mul(power, s)
+    return out
+
+
+def speeds_on_the_way_out(model, u, targets, dps=30, order=None):
+    r"""``X'`` where the scaled path of ``model`` (``X(0) = 0``, ``X'(0) = 1``) at damping ``u`` comes back down to
+    each ``X`` of ``targets`` after its maximum, to about ``dps`` digits.
+
+    Parameters
+    ----------
+    model : derivation.model.Model
+        A member ``(a, b)`` of the family.
+    u : mpf, str or number
+        The damping (keep all its digits: pass an mpf or a string).
+    targets : sequence
+        Decreasing compressions, each below a quarter of the undamped maximum ``((a+1)/2)^(1/(a+1))`` (and
+        above what the path reaches: below u_c of a trapping law it returns to 0, the targets must lie above
+        where it does).
+    dps : int
+        Decimal digits of the result.
+    order : int, optional
+        Order of the Taylor series (default about ``1.1 dps``).
+
+    Returns
+    -------
+    list of mpf
+        The speeds (negative), one per target.
+
+    Examples
+    --------
+    The undamped Hooke law at ``X = 0.28``, ``0.6``: ``X' = -sqrt(1 - X^2)``:
+
+    >>> from derivation.model import model_from
+    >>> [mpmath.nstr(v, 20) for v in speeds_on_the_way_out(model_from("linear"), 0, ["0.6", "0.28"], 25)]
+    ['-0.8', '-0.96']
+    """
+    a, b = Fraction(model.a), Fraction(model.b)
+    m = math.lcm(a.denominator, b.denominator)
+    F = _Fixed(int((dps + 15) * 3.33) + 8)
+    order = order or max(12, int(1.1 * dps) + 6)
+    tol = 10.0 ** (-dps - 8)
+    uu = F.of(u)
+    goals = [F.of(t) for t in targets]
+    x_m0 = ((a + 1) / 2) ** (1 / (a + 1))
+    with mpmath.workprec(F.bits + 20):
+        z_q = F.of(mpmath.root(mpmath.mpf(float(x_m0)) / 4, m))
+
+    # phase 1: P(z) from P(0) = 1 to z_q or until P < 1/4
+    e1, e2 = m - 1 + int(m * a), m - 1 + int(m * b)
+    z, P, h = 0, F.one, z_q
+    while True:
+        h = min(h, z_q - z)
+        q1 = _binomial_scaled(F, z, h, e1, order)
+        q2 = _binomial_scaled(F, z, h, e2, order)
+        p, s_ = [P], [F.sqrt(P)]
+        for n in range(order):
+            if n:
+                s_.append(F.div(p[n] - (sum(s_[j] * s_[n - j] for j in range(1, n)) >> F.bits), 2 * s_[0]))
+            conv = sum(q2[j] * s_[n - j] for j in range(n + 1)) >> F.bits
+            p.append(-2 * m * F.mul(h, q1[n] + F.mul(uu, conv)) // (n + 1))
+        shrink = _shrink(F, [p], tol, order, tail=order // 2)
+        if shrink < 1:
+            scale = F.of(shrink)
+            p, h = _rescale(F, p, scale), F.mul(h, scale)
+        P, z = sum(p), z + h
+        if z >= z_q or 4 * P < F.one:
+            break
+        h = 2 * h
+    x, v = F.power(z, Fraction(m)), F.sqrt(P)
+
+    # phase 2: in time, until X has come down to every target after the maximum
+    speeds, h, after = [], F.div(x, 4 * v), False
+    for _ in range(200000):
+        xs, vs = _time_step(F, x, v, h, uu, a, b, order)
+        shrink = _shrink(F, [xs, vs], tol, order)
+        if shrink < 1:
+            scale = F.of(shrink)
+            xs, vs, h = _rescale(F, xs, scale), _rescale(F, vs, scale), F.mul(h, scale)
+        x_end, v_end = sum(xs), sum(vs)
+        after = after or v_end < 0
+        while goals and after and x_end <= goals[0]:
+            s = _crossing(F, xs, vs, goals[0], x, x_end)
+            speeds.append(F.mpf(_polynomial(F, vs, s)))
+            goals.pop(0)
+        if not goals:
+            return speeds
+        if x_end <= 0:
+            raise ArithmeticError("the path returned to X = 0 above a target")
+        x, v, h = x_end, v_end, 2 * h
+    raise ArithmeticError("the path did not come down to the targets")  # pragma: no cover
+
+
+def _binomial_scaled(F, z0, h, e, order):
+    """Scaled coefficients of ``(z0 + s h)^e`` in s (an integer power ``e >= 0``), padded with zeros to ``order``."""
+    out = []
+    for n in range(order + 1):
+        if n > e:
+            out.append(0)
+            continue
+        term = math.comb(e, n) * F.one
+        for _ in range(e - n):
+            term = F.mul(term, z0)
+        for _ in range(n):
+            term = F.mul(term, h)
+        out.append(term)
+    return out
+
+
+def _crossing(F, xs, vs, goal, x_start, x_end):
+    """The fraction ``s`` of the step at which ``X = goal`` (Newton from the linear interpolation)."""
+    s = F.div(x_start - goal, x_start - x_end) if x_start != x_end else F.one
+    for _ in range(60):
+        f = _polynomial(F, xs, s) - goal
+        df = _polynomial(F, [n * c for n, c in enumerate(xs)][1:], s)
+        if df == 0:
+            break
+        step = F.div(f, df)
+        s -= step
+        if abs(step) <= 2:
+            break
+    return s

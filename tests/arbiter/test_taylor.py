@@ -1,0 +1,35 @@
+"""The fixed-point Taylor integrator of the scaled law against closed forms and against mpmath's odefun."""
+
+import mpmath
+import pytest
+
+from derivation.arbiter.integration import outward_state_mp
+from derivation.arbiter.taylor import speeds_on_the_way_out
+from derivation.model import model_from
+
+
+@pytest.mark.parametrize("u", ["0", "0.7", "1.9"])
+def test_damped_linear_spring_against_its_closed_form(u):
+    # X'' + u X' + X = 0, X(0) = 0, X'(0) = 1: X = exp(-u t/2) sin(w t)/w with w = sqrt(1 - u^2/4); the time of
+    # X = x on the way out by root finding on the closed form, X' there from its derivative
+    with mpmath.workdps(45):
+        damping = mpmath.mpf(u)
+        w = mpmath.sqrt(1 - damping**2 / 4)
+        X = lambda t: mpmath.exp(-damping * t / 2) * mpmath.sin(w * t) / w  # noqa: E731
+        V = lambda t: mpmath.exp(-damping * t / 2) * (mpmath.cos(w * t) - damping / (2 * w) * mpmath.sin(w * t))  # noqa: E731
+        t_max = mpmath.atan(2 * w / damping) / w if damping else mpmath.pi / 2
+        targets = [X(t_max) / 3, X(t_max) / 30]
+        expected = [V(mpmath.findroot(lambda t, x=x: X(t) - x, (t_max, mpmath.pi / w), solver="anderson"))
+                    for x in targets]
+        got = speeds_on_the_way_out(model_from("linear"), damping, targets, dps=35)
+        for g, e in zip(got, expected, strict=True):
+            assert abs(g - e) < mpmath.mpf(10) ** -33 * abs(e)
+
+
+def test_hertz_dashpot_against_odefun():
+    # a fractional power (z = sqrt(X) in the first phase) against mpmath's Taylor integrator through the phases
+    model = model_from("hertz-dashpot")
+    with mpmath.workdps(25):
+        got = speeds_on_the_way_out(model, "1.1", ["0.001"], dps=25)[0]
+        other = outward_state_mp("1.1", "0.001", 25, model)
+        assert abs(got - other) < mpmath.mpf(10) ** -22 * abs(other)
