@@ -26,11 +26,15 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import gc
 import io
+import itertools
 import json
 import math
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -94,7 +98,8 @@ def parse_data(text, source="data", fmt=None):
     """Points from CSV (header ``g,eps[,sigma]``, ``#`` comments) or JSON (a list of objects with those keys).
 
     Raises ValueError with the line number for a missing column, a non-numeric cell, eps outside (0, 1],
-    g <= 0, sigma <= 0, a duplicated header name, an empty table.
+    g <= 0, sigma <= 0, a duplicated header name, an empty table.  A table is read by columns: a million rows
+    in about a second, a refusal included (the first row that fails a check is found, then checked in full).
 
     Examples
     --------
@@ -109,74 +114,174 @@ def parse_data(text, source="data", fmt=None):
     text = text.removeprefix("\ufeff")  # a UTF-8 byte-order mark (spreadsheet exports) is not part of the header
     if fmt is None:
         fmt = "json" if text.lstrip().startswith(("[", "{")) else "csv"
-    rows = []  # (line, {column: text})
-    if fmt == "json":
+    with _collector_paused():  # a million small containers: the cyclic collector would triple the time
+        if fmt == "json":
+            where, columns, has_sigma = _json_columns(text, source)
+            label = "entry"
+        else:
+            where, columns, has_sigma = _csv_columns(text, source)
+            label = "line"
+        if not where:
+            raise InputError(f"{source}: no data points", name=source)
+        values = _checked_columns(where, columns, has_sigma, source, label, fmt)
+    return Data(values[0], values[1], values[2] if has_sigma else None, where, source)
+
+
+@contextlib.contextmanager
+def _collector_paused():
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def _json_columns(text, source):
+    """Entry numbers and the raw ``g``, ``eps`` (and ``sigma``) of a JSON table (None where a key is missing)."""
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{source}, line {exc.lineno}: not valid JSON ({exc.msg})") from None
+    except ValueError:  # a number Python will not convert (an integer of more than 4300 digits)
+        raise InputError(f"{source}: a number in the JSON has too many digits", name=source) from None
+    except RecursionError:
+        raise InputError(f"{source}: JSON nested too deeply (a table is a list of objects with keys g, eps)", name=source) from None
+    if not isinstance(doc, list):
+        raise InputError(f"{source}: JSON data must be a list of objects with keys g, eps (and sigma)", name=source)
+    if set(map(type, doc)) - {dict}:  # (map over the list: C loops, a million entries in a few tenths of a second)
+        first = next(i for i, item in enumerate(doc, 1) if type(item) is not dict)
+        raise InputError(f"{source}, entry {first}: not an object with keys g, eps")
+    with_sigma = sum(map(dict.__contains__, doc, itertools.repeat("sigma")))
+    has_sigma = bool(doc) and with_sigma == len(doc)
+    if with_sigma and not has_sigma:
+        first = next(i for i, item in enumerate(doc, 1) if "sigma" not in item)
+        raise InputError(f"{source}, entry {first}: sigma is missing (give it for every point or none)")
+    keys = ("g", "eps") + (("sigma",) if has_sigma else ())
+    return list(range(1, len(doc) + 1)), [list(map(dict.get, doc, itertools.repeat(k))) for k in keys], has_sigma
+
+
+def _csv_columns(text, source):
+    """Line numbers and the raw cells of ``g``, ``eps`` (and ``sigma``) of a CSV table."""
+    plain = _plain_csv(text)
+    if plain is not None:
+        return plain
+    lines = table_lines(text)
+    content = [(n, line) for n, line in enumerate(lines, 1) if line.strip() and not line.lstrip().startswith("#")]
+    if not content:
+        raise InputError(f"{source}: empty (no header line and no data)", name=source)
+    n0, header_line = content[0]
+    header = [h.strip().lower() for h in _cells(header_line, n0, source)]
+    seen = set()
+    for h in header:
+        if h in seen:
+            raise InputError(f"{source}, line {n0}: column {h!r} appears twice in the header")
+        seen.add(h)
+    for need in ("g", "eps"):
+        if need not in header:
+            raise InputError(f"{source}, line {n0}: the header must name the columns g and eps "
+                             f"(and optionally sigma), got {header_line.strip()!r}")
+    has_sigma = "sigma" in header
+    width = len(header)
+    body = content[1:]
+    where = [n for n, _ in body]
+    split = [_cells(line, n, source) for n, line in body]
+    for n, cells in zip(where, split, strict=True):
+        if len(cells) != width:
+            raise InputError(f"{source}, line {n}: {len(cells)} cells for {width} columns")
+    return where, [[cells[header.index(c)] for cells in split]
+                   for c in ("g", "eps") + (("sigma",) if has_sigma else ())], has_sigma
+
+
+def _plain_csv(text):
+    """:func:`_csv_columns` of the common table in a few operations over the whole text (no comments, blank
+    lines, quotes or NUL bytes; a header ``g,eps[,sigma]`` in any order, rows of as many cells): without quotes a
+    row is its text split at commas, as csv.reader splits it.  None for any other table, which is read line by
+    line."""
+    body = text.replace("\r\n", "\n").replace("\r", "\n").rstrip()
+    if "#" in body or '"' in body or "\0" in body or _BLANK_LINE.search(body):
+        return None
+    first, _, rest = body.partition("\n")
+    header = [h.strip().lower() for h in first.split(",")]
+    if not first.strip() or not rest or len(set(header)) != len(header) or not {"g", "eps"} <= set(header):
+        return None
+    width, rows = len(header), rest.count("\n") + 1
+    cells = rest.replace("\n", ",").split(",")
+    if len(cells) != width * rows:
+        return None  # a row of another width: the line-by-line reading names it
+    has_sigma = "sigma" in header
+    columns = [cells[header.index(c)::width] for c in ("g", "eps") + (("sigma",) if has_sigma else ())]
+    return list(range(2, rows + 2)), columns, has_sigma
+
+
+#: A line with nothing but white space (``str.strip``'s) between two line ends.
+_BLANK_LINE = re.compile(r"\n\s*\n")
+
+
+def _as_floats(column, fmt):
+    """The column as floats, NaN where a cell is not a plain number (a string for CSV, an int or float for JSON:
+    the rows with a NaN are checked one by one).  Converted in blocks: a block with a bad cell cell by cell."""
+    plain = (int, float) if fmt == "json" else (str,)
+    out = np.empty(len(column))
+    for start in range(0, len(column), _BLOCK):
+        block = column[start:start + _BLOCK]
         try:
-            doc = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise InputError(f"{source}, line {exc.lineno}: not valid JSON ({exc.msg})") from None
-        except ValueError:  # a number Python will not convert (an integer of more than 4300 digits)
-            raise InputError(f"{source}: a number in the JSON has too many digits", name=source) from None
-        except RecursionError:
-            raise InputError(f"{source}: JSON nested too deeply (a table is a list of objects with keys g, eps)", name=source) from None
-        if not isinstance(doc, list):
-            raise InputError(f"{source}: JSON data must be a list of objects with keys g, eps (and sigma)", name=source)
-        for i, item in enumerate(doc, 1):
-            if not isinstance(item, dict):
-                raise InputError(f"{source}, entry {i}: not an object with keys g, eps")
-            rows.append((i, {k: item.get(k) for k in ("g", "eps", "sigma") if k in item}))
-        has_sigma = bool(rows) and all("sigma" in r for _, r in rows)
-        if rows and any("sigma" in r for _, r in rows) and not has_sigma:
-            first = next(i for i, r in rows if "sigma" not in r)
-            raise InputError(f"{source}, entry {first}: sigma is missing (give it for every point or none)")
-        label = "entry"
-    else:
-        lines = table_lines(text)
-        content = [(n, line) for n, line in enumerate(lines, 1) if line.strip() and not line.lstrip().startswith("#")]
-        if not content:
-            raise InputError(f"{source}: empty (no header line and no data)", name=source)
-        n0, header_line = content[0]
-        header = [h.strip().lower() for h in _cells(header_line, n0, source)]
-        seen = set()
-        for h in header:
-            if h in seen:
-                raise InputError(f"{source}, line {n0}: column {h!r} appears twice in the header")
-            seen.add(h)
-        for need in ("g", "eps"):
-            if need not in header:
-                raise InputError(f"{source}, line {n0}: the header must name the columns g and eps "
-                                 f"(and optionally sigma), got {header_line.strip()!r}")
-        has_sigma = "sigma" in header
-        for n, line in content[1:]:
-            cells = _cells(line, n, source)
-            if len(cells) != len(header):
-                raise InputError(f"{source}, line {n}: {len(cells)} cells for {len(header)} columns")
-            rows.append((n, dict(zip(header, cells, strict=True))))
-        label = "line"
-    if not rows:
-        raise InputError(f"{source}: no data points", name=source)
-    g, eps, sigma, where = [], [], [], []
-    for n, r in rows:
-        place = f"{source}, {label} {n}"
-        for column in ("g", "eps") + (("sigma",) if has_sigma else ()):
-            if column not in r or r[column] is None or (isinstance(r[column], str) and not r[column].strip()):
-                raise InputError(f"{place}: column {column!r} is missing", name=place)
-        gv = _number(r["g"], "g", n, source, label)
-        ev = _number(r["eps"], "eps", n, source, label)
-        if not gv > 0:
-            raise InputError(f"{place}: g must be positive, got {gv!r}", name=place)
-        if not 0 < ev <= 1:
-            raise InputError(f"{place}: eps must be in (0, 1], got {ev!r}", name=place)
+            if fmt != "json" or set(map(type, block)) <= _NUMBERS:  # CSV cells are strings
+                out[start:start + len(block)] = np.fromiter(map(float, block), dtype=float, count=len(block))
+                continue
+        except (ValueError, OverflowError):
+            pass
+        for i, c in enumerate(block, start):
+            try:
+                out[i] = float(c) if type(c) in plain else math.nan
+            except (ValueError, OverflowError):
+                out[i] = math.nan
+    return out
+
+
+#: Cells converted at once by :func:`_as_floats`.
+_BLOCK = 4096
+_NUMBERS = {int, float}
+
+
+def _checked_columns(where, columns, has_sigma, source, label, fmt):
+    """``[g, eps(, sigma)]`` as arrays after every check; the first row (in table order) that the vectorised
+    checks do not pass goes through :func:`_checked_row`, which raises its refusal (or, for a cell that is a
+    number in another spelling, such as a JSON string, gives its values)."""
+    values = [_as_floats(c, fmt) for c in columns]
+    g, e = values[0], values[1]
+    with np.errstate(invalid="ignore"):
+        ok = (g > 0) & (g < math.inf) & (e > 0) & (e <= 1)
         if has_sigma:
-            sv = _number(r["sigma"], "sigma", n, source, label)
-            if not SIGMA_RANGE[0] <= sv <= SIGMA_RANGE[1]:
-                raise InputError(f"{place}: sigma must lie in [{SIGMA_RANGE[0]:g}, {SIGMA_RANGE[1]:g}] (a standard "
-                                 f"deviation of eps, which lies in (0, 1], above its rounding), got {sv!r}", name=place)
-            sigma.append(sv)
-        g.append(gv)
-        eps.append(ev)
-        where.append(n)
-    return Data(np.array(g), np.array(eps), np.array(sigma) if has_sigma else None, where, source)
+            ok &= (values[2] >= SIGMA_RANGE[0]) & (values[2] <= SIGMA_RANGE[1])
+    for i in np.flatnonzero(~ok):
+        row = dict(zip(("g", "eps", "sigma")[:len(columns)], (col[i] for col in columns), strict=True))
+        for v, x in zip(values, _checked_row(where[i], row, has_sigma, source, label), strict=True):
+            v[i] = x
+    return values
+
+
+def _checked_row(n, r, has_sigma, source, label):
+    """``(g, eps[, sigma])`` of one row after every check, in the order of the refusals (the first that fails
+    raises)."""
+    place = f"{source}, {label} {n}"
+    for column in ("g", "eps") + (("sigma",) if has_sigma else ()):
+        if column not in r or r[column] is None or (isinstance(r[column], str) and not r[column].strip()):
+            raise InputError(f"{place}: column {column!r} is missing", name=place)
+    gv = _number(r["g"], "g", n, source, label)
+    ev = _number(r["eps"], "eps", n, source, label)
+    if not gv > 0:
+        raise InputError(f"{place}: g must be positive, got {gv!r}", name=place)
+    if not 0 < ev <= 1:
+        raise InputError(f"{place}: eps must be in (0, 1], got {ev!r}", name=place)
+    if not has_sigma:
+        return gv, ev
+    sv = _number(r["sigma"], "sigma", n, source, label)
+    if not SIGMA_RANGE[0] <= sv <= SIGMA_RANGE[1]:
+        raise InputError(f"{place}: sigma must lie in [{SIGMA_RANGE[0]:g}, {SIGMA_RANGE[1]:g}] (a standard "
+                         f"deviation of eps, which lies in (0, 1], above its rounding), got {sv!r}", name=place)
+    return gv, ev, sv
 
 
 def read_data(path):

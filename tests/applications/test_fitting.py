@@ -149,3 +149,30 @@ def test_shipped_example_table_is_its_generators_output(tmp_path, monkeypatch):
     assert written["t"].encode() == before
     r = fit(read_data(EXAMPLE_DATA), 1e10)
     assert abs(r["value"] - 3e-6) < 2 * r["std"]
+
+
+@pytest.mark.parametrize("last", ["1.5,0.8", "1.5,abc", "1.5,", "1.5,1.2", "-1,0.5", "1.5,0.8,9", "inf,0.5",
+                                  " 1.5 , 0.8 ", "1_5,0.8", "nan,0.5"])
+def test_whole_text_reading_agrees_with_line_by_line(last):
+    # the plain table read at once, by columns, against the same table with a comment, which is read line by
+    # line: the same points, or the same refusal naming the same line
+    rows = "".join(f"{0.1 + 0.01 * i:.3f},{0.9 - 0.001 * i:.4f}\n" for i in range(300))
+    plain, commented = "g,eps\n" + rows + last + "\n", "g,eps\n" + rows + last + "\n# the end\n"
+
+    def outcome(text):
+        try:
+            d = parse_data(text)
+        except ValueError as exc:
+            return str(exc)
+        return d.g.tolist(), d.eps.tolist(), d.lines
+
+    assert outcome(plain) == outcome(commented)
+
+
+def test_a_json_table_by_columns_keeps_the_checks_of_each_entry():
+    # a number as a string is read as a number, true is not one; the first failing entry (in table order) is named
+    assert parse_data('[{"g": "0.5", "eps": 0.9}, {"g": 1, "eps": 0.8}]').g.tolist() == [0.5, 1.0]
+    with pytest.raises(ValueError, match="entry 2: column 'g' is not a number: true"):
+        parse_data('[{"g": 0.5, "eps": 0.9}, {"g": true, "eps": 0.8}, {"g": 1, "eps": 2}]')
+    with pytest.raises(ValueError, match="entry 2: eps must be in"):
+        parse_data('[{"g": 0.5, "eps": 0.9}, {"g": 1, "eps": 2}, {"g": true, "eps": 0.8}]')
