@@ -51,7 +51,7 @@ def placeholder(snippet, comment):
     """
     marks = [i for i, line in enumerate(snippet.splitlines()) if line.strip().startswith(comment + " ...")]
     if len(marks) != 1:
-        raise InputError(f"snippet must have exactly one placeholder line starting with '{comment} ...' (where the "
+        raise InputError(f"snippet: it must have exactly one placeholder line starting with '{comment} ...' (where the "
                          f"box and the particles go), found {len(marks)}", name="snippet")
     return marks[0]
 
@@ -432,8 +432,15 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
         if not (isinstance(t, int) and 1 <= t <= ntypes):
             raise InputError(f"{'wall' if wall is not None else 'pair'} must name particle types 1 to {ntypes}, "
                              f"got {t!r}")
+    if "\0" in snippet:
+        raise InputError("snippet: it contains a NUL byte (the DEM codes read text, and stop reading there)",
+                         name="snippet")
     geometry = _geometry(g, radii, densities, pair, wall)
     dt = _timestep_of(snippet, code)
+    if not g * dt >= 1e-15 * min(radii):  # hopeless before a step is run (a code would run its 2e6 steps first)
+        raise InputError(f"g and the timestep move the spheres by g dt = {g * dt:.3g} m a step, below the resolution "
+                         f"of their positions (1e-15 of the radius, {1e-15 * min(radii):.3g} m): no collision can be "
+                         "followed; a larger timestep or speed", name="g")
     if not 0 <= phase < 1:
         raise InputError(f"phase must lie in [0, 1), got {phase!r}")
     gap = phase * g * dt
@@ -452,5 +459,5 @@ def _timestep_of(snippet, code):
                 return positive(words[1], "timestep")
             except InputError:
                 break
-    raise InputError(f"snippet must set the timestep ({keys[code]} ...)", name="snippet")
+    raise InputError(f"snippet: it must set the timestep ({keys[code]} ...)", name="snippet")
 

@@ -124,16 +124,18 @@ def atomic_output(path, flag):
     removed otherwise: a failure (a full disk, a file-size limit, Ctrl-C) never leaves a partial file and never
     changes an existing one, and a concurrent reader sees the old file or the new one (``os.replace``).  The new
     file gets the old one's permissions (a new one: 0666 less the umask).  A path that is not a regular file (a
-    device, a pipe) is written in place.  OSError becomes an InputError naming ``flag`` and the path.
+    device, a pipe) is written in place, and so is a file in a folder whose entries can be created but never
+    renamed or removed (Linux's append-only attribute, ``chattr +a``), where a temporary file would stay.  OSError
+    becomes an InputError naming ``flag`` and the path.
     """
-    if os.path.exists(path) and not stat.S_ISREG(os.stat(path).st_mode):
+    folder = os.path.dirname(os.path.abspath(path))
+    if (os.path.exists(path) and not stat.S_ISREG(os.stat(path).st_mode)) or _append_only(folder):
         # a device or a pipe (-o /dev/stdout, a FIFO): written in place, never replaced by a regular file
         try:
             yield path
         except OSError as exc:
             raise InputError(f"{flag}: cannot write {path}: {exc.strerror}", name=flag) from None
         return
-    folder = os.path.dirname(os.path.abspath(path))
     try:
         # the temporary name stays within the file-name limit (255 bytes) whatever the target's length
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)[:100]}.", suffix=".tmp")
@@ -148,8 +150,30 @@ def atomic_output(path, flag):
     except OSError as exc:
         raise InputError(f"{flag}: cannot write {path}: {exc.strerror}", name=flag) from None
     finally:
-        if os.path.exists(tmp):
+        with contextlib.suppress(OSError):  # gone already, or a folder that changed under us
             os.unlink(tmp)
+
+
+#: Linux's ``FS_IOC_GETFLAGS`` and its append-only and immutable flags (``chattr +a``, ``+i``).
+_GETFLAGS, _FIXED_ENTRIES = 0x80086601, 0x20 | 0x10
+
+
+def _append_only(folder):
+    """Whether ``folder`` keeps every entry made in it (append-only or immutable: ``lsattr -d``); False where the
+    file system or the platform cannot say."""
+    try:
+        import array
+        import fcntl
+
+        fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+        try:
+            flags = array.array("l", [0])
+            fcntl.ioctl(fd, _GETFLAGS, flags, True)
+        finally:
+            os.close(fd)
+    except (ImportError, OSError, ValueError):
+        return False
+    return bool(flags[0] & _FIXED_ENTRIES)
 
 
 def write_file(path, text, flag):

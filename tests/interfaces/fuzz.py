@@ -206,6 +206,45 @@ def table(draw):
     return ("[" * draw(st.integers(0, 3))) + text if draw(st.integers(0, 9)) == 0 else text
 
 
+@st.composite
+def snippet(draw):
+    """A DEM snippet for ``measure`` with at least one defect it must be refused for before any run: no
+    placeholder or two, no timestep or one that moves the spheres by less than their positions resolve, a NUL
+    byte; the rest drawn from what a snippet holds."""
+    code = draw(st.sampled_from(["lammps", "liggghts", "yade"]))
+    step = "O.dt = {}" if code == "yade" else "timestep {}"
+    defect = draw(st.sampled_from(["placeholder", "two placeholders", "timestep", "tiny timestep", "nul"]))
+    dt = draw(st.sampled_from(["1e-300", "5e-324", "1e-200"])) if defect == "tiny timestep" else \
+        draw(st.sampled_from(["1e-7", "2e-8", "1e-6"]))
+    lines = ["# ..."] if defect != "placeholder" else []
+    lines += ["# ..."] if defect == "two placeholders" else []
+    lines += [step.format(dt)] if defect != "timestep" else []
+    lines += draw(st.lists(st.sampled_from(["units si", "atom_style sphere", "pair_style granular", "# note",
+                                            "O.engines = []", ""]), max_size=3))
+    lines = draw(st.permutations(lines))
+    text = "\n".join(lines) + "\n"
+    if defect == "nul":
+        at = draw(st.integers(0, len(text)))
+        text = text[:at] + "\x00" + text[at:]
+    return code, text
+
+
+@st.composite
+def large_table(draw):
+    """A CSV or JSON table of 50,000 to 200,000 rows with one bad row near its end: refused within the budget."""
+    rows = draw(st.integers(50_000, 200_000))
+    bad = draw(st.sampled_from(["1.0,abc", "1.0,", "-1,0.5", "1.0,1.5", "nan,0.5", "1,2,3"]))
+    where = rows - draw(st.integers(0, 5))
+    if draw(st.booleans()):
+        body = [f"{0.1 + i * 1e-6:.6f},{0.9 - i * 1e-7:.7f}" for i in range(rows)]
+        body[where - 1] = bad
+        return "csv", "g,eps\n" + "\n".join(body) + "\n"
+    points = [{"g": 0.1 + i * 1e-6, "eps": 0.9} for i in range(rows)]
+    g, _, e = bad.partition(",")
+    points[where - 1] = {"g": g, "eps": e or None}
+    return "json", json.dumps(points)
+
+
 def prepare(args, folder, data=None):
     """Substitute the placeholders of ``args`` with paths in ``folder`` (a fresh temporary folder) and write the
     files they refer to; returns the argument list and ``{path: bytes or None}`` of the output files before."""

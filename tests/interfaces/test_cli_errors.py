@@ -307,3 +307,38 @@ def test_ctrl_c_on_the_whole_process_group_prints_one_line(tmp_path):
     err = p.communicate(timeout=60)[1].decode()
     assert p.returncode == 130 and err == "derivation: interrupted\n", err
     assert not (tmp_path / "m.py").exists()
+
+
+@pytest.mark.parametrize("code", ["lammps", "liggghts", "yade"])
+def test_a_snippet_is_blamed_for_itself_and_hopeless_runs_are_refused_at_once(code, tmp_path):
+    # what is wrong with the snippet names the snippet, not the numbers typed; a step that moves the spheres by
+    # less than their positions resolve (timestep 1e-300, or g = 2.5e-324) and a NUL byte are refused before a run
+    dt = "O.dt = {}" if code == "yade" else "timestep {}"
+    base = ["measure", "--for", code, "--radius", "0.01", "--density", "2700"]
+    cases = {"no_placeholder": (f"{dt.format('1e-7')}\n", "1", "placeholder"),
+             "no_timestep": ("# ...\n", "1", "timestep"),
+             "tiny_step": (f"# ...\n{dt.format('1e-300')}\n", "1", "--g and the timestep"),
+             "tiny_g": (f"# ...\n{dt.format('1e-7')}\n", "2.5e-324", "--g and the timestep"),
+             "nul": (f"# ...\x00\n{dt.format('1e-7')}\n", "1", "NUL")}
+    start = time.perf_counter()
+    for name, (text, g, words) in cases.items():
+        path = tmp_path / f"{name}.in"
+        path.write_text(text, encoding="utf-8")
+        err = _refused([*base, "--g", g, str(path)])
+        assert words in err and "--radius=" not in err and "computed from" not in err, err
+    assert time.perf_counter() - start < 20
+
+
+def test_an_append_only_folder_is_written_in_place(tmp_path):
+    # entries there can be made but never renamed or removed: a temporary file would stay for good
+    folder = tmp_path / "kept"
+    folder.mkdir()
+    if subprocess.run(["chattr", "+a", str(folder)], capture_output=True).returncode != 0:
+        pytest.skip("chattr +a needs root and a file system with attributes")
+    try:
+        for _ in range(2):  # a new file, then the same one again
+            assert cli.main(["codegen", "-o", str(folder / "m.py")], out=io.StringIO(), err=io.StringIO()) == 0
+        assert [p.name for p in folder.iterdir()] == ["m.py"]
+        assert (folder / "m.py").read_text(encoding="utf-8").startswith('"""')
+    finally:
+        subprocess.run(["chattr", "-a", str(folder)], capture_output=True)

@@ -55,6 +55,30 @@ def test_data_tables_meet_the_contract(data, kind, extra):
         fuzz.check(*fuzz.prepare(["calibrate", "--data", f"{{tmp}}/table.{kind}", *extra], folder, data))
 
 
+@fast(15)
+@given(case=fuzz.snippet(), g=st.sampled_from(["1", "2.5e-324", "0.5"]))
+def test_defective_snippets_are_refused_before_any_run(case, g):
+    # the defect names the snippet (not --g, --radius, --density) and comes before the DEM code is started
+    code, text = case
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "snippet.in")
+        with open(path, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        args = ["measure", "--for", code, path, "--g", g, "--radius", "0.01", "--density", "2700"]
+        status, err = fuzz.check(args, {}, keep_stderr=True)
+        assert status == 2 and "computed from" not in err, err
+
+
+@fast(4)
+@given(case=fuzz.large_table())
+def test_large_tables_with_a_bad_row_are_refused_within_the_budget(case):
+    kind, data = case
+    with tempfile.TemporaryDirectory() as folder:
+        status, _ = fuzz.check(*fuzz.prepare(["calibrate", "--data", f"{{tmp}}/table.{kind}", "--rho", "1e10"],
+                                             folder, data))
+        assert status == 2
+
+
 @fast(12)
 @given(env=st.sampled_from([{"MPLBACKEND": "nosuchbackend"}, {"MPLBACKEND": ""}, {"HOME": "/proc"},
                             {"MPLCONFIGDIR": "/proc/x"}, {"HOME": "/nonexistent", "MPLBACKEND": "agg"}]),

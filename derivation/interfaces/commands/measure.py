@@ -63,7 +63,7 @@ def run(args, out):
         pair = tuple(integer(x, "--pair", 1, n) for x in items)
     snippet = _read(args.snippet)
     r = call(measure, args.code, snippet, g, radii, densities, pair, wall,
-             rename={"radius": "--radius", "density": "--density", "pair": "--pair", "wall": "--wall"})
+             rename={"g": "--g", "radius": "--radius", "density": "--density", "pair": "--pair", "wall": "--wall"})
     if args.format == "json":
         json.dump({"code": r["code"], "version": r["version"], "eps": repr(r["eps"]), "duration": repr(r["duration"]),
                    "steps_per_collision": r["steps_per_collision"]}, out)
