@@ -148,13 +148,20 @@ def critical_damping_digits(model, digits=15):
 
 
 def critical_damping_parts(model):
-    """u_c as a pair of floats ``(hi, lo)``, ``hi + lo`` good to 30 digits where known (the generated modules
-    compute ``u_c - u`` as ``(hi - u) + lo``); None where there is none or it is known to 13 digits only."""
-    kind = regime(model)
-    if kind == "escaping" or (kind == "trapping" and known_digits(model) is None):
+    """u_c as a pair of floats ``(hi, lo)``, ``hi + lo`` good to 32 digits (the generated modules compute
+    ``u_c - u`` as ``(hi - u) + lo``); None where there is none.  Exact for the scale-free laws, shot for the
+    trapping laws (:func:`critical_damping_mp`, a few seconds).
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> critical_damping_parts(model_from("linear")), critical_damping_parts(model_from("viscoelastic"))
+    ((2.0, 0.0), None)
+    """
+    if regime(model) == "escaping":
         return None
     with mpmath.workdps(40):
-        exact = critical_damping_digits(model, 30)  # the stored digits: hi + lo needs about 32
+        exact = critical_damping_digits(model, 37)  # hi + lo is about 107 bits: 32 digits, and rounded from more
         hi = float(exact)
         return hi, float(exact - hi)
 

@@ -6,12 +6,13 @@ written for the law alone so that it is fast enough for u_c to any digits
 (Python integers: an addition is an addition, a product one multiplication and a shift), which is some tens of
 times faster than mpf arithmetic for the few hundred operations of a Taylor coefficient.
 
-Two phases, as in :func:`derivation.arbiter.integration.phases`:
+The phases of :func:`derivation.arbiter.integration.phases`:
 
 1. ``X = 0`` to ``X_s``: with ``z = X^(1/m)`` (``m a``, ``m b`` integers) and ``P = X'^2`` the law is
    ``dP/dz = -2 m z^(m-1) (z^(m a) + u z^(m b) sqrt(P))``, polynomial in z, smooth at the start.
 2. From ``X_s`` on, in time: ``X' = V``, ``V' = -X^a - u X^b V``, with the Taylor coefficients of ``X^a`` from the
-   recurrence ``X (X^a)' = a X' X^a`` (X > 0 here).
+   recurrence ``X (X^a)' = a X' X^a`` (X > 0 here), down to ``X_s`` again after the maximum;
+3. (:func:`collide_taylor`) back in z, from ``X_s`` down to ``X = 0``, where ``eps = sqrt(P)``.
 
 Each step computes the Taylor coefficients of the solution at its start scaled by the step, ``c_n h^n``, to order
 ``N``, and shortens the step (by rescaling those, ``c_n (s h)^n``, without recomputing them) until the last few
@@ -34,7 +35,7 @@ from fractions import Fraction
 
 import mpmath
 
-__all__ = ["speeds_on_the_way_out"]
+__all__ = ["collide_taylor", "speeds_on_the_way_out"]
 
 
 class _Fixed:
@@ -108,8 +109,7 @@ def _polynomial(F, c, s):
 
 
 def _shrink(F, series, tol, order, tail=3):
-    """The factor ``s <= 1`` that brings the last ``tail`` scaled coefficients of every series below ``tol``
-    (phase 1 looks at the upper half: at ``z = 0`` its series has gaps, runs of zero coefficients)."""
+    """The factor ``s <= 1`` that brings the last ``tail`` scaled coefficients of every series below ``tol``."""
     log_tol, log_s = math.log2(tol), 0.0
     for c in series:
         for n in range(order + 1 - tail, order + 1):
@@ -127,6 +127,96 @@ def _rescale(F, c, s):
     return out
 
 
+class _Law:
+    """The scaled law at one damping, in fixed point at about ``dps`` digits: the exponents, ``m`` and the
+    tolerance of a step."""
+
+    def __init__(self, model, u, dps, order=None):
+        self.a, self.b = Fraction(model.a), Fraction(model.b)
+        self.m = math.lcm(self.a.denominator, self.b.denominator)
+        self.F = _Fixed(int((dps + 15) * 3.33) + 8)
+        self.base_bits = self.F.bits
+        self.order = order or max(12, int(1.1 * dps) + 6)
+        self.tol = 10.0 ** (-dps - 8)
+        self.u = self.F.of(u)
+        x_m0 = ((self.a + 1) / 2) ** (1 / (self.a + 1))
+        with mpmath.workprec(self.F.bits + 20):
+            self.z_quarter = self.F.of(mpmath.root(mpmath.mpf(float(x_m0)) / 4, self.m))
+
+    def z_phase(self, z, P, T, z_end, sign, quarter=False):
+        """Steps in ``z = X^(1/m)`` from ``z`` to ``z_end`` of ``P = X'^2`` and the time ``T``: on the way in
+        (``sign = 1``, z increasing, ``dP/dz = -2 m (z^(m a + m - 1) + u z^(m b + m - 1) sqrt(P))``,
+        ``dT/dz = m z^(m-1) / sqrt(P)``) or out (``sign = -1``, z decreasing, the damping's sign and dT/dz's
+        reversed).  With ``quarter``, it stops at the end of the first step where ``P < 1/4``.  Returns
+        ``(z, P, T)``."""
+        e1, e2 = self.m - 1 + int(self.m * self.a), self.m - 1 + int(self.m * self.b)
+        h = z_end - z
+        while True:
+            # 1/sqrt(P) amplifies the fixed point's absolute rounding by 1/P: where P has fallen (eps next to a
+            # critical damping, 1e-26 at h = 1e-12) the fraction bits grow with it, or the rounding noise in the
+            # series' upper terms would shorten the steps a thousandfold
+            want = self.base_bits + max(0, self.F.bits - P.bit_length()) + 16
+            if want > self.F.bits + 32:
+                shift = want - self.F.bits
+                z, P, T, h, z_end, self.u = (v << shift for v in (z, P, T, h, z_end, self.u))
+                self.F = _Fixed(self.F.bits + shift)
+            F, m, order, u = self.F, self.m, self.order, self.u
+            h = min(h, z_end - z) if sign > 0 else max(h, z_end - z)
+            q1, q2 = _binomial_scaled(F, z, h, e1, order), _binomial_scaled(F, z, h, e2, order)
+            q3 = _binomial_scaled(F, z, h, m - 1, order)
+            p, s_, r, t = [P], [F.sqrt(P)], [], [T]
+            r.append(F.div(F.one, s_[0]))
+            for n in range(order):
+                if n:
+                    s_.append(F.div(p[n] - (sum(s_[j] * s_[n - j] for j in range(1, n)) >> F.bits), 2 * s_[0]))
+                    r.append(-F.div(sum(s_[j] * r[n - j] for j in range(1, n + 1)) >> F.bits, s_[0]))
+                conv = sum(q2[j] * s_[n - j] for j in range(n + 1)) >> F.bits
+                p.append(-2 * m * F.mul(h, q1[n] + sign * F.mul(u, conv)) // (n + 1))
+                rate = sum(q3[j] * r[n - j] for j in range(n + 1)) >> F.bits
+                t.append(sign * m * F.mul(h, rate) // (n + 1))
+            # at z = 0 the series have runs of zero coefficients (powers of z^m and of the exponents): the upper
+            # half is tested there, elsewhere the last m + 1 (testing more would shorten the steps tenfold)
+            shrink = _shrink(F, [p, t], self.tol, order, tail=order // 2 if z == 0 else max(3, m + 1))
+            if shrink < 1:
+                scale = F.of(shrink)
+                p, t, h = _rescale(F, p, scale), _rescale(F, t, scale), F.mul(h, scale)
+            P, T, z = sum(p), sum(t), z + h
+            if z == z_end or (quarter and 4 * P < F.one):
+                return z, P, T
+            h = 2 * h
+
+    def time_phase(self, x, v, t, goals):
+        """Steps in time from ``(X, X') = (x, v)`` at ``t``, until X has come down to every one of ``goals``
+        (decreasing) after the maximum; returns ``[(X', t)]`` there."""
+        F, order = self.F, self.order
+        out, h, after = [], F.div(x, 4 * v), False
+        goals = list(goals)
+        for _ in range(20000):
+            xs, vs = _time_step(F, x, v, h, self.u, self.a, self.b, order)
+            shrink = _shrink(F, [xs, vs], self.tol, order)
+            if shrink < 1:
+                scale = F.of(shrink)
+                xs, vs, h = _rescale(F, xs, scale), _rescale(F, vs, scale), F.mul(h, scale)
+            x_end, v_end = sum(xs), sum(vs)
+            after = after or v_end < 0
+            while goals and after and x_end <= goals[0]:
+                s = _crossing(F, xs, vs, goals[0], x, x_end)
+                out.append((_polynomial(F, vs, s), t + F.mul(h, s)))
+                goals.pop(0)
+            if not goals:
+                return out
+            if x_end <= 0:
+                raise ArithmeticError("the path returned to X = 0 above a target")
+            x, v, t, h = x_end, v_end, t + h, 2 * h
+        raise ArithmeticError("the path did not come down to the targets within 20000 steps (caught on the "
+                              "force-free line: past a critical damping)")
+
+    def start(self):
+        """Phase 1: ``(x, v, t)`` at the switch to the time domain."""
+        z, P, T = self.z_phase(0, self.F.one, 0, self.z_quarter, 1, quarter=True)
+        return self.F.power(z, Fraction(self.m)), self.F.sqrt(P), T, z
+
+
 def speeds_on_the_way_out(model, u, targets, dps=30, order=None):
     r"""``X'`` where the scaled path of ``model`` (``X(0) = 0``, ``X'(0) = 1``) at damping ``u`` comes back down to
     each ``X`` of ``targets`` after its maximum, to about ``dps`` digits.
@@ -138,9 +228,8 @@ def speeds_on_the_way_out(model, u, targets, dps=30, order=None):
     u : mpf, str or number
         The damping (keep all its digits: pass an mpf or a string).
     targets : sequence
-        Decreasing compressions, each below a quarter of the undamped maximum ``((a+1)/2)^(1/(a+1))`` (and
-        above what the path reaches: below u_c of a trapping law it returns to 0, the targets must lie above
-        where it does).
+        Decreasing compressions below the maximum that the path passes on its way out (below u_c of a trapping
+        law it returns to 0, the targets must lie above where it does).
     dps : int
         Decimal digits of the result.
     order : int, optional
@@ -159,60 +248,33 @@ def speeds_on_the_way_out(model, u, targets, dps=30, order=None):
     >>> [mpmath.nstr(v, 20) for v in speeds_on_the_way_out(model_from("linear"), 0, ["0.6", "0.28"], 25)]
     ['-0.8', '-0.96']
     """
-    a, b = Fraction(model.a), Fraction(model.b)
-    m = math.lcm(a.denominator, b.denominator)
-    F = _Fixed(int((dps + 15) * 3.33) + 8)
-    order = order or max(12, int(1.1 * dps) + 6)
-    tol = 10.0 ** (-dps - 8)
-    uu = F.of(u)
-    goals = [F.of(t) for t in targets]
-    x_m0 = ((a + 1) / 2) ** (1 / (a + 1))
-    with mpmath.workprec(F.bits + 20):
-        z_q = F.of(mpmath.root(mpmath.mpf(float(x_m0)) / 4, m))
+    law = _Law(model, u, dps, order)
+    x, v, t, _ = law.start()
+    return [law.F.mpf(speed) for speed, _ in law.time_phase(x, v, t, [law.F.of(g) for g in targets])]
 
-    # phase 1: P(z) from P(0) = 1 to z_q or until P < 1/4
-    e1, e2 = m - 1 + int(m * a), m - 1 + int(m * b)
-    z, P, h = 0, F.one, z_q
-    while True:
-        h = min(h, z_q - z)
-        q1 = _binomial_scaled(F, z, h, e1, order)
-        q2 = _binomial_scaled(F, z, h, e2, order)
-        p, s_ = [P], [F.sqrt(P)]
-        for n in range(order):
-            if n:
-                s_.append(F.div(p[n] - (sum(s_[j] * s_[n - j] for j in range(1, n)) >> F.bits), 2 * s_[0]))
-            conv = sum(q2[j] * s_[n - j] for j in range(n + 1)) >> F.bits
-            p.append(-2 * m * F.mul(h, q1[n] + F.mul(uu, conv)) // (n + 1))
-        shrink = _shrink(F, [p], tol, order, tail=order // 2)
-        if shrink < 1:
-            scale = F.of(shrink)
-            p, h = _rescale(F, p, scale), F.mul(h, scale)
-        P, z = sum(p), z + h
-        if z >= z_q or 4 * P < F.one:
-            break
-        h = 2 * h
-    x, v = F.power(z, Fraction(m)), F.sqrt(P)
 
-    # phase 2: in time, until X has come down to every target after the maximum
-    speeds, h, after = [], F.div(x, 4 * v), False
-    for _ in range(200000):
-        xs, vs = _time_step(F, x, v, h, uu, a, b, order)
-        shrink = _shrink(F, [xs, vs], tol, order)
-        if shrink < 1:
-            scale = F.of(shrink)
-            xs, vs, h = _rescale(F, xs, scale), _rescale(F, vs, scale), F.mul(h, scale)
-        x_end, v_end = sum(xs), sum(vs)
-        after = after or v_end < 0
-        while goals and after and x_end <= goals[0]:
-            s = _crossing(F, xs, vs, goals[0], x, x_end)
-            speeds.append(F.mpf(_polynomial(F, vs, s)))
-            goals.pop(0)
-        if not goals:
-            return speeds
-        if x_end <= 0:
-            raise ArithmeticError("the path returned to X = 0 above a target")
-        x, v, h = x_end, v_end, 2 * h
-    raise ArithmeticError("the path did not come down to the targets")  # pragma: no cover
+def collide_taylor(model, u, dps=30, order=None):
+    r"""``(eps, tau)`` of the scaled collision ``X'' + X^a + u X^b X' = 0``, ``X(0) = 0``, ``X'(0) = 1``, criterion
+    xi (the collision ends at ``X = 0``), to about ``dps`` digits: in, in the time domain, and out in
+    ``z = X^(1/m)`` from the switch point down to 0.  Below a critical damping only (past it the path never
+    returns); next to it too, where eps is small: the last phase keeps eps's relative digits.
+
+    Examples
+    --------
+    The damped linear spring: ``eps = exp(-u pi / (2 w))``, ``tau = pi / w`` with ``w = sqrt(1 - u^2/4)``:
+
+    >>> from derivation.model import model_from
+    >>> eps, tau = collide_taylor(model_from("linear"), "0.5", 30)
+    >>> with mpmath.workdps(30):
+    ...     w = mpmath.sqrt(1 - mpmath.mpf("0.0625"))
+    ...     print(mpmath.nstr(eps / mpmath.exp(-mpmath.pi / (4 * w)) - 1, 3), mpmath.nstr(tau * w / mpmath.pi - 1, 3))
+    0.0 0.0
+    """
+    law = _Law(model, u, dps, order)
+    x, v, t, z_s = law.start()
+    [(v2, t2)] = law.time_phase(x, v, t, [x])
+    _, P, T = law.z_phase(z_s, law.F.mul(v2, v2), t2, 0, -1)  # law.F: its fraction bits may grow on the way
+    return law.F.mpf(law.F.sqrt(P)), law.F.mpf(T)
 
 
 def _binomial_scaled(F, z0, h, e, order):

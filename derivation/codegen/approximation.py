@@ -30,12 +30,13 @@ import numpy as np
 
 from ..arbiter.integration import collide
 from ..arbiter.strong_damping import critical_damping
+from ..arbiter.taylor import collide_taylor
 from ..checks import InputError
 from ..model import VISCOELASTIC, entry
 from ..progress import bar
 from ..stages.coefficients import expansion
-from ..stages.strong_damping import collision_closed, has_closed_collision
-from .tails import U_FAR, evaluate_tail, tails
+from ..stages.strong_damping import collision_closed, has_closed_collision, regime
+from .tails import H_CRIT, U_FAR, evaluate_tail, tails
 
 __all__ = ["Approximant", "build", "certify", "u_max_limit", "terms_for", "U_MAX_LIMIT",
            "MODEL_U_MAX_LIMIT", "Piece", "strong_grid"]
@@ -316,10 +317,12 @@ def strong_grid(approximant):
         us += [u * 2 ** (f / 5) for f in (0.37, 1.41, 2.29, 3.53, 4.61) if u * 2 ** (f / 5) < top]
         u *= 2
     if u_c is not None:
-        # into the near-critical pieces, down to where they stop (eps 1e-30 or u_c - u = H_MIN u_c), then past
+        # into the near-critical pieces, down to where they stop (eps 1e-200, u_c - u = H_MIN u_c or
+        # H_MIN_TRAPPING u_c), then past
         stop = next((p[0] for p in approximant.duration_tail + approximant.eps_tail
                      if p[2] in ("crit-power", "crit-log")), u_c)  # the linear law's exact pieces: no stop
-        hs = [h for h in (0.03, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7) if u_c * (1 - h) < stop]
+        hs = [h for h in (0.03, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9)
+              if u_c * (1 - h) < stop]
         hs += [0.5 * (a + b) for a, b in zip(hs, hs[1:], strict=False)]  # and between them
         # past it: not u_c itself, which the bisection knows to 13 digits only (a u within 1e-12 of it still returns,
         # with eps of 1e-14)
@@ -337,6 +340,17 @@ def _certify_strong(approximant, reference, unit):
         def reference(u):
             eps, theta = collision_closed(m, u, criterion)
             return float(eps), float(theta) * unit
+    u_c = critical_damping(m, criterion)
+    if u_c is not None and regime(m) == "trapping":
+        # next to a trapping law's u_c the double-precision integration is good to rtol / h only (2e-4 of eps at
+        # h = 1e-7): there the reference is the high-precision one at the exact double u
+        in_double = reference
+
+        def reference(u):
+            if u >= u_c or u < u_c * (1 - H_CRIT):
+                return in_double(u)
+            eps, tau = collide_taylor(m, mpmath.mpf(u), 30)
+            return float(eps), float(tau) * unit
     e_err = t_err = 0.0
     us = strong_grid(approximant)
     checked = 0

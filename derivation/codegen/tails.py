@@ -31,6 +31,7 @@ import numpy as np
 from ..arbiter.critical import critical_damping_digits, critical_damping_parts
 from ..arbiter.integration import collide
 from ..arbiter.strong_damping import critical_damping
+from ..arbiter.taylor import collide_taylor
 from ..progress import bar
 from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, has_closed_collision, regime
 
@@ -38,8 +39,14 @@ __all__ = ["tails", "evaluate_tail", "closed_eps", "U_FAR", "H_MIN", "EPS_FLOOR"
 
 #: The largest u the strong-damping pieces are integrated to; beyond it the asymptotic power law.
 U_FAR = 1000.0
-#: Near a critical damping: the near-critical pieces reach down to ``u_c - u = H_MIN u_c``.
+#: Near a critical damping: the near-critical pieces reach down to ``u_c - u = H_MIN u_c`` (the laws with closed
+#: forms; the trapping laws down to :data:`H_MIN_TRAPPING`).
 H_MIN = 1e-7
+#: The trapping laws' near-critical pieces reach down to ``u_c - u = H_MIN_TRAPPING u_c``: their references there
+#: are high-precision integrations (:func:`derivation.arbiter.taylor.collide_taylor`), and below it the linear
+#: vanishing of eps continued in ``ln(u_c - u)`` is off by a power of ``u_c - u`` (``~ eps^(a-1)``: 1e-6 for
+#: hertz-dashpot), under what a double u fixes there (1e-16/h).
+H_MIN_TRAPPING = 1e-12
 #: Where the near-critical variable takes over: ``u_c - u <= H_CRIT u_c``.
 H_CRIT = 0.05
 #: The near-critical pieces stop where eps falls below this (closer to u_c, the extrapolation in ln(u_c - u),
@@ -170,30 +177,34 @@ def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
     # grows as fast, 7e19 time units at h = 1e-4)
     # u_c as hi + lo (the modules compute u_c - u as (hi - u) + lo); the closed-form laws' references are taken at
     # u = u_c - e^y exactly (mpmath), the others' at the float nearest to it
+    # the trapping laws' references next to u_c: high-precision integration at u = u_c - e^y exactly (in double
+    # precision eps there is only as good as rtol / h: 2e-4 off at h = 1e-7 for hertz-dashpot)
     parts = critical_damping_parts(model)
     hi_c, lo_c = parts if parts is not None else (u_c, 0.0)
     closed_law = has_closed_collision(model)
-    u_c_exact = critical_damping_digits(model, 40) if closed_law else None
+    trapping = kind == "trapping" and not closed_law
+    u_c_exact = critical_damping_digits(model, 40) if closed_law or trapping else None
+    h_min = H_MIN_TRAPPING if trapping else H_MIN
 
     def eps_at(h):  # the closed forms go down to H_MIN: exact, and cheap (the integration's cost grows with 1/eps)
-        if closed_law:
+        if closed_law or trapping:
             return math.inf
         return math.exp(at_u(u_c * (1 - h))[0])
 
     h = H_CRIT
-    while h / 10 >= H_MIN and eps_at(h / 10) > EPS_FLOOR:
+    while h / 10 >= h_min * (1 - 1e-9) and eps_at(h / 10) > EPS_FLOOR:
         h /= 10
     y_hi, y_lo = math.log(H_CRIT * u_c), math.log(h * u_c)
     cuts = np.linspace(y_hi, y_lo, max(2, round(math.log10(H_CRIT / h)) + 1))
     near = {}
 
     def at_y(y):
-        if not closed_law:
+        if not (closed_law or trapping):
             return at_u(u_c - math.exp(y))
         if y not in near:
             with mpmath.workdps(40):
                 u = u_c_exact - mpmath.exp(y)
-                e, theta = collision_closed(model, u, criterion, dps=30)
+                e, theta = collision_closed(model, u, criterion, dps=30) if closed_law else collide_taylor(model, u, 30)
                 # logs in mpmath: the duration outgrows double precision (e^900 at u_c - u = 1e-7 u_c for Tsuji)
                 near[y] = (float(mpmath.log(e)) if e > 0 else -math.inf, float(mpmath.log(theta / theta_c0)))
         return near[y]

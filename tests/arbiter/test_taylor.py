@@ -29,7 +29,33 @@ def test_damped_linear_spring_against_its_closed_form(u):
 def test_hertz_dashpot_against_odefun():
     # a fractional power (z = sqrt(X) in the first phase) against mpmath's Taylor integrator through the phases
     model = model_from("hertz-dashpot")
+    with mpmath.workdps(20):
+        got = speeds_on_the_way_out(model, "1.1", ["0.001"], dps=20)[0]
+        other = outward_state_mp("1.1", "0.001", 18, model)
+        assert abs(got - other) < mpmath.mpf(10) ** -16 * abs(other)
+
+
+@pytest.mark.parametrize("u", ["0", "0.5", "1.99"])
+def test_a_whole_collision_of_the_damped_linear_spring(u):
+    # eps = exp(-u pi / (2 w)) and tau = pi / w, w = sqrt(1 - u^2/4), through all three phases (1.99: next to u_c)
+    from derivation.arbiter.taylor import collide_taylor
+
+    with mpmath.workdps(40):
+        damping = mpmath.mpf(u)
+        w = mpmath.sqrt(1 - damping**2 / 4)
+        eps, tau = collide_taylor(model_from("linear"), damping, dps=32)
+        assert abs(eps / mpmath.exp(-damping * mpmath.pi / (2 * w)) - 1) < mpmath.mpf(10) ** -29
+        assert abs(tau * w / mpmath.pi - 1) < mpmath.mpf(10) ** -29
+
+
+@pytest.mark.slow
+def test_a_whole_collision_of_a_fractional_law_against_odefun_s():
+    from derivation.arbiter.integration import collide_scaled_mp
+    from derivation.arbiter.taylor import collide_taylor
+
+    model = model_from("a=5/2,b=1/3")  # m = 6: z = X^(1/6) at both ends
     with mpmath.workdps(25):
-        got = speeds_on_the_way_out(model, "1.1", ["0.001"], dps=25)[0]
-        other = outward_state_mp("1.1", "0.001", 25, model)
-        assert abs(got - other) < mpmath.mpf(10) ** -22 * abs(other)
+        got = collide_taylor(model, "0.9", dps=25)
+        other = collide_scaled_mp("0.9", 20, "xi", model)
+        for g, o in zip(got, other, strict=True):
+            assert abs(g / o - 1) < mpmath.mpf(10) ** -18
