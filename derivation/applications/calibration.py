@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..arbiter.integration import U_MAX, collide, physical_scales
+from ..arbiter.taylor import collide_units
 from ..checks import InputError, interval, positive, positive_list
 from ..codegen import model_module
 from ..model import VISCOELASTIC
@@ -146,7 +147,7 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     g_phys = 1.0 if g is None else g
     value = model.damping_for(u, g_phys, k)
     try:  # the check integrates in physical units where double precision allows it
-        check, check_route = collide(g_phys, value, k, criterion=criterion, model=model)[0], "physical units"
+        check, check_route = _check(g_phys, value, k, criterion, model, u), "physical units"
     except InputError:  # e.g. g = 1e-300: the same collision in scaled units (stiffness = g = 1)
         if u > U_MAX:  # the asymptotic piece of the module, beyond what is integrated
             check, check_route = float("nan"), f"not integrated (u = {u:.4g} > {U_MAX:g})"
@@ -156,6 +157,20 @@ def calibrate(eps, g, stiffness, model=VISCOELASTIC, criterion="xi", at=()):
     return Calibration(model, criterion, value, k, u, E, g,
                        None if g is None else _duration(m, model, g, value, k, criterion), route, check, check_route,
                        predict(value, k, at, criterion, model))
+
+
+#: Up to this u the check of the criterion xi is the Taylor-series integration of :mod:`derivation.arbiter.taylor`
+#: (17 digits, a twentieth of a second, and no scipy to import); beyond it, where the strongly damped path crawls
+#: back along the force-free line, scipy's DOP853 (:func:`derivation.arbiter.integration.collide`).
+_TAYLOR_U = 10.0
+
+
+def _check(g, value, k, criterion, model, u):
+    """eps of one collision in physical units (the check of :func:`calibrate`)."""
+    if criterion == "xi" and u <= _TAYLOR_U:
+        physical_scales(g, k, model)  # the same refusal as the integration's, outside double precision
+        return float(collide_units(g, value, k, model)[0])
+    return collide(g, value, k, criterion=criterion, model=model)[0]
 
 
 def _solve(m, model, criterion, E):

@@ -35,7 +35,7 @@ from fractions import Fraction
 
 import mpmath
 
-__all__ = ["collide_taylor", "speeds_on_the_way_out"]
+__all__ = ["collide_taylor", "collide_units", "speeds_on_the_way_out"]
 
 
 class _Fixed:
@@ -74,7 +74,7 @@ class _Fixed:
             return self.of(self.mpf(x) ** (mpmath.mpf(q.numerator) / q.denominator))
 
 
-def _time_step(F, x0, v0, h, u, a, b, order):
+def _time_step(F, x0, v0, h, u, a, b, order, k=None):
     """Scaled Taylor coefficients (``c_n h^n``) of X and V at ``(x0, v0)`` for the step ``h``."""
     xs, vs = [x0], [v0]
     pa, pb = [F.power(x0, a)], [F.power(x0, b) if b else F.one]
@@ -92,7 +92,8 @@ def _time_step(F, x0, v0, h, u, a, b, order):
                 pb.append(0)
         damp = sum(pb[j] * vs[n - j] for j in range(n + 1)) >> F.bits
         xs.append(F.mul(h, vs[n]) // (n + 1))
-        vs.append(-F.mul(h, pa[n] + F.mul(u, damp)) // (n + 1))
+        spring = pa[n] if k is None else F.mul(k, pa[n])
+        vs.append(-F.mul(h, spring + F.mul(u, damp)) // (n + 1))
     return xs, vs
 
 
@@ -131,7 +132,7 @@ class _Law:
     """The scaled law at one damping, in fixed point at about ``dps`` digits: the exponents, ``m`` and the
     tolerance of a step."""
 
-    def __init__(self, model, u, dps, order=None):
+    def __init__(self, model, u, dps, order=None, k=1):
         self.a, self.b = Fraction(model.a), Fraction(model.b)
         self.m = math.lcm(self.a.denominator, self.b.denominator)
         self.F = _Fixed(int((dps + 15) * 3.33) + 8)
@@ -139,9 +140,11 @@ class _Law:
         self.order = order or max(12, int(1.1 * dps) + 6)
         self.tol = 10.0 ** (-dps - 8)
         self.u = self.F.of(u)
-        x_m0 = ((self.a + 1) / 2) ** (1 / (self.a + 1))
+        self.k = None if k == 1 else self.F.of(k)  # the spring's factor: X'' + k X^a + u X^b X' = 0
         with mpmath.workprec(self.F.bits + 20):
-            self.z_quarter = self.F.of(mpmath.root(mpmath.mpf(float(x_m0)) / 4, self.m))
+            x_m0 = ((mpmath.mpf(self.a.numerator) / self.a.denominator + 1) / (2 * mpmath.mpf(k))) ** (
+                1 / (mpmath.mpf(self.a.numerator) / self.a.denominator + 1))
+            self.z_quarter = self.F.of(mpmath.root(x_m0 / 4, self.m))
 
     def z_phase(self, z, P, T, z_end, sign, quarter=False):
         """Steps in ``z = X^(1/m)`` from ``z`` to ``z_end`` of ``P = X'^2`` and the time ``T``: on the way in
@@ -159,6 +162,7 @@ class _Law:
             if want > self.F.bits + 32:
                 shift = want - self.F.bits
                 z, P, T, h, z_end, self.u = (v << shift for v in (z, P, T, h, z_end, self.u))
+                self.k = None if self.k is None else self.k << shift
                 self.F = _Fixed(self.F.bits + shift)
             F, m, order, u = self.F, self.m, self.order, self.u
             h = min(h, z_end - z) if sign > 0 else max(h, z_end - z)
@@ -171,7 +175,8 @@ class _Law:
                     s_.append(F.div(p[n] - (sum(s_[j] * s_[n - j] for j in range(1, n)) >> F.bits), 2 * s_[0]))
                     r.append(-F.div(sum(s_[j] * r[n - j] for j in range(1, n + 1)) >> F.bits, s_[0]))
                 conv = sum(q2[j] * s_[n - j] for j in range(n + 1)) >> F.bits
-                p.append(-2 * m * F.mul(h, q1[n] + sign * F.mul(u, conv)) // (n + 1))
+                spring = q1[n] if self.k is None else F.mul(self.k, q1[n])
+                p.append(-2 * m * F.mul(h, spring + sign * F.mul(u, conv)) // (n + 1))
                 rate = sum(q3[j] * r[n - j] for j in range(n + 1)) >> F.bits
                 t.append(sign * m * F.mul(h, rate) // (n + 1))
             # at z = 0 the series have runs of zero coefficients (powers of z^m and of the exponents): the upper
@@ -192,7 +197,7 @@ class _Law:
         out, h, after = [], F.div(x, 4 * v), False
         goals = list(goals)
         for _ in range(20000):
-            xs, vs = _time_step(F, x, v, h, self.u, self.a, self.b, order)
+            xs, vs = _time_step(F, x, v, h, self.u, self.a, self.b, order, self.k)
             shrink = _shrink(F, [xs, vs], self.tol, order)
             if shrink < 1:
                 scale = F.of(shrink)
@@ -270,7 +275,10 @@ def collide_taylor(model, u, dps=30, order=None):
     ...     print(mpmath.nstr(eps / mpmath.exp(-mpmath.pi / (4 * w)) - 1, 3), mpmath.nstr(tau * w / mpmath.pi - 1, 3))
     0.0 0.0
     """
-    law = _Law(model, u, dps, order)
+    return _whole(_Law(model, u, dps, order))
+
+
+def _whole(law):
     x, v, t, z_s = law.start()
     [(v2, t2)] = law.time_phase(x, v, t, [x])
     _, P, T = law.z_phase(z_s, law.F.mul(v2, v2), t2, 0, -1)  # law.F: its fraction bits may grow on the way
@@ -306,3 +314,30 @@ def _crossing(F, xs, vs, goal, x_start, x_end):
         if abs(step) <= 2:
             break
     return s
+
+
+def collide_units(g, damping, stiffness, model, dps=17):
+    r"""``(eps, duration)`` of one collision ``xi'' + k xi^a + c xi^b xi' = 0``, ``xi(0) = 0``, ``xi'(0) = g``, in
+    physical units, criterion xi: the same equation written in the units of the undamped collision (length
+    ``xi_m0 = ((a+1) g^2 / (2 k))^(1/(a+1))``, time ``xi_m0 / g``), ``X'' + ((a+1)/2) X^a + c xi_m0^b (xi_m0/g) X^b X' =
+    0``, integrated as :func:`collide_taylor` does (a change of units: the damping enters as the user's ``c``, not
+    through the formula of u).  ``damping`` and ``stiffness`` are the model's physical parameters
+    (:attr:`derivation.model.Model.parameters`: ``A`` and ``rho`` for the paper's law).  About 0.05 s at 17 digits,
+    without scipy.
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> eps, t = collide_units(2.0, 0.0, 4.0, model_from("linear"))   # undamped: pi / sqrt(k)
+    >>> round(float(eps), 15), round(float(t), 15)
+    (1.0, 1.570796326794897)
+    """
+    a, b = Fraction(model.a), Fraction(model.b)
+    c, k = model.damping(damping, stiffness), stiffness
+    with mpmath.workdps(dps + 10):
+        af, bf = mpmath.mpf(a.numerator) / a.denominator, mpmath.mpf(b.numerator) / b.denominator
+        g_, k_, c_ = mpmath.mpf(g), mpmath.mpf(k), mpmath.mpf(c)
+        x_m0 = ((af + 1) * g_ * g_ / (2 * k_)) ** (1 / (af + 1))
+        t_s = x_m0 / g_
+        eps, tau = _whole(_Law(model, c_ * x_m0**bf * t_s, dps, k=(af + 1) / 2))
+        return eps, tau * t_s

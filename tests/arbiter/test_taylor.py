@@ -59,3 +59,17 @@ def test_a_whole_collision_of_a_fractional_law_against_odefun_s():
         other = collide_scaled_mp("0.9", 20, "xi", model)
         for g, o in zip(got, other, strict=True):
             assert abs(g / o - 1) < mpmath.mpf(10) ** -18
+
+
+@pytest.mark.parametrize("name, g, c, k", [("viscoelastic", 1.0, 1.1725820536552238e-06, 6.3e11),
+                                           ("hertz-dashpot", 0.5, 3000.0, 1e9), ("linear", 1.0, 50.0, 1e5)])
+def test_physical_units_against_scipy(name, g, c, k):
+    # calibrate's check (the Taylor series in the units of the undamped collision) against scipy's DOP853 in
+    # the user's units: two integrators, two unit systems
+    from derivation.arbiter.integration import collide
+    from derivation.arbiter.taylor import collide_units
+
+    model = model_from(name)
+    eps, t = collide_units(g, c, k, model)
+    eps_d, t_d, _ = collide(g, c, k, model=model)
+    assert abs(float(eps) / eps_d - 1) < 2e-13 and abs(float(t) / t_d - 1) < 2e-13
