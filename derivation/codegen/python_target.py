@@ -13,6 +13,7 @@ import re
 
 from ..model import entry
 from . import runtime
+from ..stages.strong_damping import regime
 from .tails import closed_eps
 
 __all__ = ["PythonGenerator", "render"]
@@ -164,6 +165,13 @@ class PythonGenerator:
                           f"absolute / 1e-3 where eps < 1e-3) and {cert['strong_collision_time']:.1e} (t_c)",
                           f"    at {cert['strong_points']} points up to u = {cert['strong_u'][1]:g} (beyond it the "
                           "derived asymptotic power laws)."]
+            if criterion == "xi" and regime(self.model) in ("trapping", "scale-free"):
+                lines += ["    Next to the critical damping u_c (h = 1 - u/u_c): relative error within max(1e-12, 10 kappa "
+                          "1e-16),",
+                          "    kappa = |d ln eps / d ln u| the condition number of the problem at a double u (about 1/h for "
+                          "a trapping law,",
+                          "    1.1 h^(-3/2) for a scale-free one); the shipped laws are measured down to h = 1e-8, or to",
+                          "    where eps underflows (scale-free: h = 1e-5), in tests/codegen/test_near_critical.py."]
         lines += ["", "Inputs: real numbers or arrays of them (bool, str, complex raise ValueError); 0-d in, 0-d out."]
         return lines
 

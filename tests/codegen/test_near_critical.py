@@ -1,4 +1,5 @@
-"""The shipped module of a trapping law next to its critical damping, against mpmath's odefun.
+"""The shipped modules next to a critical damping: hertz-dashpot against mpmath's odefun, Tsuji and the linear
+law against their closed forms.
 
 With ``h = 1 - u/u_c`` eps vanishes linearly in h (:mod:`derivation.stages.strong_damping`) and the duration
 grows as ``ln(1/h)``: the condition numbers ``|d ln eps / d ln u|`` and ``|d ln t / d ln u|`` are about ``1/h``
@@ -16,6 +17,7 @@ from derivation.arbiter.critical import critical_damping_digits
 from derivation.arbiter.integration import collide_scaled_mp
 from derivation.codegen import model_module
 from derivation.model import model_from
+from derivation.stages.strong_damping import collision_closed
 
 
 @pytest.mark.slow
@@ -30,3 +32,20 @@ def test_hertz_dashpot_next_to_its_critical_damping_s(h):
         bound = max(1e-12, 10 * 1e-16 / float(h))
         assert abs(module.epsilon_u(u) / eps - 1) < bound
         assert abs(module.collision_time_u(u) / (tau / tau_0) - 1) < bound
+
+
+@pytest.mark.parametrize("name", ["tsuji", "linear"])
+@pytest.mark.parametrize("h", ["1e-3", "1e-4", "1e-5"])
+def test_scale_free_laws_next_to_their_critical_damping(name, h):
+    # eps = exp(-pi v / sqrt(4 - v^2)), v = u / sqrt(1 + b): kappa = 4 pi v / (4 - v^2)^(3/2), about 1.1 h^(-3/2)
+    model = model_from(name)
+    module = model_module(model)
+    with mpmath.workdps(40):
+        u = float(critical_damping_digits(model, 35) * (1 - mpmath.mpf(h)))
+        eps, theta = collision_closed(model, mpmath.mpf(u), "xi", dps=30)
+        theta_0 = collision_closed(model, mpmath.mpf(0), "xi", dps=30)[1]
+        v = mpmath.mpf(u) / mpmath.sqrt(1 + mpmath.mpf(model.b.numerator) / model.b.denominator)
+        kappa = float(4 * mpmath.pi * v / (4 - v * v) ** 1.5)
+        bound = max(1e-12, 10 * kappa * 1e-16)
+        assert abs(module.epsilon_u(u) / eps - 1) < bound
+        assert abs(module.collision_time_u(u) / (theta / theta_0) - 1) < bound
