@@ -12,8 +12,8 @@ import inspect
 import re
 
 from ..model import entry
-from . import runtime
 from ..stages.strong_damping import regime
+from . import runtime
 from .tails import closed_eps
 
 __all__ = ["PythonGenerator", "render"]
