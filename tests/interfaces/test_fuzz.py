@@ -69,6 +69,25 @@ def test_defective_snippets_are_refused_before_any_run(case, g):
         assert status == 2 and "computed from" not in err, err
 
 
+@pytest.mark.slow
+@fast(6)
+@given(args=st.one_of(fuzz.mutated(), fuzz.argv()),
+       streams=st.sampled_from(["<&-", ">&-", ">/dev/full", "2>&-", "</dev/null >&- 2>/dev/full", "<&- >/dev/full"]))
+def test_closed_and_full_streams_meet_the_contract_s(args, streams):
+    # standard streams closed or full, on generated requests: exit 0 or 2 (never 1 or a signal); what reaches an
+    # open standard error is at most one line, and no traceback
+    import subprocess
+
+    with tempfile.TemporaryDirectory() as folder:
+        argv, _ = fuzz.prepare(args, folder)
+        quoted = " ".join("'" + a.replace("'", "'\\''") + "'" for a in argv)
+        r = subprocess.run(["sh", "-c", f'"$0" -m derivation {quoted} {streams}', sys.executable],
+                           stderr=subprocess.PIPE, timeout=60)
+        err = r.stderr.decode("utf-8", "replace")
+        assert r.returncode in (0, 2), (argv, streams, r.returncode, err)
+        assert "Traceback" not in err and "internal error" not in err and err.count("\n") <= 1, (argv, streams, err)
+
+
 @fast(4)
 @given(case=fuzz.large_table())
 def test_large_tables_with_a_bad_row_are_refused_within_the_budget(case):
