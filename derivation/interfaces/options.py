@@ -7,10 +7,16 @@ reports it in one line with exit status 2 (:mod:`derivation.interfaces.cli`).
 
 from __future__ import annotations
 
+import array
 import contextlib
 import os
 import stat
 import tempfile
+
+try:
+    import fcntl
+except ImportError:  # pragma: no cover - not a POSIX system: no file attributes to read
+    fcntl = None
 
 from ..applications.materials import rho_identical, rho_wall
 from ..checks import InputError, interval, number_list, positive
@@ -161,10 +167,9 @@ _GETFLAGS, _FIXED_ENTRIES = 0x80086601, 0x20 | 0x10
 def _append_only(folder):
     """Whether ``folder`` keeps every entry made in it (append-only or immutable: ``lsattr -d``); False where the
     file system or the platform cannot say."""
+    if fcntl is None:  # not a POSIX system
+        return False
     try:
-        import array
-        import fcntl
-
         fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
         try:
             flags = array.array("l", [0])

@@ -65,6 +65,7 @@ def test_five_thirds_law_at_weak_damping():
     assert rel < 3 * u_th and u_th < 1e-3
 
 
+@pytest.mark.slow
 def test_dsmc_follows_the_cooling_equation():
     A, T0 = 1e-7, 3.6e-5
     eps = eps_of(A)

@@ -232,6 +232,7 @@ def _installed_rows(targets):
     return [r for r in audit(targets=targets, run=True) if r["measured"] is not None]
 
 
+@pytest.mark.slow
 def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
     rows = _installed_rows((0.5,))
     versions = {(r["code"], r["version"]) for r in rows}
@@ -248,6 +249,7 @@ def test_audit_predictions_hold_at_other_targets(target):
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r
 
 
+@pytest.mark.slow
 def test_lammps_2025_damping_tsuji_has_no_sqrt2():
     # the 2026 sources multiply Marshall's polynomial by sqrt 2; the installed 22 Jul 2025 release does not
     rows = {(r["version"], r["setting"]): r for r in _installed_rows((0.5,)) if r["code"] == "lammps"}
@@ -328,6 +330,7 @@ def test_lammps_tsuji_random_pairs():
 
 @pytest.mark.parametrize("code, criterion", [("lammps", "xi"), ("lammps", "force"), ("liggghts", "xi"),
                                              ("liggghts", "force")])
+@pytest.mark.slow
 def test_linear_snippets_give_the_target_for_pairs_and_walls(code, criterion):
     # hooke + coeff_restitution (LAMMPS) and gran model hooke (LIGGGHTS) are the linear law: e = target with the
     # contact ending at zero overlap, the input from derivation's force series with the force clipped; two
@@ -368,6 +371,7 @@ def test_the_lammps_spring_is_liggghts_s():
 
 
 @pytest.mark.parametrize("criterion", ["xi", "force"])
+@pytest.mark.slow
 def test_liggghts_walls_give_their_targets(criterion):
     need("liggghts")
     rng = np.random.default_rng(510 + (criterion == "force"))

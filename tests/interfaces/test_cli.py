@@ -88,6 +88,7 @@ def test_verify_bad_input(cli, args):
     assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
 
 
+@pytest.mark.slow
 def test_verify_small_damping(cli):
     r = cli("verify", "--A", "0.01", "--rho", "1", "--g", "0.5,1,2", "--format", "json")
     assert r.returncode == 0, r.stderr

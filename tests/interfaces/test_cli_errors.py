@@ -197,6 +197,7 @@ def test_codegen_refuses_before_the_work(model, words, tmp_path):
     assert not (tmp_path / "m.py").exists()
 
 
+@pytest.mark.slow
 def test_codegen_trap_check_against_the_critical_damping():
     # the coarse check decides as the bisection for u_c does, on either side of TRAP_MARGIN u_c
     from derivation.arbiter.strong_damping import critical_damping, returns

@@ -97,6 +97,7 @@ def test_the_computed_series_obey_the_reversal(law, terms):
     assert max(r.values()) < 1e-29, r
 
 
+@pytest.mark.slow
 def test_vanishing_coefficients_predicted_and_computed():
     # hertz-dashpot's C_10 (K = -2/gamma = 10), a=2,b=0's C_6, a=3,b=0's C_4: zero at every precision tried
     for law, K in (("hertz-dashpot", 10), ("a=2,b=0", 6), ("a=3,b=0", 4), ("a=5/2,b=1/2", 14)):

@@ -65,6 +65,7 @@ def test_series_against_mpmath_integration(u):
 
 
 @pytest.mark.parametrize("g,A,rho", [(1.0, 1e-6, 6.3e11), (30.0, 2e-6, 6.3e11), (0.3, 4e-5, 2e9)])
+@pytest.mark.slow
 def test_series_against_integration_in_physical_units(g, A, rho):
     r = expansion(30, 20, "force")
     u = 1.5 * A * rho**0.4 * g**0.2
@@ -129,6 +130,7 @@ def test_cli_verify_and_series_take_the_criterion(cli):
 
 
 @pytest.mark.parametrize("u", [0.04, 0.05, 0.06])
+@pytest.mark.slow
 def test_force_event_is_found_when_the_step_also_reaches_contact_end(u):
     # a = 2, b = 1: the force xi (k xi + c xi') also vanishes at xi = 0, and at u = 0.05 DOP853 spanned both zeros
     # with one step of phase 3, which showed no change of sign: the collision ran on to xi = 0 (eps 2e-5 low,

@@ -108,6 +108,7 @@ def test_bad_orders(bad):
 
 @settings(max_examples=12, deadline=None)
 @given(st.integers(min_value=2, max_value=24))
+@pytest.mark.slow
 def test_residual_at_random_orders(twice):
     # hypothesis picks the truncation (a multiple of 1/2 up to 12); the residual of Theta^2 (etaeq) starts exactly at
     # the first power (3j + 5n)/2 of eta above it (7/2 is not of that form, so after order 3 it starts at 4)

@@ -64,6 +64,7 @@ def test_scale_free_duration_quadrature_is_the_integration(model, criterion):
 
 
 @pytest.mark.parametrize("model", ["hunt-crossley", "a=2,b=2"])
+@pytest.mark.slow
 def test_hunt_crossley_duration_quadrature_is_the_integration(model):
     model = model_from(model)
     m = model_from(model)
@@ -91,6 +92,7 @@ def test_force_separation_is_well_conditioned_at_strong_damping(model):
         assert max(abs(t / t0 - 1) for _, t in scaled) < 3e-13, u
 
 
+@pytest.mark.slow
 def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():
     assert str(critical_damping_exact(model_from("tsuji"))) == "sqrt(5)" and critical_damping_exact(model_from("linear")) == 2
     assert critical_damping_exact(model_from("viscoelastic")) is None
@@ -100,6 +102,7 @@ def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():
         assert 0 < exact - _critical(a, b, known=False) < 5e-3 * exact
 
 
+@pytest.mark.slow
 def test_trapping_critical_damping_is_bisected_again():
     from derivation.model import REGISTRY
 
@@ -131,6 +134,7 @@ def test_hunt_crossley_lambert_w_is_the_integration(u):
 @pytest.mark.parametrize("model, criterion", [
     ("viscoelastic", "xi"), ("viscoelastic", "force"), ("hunt-crossley", "xi"), ("tsuji", "force"),
     ("linear", "force"), ("hertz-dashpot", "force"), ("a=2,b=3/4", "xi"), ("a=2,b=3/4", "force")])
+@pytest.mark.slow
 def test_asymptotic_exponents_are_the_integration_s(model, criterion):
     # the local slope d ln eps / d ln u between u = 300 and 600 against the derived exponent
     model = model_from(model)
@@ -157,6 +161,7 @@ MODULE_CASES = [(name, criterion) for name in ("viscoelastic", "tsuji", "hertz-d
 
 
 @pytest.mark.parametrize("name, criterion", MODULE_CASES)
+@pytest.mark.slow
 def test_modules_at_strong_damping_against_integration(name, criterion):
     from derivation.codegen import model_module
 
