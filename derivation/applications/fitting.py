@@ -223,6 +223,11 @@ def _as_floats(column, fmt):
     """The column as floats, NaN where a cell is not a plain number (a string for CSV, an int or float for JSON:
     the rows with a NaN are checked one by one).  Converted in blocks: a block with a bad cell cell by cell."""
     plain = (int, float) if fmt == "json" else (str,)
+    if fmt == "json" and set(map(type, column)) <= _NUMBERS:  # the common JSON table: numbers only, at once
+        try:
+            return np.array(column, dtype=float)
+        except OverflowError:  # an integer beyond double range: found below, cell by cell
+            pass
     out = np.empty(len(column))
     for start in range(0, len(column), _BLOCK):
         block = column[start:start + _BLOCK]

@@ -321,8 +321,8 @@ def strong_grid(approximant):
         # H_MIN_TRAPPING u_c), then past
         stop = next((p[0] for p in approximant.duration_tail + approximant.eps_tail
                      if p[2] in ("crit-power", "crit-log")), u_c)  # the linear law's exact pieces: no stop
-        hs = [h for h in (0.03, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9)
-              if u_c * (1 - h) < stop]
+        closer = (1e-7, 3e-8, 1e-8, 3e-9, 1e-9) if regime(approximant.model) == "trapping" else ()
+        hs = [h for h in (0.03, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7) + closer if u_c * (1 - h) < stop]
         hs += [0.5 * (a + b) for a, b in zip(hs, hs[1:], strict=False)]  # and between them
         # past it: not u_c itself, which the bisection knows to 13 digits only (a u within 1e-12 of it still returns,
         # with eps of 1e-14)
