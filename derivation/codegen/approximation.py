@@ -317,7 +317,7 @@ def strong_grid(approximant):
         us += [u * 2 ** (f / 5) for f in (0.37, 1.41, 2.29, 3.53, 4.61) if u * 2 ** (f / 5) < top]
         u *= 2
     if u_c is not None:
-        # into the near-critical pieces, down to where they stop (eps 1e-200, u_c - u = H_MIN u_c or
+        # into the near-critical pieces, down to where they stop (u_c - u = H_MIN u_c, or
         # H_MIN_TRAPPING u_c), then past
         stop = next((p[0] for p in approximant.duration_tail + approximant.eps_tail
                      if p[2] in ("crit-power", "crit-log")), u_c)  # the linear law's exact pieces: no stop

@@ -35,7 +35,7 @@ from ..arbiter.taylor import collide_taylor
 from ..progress import bar
 from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, has_closed_collision, regime
 
-__all__ = ["tails", "evaluate_tail", "closed_eps", "U_FAR", "H_MIN", "EPS_FLOOR"]
+__all__ = ["tails", "evaluate_tail", "closed_eps", "U_FAR", "H_MIN", "H_MIN_TRAPPING"]
 
 #: The largest u the strong-damping pieces are integrated to; beyond it the asymptotic power law.
 U_FAR = 1000.0
@@ -49,9 +49,6 @@ H_MIN = 1e-7
 H_MIN_TRAPPING = 1e-12
 #: Where the near-critical variable takes over: ``u_c - u <= H_CRIT u_c``.
 H_CRIT = 0.05
-#: The near-critical pieces stop where eps falls below this (closer to u_c, the extrapolation in ln(u_c - u),
-#: not certified: the scale-free laws only, within u_c - u < 1e-4 u_c or so).
-EPS_FLOOR = 1e-200
 _MAX_DEGREE = 40
 
 
@@ -172,35 +169,24 @@ def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
         else:
             dur_pieces.append((U_FAR, math.inf, "power", (0.0, 1.0), (lf - float(r) * math.log(U_FAR), float(r))))
         return tuple(eps_pieces), tuple(dur_pieces), worst
-    # near the critical damping: y = ln(u_c - u) from ln(H_CRIT u_c) down a decade at a time to ln(H_MIN u_c), or
-    # to where eps falls below EPS_FLOOR (the scale-free laws: eps ~ exp(-pi sqrt(u_c / 2h)); Tsuji's duration
-    # grows as fast, 7e19 time units at h = 1e-4)
-    # u_c as hi + lo (the modules compute u_c - u as (hi - u) + lo); the closed-form laws' references are taken at
-    # u = u_c - e^y exactly (mpmath), the others' at the float nearest to it
-    # the trapping laws' references next to u_c: high-precision integration at u = u_c - e^y exactly (in double
-    # precision eps there is only as good as rtol / h: 2e-4 off at h = 1e-7 for hertz-dashpot)
+    # near the critical damping (a scale-free law with its closed form, or a trapping law): y = ln(u_c - u) from
+    # ln(H_CRIT u_c) down a decade at a time to ln(H_MIN u_c), the trapping laws' to ln(H_MIN_TRAPPING u_c); the
+    # references at u = u_c - e^y exactly (mpmath): the closed forms, or high-precision integration (in double
+    # precision eps there is only as good as rtol / h: 2e-4 off at h = 1e-7 for hertz-dashpot); u_c as hi + lo for
+    # the modules, which compute u_c - u as (hi - u) + lo
     parts = critical_damping_parts(model)
     hi_c, lo_c = parts if parts is not None else (u_c, 0.0)
     closed_law = has_closed_collision(model)
-    trapping = kind == "trapping" and not closed_law
-    u_c_exact = critical_damping_digits(model, 40) if closed_law or trapping else None
-    h_min = H_MIN_TRAPPING if trapping else H_MIN
-
-    def eps_at(h):  # the closed forms go down to H_MIN: exact, and cheap (the integration's cost grows with 1/eps)
-        if closed_law or trapping:
-            return math.inf
-        return math.exp(at_u(u_c * (1 - h))[0])
-
+    u_c_exact = critical_damping_digits(model, 40)
+    h_min = H_MIN_TRAPPING if kind == "trapping" else H_MIN
     h = H_CRIT
-    while h / 10 >= h_min * (1 - 1e-9) and eps_at(h / 10) > EPS_FLOOR:
+    while h / 10 >= h_min * (1 - 1e-9):
         h /= 10
     y_hi, y_lo = math.log(H_CRIT * u_c), math.log(h * u_c)
     cuts = np.linspace(y_hi, y_lo, max(2, round(math.log10(H_CRIT / h)) + 1))
     near = {}
 
     def at_y(y):
-        if not (closed_law or trapping):
-            return at_u(u_c - math.exp(y))
         if y not in near:
             with mpmath.workdps(40):
                 u = u_c_exact - mpmath.exp(y)
