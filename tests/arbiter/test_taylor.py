@@ -61,6 +61,23 @@ def test_a_whole_collision_of_a_fractional_law_against_odefun_s():
             assert abs(g / o - 1) < mpmath.mpf(10) ** -18
 
 
+@pytest.mark.slow
+def test_next_to_the_critical_damping_against_odefun_s():
+    # h = 1 - u/u_c = 1e-8 for hertz-dashpot, where eps is 1e-8 and the path creeps into X = 0: the reference of
+    # tests/codegen/test_near_critical.py, checked here by mpmath's odefun through the phases
+    from derivation.arbiter.critical import critical_damping_digits
+    from derivation.arbiter.integration import collide_scaled_mp
+    from derivation.arbiter.taylor import collide_taylor
+
+    model = model_from("hertz-dashpot")
+    with mpmath.workdps(30):
+        u = critical_damping_digits(model, 25) * (1 - mpmath.mpf("1e-8"))
+        got = collide_taylor(model, u, dps=25)
+        other = collide_scaled_mp(u, 18, "xi", model)
+        for g, o in zip(got, other, strict=True):
+            assert abs(g / o - 1) < mpmath.mpf(10) ** -14
+
+
 @pytest.mark.parametrize("name, g, c, k", [("viscoelastic", 1.0, 1.1725820536552238e-06, 6.3e11),
                                            ("hertz-dashpot", 0.5, 3000.0, 1e9), ("linear", 1.0, 50.0, 1e5)])
 def test_physical_units_against_scipy(name, g, c, k):
