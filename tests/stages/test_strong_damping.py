@@ -287,7 +287,7 @@ def test_fast_manifold_is_invariant():
     # W' = phi(W) with phi = (1 + b) X'(X) from the series: phi phi' + u phi + (1 + b) W^p = 0 to its digits
     import mpmath
 
-    from derivation.arbiter.critical import fast_manifold
+    from derivation.arbiter.strong_damping import fast_manifold
 
     b, p, u = mpmath.mpf(0), mpmath.mpf(3) / 2, mpmath.mpf("1.13")
     with mpmath.workdps(40):
