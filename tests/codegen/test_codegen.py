@@ -73,10 +73,14 @@ def test_header_is_self_describing(module_path):
         assert word in head
 
 
+@pytest.mark.release
 @pytest.mark.slow
 def test_shipped_module_regenerates_byte_for_byte():
     # recompute from scratch (series, approximants, certification by integration) in a fresh process, and render
-    # the module from it and from the shipped data
+    # the module from it and from the shipped data.  Before a release only (python -m pytest -m release): 900 s of
+    # its 1,400 are the strong-damping pieces fitted to scipy's integration at 540 u, 330 s the certificate; the
+    # suite regenerates the linear law's module (tests/interfaces/test_models_interfaces.py) and checks every
+    # shipped module against direct integration, which is what the paper's module's correctness rests on
     from derivation.codegen import generate
 
     code = "import sys; from derivation.codegen import generate; sys.stdout.write(generate(use_shipped=False))"
