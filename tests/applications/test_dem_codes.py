@@ -22,12 +22,25 @@ TOL = 1e-4
 
 
 def two_random_types(rng, lo, hi):
-    """Targets of the three pairs, and radii, densities, moduli, Poisson ratios of two types and a speed."""
+    """Targets of the three pairs, and radii, densities, moduli, Poisson ratios of two types and a speed.
+
+    The types are drawn again until their Hertz contact times ``R (density / Y)^(2/5)`` lie within a factor 10:
+    the snippet's timestep resolves the shortest contact, so a pair whose contact lasts a hundred times longer
+    runs a hundred times the steps (318,000, 30 s of LIGGGHTS for one wall) and checks nothing more."""
     targets = [float(x) for x in rng.uniform(lo, hi, 3)]
-    radii = [float(x) for x in 10 ** rng.uniform(-3, -1.5, 2)]
-    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
-    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.3, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
-    return targets, radii, dens, Y, nu, float(rng.uniform(0.3, 5.0))
+    return (targets, *two_types(rng, (-3, -1.5), (8, 11.3)), float(rng.uniform(0.3, 5.0)))
+
+
+def two_types(rng, radius_decades, modulus_decades):
+    """Radii, densities, moduli and Poisson ratios of two types whose contact times are within a factor 10."""
+    while True:
+        radii = [float(x) for x in 10 ** rng.uniform(*radius_decades, 2)]
+        dens = [float(x) for x in rng.uniform(900, 9000, 2)]
+        Y = [float(x) for x in 10 ** rng.uniform(*modulus_decades, 2)]
+        nu = [float(x) for x in rng.uniform(0.15, 0.45, 2)]
+        times = [r * (d / y) ** 0.4 for r, d, y in zip(radii, dens, Y, strict=True)]
+        if max(times) < 10 * min(times):
+            return radii, dens, Y, nu
 
 
 def need(code):
@@ -157,9 +170,7 @@ def test_liggghts_random_materials_pairs_and_targets(seed):
     rng = np.random.default_rng(100 + seed)
     criterion = ("xi", "force")[seed % 2]
     targets = [float(x) for x in rng.uniform(0.15, 0.95, 3)]
-    radii = [float(x) for x in 10 ** rng.uniform(-3.5, -1.5, 2)]
-    dens = [float(x) for x in rng.uniform(900, 9000, 2)]
-    Y, nu = [float(x) for x in 10 ** rng.uniform(8, 11.5, 2)], [float(x) for x in rng.uniform(0.15, 0.45, 2)]
+    radii, dens, Y, nu = two_types(rng, (-3.5, -1.5), (8, 11.5))
     g = float(rng.uniform(0.2, 8.0))
     p = liggghts(targets, g, Y, nu, radii, dens, criterion=criterion)
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
@@ -240,21 +251,16 @@ def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
     assert len(rows) == 11
     for r in rows:
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r
+    # the 2026 sources multiply Marshall's polynomial by sqrt 2; the installed 22 Jul 2025 release does not
+    tsuji = {(r["version"], r["setting"]): r for r in rows if r["code"] == "lammps"}["22 Jul 2025", "hertz + damping tsuji"]
+    assert abs(tsuji["measured"] - 0.616) < 1e-3  # not the 0.4999 the 2026 formula gives
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("target", [0.15, 0.37, 0.73, 0.97])
+@pytest.mark.parametrize("target", [0.15, 0.97])  # the ends of the range; 0.5 above
 def test_audit_predictions_hold_at_other_targets(target):
     for r in _installed_rows((target,)):
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r
-
-
-@pytest.mark.slow
-def test_lammps_2025_damping_tsuji_has_no_sqrt2():
-    # the 2026 sources multiply Marshall's polynomial by sqrt 2; the installed 22 Jul 2025 release does not
-    rows = {(r["version"], r["setting"]): r for r in _installed_rows((0.5,)) if r["code"] == "lammps"}
-    measured = rows["22 Jul 2025", "hertz + damping tsuji"]["measured"]
-    assert abs(measured - 0.616) < 1e-3  # not the 0.4999 the 2026 formula gives
 
 
 def test_audit_command_json():
