@@ -144,7 +144,7 @@ def compare(damping, stiffness, velocities, terms=30, criterion="xi", model=VISC
 
     Examples
     --------
-    >>> row = compare(0.01, 1.0, [1.0])[0]
+    >>> row = compare(0.01, 1.0, [1.0], terms=10)[0]   # u^10 = 6e-19
     >>> row["u"], abs(row["eps_error"]) < 1e-12
     (0.015, True)
     """
