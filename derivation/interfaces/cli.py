@@ -28,7 +28,7 @@ import warnings
 from ..checks import InputError
 from ..progress import enable, heartbeat
 from ..version import __version__
-from .commands import SUMMARIES, command
+from .commands import DESCRIPTIONS, EXAMPLES, SUMMARIES, command
 
 __all__ = ["main", "main_entry", "one_line", "MAX_ECHO", "parser"]
 
@@ -68,9 +68,25 @@ def parser(only=None):
     for name, summary in SUMMARIES.items():
         if only is None or name == only:
             command(name).add_parser(sub)
+            _teach(sub.choices[name], name)
         else:
             sub.add_parser(name, help=summary)
     return p
+
+
+class _Formatter(argparse.HelpFormatter):
+    # paragraphs wrapped one by one; a paragraph of indented lines (the examples) kept as written
+    def _fill_text(self, text, width, indent):
+        return "\n\n".join(block if block.startswith("  ") else super(_Formatter, self)._fill_text(block, width, indent)
+                           for block in text.split("\n\n"))
+
+
+def _teach(p, name):
+    """A subcommand's help: what it does first, its examples last (after its own notes)."""
+    p.formatter_class = _Formatter
+    p.description = DESCRIPTIONS[name]
+    examples = "Examples:\n\n" + "\n".join(f"  {line}" for line in EXAMPLES[name])
+    p.epilog = f"{p.epilog}\n\n{examples}" if p.epilog else examples
 
 
 def _chosen(argv):

@@ -1,6 +1,8 @@
 """The command line contract of CONVENTIONS.md."""
 
 import json
+import subprocess
+import sys
 from fractions import Fraction
 
 import pytest
@@ -201,3 +203,46 @@ def test_long_work_shows_progress_on_a_terminal():
     assert os.waitstatus_to_exitcode(status) == 0
     assert b"derivation series: working, 2 s" in seen or b"derivation series: working, 3 s" in seen, seen
     assert seen.rstrip().endswith(b"done") and b"\r\x1b[K" in seen  # erased before the answer
+
+
+def _example_lines():
+    from derivation.interfaces.commands import EXAMPLES
+
+    return [(name, line) for name, lines in EXAMPLES.items() for line in lines]
+
+
+def test_every_subcommand_s_help_says_what_it_does_and_ends_with_examples(cli):
+    from derivation.interfaces.commands import DESCRIPTIONS, EXAMPLES, SUMMARIES
+
+    assert set(DESCRIPTIONS) == set(EXAMPLES) == set(SUMMARIES)
+    for name in SUMMARIES:
+        text = cli(name, "--help").stdout
+        first = text.split("\n\n")[1]  # after the usage
+        assert " ".join(first.split()) == DESCRIPTIONS[name], name
+        assert text.rstrip().endswith(EXAMPLES[name][-1]), name
+        assert 1 <= len(EXAMPLES[name]) <= 2 and all(line.startswith("derivation " + name) or "| derivation " + name
+                                                     in line for line in EXAMPLES[name]), name
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, line", _example_lines(), ids=[line for _, line in _example_lines()])
+def test_every_example_in_the_help_runs(name, line, tmp_path):
+    # as a user pastes it into a shell, in an empty folder; the DEM code where the example runs one
+    import os
+    import shlex
+
+    from derivation.applications.runners import available
+
+    if "--measure" in line or name == "measure":
+        if not available("lammps"):
+            if os.environ.get("CI") == "true":
+                pytest.fail("lammps must be installed for CI (.ci/run installs it)")
+            pytest.skip("lammps is not installed here")
+    if name == "figures":
+        pytest.importorskip("matplotlib")
+    command = line.replace("derivation ", f"{shlex.quote(sys.executable)} -m derivation ")
+    r = subprocess.run(["bash", "-o", "pipefail", "-c", command], cwd=tmp_path, capture_output=True, text=True,
+                       timeout=900, env=dict(os.environ, MPLBACKEND="Agg"))
+    assert r.returncode == 0 and r.stderr == "", (line, r.stderr[-2000:])
+    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert r.stdout.strip() or written, line
