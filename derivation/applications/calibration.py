@@ -219,9 +219,11 @@ def solve_u(epsilon_u, eps, u_max):
 
     Examples
     --------
-    >>> round(solve_u(lambda u: 1 - u, 0.25, 1.0), 12)
-    0.75
+    >>> round(solve_u(lambda u: 1 - u, 0.25, 1.0), 12), solve_u(lambda u: 1 - u, 1.0, 1.0)
+    (0.75, 0.0)
     """
+    if eps >= 1:  # eps(0) = 1: no damping, exactly (the bisection would end at the smallest subnormal)
+        return 0.0
     lo, hi = 0.0, float(u_max)
     for _ in range(200):
         mid = 0.5 * (lo + hi)

@@ -53,9 +53,10 @@ def add_parser(sub):
                         "(# comments) or JSON, a list of objects with those keys; --model all ranks every model")
     p.add_argument("--plot", default=None, help="with --data: write a PNG of the data, the fits and the residuals")
     p.add_argument("--eps", default=None,
-                   help="measured coefficient of restitution E, in (0, 1]; down to 0.0954 (u <= 2 in the shipped module). "
+                   help="measured coefficient of restitution E, in (0, 1] (1: no damping, A = 0). "
                         "With --for and several materials: one value per pair of types, in the order 1-1, 1-2, ..., 2-2, ...")
-    p.add_argument("--g", default=None, help="impact velocity G at which E was measured (m/s)")
+    p.add_argument("--g", default=None, help="the relative normal impact speed G at which E was measured (m/s): the speed at which the surfaces "
+                                                       "approach along the line of centres at contact (a sphere on a wall: its normal speed)")
     p.add_argument("--rho", default=None, help="rho (m^(-1/2) s^(-2)); or give the material data below")
     p.add_argument("--young", default=None, help="Young's modulus Y (Pa)")
     p.add_argument("--poisson", default=None, help="Poisson ratio nu")
@@ -69,7 +70,8 @@ def add_parser(sub):
     p.add_argument("--friction", default=None,
                    help="with --for: friction coefficient of the tangential model (default: none, frictionless, "
                         "stated in the snippet)")
-    p.add_argument("--at", default=None, help="comma-separated velocities for predictions of eps and t_c")
+    p.add_argument("--at", default=None, help="comma-separated relative normal impact speeds (m/s) at which to predict eps and t_c; with --for, "
+                                                        "the speeds the printed timestep must resolve too (default: --g)")
     p.add_argument("--k", dest="k", default=None,
                    help="other models: stiffness k per unit effective mass (for tsuji and linear eps does not depend "
                         "on g, and --g may be left out)")
@@ -81,8 +83,10 @@ def add_parser(sub):
                         "mercurydpm, yade (the installed 2023.02a: --model tsuji --criterion force) or yade@2024.02a "
                         "(vn: the viscoelastic law; not run here)")
     p.add_argument("--eps-tol", default=None,
-                   help="with --for lammps: the largest error in eps the code's integrator may add at the printed "
-                        "timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured in the code)")
+                   help="with --for lammps, liggghts or yade: the largest error in eps the code's integrator may add at "
+                        "the printed timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured "
+                        "in the code: every contact gets at least 1.5 K(eps)/tol steps, K the code's measured error "
+                        "constant, so the cost grows as 1/tol)")
     format_option(p, ("text", "json"))
     return p
 
@@ -104,7 +108,7 @@ def run(args, out):
     if foreign:
         raise InputError(_FOREIGN[foreign].format(name=model.name))
     if args.g is None and not model.g_independent:
-        raise InputError("calibrate needs --g (the impact velocity of the measurement)")
+        raise InputError("calibrate needs --g (the relative normal impact speed of the measurement)")
     writer = call(target, args.code, model.name, rename={"for": "--for"}) if args.code is not None else None
     if writer is not None and model.name not in writer.models and writer.note:  # a version that writes other laws
         # Yade 2023.02a runs the criterion force only

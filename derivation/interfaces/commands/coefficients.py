@@ -135,7 +135,7 @@ def _family(K, D, args, model, out):
     out.write(f"# eps(u) = 1 + sum_p e_p u^p,  duration = T_0 (1 + sum_p d_p u^p) in the time unit L/g,  "
               f"u = {model.u_formula}\n")
     if model.g_independent:
-        out.write("# u does not contain g: eps does not depend on the impact velocity\n")
+        out.write("# u does not contain g: eps does not depend on the relative normal impact speed\n")
     out.write(f"T_0 = {T_0}\n")
     _rows(e, d, out)
     if exact:

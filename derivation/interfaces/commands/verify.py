@@ -33,7 +33,7 @@ def add_parser(sub):
     p.add_argument("--c", dest="c", default=None, help="damping constant c of another model (units of k, b)")
     p.add_argument("--k", dest="k", default=None, help="stiffness k per unit effective mass of another model")
     p.add_argument("--g", default=None,
-                   help="comma-separated impact velocities (m/s); default: a range with u <= 0.6.  Direct integration "
+                   help="comma-separated relative normal impact speeds (m/s); default: a range with u <= 0.6.  Direct integration "
                         "needs u <= 20; the series is shown only inside its radius (u < 1.39 for the paper's law)")
     p.add_argument("--order", default="30", help=f"number of series terms compared, 1 to {MAX_TERMS} (default 30)")
     p.add_argument("--paper-fit", action="store_true",
