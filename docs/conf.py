@@ -33,6 +33,8 @@ source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-n
 root_doc = "index"
 exclude_patterns = ["_build", "notebooks/figures", "notebooks/.ipynb_checkpoints", "**/.ipynb_checkpoints"]
 nitpicky = False
+# quotes and ellipses only: with dashes on, "--model" in prose became an en dash and could not be pasted
+smartquotes_action = "qe"
 
 # the API reference: the numpydoc docstrings, every name of each module's __all__ (pages written by the extension)
 autosummary_generate = False

@@ -224,7 +224,9 @@ def _option_lines(command, action):
 
 
 def _rst_escape(text):
-    return " ".join(text.replace("\\", "\\\\").replace("*", "\\*").replace("`", "\\`").replace("|", "\\|").split())
+    # "@" escaped: docutils makes "yade@2024.02a" a mailto link otherwise
+    return " ".join(text.replace("\\", "\\\\").replace("*", "\\*").replace("`", "\\`").replace("|", "\\|")
+                    .replace("@", "\\@").split())
 
 
 def cli_lines():
@@ -254,8 +256,12 @@ def cli_lines():
                 raise ExtensionError(f"two options of {name} share the label {label} in the CLI reference")
             labels.add(label)
             lines += _option_lines(name, action)
-        if sub.epilog:
-            lines += [".. rubric:: Limits and notes", "", _rst_escape(sub.epilog), ""]
+        notes, _, examples = (sub.epilog or "").partition("Examples:\n\n")
+        if notes.strip():
+            lines += [".. rubric:: Limits and notes", "", _rst_escape(notes), ""]
+        if examples.strip():
+            lines += [".. rubric:: Examples", "", ".. code-block:: sh", ""]
+            lines += [f"   {line.strip()}" for line in examples.strip().splitlines()] + [""]
     return lines
 
 

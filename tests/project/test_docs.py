@@ -234,6 +234,20 @@ def test_every_subcommand_and_option_has_its_entry_in_the_cli_reference(site):
 
 
 @pytest.mark.slow
+def test_the_cli_reference_can_be_pasted_into_a_shell(site):
+    # no option turned into an en dash, no version taken for an e-mail address, every example a code block
+    from derivation.interfaces.commands import EXAMPLES
+
+    text = _read(site / "cli.html")
+    plain = html.unescape(re.sub(r"<[^>]+>", "", text))
+    assert not re.search("[\u2013\u2014][a-zA-Z]", plain), re.search(".{40}[\u2013\u2014][a-zA-Z].{40}", plain)
+    assert "mailto:" not in text
+    for lines in EXAMPLES.values():
+        for line in lines:
+            assert line in plain, line
+
+
+@pytest.mark.slow
 def test_every_notebook_page_shows_its_figures(site):
     import nbformat
 
