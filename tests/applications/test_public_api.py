@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import derivation
-from derivation.arbiter.integration import collide, collide_scaled_mp
+from derivation.arbiter.integration import collide
+from derivation.arbiter.taylor import collide_taylor
 from derivation.model import MODELS, model_from
 
 GLASS = derivation.Material(63e9, 0.24, 2500.0)
@@ -94,11 +95,13 @@ def test_epsilon_and_collision_time_against_direct_integration(model, criterion,
 
 
 @pytest.mark.slow
-def test_a_member_without_a_module_against_the_mpmath_integrator():
+def test_a_member_without_a_module_against_the_high_precision_integrator():
+    # derivation.epsilon integrates such a member with scipy in double precision; the reference is the Taylor
+    # integrator at 20 digits (itself checked against mpmath's odefun for a=5/2,b=1/3, tests/arbiter/test_taylor.py)
     model = model_from("a=2,b=1/3")
     for u in (0.3,):
         c = model.damping_for(u, 1.0, 1.0)
-        e_mp, t_mp = collide_scaled_mp(u, 20, "xi", model)
+        e_mp, t_mp = collide_taylor(model, u, 20)
         assert derivation.epsilon(1.0, c, 1.0, model=model) == pytest.approx(float(e_mp), rel=1e-11)
         assert derivation.collision_time(1.0, c, 1.0, model=model) == pytest.approx(float(t_mp), rel=1e-11)
 
