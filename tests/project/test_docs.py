@@ -1,6 +1,6 @@
 """The documentation site, checked as a reader would check it, and the README as the front door.
 
-The slow test builds the site from scratch with warnings as errors (``python -m sphinx -W -b html docs OUT``, the
+The slow test builds the site from scratch with warnings as errors (``python -m sphinx -W -j auto -b html docs OUT``, the
 command the README gives), then reads the HTML: a page for every public module with an entry for every name of its
 ``__all__``, an entry for every subcommand and option of the parser, every notebook page with an image in each
 cell that draws a figure, the errata with their checks, the audit table the library renders, and every internal
@@ -179,7 +179,9 @@ def site(tmp_path_factory):
         pytest.skip(f"the docs extra is not installed: {', '.join(missing)}")
     out = tmp_path_factory.mktemp("site")
     env = dict(os.environ, PYTHONWARNINGS="")
-    run = subprocess.run([sys.executable, "-m", "sphinx", "-W", "-E", "-b", "html", "-d", str(out / "doctrees"),
+    # -j auto: the notebooks execute in parallel once the suite's other worker is done (4.6 min instead of about 7
+    # here); each is executed here only, once per run
+    run = subprocess.run([sys.executable, "-m", "sphinx", "-W", "-E", "-j", "auto", "-b", "html", "-d", str(out / "doctrees"),
                           str(DOCS), str(out / "html")], capture_output=True, text=True, cwd=ROOT, env=env,
                          timeout=1500)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-6000:]
