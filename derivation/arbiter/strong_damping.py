@@ -162,8 +162,8 @@ def shoot(model, u_1, u_2, dps, which=0, u0=None):
 
 def known_digits(model):
     """u_c of a named trapping law to 30 digits as its registry entry stores it
-    (:attr:`derivation.model.Entry.critical_digits`; the double-precision bisection of :func:`critical_damping`
-    agrees to its 13 digits, and the test suite shoots again with :func:`derivation.arbiter.critical.critical_damping_mp`
+    (:attr:`derivation.model.Entry.critical_digits`; the double-precision route of :func:`critical_damping`
+    agrees to the last bit, and the test suite shoots again with :func:`derivation.arbiter.critical.critical_damping_mp`
     to 28), else None.
 
     Examples

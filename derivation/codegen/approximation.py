@@ -324,7 +324,7 @@ def strong_grid(approximant):
         closer = (1e-7, 3e-8, 1e-8, 3e-9, 1e-9) if regime(approximant.model) == "trapping" else ()
         hs = [h for h in (0.03, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7) + closer if u_c * (1 - h) < stop]
         hs += [0.5 * (a + b) for a, b in zip(hs, hs[1:], strict=False)]  # and between them
-        # past it: not u_c itself, which the bisection knows to 13 digits only (a u within 1e-12 of it still returns,
+        # past it: not u_c itself, a double within an ulp of the true value (a u within 1e-12 of it still returns,
         # with eps of 1e-14)
         us = [x for x in us if x < u_c * 0.95] + [u_c * (1 - h) for h in hs] + [1.001 * u_c, 1.01 * u_c, 10 * u_c]
     return us + [2 * U_FAR, 1e6] if u_c is None else us

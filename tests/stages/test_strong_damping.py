@@ -103,12 +103,14 @@ def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():
 
 
 @pytest.mark.slow
-def test_trapping_critical_damping_is_bisected_again():
+def test_trapping_critical_damping_is_found_again():
+    # the coarse bisection and the shot of critical_damping against the 30 digits stored from the odefun route
     from derivation.model import REGISTRY
 
     for e in REGISTRY.values():
         if e.critical_digits is not None:
-            assert abs(_critical(str(e.model.a), str(e.model.b), known=False) - float(e.critical_digits)) < 1e-10
+            found = _critical(str(e.model.a), str(e.model.b), known=False)
+            assert abs(found / float(e.critical_digits) - 1) < 1e-15, (e.model.name, found)
     u_c = critical_damping(model_from("hertz-dashpot"))
     # just below: the spheres come back, slowly; just above: never (eps = 0, infinite duration)
     eps, t, _ = integrated("hertz-dashpot", 0.98 * u_c, "xi")
