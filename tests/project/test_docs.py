@@ -96,8 +96,11 @@ def test_cli_reference_source_names_every_subcommand_and_option():
         for action in sub._actions:
             for option in action.option_strings:
                 assert f"``{option}``" in text, (name, option)
-        if sub.epilog:
-            assert " ".join(sub.epilog.split())[:60].replace("*", "\\*") in text, name
+        notes, _, examples = (sub.epilog or "").partition("Examples:\n\n")
+        if notes.strip():
+            assert " ".join(notes.split())[:60].replace("*", "\\*").replace("@", "\\@") in text, name
+        for line in examples.strip().splitlines():
+            assert f"\n   {line.strip()}\n" in text, (name, line)
 
 
 def test_a_command_shown_on_a_page_that_fails_fails_the_build(tmp_path):
