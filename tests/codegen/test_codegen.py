@@ -98,6 +98,7 @@ def test_cli_codegen_default_is_the_shipped_module(module_path):
     assert module_path.read_text(encoding="utf-8") == generate()
 
 
+@pytest.mark.slow
 def test_golden_files():
     sys.path.insert(0, str(GOLDEN))
     try:

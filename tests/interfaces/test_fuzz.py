@@ -98,6 +98,7 @@ def test_large_tables_with_a_bad_row_are_refused_within_the_budget(case):
         assert status == 2
 
 
+@pytest.mark.slow
 @fast(12)
 @given(env=st.sampled_from([{"MPLBACKEND": "nosuchbackend"}, {"MPLBACKEND": ""}, {"HOME": "/proc"},
                             {"MPLCONFIGDIR": "/proc/x"}, {"HOME": "/nonexistent", "MPLBACKEND": "agg"}]),

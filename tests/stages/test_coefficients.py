@@ -70,6 +70,7 @@ def test_against_direct_high_precision_integration(k):
         assert abs(r.T[k - 1] - ref_t) <= mpmath.mpf(10) ** (2 - digits) * max(1, abs(ref_t))
 
 
+@pytest.mark.slow
 def test_digits_stable_when_raised():
     low = coefficients(12, 25)
     high = coefficients(12, 55)

@@ -50,6 +50,7 @@ def test_closed_forms_at_the_named_laws():
     assert sympy.simplify(d["1"] - sympy.sqrt(5) * sympy.pi / 50) == 0
 
 
+@pytest.mark.slow
 def test_hunt_crossley_duration_is_rational():
     # derived through the first integral; the rationals were first identified by PSLQ on the 80-digit series
     e, d, _ = exact_terms(model_from("hunt-crossley"), "xi", 5)
@@ -239,6 +240,7 @@ def test_calibration_inverts_the_closed_forms():
         assert r.route == "closed form" and abs(r.check - 0.3) < 1e-11, (law, r.check)
 
 
+@pytest.mark.slow
 def test_a_law_whose_radicals_sympy_does_not_cancel():
     # a = 35/12: sympy wrote m = ((a+1)/2)^(1/(a+1)) in two radical forms and m/m stayed a quotient ("the constant
     # term must be 1", an internal error of coefficients --exact); the stages now run on a symbol for m

@@ -101,9 +101,9 @@ def _series(terms, u):
         return 1 + sum(v * uu ** (mpmath.mpf(p.numerator) / p.denominator) for p, v in terms.items())
 
 
-# hunt-crossley and a=2,b=1/3 take over 5 s each (their general kernels at 20 digits): in the slow set
-@pytest.mark.parametrize("name", [n for n in NAMES if n != "hunt-crossley"]
-                         + [pytest.param(n, marks=pytest.mark.slow) for n in ("hunt-crossley", model_from("a=2,b=1/3"))])
+# 6 to 21 s each on 2 cores (the series at 20 digits, the integration): in the slow set
+@pytest.mark.slow
+@pytest.mark.parametrize("name", [n for n in NAMES if n != "hunt-crossley"] + ["hunt-crossley", model_from("a=2,b=1/3")])
 @pytest.mark.parametrize("criterion", ["xi", "force"])
 def test_series_against_direct_integration(name, criterion):
     model = model_from(name)
@@ -142,6 +142,7 @@ def test_no_g_dependence_flag():
     assert math.isclose(float(MODELS["hunt-crossley"].velocity_exponent), 1.0)
 
 
+@pytest.mark.slow
 def test_tsuji_closed_form_found_here():
     # Found by the conversion audit: with criterion xi the Tsuji law has eps = exp(-pi u / sqrt(5 - u^2)), the
     # linear spring's exp(-pi w / sqrt(4 - w^2)) at w = 2u/sqrt(5) (Antypov and Elliott, EPL 94, 50004 (2011),

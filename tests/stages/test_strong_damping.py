@@ -150,6 +150,7 @@ def test_asymptotic_exponents_are_the_integration_s(model, criterion):
     assert abs(tslope - float(r)) < 0.08, (tslope, r)
 
 
+@pytest.mark.slow
 def test_the_paper_law_constant():
     # eps u^5 of the paper's law with the criterion xi is constant to 12 digits from u = 50 on
     ks = [integrated("viscoelastic", u, "xi")[0] * u**5 for u in (50.0, 100.0, 400.0)]
