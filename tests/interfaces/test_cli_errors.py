@@ -107,6 +107,7 @@ def test_extreme_values_that_have_answers():
     assert abs(float(doc["eps_direct_integration"]) - 0.1) < 1e-11
 
 
+@pytest.mark.slow
 def test_verify_marks_values_beyond_the_radius():
     out = io.StringIO()
     # u = 0.3 and u = 7.5: the second is beyond the radius 1.39, shown from integration only

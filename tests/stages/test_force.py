@@ -118,6 +118,7 @@ def test_cli_calibrate_force_recovers_A(cli):
     assert doc["criterion"] == "force" and abs(float(doc["A"]) / A - 1) < 1e-8
 
 
+@pytest.mark.slow
 def test_cli_verify_and_series_take_the_criterion(cli):
     import json
 
