@@ -186,7 +186,10 @@ def _critical(a, b, known=True):
     # does; the secant from two shots below it, where the path comes down fast (above u_c it creeps down the
     # force-free line: seconds a shot, or never, from 1 % over); the shot is nearly linear in u there
     lo = _bracket(model, 1e-2, horizon=100, floor=1e-12, rtol=1e-9)[0]
-    return float(shoot(model, 0.98 * lo, 0.99 * lo, 17))
+    try:
+        return float(shoot(model, 0.98 * lo, 0.99 * lo, 17))
+    except ArithmeticError:  # pragma: no cover - a secant step far above u_c (none seen): the fine bisection
+        return sum(_bracket(model, 1e-13)) / 2
 
 
 def _bracket(model, tol, lo=0.0, hi=1.0, **coarse):
