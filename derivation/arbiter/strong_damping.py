@@ -9,7 +9,7 @@ damping u_c is where the path from the start just stops meeting it.  :func:`retu
 integration; :func:`critical_damping` bisects on it coarsely (to 1 %) and then shoots (:func:`shoot`): the
 critical path is the one that enters ``X = 0`` along the origin's fast direction (:func:`fast_manifold`), so u_c
 is the root of the path's speed minus the manifold's at a small ``X*``, by secant iterations with the Taylor
-integrator of :mod:`derivation.arbiter.taylor` (a second, where bisecting to 13 digits took ten to twenty).
+integrator of :mod:`derivation.arbiter.taylor` (about a second in all).
 A path counts as caught once X is 150 decades below its maximum: for the trapping laws u_c does not depend on
 that threshold (1e-60 to 1e-200 give the same 13 digits), since eps falls to 0 as a power of ``u_c - u``; for the
 scale-free laws, whose eps ``exp(-pi v / sqrt(4 - v^2))`` vanishes faster than any power, bisection in double
@@ -130,8 +130,8 @@ def shoot(model, u_1, u_2, dps, which=0, u0=None):
     ``X*`` after its maximum (:func:`derivation.arbiter.taylor.speeds_on_the_way_out`, ``dps + 10`` digits) minus
     :func:`fast_manifold`'s there, which vanishes at u_c with a sign change; to ``dps + 5`` digits, as an mpf at
     the caller's precision.  ``X*`` is chosen at ``u0`` (default ``u_1``); ``which = 1`` takes a tenth of it.
-    Start below u_c, or within about 1e-8 above it: further above, the path creeps down the force-free line to
-    ``X*`` (seconds a shot, or never).
+    Start below u_c, or at most about 1e-4 above it (measured for a=3,b=0 and a=5,b=0): from about 0.5 % above,
+    the path creeps down the force-free line to ``X*`` (seconds a shot, or never).
 
     Examples
     --------

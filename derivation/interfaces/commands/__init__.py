@@ -25,7 +25,8 @@ DESCRIPTIONS = {
               "x = Theta (1 + eta)) up to Theta^ORDER, every coefficient an exact rational, for any contact model "
               "and either way a collision ends.",
     "coefficients": "Prints the coefficients of the coefficient of restitution eps(u) = 1 - C_1 u + C_2 u^2 - ... "
-                    "and of the collision time t_c = Theta_c0 (1 + T_1 u + ...) to --digits significant digits "
+                    "and of the collision time t_c = Theta_c0 rho^(-2/5) g^(-1/5) (1 + T_1 u + ...) to --digits "
+                    "significant digits "
                     "(--exact: as exact expressions), where u is the dimensionless damping of the collision "
                     "(for the paper's law u = (3/2) A rho^(2/5) g^(1/5)); other models give the powers of their "
                     "own series, and the trapping laws their critical damping u_c.",
