@@ -22,7 +22,6 @@ header and refuse to write a module whose certified error exceeds the claim.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from math import lcm
 
 import mpmath
@@ -36,7 +35,8 @@ from ..model import VISCOELASTIC, entry
 from ..progress import bar
 from ..stages.coefficients import expansion
 from ..stages.strong_damping import collision_closed, has_closed_collision, regime
-from .tails import H_CRIT, U_FAR, evaluate_tail, tails
+from .pieces import Approximant, Piece
+from .tails import H_CRIT, U_FAR, tails
 
 __all__ = ["Approximant", "build", "certify", "u_max_limit", "terms_for", "U_MAX_LIMIT",
            "MODEL_U_MAX_LIMIT", "Piece", "strong_grid"]
@@ -75,67 +75,6 @@ def terms_for(model, criterion, u_max=None):
     if u_max is None:
         return rule[-1]
     return u_max, next((terms for top, terms in rule if u_max <= top), rule[-1][1])
-
-
-@dataclass(frozen=True)
-class Piece:
-    """``u`` in ``[lo, hi]``: ``num(u) / den(u)`` (``den = (1,)`` for a polynomial).
-
-    Coefficients are floats, highest power first (``numpy.polyval`` order).
-    """
-    lo: float
-    hi: float
-    num: tuple
-    den: tuple
-    kind: str  # "economized series" or "pade [m/m]"
-
-
-@dataclass(frozen=True)
-class Approximant:
-    """Pieces for ``eps(u)`` and ``f(u)`` plus what produced them.
-
-    ``power`` is the exponent of the variable the pieces are polynomials in:
-    ``x = u`` (1.0) for the criterion ``xi``, ``x = u^(1/2)`` (0.5) for ``force``,
-    whose series has half-integer powers.  ``lo`` and ``hi`` of a piece are in u.
-    """
-    u_max: float
-    terms: int
-    digits: int
-    tol: float
-    eps: tuple
-    duration: tuple
-    theta_c0: float
-    C: tuple
-    T: tuple
-    criterion: str = "xi"
-    power: float = 1.0
-    model: object = VISCOELASTIC
-    duration_power: float = None
-    #: the strong-damping pieces beyond ``u_max`` (:mod:`derivation.codegen.tails`), and their fit error
-    eps_tail: tuple = ()
-    duration_tail: tuple = ()
-    tail_error: float = float("nan")
-
-    @property
-    def power_of(self):
-        """``{"eps": ..., "duration": ...}``: the variable of each quantity's pieces is ``u`` to this power."""
-        return {"eps": self.power, "duration": self.power if self.duration_power is None else self.duration_power}
-
-    def evaluate(self, which, u):
-        """Evaluate ``"eps"`` or ``"duration"`` at ``u`` (floats, numpy)."""
-        pieces = self.eps if which == "eps" else self.duration
-        power = self.power_of["eps" if which == "eps" else "duration"]
-        u = np.asarray(u, dtype=float)
-        out = np.empty_like(u)
-        for p in pieces:
-            mask = (u >= p.lo) & (u <= p.hi)
-            x = u[mask] ** power
-            out[mask] = np.polyval(p.num, x) / np.polyval(p.den, x)
-        tail = self.eps_tail if which == "eps" else self.duration_tail
-        beyond = u > self.u_max
-        if tail and beyond.any():
-            out[beyond] = [next(evaluate_tail(p, x) for p in tail if p[0] < x <= p[1]) for x in u[beyond]]
-        return out
 
 
 def _series(coeffs, u):

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .tails import closed_eps
+from .pieces import closed_eps
 
 __all__ = ["CGenerator", "render", "RUNTIME"]
 

@@ -14,7 +14,7 @@ import re
 from ..model import entry
 from ..stages.strong_damping import regime
 from . import runtime
-from .tails import closed_eps
+from .pieces import closed_eps
 
 __all__ = ["PythonGenerator", "render"]
 

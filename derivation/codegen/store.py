@@ -31,7 +31,7 @@ from pathlib import Path
 
 from ..model import REGISTRY, entry
 from . import python_target, runtime
-from .approximation import Approximant, Piece
+from .pieces import Approximant, Piece
 
 __all__ = ["FORMAT", "FOLDER", "path", "as_data", "variants", "read", "write", "module"]
 

@@ -34,6 +34,7 @@ from ..arbiter.strong_damping import critical_damping
 from ..arbiter.taylor import collide_taylor
 from ..progress import bar
 from ..stages.strong_damping import collision_closed, duration_exponent, eps_exponent, has_closed_collision, regime
+from .pieces import clenshaw, closed_eps, evaluate_tail
 
 __all__ = ["tails", "evaluate_tail", "closed_eps", "U_FAR", "H_MIN", "H_MIN_TRAPPING"]
 
@@ -52,27 +53,6 @@ H_CRIT = 0.05
 _MAX_DEGREE = 40
 
 
-def closed_eps(model, criterion):
-    """``(kind, params)`` of the exact fast path of a module's eps where the law has a closed form, else None.
-
-    ``"scale-free"`` (a = 1 + 2b, criterion xi: ``exp(-pi v/sqrt(4 - v^2))``, ``v = u/params[0]``),
-    ``"oscillator-force"`` (a = 1 + 2b, criterion force: ``exp(-v t*/2)``) and ``"equal-exponents"`` (a = b, both
-    criteria: ``u eps = q`` with ``(1 - q) e^q = (1 + u) e^(-u)``, Newton's method); the runtimes evaluate them
-    for every u instead of the pieces (:func:`derivation.stages.strong_damping.eps_closed_form`).
-
-    Examples
-    --------
-    >>> from derivation.model import model_from
-    >>> closed_eps(model_from("tsuji"), "force"), closed_eps(model_from("viscoelastic"), "xi")
-    (('oscillator-force', (1.118033988749895,)), None)
-    """
-    if model.a == model.b:
-        return ("equal-exponents", ())
-    if regime(model) != "scale-free":
-        return None
-    s = math.sqrt(1 + float(model.b))
-    return ("scale-free", (s,)) if criterion == "xi" else ("oscillator-force", (s,))
-
 
 def _reference(model, g=1.0, k=1.0):
     # eps and the duration factor t / (Theta_c0 unit): from the closed forms where the law has them (the scale-free
@@ -88,12 +68,6 @@ def _reference(model, g=1.0, k=1.0):
         return eps, t / (theta_c0 * unit)
     return ref
 
-
-def _clenshaw(c, z):
-    b1 = b2 = 0.0
-    for a in c[:0:-1]:
-        b1, b2 = 2 * z * b1 - b2 + a, b1
-    return z * b1 - b2 + c[0]
 
 
 def _fit(values_at, lo, hi, tol, what):
@@ -113,7 +87,7 @@ def _fit(values_at, lo, hi, tol, what):
         vals = [f(x) for x in xs]
         coeffs = np.polynomial.chebyshev.chebfit(nodes, [v[what] for v in vals], n)
         mids = [math.cos(math.pi * (j + 1) / (n + 1)) for j in range(n)]
-        err = max(abs(_clenshaw(coeffs, z) - f(0.5 * (hi + lo) + 0.5 * (hi - lo) * z)[what]) for z in mids)
+        err = max(abs(clenshaw(coeffs, z) - f(0.5 * (hi + lo) + 0.5 * (hi - lo) * z)[what]) for z in mids)
         if err < tol:
             return tuple(float(c) for c in coeffs), err
         if best is None or err < best[1]:
@@ -225,45 +199,3 @@ def tails(model, criterion, u_lo, theta_c0, tol=(1e-13, 6e-13)):
         if model.b == 0:  # the linear law's duration, pi / w of pi: f = 1 / sqrt(1 - v^2/4), exact at every u
             dur_pieces[:] = [(u_lo, math.inf, "oscillator", (s,), ())]
     return tuple(eps_pieces), tuple(dur_pieces), worst
-
-
-def _exp(x):
-    # exp that overflows to infinity, as numpy's and C's do (a near-critical duration beyond 1e308)
-    try:
-        return math.exp(x)
-    except OverflowError:
-        return math.inf
-
-
-def evaluate_tail(piece, u):
-    """One strong-damping piece at the float ``u`` (the runtime's evaluator, in plain Python)."""
-    lo, hi, kind, params, coeffs = piece
-    if kind == "const":
-        return coeffs[0]
-    if kind == "scale-free":  # the linear oscillator at v = u / sqrt(1 + b), criterion xi
-        v = u / params[0]
-        return _exp(-math.pi * v / math.sqrt(4 - v * v)) if v < 2 else 0.0
-    if kind == "oscillator":  # the linear law's duration factor 1 / w, criterion xi; infinite past v = 2
-        v = u / params[0]
-        return 1 / math.sqrt((1 - v / 2) * (1 + v / 2)) if v < 2 else math.inf
-    if kind == "cheb-log":
-        t_lo, t_hi = params
-        z = (2 * math.log(u) - t_lo - t_hi) / (t_hi - t_lo)
-        return _exp(_clenshaw(coeffs, z))
-    if kind == "cheb-crit":
-        y_lo, y_hi, u_c, u_c_lo = params
-        z = (2 * math.log((u_c - u) + u_c_lo) - y_lo - y_hi) / (y_hi - y_lo)
-        return _exp(_clenshaw(coeffs, z))
-    if kind == "crit-power":
-        d = (params[0] - u) + params[1]
-        if d <= 0:  # at u_c itself
-            return 0.0 if coeffs[1] > 0 else math.inf
-        return _exp(coeffs[0] + coeffs[1] * math.log(d))
-    if kind == "crit-log":
-        d = (params[0] - u) + params[1]
-        return coeffs[0] + coeffs[1] * math.log(d) if d > 0 else math.inf
-    if kind == "power":
-        return _exp(coeffs[0] + coeffs[1] * math.log(u))
-    if kind == "power-log":
-        return _exp(coeffs[0] + coeffs[1] * math.log(u)) * math.log(u)
-    raise ValueError(f"unknown piece kind {kind!r}")  # pragma: no cover

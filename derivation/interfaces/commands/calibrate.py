@@ -10,12 +10,8 @@ from __future__ import annotations
 import json
 
 from ...applications.calibration import calibrate
-from ...applications.conversions import code_comparison
-from ...applications.dem import TIMESTEP_CODES, target
-from ...applications.fitting import fit, fit_all, read_data
 from ...checks import InputError, interval, number_list, positive
-from ...model import Criterion, criterion_from
-from ..figures import plot_fits
+from ...model import criterion_from
 from ..options import (
     call,
     criterion_option,
@@ -23,24 +19,19 @@ from ..options import (
     material,
     model_of,
     model_option,
-    output_file,
     stiffness_from_material,
 )
-from ..tables import (
-    calibration_json,
-    fit_as_json,
-    json_strings,
-    render_calibration,
-    render_code_comparison,
-    render_fits,
-)
-from . import SUMMARIES
+from ..tables import calibration_json, render_calibration
+from . import SUMMARIES, command
 
-__all__ = ["NAME", "add_parser", "run"]
+__all__ = ["NAME", "add_parser", "run", "inputs", "hertz_stiffness"]
 
 #: The subcommand this module implements.
 NAME = "calibrate"
 #: the stiffness flags of the two parameter conventions, and what to say when one is given to the other
+#: The parts of the command loaded only when asked for (``--data``: the fit; ``--for``: the DEM codes), so that
+#: one measurement loads neither
+_PARTS = {"data": "calibrate_data", "for": "calibrate_for"}
 _FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes --rho or the material data",
             "rho": "--rho belongs to the model viscoelastic; give --k for the model {name}"}
 
@@ -96,7 +87,7 @@ def run(args, out):
     criterion_given = args.criterion is not None
     criterion = criterion_from(args.criterion or "xi", "--criterion")
     if args.data is not None:
-        _data(args, criterion, criterion_given, out)
+        command(_PARTS["data"]).run(args, criterion, criterion_given, out)
         return
     if args.plot is not None:
         raise InputError("--plot goes with --data", name="--plot")
@@ -109,13 +100,23 @@ def run(args, out):
         raise InputError(_FOREIGN[foreign].format(name=model.name))
     if args.g is None and not model.g_independent:
         raise InputError("calibrate needs --g (the relative normal impact speed of the measurement)")
-    writer = call(target, args.code, model.name, rename={"for": "--for"}) if args.code is not None else None
-    if writer is not None and model.name not in writer.models and writer.note:  # a version that writes other laws
-        # Yade 2023.02a runs the criterion force only
-        hint = " --criterion force" if writer.code == "yade" and writer.default and criterion != "force" else ""
-        raise InputError(f"--for {args.code} writes snippets for the model{'s' * (len(writer.models) > 1)} "
-                         f"{', '.join(writer.models)} only ({writer.note}): give --model {writer.models[0]}{hint}", name="--for")
-    snippets = writer is not None and model.name in writer.models
+    if args.code is not None:  # a DEM code's input, or what its own conversion gives
+        command(_PARTS["for"]).run(args, model, criterion, out)
+        return
+    eps, g, at, mat, given = inputs(args, p_stiffness, snippets=False)
+    stiffness = hertz_stiffness(args, model, mat, given, p_stiffness)
+    r = call(calibrate, eps, g, stiffness, model, criterion, at,
+             rename={"eps": "--eps", "g": "--g", p_stiffness: f"--{p_stiffness}", "at": "--at"})
+    if args.format == "json":
+        json.dump(calibration_json(r), out)
+        out.write("\n")
+        return
+    out.write(render_calibration(r))
+
+
+def inputs(args, p_stiffness, snippets):
+    """``(eps, g, at, material, stiffness given)`` checked: one eps (a list of them for a snippet of several
+    materials), the speeds, and either the material data or the model's stiffness flag, not both."""
     if snippets:  # one measured eps, or one per pair of particle types (several materials)
         eps = [interval(x, "--eps", 0, 1, lo_open=True) for x in number_list(args.eps, "--eps")]
         eps = eps[0] if len(eps) == 1 else eps
@@ -136,96 +137,12 @@ def run(args, out):
         raise InputError("--eps-tol goes with --for (the timestep of a DEM code's snippet)", name="--eps-tol")
     if args.friction is not None and not snippets:
         raise InputError("--friction goes with --for (it sets the DEM code's tangential model)", name="--friction")
-    if snippets:
-        if mat is None:
-            raise InputError(f"--for {args.code} needs --young --poisson --radius --density, not --{p_stiffness}", name="--for")
-        friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
-        options = {} if args.eps_tol is None else {"eps_tol": interval(args.eps_tol, "--eps-tol", 1e-7, 1e-2)}
-        if options and not writer.timestep_measured:
-            raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes and versions whose "
-                             "integrator error is measured here)", name="--eps-tol")
-        if writer.takes_criterion:
-            options["criterion"] = criterion
-        _dem(writer.writer, eps, g, mat, args.wall, friction, at, args.format, out, options, model)
-        return
+    return eps, g, at, mat, given
+
+
+def hertz_stiffness(args, model, mat, given, p_stiffness):
+    """The model's stiffness: from the material data (Hertz's, for a = 3/2 only) or the flag given."""
     if mat is not None and not model.hertzian:
         raise InputError(f"the material data give a Hertz stiffness (a = 3/2); the model {model.name} has "
                          f"a = {model.a}: give --k")
-    stiffness = stiffness_from_material(mat, args.wall) if mat is not None else positive(given, f"--{p_stiffness}")
-    if args.code:
-        comparison = code_comparison(writer.code, model, eps, criterion)
-        if comparison["u_exact"] is None:  # nothing to compare: the target is out of the law's reach
-            raise InputError(f"--eps {eps}: no damping of the model {model.name} gives this eps with the criterion "
-                             f"{criterion}, so no setting of {comparison['code']} can", name="--eps")
-        out.write(render_code_comparison(comparison, args.format))
-        return
-    r = call(calibrate, eps, g, stiffness, model, criterion, at,
-             rename={"eps": "--eps", "g": "--g", p_stiffness: f"--{p_stiffness}", "at": "--at"})
-    if args.format == "json":
-        json.dump(calibration_json(r), out)
-        out.write("\n")
-        return
-    out.write(render_calibration(r))
-
-
-def _data(args, criterion, criterion_given, out):
-    """``calibrate --data FILE``: weighted least squares of the damping on the certified evaluators."""
-    for flag, value in (("--eps", args.eps), ("--g", args.g), ("--for", args.code), ("--at", args.at),
-                        ("--friction", args.friction), ("--eps-tol", args.eps_tol)):
-        if value is not None:
-            raise InputError(f"{flag} does not go with --data (the table gives the measurements; {flag} belongs to "
-                             "one measurement or --for)", name=flag)
-    plot = output_file(args.plot, "--plot") if args.plot is not None else None
-    if plot is not None and not plot.lower().endswith(".png"):
-        raise InputError(f"--plot must name a .png file, got {plot}", name="--plot")
-    all_models = args.model.strip().lower() == "all"
-    model = None if all_models else model_of(args)
-    mat = material(args)
-    given = [x for x in (args.rho, args.k) if x is not None]
-    if len(given) + (mat is not None) != 1:
-        raise InputError("--data needs exactly one of --rho, --k or the material data (--young --poisson --radius "
-                         "--density); the other models use k = rho", name="--data")
-    if args.wall and mat is None:
-        raise InputError("--wall needs the material data (--young --poisson --radius --density): with --rho or --k "
-                         "the stiffness is already that of the collision measured", name="--wall")
-    if mat is not None:
-        rho = stiffness_from_material(mat, args.wall)
-    else:
-        rho = positive(given[0], "--rho" if args.rho is not None else "--k")
-    data = call(read_data, args.data, rename={"data": "--data"})
-    if all_models:
-        criteria = (criterion,) if criterion_given else ("xi", "force")
-        fits, excluded = call(fit_all, data, rho, criteria, rename={"data": "--data"})
-    else:
-        fits, excluded = [call(fit, data, rho, model, criterion, rename={"data": "--data"})], []
-    if plot:
-        try:
-            plot_fits(fits, data, plot)
-        except ImportError:  # pragma: no cover
-            raise InputError("--plot needs matplotlib: pip install \".[notebooks]\" from the repository", name="--plot") from None
-    if args.format == "json":
-        doc = fit_as_json(fits[0]) if not all_models else {"fits": [fit_as_json(r) for r in fits], "excluded": excluded}
-        json.dump(doc, out)
-        out.write("\n")
-        return
-    out.write(render_fits(fits, data, excluded))
-    if plot:
-        out.write(f"# plot: {plot}\n")
-
-
-def _dem(write, eps, g, mat, wall, friction, at, fmt, out, options, model):
-    Y, nu, radii, D = mat
-
-    def one(v):
-        return v[0] if isinstance(v, list) and len(v) == 1 else v
-
-    p = call(write, eps, g, one(Y), one(nu), radii, one(D), at, wall=wall, friction=friction, **options,
-             rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
-                     "radius": "--radius", "density": "--density"})
-    if fmt == "json":
-        # the writers without a criterion option calibrate for the code's clipped force (MercuryDPM, Yade's vn)
-        head = {"model": model.as_dict(), "criterion": options.get("criterion", Criterion.FORCE)}
-        json.dump(json_strings({**head, **dict(p.items())}), out)
-        out.write("\n")
-    else:
-        out.write(p["snippet"] + "\n")
+    return stiffness_from_material(mat, args.wall) if mat is not None else positive(given, f"--{p_stiffness}")
