@@ -32,11 +32,11 @@ def _integrate(force, m_eff, g, t_end):
 def _lammps_force(p, Y, nu):
     # doc/src/pair_granular.rst: hertz/material + damping viscoelastic
     E_eff = 1 / ((1 - nu**2) / Y + (1 - nu**2) / Y)   # LAMMPS mixing of E and nu for two atoms of one type
-    R = p["R_eff"]
+    R = p.parameters.R_eff
 
     def force(d, dd):
         a = math.sqrt(R * d)
-        return 4 / 3 * E_eff * math.sqrt(R) * d**1.5 + p["eta_n0"] * p["m_eff"] * a * dd
+        return 4 / 3 * E_eff * math.sqrt(R) * d**1.5 + p.parameters.eta_n0 * p.parameters.m_eff * a * dd
     return force
 
 
@@ -44,30 +44,30 @@ def _lammps_force(p, Y, nu):
 def test_lammps_law_reproduces_eps(eps, g, at):
     p = lammps(eps, g, MAT["Y"], MAT["nu"], MAT["radius"], MAT["density"], [at])
     m = sphere_mass(MAT["radius"], MAT["density"])
-    assert p["m_eff"] == pytest.approx(m / 2, rel=1e-15)
+    assert p.parameters.m_eff == pytest.approx(m / 2, rel=1e-15)
     force = _lammps_force(p, MAT["Y"], MAT["nu"])
     for v in (g, at):
-        got = _integrate(force, p["m_eff"], v, 10 * p["collision_time_min"] * (g / v) ** 0.2 + 1e-3)
-        want = calibrate(eps, g, p["rho"], at=[v]).predictions[0].eps
+        got = _integrate(force, p.parameters.m_eff, v, 10 * p.parameters.collision_time_min * (g / v) ** 0.2 + 1e-3)
+        want = calibrate(eps, g, p.parameters.rho, at=[v]).predictions[0].eps
         assert abs(got - want) < 1e-8
-    assert f"hertz/material {MAT['Y']!r} {p['eta_n0']!r} {MAT['nu']!r}" in p["snippet"]
-    assert "damping viscoelastic" in p["snippet"]
+    assert f"hertz/material {MAT['Y']!r} {p.parameters.eta_n0!r} {MAT['nu']!r}" in p.text
+    assert "damping viscoelastic" in p.text
 
 
 def test_mercurydpm_law_reproduces_eps():
     eps, g = 0.85, 2.0
     p = mercurydpm(eps, g, MAT["Y"], MAT["nu"], MAT["radius"], MAT["density"], [0.5])
-    E, A, R = p["E_eff"], p["A"], p["R_eff"]
+    E, A, R = p.parameters.E_eff, p.parameters.A, p.parameters.R_eff
 
     def force(d, dd):  # HertzianBSHPViscoelasticInteraction::computeNormalForce, clipped at zero
         k = 4 / 3 * E * math.sqrt(R * d)
         return max(0.0, k * d + 1.5 * A * k * dd)
 
-    got = _integrate(force, p["m_eff"], g, 1e-2)
+    got = _integrate(force, p.parameters.m_eff, g, 1e-2)
     assert abs(got - eps) < 1e-8
     # the clipped law is a different law: our A would give a larger eps there
-    assert p["A"] > p["A_this_model"]
-    assert f"setDissipation({A!r})" in p["snippet"] and f"setEffectiveElasticModulus({E!r})" in p["snippet"]
+    assert p.parameters.A > p.parameters.A_this_model
+    assert f"setDissipation({A!r})" in p.text and f"setEffectiveElasticModulus({E!r})" in p.text
 
 
 def test_cli_for_codes(cli):
@@ -121,8 +121,8 @@ def test_yade_law_reproduces_eps():
     E = Y * Y / ((1 - nu**2) * Y + (1 - nu**2) * Y)          # Ip2_FrictMat_FrictMat_MindlinPhys
     R = R1 * R1 / (R1 + R1)
     kno = 4 / 3 * E * math.sqrt(R)
-    vstar = _yade_vstar(p["en"])
-    beta = vstar**2 * p["vn"] ** -0.2
+    vstar = _yade_vstar(p.parameters.en)
+    beta = vstar**2 * p.parameters.vn ** -0.2
     A_y = 2 * beta * (kno / mbar) ** -0.4 / 3                 # Law2_ScGeom_MindlinPhys_Mindlin
 
     def force(d, dd):
@@ -131,7 +131,7 @@ def test_yade_law_reproduces_eps():
 
     got = _integrate(force, mbar, g, 1e-2)
     assert abs(got - eps) < 1e-8
-    assert f"val={p['en']!r}" in p["snippet"] and f"val={g!r}" in p["snippet"]
+    assert f"val={p.parameters.en!r}" in p.text and f"val={g!r}" in p.text
 
 
 TWO = dict(Y=[2.1e11, 7e10], nu=[0.3, 0.33], radius=[0.01, 0.005], density=[7800.0, 2700.0])
@@ -141,7 +141,7 @@ def test_lammps_several_materials_every_pair_exact():
     # each pair's own measured eps, reproduced by LAMMPS's law with that pair's printed pair_coeff
     eps, g = [0.9, 0.85, 0.8], 1.0
     p = lammps(eps, g, TWO["Y"], TWO["nu"], TWO["radius"], TWO["density"])
-    lines = [x.split() for x in p["snippet"].splitlines() if x.startswith("pair_coeff")]
+    lines = [x.split() for x in p.text.splitlines() if x.startswith("pair_coeff")]
     assert [x[1:3] for x in lines] == [["1", "1"], ["1", "2"], ["2", "2"]]
     masses = [sphere_mass(r, d) for r, d in zip(TWO["radius"], TWO["density"], strict=True)]
     for (i, j), e, line in zip(((0, 0), (0, 1), (1, 1)), eps, lines, strict=True):
@@ -162,14 +162,14 @@ def test_lammps_several_materials_every_pair_exact():
 def test_mercurydpm_several_materials_mixed_species():
     eps, g = [0.9, 0.85, 0.8], 1.0
     p = mercurydpm(eps, g, TWO["Y"], TWO["nu"], TWO["radius"], TWO["density"])
-    c = p["pairs"][1]  # the unlike pair, through its mixed species, with the clipped law
-    assert f"getMixedObject(s1, s2)->setDissipation({c['A']!r})" in p["snippet"]
+    c = p.parameters.pairs[1]  # the unlike pair, through its mixed species, with the clipped law
+    assert f"getMixedObject(s1, s2)->setDissipation({c.A!r})" in p.text
 
     def force(d, dd):
-        k = 4 / 3 * c["E_eff"] * math.sqrt(c["R_eff"] * d)
-        return max(0.0, k * d + 1.5 * c["A"] * k * dd)
+        k = 4 / 3 * c.E_eff * math.sqrt(c.R_eff * d)
+        return max(0.0, k * d + 1.5 * c.A * k * dd)
 
-    assert abs(_integrate(force, c["m_eff"], g, 1e-2) - 0.85) < 1e-8
+    assert abs(_integrate(force, c.m_eff, g, 1e-2) - 0.85) < 1e-8
 
 
 def test_several_materials_need_one_eps_per_pair(cli):
@@ -179,3 +179,36 @@ def test_several_materials_need_one_eps_per_pair(cli):
     r = cli("calibrate", "--eps", "0.9,0.8", "--g", "1", "--young", "2.1e11,7e10", "--poisson", "0.3", "--radius",
             "0.01", "--density", "7800", "--for", "yade")
     assert r.returncode == 2 and r.stderr.count("\n") == 1
+
+
+def _writers():
+    from derivation.applications.dem import lammps as L
+    from derivation.applications.dem import liggghts as G
+    from derivation.applications.dem import mercurydpm as M
+    from derivation.applications.dem import yade as Y
+
+    two = ([0.8, 0.85, 0.9], 2.0, [2e11, 7e10], [0.3, 0.33], [0.01, 0.02], [7800.0, 2700.0])
+    return [(L.lammps, L.viscoelastic_text, two, {}), (L.lammps_tsuji, L.restitution_text, two, {"wall": False}),
+            (L.lammps_linear, L.restitution_text, (0.6, 2.0, 2e11, 0.3, [0.01], 7800.0), {"wall": True}),
+            (G.liggghts, G.text, (0.6, 2.0, 2e11, 0.3, [0.01, 0.02], 7800.0), {"wall": True, "criterion": "force"}),
+            (M.mercurydpm, M.text, two, {}), (Y.yade, Y.vn_text, two, {}),
+            (Y.yade_2023, Y.thornton_text, (0.6, 2.0, 2e11, 0.3, [0.01], 7800.0), {"wall": True})]
+
+
+@pytest.mark.parametrize("k", range(7))
+def test_a_snippet_s_text_is_rendered_from_its_parameters_alone(k):
+    # the physics (a frozen dataclass) apart from the text: the text is a function of the parameters, and a
+    # change of a parameter shows in it
+    import dataclasses
+
+    write, render, args, kwargs = _writers()[k]
+    s = write(*args, **kwargs)
+    assert render(s.parameters) == s.text
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        s.parameters.timestep = 1.0
+    other = render(dataclasses.replace(s.parameters, timestep=1.25e-9))
+    assert other != s.text and ("1.25e-09" in other or "1.250e-09" in other)
+    doc = s.as_dict()
+    assert doc["code"] == s.code and doc["snippet"] == s.text
+    json.dumps(doc)  # plain data: the contacts as dicts, no types or setup
+    assert not any(isinstance(v, dict) and "radii" in v for v in doc.values())

@@ -58,10 +58,10 @@ def test_the_installed_lammps_is_the_measured_one():
 def test_one_material_snippet_gives_the_target():
     need("lammps")
     p = lammps(0.85, 2.0, 2e11, 0.3, [0.01], 7800.0)
-    r = measure("lammps", p["snippet"], 2.0, [0.01], [7800.0], phase=0.3)
+    r = measure("lammps", p.text, 2.0, [0.01], [7800.0], phase=0.3)
     assert abs(r["eps"] - 0.85) < TOL, r
     assert r["version"] == "22 Jul 2025" and r["steps_per_collision"] >= 100
-    assert abs(r["duration"] / p["collision_time_min"] - 1) < 0.01
+    assert abs(r["duration"] / p.parameters.collision_time_min - 1) < 0.01
 
 
 @pytest.mark.slow
@@ -76,7 +76,7 @@ def test_random_materials_targets_and_phases(seed):
     R, D = float(10 ** rng.uniform(-3.5, -1.5)), float(rng.uniform(900, 9000))
     p = lammps(eps, g, Y, nu, [R], D)
     for phase in (0.0, float(rng.uniform(0.05, 0.95))):
-        r = measure("lammps", p["snippet"], g, [R], [D], phase=phase)
+        r = measure("lammps", p.text, g, [R], [D], phase=phase)
         assert abs(r["eps"] - eps) < TOL, (eps, g, Y, nu, R, D, phase, r)
 
 
@@ -87,7 +87,7 @@ def test_several_materials_every_pair_gives_its_own_target():
     radii, dens = [0.01, 0.004], [7800.0, 2500.0]
     p = lammps(list(targets.values()), 1.5, [2e11, 6e10], [0.3, 0.22], radii, dens, friction=0.3)
     for pair, eps in targets.items():
-        r = measure("lammps", p["snippet"], 1.5, radii, dens, pair=pair)
+        r = measure("lammps", p.text, 1.5, radii, dens, pair=pair)
         assert abs(r["eps"] - eps) < TOL, (pair, r)
 
 
@@ -97,9 +97,9 @@ def test_wall_snippet_gives_the_target(friction):
     need("lammps")
     p = lammps(0.7, 1.2, 2e11, 0.3, [0.01, 0.02], 7800.0, wall=True, friction=friction)
     for wall in (1, 2):
-        r = measure("lammps", p["snippet"], 1.2, [0.01, 0.02], [7800.0, 7800.0], wall=wall)
-        c = [c for c in p["walls"] if c["i"] == wall][0]  # type 1 on the wall is the measurement: eps 0.7
-        want = predict(c["A"], c["rho"], [1.2])[0].eps
+        r = measure("lammps", p.text, 1.2, [0.01, 0.02], [7800.0, 7800.0], wall=wall)
+        c = [c for c in p.parameters.walls if c.i == wall][0]  # type 1 on the wall is the measurement: eps 0.7
+        want = predict(c.A, c.rho, [1.2])[0].eps
         assert abs(r["eps"] - want) < TOL and (wall == 2 or abs(want - 0.7) < 1e-12), (wall, r)
 
 
@@ -108,8 +108,8 @@ def test_other_velocities_keep_the_tolerance():
     # --at: the timestep is chosen for every velocity given, and the code's eps there is the prediction
     need("lammps")
     p = lammps(0.9, 1.0, 2e11, 0.3, [0.01], 7800.0, velocities=[20.0])
-    want = predict(p["A"], p["rho"], [20.0])[0].eps
-    r = measure("lammps", p["snippet"], 20.0, [0.01], [7800.0])
+    want = predict(p.parameters.A, p.parameters.rho, [20.0])[0].eps
+    r = measure("lammps", p.text, 20.0, [0.01], [7800.0])
     assert abs(r["eps"] - want) < TOL
 
 
@@ -143,8 +143,9 @@ def test_measure_refuses_a_snippet_that_cannot_run(tmp_path, text, message):
 def test_eps_tol_sets_the_timestep():
     loose = lammps(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, eps_tol=1e-3)
     tight = lammps(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, eps_tol=1e-5)
-    assert 90 < loose["timestep"] / tight["timestep"] < 110  # first order: N grows as 1/tol
-    assert tight["expected_error"] <= 1e-5 < loose["expected_error"] <= 1e-3
+    loose, tight = loose.parameters, tight.parameters
+    assert 90 < loose.timestep / tight.timestep < 110  # first order: N grows as 1/tol
+    assert tight.expected_error <= 1e-5 < loose.expected_error <= 1e-3
 
 
 def test_the_installed_liggghts_is_the_measured_one():
@@ -158,7 +159,7 @@ def test_liggghts_snippet_gives_the_target(criterion):
     # (limitForce on) the input e that derivation's force-criterion series gives
     need("liggghts")
     p = liggghts(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion=criterion)
-    r = measure("liggghts", p["snippet"], 1.0, [0.01], [7800.0], phase=0.4)
+    r = measure("liggghts", p.text, 1.0, [0.01], [7800.0], phase=0.4)
     assert abs(r["eps"] - 0.5) < TOL, r
     assert r["version"] == "LIGGGHTS-PUBLIC 3.8.0"
 
@@ -174,7 +175,7 @@ def test_liggghts_random_materials_pairs_and_targets(seed):
     g = float(rng.uniform(0.2, 8.0))
     p = liggghts(targets, g, Y, nu, radii, dens, criterion=criterion)
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
-        r = measure("liggghts", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        r = measure("liggghts", p.text, g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
         assert abs(r["eps"] - eps) < TOL, (criterion, pair, eps, r)
 
 
@@ -187,7 +188,7 @@ def test_the_installed_yade_is_the_one_the_snippets_are_for():
 def test_yade_2023_snippet_gives_the_target(wall):
     need("yade")
     p = yade_2023(0.6, 1.5, 7e10, 0.25, [0.005], 2500.0, wall=wall)
-    r = measure("yade", p["snippet"], 1.5, [0.005], [2500.0], wall=1 if wall else None, phase=0.3)
+    r = measure("yade", p.text, 1.5, [0.005], [2500.0], wall=1 if wall else None, phase=0.3)
     assert abs(r["eps"] - 0.6) < TOL, r
     assert r["version"] == "2023.02a"
 
@@ -218,7 +219,7 @@ def test_yade_random_materials_pairs_and_targets(seed):
     targets, radii, dens, Y, nu, g = two_random_types(rng, 0.3, 0.97)
     p = yade_2023(targets, g, Y, nu, radii, dens, friction=0.3)
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
-        r = measure("yade", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        r = measure("yade", p.text, g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
         assert abs(r["eps"] - eps) < TOL, (pair, eps, r)
 
 
@@ -291,8 +292,8 @@ def test_lammps_limit_damping_snippet_gives_the_target(wall):
     # criterion force: limit_damping clips the normal force, A is calibrated for that end of contact
     need("lammps")
     p = lammps(0.6, 1.3, 7e10, 0.25, [0.004], 2600.0, wall=wall, criterion="force")
-    assert "limit_damping" in p["snippet"]
-    r = measure("lammps", p["snippet"], 1.3, [0.004], [2600.0], wall=1 if wall else None, phase=0.6)
+    assert "limit_damping" in p.text
+    r = measure("lammps", p.text, 1.3, [0.004], [2600.0], wall=1 if wall else None, phase=0.6)
     assert abs(r["eps"] - 0.6) < TOL, r
 
 
@@ -304,7 +305,7 @@ def test_lammps_limit_damping_random_materials_and_pairs(seed):
     targets, radii, dens, Y, nu, g = two_random_types(rng, 0.3, 0.95)
     p = lammps(targets, g, Y, nu, radii, dens, criterion="force")
     for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
-        r = measure("lammps", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        r = measure("lammps", p.text, g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
         assert abs(r["eps"] - eps) < TOL, (pair, eps, r)
 
 
@@ -316,7 +317,7 @@ def test_lammps_tsuji_snippet_gives_the_target(criterion, wall):
     from derivation.applications.dem.lammps import lammps_tsuji
 
     p = lammps_tsuji(0.45, 2.5, 2e11, 0.3, [0.01], 7800.0, wall=wall, criterion=criterion)
-    r = measure("lammps", p["snippet"], 2.5, [0.01], [7800.0], wall=1 if wall else None, phase=0.2)
+    r = measure("lammps", p.text, 2.5, [0.01], [7800.0], wall=1 if wall else None, phase=0.2)
     assert abs(r["eps"] - 0.45) < TOL, r
 
 
@@ -330,7 +331,7 @@ def test_lammps_tsuji_random_pairs():
     for criterion in ("xi", "force"):
         p = lammps_tsuji(targets, g, Y, nu, radii, dens, criterion=criterion, friction=0.2)
         for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
-            r = measure("lammps", p["snippet"], g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+            r = measure("lammps", p.text, g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
             assert abs(r["eps"] - eps) < TOL, (criterion, pair, eps, r)
 
 
@@ -352,7 +353,7 @@ def test_linear_snippets_give_the_target_for_pairs_and_walls(code, criterion):
     p = write(targets, g, Y, nu, radii, dens, wall=True, friction=0.4, criterion=criterion)
     for where, eps in zip(({"pair": (1, 1)}, {"pair": (1, 2)}, {"pair": (2, 2)}, {"wall": 1}, {"wall": 2}), targets,
                           strict=True):
-        r = measure(code, p["snippet"], g, radii, dens, phase=float(rng.uniform(0, 1)), **where)
+        r = measure(code, p.text, g, radii, dens, phase=float(rng.uniform(0, 1)), **where)
         assert abs(r["eps"] - eps) < TOL, (where, eps, r)
 
 
@@ -368,8 +369,8 @@ def test_the_lammps_spring_is_liggghts_s():
     durations = []
     for code, write in (("lammps", lammps_linear), ("liggghts", liggghts_linear)):
         p = write(*args)
-        durations.append(measure(code, p["snippet"], 1.7, args[4], args[5], pair=(1, 2))["duration"])
-    k_n = lammps_linear(*args)["k_n"]["1-2"]
+        durations.append(measure(code, p.text, 1.7, args[4], args[5], pair=(1, 2))["duration"])
+    k_n = lammps_linear(*args).parameters.k_n["1-2"]
     m1, m2 = (4 / 3 * np.pi * r**3 * d for r, d in zip(args[4], args[5], strict=True))
     u = 2 * abs(np.log(0.7)) / np.sqrt(np.log(0.7) ** 2 + np.pi**2)
     t = np.pi / np.sqrt(k_n * (1 / m1 + 1 / m2) * (1 - u * u / 4))  # the damped half period
@@ -385,7 +386,7 @@ def test_liggghts_walls_give_their_targets(criterion):
     targets += [float(x) for x in rng.uniform(0.3, 0.95, 2)]
     p = liggghts(targets, g, Y, nu, radii, dens, wall=True, criterion=criterion)
     for wall, eps in ((1, targets[3]), (2, targets[4])):
-        r = measure("liggghts", p["snippet"], g, radii, dens, wall=wall, phase=float(rng.uniform(0, 1)))
+        r = measure("liggghts", p.text, g, radii, dens, wall=wall, phase=float(rng.uniform(0, 1)))
         assert abs(r["eps"] - eps) < TOL, (wall, eps, r)
 
 
@@ -399,7 +400,7 @@ def test_liggghts_near_its_lowest_eps(law, criterion, target):
     need("liggghts")
     write = liggghts if law == "tsuji" else liggghts_linear
     p = write(target, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion=criterion)
-    assert min(p["inputs"].values()) > 0.05
-    r = measure("liggghts", p["snippet"], 1.0, [0.01], [7800.0], phase=0.3)
+    assert min(p.parameters.inputs.values()) > 0.05
+    r = measure("liggghts", p.text, 1.0, [0.01], [7800.0], phase=0.3)
     assert abs(r["eps"] - target) < TOL, r
 

@@ -29,25 +29,25 @@ G, R, DENSITY, Y, NU = 2.0, 0.01, 7800.0, 2e11, 0.3
 SETTINGS = {
     "lammps": {c: ("pair_style granular, hertz/material + damping viscoelastic"
                    + (" limit_damping" if c == "force" else "") + ", fix nve/sphere",
-                   lambda e, c=c: lammps(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"]) for c in ("xi", "force")},
+                   lambda e, c=c: lammps(e, G, Y, NU, [R], DENSITY, criterion=c).text) for c in ("xi", "force")},
     "liggghts": {c: (f"pair_style gran model hertz tangential history{' limitForce on' if c == 'force' else ''}, "
-                     "fix nve/sphere (the Tsuji law)", lambda e, c=c: liggghts(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                     "fix nve/sphere (the Tsuji law)", lambda e, c=c: liggghts(e, G, Y, NU, [R], DENSITY, criterion=c).text)
                  for c in ("xi", "force")},
     "lammps/tsuji": {c: ("pair_style granular, hertz/material + damping coeff_restitution"
                          + (" limit_damping" if c == "force" else "") + ", fix nve/sphere (the Tsuji law)",
-                         lambda e, c=c: lammps_tsuji(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                         lambda e, c=c: lammps_tsuji(e, G, Y, NU, [R], DENSITY, criterion=c).text)
                      for c in ("xi", "force")},
     "lammps/hooke": {c: ("pair_style granular, hooke + damping coeff_restitution"
                          + (" limit_damping" if c == "force" else "") + ", fix nve/sphere (the linear law)",
-                         lambda e, c=c: lammps_linear(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                         lambda e, c=c: lammps_linear(e, G, Y, NU, [R], DENSITY, criterion=c).text)
                      for c in ("xi", "force")},
     "liggghts/hooke": {c: (f"pair_style gran model hooke tangential history{' limitForce on' if c == 'force' else ''}, "
                            "fix nve/sphere (the linear law)",
-                           lambda e, c=c: liggghts_linear(e, G, Y, NU, [R], DENSITY, criterion=c)["snippet"])
+                           lambda e, c=c: liggghts_linear(e, G, Y, NU, [R], DENSITY, criterion=c).text)
                        for c in ("xi", "force")},
     "yade": {"force": ("Ip2_FrictMat_FrictMat_MindlinPhys(en) (Thornton's fit) + Law2_ScGeom_MindlinPhys_Mindlin, "
                        "NewtonIntegrator (the Tsuji law, force clipped)",
-                       lambda e: yade_2023(e, G, Y, NU, [R], DENSITY)["snippet"])},
+                       lambda e: yade_2023(e, G, Y, NU, [R], DENSITY).text)},
 }
 
 

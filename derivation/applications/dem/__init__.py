@@ -3,8 +3,9 @@
 A module of this package (:mod:`~derivation.applications.dem.lammps`, :mod:`~derivation.applications.dem.liggghts`,
 :mod:`~derivation.applications.dem.mercurydpm`, :mod:`~derivation.applications.dem.yade`) computes a code's
 parameters for a measured eps (the damping of every pair of particle types, its own input where the code converts
-one, the timestep) and writes them as the code's input lines; :mod:`~derivation.applications.dem.common` holds
-what they share.  Each lists its snippets in ``TARGETS``; :data:`TARGETS` collects them, one :class:`Target` per
+one, the timestep) as a frozen dataclass of its own, and renders them as the code's input lines in a function of
+the parameters alone; each writer returns the two as a :class:`~derivation.applications.dem.common.Snippet`.
+:mod:`~derivation.applications.dem.common` holds what they share.  Each lists its snippets in ``TARGETS``; :data:`TARGETS` collects them, one :class:`Target` per
 code, version and law, and :func:`target` finds the one ``derivation calibrate --for CODE[@VERSION]`` means.
 Adding a code is adding one module with its ``TARGETS`` (and its name to :data:`CODES`).
 
@@ -43,8 +44,8 @@ class Target:
     version : str or None
         The version written for (None: the code's one version, the installed one).
     writer : callable
-        ``writer(eps, g, Y, nu, radii, density, velocities, wall=, friction=, ...)``: the parameters and the
-        snippet, a dict.
+        ``writer(eps, g, Y, nu, radii, density, velocities, wall=, friction=, ...)``: the
+        :class:`~derivation.applications.dem.common.Snippet` (parameters and text).
     models : tuple of str
         The laws it writes.
     takes_criterion : bool

@@ -1,15 +1,27 @@
 """What every DEM code's snippet needs: the particle types and their contacts, the calibrated damping of each,
-the timestep rules, and the shared comment lines.
+the timestep rules, the shared comment lines, and the two values a writer returns.
 
-A snippet writer (one module per code in this package) gets the material lists and the measured eps, and
-:func:`types_of` gives it every pair of types (and every sphere-wall contact) with its effective mass, radius
-and modulus, its ``rho`` and its calibrated ``A``; :func:`log_setup` does the same for the codes that convert a
-restitution input ``e`` themselves (the Tsuji and the linear law).
+A snippet writer (one module per code in this package) computes the code's parameters first, a frozen dataclass
+of its module, and renders them as the code's input lines second (a function of the parameters alone);
+:class:`Snippet` holds the two.  :func:`types_of` gives the parameters every pair of types (and every
+sphere-wall contact) as a :class:`TypeContact` with its effective mass, radius and modulus, its ``rho`` and its
+calibrated ``A``; :func:`log_setup` does the same (a :class:`LogSetup`) for the codes that convert a restitution
+input ``e`` themselves (the Tsuji and the linear law).
+
+Examples
+--------
+>>> t = types_of(2e11, 0.3, [0.01, 0.02], 7800.0, False, 0.9, 1.0)
+>>> [c.label for c in t.contacts], t.measured.label, t.single
+(['1-1', '1-2', '2-2'], '1-1', True)
+>>> round(t.measured.A / t.contacts[1].A, 12)   # one material: A is shared
+1.0
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from dataclasses import dataclass
 
 from ...arbiter.integration import collide
 from ...checks import InputError, interval, positive
@@ -20,11 +32,186 @@ from ..conversions import exact_u, input_for
 from ..materials import effective_modulus, rho_from_spheres, sphere_mass
 from ..timestep import expected_error, steps_per_collision
 
-__all__ = ["listed", "types_of", "type_lines", "measurement_lines", "durations", "measured_timestep", "timestep_of",
-           "friction_text", "round_down", "hooke_stiffness", "log_setup"]
+__all__ = ["TypeContact", "Types", "LogSetup", "Snippet", "listed", "types_of", "type_lines", "measurement_lines",
+           "durations", "measured_timestep", "timestep_of", "friction_text", "round_down", "hooke_stiffness",
+           "log_setup", "label", "as_dict"]
+
+
+def label(i, j):
+    """The name of a contact of 0-based types ``i`` and ``j`` (``j`` None: type i on the wall): ``"1-2"``,
+    ``"1-wall"``."""
+    return f"{i + 1}-{'wall' if j is None else j + 1}"
+
+
+@dataclass(frozen=True)
+class TypeContact:
+    """One contact a snippet sets: particle types ``i`` and ``j`` (1-based; ``j`` None: type i on the wall z = 0).
+
+    Attributes
+    ----------
+    i, j : int, int or None
+    R_eff, m_eff, E_eff : float
+        Effective radius (m), mass (kg) and modulus (Pa) of the contact (a wall: the sphere's radius and mass).
+    nu : float
+        The pair's Poisson ratio (the mean of the two for unlike materials).
+    Y : float or None
+        The common Young's modulus of a like pair (None for unlike materials).
+    rho : float
+        The paper's stiffness of the contact.
+    A : float
+        Its calibrated dissipative constant (s).
+    eps : float or None
+        Its measured eps where one was given per contact (None: the measured pair's eps applies to all).
+    """
+    i: int
+    j: int | None
+    R_eff: float
+    m_eff: float
+    E_eff: float
+    nu: float
+    Y: float | None
+    rho: float
+    A: float = math.nan
+    eps: float | None = None
+
+    @property
+    def label(self):
+        """``"1-2"`` or ``"1-wall"``."""
+        return label(self.i - 1, None if self.j is None else self.j - 1)
+
+    def as_dict(self):
+        """The contact as the JSON of a snippet gives it (no ``j`` for a wall)."""
+        d = dataclasses.asdict(self)
+        if self.j is None:
+            del d["j"]
+        return d
+
+
+@dataclass(frozen=True)
+class Types:
+    """The particle types of a snippet and their contacts, each calibrated (:func:`types_of`).
+
+    Attributes
+    ----------
+    radii, masses, Y, nu, density : tuple of float
+        Per type (1-based type k is entry k - 1).
+    pairs, walls : tuple of TypeContact
+        Every pair of types (1-1, 1-2, ..., 2-2, ...) and, with a wall, every type on it.
+    single : bool
+        One eps given (one material, A shared) rather than one per contact.
+    """
+    radii: tuple
+    masses: tuple
+    Y: tuple
+    nu: tuple
+    density: tuple
+    pairs: tuple
+    walls: tuple
+    single: bool
+
+    @property
+    def n(self):
+        """The number of particle types."""
+        return len(self.radii)
+
+    @property
+    def contacts(self):
+        """The pairs, then the walls."""
+        return self.pairs + self.walls
+
+    @property
+    def measured(self):
+        """The contact the one eps was measured on: type 1 on the wall, or type 1 with itself."""
+        return self.walls[0] if self.walls else self.pairs[0]
+
+
+@dataclass(frozen=True)
+class LogSetup:
+    """The types and contacts of a code that converts a restitution input ``e`` itself (:func:`log_setup`).
+
+    Attributes
+    ----------
+    Y, nu, radii, density : tuple of float
+        Per type.
+    pairs : tuple of (int, int or None)
+        0-based types of each contact (``(i, None)``: type i on the wall).
+    targets : tuple of float
+        The target eps of each contact.
+    inputs : dict
+        The code's input e of each contact, keyed by its pair.
+    collisions : tuple of (float, float)
+        ``(duration, eps)`` of every contact at every speed.
+    springs : dict or None
+        The linear ``k_n`` (N/m) of each contact (the linear law), else None.
+    """
+    Y: tuple
+    nu: tuple
+    radii: tuple
+    density: tuple
+    pairs: tuple
+    targets: tuple
+    inputs: dict
+    collisions: tuple
+    springs: dict | None
+
+    @property
+    def n(self):
+        """The number of particle types."""
+        return len(self.radii)
+
+    @property
+    def wall(self):
+        """Whether the contacts include the wall."""
+        return any(j is None for _, j in self.pairs)
+
+    def labelled(self, values):
+        """``{"1-1": ..., "1-wall": ...}`` of a dict keyed by pairs."""
+        return {label(i, j): v for (i, j), v in values.items()}
+
+
+def as_dict(value):
+    """A writer's parameters as JSON-ready data: dataclasses as dicts (a contact without ``j`` on a wall; the
+    fields marked ``metadata={"json": False}``, such as the types the text states, left out, and those marked
+    ``{"omit_none": True}`` where they are None), tuples as lists."""
+    if isinstance(value, TypeContact):
+        return value.as_dict()
+    if dataclasses.is_dataclass(value):
+        return {f.name: as_dict(getattr(value, f.name)) for f in dataclasses.fields(value) if f.metadata.get("json", True)
+                and not (f.metadata.get("omit_none") and getattr(value, f.name) is None)}
+    if isinstance(value, (list, tuple)):
+        return [as_dict(v) for v in value]
+    if isinstance(value, dict):
+        return {k: as_dict(v) for k, v in value.items()}
+    return value
+
+
+@dataclass(frozen=True)
+class Snippet:
+    """What a writer returns: the code's parameters (a frozen dataclass of the code's module) and their text.
+
+    Attributes
+    ----------
+    parameters : dataclass
+        Everything the snippet sets, computed (the physics); its class names the code (``code``).
+    text : str
+        The input lines, rendered from ``parameters`` alone.
+    """
+    parameters: object
+    text: str
+
+    @property
+    def code(self):
+        """The code the snippet is for."""
+        return self.parameters.code
+
+    def as_dict(self):
+        """The parameters as JSON-ready data (:func:`as_dict` of each field the JSON carries) and the text as
+        ``"snippet"``."""
+        return {"code": self.code, **as_dict(self.parameters), "snippet": self.text}
 
 
 def listed(value, name, n=None):
+    """``value`` as a list of one value per type (``n`` of them; one value is repeated), checked."""
     items = list(value) if isinstance(value, (list, tuple)) else [value]
     if not items:
         raise InputError(f"{name} must list at least one value", name=name)
@@ -34,7 +221,8 @@ def listed(value, name, n=None):
 
 
 def types_of(Y, nu, radii, density, wall, eps, g, criterion="xi"):
-    """Particle types, every pair's (and wall contact's) ``m_eff``, ``R_eff``, ``E_eff``, ``rho`` and calibrated ``A``.
+    """The particle types and every pair's (and wall contact's) ``m_eff``, ``R_eff``, ``E_eff``, ``rho`` and
+    calibrated ``A``, as :class:`Types`.
 
     ``Y``, ``nu``, ``radii``, ``density`` are one value or one per type (types = the longest list).  ``eps`` is
     one value, the measurement on the first pair (type 1 with itself, or with ``wall`` type 1 on the wall), when
@@ -51,75 +239,78 @@ def types_of(Y, nu, radii, density, wall, eps, g, criterion="xi"):
     for i in range(n):
         for j in range(i, n):
             ri, rj, mi, mj = radii[i], radii[j], masses[i], masses[j]
-            pairs.append({"i": i + 1, "j": j + 1, "R_eff": ri * rj / (ri + rj), "m_eff": mi * mj / (mi + mj),
-                          "E_eff": effective_modulus(Ys[i], nus[i], Ys[j], nus[j]),
-                          "nu": nus[i] if kinds[i] == kinds[j] else 0.5 * (nus[i] + nus[j]),
-                          "Y": Ys[i] if kinds[i] == kinds[j] else None,
-                          "rho": rho_from_spheres(Ys[i], nus[i], ri, mi, rj, mj, Ys[j], nus[j])})
-    walls = [{"i": i + 1, "R_eff": r, "m_eff": mk, "E_eff": effective_modulus(Ys[i], nus[i]), "nu": nus[i], "Y": Ys[i],
-              "rho": rho_from_spheres(Ys[i], nus[i], r, mk)}
+            pairs.append(TypeContact(i + 1, j + 1, ri * rj / (ri + rj), mi * mj / (mi + mj),
+                                     effective_modulus(Ys[i], nus[i], Ys[j], nus[j]),
+                                     nus[i] if kinds[i] == kinds[j] else 0.5 * (nus[i] + nus[j]),
+                                     Ys[i] if kinds[i] == kinds[j] else None,
+                                     rho_from_spheres(Ys[i], nus[i], ri, mi, rj, mj, Ys[j], nus[j])))
+    walls = [TypeContact(i + 1, None, r, mk, effective_modulus(Ys[i], nus[i]), nus[i], Ys[i], rho_from_spheres(Ys[i], nus[i], r, mk))
              for i, (r, mk) in enumerate(zip(radii, masses, strict=True))] if wall else []
     contacts = pairs + walls
     measured = walls[0] if wall else pairs[0]
     eps_list = list(eps) if isinstance(eps, (list, tuple)) else [eps]
     if len(eps_list) == 1:
         if len(set(kinds)) > 1:
-            order = ", ".join(f"{p['i']}-{p['j']}" for p in pairs) + "".join(f", {w['i']}-wall" for w in walls)
+            order = ", ".join(c.label for c in contacts)
             raise InputError(f"eps: several materials need one measured eps per pair of types, in the order {order}", name="eps")
-        cal = calibrate(eps_list[0], g, measured["rho"], criterion=criterion)
-        for c in contacts:
-            c["A"], c["eps"] = cal.damping, None
-        measured["eps"] = eps_list[0]
+        A = calibrate(eps_list[0], g, measured.rho, criterion=criterion).damping
+        done = [dataclasses.replace(c, A=A, eps=eps_list[0] if c is measured else None) for c in contacts]
     elif len(eps_list) == len(contacts):
-        for c, e in zip(contacts, eps_list, strict=True):
-            c["A"], c["eps"] = calibrate(e, g, c["rho"], criterion=criterion).damping, e
+        done = [dataclasses.replace(c, A=calibrate(e, g, c.rho, criterion=criterion).damping, eps=e)
+                for c, e in zip(contacts, eps_list, strict=True)]
     else:
         raise InputError(f"eps must give one value or one per pair ({len(contacts)}), got {len(eps_list)}", name="eps")
-    return {"n": n, "radii": radii, "masses": masses, "Y": Ys, "nu": nus, "density": dens, "kinds": kinds,
-            "pairs": pairs, "walls": walls, "measured": measured, "single": len(eps_list) == 1}
+    return Types(tuple(radii), tuple(masses), tuple(Ys), tuple(nus), tuple(dens), tuple(done[:len(pairs)]),
+                 tuple(done[len(pairs):]), len(eps_list) == 1)
 
 
 def type_lines(t, comment):
-    return [f"{comment} type {k + 1}: R = {t['radii'][k]!r} m, Y = {t['Y'][k]!r} Pa, nu = {t['nu'][k]!r}, "
-            f"density = {t['density'][k]!r} kg/m^3, m = {t['masses'][k]:.6g} kg" for k in range(t["n"])]
+    """One comment line per particle type of :class:`Types` ``t``: its radius, material and mass."""
+    return [f"{comment} type {k + 1}: R = {t.radii[k]!r} m, Y = {t.Y[k]!r} Pa, nu = {t.nu[k]!r}, "
+            f"density = {t.density[k]!r} kg/m^3, m = {t.masses[k]:.6g} kg" for k in range(t.n)]
 
 
 def measurement_lines(t, eps, g, comment, criterion):
-    what = "one sphere of type 1 on a wall" if t["walls"] and t["single"] else "two spheres of type 1"
-    if t["single"]:
+    """The comment lines that state what was measured and the A calibrated from it."""
+    what = "one sphere of type 1 on a wall" if t.walls and t.single else "two spheres of type 1"
+    if t.single:
         return [f"{comment} derivation calibrate: eps = {eps} at g = {g} m/s ({what}); one material, so A is shared: "
-                f"A = {t['measured']['A']!r} s (criterion {criterion})"]
+                f"A = {t.measured.A!r} s (criterion {criterion})"]
     return [f"{comment} derivation calibrate: one measured eps per pair at g = {g} m/s, each pair its own A "
             f"(criterion {criterion}):"] + [
-        f"{comment}   {c['i']}-{c.get('j', 'wall')}: eps = {c['eps']}, A = {c['A']!r} s" for c in t["pairs"] + t["walls"]]
+        f"{comment}   {c.i}-{'wall' if c.j is None else c.j}: eps = {c.eps}, A = {c.A!r} s" for c in t.contacts]
 
 
 def durations(speeds, contacts, criterion):
-    # the collision time of every contact at every speed, on the certified module (a speed beyond its range
-    # is bad input, named "at")
-    return [p.collision_time for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
+    """The collision time of every contact at every speed, on the certified module (a speed beyond its range is
+    bad input, named ``at``)."""
+    return [p.collision_time for c in contacts for p in predict(c.A, c.rho, speeds, criterion)]
 
 
 def measured_timestep(code, contacts, speeds, criterion, eps_tol):
     """``(shortest collision, timestep, expected error)``: the largest timestep (four significant digits, rounded
     down) that keeps the code's error in eps below ``eps_tol`` for every contact at every speed."""
-    rows = [(p.collision_time, p.eps) for c in contacts for p in predict(c["A"], c["rho"], speeds, criterion)]
+    rows = [(p.collision_time, p.eps) for c in contacts for p in predict(c.A, c.rho, speeds, criterion)]
     dt = round_down(min(t / steps_per_collision(code, e, eps_tol, criterion) for t, e in rows))
     return min(t for t, _ in rows), dt, max(expected_error(code, e, t / dt, criterion) for t, e in rows)
 
 
 def timestep_of(times):
+    """``(shortest collision, timestep)``: a fiftieth of the shortest (the codes whose integrator error is not
+    measured here)."""
     tmin = min(times)
     return tmin, tmin / 50
 
 
 def friction_text(friction, comment):
+    """The comment line on the tangential model (frictionless unless ``friction`` is given)."""
     if friction is None:
         return f"{comment} friction: none given (--friction MU), so the contacts are frictionless (mu = 0)"
     return f"{comment} friction coefficient mu = {friction!r} (--friction)"
 
 
 def round_down(dt):
+    """``dt`` rounded down to four significant digits."""
     scale = 10.0 ** (math.floor(math.log10(dt)) - 3)
     return float(f"{math.floor(dt / scale) * scale:.4g}")
 
@@ -146,9 +337,9 @@ def hooke_stiffness(Y1, nu1, R1, m1, V, R2=math.inf, m2=math.inf, Y2=None, nu2=N
 
 
 def log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, invert=None, law="tsuji"):
-    """Types, pairs (``(i, None)``: type i on the wall), targets, the code's input e per pair, every contact's
-    ``(duration, eps)`` at every speed, and each pair's linear ``k_n`` (``law="linear"``; else None), for a code
-    whose conversion of e gives the Tsuji law (``hertz``) or the linear one (``hooke``).
+    """The :class:`LogSetup` of a code whose conversion of e gives the Tsuji law (``hertz``) or the linear one
+    (``hooke``): types, pairs (``(i, None)``: type i on the wall), targets, the code's input e per pair, every
+    contact's ``(duration, eps)`` at every speed, and each pair's linear ``k_n`` (``law="linear"``; else None).
 
     ``invert(target)`` is the code's input for a target (default: the target itself with the contact ending at
     zero overlap, else the input whose u gives the target with the force criterion).  The linear spring is
@@ -193,4 +384,5 @@ def log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conver
             else:
                 e_v, t_v, _ = collide(v, c, k, criterion=criterion, model=model)
                 contacts.append((t_v, e_v))
-    return n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, (springs or None)
+    return LogSetup(tuple(Ys), tuple(nus), tuple(rs), tuple(ds), tuple(pairs), tuple(targets), inputs, tuple(contacts),
+                    springs or None)

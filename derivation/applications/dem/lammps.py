@@ -11,13 +11,128 @@ attractive at the end of the contact unless ``limit_damping`` is given: without 
 
 from __future__ import annotations
 
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import ClassVar
+
 from ...checks import interval, positive
 from ..conversions import CONVERSIONS
 from ..materials import effective_modulus
 from ..timestep import expected_error, measured_version, steps_per_collision
-from .common import friction_text, log_setup, measured_timestep, measurement_lines, round_down, type_lines, types_of
+from .common import (
+    LogSetup,
+    Snippet,
+    TypeContact,
+    Types,
+    friction_text,
+    label,
+    log_setup,
+    measured_timestep,
+    measurement_lines,
+    round_down,
+    type_lines,
+    types_of,
+)
 
-__all__ = ["lammps", "lammps_tsuji", "lammps_linear", "LAMMPS_LOG", "TARGETS"]
+__all__ = ["lammps", "lammps_tsuji", "lammps_linear", "LAMMPS_LOG", "TARGETS", "LammpsContact", "Viscoelastic",
+           "Restitution", "viscoelastic_parameters", "viscoelastic_text", "restitution_parameters",
+           "restitution_text"]
+
+_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
+
+
+@dataclass(frozen=True)
+class LammpsContact(TypeContact):
+    """A contact with LAMMPS's ``hertz/material`` parameters: ``eta_n0 = 2 A E_eff / m_eff`` and the ``E`` for
+    which LAMMPS's ``E / (2 (1 - nu^2))`` is the contact's ``E_eff``."""
+    eta_n0: float = math.nan
+    E_lammps: float = math.nan
+
+
+@dataclass(frozen=True)
+class Viscoelastic:
+    """The parameters of LAMMPS's viscoelastic snippet (:func:`lammps`): the measured contact's ``A``, ``rho``,
+    ``eta_n0`` and effective values, every contact (:class:`LammpsContact`), the timestep and the error LAMMPS's
+    integrator is expected to add to eps there."""
+    timestep: float
+    expected_error: float
+    A: float
+    rho: float
+    eta_n0: float
+    E_eff: float
+    m_eff: float
+    R_eff: float
+    pairs: tuple
+    walls: tuple
+    collision_time_min: float
+    types: Types = field(metadata=_HIDDEN)
+    eps: object = field(metadata=_HIDDEN)
+    g: float = field(metadata=_HIDDEN)
+    criterion: str = field(metadata=_HIDDEN)
+    friction: float | None = field(metadata=_HIDDEN)
+    eps_tol: float = field(metadata=_HIDDEN)
+    code: ClassVar[str] = "lammps"
+
+
+def viscoelastic_parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, eps_tol=1e-4,
+                            criterion="xi"):
+    """The :class:`Viscoelastic` parameters of :func:`lammps` (same arguments)."""
+    t = types_of(Y, nu, radii, density, wall, eps, g, criterion=criterion)
+    speeds = [g] + [positive(v, "at") for v in velocities]
+
+    def lammps_contact(c):
+        E = c.Y if c.Y is not None else 2 * (1 - c.nu ** 2) * c.E_eff
+        return LammpsContact(**dataclasses.asdict(c), eta_n0=2 * c.A * c.E_eff / c.m_eff, E_lammps=E)
+
+    pairs, walls = tuple(map(lammps_contact, t.pairs)), tuple(map(lammps_contact, t.walls))
+    measured = walls[0] if walls else pairs[0]
+    tmin, dt, worst = measured_timestep("lammps", pairs + walls, speeds, criterion, eps_tol)
+    return Viscoelastic(dt, worst, measured.A, measured.rho, measured.eta_n0, measured.E_eff, measured.m_eff,
+                        measured.R_eff, pairs, walls, tmin, t, eps, g, criterion, friction, eps_tol)
+
+
+def viscoelastic_text(p):
+    """The input lines of the :class:`Viscoelastic` parameters ``p``."""
+    tangential = ("tangential linear_nohistory 0.0 0.0" if p.friction is None
+                  else f"tangential mindlin NULL 1.0 {p.friction!r}")
+    # limit_damping clips the normal force at zero: the criterion force (LAMMPS's default: the contact ends at zero
+    # overlap, the criterion xi)
+    limit = " limit_damping" if p.criterion == "force" else ""
+    lines = measurement_lines(p.types, p.eps, p.g, "#", p.criterion) + type_lines(p.types, "#") + [
+        "# eta_n0 = 2 A E_eff / m_eff for each pair of types.  LAMMPS mixes eta_n0 between types geometrically,",
+        "# which is wrong when the masses differ: every pair is therefore given explicitly."
+        + ("  Keep the default (no" if p.criterion == "xi" else ""),
+        ("# limit_damping): the contact then ends at zero overlap, as in this model (criterion xi)." if p.criterion == "xi"
+         else "# limit_damping clips the normal force at zero: the contact ends when it vanishes (criterion force)."),
+        friction_text(p.friction, "#"),
+        f"# shortest collision at the velocities given: {p.collision_time_min:.4e} s -> timestep {p.timestep!r} s: "
+        "every contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of LAMMPS {measured_version('lammps')} in eps measured as K(eps)/N (N steps "
+        "per collision); expected",
+        f"# error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol; "
+        "derivation.applications.timestep)",
+        f"# run as printed in LAMMPS {measured_version('lammps')} (pip install \"lammps[mpi]\"); needs the GRANULAR "
+        "package: pair_style granular, damping viscoelastic",
+        "units si               # before the box is created",
+        "atom_style sphere",
+        "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
+    ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
+         if p.walls else []) + [
+        "# ... create the box and the atoms here (one atom type per entry above) ...",
+        "pair_style granular",
+    ]
+    for c in p.pairs:
+        lines.append(f"pair_coeff {c.i} {c.j} hertz/material {c.E_lammps!r} {c.eta_n0!r} {c.nu!r} "
+                     f"{tangential} damping viscoelastic{limit}")
+    for w in p.walls:
+        lines += [f"group type{w.i} type {w.i}",
+                  f"fix wall{w.i} type{w.i} wall/gran granular hertz/material {w.E_lammps!r} {w.eta_n0!r} "
+                  f"{w.nu!r} {tangential} damping viscoelastic{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
+    if p.walls:
+        lines.append("# the wall has the material of each sphere type; see LAMMPS issue 4141 on moduli in fix wall/gran")
+    lines.append(f"timestep {p.timestep!r}")
+    return "\n".join(lines)
 
 
 def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, eps_tol=1e-4, criterion="xi"):
@@ -35,62 +150,18 @@ def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
 
     Returns
     -------
-    dict
-        ``A``, ``rho`` (measured pair), ``pairs`` (``eta_n0`` per pair), ``snippet``.
+    Snippet
+        Its ``parameters`` (:class:`Viscoelastic`: ``A``, ``rho`` of the measured pair, ``eta_n0`` per pair, the
+        timestep) and its ``text``.
 
     Examples
     --------
     >>> p = lammps(0.9, 1.0, 2.1e11, 0.3, [0.01, 0.02], 7800)
-    >>> [line.split()[:3] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    >>> [line.split()[:3] for line in p.text.splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1'], ['pair_coeff', '1', '2'], ['pair_coeff', '2', '2']]
     """
-    t = types_of(Y, nu, radii, density, wall, eps, g, criterion=criterion)
-    pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
-    speeds = [g] + [positive(v, "at") for v in velocities]
-    tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
-                  else f"tangential mindlin NULL 1.0 {friction!r}")
-    # limit_damping clips the normal force at zero: the criterion force (LAMMPS's default: the contact ends at zero
-    # overlap, the criterion xi)
-    limit = " limit_damping" if criterion == "force" else ""
-    for c in pairs + walls:
-        c["eta_n0"] = 2 * c["A"] * c["E_eff"] / c["m_eff"]
-        c["E_lammps"] = c["Y"] if c["Y"] is not None else 2 * (1 - c["nu"] ** 2) * c["E_eff"]
-    tmin, dt, worst = measured_timestep("lammps", pairs + walls, speeds, criterion, eps_tol)
-    lines = measurement_lines(t, eps, g, "#", criterion) + type_lines(t, "#") + [
-        "# eta_n0 = 2 A E_eff / m_eff for each pair of types.  LAMMPS mixes eta_n0 between types geometrically,",
-        "# which is wrong when the masses differ: every pair is therefore given explicitly."
-        + ("  Keep the default (no" if criterion == "xi" else ""),
-        ("# limit_damping): the contact then ends at zero overlap, as in this model (criterion xi)." if criterion == "xi"
-         else "# limit_damping clips the normal force at zero: the contact ends when it vanishes (criterion force)."),
-        friction_text(friction, "#"),
-        f"# shortest collision at the velocities given: {tmin:.4e} s -> timestep {dt!r} s: every contact gets at "
-        "least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of LAMMPS {measured_version('lammps')} in eps measured as K(eps)/N (N steps "
-        "per collision); expected",
-        f"# error in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol; derivation.applications.timestep)",
-        f"# run as printed in LAMMPS {measured_version('lammps')} (pip install \"lammps[mpi]\"); needs the GRANULAR "
-        "package: pair_style granular, damping viscoelastic",
-        "units si               # before the box is created",
-        "atom_style sphere",
-        "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
-    ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
-         if walls else []) + [
-        "# ... create the box and the atoms here (one atom type per entry above) ...",
-        "pair_style granular",
-    ]
-    for c in pairs:
-        lines.append(f"pair_coeff {c['i']} {c['j']} hertz/material {c['E_lammps']!r} {c['eta_n0']!r} {c['nu']!r} "
-                     f"{tangential} damping viscoelastic{limit}")
-    for w in walls:
-        lines += [f"group type{w['i']} type {w['i']}",
-                  f"fix wall{w['i']} type{w['i']} wall/gran granular hertz/material {w['E_lammps']!r} {w['eta_n0']!r} "
-                  f"{w['nu']!r} {tangential} damping viscoelastic{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
-    if walls:
-        lines.append("# the wall has the material of each sphere type; see LAMMPS issue 4141 on moduli in fix wall/gran")
-    lines.append(f"timestep {dt!r}")
-    return {"code": "lammps", "timestep": dt, "expected_error": worst, "A": measured["A"], "rho": measured["rho"], "eta_n0": measured["eta_n0"],
-            "E_eff": measured["E_eff"], "m_eff": measured["m_eff"], "R_eff": measured["R_eff"],
-            "pairs": pairs, "walls": walls, "collision_time_min": tmin, "snippet": "\n".join(lines)}
+    p = viscoelastic_parameters(eps, g, Y, nu, radii, density, velocities, wall, friction, eps_tol, criterion)
+    return Snippet(p, viscoelastic_text(p))
 
 
 def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
@@ -105,9 +176,9 @@ def lammps_tsuji(eps, g, Y, nu, radii, density, velocities=(), wall=False, frict
     Examples
     --------
     >>> p = lammps_tsuji(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
-    >>> [line.split()[:5] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    >>> [line.split()[:5] for line in p.text.splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1', 'hertz/material', '200000000000.0']]
-    >>> [round(float(line.split()[5]), 12) for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    >>> [round(float(line.split()[5]), 12) for line in p.text.splitlines() if line.startswith("pair_coeff")]
     [0.436287762687]
     """
     return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
@@ -127,22 +198,56 @@ def lammps_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, fric
     Examples
     --------
     >>> p = lammps_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
-    >>> [line.split()[:6] for line in p["snippet"].splitlines() if line.startswith("pair_coeff")]
+    >>> [line.split()[:6] for line in p.text.splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1', 'hooke', '37792751.339908645', '0.5']]
     """
     return _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
 
 
-def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
+@dataclass(frozen=True)
+class Restitution:
+    """The parameters of LAMMPS's ``damping coeff_restitution`` snippets (:func:`lammps_tsuji`,
+    :func:`lammps_linear`): the input e of every contact (``inputs``, keyed ``"1-1"``, ``"1-wall"``), the linear
+    law's spring ``k_n`` (N/m; None for the Tsuji law), the timestep and the expected error in eps there."""
+    timestep: float
+    expected_error: float
+    inputs: dict
+    k_n: dict | None = field(metadata={"omit_none": True})
+    setup: LogSetup = field(metadata=_HIDDEN)
+    law: str = field(metadata=_HIDDEN)
+    criterion: str = field(metadata=_HIDDEN)
+    g: float = field(metadata=_HIDDEN)
+    friction: float | None = field(metadata=_HIDDEN)
+    eps_tol: float = field(metadata=_HIDDEN)
+    code: ClassVar[str] = "lammps"
+
+    @property
+    def key(self):
+        """The name of this law's measured integrator error (:mod:`derivation.applications.timestep`)."""
+        return f"lammps/{'tsuji' if self.law == 'tsuji' else 'hooke'}"
+
+
+def restitution_parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi",
+                           eps_tol=1e-4, law="tsuji"):
+    """The :class:`Restitution` parameters of :func:`lammps_tsuji` (``law="tsuji"``) or :func:`lammps_linear`
+    (``law="linear"``), same arguments."""
     style = {"tsuji": "hertz", "linear": "hooke"}[law]
     key = f"lammps/{'tsuji' if law == 'tsuji' else 'hooke'}"
-    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, springs = log_setup(
-        eps, g, Y, nu, radii, density, velocities, wall, criterion, LAMMPS_LOG[style, criterion], law=law)
-    dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in contacts))
-    worst = max(expected_error(key, e, t / dt, criterion) for t, e in contacts)
+    s = log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, LAMMPS_LOG[style, criterion], law=law)
+    dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in s.collisions))
+    worst = max(expected_error(key, e, t / dt, criterion) for t, e in s.collisions)
+    friction = None if friction is None else interval(friction, "friction", 0, 10)
+    return Restitution(dt, worst, s.labelled(s.inputs), s.labelled(s.springs) if s.springs else None, s, law,
+                       criterion, g, friction, eps_tol)
+
+
+def restitution_text(p):
+    """The input lines of the :class:`Restitution` parameters ``p``."""
+    s, friction, criterion = p.setup, p.friction, p.criterion
+    Ys, nus, rs, ds, inputs, springs = s.Y, s.nu, s.radii, s.density, s.inputs, s.springs
     limit = " limit_damping" if criterion == "force" else ""
     tangential = ("tangential linear_nohistory 0.0 0.0" if friction is None
-                  else f"tangential mindlin NULL 1.0 {interval(friction, 'friction', 0, 10)!r}")
+                  else f"tangential mindlin NULL 1.0 {friction!r}")
 
     def modulus(i, j):
         # the E for which LAMMPS's E / (2 (1 - nu^2)) is the pair's E_eff (nu: the mean of the two)
@@ -159,50 +264,50 @@ def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, crite
         E, v = modulus(i, j)
         return f"hertz/material {E!r} {inputs[i, j]!r} {v!r} {tangential}"
 
-    name = {"tsuji": "the Tsuji law (hertz/material", "linear": "the linear law (hooke"}[law]
+    name = {"tsuji": "the Tsuji law (hertz/material", "linear": "the linear law (hooke"}[p.law]
     lines = [
         f"# derivation calibrate --for lammps: {name} + damping coeff_restitution), criterion "
         f"{criterion}" + (" (limit_damping: the normal force is clipped at zero)" if limit else " (no limit_damping)"),
         ("# damping coeff_restitution e = the target: exact for this law when the contact ends at zero overlap"
          if criterion == "xi" else "# the e below is the input whose u gives the target with the force clipped"),
     ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
-         for k in range(n)] + [
-        f"# {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, e = {inputs[i, j]!r}"
-        for (i, j), e in zip(pairs, targets, strict=True)]
+         for k in range(s.n)] + [
+        f"# {label(i, j)}: target eps = {e}, e = {inputs[i, j]!r}" for (i, j), e in zip(s.pairs, s.targets, strict=True)]
     if springs:
-        lines.append(f"# k_n (N/m) of each pair: Hertz's maximum overlap at g = {g!r} m/s (LIGGGHTS's characteristic "
+        lines.append(f"# k_n (N/m) of each pair: Hertz's maximum overlap at g = {p.g!r} m/s (LIGGGHTS's characteristic "
                      "velocity rule; eps does not depend on k_n, the duration does)")
     if springs and friction is not None:
         lines.append("# tangential linear_history: k_t = 2/7 k_n, no tangential damping (a head-on eps does not "
                      "depend on them)")
     lines += [
         friction_text(friction, "#"),
-        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: every "
-        "contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of LAMMPS {measured_version(key)} in eps measured as K(eps)/N; "
-        f"expected error in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
-        f"# run as printed in LAMMPS {measured_version(key)} (pip install \"lammps[mpi]\")",
+        f"# shortest collision at the velocities given: {min(t for t, _ in s.collisions):.4e} s -> timestep "
+        f"{p.timestep!r} s: every contact gets at least 1.5 K(eps)/tol steps,",
+        f"# the error of the integrator of LAMMPS {measured_version(p.key)} in eps measured as K(eps)/N; "
+        f"expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"# run as printed in LAMMPS {measured_version(p.key)} (pip install \"lammps[mpi]\")",
         "units si               # before the box is created",
         "atom_style sphere",
         "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
     ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
-         if wall else []) + [
+         if s.wall else []) + [
         "# ... create the box and the atoms here (one atom type per entry above) ...",
         "pair_style granular",
     ]
-    for i, j in pairs:
+    for i, j in s.pairs:
         if j is not None:
             lines.append(f"pair_coeff {i + 1} {j + 1} {normal(i, j)} damping coeff_restitution{limit}")
         else:
             lines += [f"group type{i + 1} type {i + 1}",
                       f"fix wall{i + 1} type{i + 1} wall/gran granular {normal(i, j)} damping "
                       f"coeff_restitution{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
-    lines.append(f"timestep {dt!r}")
-    return {"code": "lammps", "model": law, "criterion": criterion, "timestep": dt, "expected_error": worst,
-            "inputs": {f"{i + 1}-{'wall' if j is None else j + 1}": e for (i, j), e in inputs.items()},
-            **({"k_n": {f"{i + 1}-{'wall' if j is None else j + 1}": k for (i, j), k in springs.items()}}
-               if springs else {}),
-            "snippet": "\n".join(lines)}
+    lines.append(f"timestep {p.timestep!r}")
+    return "\n".join(lines)
+
+
+def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
+    p = restitution_parameters(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law)
+    return Snippet(p, restitution_text(p))
 
 
 #: LAMMPS 22 Jul 2025's damping coeff_restitution (without, with limit_damping), by normal model and criterion

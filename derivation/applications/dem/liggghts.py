@@ -8,12 +8,18 @@ LIGGGHTS has no viscoelastic damping; its ``hertz`` model is the Tsuji law with 
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+from typing import ClassVar
+
 from ...checks import InputError, interval
 from ..conversions import CONVERSIONS, eps_of_u
 from ..timestep import expected_error, measured_version, steps_per_collision
-from .common import friction_text, log_setup, round_down
+from .common import LogSetup, Snippet, friction_text, log_setup, round_down
 
-__all__ = ["liggghts", "liggghts_linear", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS"]
+__all__ = ["liggghts", "liggghts_linear", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS", "Restitution",
+           "parameters", "text"]
+
+_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
 
 #: The LIGGGHTS release whose input syntax the snippets use (the OS package ``liggghts``).
 LIGGGHTS_VERSION = "LIGGGHTS-PUBLIC 3.8.0"
@@ -36,7 +42,7 @@ def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=
     Examples
     --------
     >>> p = liggghts(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
-    >>> [line for line in p["snippet"].splitlines() if line.startswith("fix m3")]
+    >>> [line for line in p.text.splitlines() if line.startswith("fix m3")]
     ['fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5']
     """
     return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "tsuji")
@@ -59,26 +65,65 @@ def liggghts_linear(eps, g, Y, nu, radii, density, velocities=(), wall=False, fr
     of e for both criteria):
 
     >>> p = liggghts_linear(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, criterion="force")
-    >>> [round(float(line.split()[-1]), 12) for line in p["snippet"].splitlines() if line.startswith(("fix m3", "fix m5"))]
+    >>> [round(float(line.split()[-1]), 12) for line in p.text.splitlines() if line.startswith(("fix m3", "fix m5"))]
     [0.436287762687, 1.0]
     """
     return _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, "linear")
 
 
-def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
+@dataclass(frozen=True)
+class Restitution:
+    """The parameters of a LIGGGHTS snippet (:func:`liggghts`, :func:`liggghts_linear`): the
+    ``coefficientRestitution`` of every contact (``inputs``, keyed ``"1-1"``, ``"1-wall"``), the timestep and the
+    error LIGGGHTS's integrator is expected to add to eps there."""
+    inputs: dict
+    timestep: float
+    expected_error: float
+    setup: LogSetup = field(metadata=_HIDDEN)
+    law: str = field(metadata=_HIDDEN)
+    criterion: str = field(metadata=_HIDDEN)
+    g: float = field(metadata=_HIDDEN)
+    friction: float | None = field(metadata=_HIDDEN)
+    eps_tol: float = field(metadata=_HIDDEN)
+    code: ClassVar[str] = "liggghts"
+
+    @property
+    def key(self):
+        """The name of this law's measured integrator error (:mod:`derivation.applications.timestep`)."""
+        return "liggghts" if self.law == "tsuji" else "liggghts/hooke"
+
+
+def parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi", eps_tol=1e-4,
+               law="tsuji"):
+    """The :class:`Restitution` parameters of :func:`liggghts` (``law="tsuji"``) or :func:`liggghts_linear`
+    (``law="linear"``), same arguments.
+
+    Raises
+    ------
+    derivation.checks.InputError
+        Naming ``eps`` where a contact needs a ``coefficientRestitution`` LIGGGHTS refuses.
+    """
     style = {"tsuji": "hertz", "linear": "hooke"}[law]
     key = "liggghts" if law == "tsuji" else "liggghts/hooke"
     conversion = LIGGGHTS_LOG[style, criterion]
-    n, Ys, nus, rs, ds, pairs, targets, inputs, contacts, springs = log_setup(
-        eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, law=law)
-    low = min(inputs.values())
+    s = log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conversion, law=law)
+    low = min(s.inputs.values())
     if low <= conversion.e_min:  # run: "0.05 < coefficientRestitution <= 1 required"
         lowest = conversion.e_min if criterion == "xi" else eps_of_u(conversion.law, conversion.formula(conversion.e_min), criterion)
         raise InputError(f"eps: {LIGGGHTS_VERSION} requires 0.05 < coefficientRestitution <= 1 "
                          f"(src/global_properties.cpp:488): {style}, criterion {criterion}, reaches eps > {lowest:.5f} "
                          f"only (this target needs coefficientRestitution = {low:.4g})", name="eps")
-    dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in contacts))
-    worst = max(expected_error(key, e, t / dt, criterion) for t, e in contacts)
+    dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for t, e in s.collisions))
+    worst = max(expected_error(key, e, t / dt, criterion) for t, e in s.collisions)
+    friction = None if friction is None else interval(friction, "friction", 0, 10)
+    return Restitution(s.labelled(s.inputs), dt, worst, s, law, criterion, g, friction, eps_tol)
+
+
+def text(p):
+    """The input lines of the :class:`Restitution` parameters ``p``."""
+    s, criterion, law, g, friction = p.setup, p.criterion, p.law, p.g, p.friction
+    n, Ys, nus, rs, ds, inputs, springs, wall = s.n, s.Y, s.nu, s.radii, s.density, s.inputs, s.springs, s.wall
+    style = {"tsuji": "hertz", "linear": "hooke"}[law]
     # a wall is a material of its own in LIGGGHTS: type n + i is the wall that the spheres of type i meet, of
     # their material, its coefficientRestitution with type i the i-wall input (the other entries never meet)
     types = n + (n if wall else 0)
@@ -89,7 +134,7 @@ def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criteri
         return inputs[i, j] if j < n else inputs[j - n, None]  # j: a wall type
 
     matrix = " ".join(repr(entry(a, b)) for a in range(types) for b in range(types))
-    mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
+    mu = 0.0 if friction is None else friction
     limit = " limitForce on" if criterion == "force" else ""
     name = {"tsuji": "the Tsuji law", "linear": "the linear law"}[law]
     formula = {"tsuji": "u = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2)", "linear": "u = 2 |ln e| / sqrt(ln^2 e + pi^2)"}
@@ -105,17 +150,17 @@ def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criteri
          for k in range(n)] + [
         f"# type {n + k + 1}: the wall z = 0 that type {k + 1} meets (its material)" for k in range(n) if wall] + [
         f"# pair {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, coefficientRestitution = {inputs[i, j]!r}"
-        for (i, j), e in zip(pairs, targets, strict=True)]
+        for (i, j), e in zip(s.pairs, s.targets, strict=True)]
     if springs:
         lines.append(f"# characteristicVelocity = g = {g!r} m/s: LIGGGHTS's k_n then gives Hertz's maximum overlap at g "
                      "(eps does not depend on it); k_n per pair: " + ", ".join(
                          f"{i + 1}-{'wall' if j is None else j + 1} {k:.6g} N/m" for (i, j), k in springs.items()))
     lines += [
         friction_text(friction, "#"),
-        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> timestep {dt!r} s: "
+        f"# shortest collision at the velocities given: {min(t for t, _ in s.collisions):.4e} s -> timestep {p.timestep!r} s: "
         "every contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of {measured_version(key)} in eps measured as K(eps)/N; expected error "
-        f"in eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"# the error of the integrator of {measured_version(p.key)} in eps measured as K(eps)/N; expected error "
+        f"in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
         f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
         "atom_style granular",
         "atom_modify map array",
@@ -139,10 +184,13 @@ def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criteri
                   f"fix wall{k + 1} type{k + 1} wall/gran model {style} tangential history primitive "
                   f"type {n + k + 1} zplane 0.0{limit}   # the wall's plane: adapt"
                   + (" (limitForce after it: LIGGGHTS reads it there)" if limit else "")]
-    lines.append(f"timestep {dt!r}")
-    return {"code": "liggghts", "model": law, "criterion": criterion,
-            "inputs": {f"{i + 1}-{'wall' if j is None else j + 1}": e for (i, j), e in inputs.items()},
-            "timestep": dt, "expected_error": worst, "snippet": "\n".join(lines)}
+    lines.append(f"timestep {p.timestep!r}")
+    return "\n".join(lines)
+
+
+def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):
+    p = parameters(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law)
+    return Snippet(p, text(p))
 
 
 #: LIGGGHTS's own conversion of e, by its model (hertz: the Tsuji law, hooke: linear) and criterion (limitForce

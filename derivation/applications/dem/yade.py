@@ -12,16 +12,80 @@ clipped, which :func:`yade_2023` writes.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from dataclasses import dataclass, field
+from typing import ClassVar
 
 from ...arbiter.integration import collide
 from ...checks import InputError, interval, positive
 from ...model import MODELS, VISCOELASTIC, scaled_velocity
 from ..conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, thornton_betan
 from ..timestep import expected_error, measured_version, steps_per_collision
-from .common import friction_text, log_setup, measurement_lines, round_down, timestep_of, type_lines, types_of
+from .common import (
+    LogSetup,
+    Snippet,
+    TypeContact,
+    Types,
+    friction_text,
+    label,
+    log_setup,
+    measurement_lines,
+    round_down,
+    timestep_of,
+    type_lines,
+    types_of,
+)
 
-__all__ = ["yade", "yade_2023", "yade_restitution", "YADE_INSTALLED", "YADE_VN", "TARGETS"]
+__all__ = ["yade", "yade_2023", "yade_restitution", "YADE_INSTALLED", "YADE_VN", "TARGETS", "YadeContact", "Vn",
+           "Thornton", "vn_parameters", "vn_text", "thornton_parameters", "thornton_text"]
+
+_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
+
+
+@dataclass(frozen=True)
+class YadeContact(TypeContact):
+    """A contact with Yade's ``beta`` (``u = beta vn^(1/5)``) and the ``en`` whose inversion gives it."""
+    beta: float = math.nan
+    en: float = math.nan
+
+
+@dataclass(frozen=True)
+class Vn:
+    """The parameters of a Yade ``en``/``vn`` snippet (:func:`yade`): the measured contact's ``A``, ``beta``, ``en``,
+    ``vn``, ``rho`` and effective values, the eps at each speed of ``at`` (``predictions``), every pair of types
+    (:class:`YadeContact`) and ``O.dt``."""
+    A: float
+    beta: float
+    en: float
+    vn: float
+    rho: float
+    E_eff: float
+    m_eff: float
+    R_eff: float
+    predictions: tuple
+    pairs: tuple
+    walls: tuple = field(metadata=_HIDDEN)
+    types: Types = field(metadata=_HIDDEN)
+    eps: object = field(metadata=_HIDDEN)
+    friction: float | None = field(metadata=_HIDDEN)
+    collision_time_min: float = field(metadata=_HIDDEN)
+    timestep: float = field(metadata=_HIDDEN)
+    code: ClassVar[str] = "yade"
+
+
+@dataclass(frozen=True)
+class Thornton:
+    """The parameters of a Yade 2023.02a snippet (:func:`yade_2023`): the ``en`` of every contact (keyed ``"1-1"``,
+    ``"1-wall"``), ``O.dt`` and the error Yade's integrator is expected to add to eps there."""
+    version: str
+    timestep: float
+    expected_error: float
+    en: dict
+    setup: LogSetup = field(metadata=_HIDDEN)
+    friction: float | None = field(metadata=_HIDDEN)
+    eps_tol: float = field(metadata=_HIDDEN)
+    code: ClassVar[str] = "yade"
 
 _YADE_NUM, _YADE_DEN = YADE_PADE_3_6
 
@@ -54,61 +118,76 @@ def yade(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None
     Examples
     --------
     >>> p = yade(0.9, 1.0, 2.1e11, 0.3, 0.01, 7800)
-    >>> abs(p["en"] - 0.9) < 0.01, p["vn"]
+    >>> abs(p.parameters.en - 0.9) < 0.01, p.parameters.vn
     (True, 1.0)
     """
+    p = vn_parameters(eps, g, Y, nu, radii, density, velocities, wall, friction)
+    return Snippet(p, vn_text(p))
+
+
+def vn_parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None):
+    """The :class:`Vn` parameters of :func:`yade` (same arguments)."""
     t = types_of(Y, nu, radii, density, wall, eps, g, criterion="force")
-    pairs, walls, measured = t["pairs"], t["walls"], t["measured"]
-    rho, A = measured["rho"], measured["A"]
-    for c in pairs + walls:
-        c["beta"] = scaled_velocity(1.0, c["A"], c["rho"])  # Yade's beta: u = beta vn^(1/5)
-        c["en"] = yade_restitution((c["beta"] * g**0.2) ** 0.5)
-    beta, en = measured["beta"], measured["en"]
+
+    def yade_contact(c):
+        beta = scaled_velocity(1.0, c.A, c.rho)  # Yade's beta: u = beta vn^(1/5)
+        return YadeContact(**dataclasses.asdict(c), beta=beta, en=yade_restitution((beta * g**0.2) ** 0.5))
+
+    pairs, walls = tuple(map(yade_contact, t.pairs)), tuple(map(yade_contact, t.walls))
+    measured = walls[0] if walls else pairs[0]
     velocities = [positive(v, "at") for v in velocities]
-    rows = [{"g": v, "eps": collide(v, A, rho, criterion="force")[0]} for v in velocities]
-    tmin, dt = timestep_of([collide(v, VISCOELASTIC.damping_for(beta, 1.0, c["rho"]), c["rho"], criterion="force")[1]
-                          for v in [g] + velocities for c in pairs + walls])
+    rows = [{"g": v, "eps": collide(v, measured.A, measured.rho, criterion="force")[0]} for v in velocities]
+    tmin, dt = timestep_of([collide(v, VISCOELASTIC.damping_for(measured.beta, 1.0, c.rho), c.rho, criterion="force")[1]
+                            for v in [g] + velocities for c in pairs + walls])
+    return Vn(measured.A, measured.beta, measured.en, g, measured.rho, measured.E_eff, measured.m_eff, measured.R_eff,
+              tuple(rows), pairs, walls, t, eps, friction, tmin, dt)
+
+
+def vn_text(p):
+    """The Python lines of the :class:`Vn` parameters ``p``."""
+    t, friction, g = p.types, p.friction, p.vn
     mu = 0.0 if friction is None else friction
     angle = math.atan(mu)
-    lines = measurement_lines(t, eps, g, "#", "force") + type_lines(t, "#") + [
+    lines = measurement_lines(t, p.eps, g, "#", "force") + type_lines(t, "#") + [
         "# Yade clips the normal force at zero: A is calibrated for the criterion force (the spheres part when the",
         "# contact force vanishes) on derivation's certified evaluator, checked by direct integration.",
         "# en below is not the measured eps: it is the value whose inversion by Yade's Pade fit (getVstar) gives",
         "# exactly the calibrated beta = (3/2) A rho^(2/5), so the collisions are exact.",
         "# Keep vn: without it Yade reads en as a constant restitution (Thornton's fit), a different law.",
     ]
-    if t["single"] and len(pairs) + len(walls) > 1:
-        others = [c for c in pairs + walls if c is not measured]
-        ratio = [(measured["rho"] / c["rho"]) ** 0.4 for c in others]
+    contacts = p.pairs + p.walls
+    measured = p.walls[0] if p.walls else p.pairs[0]
+    if t.single and len(contacts) > 1:
+        others = [c for c in contacts if c is not measured]
+        ratio = [(measured.rho / c.rho) ** 0.4 for c in others]
         lines.append(f"# the other pairs (sizes, walls) share beta, so their A differs from the measured pair's by a "
                      f"factor {min(ratio):.4g} to {max(ratio):.4g} (A ~ rho^(-2/5))")
     lines += [
         friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
-        f"# shortest collision at the velocities given: {tmin:.4e} s -> O.dt = {dt:.3e} s (1/50 of it)",
+        f"# shortest collision at the velocities given: {p.collision_time_min:.4e} s -> O.dt = {p.timestep:.3e} s "
+        "(1/50 of it)",
         "# needs Yade 2024.02a or later (vn of Ip2_FrictMat_FrictMat_MindlinPhys); not run here (the Yade the tests",
         f"# run is {YADE_INSTALLED}, without vn): written from pkg/dem/HertzMindlin.cpp (c61292558/yade4deepin @d99fdd05)",
     ]
-    n_mat = 1 if t["single"] else t["n"]
+    n_mat = 1 if t.single else t.n
     for k in range(n_mat):
-        lines.append(f"mat{k + 1} = O.materials.append(FrictMat(young={t['Y'][k]!r}, poisson={t['nu'][k]!r}, "
-                     f"density={t['density'][k]!r}, frictionAngle={angle!r}))")
-    if t["single"]:
-        lines.append(f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={en!r}), "
+        lines.append(f"mat{k + 1} = O.materials.append(FrictMat(young={t.Y[k]!r}, poisson={t.nu[k]!r}, "
+                     f"density={t.density[k]!r}, frictionAngle={angle!r}))")
+    if t.single:
+        lines.append(f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={p.en!r}), "
                      f"vn=MatchMaker(algo='val', val={g!r}))")
     else:
-        matches = ", ".join(f"(mat{c['i']}, mat{c['j']}, {c['en']!r})" for c in pairs)
+        matches = ", ".join(f"(mat{c.i}, mat{c.j}, {c.en!r})" for c in p.pairs)
         lines.append(f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(matches=({matches},)), "
                      f"vn=MatchMaker(algo='val', val={g!r}))")
-        if walls:
+        if p.walls:
             lines.append("# walls: give each wall its own FrictMat and add (wall material, mat_i, en) with the en of the "
-                         "i-wall contact: " + ", ".join(f"{w['i']}-wall {w['en']!r}" for w in walls))
+                         "i-wall contact: " + ", ".join(f"{w.i}-wall {w.en!r}" for w in p.walls))
     lines += ["law = Law2_ScGeom_MindlinPhys_Mindlin()",
               "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(hertzian=True)]  # hertzian: the wall's R_eff",
               "# ... create the bodies here; O.engines = [..., InteractionLoop(geoms, [ip2], [law]), ...] ...",
-              f"O.dt = {dt:.3e}"]
-    return {"code": "yade", "A": A, "beta": beta, "en": en, "vn": g, "rho": rho, "E_eff": measured["E_eff"],
-            "m_eff": measured["m_eff"], "R_eff": measured["R_eff"], "predictions": rows, "pairs": pairs,
-            "snippet": "\n".join(lines)}
+              f"O.dt = {p.timestep:.3e}"]
+    return "\n".join(lines)
 
 
 def _thornton_en(u):
@@ -140,9 +219,16 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
     Examples
     --------
     >>> p = yade_2023(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0)
-    >>> round(p["en"]["1-1"], 6)
+    >>> round(p.parameters.en["1-1"], 6)
     0.499989
     """
+    p = thornton_parameters(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol)
+    return Snippet(p, thornton_text(p))
+
+
+def thornton_parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="force",
+                        eps_tol=1e-4):
+    """The :class:`Thornton` parameters of :func:`yade_2023` (same arguments)."""
     if criterion != "force":
         raise InputError(f"Yade {YADE_INSTALLED} clips the normal force at zero: it runs the criterion force only "
                          "(give --criterion force)")
@@ -157,11 +243,18 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
         return en
 
     thornton = next(c for c in CONVERSIONS if c.code == "Yade" and c.version == YADE_INSTALLED)
-    n, Ys, nus, rs, ds, pairs, targets, ens, contacts, _ = log_setup(eps, g, Y, nu, radii, density, velocities,
-                                                                    wall, "force", thornton, invert)
-    dt = round_down(min(t / steps_per_collision("yade", e, eps_tol, "force") for t, e in contacts))
-    worst = max(expected_error("yade", e, t / dt, "force") for t, e in contacts)
-    mu = 0.0 if friction is None else interval(friction, "friction", 0, 10)
+    s = log_setup(eps, g, Y, nu, radii, density, velocities, wall, "force", thornton, invert)
+    dt = round_down(min(t / steps_per_collision("yade", e, eps_tol, "force") for t, e in s.collisions))
+    worst = max(expected_error("yade", e, t / dt, "force") for t, e in s.collisions)
+    friction = None if friction is None else interval(friction, "friction", 0, 10)
+    return Thornton(YADE_INSTALLED, dt, worst, s.labelled(s.inputs), s, friction, eps_tol)
+
+
+def thornton_text(p):
+    """The Python lines of the :class:`Thornton` parameters ``p``."""
+    s, friction = p.setup, p.friction
+    n, Ys, nus, ds, ens = s.n, s.Y, s.nu, s.density, s.inputs
+    mu = 0.0 if friction is None else friction
     angle = math.atan(mu)
     lines = [
         f"# derivation calibrate --for yade (Yade {YADE_INSTALLED}): the Tsuji law, criterion force (Yade clips the "
@@ -169,35 +262,32 @@ def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction
         f"# Yade {YADE_INSTALLED}'s en is a constant restitution through Thornton et al.'s (2013) fit of betan; the en "
         "below is the one whose",
         "# betan gives the target (u = sqrt(6) betan), not the target itself",
-    ] + [f"# type {k + 1}: R = {rs[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
+    ] + [f"# type {k + 1}: R = {s.radii[k]!r} m, Y = {Ys[k]!r} Pa, nu = {nus[k]!r}, density = {ds[k]!r} kg/m^3"
          for k in range(n)] + [
-        f"# {i + 1}-{'wall' if j is None else j + 1}: target eps = {e}, en = {ens[i, j]!r}"
-        for (i, j), e in zip(pairs, targets, strict=True)] + [
+        f"# {label(i, j)}: target eps = {e}, en = {ens[i, j]!r}" for (i, j), e in zip(s.pairs, s.targets, strict=True)] + [
         friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
-        f"# shortest collision at the velocities given: {min(t for t, _ in contacts):.4e} s -> O.dt = {dt!r} s: every "
-        "contact gets at least 1.5 K(eps)/tol steps,",
+        f"# shortest collision at the velocities given: {min(t for t, _ in s.collisions):.4e} s -> O.dt = "
+        f"{p.timestep!r} s: every contact gets at least 1.5 K(eps)/tol steps,",
         f"# the error of Yade {measured_version('yade')}'s integrator in eps measured as K(eps)/N; expected error in "
-        f"eps at most {worst:.1e} (tolerance {eps_tol:g}, --eps-tol)",
+        f"eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
         f"# run as printed in Yade {YADE_INSTALLED} (apt-get install yade); for the viscoelastic law see --for "
         f"yade@{YADE_VN} (vn)",
     ] + [f"mat{k + 1} = O.materials.append(FrictMat(young={Ys[k]!r}, poisson={nus[k]!r}, density={ds[k]!r}, "
          f"frictionAngle={angle!r}))" for k in range(n)]
-    matches = ", ".join(f"(mat{i + 1}, mat{j + 1}, {ens[i, j]!r})" for i, j in pairs if j is not None)
+    matches = ", ".join(f"(mat{i + 1}, mat{j + 1}, {ens[i, j]!r})" for i, j in s.pairs if j is not None)
     lines += [
         "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()]",
-        (f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={ens[0, 0]!r}))" if n == 1 and not wall
+        (f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={ens[0, 0]!r}))" if n == 1 and not s.wall
          else f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(matches=({matches},), algo='val', "
               f"val={ens[0, 0]!r}))"),
         "law = Law2_ScGeom_MindlinPhys_Mindlin()",
         "# ... create the bodies here (a wall is a body with one of the materials above) ...",
-        f"O.dt = {dt!r}",
+        f"O.dt = {p.timestep!r}",
     ]
-    if wall:
+    if s.wall:
         lines.insert(-2, "# sphere-wall contacts: the wall's material is that of the sphere type it meets here; en per "
                          "i-wall contact: " + ", ".join(f"{i + 1}-wall {ens[i, None]!r}" for i in range(n)))
-    return {"code": "yade", "version": YADE_INSTALLED, "model": "tsuji", "criterion": "force", "timestep": dt,
-            "expected_error": worst, "en": {f"{i + 1}-{'wall' if j is None else j + 1}": v for (i, j), v in ens.items()},
-            "snippet": "\n".join(lines)}
+    return "\n".join(lines)
 
 
 #: The snippets of this module (see :data:`derivation.applications.dem.lammps.TARGETS`): the installed release

@@ -61,7 +61,7 @@ def _dem(write, eps, g, mat, wall, friction, at, fmt, out, options, model):
     if fmt == "json":
         # the writers without a criterion option calibrate for the code's clipped force (MercuryDPM, Yade's vn)
         head = {"model": model.as_dict(), "criterion": options.get("criterion", Criterion.FORCE)}
-        json.dump(json_strings({**head, **dict(p.items())}), out)
+        json.dump(json_strings({**head, **p.as_dict()}), out)
         out.write("\n")
     else:
-        out.write(p["snippet"] + "\n")
+        out.write(p.text + "\n")
