@@ -20,7 +20,7 @@ Examples
 >>> g = np.geomspace(0.1, 10, 12)
 >>> data = Data(g, default_module().epsilon(g, 2e-6, 1e10), None, list(range(2, 14)), "example")
 >>> r = fit(data, 1e10)
->>> f"{r['value']:.6e}", r["parameter"], r["n"]
+>>> f"{r.value:.6e}", r.parameter, r.n
 ('2.000000e-06', 'A', 12)
 """
 
@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import dataclasses
 import gc
 import io
 import itertools
@@ -45,7 +46,7 @@ from ..codegen import model_module
 from ..model import CRITERIA, MODELS, VISCOELASTIC
 from ..stages.separation import departs
 
-__all__ = ["EXAMPLE_DATA", "Data", "read_data", "parse_data", "fit", "fit_all"]
+__all__ = ["EXAMPLE_DATA", "Data", "Fit", "read_data", "parse_data", "fit", "fit_all"]
 
 
 #: A synthetic drop-test table shipped with the package (made by examples/make_synthetic_data.py: direct
@@ -302,6 +303,54 @@ def _evaluator(model):
     return m
 
 
+@dataclass(frozen=True)
+class Fit:
+    """One model's damping constant fitted to measured points (:func:`fit`).
+
+    Attributes
+    ----------
+    model : Model
+    criterion : Criterion
+    parameter : str
+        The constant fitted, in the model's own terms (``"A"`` for the paper's law, ``"c"`` otherwise).
+    value, std : float
+        Its value and standard deviation (from sigma where given, else from the scatter of the residuals).
+    chi2, chi2_reduced : float
+        The weighted sum of squared residuals, and per degree of freedom (``n - 1``).
+    n : int
+        The number of points.
+    residuals : tuple of float
+        Measured minus fitted eps, in the order of the data.
+    sigma_given : bool
+    k : float
+        The stiffness the fit used (``rho`` for the paper's law).
+    at_bound : bool
+        The value at the end of the certified range (the data want more damping than it covers).
+    u_range : tuple of float
+        The u the fitted curve spans over the data.
+    aic, delta_aic : float or None
+        Akaike's criterion and its difference to the best fit (:func:`fit_all` only).
+    indistinguishable : bool or None
+        ``delta_aic < 2`` (:func:`fit_all` only).
+    """
+    model: object
+    criterion: str
+    parameter: str
+    value: float
+    std: float
+    chi2: float
+    chi2_reduced: float
+    n: int
+    residuals: tuple
+    sigma_given: bool
+    k: float
+    at_bound: bool
+    u_range: tuple
+    aic: float | None = None
+    delta_aic: float | None = None
+    indistinguishable: bool | None = None
+
+
 def fit(data, k, model=VISCOELASTIC, criterion="xi"):
     """Weighted least-squares fit of one model's damping constant to measured points.
 
@@ -315,9 +364,7 @@ def fit(data, k, model=VISCOELASTIC, criterion="xi"):
 
     Returns
     -------
-    dict
-        ``model``, ``criterion``, ``parameter`` (``"A"`` or ``"c"``), ``value``, ``std``, ``chi2``,
-        ``chi2_reduced``, ``n``, ``residuals`` (measured minus fitted), ``sigma_given``, ``u_range``.
+    Fit
 
     Raises
     ------
@@ -384,10 +431,8 @@ def fit(data, k, model=VISCOELASTIC, criterion="xi"):
     if data.sigma is None:
         var *= red
     p = q * p_max
-    return {"model": model, "criterion": criterion, "parameter": model.parameters[0],
-            "value": p, "std": math.sqrt(var) * p_max, "chi2": chi2_min, "chi2_reduced": red, "n": n,
-            "residuals": resid.tolist(), "sigma_given": data.sigma is not None, "k": k,
-            "at_bound": q >= 1 - 1e-9, "u_range": (float(q * np.min(r)), float(q * top))}
+    return Fit(model, criterion, model.parameters[0], p, math.sqrt(var) * p_max, chi2_min, red, n,
+               tuple(resid.tolist()), data.sigma is not None, k, q >= 1 - 1e-9, (float(q * np.min(r)), float(q * top)))
 
 
 def fit_all(data, k, criteria=CRITERIA):
@@ -408,10 +453,8 @@ def fit_all(data, k, criteria=CRITERIA):
                 excluded.append({"model": name, "criterion": criterion, "reason": str(exc)})
     if not fits:
         raise InputError("data: no model fits these points: " + "; ".join(e["reason"] for e in excluded))
-    for r in fits:
-        r["aic"] = (r["chi2"] + 2) if r["sigma_given"] else (r["n"] * math.log(max(r["chi2"], 1e-300) / r["n"]) + 2)
-    fits.sort(key=lambda r: r["aic"])
-    for r in fits:
-        r["delta_aic"] = r["aic"] - fits[0]["aic"]
-        r["indistinguishable"] = r["delta_aic"] < 2
+    fits = [dataclasses.replace(r, aic=(r.chi2 + 2) if r.sigma_given else (r.n * math.log(max(r.chi2, 1e-300) / r.n) + 2))
+            for r in fits]
+    fits.sort(key=lambda r: r.aic)
+    fits = [dataclasses.replace(r, delta_aic=r.aic - fits[0].aic, indistinguishable=r.aic - fits[0].aic < 2) for r in fits]
     return fits, excluded

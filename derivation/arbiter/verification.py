@@ -10,6 +10,7 @@ range of ``v``, fit ``eps = 1 - C_1 u + C_2 u^2`` (C_1, C_2 free) and
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import mpmath
 import numpy as np
@@ -21,7 +22,56 @@ from ..stages.coefficients import coefficients, decimal, expansion
 from .integration import U_MAX, collide, collide_scaled_mp, physical_scales
 
 __all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "default_velocities", "paper_fit",
-           "PAPER_VALUES"]
+           "PAPER_VALUES", "Comparison", "PreciseComparison"]
+
+@dataclass(frozen=True)
+class Comparison:
+    """The series against direct integration in physical units at one impact speed (:func:`compare`).
+
+    Attributes
+    ----------
+    g, u : float
+        The speed and its scaled damping.
+    beyond_radius : bool
+        u at or beyond the series' radius of convergence: the series values are None.
+    eps_series, eps_direct : float
+        eps from the summed series and from direct integration.
+    eps_error, eps_rel_error : float
+        Their difference, absolute and relative.
+    tc_series, tc_direct, tc_relative_error : float
+        The same for the collision time (s).
+    """
+    g: float
+    u: float
+    beyond_radius: bool
+    eps_series: float | None
+    eps_direct: float
+    eps_error: float | None
+    eps_rel_error: float | None
+    tc_series: float | None
+    tc_direct: float
+    tc_relative_error: float | None
+
+
+@dataclass(frozen=True)
+class PreciseComparison:
+    """The series against mpmath integration at one speed, as decimal strings (:func:`compare_mp`).
+
+    Attributes
+    ----------
+    g, u : str
+    order : int
+        The terms summed.
+    eps_series, eps_direct, eps_error, tc_relative_error : str
+    """
+    g: str
+    u: str
+    order: int
+    eps_series: str
+    eps_direct: str
+    eps_error: str
+    tc_relative_error: str
+
 
 _U_DEFAULT = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.45, 0.6)
 #: Terms of the radius estimate that decides where the series is shown (xi: 1.397 from 30 terms; force: 1.163)
@@ -132,10 +182,9 @@ def compare(damping, stiffness, velocities, terms=30, criterion="xi", model=VISC
 
     Returns
     -------
-    list of dict
-        Keys ``g, u, beyond_radius, eps_series, eps_direct, eps_error, eps_rel_error, tc_series, tc_direct,
-        tc_relative_error``; the series values are None where u is at or beyond the radius of
-        convergence (computed only where some u exceeds 1).
+    list of Comparison
+        One per velocity; the series values are None where u is at or beyond the radius of convergence
+        (computed only where some u exceeds 1).
 
     Raises
     ------
@@ -145,7 +194,7 @@ def compare(damping, stiffness, velocities, terms=30, criterion="xi", model=VISC
     Examples
     --------
     >>> row = compare(0.01, 1.0, [1.0], terms=10)[0]   # u^10 = 6e-19
-    >>> row["u"], abs(row["eps_error"]) < 1e-12
+    >>> row.u, abs(row.eps_error) < 1e-12
     (0.015, True)
     """
     g = np.asarray(velocities, dtype=float)
@@ -165,20 +214,9 @@ def compare(damping, stiffness, velocities, terms=30, criterion="xi", model=VISC
         beyond = radius is not None and ui >= radius
         _, (pk, pg) = model.scales
         ts = theta * stiffness**pk * gi**pg * fs
-        rows.append(
-            {
-                "g": float(gi),
-                "u": float(ui),
-                "beyond_radius": bool(beyond),
-                "eps_series": None if beyond else float(es),
-                "eps_direct": float(ed),
-                "eps_error": None if beyond else float(es - ed),
-                "eps_rel_error": None if beyond else float(es / ed - 1),
-                "tc_series": None if beyond else float(ts),
-                "tc_direct": float(td),
-                "tc_relative_error": None if beyond else float(ts / td - 1),
-            }
-        )
+        rows.append(Comparison(float(gi), float(ui), bool(beyond), None if beyond else float(es), float(ed),
+                               None if beyond else float(es - ed), None if beyond else float(es / ed - 1),
+                               None if beyond else float(ts), float(td), None if beyond else float(ts / td - 1)))
     return rows
 
 
@@ -193,13 +231,13 @@ def compare_mp(damping, stiffness, velocities, digits, terms=None, criterion="xi
 
     Returns
     -------
-    list of dict
-        ``g, u, eps_series, eps_direct, eps_error, tc_relative_error`` as decimal strings.
+    list of PreciseComparison
+        One per velocity, the numbers as decimal strings.
 
     Examples
     --------
     >>> row = compare_mp("0.1", "1", ["1"], 16)[0]
-    >>> abs(float(row["eps_error"])) < 1e-16
+    >>> abs(float(row.eps_error)) < 1e-16
     True
     """
     dps = digits + 10
@@ -219,9 +257,8 @@ def compare_mp(damping, stiffness, velocities, digits, terms=None, criterion="xi
             tau_s = r.T_0 * (1 + sum(v * u ** (mpmath.mpf(p.numerator) / p.denominator)
                                      for p, v in r.duration_terms.items()))
             eps_d, tau_d = collide_scaled_mp(u, dps, criterion, model)
-            rows.append({"g": str(g), "u": decimal(u, 12), "order": K, "eps_series": decimal(eps_s, digits),
-                         "eps_direct": decimal(eps_d, digits), "eps_error": mpmath.nstr(eps_s - eps_d, 3),
-                         "tc_relative_error": mpmath.nstr(tau_s / tau_d - 1, 3)})
+            rows.append(PreciseComparison(str(g), decimal(u, 12), K, decimal(eps_s, digits), decimal(eps_d, digits),
+                                          mpmath.nstr(eps_s - eps_d, 3), mpmath.nstr(tau_s / tau_d - 1, 3)))
     return rows
 
 

@@ -11,8 +11,8 @@ What is checked here, once for every subcommand:
   longer than :data:`MAX_ECHO` characters is cut;
 - a warning (numpy's, scipy's) never reaches the user: inside a command every warning is an error, and a
   floating-point failure (overflow, underflow to zero, division by zero) is reported as bad input naming the
-  option whose value caused it (:func:`_numeric_culprit`);
-- a message naming a library variable that is not an option (``m1 must be positive``) names the option typed;
+  numeric options it was computed from (:func:`_values_typed`);
+- a message naming a library variable that is not an option (``m1 must be positive``) names the numeric options typed;
 - a closed or full standard output (also for ``--help``) is exit 2 with one line on standard error; a closed
   standard error leaves the exit status alone.
 """
@@ -164,15 +164,12 @@ def _typed_numbers(argv):
     return found
 
 
-def _numeric_culprit(argv):
-    """The option (``--radius=1e+308``) most likely to have caused a floating-point failure: the typed number
-    farthest from 1 in orders of magnitude; all numeric options when none stands out."""
+def _values_typed(argv):
+    """The numeric options typed (``the values of --g=1e300, --k=1e300``), which a floating-point failure or a
+    refused intermediate value was computed from: all of them, since the failure does not say which one."""
     found = _typed_numbers(argv)
     if not found:
         return "the values given"
-    worst = max(size for _, _, size in found)
-    if worst >= 30:
-        return ", ".join(f"{flag}={value}" for flag, value, size in found if size == worst)
     return "the values of " + ", ".join(f"{flag}={value}" for flag, value, _ in found)
 
 
@@ -183,7 +180,7 @@ def _name_the_option(exc, argv):
     name = exc.name
     if name and not name.startswith("-") and "--" not in message \
             and message.startswith(tuple(f"{name} {verb} " for verb in ("must", "is", "has"))):
-        return f"{_numeric_culprit(argv)}: {message} (computed from the values given)"
+        return f"{_values_typed(argv)}: {message} (computed from the values given)"
     return message
 
 
@@ -240,7 +237,7 @@ def main(argv=None, out=None, err=None):
     except (OverflowError, ZeroDivisionError, FloatingPointError, RuntimeWarning) as exc:
         # a number beyond double precision, computed from one of the inputs: bad input, named
         what = str(exc).strip("()") or type(exc).__name__
-        say(f"derivation: error: {_numeric_culprit(argv)}: the values give a number beyond double precision "
+        say(f"derivation: error: {_values_typed(argv)}: the values give a number beyond double precision "
             f"({type(exc).__name__}: {what})")
         return 2
     except OSError as exc:  # standard output full or closed

@@ -470,12 +470,12 @@ def draw_fits(fig, fits, data, best=4):
     ax.errorbar(data.g, data.eps, yerr=yerr, fmt="ko", ms=4, capsize=2, label="measured")
     gg = np.geomspace(float(np.min(data.g)), float(np.max(data.g)), 200)
     for i, r in enumerate(fits[:best]):
-        m = model_module(r["model"])
-        s = r["model"].u(gg, 1.0, r["k"])
-        u = np.minimum(r["value"] * s, m.RANGES[r["criterion"]])
-        label = f"{r['model'].name} ({r['criterion']}): {r['parameter']} = {r['value']:.4g} ± {r['std']:.2g}"
-        ax.plot(gg, m.epsilon_u(u, r["criterion"]), color=f"C{i}", lw=1.6, label=label)
-        ax_r.plot(data.g, r["residuals"], "o-", color=f"C{i}", ms=3, lw=0.8)
+        m = model_module(r.model)
+        s = r.model.u(gg, 1.0, r.k)
+        u = np.minimum(r.value * s, m.RANGES[r.criterion])
+        label = f"{r.model.name} ({r.criterion}): {r.parameter} = {r.value:.4g} ± {r.std:.2g}"
+        ax.plot(gg, m.epsilon_u(u, r.criterion), color=f"C{i}", lw=1.6, label=label)
+        ax_r.plot(data.g, r.residuals, "o-", color=f"C{i}", ms=3, lw=0.8)
     ax.set_xscale("log")
     ax.set_ylabel(r"coefficient of restitution $\epsilon$")
     ax.legend(fontsize=7)

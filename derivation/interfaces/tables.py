@@ -6,15 +6,17 @@ The library returns data (rows, dicts); everything that turns it into tables or 
 
 from __future__ import annotations
 
+import io
 import json
 from dataclasses import asdict
 
 from ..model import VISCOELASTIC, entry
+from .formatting import expr_latex, fraction_key
 
 __all__ = ["paper_view", "json_strings", "calibration_json", "render_calibration", "comparison_json", "render_verification",
            "render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
            "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "audit_table_cells",
-           "render_strong_damping"]
+           "render_strong_damping", "render_coefficients"]
 
 
 def paper_view(model):
@@ -92,11 +94,11 @@ def comparison_json(model, damping, stiffness, order, criterion, rows, u_critica
 
     doc = {"model": model.as_dict(), "criterion": criterion, "u_critical": u_critical, p: repr(damping),
            q: repr(stiffness), "order": order,
-           "rows": [{name: cell(r[key]) for name, key in _ROW_KEYS} for r in rows]}
+           "rows": [{name: cell(getattr(r, key)) for name, key in _ROW_KEYS} for r in rows]}
     if fit:
         doc["paper_fit"] = json_strings(fit)
     if mp_rows:
-        doc["high_precision"] = {"digits": digits, "rows": mp_rows}
+        doc["high_precision"] = {"digits": digits, "rows": [asdict(r) for r in mp_rows]}
     return doc
 
 
@@ -124,8 +126,8 @@ def render_comparison_mp(digits, rows, model=VISCOELASTIC):
              f"{'g (m/s)':>10} {'u':>14} {'K':>3} {'eps series':>{digits + 3}} {'eps direct':>{digits + 3}} "
              f"{'difference':>10} {'t_c rel. diff':>13}"]
     for r in rows:
-        lines.append(f"{r['g']:>10} {r['u']:>14} {r['order']:>3} {r['eps_series']:>{digits + 3}} "
-                     f"{r['eps_direct']:>{digits + 3}} {r['eps_error']:>10} {r['tc_relative_error']:>13}")
+        lines.append(f"{r.g:>10} {r.u:>14} {r.order:>3} {r.eps_series:>{digits + 3}} "
+                     f"{r.eps_direct:>{digits + 3}} {r.eps_error:>10} {r.tc_relative_error:>13}")
     return "\n".join(lines) + "\n"
 
 
@@ -136,15 +138,15 @@ def render_comparison(A, rho, terms, rows):
         f"{'g (m/s)':>12} {'u':>8} {'eps series':>19} {'eps direct':>19} {'difference':>10} {'t_c series (s)':>15} {'rel. diff':>10}",
     ]
     for r in rows:
-        if r["beyond_radius"]:
-            lines.append(f"{r['g']:12.5g} {r['u']:8.4f} {'(beyond radius)':>19} {r['eps_direct']:19.15f} {'':>10} "
+        if r.beyond_radius:
+            lines.append(f"{r.g:12.5g} {r.u:8.4f} {'(beyond radius)':>19} {r.eps_direct:19.15f} {'':>10} "
                          f"{'(beyond radius)':>15}")
             continue
         lines.append(
-            f"{r['g']:12.5g} {r['u']:8.4f} {r['eps_series']:19.15f} {r['eps_direct']:19.15f} "
-            f"{r['eps_error']:10.1e} {r['tc_series']:15.9g} {r['tc_relative_error']:10.1e}"
+            f"{r.g:12.5g} {r.u:8.4f} {r.eps_series:19.15f} {r.eps_direct:19.15f} "
+            f"{r.eps_error:10.1e} {r.tc_series:15.9g} {r.tc_relative_error:10.1e}"
         )
-    if any(r["beyond_radius"] for r in rows):
+    if any(r.beyond_radius for r in rows):
         lines.append("# (beyond radius): u is at or beyond the series' radius of convergence (1.39, or 1.16 for the")
         lines.append("# force criterion); the partial sums diverge there and are not shown")
     return "\n".join(lines) + "\n"
@@ -177,25 +179,25 @@ def render_family_comparison(model, c, k, terms, criterion, rows):
              f"(physical units, c = {c!r}, k = {k!r})",
              f"{'g':>12} {'u':>10} {'eps series':>18} {'eps direct':>18} {'rel err':>9} {'t rel err':>9}"]
     for r in rows:
-        if r["beyond_radius"]:
-            lines.append(f"{r['g']:12.6g} {r['u']:10.5f} {'(beyond radius)':>18} {r['eps_direct']:18.14f}")
+        if r.beyond_radius:
+            lines.append(f"{r.g:12.6g} {r.u:10.5f} {'(beyond radius)':>18} {r.eps_direct:18.14f}")
             continue
-        lines.append(f"{r['g']:12.6g} {r['u']:10.5f} {r['eps_series']:18.14f} {r['eps_direct']:18.14f} "
-                     f"{r['eps_rel_error']:9.1e} {r['tc_relative_error']:9.1e}")
+        lines.append(f"{r.g:12.6g} {r.u:10.5f} {r.eps_series:18.14f} {r.eps_direct:18.14f} "
+                     f"{r.eps_rel_error:9.1e} {r.tc_relative_error:9.1e}")
     return "\n".join(lines) + "\n"
 
 
 def fit_as_json(r):
     """One fit in the JSON shape of CONVENTIONS.md (reals as strings)."""
-    doc = {"model": r["model"].as_dict(), "criterion": r["criterion"], "parameter": r["parameter"],
-           "value": repr(r["value"]), "std": repr(r["std"]), "chi2_reduced": repr(r["chi2_reduced"]), "n": r["n"],
-           "residuals": [repr(x) for x in r["residuals"]], "chi2": repr(r["chi2"]),
-           "sigma_given": r["sigma_given"], "at_bound": r["at_bound"]}
+    doc = {"model": r.model.as_dict(), "criterion": r.criterion, "parameter": r.parameter,
+           "value": repr(r.value), "std": repr(r.std), "chi2_reduced": repr(r.chi2_reduced), "n": r.n,
+           "residuals": [repr(x) for x in r.residuals], "chi2": repr(r.chi2),
+           "sigma_given": r.sigma_given, "at_bound": r.at_bound}
     for key in ("aic", "delta_aic"):
-        if key in r:
-            doc[key] = repr(r[key])
-    if "indistinguishable" in r:
-        doc["indistinguishable"] = r["indistinguishable"]
+        if getattr(r, key) is not None:
+            doc[key] = repr(getattr(r, key))
+    if r.indistinguishable is not None:
+        doc["indistinguishable"] = r.indistinguishable
     return doc
 
 
@@ -206,19 +208,19 @@ def render_fits(fits, data, excluded=()):
     lines.append(f"{'model':14s} {'crit':5s} {'param':5s} {'value':>14s} {'std':>11s} {'chi2_red':>10s}"
                  + ("  dAIC" if len(fits) > 1 else ""))
     for r in fits:
-        row = (f"{r['model'].name:14s} {r['criterion']:5s} {r['parameter']:5s} {r['value']:14.7e} {r['std']:11.3e} "
-               f"{r['chi2_reduced']:10.4g}")
+        row = (f"{r.model.name:14s} {r.criterion:5s} {r.parameter:5s} {r.value:14.7e} {r.std:11.3e} "
+               f"{r.chi2_reduced:10.4g}")
         if len(fits) > 1:
-            row += f"  {r['delta_aic']:5.2f}" + ("  (cannot be told apart from the best)" if r is not fits[0]
-                                                 and r["indistinguishable"] else "")
-        if r["at_bound"]:
+            row += f"  {r.delta_aic:5.2f}" + ("  (cannot be told apart from the best)" if r is not fits[0]
+                                                 and r.indistinguishable else "")
+        if r.at_bound:
             row += "  [at the end of the certified range]"
         lines.append(row)
     for e in excluded:
         lines.append(f"# excluded {e['model']} ({e['criterion']}): {e['reason']}")
     if len(fits) == 1:
         r = fits[0]
-        lines.append("# residuals (measured - fitted): " + " ".join(f"{x:+.2e}" for x in r["residuals"]))
+        lines.append("# residuals (measured - fitted): " + " ".join(f"{x:+.2e}" for x in r.residuals))
     return "\n".join(lines) + "\n"
 
 
@@ -328,3 +330,169 @@ def render_strong_damping(rows):
         cells = (r["model"], r["a"], r["b"], r["regime"], show(r["u_critical"]), xi, force, d_xi, d_force)
         lines.append("  ".join(f"{c:<18}" for c in cells))
     return "\n".join(lines) + "\n"
+
+
+def render_coefficients(r, fmt, exact=None, u_critical=None, closed_form=None):
+    """The output of ``derivation coefficients`` for the expansion ``r`` (text, ``"json"`` or ``"latex"``).
+
+    The paper's law is shown in its own notation (:func:`paper_view`: ``C_k``, ``T_k``, ``Theta_c0`` for the
+    criterion xi, the force criterion's powers with their exact forms in ``C_k`` and ``T_k``); every other model in
+    the family's (``e_p``, ``d_p``, ``T_0``).  ``exact`` is the :class:`derivation.stages.exact.ExactForms` of
+    ``--exact``; ``u_critical`` and ``closed_form`` go into the JSON.
+    """
+    out = io.StringIO()
+    if not paper_view(r.model):
+        _family_coefficients(r, fmt, exact, u_critical, closed_form, out)
+    elif r.criterion == "xi":
+        _paper_coefficients(r, fmt, exact, u_critical, out)
+    else:
+        _paper_force_coefficients(r, fmt, exact, out)
+    return out.getvalue()
+
+
+def _coefficient_rows(e, d, out):
+    width = max([len(v) for v in e.values()] + [1])
+    for p in sorted(set(e) | set(d), key=fraction_key):
+        left = f"e_{p:<5}= {e[p]:<{width}}" if p in e else " " * (width + 8)
+        right = f"   d_{p:<5}= {d[p]}" if p in d else ""
+        out.write(left + right + "\n")
+
+
+def _exact_json(doc, exact):
+    doc.update({"eps_exact": {p: str(v) for p, v in exact.eps_terms.items()},
+                "duration_exact": {p: str(v) for p, v in exact.duration_terms.items()},
+                "T_0_exact": str(exact.T_0), "exact_symbols": exact.symbols})
+
+
+def _exact_text(exact, out, latex=False):
+    import sympy  # heavy: only --exact needs it
+
+    show = sympy.latex if latex else str
+    if not latex:
+        out.write(f"\n# exact forms, each checked against the value above ({exact.symbols})\n")
+    out.write(f"T_0 = {show(exact.T_0)}\n")
+    for p, v in exact.eps_terms.items():
+        out.write(f"e_{{{p}}} = {show(v)}\n" if latex else f"e_{p} = {v}\n")
+    for p, v in exact.duration_terms.items():
+        out.write(f"d_{{{p}}} = {show(v)}\n" if latex else f"d_{p} = {v}\n")
+
+
+def _family_coefficients(r, fmt, exact, u_critical, closed_form, out):
+    """Every power p <= K of eps and of the duration of a contact model."""
+    model, K, D = r.model, r.terms, r.digits
+    e, d, T_0 = r.strings()
+    if fmt == "json":
+        doc = {"order": K, "digits": D, "u": model.u_formula, "model": model.as_dict(),
+               "criterion": r.criterion, "eps_terms": e, "duration_terms": d, "T_0": T_0,
+               "u_critical": u_critical, "closed_form": closed_form}
+        if exact:
+            _exact_json(doc, exact)
+        out.write(json.dumps(doc) + "\n")
+        return
+    if fmt == "latex":
+        out.write(f"u = {model.u_formula}, \\quad T_0 = {T_0}\n")
+        for p in sorted(set(e) | set(d), key=fraction_key):
+            parts = ([f"e_{{{p}}} = {e[p]}"] if p in e else []) + ([f"d_{{{p}}} = {d[p]}"] if p in d else [])
+            out.write(", \\quad ".join(parts) + "\n")
+        if exact:
+            _exact_text(exact, out, latex=True)
+        return
+    out.write(f"# model {model.name} (a = {model.a}, b = {model.b}), criterion {r.criterion}\n")
+    out.write(f"# eps(u) = 1 + sum_p e_p u^p,  duration = T_0 (1 + sum_p d_p u^p) in the time unit L/g,  "
+              f"u = {model.u_formula}\n")
+    if model.g_independent:
+        out.write("# u does not contain g: eps does not depend on the relative normal impact speed\n")
+    out.write(f"T_0 = {T_0}\n")
+    _coefficient_rows(e, d, out)
+    if exact:
+        _exact_text(exact, out)
+
+
+def _paper_coefficients(r, fmt, exact, u_critical, out):
+    """The paper's law, criterion xi: C_k, T_k and Theta_c0."""
+    model, K, D = r.model, r.terms, r.digits
+    C, T, theta = r.paper_strings()
+    if fmt == "json":
+        e_terms, d_terms, T_0 = r.strings()
+        doc = {"order": K, "digits": D, "u": model.u_formula, "Theta_c0": theta,
+               "C": {str(k + 1): c for k, c in enumerate(C)}, "T": {str(k + 1): t for k, t in enumerate(T)},
+               "model": model.as_dict(), "criterion": "xi", "eps_terms": e_terms, "duration_terms": d_terms,
+               "T_0": T_0, "u_critical": u_critical, "closed_form": None}
+        if exact:
+            doc["exact"] = exact.paper
+            _exact_json(doc, exact)
+        out.write(json.dumps(doc) + "\n")
+        return
+    if fmt == "latex":
+        # one formula a line, each valid LaTeX math (no \\ line breaks, no \tfrac: mathtext parses them too)
+        out.write("u = \\frac{3}{2} A \\rho^{2/5} g^{1/5}, \\quad \\Theta_c^0 = " + theta + "\n")
+        for k in range(K):
+            out.write(f"C_{{{k + 1}}} = {C[k]}, \\quad T_{{{k + 1}}} = {T[k]}\n")
+        if exact:
+            for k, c in enumerate(exact.paper_C, 1):
+                out.write(f"C_{{{k}}} = {expr_latex(c)}\n")
+            for k, c in enumerate(exact.paper_T, 1):
+                out.write(f"T_{{{k}}} = {expr_latex(c)}\n")
+        return
+    out.write("# eps(u) = 1 + sum_k (-1)^k C_k u^k,  t_c = Theta_c0 rho^(-2/5) g^(-1/5) (1 + sum_k T_k u^k)\n")
+    out.write(f"# u = {model.u_formula}\n")
+    out.write(f"Theta_c0 = {theta}\n")
+    width = max(len(c) for c in C)
+    for k in range(K):
+        out.write(f"C_{k + 1:<3d}= {C[k]:<{width}}   T_{k + 1:<3d}= {T[k]}\n")
+    if exact:
+        forms = exact.paper
+        out.write("\n# exact forms (h = Theta_c0/2; x_j^(n)(h) are the paper's x_j and derivatives at h)\n")
+        for key in ("Theta_c0", "x_0(h)", "x_0''(h)", "C_1_closed_form"):
+            out.write(f"{key} = {forms[key]}\n")
+        if forms["C_2_relation"]:
+            out.write(f"{forms['C_2_relation']}   (derived: C_2 / C_1**2 simplified exactly)\n")
+        if forms["T_2_relation"]:
+            out.write(forms["T_2_relation"] + "\n")
+        for k in range(K):
+            out.write(f"C_{k + 1} = {forms['C'][str(k + 1)]}\n")
+        for k in range(K):
+            out.write(f"T_{k + 1} = {forms['T'][str(k + 1)]}\n")
+        _exact_text(exact, out)
+
+
+def _paper_force_coefficients(r, fmt, exact, out):
+    """The paper's law, criterion force: every power p <= K, with exact forms in C_k, T_k."""
+    model = r.model
+    e, d, T_0 = r.strings()
+    if fmt == "json":
+        doc = {"order": r.terms, "digits": r.digits, "u": model.u_formula, "model": model.as_dict(),
+               "criterion": "force", "eps_terms": e, "duration_terms": d, "T_0": T_0, "u_critical": None,
+               "closed_form": None}
+        if exact:
+            eps_C, dur_C = exact.in_C_T
+            doc["exact"] = {"eps_terms": {k: str(v) for k, v in eps_C.items()},
+                            "duration_terms": {k: str(v) for k, v in dur_C.items()},
+                            "symbols": "C_k, T_k: the coefficients of the criterion xi; Theta_c0 = T_0"}
+            _exact_json(doc, exact)
+        out.write(json.dumps(doc) + "\n")
+        return
+    if fmt == "latex":
+        import sympy  # heavy: only the LaTeX of --exact needs it
+
+        out.write("u = \\frac{3}{2} A \\rho^{2/5} g^{1/5}, \\quad T_0 = \\Theta_c^0 = " + T_0 + "\n")
+        for p in e:
+            out.write(f"e_{{{p}}} = {e[p]}" + (f", \\quad d_{{{p}}} = {d[p]}" if p in d else "") + "\n")
+        if exact:
+            for p, v in exact.in_C_T[0].items():
+                out.write(f"e_{{{p}}} = {sympy.latex(v)}\n")
+            for p, v in exact.in_C_T[1].items():
+                out.write(f"d_{{{p}}} = {sympy.latex(v)}\n")
+        return
+    out.write("# criterion force: the spheres separate when the contact force first vanishes (delayed recovery)\n")
+    out.write(f"# eps(u) = 1 + sum_p e_p u^p,  t = T_0 rho^(-2/5) g^(-1/5) (1 + sum_p d_p u^p),  u = {model.u_formula}\n")
+    out.write("# powers: integers, and every half-integer from 5/2 on (eps) and from 7/2 on (duration)\n")
+    out.write(f"T_0 = {T_0}\n")
+    _coefficient_rows(e, d, out)
+    if exact:
+        out.write("\n# exact forms in C_k, T_k (criterion xi) and Theta_c0\n")
+        for p, v in exact.in_C_T[0].items():
+            out.write(f"e_{p} = {v}\n")
+        for p, v in exact.in_C_T[1].items():
+            out.write(f"d_{p} = {v}\n")
+        _exact_text(exact, out)

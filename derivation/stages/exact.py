@@ -35,19 +35,31 @@ Examples
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 from fractions import Fraction
 
 import mpmath
 
 from ..checks import integer
+from ..model import entry
 from .closed_forms import c1_expr, hunt_crossley_eps, max_compression_expr, t2, theta_c0_expr
-from .coefficients import _C_T, MAX_EXACT_TERMS, _pipeline, check_digits, decimal, exact_coefficients, expansion
+from .coefficients import (
+    _C_T,
+    MAX_EXACT_TERMS,
+    _pipeline,
+    check_digits,
+    decimal,
+    exact_coefficients,
+    exact_expansion,
+    expansion,
+)
 from .kernels import power_table, sympy_arithmetic
 from .separation import departs, force_series
 from .strong_damping import eps_closed_form, regime
 from .values import values_at_half_time
 
-__all__ = ["first_order", "t2_relation", "exact_terms", "exact_strings", "check_exact", "paper_exact_forms", "SYMBOLS"]
+__all__ = ["first_order", "t2_relation", "exact_terms", "exact_strings", "check_exact", "paper_exact_forms", "SYMBOLS",
+           "ExactForms", "exact_forms"]
 
 #: What the symbols of the exact expressions mean (the JSON ``"exact_symbols"`` of ``coefficients --exact``).
 SYMBOLS = ("x_j_0 = x_j(h), x_j_1 = x_j'(h): the value and slope at h = T_0/2 of the u^j coefficient x_j(Theta) of the "
@@ -414,3 +426,68 @@ def paper_exact_forms(terms, digits, expansion_xi):
         "T": {str(k + 1): str(e) for k, e in enumerate(Te)},
     }
     return forms, (Ce, Te)
+
+
+@dataclass(frozen=True)
+class ExactForms:
+    """The exact forms of an expansion, each checked against its value (:func:`exact_forms`).
+
+    Attributes
+    ----------
+    eps_terms, duration_terms : dict
+        ``{p: sympy expression}`` of every ``e_p`` and ``d_p`` (:func:`exact_terms`).
+    T_0 : sympy.Expr
+    symbols : str
+        What the symbols of the expressions mean (:data:`SYMBOLS`).
+    paper : dict or None
+        The paper's law, criterion xi: its closed forms and every C_k, T_k as strings (:func:`paper_exact_forms`).
+    paper_C, paper_T : tuple or None
+        The sympy expressions of those C_k and T_k.
+    in_C_T : tuple or None
+        The paper's law, criterion force: ``(e_p, d_p)`` exactly in the C_k, T_k of the criterion xi and Theta_c0
+        (:func:`derivation.stages.coefficients.exact_expansion`).
+    """
+    eps_terms: dict
+    duration_terms: dict
+    T_0: object
+    symbols: str = SYMBOLS
+    paper: dict | None = None
+    paper_C: tuple | None = None
+    paper_T: tuple | None = None
+    in_C_T: tuple | None = None
+
+
+def exact_forms(r):
+    """Every coefficient of the expansion ``r`` as an exact expression, each checked against its value to
+    ``r.digits`` digits, and for the paper's law its forms in its own notation.
+
+    Parameters
+    ----------
+    r : derivation.stages.coefficients.Expansion
+        The numbers to check against (its model, criterion, K and digits).
+
+    Returns
+    -------
+    ExactForms
+
+    Raises
+    ------
+    ArithmeticError
+        If an expression disagrees with its value (an internal error).
+
+    Examples
+    --------
+    >>> from derivation.model import model_from
+    >>> f = exact_forms(expansion(2, 15, "xi", model_from("hunt-crossley")))
+    >>> f.eps_terms[Fraction(1)], f.paper is None
+    (-2/3, True)
+    """
+    K, digits = r.terms, r.digits
+    e, d, T_0 = exact_terms(r.model, r.criterion, K)
+    check_exact(r.model, r.criterion, K, digits)  # ArithmeticError if any expression is off
+    if entry(r.model).notation != "paper":
+        return ExactForms(e, d, T_0)
+    if r.criterion == "xi":
+        forms, (Ce, Te) = paper_exact_forms(K, digits, r)
+        return ExactForms(e, d, T_0, paper=forms, paper_C=tuple(Ce), paper_T=tuple(Te))
+    return ExactForms(e, d, T_0, in_C_T=exact_expansion(K, "force"))

@@ -27,7 +27,7 @@ def _data(eps, sigma=None):
 
 def test_noise_free_recovery(truth):
     r = fit(_data(truth), RHO)
-    assert abs(r["value"] / A_TRUE - 1) < 1e-9 and r["chi2_reduced"] < 1e-20
+    assert abs(r.value / A_TRUE - 1) < 1e-9 and r.chi2_reduced < 1e-20
 
 
 @pytest.mark.parametrize("sigma_given", [True, False])
@@ -35,8 +35,8 @@ def test_recovery_within_uncertainty(truth, sigma_given):
     rng = np.random.default_rng(7)
     eps = truth + rng.normal(0, 0.004, len(G))
     r = fit(_data(eps, 0.004 if sigma_given else None), RHO)
-    assert abs(r["value"] - A_TRUE) < 3 * r["std"]
-    assert 0.3 < r["chi2_reduced"] / (1 if sigma_given else 0.004**2) < 2.5
+    assert abs(r.value - A_TRUE) < 3 * r.std
+    assert 0.3 < r.chi2_reduced / (1 if sigma_given else 0.004**2) < 2.5
 
 
 @pytest.mark.slow
@@ -48,7 +48,7 @@ def test_coverage_over_200_seeds(truth):
         eps = truth + rng.normal(0, 0.005, len(G))
         for given in (True, False):
             r = fit(_data(eps, 0.005 if given else None), RHO)
-            hits[given] += abs(r["value"] - A_TRUE) < r["std"]
+            hits[given] += abs(r.value - A_TRUE) < r.std
     for given in (True, False):
         assert 0.60 <= hits[given] / 200 <= 0.76, (given, hits[given])
 
@@ -60,15 +60,15 @@ def test_ranking_picks_the_generating_model():
     rng = np.random.default_rng(11)
     data = _data(eps + rng.normal(0, 0.002, len(G)), 0.002)
     fits, _ = fit_all(data, k)
-    assert fits[0]["model"].name == "hertz-dashpot"
-    assert abs(fits[0]["value"] / c - 1) < 5 * fits[0]["std"] / c
-    assert all(r["delta_aic"] > 10 for r in fits if r["model"].name != "hertz-dashpot")
+    assert fits[0].model.name == "hertz-dashpot"
+    assert abs(fits[0].value / c - 1) < 5 * fits[0].std / c
+    assert all(r.delta_aic > 10 for r in fits if r.model.name != "hertz-dashpot")
 
 
 def test_g_independent_models_cannot_be_told_apart(truth):
     fits, _ = fit_all(_data(np.full(len(G), 0.8), 0.01), RHO)
-    flat = [r for r in fits if r["model"].name in ("tsuji", model_from("linear"))]
-    assert all(r["indistinguishable"] for r in flat)
+    flat = [r for r in fits if r.model.name in ("tsuji", model_from("linear"))]
+    assert all(r.indistinguishable for r in flat)
 
 
 BAD = [
@@ -148,7 +148,7 @@ def test_shipped_example_table_is_its_generators_output(tmp_path, monkeypatch):
     gen.main()
     assert written["t"].encode() == before
     r = fit(read_data(EXAMPLE_DATA), 1e10)
-    assert abs(r["value"] - 3e-6) < 2 * r["std"]
+    assert abs(r.value - 3e-6) < 2 * r.std
 
 
 @pytest.mark.parametrize("last", ["1.5,0.8", "1.5,abc", "1.5,", "1.5,1.2", "-1,0.5", "1.5,0.8,9", "inf,0.5",
