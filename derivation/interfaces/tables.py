@@ -9,14 +9,16 @@ from __future__ import annotations
 import io
 import json
 from dataclasses import asdict
+from fractions import Fraction
 
 from ..model import VISCOELASTIC, entry
-from .formatting import expr_latex, fraction_key
+from ..stages.series import Term
+from .formatting import expr_latex, frac_latex, fraction_key, terms_latex, terms_text
 
 __all__ = ["paper_view", "json_strings", "calibration_json", "render_calibration", "comparison_json", "render_verification",
            "render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
            "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "audit_table_cells",
-           "render_strong_damping", "render_coefficients"]
+           "render_strong_damping", "render_coefficients", "render_series"]
 
 
 def paper_view(model):
@@ -496,3 +498,104 @@ def _paper_force_coefficients(r, fmt, exact, out):
         for p, v in exact.in_C_T[1].items():
             out.write(f"d_{p} = {v}\n")
         _exact_text(exact, out)
+
+
+def render_series(s, fmt):
+    """The output of ``derivation series`` for the :class:`derivation.stages.separation.ThetaSeries` ``s`` (text,
+    ``"json"`` or ``"latex"``).
+
+    The paper's law (:func:`paper_view`) is shown in the paper's variables: ``u = alpha v^(1/5)`` and
+    ``x = v^(4/5) X`` (terms ``c alpha^i v^p Theta^q``), its departure ``phi`` and ``F`` to ``q^(2 K / 5)``;
+    every other model in the family's (``u``, ``Theta``, ``X``).
+    """
+    out = io.StringIO()
+    (_paper_series if paper_view(s.model) else _family_series)(s, fmt, out)
+    return out.getvalue()
+
+
+def _departure_lines(departure, out, latex):
+    for name in ("phi", "F"):
+        if latex:
+            body = " + ".join(frac_latex(c) + (f" q^{{{k}}}" if k != "0" else "") for k, c in departure[name].items())
+            symbol = "\\phi" if name == "phi" else "F"
+            out.write(f"\n{symbol}(q) = {body}\n")
+        else:
+            out.write(f"{name}(q) = " + " + ".join(c + (f" q^{k}" if k != "0" else "")
+                                                  for k, c in departure[name].items()) + "\n")
+
+
+def _paper_series(s, fmt, out):
+    """The paper's notation: terms ``c alpha^i v^p Theta^q`` (CONVENTIONS.md, JSON of ``series``)."""
+    order = s.order
+    eta = [Term(p, j, Fraction(j, 5), c) for p, j, c in s.eta]
+    x = [Term(p, j, Fraction(4, 5) + Fraction(j, 5), c) for p, j, c in s.x]
+    departure = None
+    if s.departure:  # the trajectory is the same; the force criterion adds where it ends
+        n = int(2 * order // 5) + 1
+        departure = {"q": "u^(5/2) eps^(1/2)", "phi": {str(k): str(c) for k, c in enumerate(s.departure["phi"][:n])},
+                     "F": {str(k): str(c) for k, c in enumerate(s.departure["F"][:n])}}
+    if fmt == "json":
+        doc = {"order": str(order), "model": s.model.as_dict(), "criterion": s.criterion,
+               "x": [t.as_dict() for t in x], "eta": [t.as_dict() for t in eta]}
+        if departure:
+            doc["departure"] = departure
+        out.write(json.dumps(doc) + "\n")
+    elif fmt == "latex":
+        out.write(terms_latex("\\eta", eta) + "\n\n" + terms_latex("x", x) + "\n")
+        if departure:
+            _departure_lines(departure, out, latex=True)
+    else:
+        out.write(f"# every term with power of Theta at most {order}; u = alpha v^(1/5)\n")
+        out.write(terms_text("eta", eta) + "\n\n" + terms_text("x", x) + "\n")
+        if departure:
+            out.write("\n# criterion force: the same trajectory, ending where the contact force vanishes, at\n"
+                      "# reversed scaled time theta* = w phi(q) with speed eps F(q); w = u eps^(1/5), q = w^(5/2)\n")
+            _departure_lines(departure, out, latex=False)
+
+
+def _family_series(s, fmt, out):
+    """The family's notation: the exact double series of eta in u and Theta, ``X = Theta (1 + eta)``."""
+    model, order, eta, x = s.model, s.order, s.eta, s.x
+    departure = None
+    if s.departure:
+        d = s.departure
+        departure = {"q": f"(u eps^({d['gamma']}))^({d['r']})", "theta_star": f"(u eps^({d['gamma']}))^({d['kappa']}) phi(q)",
+                     "phi": {str(k): str(v) for k, v in enumerate(d["phi"])}, "F": {str(k): str(v) for k, v in enumerate(d["F"])}}
+
+    def entry(p, j, v):
+        return {"u": j, "theta": str(p), "coefficient": str(v)}
+
+    if fmt == "json":
+        doc = {"order": str(order), "model": model.as_dict(), "criterion": s.criterion,
+               "x": [entry(*t) for t in x], "eta": [entry(*t) for t in eta]}
+        if departure:
+            doc["departure"] = departure
+        out.write(json.dumps(doc) + "\n")
+        return
+
+    def term_text(p, j, v):
+        return f"{v}" + (f" u^{j}" if j > 1 else " u" if j == 1 else "") + f" Theta^({p})"
+
+    def term_latex(p, j, v):
+        return (frac_latex(str(v)) + (f" u^{{{j}}}" if j > 1 else " u" if j == 1 else "")
+                + f" \\Theta^{{{frac_latex(str(p))}}}")
+
+    if fmt == "latex":
+        out.write("\\eta = " + " + ".join(term_latex(*t) for t in eta) + "\n\n")
+        out.write("X = " + " + ".join(term_latex(*t) for t in x) + "\n")
+        return
+    out.write(f"# model {model.name}: X'' + X^({model.a}) + u X^({model.b}) X' = 0, X = Theta (1 + eta); "
+              f"every term with power of Theta at most {order}\n")
+
+    def joined(terms):
+        text = " + ".join(term_text(*t) for t in terms)
+        return text.replace("+ -", "- ")
+
+    out.write("eta = " + joined(eta) + "\n\n")
+    out.write("X = " + joined(x) + "\n")
+    if departure:
+        out.write(f"\n# criterion force: the force vanishes at reversed scaled time {departure['theta_star']}, "
+                  f"with speed eps F(q), q = {departure['q']}\n")
+        _departure_lines(departure, out, latex=False)
+    elif s.same_as_xi:
+        out.write("\n# criterion force: a <= b, the force does not vanish before xi = 0: the same as xi\n")

@@ -435,7 +435,7 @@ class ExactForms:
     Attributes
     ----------
     eps_terms, duration_terms : dict
-        ``{p: sympy expression}`` of every ``e_p`` and ``d_p`` (:func:`exact_terms`).
+        ``{"p": sympy expression}`` of every ``e_p`` and ``d_p``, keyed by the power as text (:func:`exact_terms`).
     T_0 : sympy.Expr
     symbols : str
         What the symbols of the expressions mean (:data:`SYMBOLS`).
@@ -479,8 +479,8 @@ def exact_forms(r):
     --------
     >>> from derivation.model import model_from
     >>> f = exact_forms(expansion(2, 15, "xi", model_from("hunt-crossley")))
-    >>> f.eps_terms[Fraction(1)], f.paper is None
-    (-2/3, True)
+    >>> f.eps_terms, f.paper is None
+    ({'1': -2/3, '2': 4/9}, True)
     """
     K, digits = r.terms, r.digits
     e, d, T_0 = exact_terms(r.model, r.criterion, K)

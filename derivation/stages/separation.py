@@ -46,16 +46,19 @@ Examples
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 from fractions import Fraction
 from math import lcm
 
-from ..checks import InputError
+from ..checks import InputError, rational
 from ..model import VISCOELASTIC
 from ..progress import bar
 from . import powerseries as ps
 from .kernels import model_eta_coefficients
+from .series import MAX_POWER, parse_power
 
-__all__ = ["departure_series", "force_series", "force_powers", "departs", "energy_estimate"]
+__all__ = ["departure_series", "force_series", "force_powers", "departs", "energy_estimate", "ThetaSeries",
+           "theta_series", "MAX_ORDER", "MAX_ORDER_FAST"]
 
 
 @functools.lru_cache(maxsize=16)
@@ -269,3 +272,82 @@ def energy_estimate(C1, C2):
     # eps^(3/2) = 1 - (3/2) C1 u + ((3/2) C2 + (3/8) C1^2) u^2 + ...
     return {Fraction(5, 2): k, Fraction(7, 2): -k * Fraction(3, 2) * C1,
             Fraction(9, 2): k * (Fraction(3, 2) * C2 + Fraction(3, 8) * C1 * C1)}
+
+
+#: The highest power of Theta of :func:`theta_series` (the general kernels), and with the fast square-root kernels
+#: of the paper's law (:attr:`derivation.model.Model.fast_kernels`; Theta^150 in about a minute).
+MAX_ORDER = Fraction(40)
+MAX_ORDER_FAST = MAX_POWER
+
+
+@dataclass(frozen=True)
+class ThetaSeries:
+    """The exact Theta-series of the scaled compression of a model and, for the criterion force, where the
+    collision ends (:func:`theta_series`).
+
+    Attributes
+    ----------
+    model : Model
+    criterion : Criterion
+    order : Fraction
+        Every power of Theta up to it is present.
+    eta, x : tuple of (Fraction, int, Fraction)
+        ``(power of Theta, power of u, coefficient)`` of ``eta`` and of ``X = Theta (1 + eta)``, sorted, the zero
+        coefficients left out.
+    departure : dict or None
+        The criterion force with ``a > b``: ``phi`` and ``F`` (tuples of Fractions, ``q^0`` first), the powers
+        ``r`` (``q = (u eps^gamma)^r``), ``kappa`` (``theta* = (u eps^gamma)^kappa phi(q)``) and ``gamma``.
+    """
+    model: object
+    criterion: str
+    order: Fraction
+    eta: tuple
+    x: tuple
+    departure: dict | None
+
+    @property
+    def same_as_xi(self):
+        """The criterion force of a law with ``a <= b``: the force does not vanish before ``xi = 0``."""
+        return self.criterion == "force" and self.departure is None
+
+
+def theta_series(model, order, criterion="xi"):
+    """The exact series of ``eta`` and ``X = Theta (1 + eta)`` to ``Theta^order``, and for the criterion force
+    ``phi(q)`` and ``F(q)`` of where the collision ends (:func:`departure_series`, to ``q^(floor(order/(a+1)) + 1)``).
+
+    Parameters
+    ----------
+    model : Model
+    order : int, Fraction or str
+        The highest power of Theta, positive, at most :data:`MAX_ORDER` (:data:`MAX_ORDER_FAST` for the law with the
+        fast kernels, where it is a multiple of 1/2: the powers that occur).
+    criterion : {"xi", "force"}
+
+    Returns
+    -------
+    ThetaSeries
+
+    Examples
+    --------
+    >>> s = theta_series(VISCOELASTIC, 3)
+    >>> s.eta
+    ((Fraction(3, 2), 1, Fraction(-4, 15)), (Fraction(5, 2), 0, Fraction(-4, 35)), (Fraction(3, 1), 2, Fraction(1, 15)))
+    >>> theta_series(VISCOELASTIC, 2, "force").departure["phi"]
+    (Fraction(1, 1), Fraction(4, 35))
+    """
+    if model.fast_kernels:  # the powers of Theta are multiples of 1/2 (parse_power's rule and limit)
+        order = parse_power(order, "order")
+    else:
+        order = rational(order, "order")
+        if not 0 < order <= MAX_ORDER:
+            raise InputError(f"order must be in (0, {MAX_ORDER}] for the model {model.name}, got {order}", name="order")
+    wb, wa = model.weights
+    c = model_eta_coefficients(model, max_power=order)
+    eta = tuple(sorted((j * wb + n * wa, j, v) for (j, n), v in c.items() if v != 0))
+    x = ((Fraction(1), 0, Fraction(1)),) * (order >= 1) + tuple((p + 1, j, v) for p, j, v in eta if p + 1 <= order)
+    departure = None
+    if criterion == "force" and departs(model):
+        r, kappa, _ = force_powers(model)
+        phi, F = departure_series(int(order / (model.a + 1)) + 1, model)
+        departure = {"phi": tuple(phi), "F": tuple(F), "r": r, "kappa": kappa, "gamma": model.velocity_exponent}
+    return ThetaSeries(model, criterion, order, eta, x, departure)

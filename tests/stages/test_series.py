@@ -116,3 +116,17 @@ def test_residual_at_random_orders(twice):
     powers = residual_powers(eta_coefficients(order), order)
     attainable = sorted({F(3 * j + 5 * n, 2) for j in range(12) for n in range(8) if j + n})
     assert powers[0] == next(p for p in attainable if p > order)
+
+
+def test_the_family_engine_is_the_paper_s_series_renamed():
+    # the series command runs one engine for every model (stages.separation.theta_series); its paper's view,
+    # u^j -> alpha^j v^(j/5) and x = v^(4/5) X, gives the paper's own recurrence term for term
+    from derivation.model import VISCOELASTIC
+    from derivation.stages.separation import theta_series
+
+    order = F(61, 2)
+    s = theta_series(VISCOELASTIC, order)
+    assert [(t.theta, t.alpha, t.v, t.coefficient) for t in eta_terms(order)] == \
+        [(p, j, F(j, 5), c) for p, j, c in s.eta]
+    assert [(t.theta, t.alpha, t.v, t.coefficient) for t in x_terms(order)] == \
+        [(p, j, F(4 + j, 5), c) for p, j, c in s.x]
