@@ -72,4 +72,4 @@ def test_force_criterion_of_a_law_whose_force_vanishes_with_xi(g):
     model = model_from("a=2,b=1")
     row = compare(0.3, 1.0, [g], 30, "force", model)[0]
     assert abs(row.eps_rel_error) < 1e-13 and abs(row.tc_relative_error) < 1e-12, row
-    assert row["eps_direct"] > collide(g, 0.3, 1.0, criterion="xi", model=model)[0] + 1e-8  # the two criteria differ
+    assert row.eps_direct > collide(g, 0.3, 1.0, criterion="xi", model=model)[0] + 1e-8  # the two criteria differ
