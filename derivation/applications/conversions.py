@@ -68,6 +68,7 @@ Examples
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass
 
@@ -84,6 +85,7 @@ from .calibration import solve_u
 from .runners import measure, version
 
 __all__ = ["FINDINGS", "Conversion", "CONVERSIONS", "TARGETS", "eps_of_u", "exact_u", "audit_row", "audit_table",
+           "thornton_input", "KRATOS_E_RANGE",
            "code_comparison", "input_for", "marshall_tsuji", "thornton_betan", "YADE_PADE_3_6", "pade_of_series", "rational_in_sqrt_u",
            "pade_anchors", "audit", "AUDIT_TARGETS", "AUDIT_RUN"]
 
@@ -143,6 +145,46 @@ def thornton_betan(e):
 
 def _yade_thornton(e):
     return math.sqrt(6.0) * thornton_betan(e)
+
+
+def thornton_input(u, e_max=0.9999):
+    """The restitution input ``e <= e_max`` whose Thornton ``betan`` gives the Tsuji law's ``u = sqrt(6) betan``
+    (on the branch where ``betan`` decreases), or None where ``u`` is below what ``e_max`` gives.
+
+    Yade 2023.02a takes ``en`` up to 1 (``e_max`` 0.9999 here); Kratos DEM 10.4.4 sets the damping to zero above
+    ``e = 0.999`` (``KratosMultiphysics/DEMApplication/sphere_strategy.py``, ``GammaForHertzThornton``).
+
+    Examples
+    --------
+    >>> e = thornton_input(math.sqrt(6.0) * thornton_betan(0.5))
+    >>> round(e, 9)
+    0.5
+    >>> thornton_input(1e-9, e_max=0.999) is None
+    True
+    """
+    lo, hi = 1e-6, e_max
+    if math.sqrt(6.0) * thornton_betan(hi) > u:
+        return None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if math.sqrt(6.0) * thornton_betan(mid) > u:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+#: Kratos DEM 10.4.4 clamps the input of its conversions to [0.001, 0.999], 0.999 and above giving no damping
+#: (``KratosMultiphysics/DEMApplication/sphere_strategy.py``: ``GammaForHertzThornton``, ``RootByBisection``).
+KRATOS_E_RANGE = (0.001, 0.999)
+
+
+def _kratos_hertz(e):
+    # DEM_D_Hertz_viscous_Coulomb: damping 2 gamma sqrt(m_eff k_n) with the tangent k_n = 2 E_eff sqrt(R_eff xi)
+    # (custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp), gamma Thornton's fit of e: u = sqrt(6) gamma
+    if e > KRATOS_E_RANGE[1]:
+        return 0.0
+    return math.sqrt(6.0) * thornton_betan(max(e, KRATOS_E_RANGE[0]))
 
 
 def _yade_pade(e):
@@ -217,6 +259,21 @@ def _liggghts_input(model, limit):
     return snippet
 
 
+def _kratos_input(e):
+    # the audit's Kratos input: one material, its COEFFICIENT_OF_RESTITUTION converted by Kratos itself
+    relation = {"COEFFICIENT_OF_RESTITUTION": e, "STATIC_FRICTION": 0.0, "DYNAMIC_FRICTION": 0.0,
+                "FRICTION_DECAY": 500.0, "ROLLING_FRICTION": 0.0, "ROLLING_FRICTION_WITH_WALLS": 0.0,
+                "DEM_DISCONTINUUM_CONSTITUTIVE_LAW_NAME": "DEM_D_Hertz_viscous_Coulomb"}
+    doc = {"...": "...", "MaterialsDEM.json": {
+        "materials": [{"material_name": "type1", "material_id": 1, "Variables": {
+            "PARTICLE_DENSITY": AUDIT_RUN["density"], "YOUNG_MODULUS": AUDIT_RUN["young"],
+            "POISSON_RATIO": AUDIT_RUN["poisson"]}}],
+        "material_relations": [{"material_names_list": ["type1", "type1"], "material_ids_list": [1, 1],
+                                "Variables": relation}]},
+        "ProjectParameters.json": {"MaxTimeStep": 5e-9, "NeighbourSearchFrequency": 1}}
+    return json.dumps(doc)
+
+
 def _yade_input(e):
     return "\n".join([f"mat1 = O.materials.append(FrictMat(young={AUDIT_RUN['young']!r}, poisson={AUDIT_RUN['poisson']!r}, "
                       f"density={AUDIT_RUN['density']!r}, frictionAngle=0.0))", "geoms = [Ig2_Sphere_Sphere_ScGeom()]",
@@ -276,6 +333,10 @@ CONVERSIONS = (
     Conversion("Yade", "HertzMindlin en + vn (Pade [3/6])", "viscoelastic", "force", _yade_pade,
                "pkg/dem/HertzMindlin.cpp restitutionCoefficient (c61292558/yade4deepin, excerpt)",
                "source, 2024.02a on"),
+    Conversion("Kratos", "DEM_D_Hertz_viscous_Coulomb (Thornton 2013 fit, force clipped)", "tsuji", "force",
+               _kratos_hertz, "KratosMultiphysics/DEMApplication/sphere_strategy.py GammaForHertzThornton, "
+               "ModifySubProperties (installed 10.4.4); custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp",
+               "10.4.4", _kratos_input),
     Conversion("MercuryDPM", "HertzianViscoelastic", "tsuji", "xi", _log_hertz,
                "Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc:111 (kuwt/MercuryDPM_fork)",
                "source (kuwt/MercuryDPM_fork), not packaged"),
@@ -308,6 +369,19 @@ FINDINGS = (
              "the later copy (SudoDEM) sets an attractive normal force to zero (force)",
      "corrected": "both rows are in the audit table; with en and the clip the eps produced is 0.5503 for 0.5",
      "computation": "source reading; audit_table()"},
+    {"where": "Kratos DEM 10.4.4, DEM_D_Hertz_viscous_Coulomb's COEFFICIENT_OF_RESTITUTION (sphere_strategy.py, "
+              "GammaForHertzThornton)",
+     "what": "the e given is not the eps produced: Kratos's gamma(e) is Thornton et al.'s fit, and the law it damps "
+             "(the Tsuji law, force clipped, u = sqrt(6) gamma) gives 0.89992 for e = 0.9; above e = 0.999 there is "
+             "no damping at all",
+     "corrected": "the input e whose gamma gives the target (derivation calibrate --for kratos: 0.499989 for 0.5)",
+     "computation": "tests/applications/test_dem_codes.py::test_kratos_gives_what_the_audit_predicts"},
+    {"where": "Kratos DEM 10.4.4, ProjectParameters NeighbourSearchFrequency (default 50)",
+     "what": "a contact is found at the next neighbour search only: the bodies move into each other unresisted for up "
+             "to 50 steps, and eps comes out too high (a sphere on a wall: 0.5104 for a target of 0.5 at 1,900 steps "
+             "per collision; two spheres, e = 0.9: 0.90015 where the law gives 0.89992)",
+     "corrected": "NeighbourSearchFrequency 1, printed in every Kratos snippet (0.49995 there)",
+     "computation": "tests/applications/test_dem_codes.py::test_kratos_wall_contacts_need_a_search_every_step"},
 )
 
 

@@ -12,14 +12,16 @@ Codes (CONVENTIONS.md, "Real DEM codes"):
   links against ``libmpi.so.12`` of the ``mpich`` wheel, loaded first with ``RTLD_GLOBAL``), run in a fresh
   interpreter per collision;
 * ``liggghts`` -- the ``liggghts`` executable of the OS package (``apt-get install liggghts``);
-* ``yade`` -- the ``yade`` executable of the OS package (``apt-get install yade``), in batch mode.
+* ``yade`` -- the ``yade`` executable of the OS package (``apt-get install yade``), in batch mode;
+* ``kratos`` -- Kratos DEM of the package index (``pip install KratosMultiphysics KratosDEMApplication``), its
+  ``DEMAnalysisStage`` run in a fresh interpreter on ``.mdpa`` files written for the collision.
 
 Each runs in a subprocess with a time limit, so that a snippet that does not run gives one clear error.
 
 Examples
 --------
 >>> sorted(RUNNERS)
-['lammps', 'liggghts', 'yade']
+['kratos', 'lammps', 'liggghts', 'yade']
 >>> placeholder("units si\n# ... create the box ...\ntimestep 1e-6", "#")
 1
 """
@@ -27,6 +29,7 @@ Examples
 from __future__ import annotations
 
 import functools
+import importlib.metadata
 import json
 import math
 import os
@@ -37,7 +40,7 @@ import tempfile
 
 from ..checks import InputError, positive
 
-__all__ = ["RUNNERS", "measure", "version", "available", "placeholder", "CodeUnavailable"]
+__all__ = ["RUNNERS", "measure", "version", "available", "placeholder", "CodeUnavailable", "kratos_document"]
 
 
 class CodeUnavailable(InputError):
@@ -150,11 +153,11 @@ def _lammps_version_text(number):
     return f"{int(s[6:8])} {months[int(s[4:6]) - 1]} {s[:4]}"
 
 
-def _run(cmd, stdin, timeout, code):
+def _run(cmd, stdin, timeout, code, env=None):
     try:
         # errors="replace": LIGGGHTS prints bytes that are not UTF-8 in some warnings (seen at e = 1e-6)
         r = subprocess.run(cmd, input=stdin, capture_output=True, text=True, encoding="utf-8", errors="replace",
-                           timeout=timeout)
+                           timeout=timeout, env=env)
     except subprocess.TimeoutExpired:
         raise InputError(f"snippet: {code} did not finish the collision within {timeout} s", name="snippet") from None
     except FileNotFoundError:
@@ -359,15 +362,163 @@ def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     raise InputError(f"snippet: yade stopped with: {' '.join(tail.split())[:300]}", name="snippet")
 
 
-RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade}
+# --- Kratos: the driver runs in a fresh interpreter in a folder of its own; its input is one JSON document on
+# standard input: the snippet's materials and time step, and the bodies (written as the .mdpa files Kratos reads) ---
+_KRATOS_DRIVER = r"""
+import importlib.metadata, json, os, sys
+job = json.loads(sys.stdin.read())
+os.chdir(job["folder"])
+import KratosMultiphysics as K
+K.Logger.GetDefaultOutput().SetSeverity(K.Logger.Severity.WARNING)
+from KratosMultiphysics.DEMApplication.DEM_analysis_stage import DEMAnalysisStage
+
+geo, gap = job["geometry"], job["gap"]
+materials = job["materials"]
+names = {m["material_id"]: m["material_name"] for m in materials["materials"]}
+sphere_ids = [i for i in names if not names[i].startswith("wall")]
+if geo["wall"]:
+    r0 = geo["radii"][0]
+    places, axis = [(0.0, 0.0, r0 + gap)], "Z"
+else:
+    r0, r1 = geo["radii"]
+    places, axis = [(-r0 - gap / 2, 0.0, 0.0), (r1 + gap / 2, 0.0, 0.0)], "X"
+empty = "Begin ModelPartData\nEnd ModelPartData\nBegin Properties 0\nEnd Properties\n"
+lines = [empty, "Begin Nodes"] + [f"{n} {x!r} {y!r} {z!r}" for n, (x, y, z) in enumerate(places, 1)] + ["End Nodes"]
+lines += ["Begin Elements SphericParticle3D"] + [f"{n} 0 {n}" for n in range(1, len(places) + 1)] + ["End Elements"]
+lines += ["Begin NodalData RADIUS"] + [f"{n} 0 {r!r}" for n, r in enumerate(geo["radii"], 1)] + ["End NodalData"]
+lines += [f"Begin NodalData VELOCITY_{axis}"] + [f"{n} 0 {v!r}" for n, v in enumerate(geo["velocities"], 1)]
+lines += ["End NodalData"]
+for n, t in enumerate(geo["types"], 1):
+    lines += [f"Begin SubModelPart body{n}", "Begin SubModelPartNodes", str(n), "End SubModelPartNodes",
+              "Begin SubModelPartElements", str(n), "End SubModelPartElements", "End SubModelPart"]
+with open("collisionDEM.mdpa", "w") as fh:
+    fh.write("\n".join(lines) + "\n")
+table = [[f"SpheresPart.body{n}", names[sphere_ids[t - 1]]] for n, t in enumerate(geo["types"], 1)]
+walls = empty
+if geo["wall"]:
+    L = 20 * r0
+    walls = "\n".join([empty, "Begin Nodes", f"1 {-L!r} {-L!r} 0.0", f"2 {L!r} {-L!r} 0.0", f"3 {L!r} {L!r} 0.0",
+                       f"4 {-L!r} {L!r} 0.0", "End Nodes", "Begin Conditions RigidFace3D3N", "1 0 1 2 3", "2 0 1 3 4",
+                       "End Conditions", "Begin SubModelPart plane", "Begin SubModelPartNodes", "1", "2", "3", "4",
+                       "End SubModelPartNodes", "Begin SubModelPartConditions", "1", "2", "End SubModelPartConditions",
+                       "End SubModelPart"]) + "\n"
+    table.append(["RigidFacePart.plane", f"wall{geo['types'][0]}"])
+with open("collisionDEM_FEM_boundary.mdpa", "w") as fh:
+    fh.write(walls)
+for tag in ("DEM_Inlet", "DEM_Clusters"):
+    with open(f"collision{tag}.mdpa", "w") as fh:
+        fh.write(empty)
+with open("MaterialsDEM.json", "w") as fh:
+    json.dump({**materials, "material_assignation_table": table}, fh)
+parameters = {"Dimension": 3, "GravityX": 0.0, "GravityY": 0.0, "GravityZ": 0.0, "RotationOption": False,
+              "dem_inlet_option": False, "solver_settings": {"RemoveBallsInitiallyTouchingWalls": False,
+              "strategy": "sphere_strategy", "material_import_settings": {"materials_filename": "MaterialsDEM.json"}},
+              "problem_name": "collision", "do_print_results_option": False}
+parameters.update(job["parameters"])
+# an end well past the longest run allowed (Kratos counts its steps to it: no infinity), no output before it
+end = 10.0 * job["max_steps"] * parameters["MaxTimeStep"]
+parameters.update({"FinalTime": end, "OutputTimeStep": end, "GraphExportFreq": end})
+k = 2 if geo["wall"] else 0
+
+class Collision(DEMAnalysisStage):
+    steps = contact = 0
+    done = False
+
+    def state(self):
+        nodes = [self.spheres_model_part.GetNode(n) for n in range(1, len(places) + 1)]
+        x = [(node.X, node.Y, node.Z)[k] for node in nodes]
+        v = [node.GetSolutionStepValue(K.VELOCITY)[k] for node in nodes]
+        return x, v
+
+    def overlap(self, x):
+        return r0 - x[0] if geo["wall"] else r0 + r1 - (x[1] - x[0])
+
+    def speed(self, v):
+        return v[0] if geo["wall"] else v[1] - v[0]
+
+    def KeepAdvancingSolutionLoop(self):
+        return not self.done and self.steps < job["max_steps"]
+
+    def FinalizeSolutionStep(self):
+        super().FinalizeSolutionStep()
+        self.steps += 1
+        x, v = self.state()
+        if self.overlap(x) > 0:
+            self.contact += 1
+        elif self.contact:
+            self.done, self.after = True, self.speed(v)
+            self.dt = self.spheres_model_part.ProcessInfo[K.DELTA_TIME]
+        elif self.steps > 1000:
+            raise SystemExit("the particles never touched")
+
+    def PrintResultsForGid(self, time):
+        pass
+
+stage = Collision(K.Model(), K.Parameters(json.dumps(parameters)))
+stage.Run()
+if not stage.done:
+    raise SystemExit("the contact did not end within %d steps" % job["max_steps"])
+print(json.dumps({"version": importlib.metadata.version("KratosDEMApplication"),
+                  "eps": -stage.after / geo["before"], "steps": stage.contact, "dt": stage.dt}))
+"""
+
+
+def kratos_document(snippet):
+    """The JSON document of a Kratos snippet, checked: its one ``"...": "..."`` placeholder member, the
+    ``MaterialsDEM.json`` materials and relations, and the ``ProjectParameters.json`` ``MaxTimeStep``.
+
+    Raises InputError naming ``snippet`` for anything else.
+    """
+    try:
+        doc = json.loads(snippet)
+    except ValueError as exc:
+        raise InputError(f"snippet: not the JSON of a Kratos snippet ({exc})", name="snippet") from None
+    if not isinstance(doc, dict):
+        raise InputError("snippet: a Kratos snippet is a JSON object", name="snippet")
+    marks = sum(1 for k, v in doc.items() if k == "..." and v == "...")
+    if marks != 1:
+        raise InputError("snippet: it must have exactly one placeholder member \"...\": \"...\" (where your own "
+                         "entries go)", name="snippet")
+    materials, project = doc.get("MaterialsDEM.json"), doc.get("ProjectParameters.json")
+    if not isinstance(materials, dict) or not isinstance(materials.get("materials"), list) \
+            or not isinstance(materials.get("material_relations"), list):
+        raise InputError("snippet: it must give the MaterialsDEM.json materials and material_relations", name="snippet")
+    if not isinstance(project, dict) or "MaxTimeStep" not in project:
+        raise InputError("snippet: it must set the timestep (ProjectParameters.json MaxTimeStep)", name="snippet")
+    return doc
+
+
+def _kratos(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
+    doc = kratos_document(snippet)
+    if not available("kratos"):
+        raise CodeUnavailable(f"kratos is not installed here ({_INSTALL['kratos']})")
+    project = {k: v for k, v in doc["ProjectParameters.json"].items() if k != "..."}
+    materials = {k: v for k, v in doc["MaterialsDEM.json"].items() if k in ("materials", "material_relations")}
+    with tempfile.TemporaryDirectory() as tmp:
+        job = {"folder": tmp, "geometry": {**geometry, "before": geometry["velocities"][0] if geometry["wall"]
+                                           else geometry["velocities"][1] - geometry["velocities"][0]},
+               "gap": gap, "max_steps": max_steps, "materials": materials, "parameters": project}
+        # one thread: two bodies gain nothing from more, and the run is the same on every machine
+        r = _run([sys.executable, "-c", _KRATOS_DRIVER], json.dumps(job), timeout, "kratos",
+                 env={**os.environ, "OMP_NUM_THREADS": "1"})
+    if r.returncode:  # the driver's or Kratos's last word: the end of its traceback or its exit message
+        tail = (r.stderr.strip().splitlines() or r.stdout.strip().splitlines() or ["no output"])[-1]
+        raise InputError(f"snippet: kratos stopped with: {' '.join(tail.split())[:300]}", name="snippet")
+    out = _last_json(r, "kratos")
+    return {"version": out["version"], "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+
+
+RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade, "kratos": _kratos}
+#: The codes that are Python packages, by the module that must import
+_MODULES = {"lammps": "lammps", "kratos": "KratosMultiphysics.DEMApplication"}
 _INSTALL = {"lammps": 'pip install "lammps[mpi]"', "liggghts": "apt-get install liggghts",
-            "yade": "apt-get install yade"}
+            "yade": "apt-get install yade", "kratos": "pip install KratosMultiphysics KratosDEMApplication"}
 
 
 def available(code):
     """Whether ``code`` can be run here."""
-    if code == "lammps":
-        r = subprocess.run([sys.executable, "-c", "import lammps"], capture_output=True)
+    if code in _MODULES:  # a Python package: importable by the interpreter that runs the driver
+        r = subprocess.run([sys.executable, "-c", f"import {_MODULES[code]}"], capture_output=True)
         return r.returncode == 0
     return shutil.which(code) is not None
 
@@ -387,6 +538,8 @@ def version(code):
         return _liggghts_version()
     if code == "yade":
         return _yade_version()
+    if code == "kratos":
+        return importlib.metadata.version("KratosDEMApplication")
     return None  # pragma: no cover - next step
 
 
@@ -451,6 +604,8 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
 
 
 def _timestep_of(snippet, code):
+    if code == "kratos":
+        return positive(kratos_document(snippet)["ProjectParameters.json"]["MaxTimeStep"], "timestep")
     keys = {"lammps": "timestep", "liggghts": "timestep", "yade": "O.dt"}
     for line in snippet.splitlines():
         words = line.replace("=", " ").split()

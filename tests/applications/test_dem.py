@@ -182,6 +182,7 @@ def test_several_materials_need_one_eps_per_pair(cli):
 
 
 def _writers():
+    from derivation.applications.dem import kratos as K
     from derivation.applications.dem import lammps as L
     from derivation.applications.dem import liggghts as G
     from derivation.applications.dem import mercurydpm as M
@@ -192,10 +193,11 @@ def _writers():
             (L.lammps_linear, L.restitution_text, (0.6, 2.0, 2e11, 0.3, [0.01], 7800.0), {"wall": True}),
             (G.liggghts, G.text, (0.6, 2.0, 2e11, 0.3, [0.01, 0.02], 7800.0), {"wall": True, "criterion": "force"}),
             (M.mercurydpm, M.text, two, {}), (Y.yade, Y.vn_text, two, {}),
-            (Y.yade_2023, Y.thornton_text, (0.6, 2.0, 2e11, 0.3, [0.01], 7800.0), {"wall": True})]
+            (Y.yade_2023, Y.thornton_text, (0.6, 2.0, 2e11, 0.3, [0.01], 7800.0), {"wall": True}),
+            (K.kratos, K.text, two, {"wall": False})]
 
 
-@pytest.mark.parametrize("k", range(7))
+@pytest.mark.parametrize("k", range(8))
 def test_a_snippet_s_text_is_rendered_from_its_parameters_alone(k):
     # the physics (a frozen dataclass) apart from the text: the text is a function of the parameters, and a
     # change of a parameter shows in it

@@ -404,3 +404,65 @@ def test_liggghts_near_its_lowest_eps(law, criterion, target):
     r = measure("liggghts", p.text, 1.0, [0.01], [7800.0], phase=0.3)
     assert abs(r["eps"] - target) < TOL, r
 
+
+
+def test_the_installed_kratos_is_the_one_the_snippets_are_for():
+    need("kratos")
+    from derivation.applications.dem.kratos import KRATOS_VERSION
+
+    assert version("kratos") == KRATOS_VERSION == measured_version("kratos") == "10.4.4"
+
+
+@pytest.mark.parametrize("wall", [False, True])
+def test_kratos_snippet_gives_the_target(wall):
+    # DEM_D_Hertz_viscous_Coulomb: the Tsuji law, force clipped; the printed COEFFICIENT_OF_RESTITUTION is the input
+    # whose Kratos gamma (Thornton's fit) gives the target, and the printed MaxTimeStep keeps the integrator's error
+    # below 1e-4
+    need("kratos")
+    from derivation.applications.dem.kratos import kratos
+
+    p = kratos(0.6, 1.5, 7e10, 0.25, [0.005], 2500.0, wall=wall)
+    r = measure("kratos", p.text, 1.5, [0.005], [2500.0], wall=1 if wall else None, phase=0.3)
+    assert abs(r["eps"] - 0.6) < TOL, r
+    assert r["version"] == "10.4.4"
+
+
+def test_kratos_gives_what_the_audit_predicts():
+    # Kratos's own conversion of e = 0.9 (Thornton's fit): the Tsuji law with the force clipped at u = sqrt(6)
+    # gamma(e), 0.899920, not 0.9
+    need("kratos")
+    from derivation.applications.conversions import CONVERSIONS, audit_row
+
+    c = next(c for c in CONVERSIONS if c.code == "Kratos")
+    row = audit_row(c, 0.9)
+    r = measure("kratos", c.snippet(0.9), 1.0, [0.01], [7800.0])
+    assert abs(r["eps"] - row["eps_produced"]) < 2e-5, (r, row)
+    assert abs(row["eps_produced"] - 0.89992) < 1e-5
+
+
+@pytest.mark.slow
+def test_kratos_random_materials_pairs_and_targets():
+    need("kratos")
+    from derivation.applications.dem.kratos import kratos
+
+    rng = np.random.default_rng(300)
+    targets, radii, dens, Y, nu, g = two_random_types(rng, 0.3, 0.97)
+    p = kratos(targets, g, Y, nu, radii, dens, friction=0.3)
+    for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
+        r = measure("kratos", p.text, g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        assert abs(r["eps"] - eps) < TOL, (pair, eps, r)
+
+
+def test_kratos_wall_contacts_need_a_search_every_step():
+    # with Kratos's default NeighbourSearchFrequency of 50 a sphere-wall contact starts up to 50 steps late and eps
+    # comes out too high; the snippet's 1 gives the target
+    need("kratos")
+    from derivation.applications.dem.kratos import kratos
+
+    p = kratos(0.5, 1.0, 2e11, 0.3, [0.01], 7800.0, wall=True)
+    doc = json.loads(p.text)
+    assert doc["ProjectParameters.json"]["NeighbourSearchFrequency"] == 1
+    doc["ProjectParameters.json"]["NeighbourSearchFrequency"] = 50
+    late = measure("kratos", json.dumps(doc), 1.0, [0.01], [7800.0], wall=1, phase=0.3)
+    right = measure("kratos", p.text, 1.0, [0.01], [7800.0], wall=1, phase=0.3)
+    assert abs(right["eps"] - 0.5) < TOL and late["eps"] - 0.5 > 1e-3, (late, right)

@@ -10,11 +10,13 @@ phase-dependent spread; the file records every measurement and ``K(eps) = max ov
 |error| N``, the envelope the printed timestep is chosen from.
 """
 
+import dataclasses
 import json
 import re
 import sys
 from pathlib import Path
 
+from derivation.applications.dem import kratos as kratos_module
 from derivation.applications.dem.lammps import lammps, lammps_linear, lammps_tsuji
 from derivation.applications.dem.liggghts import liggghts, liggghts_linear
 from derivation.applications.dem.yade import yade_2023
@@ -24,6 +26,8 @@ OUT = Path(__file__).resolve().parents[2] / "derivation" / "data" / "integrator_
 TARGETS = (0.1, 0.2, 0.3, 0.45, 0.6, 0.75, 0.9, 0.95, 0.99)
 STEPS = (100, 200, 400, 800, 1600)
 PHASES = (0.0, 0.25, 0.5, 0.75)
+#: Kratos starts a process of a few seconds for every collision: three step counts (its error is first order there)
+STEPS_KRATOS = (100, 400, 1600)
 G, R, DENSITY, Y, NU = 2.0, 0.01, 7800.0, 2e11, 0.3
 #: code -> {criterion: (setting, snippet of a target)}
 SETTINGS = {
@@ -48,19 +52,34 @@ SETTINGS = {
     "yade": {"force": ("Ip2_FrictMat_FrictMat_MindlinPhys(en) (Thornton's fit) + Law2_ScGeom_MindlinPhys_Mindlin, "
                        "NewtonIntegrator (the Tsuji law, force clipped)",
                        lambda e: yade_2023(e, G, Y, NU, [R], DENSITY).text)},
+    # Kratos: a pair, and a sphere on a wall (a contact of another kind, measured apart); the time step is set
+    # below for each N
+    "kratos": {"force": (f"{kratos_module.KRATOS_LAW}, Symplectic_Euler (the Tsuji law, force clipped), a pair",
+                         lambda e: kratos_module.parameters(e, G, Y, NU, [R], DENSITY, timestep=1e-9))},
+    "kratos/wall": {"force": (f"{kratos_module.KRATOS_LAW}, Symplectic_Euler (the Tsuji law, force clipped), a sphere "
+                              "on a wall (RigidFace3D3N)",
+                              lambda e: kratos_module.parameters(e, G, Y, NU, [R], DENSITY, wall=True, timestep=1e-9))},
 }
 
 
 def rows_of(code, snippet_of, targets):
     rows = []
     for target in targets:
-        snippet = snippet_of(target)
-        t_c = float(re.search(r"shortest collision at the velocities given: (\S+) s", snippet).group(1))
-        for n in STEPS:
-            text = re.sub(r"^timestep \S+", f"timestep {t_c / n!r}", snippet, flags=re.M)
-            text = re.sub(r"^O.dt = \S+", f"O.dt = {t_c / n!r}", text, flags=re.M)
+        if code.startswith("kratos"):  # the parameters, rendered with the time step of each N
+            p = snippet_of(target)
+            t_c = p.collision_time_min
+            texts = {n: kratos_module.text(dataclasses.replace(p, timestep=t_c / n)) for n in STEPS_KRATOS}
+        else:
+            snippet = snippet_of(target)
+            t_c = float(re.search(r"shortest collision at the velocities given: (\S+) s", snippet).group(1))
+            texts = {n: re.sub(r"^O.dt = \S+", f"O.dt = {t_c / n!r}",
+                               re.sub(r"^timestep \S+", f"timestep {t_c / n!r}", snippet, flags=re.M), flags=re.M)
+                     for n in STEPS}
+        for n in texts:
+            text = texts[n]
             for phase in PHASES:
-                r = measure(code.split("/")[0], text, G, [R], [DENSITY], phase=phase)
+                r = measure(code.split("/")[0], text, G, [R], [DENSITY], phase=phase,
+                            wall=1 if code.endswith("/wall") else None)
                 rows.append({"target": target, "N": n, "phase": phase, "error": r["eps"] - target,
                              "steps": r["steps_per_collision"]})
                 print(code, target, n, phase, f"{r['eps'] - target:+.3e}", flush=True)
@@ -79,7 +98,7 @@ if __name__ == "__main__":
             # the Tsuji law with the force clipped reaches eps down to about 0.2 only
             # (and in Yade 2023.02a up to 0.98454)
             targets = TARGETS if criterion == "xi" else tuple(t for t in TARGETS if t >= 0.25) + (0.25,)
-            if code == "yade":
+            if code == "yade" or code.startswith("kratos"):  # Thornton's fit: eps up to 0.98454 (Kratos 0.98407)
                 targets = tuple(t for t in targets if t < 0.98) + (0.98,)
             targets = tuple(sorted(set(targets)))
             rows = rows_of(code, snippet_of, targets)

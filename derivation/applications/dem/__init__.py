@@ -1,7 +1,8 @@
 """The DEM codes as targets: one module per code, each registering the snippets it writes.
 
 A module of this package (:mod:`~derivation.applications.dem.lammps`, :mod:`~derivation.applications.dem.liggghts`,
-:mod:`~derivation.applications.dem.mercurydpm`, :mod:`~derivation.applications.dem.yade`) computes a code's
+:mod:`~derivation.applications.dem.mercurydpm`, :mod:`~derivation.applications.dem.yade`,
+:mod:`~derivation.applications.dem.kratos`) computes a code's
 parameters for a measured eps (the damping of every pair of particle types, its own input where the code converts
 one, the timestep) as a frozen dataclass of its own, and renders them as the code's input lines in a function of
 the parameters alone; each writer returns the two as a :class:`~derivation.applications.dem.common.Snippet`.
@@ -15,7 +16,7 @@ Examples
 >>> t.code, t.writer.__name__, t.takes_criterion
 ('lammps', 'lammps_tsuji', True)
 >>> sorted({t.code for t in TARGETS})
-['lammps', 'liggghts', 'mercurydpm', 'yade']
+['kratos', 'lammps', 'liggghts', 'mercurydpm', 'yade']
 """
 
 from __future__ import annotations
@@ -28,9 +29,9 @@ from ...checks import InputError
 __all__ = ["CODES", "TARGETS", "TIMESTEP_CODES", "Target", "target"]
 
 #: The codes, one module each.
-CODES = ("lammps", "liggghts", "mercurydpm", "yade")
+CODES = ("lammps", "liggghts", "mercurydpm", "yade", "kratos")
 #: The codes whose snippets choose their timestep from the integrator error measured in the code (``eps_tol``).
-TIMESTEP_CODES = ("lammps", "liggghts", "yade")
+TIMESTEP_CODES = ("lammps", "liggghts", "yade", "kratos")
 
 
 @dataclass(frozen=True)
@@ -99,7 +100,7 @@ def target(spec, model=None):
     >>> target("fortran")
     Traceback (most recent call last):
     ...
-    derivation.checks.InputError: for must be one of lammps, liggghts, mercurydpm, yade (yade@2024.02a for the vn of later Yade), got 'fortran'
+    derivation.checks.InputError: for must be one of lammps, liggghts, mercurydpm, yade, kratos (yade@2024.02a for the vn of later Yade), got 'fortran'
     """
     code, _, version = str(spec).partition("@")
     if code not in CODES:

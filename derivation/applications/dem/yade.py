@@ -20,7 +20,7 @@ from typing import ClassVar
 from ...arbiter.integration import collide
 from ...checks import InputError, interval, positive
 from ...model import MODELS, VISCOELASTIC, scaled_velocity
-from ..conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, thornton_betan
+from ..conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, thornton_betan, thornton_input
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
     LogSetup,
@@ -190,20 +190,6 @@ def vn_text(p):
     return "\n".join(lines)
 
 
-def _thornton_en(u):
-    # the en whose Thornton betan gives u = sqrt(6) betan, on the branch where betan decreases (en up to 0.9999)
-    lo, hi = 1e-6, 0.9999
-    if math.sqrt(6.0) * thornton_betan(hi) > u:
-        return None
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if math.sqrt(6.0) * thornton_betan(mid) > u:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
-
-
 def yade_2023(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="force",
               eps_tol=1e-4):
     """Yade 2023.02a input for the Tsuji law: ``Ip2_FrictMat_FrictMat_MindlinPhys(en=...)``, force clipped.
@@ -235,7 +221,7 @@ def thornton_parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False
     tsuji = MODELS["tsuji"]
 
     def invert(e):
-        en = 1.0 if e == 1 else _thornton_en(exact_u(tsuji, e, "force"))
+        en = 1.0 if e == 1 else thornton_input(exact_u(tsuji, e, "force"))
         if en is None:
             raise InputError(f"eps = {e} is out of reach in Yade {YADE_INSTALLED}: its en (Thornton's fit) gives at "
                              f"most eps = {eps_of_u(tsuji, math.sqrt(6.0) * thornton_betan(0.9999), 'force'):.5f} "

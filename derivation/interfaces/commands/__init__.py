@@ -15,7 +15,7 @@ SUMMARIES = {
     "codegen": "write a generated numeric module (numpy only, or a C header)",
     "figures": "write the figures (PNG) of the notebooks; needs matplotlib (about 30 s)",
     "calibrate": "the dissipative constant A for which epsilon(G) = E",
-    "measure": "run one head-on collision in a real DEM code (LAMMPS, LIGGGHTS, Yade) with a snippet's settings and report the eps it gives",
+    "measure": "run one head-on collision in a real DEM code (LAMMPS, LIGGGHTS, Yade, Kratos) with a snippet's settings and report the eps it gives",
     "audit": "the eps each DEM code's own conversion gives, predicted and (--measure) run in the installed codes, with the version every row holds for",
 }
 

@@ -21,7 +21,7 @@ NAME = "audit"
 def add_parser(sub):
     """Add ``derivation audit`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help=SUMMARIES[NAME])
-    p.add_argument("--code", default=None, help="one code only: lammps, liggghts, yade or mercurydpm")
+    p.add_argument("--code", default=None, help="one code only: lammps, liggghts, yade, kratos or mercurydpm")
     p.add_argument("--targets", default=",".join(str(t) for t in AUDIT_TARGETS),
                    help="comma-separated target eps in (0, 1] (default 0.1,0.5,0.9)")
     p.add_argument("--measure", action="store_true",
@@ -52,8 +52,8 @@ def run(args, out):
     out.write(f"{'code':10s} {'version':{wv}s} {'setting':{ws}s} {'law':12s} {'crit':5s} {'target':>7s} {'predicted':>10s} "
               f"{'measured':>10s}\n")
     if args.measure:
-        missing = sorted({r["code"] for r in rows} & {"lammps", "liggghts", "yade"} - {c for c in ("lammps", "liggghts",
-                                                                                                "yade") if available(c)})
+        runnable = ("lammps", "liggghts", "yade", "kratos")
+        missing = sorted({r["code"] for r in rows} & set(runnable) - {c for c in runnable if available(c)})
         if missing:
             out.write(f"# not installed here, so not measured: {', '.join(missing)}\n")
     for r in rows:

@@ -71,10 +71,11 @@ def add_parser(sub):
     p.add_argument("--for", dest="code", default=None,
                    help="print the input of a DEM code (needs the material data): lammps (viscoelastic, --model tsuji "
                         "or linear), liggghts (--model tsuji or linear), "
-                        "mercurydpm, yade (the installed 2023.02a: --model tsuji --criterion force) or yade@2024.02a "
-                        "(vn: the viscoelastic law; not run here)")
+                        "mercurydpm, yade (the installed 2023.02a: --model tsuji --criterion force), yade@2024.02a "
+                        "(vn: the viscoelastic law; not run here) or kratos (Kratos DEM 10.4.4: --model tsuji "
+                        "--criterion force)")
     p.add_argument("--eps-tol", default=None,
-                   help="with --for lammps, liggghts or yade: the largest error in eps the code's integrator may add at "
+                   help="with --for lammps, liggghts, yade or kratos: the largest error in eps the code's integrator may add at "
                         "the printed timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured "
                         "in the code: every contact gets at least 1.5 K(eps)/tol steps, K the code's measured error "
                         "constant, so the cost grows as 1/tol)")

@@ -23,8 +23,9 @@ def run(args, model, criterion, out):
     p_stiffness = model.parameters[1]
     writer = call(target, args.code, model.name, rename={"for": "--for"})
     if model.name not in writer.models and writer.note:  # a version that writes other laws
-        # Yade 2023.02a runs the criterion force only
-        hint = " --criterion force" if writer.code == "yade" and writer.default and criterion != "force" else ""
+        # Yade 2023.02a and Kratos run the criterion force only
+        force_only = (writer.code == "yade" and writer.default) or writer.code == "kratos"
+        hint = " --criterion force" if force_only and criterion != "force" else ""
         raise InputError(f"--for {args.code} writes snippets for the model{'s' * (len(writer.models) > 1)} "
                          f"{', '.join(writer.models)} only ({writer.note}): give --model {writer.models[0]}{hint}", name="--for")
     snippets = model.name in writer.models

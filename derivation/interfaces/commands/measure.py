@@ -24,7 +24,8 @@ def add_parser(sub):
     p = sub.add_parser(NAME, help=SUMMARIES[NAME])
     p.add_argument("--for", dest="code", required=True, choices=tuple(RUNNERS), help="the DEM code to run")
     p.add_argument("snippet", help="file with the code's input, one placeholder line where the box and the particles "
-                                   "go (as calibrate --for prints it); - reads standard input")
+                                   "go (Kratos: the JSON with one \"...\": \"...\" member), as calibrate --for "
+                                   "prints it; - reads standard input")
     p.add_argument("--g", required=True, help="the relative normal impact speed (m/s): the speed at which the surfaces approach along the line of centres at contact (a sphere on a wall: its normal speed)")
     p.add_argument("--radius", required=True, help="sphere radius (m), one per particle type: R[,R2,...]")
     p.add_argument("--density", required=True, help="material density (kg/m^3), one per particle type: D[,D2,...]")

@@ -83,6 +83,13 @@ def commands():
         for crit in ("xi", "force"):
             c.append(f"calibrate --model linear --eps 0.6,0.7,0.8,0.65,0.75 --g 2 --young 2e11,7e10 --poisson 0.3,0.33 "
                      f"--radius 0.01,0.02 --density 7800,2700 --criterion {crit} --wall --friction 0.3 --for {code}")
+    # Kratos DEM: the Tsuji law with the force clipped (one material, a wall, two materials), and what it refuses
+    for fmt in ("text", "json"):
+        c += [f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --criterion force --for kratos --format {fmt}",
+              f"calibrate --model tsuji --eps 0.6,0.7,0.8,0.65,0.75 --g 2 --young 2e11,7e10 --poisson 0.3,0.33 "
+              f"--radius 0.01,0.02 --density 7800,2700 --criterion force --wall --friction 0.3 --for kratos "
+              f"--format {fmt}"]
+    c += [f"calibrate --eps 0.6 --g 2 {STEEL} --for kratos", f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --for kratos"]
     c += [f"calibrate --model tsuji --eps 0.6 --g 2 {STEEL} --wall --for liggghts",
           f"calibrate --model linear --eps 0.6 --g 2 {STEEL} --for liggghts --format json",
           f"calibrate --eps 0.6 --g 2 {STEEL} --for liggghts"]
