@@ -239,7 +239,7 @@ def test_what_a_code_cannot_run_is_one_line(args, words):
 def _installed_rows(targets):
     from derivation.applications.conversions import audit
 
-    for code in ("lammps", "liggghts", "yade"):
+    for code in ("lammps", "liggghts", "yade", "kratos"):
         need(code)
     return [r for r in audit(targets=targets, run=True) if r["measured"] is not None]
 
@@ -248,8 +248,9 @@ def _installed_rows(targets):
 def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
     rows = _installed_rows((0.5,))
     versions = {(r["code"], r["version"]) for r in rows}
-    assert versions == {("lammps", "22 Jul 2025"), ("liggghts", "LIGGGHTS-PUBLIC 3.8.0"), ("yade", "2023.02a")}
-    assert len(rows) == 11
+    assert versions == {("lammps", "22 Jul 2025"), ("liggghts", "LIGGGHTS-PUBLIC 3.8.0"), ("yade", "2023.02a"),
+                        ("kratos", "10.4.4")}
+    assert len(rows) == 12
     for r in rows:
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r
     # the 2026 sources multiply Marshall's polynomial by sqrt 2; the installed 22 Jul 2025 release does not
