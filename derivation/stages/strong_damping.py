@@ -482,13 +482,13 @@ def eps_closed_form(model, criterion):
     >>> eps_closed_form(model_from("viscoelastic"), "xi") is None
     True
     """
+    if model.a != model.b and regime(model) != "scale-free":  # no closed form: none of sympy's import time
+        return None
     import sympy  # heavy: only the closed forms need it
 
     u = sympy.Symbol("u", positive=True)
     if model.a == model.b:
         return (1 + sympy.LambertW(-(1 + u) * sympy.exp(-(1 + u)))) / u
-    if regime(model) != "scale-free":
-        return None
     s = sympy.sqrt(1 + sympy.Rational(str(model.b)))
     v = u / s
     if criterion == "xi":

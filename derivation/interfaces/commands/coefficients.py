@@ -58,4 +58,5 @@ def run(args, out):
     r = call(expansion, K, D, criterion, model, rename=_RENAME)  # its estimate refuses before any work
     exact = exact_forms(r) if args.exact else None
     u_c = u_critical(model, criterion, D) if args.format == "json" else None
-    out.write(render_coefficients(r, args.format, exact, u_c, closed_form_text(model, criterion)))
+    closed = closed_form_text(model, criterion) if args.format == "json" else None  # the JSON's alone
+    out.write(render_coefficients(r, args.format, exact, u_c, closed))
