@@ -334,8 +334,8 @@ CONVERSIONS = (
                "pkg/dem/HertzMindlin.cpp restitutionCoefficient (c61292558/yade4deepin, excerpt)",
                "source, 2024.02a on"),
     Conversion("Kratos", "DEM_D_Hertz_viscous_Coulomb (Thornton 2013 fit, force clipped)", "tsuji", "force",
-               _kratos_hertz, "KratosMultiphysics/DEMApplication/sphere_strategy.py GammaForHertzThornton, "
-               "ModifySubProperties (installed 10.4.4); custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp",
+               _kratos_hertz, "KratosMultiphysics/DEMApplication/sphere_strategy.py:617-637 GammaForHertzThornton, "
+               ":814-850 ModifySubProperties (installed 10.4.4); custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp",
                "10.4.4", _kratos_input),
     Conversion("MercuryDPM", "HertzianViscoelastic", "tsuji", "xi", _log_hertz,
                "Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc:111 (kuwt/MercuryDPM_fork)",

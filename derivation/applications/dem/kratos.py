@@ -4,8 +4,9 @@ the Tsuji law with the normal force clipped at zero, whose damping Kratos conver
 
 What the installed 10.4.4 does (read in its files, and run: ``tests/applications/test_dem_codes.py``):
 
-- ``KratosMultiphysics/DEMApplication/sphere_strategy.py``, ``ModifySubProperties``: for a law of type ``Hertz``
-  the ``COEFFICIENT_OF_RESTITUTION`` e of each material relation becomes ``DAMPING_GAMMA = GammaForHertzThornton(e)``,
+- ``KratosMultiphysics/DEMApplication/sphere_strategy.py:814-850``, ``ModifySubProperties``: for a law of type ``Hertz``
+  the ``COEFFICIENT_OF_RESTITUTION`` e of each material relation becomes ``DAMPING_GAMMA = GammaForHertzThornton(e)``
+  (lines 617-637),
   Thornton et al.'s (2013) fit (the same ten coefficients as Yade 2023.02a's ``en``,
   :func:`derivation.applications.conversions.thornton_betan`), with e clamped to 0.001 from below and no damping
   at all above e = 0.999;
