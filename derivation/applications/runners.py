@@ -490,10 +490,12 @@ def kratos_document(snippet):
 
 def _kratos(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     doc = kratos_document(snippet)
-    if not available("kratos"):
-        raise CodeUnavailable(f"kratos is not installed here ({_INSTALL['kratos']})")
-    project = {k: v for k, v in doc["ProjectParameters.json"].items() if k != "..."}
+    project = doc["ProjectParameters.json"]
     materials = {k: v for k, v in doc["MaterialsDEM.json"].items() if k in ("materials", "material_relations")}
+    spheres = [m for m in materials["materials"] if not str(m.get("material_name", "")).startswith("wall")]
+    if len(spheres) < max(geometry["types"]):
+        raise InputError(f"snippet: it defines {len(spheres)} particle material(s) in MaterialsDEM.json, the collision "
+                         f"needs type {max(geometry['types'])}", name="snippet")
     with tempfile.TemporaryDirectory() as tmp:
         job = {"folder": tmp, "geometry": {**geometry, "before": geometry["velocities"][0] if geometry["wall"]
                                            else geometry["velocities"][1] - geometry["velocities"][0]},
@@ -501,6 +503,8 @@ def _kratos(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
         # one thread: two bodies gain nothing from more, and the run is the same on every machine
         r = _run([sys.executable, "-c", _KRATOS_DRIVER], json.dumps(job), timeout, "kratos",
                  env={**os.environ, "OMP_NUM_THREADS": "1"})
+    if "No module named 'KratosMultiphysics'" in r.stderr:  # the driver's import: no second interpreter to ask
+        raise CodeUnavailable(f"kratos is not installed here ({_INSTALL['kratos']})")
     if r.returncode:  # the driver's or Kratos's last word: the end of its traceback or its exit message
         tail = (r.stderr.strip().splitlines() or r.stdout.strip().splitlines() or ["no output"])[-1]
         raise InputError(f"snippet: kratos stopped with: {' '.join(tail.split())[:300]}", name="snippet")
@@ -548,10 +552,10 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
 
     Parameters
     ----------
-    code : {"lammps", "liggghts", "yade"}
+    code : {"lammps", "liggghts", "yade", "kratos"}
     snippet : str
-        Input for the code with exactly one placeholder line (``# ...``) where the box and the particles go,
-        as ``derivation calibrate --for CODE`` prints it.
+        Input for the code with exactly one placeholder line (``# ...``) where the box and the particles go
+        (Kratos: the JSON with one ``"...": "..."`` member), as ``derivation calibrate --for CODE`` prints it.
     g : float
         Relative normal impact speed (positive).
     radii, densities : sequence of float

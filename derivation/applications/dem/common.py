@@ -32,9 +32,13 @@ from ..conversions import exact_u, input_for
 from ..materials import effective_modulus, rho_from_spheres, sphere_mass
 from ..timestep import expected_error, steps_per_collision
 
-__all__ = ["TypeContact", "Types", "LogSetup", "Snippet", "listed", "types_of", "type_lines", "measurement_lines",
+__all__ = ["HIDDEN", "TypeContact", "Types", "LogSetup", "Snippet", "listed", "types_of", "type_lines", "measurement_lines",
            "durations", "measured_timestep", "timestep_of", "friction_text", "round_down", "hooke_stiffness",
            "log_setup", "label", "as_dict"]
+
+
+#: The metadata of a parameters field the text states and the JSON leaves out (:func:`as_dict`).
+HIDDEN = {"json": False}
 
 
 def label(i, j):

@@ -32,7 +32,7 @@ from ...checks import InputError, interval
 from ...model import MODELS
 from ..conversions import CONVERSIONS, KRATOS_E_RANGE, eps_of_u, exact_u, thornton_betan, thornton_input
 from ..timestep import expected_error, steps_per_collision
-from .common import LogSetup, Snippet, label, log_setup, round_down
+from .common import HIDDEN, LogSetup, Snippet, label, log_setup, round_down
 
 __all__ = ["kratos", "KRATOS_VERSION", "KRATOS_LAW", "Restitution", "parameters", "text", "TARGETS"]
 
@@ -40,7 +40,6 @@ __all__ = ["kratos", "KRATOS_VERSION", "KRATOS_LAW", "Restitution", "parameters"
 KRATOS_VERSION = "10.4.4"
 #: The constitutive law the snippets name (the Tsuji law, force clipped).
 KRATOS_LAW = "DEM_D_Hertz_viscous_Coulomb"
-_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
 
 
 @dataclass(frozen=True)
@@ -51,10 +50,10 @@ class Restitution:
     inputs: dict
     timestep: float
     expected_error: float
-    setup: LogSetup = field(metadata=_HIDDEN)
-    friction: float | None = field(metadata=_HIDDEN)
-    eps_tol: float = field(metadata=_HIDDEN)
-    collision_time_min: float = field(metadata=_HIDDEN)
+    setup: LogSetup = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
+    collision_time_min: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "kratos"
 
 
@@ -86,6 +85,7 @@ def parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False, frictio
                          "criterion force only (give --criterion force)", name="criterion")
     conversion = next(c for c in CONVERSIONS if c.code == "Kratos" and c.version == KRATOS_VERSION)
     s = log_setup(eps, g, Y, nu, radii, density, velocities, wall, "force", conversion, _invert)
+    # log_setup lists the collisions contact by contact, every speed of a contact in turn
     keys = [_key(j) for i, j in s.pairs for _ in range(len(s.collisions) // len(s.pairs))]
     runs = list(zip(keys, s.collisions, strict=True))
     tmin = min(t for t, _ in s.collisions)

@@ -21,6 +21,7 @@ from ..conversions import CONVERSIONS
 from ..materials import effective_modulus
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
+    HIDDEN,
     LogSetup,
     Snippet,
     TypeContact,
@@ -39,7 +40,6 @@ __all__ = ["lammps", "lammps_tsuji", "lammps_linear", "LAMMPS_LOG", "TARGETS", "
            "Restitution", "viscoelastic_parameters", "viscoelastic_text", "restitution_parameters",
            "restitution_text"]
 
-_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
 
 
 @dataclass(frozen=True)
@@ -66,12 +66,12 @@ class Viscoelastic:
     pairs: tuple
     walls: tuple
     collision_time_min: float
-    types: Types = field(metadata=_HIDDEN)
-    eps: object = field(metadata=_HIDDEN)
-    g: float = field(metadata=_HIDDEN)
-    criterion: str = field(metadata=_HIDDEN)
-    friction: float | None = field(metadata=_HIDDEN)
-    eps_tol: float = field(metadata=_HIDDEN)
+    types: Types = field(metadata=HIDDEN)
+    eps: object = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    criterion: str = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "lammps"
 
 
@@ -213,12 +213,12 @@ class Restitution:
     expected_error: float
     inputs: dict
     k_n: dict | None = field(metadata={"omit_none": True})
-    setup: LogSetup = field(metadata=_HIDDEN)
-    law: str = field(metadata=_HIDDEN)
-    criterion: str = field(metadata=_HIDDEN)
-    g: float = field(metadata=_HIDDEN)
-    friction: float | None = field(metadata=_HIDDEN)
-    eps_tol: float = field(metadata=_HIDDEN)
+    setup: LogSetup = field(metadata=HIDDEN)
+    law: str = field(metadata=HIDDEN)
+    criterion: str = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "lammps"
 
     @property

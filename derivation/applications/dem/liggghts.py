@@ -14,12 +14,11 @@ from typing import ClassVar
 from ...checks import InputError, interval
 from ..conversions import CONVERSIONS, eps_of_u
 from ..timestep import expected_error, measured_version, steps_per_collision
-from .common import LogSetup, Snippet, friction_text, log_setup, round_down
+from .common import HIDDEN, LogSetup, Snippet, friction_text, log_setup, round_down
 
 __all__ = ["liggghts", "liggghts_linear", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS", "Restitution",
            "parameters", "text"]
 
-_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
 
 #: The LIGGGHTS release whose input syntax the snippets use (the OS package ``liggghts``).
 LIGGGHTS_VERSION = "LIGGGHTS-PUBLIC 3.8.0"
@@ -79,12 +78,12 @@ class Restitution:
     inputs: dict
     timestep: float
     expected_error: float
-    setup: LogSetup = field(metadata=_HIDDEN)
-    law: str = field(metadata=_HIDDEN)
-    criterion: str = field(metadata=_HIDDEN)
-    g: float = field(metadata=_HIDDEN)
-    friction: float | None = field(metadata=_HIDDEN)
-    eps_tol: float = field(metadata=_HIDDEN)
+    setup: LogSetup = field(metadata=HIDDEN)
+    law: str = field(metadata=HIDDEN)
+    criterion: str = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "liggghts"
 
     @property

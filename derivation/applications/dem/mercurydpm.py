@@ -16,11 +16,20 @@ from typing import ClassVar
 from ...arbiter.integration import collide
 from ...checks import positive
 from ..calibration import calibrate
-from .common import Snippet, Types, durations, friction_text, measurement_lines, timestep_of, type_lines, types_of
+from .common import (
+    HIDDEN,
+    Snippet,
+    Types,
+    durations,
+    friction_text,
+    measurement_lines,
+    timestep_of,
+    type_lines,
+    types_of,
+)
 
 __all__ = ["mercurydpm", "TARGETS", "Viscoelastic", "parameters", "text"]
 
-_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
 
 
 @dataclass(frozen=True)
@@ -36,12 +45,12 @@ class Viscoelastic:
     R_eff: float
     predictions: tuple
     pairs: tuple
-    types: Types = field(metadata=_HIDDEN)
-    eps: object = field(metadata=_HIDDEN)
-    g: float = field(metadata=_HIDDEN)
-    friction: float | None = field(metadata=_HIDDEN)
-    collision_time_min: float = field(metadata=_HIDDEN)
-    timestep: float = field(metadata=_HIDDEN)
+    types: Types = field(metadata=HIDDEN)
+    eps: object = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    collision_time_min: float = field(metadata=HIDDEN)
+    timestep: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "mercurydpm"
 
 

@@ -23,6 +23,7 @@ from ...model import MODELS, VISCOELASTIC, scaled_velocity
 from ..conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, thornton_betan, thornton_input
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
+    HIDDEN,
     LogSetup,
     Snippet,
     TypeContact,
@@ -40,7 +41,6 @@ from .common import (
 __all__ = ["yade", "yade_2023", "yade_restitution", "YADE_INSTALLED", "YADE_VN", "TARGETS", "YadeContact", "Vn",
            "Thornton", "vn_parameters", "vn_text", "thornton_parameters", "thornton_text"]
 
-_HIDDEN = {"json": False}  # a field the text states and the JSON leaves out
 
 
 @dataclass(frozen=True)
@@ -65,12 +65,12 @@ class Vn:
     R_eff: float
     predictions: tuple
     pairs: tuple
-    walls: tuple = field(metadata=_HIDDEN)
-    types: Types = field(metadata=_HIDDEN)
-    eps: object = field(metadata=_HIDDEN)
-    friction: float | None = field(metadata=_HIDDEN)
-    collision_time_min: float = field(metadata=_HIDDEN)
-    timestep: float = field(metadata=_HIDDEN)
+    walls: tuple = field(metadata=HIDDEN)
+    types: Types = field(metadata=HIDDEN)
+    eps: object = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    collision_time_min: float = field(metadata=HIDDEN)
+    timestep: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "yade"
 
 
@@ -82,9 +82,9 @@ class Thornton:
     timestep: float
     expected_error: float
     en: dict
-    setup: LogSetup = field(metadata=_HIDDEN)
-    friction: float | None = field(metadata=_HIDDEN)
-    eps_tol: float = field(metadata=_HIDDEN)
+    setup: LogSetup = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "yade"
 
 _YADE_NUM, _YADE_DEN = YADE_PADE_3_6
