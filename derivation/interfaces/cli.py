@@ -139,8 +139,9 @@ class _Sink:
         pass
 
 
-def _typed_numbers(argv):
-    """``[(flag, text, |log10 x|)]`` of the options typed with a numeric value (comma lists: their extreme item)."""
+def _values_typed(argv):
+    """The numeric options typed (``the values of --g=1e300, --k=1e300``), which a floating-point failure or a
+    refused intermediate value was computed from: all of them, since the failure does not say which one."""
     found = []
     argv = [str(a) for a in argv]
     for i, token in enumerate(argv):
@@ -151,26 +152,16 @@ def _typed_numbers(argv):
             if i + 1 >= len(argv):
                 continue
             value = argv[i + 1]
-        sizes = []
-        for item in value.split(","):
-            try:
-                x = abs(float(item))
-            except ValueError:
-                continue
-            if math.isfinite(x):
-                sizes.append(abs(math.log10(x)) if x > 0 else math.inf)
-        if sizes:
-            found.append((flag, value, max(sizes)))
-    return found
+        if any(_is_number(item) for item in value.split(",")):
+            found.append(f"{flag}={value}")
+    return "the values of " + ", ".join(found) if found else "the values given"
 
 
-def _values_typed(argv):
-    """The numeric options typed (``the values of --g=1e300, --k=1e300``), which a floating-point failure or a
-    refused intermediate value was computed from: all of them, since the failure does not say which one."""
-    found = _typed_numbers(argv)
-    if not found:
-        return "the values given"
-    return "the values of " + ", ".join(f"{flag}={value}" for flag, value, _ in found)
+def _is_number(text):
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False
 
 
 def _name_the_option(exc, argv):
