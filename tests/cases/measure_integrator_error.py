@@ -98,6 +98,8 @@ if __name__ == "__main__":
             # the Tsuji law with the force clipped reaches eps down to about 0.2 only
             # (and in Yade 2023.02a up to 0.98454)
             targets = TARGETS if criterion == "xi" else tuple(t for t in TARGETS if t >= 0.25) + (0.25,)
+            if code.startswith("kratos"):  # its snippets reach down to eps = 0.1: the envelope must too
+                targets = TARGETS
             if code == "yade" or code.startswith("kratos"):  # Thornton's fit: eps up to 0.98454 (Kratos 0.98407)
                 targets = tuple(t for t in targets if t < 0.98) + (0.98,)
             targets = tuple(sorted(set(targets)))
