@@ -14,14 +14,17 @@ Codes (CONVENTIONS.md, "Real DEM codes"):
 * ``liggghts`` -- the ``liggghts`` executable of the OS package (``apt-get install liggghts``);
 * ``yade`` -- the ``yade`` executable of the OS package (``apt-get install yade``), in batch mode;
 * ``kratos`` -- Kratos DEM of the package index (``pip install KratosMultiphysics KratosDEMApplication``), its
-  ``DEMAnalysisStage`` run in a fresh interpreter on ``.mdpa`` files written for the collision.
+  ``DEMAnalysisStage`` run in a fresh interpreter on ``.mdpa`` files written for the collision;
+* ``mercurydpm`` -- a source build of MercuryDPM named by the environment variable ``DERIVATION_MERCURYDPM``
+  (the folder ``build-mercurydpm.sh`` makes: ``src/Kernel``, ``build/Kernel``, ``build/libMercuryBase.a``); the
+  snippet, a whole driver file, is compiled with ``g++`` (cached by its hash) and run.
 
 Each runs in a subprocess with a time limit, so that a snippet that does not run gives one clear error.
 
 Examples
 --------
 >>> sorted(RUNNERS)
-['kratos', 'lammps', 'liggghts', 'yade']
+['kratos', 'lammps', 'liggghts', 'mercurydpm', 'yade']
 >>> placeholder("units si\n# ... create the box ...\ntimestep 1e-6", "#")
 1
 """
@@ -29,10 +32,12 @@ Examples
 from __future__ import annotations
 
 import functools
+import hashlib
 import importlib.metadata
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -57,6 +62,12 @@ def placeholder(snippet, comment):
         raise InputError(f"snippet: it must have exactly one placeholder line starting with '{comment} ...' (where the "
                          f"box and the particles go), found {len(marks)}", name="snippet")
     return marks[0]
+
+
+def _integrates(snippet):
+    """Whether a LAMMPS or LIGGGHTS snippet has its own integrator (a ``fix ID group nve...``): then the runner adds
+    none (two would move every atom twice a step)."""
+    return any(w[:1] == ["fix"] and len(w) > 3 and w[3].startswith("nve") for w in map(str.split, snippet.splitlines()))
 
 
 def _masses(radii, densities):
@@ -108,7 +119,8 @@ for k, line in enumerate(job["snippet"].splitlines()):
             L.command(f"set atom {n} {axis} {v!r}")
         continue
     L.command(line)
-L.command("fix derivation_nve all nve/sphere")
+if not job["integrates"]:  # a snippet without its own integrator: the one its timestep was measured with
+    L.command("fix derivation_nve all nve/sphere")
 L.command("run 0")
 dt = L.extract_global("dt")
 k = 2 if geo["wall"] else 0
@@ -153,11 +165,11 @@ def _lammps_version_text(number):
     return f"{int(s[6:8])} {months[int(s[4:6]) - 1]} {s[:4]}"
 
 
-def _run(cmd, stdin, timeout, code, env=None):
+def _run(cmd, stdin, timeout, code, env=None, cwd=None):
     try:
         # errors="replace": LIGGGHTS prints bytes that are not UTF-8 in some warnings (seen at e = 1e-6)
         r = subprocess.run(cmd, input=stdin, capture_output=True, text=True, encoding="utf-8", errors="replace",
-                           timeout=timeout, env=env)
+                           timeout=timeout, env=env, cwd=cwd)
     except subprocess.TimeoutExpired:
         raise InputError(f"snippet: {code} did not finish the collision within {timeout} s", name="snippet") from None
     except FileNotFoundError:
@@ -177,6 +189,7 @@ def _last_json(r, code):
 
 def _lammps(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     job = {"snippet": snippet, "placeholder": placeholder(snippet, "#"), "geometry": geometry,
+           "integrates": _integrates(snippet),
            "densities": densities, "ntypes": ntypes, "gap": gap, "max_steps": max_steps}
     r = _run([sys.executable, "-c", _LAMMPS_DRIVER], json.dumps(job), timeout, "lammps")
     if "No module named 'lammps'" in r.stderr:
@@ -213,7 +226,7 @@ def _liggghts_input(snippet, geometry, densities, ntypes, gap, steps, out):
     for n, v in enumerate(geometry["velocities"], 1):
         box.append(f"set atom {n} {axis} {v!r}")
     k = "z" if geometry["wall"] else "x"
-    run = ["fix derivation_nve all nve/sphere"]
+    run = [] if _integrates(snippet) else ["fix derivation_nve all nve/sphere"]
     names = []
     for n in range(1, len(geometry["types"]) + 1):
         run += [f"variable derivation_p{n} equal {k}[{n}]", f"variable derivation_v{n} equal v{k}[{n}]"]
@@ -512,15 +525,180 @@ def _kratos(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     return {"version": out["version"], "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
 
 
-RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade, "kratos": _kratos}
+# --- MercuryDPM: no package; the snippet (a whole driver file) is compiled against a source build, with its
+# ``main`` renamed and a measuring subclass and ``main`` of ours after it; the bodies come on standard input ---
+#: The environment variable naming a MercuryDPM build: a folder with ``src/Kernel`` (the source), ``build/Kernel``
+#: (the configured ``CMakeDefinitions.h``) and ``build/libMercuryBase.a``, as the project's build tool makes it
+MERCURYDPM_ENV = "DERIVATION_MERCURYDPM"
+
+_MERCURY_BODIES = r"""
+{   // derivation measure: the bodies of one head-on collision, read from standard input
+    int wall = 0, n = 0;
+    std::cin >> wall >> n;
+    double span = 0;
+    for (int k = 0; k < n; ++k) {
+        int type;
+        double radius, x, z, vx, vz;
+        std::cin >> type >> radius >> x >> z >> vx >> vz;
+        SphericalParticle body;
+        body.setSpecies(speciesHandler.getObject(type - 1 < (int) speciesHandler.getNumberOfObjects() ? type - 1 : 0));
+        body.setRadius(radius);
+        body.setPosition(Vec3D(x, 0.0, z));
+        body.setVelocity(Vec3D(vx, 0.0, vz));
+        particleHandler.copyAndAddObject(body);
+        span = std::max(span, 20.0 * radius);
+    }
+    setMin(Vec3D(-span, -span, -span));
+    setMax(Vec3D(span, span, span));
+    setGravity(Vec3D(0.0, 0.0, 0.0));
+}
+"""
+
+_MERCURY_MEASURE = r"""
+#undef main
+#include "CMakeDefinitions.h"
+class DerivationCollision final : public %(cls)s
+{
+public:
+    bool wall = false, done = false;
+    long steps = 0, contact = 0, max_steps = 0;
+    double after = 0;
+
+    double overlap() const
+    {
+        const BaseParticle* a = particleHandler.getObject(0);
+        if (wall) return a->getRadius() - a->getPosition().Z;
+        const BaseParticle* b = particleHandler.getObject(1);
+        return a->getRadius() + b->getRadius() - (b->getPosition().X - a->getPosition().X);
+    }
+
+    double speed() const
+    {
+        const BaseParticle* a = particleHandler.getObject(0);
+        if (wall) return a->getVelocity().Z;
+        return particleHandler.getObject(1)->getVelocity().X - a->getVelocity().X;
+    }
+
+    void actionsAfterTimeStep() override
+    {
+        %(cls)s::actionsAfterTimeStep();
+        ++steps;
+        if (overlap() > 0) ++contact;
+        else if (contact) { done = true; after = speed(); }
+        else if (steps > 1000) { std::cerr << "the particles never touched" << std::endl; std::exit(3); }
+    }
+
+    bool continueSolve() const override { return !done && steps < max_steps; }
+};
+
+int main()
+{
+    DerivationCollision problem;
+    int wall = 0;
+    long max_steps = 0;
+    double before = 0;
+    std::cin >> max_steps >> before >> wall;  // then the bodies, read in setupInitialConditions
+    problem.wall = wall;
+    problem.max_steps = max_steps;
+    problem.setName("derivation_collision");
+    problem.setFileType(FileType::NO_FILE);
+    problem.setTimeMax(1e300);
+    problem.solve();
+    if (!problem.done) { std::cerr << "the contact did not end within " << max_steps << " steps" << std::endl; return 4; }
+    std::printf("{\"eps\": %%.17g, \"steps\": %%ld, \"dt\": %%.17g, \"revision\": \"%%s\"}\n",
+                -problem.after / before, problem.contact, problem.getTimeStep(), getRevision().c_str());
+    return 0;
+}
+"""
+
+
+def _mercurydpm_build():
+    """``(source Kernel, build Kernel, library)`` of the build :data:`MERCURYDPM_ENV` names, or None."""
+    root = os.environ.get(MERCURYDPM_ENV)
+    if not root:
+        return None
+    src, build = os.path.join(root, "src", "Kernel"), os.path.join(root, "build", "Kernel")
+    lib = os.path.join(root, "build", "libMercuryBase.a")
+    ok = os.path.isfile(os.path.join(src, "Mercury3D.h")) and os.path.isfile(os.path.join(build, "CMakeDefinitions.h"))
+    return (src, build, lib) if ok and os.path.isfile(lib) and shutil.which("g++") else None
+
+
+def _mercurydpm_source(snippet):
+    """The snippet with the bodies at its placeholder and our measuring class and ``main`` after it."""
+    classes = re.findall(r"^\s*class\s+(\w+)\s*(?:final\s*)?:\s*public\s+Mercury3D\b", snippet, flags=re.M)
+    if len(classes) != 1:
+        raise InputError("snippet: a MercuryDPM snippet is a driver file with exactly one class deriving Mercury3D "
+                         f"(as derivation calibrate --for mercurydpm prints it), found {len(classes)}", name="snippet")
+    lines = snippet.splitlines()
+    lines[placeholder(snippet, "//")] = _MERCURY_BODIES
+    return "\n".join(lines) + "\n" + _MERCURY_MEASURE % {"cls": classes[0]}
+
+
+def _mercurydpm_binary(source, build, timeout):
+    """The compiled driver of ``source`` (kept in a cache folder by the hash of the source and the build, since
+    a compile takes longer than most runs)."""
+    src, inc, lib = build
+    key = hashlib.sha256("\0".join([source, src, inc, lib, str(os.path.getmtime(lib))]).encode()).hexdigest()[:24]
+    cache = os.path.join(os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"),
+                         "derivation", "mercurydpm")
+    binary = os.path.join(cache, key)
+    if os.path.isfile(binary):
+        return binary
+    os.makedirs(cache, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        cpp = os.path.join(tmp, "collision.cpp")
+        with open(cpp, "w", encoding="utf-8") as fh:
+            fh.write(source)
+        cmd = ["g++", "-std=c++17", "-O2", "-DUNIX", "-DMERCURYDPM_LOGLEVEL=Log::DEFAULT", "-Dmain=derivation_snippet_main",
+               f"-I{src}", f"-I{inc}", cpp, "-o", os.path.join(tmp, "drv"), lib, "-llapack", "-lblas"]
+        r = _run(cmd, "", timeout, "g++")
+        if r.returncode:
+            errors = [x for x in r.stderr.splitlines() if "error" in x] or r.stderr.strip().splitlines() or ["no output"]
+            raise InputError(f"snippet: it does not compile against the MercuryDPM build: {' '.join(errors[0].split())[:300]}",
+                             name="snippet")
+        os.replace(os.path.join(tmp, "drv"), binary)
+    return binary
+
+
+def _mercurydpm(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
+    build = _mercurydpm_build()
+    if build is None:
+        raise CodeUnavailable(f"mercurydpm is not installed here ({_INSTALL['mercurydpm']})")
+    binary = _mercurydpm_binary(_mercurydpm_source(snippet), build, timeout)
+    if geometry["wall"]:
+        (r0,), (v0,) = geometry["radii"], geometry["velocities"]
+        bodies = [(geometry["types"][0], r0, 0.0, r0 + gap, 0.0, v0)]
+        before = v0
+    else:  # above the wall z = 0 a snippet with a wall has
+        (r0, r1), (v0, v1) = geometry["radii"], geometry["velocities"]
+        z = 10.0 * max(r0, r1)
+        bodies = [(geometry["types"][0], r0, -r0 - gap / 2, z, v0, 0.0),
+                  (geometry["types"][1], r1, r1 + gap / 2, z, v1, 0.0)]
+        before = v1 - v0
+    words = [max_steps, repr(before), int(geometry["wall"]), int(geometry["wall"]), len(bodies)]
+    words += [repr(float(w)) if isinstance(w, float) else w for b in bodies for w in b]
+    with tempfile.TemporaryDirectory() as tmp:
+        r = _run([binary], " ".join(map(str, words)) + "\n", timeout, "mercurydpm", cwd=tmp)
+    if r.returncode:
+        tail = (r.stderr.strip().splitlines() or r.stdout.strip().splitlines() or ["no output"])[-1]
+        raise InputError(f"snippet: mercurydpm stopped with: {' '.join(tail.split())[:300]}", name="snippet")
+    out = _last_json(r, "mercurydpm")
+    return {"version": f"revision {out['revision']}", "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+
+
+RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade, "kratos": _kratos,
+           "mercurydpm": _mercurydpm}
 #: The codes that are Python packages, by the module that must import
 _MODULES = {"lammps": "lammps", "kratos": "KratosMultiphysics.DEMApplication"}
 _INSTALL = {"lammps": 'pip install "lammps[mpi]"', "liggghts": "apt-get install liggghts",
-            "yade": "apt-get install yade", "kratos": "pip install KratosMultiphysics KratosDEMApplication"}
+            "yade": "apt-get install yade", "kratos": "pip install KratosMultiphysics KratosDEMApplication",
+            "mercurydpm": f"no package: build it from source and set {MERCURYDPM_ENV} to the build, see the README"}
 
 
 def available(code):
     """Whether ``code`` can be run here."""
+    if code == "mercurydpm":  # a source build named by the environment, and a compiler
+        return _mercurydpm_build() is not None
     if code in _MODULES:  # a Python package: importable by the interpreter that runs the driver
         r = subprocess.run([sys.executable, "-c", f"import {_MODULES[code]}"], capture_output=True)
         return r.returncode == 0
@@ -544,6 +722,10 @@ def version(code):
         return _yade_version()
     if code == "kratos":
         return importlib.metadata.version("KratosDEMApplication")
+    if code == "mercurydpm":  # the revision the build tool wrote into the configured sources
+        with open(os.path.join(_mercurydpm_build()[1], "CMakeDefinitions.cc"), encoding="utf-8") as fh:
+            found = re.search(r'getRevision\(\)\s*\{\s*return\s*"([^"]*)"', fh.read())
+        return f"revision {found.group(1)}" if found else "revision unknown"
     return None  # pragma: no cover - next step
 
 
@@ -552,7 +734,7 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
 
     Parameters
     ----------
-    code : {"lammps", "liggghts", "yade", "kratos"}
+    code : {"lammps", "liggghts", "yade", "kratos", "mercurydpm"}
     snippet : str
         Input for the code with exactly one placeholder line (``# ...``) where the box and the particles go
         (Kratos: the JSON with one ``"...": "..."`` member), as ``derivation calibrate --for CODE`` prints it.
@@ -610,6 +792,11 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
 def _timestep_of(snippet, code):
     if code == "kratos":
         return positive(kratos_document(snippet)["ProjectParameters.json"]["MaxTimeStep"], "timestep")
+    if code == "mercurydpm":
+        found = re.findall(r"^\s*setTimeStep\(([^)]*)\);", snippet, flags=re.M)
+        if len(found) == 1:
+            return positive(found[0], "timestep")
+        raise InputError("snippet: it must set the timestep once (setTimeStep(...);)", name="snippet")
     keys = {"lammps": "timestep", "liggghts": "timestep", "yade": "O.dt"}
     for line in snippet.splitlines():
         words = line.replace("=", " ").split()

@@ -467,3 +467,78 @@ def test_kratos_wall_contacts_need_a_search_every_step():
     late = measure("kratos", json.dumps(doc), 1.0, [0.01], [7800.0], wall=1, phase=0.3)
     right = measure("kratos", p.text, 1.0, [0.01], [7800.0], wall=1, phase=0.3)
     assert abs(right["eps"] - 0.5) < TOL and late["eps"] - 0.5 > 1e-3, (late, right)
+
+
+# --- MercuryDPM: no package; a source build named by DERIVATION_MERCURYDPM (README), else skipped, in CI too ---
+
+
+def need_mercurydpm():
+    if not available("mercurydpm"):
+        pytest.skip("no MercuryDPM build here (set DERIVATION_MERCURYDPM to one, see the README)")
+
+
+def test_the_mercurydpm_build_is_the_measured_one():
+    need_mercurydpm()
+    assert version("mercurydpm") == measured_version("mercurydpm") == measured_version("mercurydpm/wall")
+
+
+def test_the_mercurydpm_snippet_compiles_as_printed(tmp_path):
+    # the printed driver file itself, its placeholder a comment line: no line moved, nothing added
+    need_mercurydpm()
+    import subprocess
+
+    from derivation.applications.dem.mercurydpm import mercurydpm
+
+    root = os.environ["DERIVATION_MERCURYDPM"]
+    for wall, friction in ((False, None), (True, 0.4)):
+        (tmp_path / "calibrated.cpp").write_text(mercurydpm([0.7, 0.8, 0.9] + [0.6, 0.5] * wall, 1.0, [2e11, 7e10],
+                                                            [0.3, 0.33], [0.01, 0.02], [7800, 2700], wall=wall,
+                                                            friction=friction).text)
+        r = subprocess.run(["g++", "-std=c++17", "-fsyntax-only", "-DUNIX", f"-I{root}/src/Kernel",
+                            f"-I{root}/build/Kernel", str(tmp_path / "calibrated.cpp")], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr[-2000:]
+
+
+@pytest.mark.parametrize("wall", [False, True])
+def test_mercurydpm_snippet_gives_the_target(wall):
+    # HertzianBSHPViscoelasticSpecies clips the force: A calibrated for the criterion force, the time step from the
+    # integrator error measured in the build; strong damping
+    need_mercurydpm()
+    from derivation.applications.dem.mercurydpm import mercurydpm
+
+    p = mercurydpm(0.35, 1.5, 7e10, 0.25, [0.005], 2500.0, wall=wall)
+    r = measure("mercurydpm", p.text, 1.5, [0.005], [2500.0], wall=1 if wall else None, phase=0.3)
+    assert abs(r["eps"] - 0.35) < TOL, r
+    assert r["version"] == measured_version("mercurydpm")
+
+
+@pytest.mark.slow
+def test_mercurydpm_random_materials_pairs_walls_and_speeds():
+    need_mercurydpm()
+    from derivation.applications.dem.mercurydpm import mercurydpm
+
+    rng = np.random.default_rng(400)
+    targets, radii, dens, Y, nu, g = two_random_types(rng, 0.15, 0.97)
+    walls = [float(x) for x in rng.uniform(0.15, 0.97, 2)]
+    faster = 3 * g
+    p = mercurydpm(targets + walls, g, Y, nu, radii, dens, velocities=[faster], wall=True, friction=0.3)
+    for pair, eps in zip(((1, 1), (1, 2), (2, 2)), targets, strict=True):
+        r = measure("mercurydpm", p.text, g, radii, dens, pair=pair, phase=float(rng.uniform(0, 1)))
+        assert abs(r["eps"] - eps) < TOL, (pair, eps, r)
+    for k, eps in zip((1, 2), walls, strict=True):
+        r = measure("mercurydpm", p.text, g, radii, dens, wall=k, phase=float(rng.uniform(0, 1)))
+        assert abs(r["eps"] - eps) < TOL, (k, eps, r)
+    # at the other speed the snippet covers: the eps the law gives there (predicted), within the tolerance
+    row = next(q for q in p.parameters.predictions if q["contact"] == "1-2" and q["g"] == faster)
+    r = measure("mercurydpm", p.text, faster, radii, dens, pair=(1, 2), phase=0.6)
+    assert abs(r["eps"] - row["eps"]) < TOL, (row, r)
+
+
+def test_mercurydpm_refuses_the_criterion_xi_in_one_line():
+    args = ("calibrate", "--eps", "0.8", "--g", "1", "--young", "2e11", "--poisson", "0.3", "--radius", "0.01",
+            "--density", "7800", "--for", "mercurydpm")
+    r = run_cli(*args, "--criterion", "xi")
+    assert r.returncode == 2 and r.stdout == "" and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert "--criterion" in r.stderr and "HertzianBSHPViscoelasticInteraction.cc:131" in r.stderr
+    r = run_cli(*args)
+    assert r.returncode == 0 and "criterion force" in r.stdout

@@ -16,7 +16,9 @@ import re
 import sys
 from pathlib import Path
 
+from derivation.applications import timestep as timestep_module
 from derivation.applications.dem import kratos as kratos_module
+from derivation.applications.dem import mercurydpm as mercurydpm_module
 from derivation.applications.dem.lammps import lammps, lammps_linear, lammps_tsuji
 from derivation.applications.dem.liggghts import liggghts, liggghts_linear
 from derivation.applications.dem.yade import yade_2023
@@ -59,16 +61,29 @@ SETTINGS = {
     "kratos/wall": {"force": (f"{kratos_module.KRATOS_LAW}, Symplectic_Euler (the Tsuji law, force clipped), a sphere "
                               "on a wall (RigidFace3D3N)",
                               lambda e: kratos_module.parameters(e, G, Y, NU, [R], DENSITY, wall=True, timestep=1e-9))},
+    # MercuryDPM (a source build, DERIVATION_MERCURYDPM): the driver file, compiled once per time step
+    "mercurydpm": {"force": ("HertzianBSHPViscoelasticSpecies, velocity Verlet (the viscoelastic law, force clipped), "
+                             "a pair", lambda e: mercurydpm_module.parameters(e, G, Y, NU, [R], DENSITY, timestep=1e-9))},
+    "mercurydpm/wall": {"force": ("HertzianBSHPViscoelasticSpecies, velocity Verlet (the viscoelastic law, force "
+                                  "clipped), a sphere on a wall (InfiniteWall)",
+                                  lambda e: mercurydpm_module.parameters(e, G, Y, NU, [R], DENSITY, wall=True,
+                                                                         timestep=1e-9))},
 }
+#: The codes whose parameters are rendered by their module's ``text`` with the time step of each N
+RENDERED = {"kratos": kratos_module, "mercurydpm": mercurydpm_module}
 
 
 def rows_of(code, snippet_of, targets):
     rows = []
     for target in targets:
-        if code.startswith("kratos"):  # the parameters, rendered with the time step of each N
+        module = RENDERED.get(code.split("/")[0])
+        if module is not None:  # the parameters, rendered with the time step of each N
             p = snippet_of(target)
-            t_c = p.collision_time_min
-            texts = {n: kratos_module.text(dataclasses.replace(p, timestep=t_c / n)) for n in STEPS_KRATOS}
+            # the contact measured: a wall snippet also holds the (shorter) pair
+            t_c = p.collision_time_min if module is kratos_module else max(
+                r["collision_time"] for r in p.predictions if r["contact"].endswith("wall") == code.endswith("/wall"))
+            steps = STEPS_KRATOS if module is kratos_module else STEPS
+            texts = {n: module.text(dataclasses.replace(p, timestep=t_c / n)) for n in steps}
         else:
             snippet = snippet_of(target)
             t_c = float(re.search(r"shortest collision at the velocities given: (\S+) s", snippet).group(1))
@@ -94,11 +109,13 @@ if __name__ == "__main__":
     doc = json.loads(OUT.read_text(encoding="utf-8")) if OUT.exists() else {}
     for code in sys.argv[1:] or list(SETTINGS):
         entry = {"version": version(code.split("/")[0])}
+        # a code measured for the first time: its snippets name the version measured
+        timestep_module.MEASURED.setdefault(code.split("/")[0], {"version": entry["version"]})
         for criterion, (setting, snippet_of) in SETTINGS[code].items():
             # the Tsuji law with the force clipped reaches eps down to about 0.2 only
             # (and in Yade 2023.02a up to 0.98454)
             targets = TARGETS if criterion == "xi" else tuple(t for t in TARGETS if t >= 0.25) + (0.25,)
-            if code.startswith("kratos"):  # its snippets reach down to eps = 0.1: the envelope must too
+            if code.startswith(("kratos", "mercurydpm")):  # snippets down to eps = 0.1: the envelope must reach
                 targets = TARGETS
             if code == "yade" or code.startswith("kratos"):  # Thornton's fit: eps up to 0.98454 (Kratos 0.98407)
                 targets = tuple(t for t in targets if t < 0.98) + (0.98,)

@@ -31,7 +31,7 @@ __all__ = ["CODES", "TARGETS", "TIMESTEP_CODES", "Target", "target"]
 #: The codes, one module each.
 CODES = ("lammps", "liggghts", "mercurydpm", "yade", "kratos")
 #: The codes whose snippets choose their timestep from the integrator error measured in the code (``eps_tol``).
-TIMESTEP_CODES = ("lammps", "liggghts", "yade", "kratos")
+TIMESTEP_CODES = ("lammps", "liggghts", "yade", "kratos", "mercurydpm")
 
 
 @dataclass(frozen=True)

@@ -33,7 +33,7 @@ from ..materials import effective_modulus, rho_from_spheres, sphere_mass
 from ..timestep import expected_error, steps_per_collision
 
 __all__ = ["HIDDEN", "TypeContact", "Types", "LogSetup", "Snippet", "listed", "types_of", "type_lines", "measurement_lines",
-           "durations", "measured_timestep", "timestep_of", "friction_text", "round_down", "hooke_stiffness",
+           "durations", "measured_timestep", "timestep_of", "cost_lines", "runs_of", "friction_text", "round_down", "hooke_stiffness",
            "log_setup", "label", "as_dict"]
 
 
@@ -147,6 +147,8 @@ class LogSetup:
         ``(duration, eps)`` of every contact at every speed.
     springs : dict or None
         The linear ``k_n`` (N/m) of each contact (the linear law), else None.
+    speeds : tuple of float
+        The speeds of ``collisions`` (``g``, then those of ``at``), every speed in turn for each contact.
     """
     Y: tuple
     nu: tuple
@@ -157,6 +159,13 @@ class LogSetup:
     inputs: dict
     collisions: tuple
     springs: dict | None
+    speeds: tuple = ()
+
+    def runs(self):
+        """``(contact, speed, duration, eps)`` of every collision (:func:`cost_lines`)."""
+        return [(label(i, j), v, t, e) for (i, j), chunk in zip(self.pairs, _chunks(self.collisions, len(self.speeds)),
+                                                                 strict=True) for v, (t, e) in zip(self.speeds, chunk,
+                                                                                                   strict=True)]
 
     @property
     def n(self):
@@ -299,6 +308,49 @@ def measured_timestep(code, contacts, speeds, criterion, eps_tol):
     return min(t for t, _ in rows), dt, max(expected_error(code, e, t / dt, criterion) for t, e in rows)
 
 
+def _chunks(items, n):
+    return [items[k:k + n] for k in range(0, len(items), n)]
+
+
+def runs_of(contacts, speeds, criterion):
+    """``(contact, speed, duration, eps)`` of every contact of :class:`TypeContact` at every speed, on the
+    certified module (:func:`cost_lines`)."""
+    return [(c.label, v, p.collision_time, p.eps) for c in contacts
+            for v, p in zip(speeds, predict(c.A, c.rho, speeds, criterion), strict=True)]
+
+
+def cost_lines(comment, runs, dt, tolerance=True):
+    """The lines that say what a snippet's timestep ``dt`` covers and costs: the relative normal impact speeds it
+    was chosen for (``--g`` and ``--at``), the steps per collision each contact then takes, and what ``--at`` and
+    ``--eps-tol`` change (``tolerance``: whether the timestep follows the code's measured error).
+
+    Examples
+    --------
+    >>> lines = cost_lines("#", [("1-1", 1.0, 1e-4, 0.8), ("1-1", 3.0, 8e-5, 0.75)], 1e-7)
+    >>> lines[0]
+    '# the timestep covers the relative normal impact speeds 1.0, 3.0 m/s (--g and --at): a faster collision is shorter'
+    >>> lines[-1]
+    '#   1-1 at 1.0 m/s: 1000; 1-1 at 3.0 m/s: 800'
+    """
+    speeds = ", ".join(repr(v) for v in sorted({v for _, v, _, _ in runs}))
+    lines = [f"{comment} the timestep covers the relative normal impact speeds {speeds} m/s (--g and --at): a faster "
+             "collision is shorter",
+             f"{comment} and needs a smaller step, so list every speed you will run with --at"
+             + ("; the steps grow as 1/--eps-tol (a tenth" if tolerance else " (--eps-tol does not apply to this code's"),
+             f"{comment} " + ("of the tolerance, ten times the steps). Steps per collision at this timestep (the cost):"
+                              if tolerance else "timestep, a fixed fraction of the collision). Steps per collision at "
+                                                "this timestep (the cost):")]
+    items = [f"{c} at {v!r} m/s: {round(t / dt)}" for c, v, t, _ in runs]
+    row = []
+    for item in items:
+        if row and len(f"{comment}   " + "; ".join(row + [item])) > 118:
+            lines.append(f"{comment}   " + "; ".join(row))
+            row = []
+        row.append(item)
+    lines.append(f"{comment}   " + "; ".join(row))
+    return lines
+
+
 def timestep_of(times):
     """``(shortest collision, timestep)``: a fiftieth of the shortest (the codes whose integrator error is not
     measured here)."""
@@ -389,4 +441,4 @@ def log_setup(eps, g, Y, nu, radii, density, velocities, wall, criterion, conver
                 e_v, t_v, _ = collide(v, c, k, criterion=criterion, model=model)
                 contacts.append((t_v, e_v))
     return LogSetup(tuple(Ys), tuple(nus), tuple(rs), tuple(ds), tuple(pairs), tuple(targets), inputs, tuple(contacts),
-                    springs or None)
+                    springs or None, tuple(speeds))

@@ -32,7 +32,7 @@ from ...checks import InputError, interval
 from ...model import MODELS
 from ..conversions import CONVERSIONS, KRATOS_E_RANGE, eps_of_u, exact_u, thornton_betan, thornton_input
 from ..timestep import expected_error, steps_per_collision
-from .common import HIDDEN, LogSetup, Snippet, label, log_setup, round_down
+from .common import HIDDEN, LogSetup, Snippet, cost_lines, label, log_setup, round_down
 
 __all__ = ["kratos", "KRATOS_VERSION", "KRATOS_LAW", "Restitution", "parameters", "text", "TARGETS"]
 
@@ -138,6 +138,7 @@ def text(p):
         "every contact gets at least 1.5 K(eps)/tol steps,",
         f"the error of the integrator of Kratos {version} (Symplectic_Euler) in eps measured as K(eps)/N, a sphere on a "
         f"wall's apart; expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+    ] + [line.strip() for line in cost_lines("", s.runs(), p.timestep)] + [
         "NeighbourSearchFrequency 1: with Kratos's default of 50 a contact is found up to 50 steps late (a sphere on a "
         "wall: eps 0.5104 for a target of 0.5 at 1,900 steps per collision, 0.49995 with 1)",
         f"run as printed in Kratos DEM {KRATOS_VERSION} (pip install KratosMultiphysics KratosDEMApplication): put "

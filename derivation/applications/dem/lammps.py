@@ -26,12 +26,14 @@ from .common import (
     Snippet,
     TypeContact,
     Types,
+    cost_lines,
     friction_text,
     label,
     log_setup,
     measured_timestep,
     measurement_lines,
     round_down,
+    runs_of,
     type_lines,
     types_of,
 )
@@ -72,6 +74,7 @@ class Viscoelastic:
     criterion: str = field(metadata=HIDDEN)
     friction: float | None = field(metadata=HIDDEN)
     eps_tol: float = field(metadata=HIDDEN)
+    runs: tuple = field(default=(), metadata=HIDDEN)
     code: ClassVar[str] = "lammps"
 
 
@@ -89,7 +92,8 @@ def viscoelastic_parameters(eps, g, Y, nu, radii, density, velocities=(), wall=F
     measured = walls[0] if walls else pairs[0]
     tmin, dt, worst = measured_timestep("lammps", pairs + walls, speeds, criterion, eps_tol)
     return Viscoelastic(dt, worst, measured.A, measured.rho, measured.eta_n0, measured.E_eff, measured.m_eff,
-                        measured.R_eff, pairs, walls, tmin, t, eps, g, criterion, friction, eps_tol)
+                        measured.R_eff, pairs, walls, tmin, t, eps, g, criterion, friction, eps_tol,
+                        tuple(runs_of(pairs + walls, speeds, criterion)))
 
 
 def viscoelastic_text(p):
@@ -108,10 +112,11 @@ def viscoelastic_text(p):
         friction_text(p.friction, "#"),
         f"# shortest collision at the velocities given: {p.collision_time_min:.4e} s -> timestep {p.timestep!r} s: "
         "every contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of LAMMPS {measured_version('lammps')} in eps measured as K(eps)/N (N steps "
-        "per collision); expected",
+        f"# the error of the integrator of LAMMPS {measured_version('lammps')} (fix nve/sphere) in eps measured as "
+        "K(eps)/N (N steps per collision); expected",
         f"# error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol; "
         "derivation.applications.timestep)",
+    ] + cost_lines("#", p.runs, p.timestep) + [
         f"# run as printed in LAMMPS {measured_version('lammps')} (pip install \"lammps[mpi]\"); needs the GRANULAR "
         "package: pair_style granular, damping viscoelastic",
         "units si               # before the box is created",
@@ -132,7 +137,7 @@ def viscoelastic_text(p):
     if p.walls:
         lines.append("# the wall has the material of each sphere type; see LAMMPS issue 4141 on moduli in fix wall/gran")
     lines.append(f"timestep {p.timestep!r}")
-    return "\n".join(lines)
+    return "\n".join(lines + _run_lines(min(p.types.radii)))
 
 
 def lammps(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, eps_tol=1e-4, criterion="xi"):
@@ -283,8 +288,9 @@ def restitution_text(p):
         friction_text(friction, "#"),
         f"# shortest collision at the velocities given: {min(t for t, _ in s.collisions):.4e} s -> timestep "
         f"{p.timestep!r} s: every contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of LAMMPS {measured_version(p.key)} in eps measured as K(eps)/N; "
-        f"expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"# the error of the integrator of LAMMPS {measured_version(p.key)} (fix nve/sphere) in eps measured as "
+        f"K(eps)/N; expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+    ] + cost_lines("#", s.runs(), p.timestep) + [
         f"# run as printed in LAMMPS {measured_version(p.key)} (pip install \"lammps[mpi]\")",
         "units si               # before the box is created",
         "atom_style sphere",
@@ -302,7 +308,17 @@ def restitution_text(p):
                       f"fix wall{i + 1} type{i + 1} wall/gran granular {normal(i, j)} damping "
                       f"coeff_restitution{limit} zplane 0.0 NULL   # the wall's plane: adapt"]
     lines.append(f"timestep {p.timestep!r}")
-    return "\n".join(lines)
+    return "\n".join(lines + _run_lines(min(s.radii)))
+
+
+def _run_lines(radius):
+    # the integrator the error was measured with, and neighbor lists rebuilt as soon as an atom may have moved
+    # half the skin (so that no contact starts late whatever the skin)
+    return [f"neighbor {0.1 * radius!r} bin   # skin: a tenth of the smallest radius (any skin is exact with the "
+            "next line; a larger one rebuilds less)",
+            "neigh_modify delay 0 every 1 check yes",
+            "fix integrate all nve/sphere   # the integrator the timestep was measured with (velocity Verlet); one "
+            "per atom, no other"]
 
 
 def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol, law):

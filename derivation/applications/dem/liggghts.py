@@ -14,7 +14,7 @@ from typing import ClassVar
 from ...checks import InputError, interval
 from ..conversions import CONVERSIONS, eps_of_u
 from ..timestep import expected_error, measured_version, steps_per_collision
-from .common import HIDDEN, LogSetup, Snippet, friction_text, log_setup, round_down
+from .common import HIDDEN, LogSetup, Snippet, cost_lines, friction_text, log_setup, round_down
 
 __all__ = ["liggghts", "liggghts_linear", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS", "Restitution",
            "parameters", "text"]
@@ -158,8 +158,9 @@ def text(p):
         friction_text(friction, "#"),
         f"# shortest collision at the velocities given: {min(t for t, _ in s.collisions):.4e} s -> timestep {p.timestep!r} s: "
         "every contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of the integrator of {measured_version(p.key)} in eps measured as K(eps)/N; expected error "
-        f"in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"# the error of the integrator of {measured_version(p.key)} (fix nve/sphere) in eps measured as K(eps)/N; "
+        f"expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+    ] + cost_lines("#", s.runs(), p.timestep) + [
         f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
         "atom_style granular",
         "atom_modify map array",
@@ -169,7 +170,7 @@ def text(p):
         "hard_particles yes    # LIGGGHTS refuses Young's moduli above 1e9 Pa in SI units without it",
         "# ... create the box and the atoms here (one atom type per entry above) ...",
         f"neighbor {0.1 * min(rs)!r} bin",
-        "neigh_modify delay 0",
+        "neigh_modify delay 0 every 1 check yes   # lists rebuilt as soon as an atom may have moved half the skin",
         "fix m1 all property/global youngsModulus peratomtype " + " ".join(repr(Ys[k]) for k in mat),
         "fix m2 all property/global poissonsRatio peratomtype " + " ".join(repr(nus[k]) for k in mat),
         f"fix m3 all property/global coefficientRestitution peratomtypepair {types} {matrix}",
@@ -183,7 +184,8 @@ def text(p):
                   f"fix wall{k + 1} type{k + 1} wall/gran model {style} tangential history primitive "
                   f"type {n + k + 1} zplane 0.0{limit}   # the wall's plane: adapt"
                   + (" (limitForce after it: LIGGGHTS reads it there)" if limit else "")]
-    lines.append(f"timestep {p.timestep!r}")
+    lines += [f"timestep {p.timestep!r}",
+              "fix integrate all nve/sphere   # the integrator the timestep was measured with; one per atom, no other"]
     return "\n".join(lines)
 
 

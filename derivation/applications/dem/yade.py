@@ -28,6 +28,7 @@ from .common import (
     Snippet,
     TypeContact,
     Types,
+    cost_lines,
     friction_text,
     label,
     log_setup,
@@ -71,6 +72,7 @@ class Vn:
     friction: float | None = field(metadata=HIDDEN)
     collision_time_min: float = field(metadata=HIDDEN)
     timestep: float = field(metadata=HIDDEN)
+    runs: tuple = field(default=(), metadata=HIDDEN)
     code: ClassVar[str] = "yade"
 
 
@@ -137,10 +139,13 @@ def vn_parameters(eps, g, Y, nu, radii, density, velocities=(), wall=False, fric
     measured = walls[0] if walls else pairs[0]
     velocities = [positive(v, "at") for v in velocities]
     rows = [{"g": v, "eps": collide(v, measured.A, measured.rho, criterion="force")[0]} for v in velocities]
-    tmin, dt = timestep_of([collide(v, VISCOELASTIC.damping_for(measured.beta, 1.0, c.rho), c.rho, criterion="force")[1]
-                            for v in [g] + velocities for c in pairs + walls])
+    # the contacts as Yade runs them: one material shares the measured beta (one en and vn), several have their own
+    runs = [(c.label, v, *collide(v, VISCOELASTIC.damping_for(measured.beta if t.single else c.beta, 1.0, c.rho), c.rho,
+                                  criterion="force")[1::-1])
+            for c in pairs + walls for v in [g] + velocities]
+    tmin, dt = timestep_of([r[2] for r in runs])
     return Vn(measured.A, measured.beta, measured.en, g, measured.rho, measured.E_eff, measured.m_eff, measured.R_eff,
-              tuple(rows), pairs, walls, t, eps, friction, tmin, dt)
+              tuple(rows), pairs, walls, t, eps, friction, tmin, dt, tuple(runs))
 
 
 def vn_text(p):
@@ -165,7 +170,8 @@ def vn_text(p):
     lines += [
         friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
         f"# shortest collision at the velocities given: {p.collision_time_min:.4e} s -> O.dt = {p.timestep:.3e} s "
-        "(1/50 of it)",
+        "(1/50 of it; the error of Yade's integrator is not measured for this version)",
+    ] + cost_lines("#", p.runs, p.timestep, tolerance=False) + [
         "# needs Yade 2024.02a or later (vn of Ip2_FrictMat_FrictMat_MindlinPhys); not run here (the Yade the tests",
         f"# run is {YADE_INSTALLED}, without vn): written from pkg/dem/HertzMindlin.cpp (c61292558/yade4deepin @d99fdd05)",
     ]
@@ -254,8 +260,9 @@ def thornton_text(p):
         friction_text(friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if friction is not None else ""),
         f"# shortest collision at the velocities given: {min(t for t, _ in s.collisions):.4e} s -> O.dt = "
         f"{p.timestep!r} s: every contact gets at least 1.5 K(eps)/tol steps,",
-        f"# the error of Yade {measured_version('yade')}'s integrator in eps measured as K(eps)/N; expected error in "
-        f"eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"# the error of Yade {measured_version('yade')}'s integrator (NewtonIntegrator) in eps measured as K(eps)/N; "
+        f"expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+    ] + cost_lines("#", s.runs(), p.timestep) + [
         f"# run as printed in Yade {YADE_INSTALLED} (apt-get install yade); for the viscoelastic law see --for "
         f"yade@{YADE_VN} (vn)",
     ] + [f"mat{k + 1} = O.materials.append(FrictMat(young={Ys[k]!r}, poisson={nus[k]!r}, density={ds[k]!r}, "

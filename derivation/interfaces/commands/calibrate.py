@@ -61,8 +61,10 @@ def add_parser(sub):
     p.add_argument("--friction", default=None,
                    help="with --for: friction coefficient of the tangential model (default: none, frictionless, "
                         "stated in the snippet)")
-    p.add_argument("--at", default=None, help="comma-separated relative normal impact speeds (m/s) at which to predict eps and t_c; with --for, "
-                                                        "the speeds the printed timestep must resolve too (default: --g)")
+    p.add_argument("--at", default=None, help="comma-separated relative normal impact speeds (m/s) at which to predict eps and t_c; with --for: "
+                                              "the speeds the printed timestep covers besides --g (a faster collision is "
+                                              "shorter and needs a smaller step: give every speed you will run; the snippet "
+                                              "states the steps per collision at each)")
     p.add_argument("--k", dest="k", default=None,
                    help="other models: stiffness k per unit effective mass (for tsuji and linear eps does not depend "
                         "on g, and --g may be left out)")
@@ -75,7 +77,7 @@ def add_parser(sub):
                         "(vn: the viscoelastic law; not run here) or kratos (Kratos DEM 10.4.4: --model tsuji "
                         "--criterion force)")
     p.add_argument("--eps-tol", default=None,
-                   help="with --for lammps, liggghts, yade or kratos: the largest error in eps the code's integrator may add at "
+                   help="with --for lammps, liggghts, yade, kratos or mercurydpm: the largest error in eps the code's integrator may add at "
                         "the printed timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured "
                         "in the code: every contact gets at least 1.5 K(eps)/tol steps, K the code's measured error "
                         "constant, so the cost grows as 1/tol)")
@@ -102,7 +104,7 @@ def run(args, out):
     if args.g is None and not model.g_independent:
         raise InputError("calibrate needs --g (the relative normal impact speed of the measurement)")
     if args.code is not None:  # a DEM code's input, or what its own conversion gives
-        command(_PARTS["for"]).run(args, model, criterion, out)
+        command(_PARTS["for"]).run(args, model, criterion, out, criterion_given)
         return
     eps, g, at, mat, given = inputs(args, p_stiffness, snippets=False)
     stiffness = hertz_stiffness(args, model, mat, given, p_stiffness)

@@ -17,9 +17,14 @@ from .calibrate import hertz_stiffness, inputs
 __all__ = ["run"]
 
 
-def run(args, model, criterion, out):
+#: The codes whose law fixes the criterion force, so that leaving ``--criterion`` out means it
+_FORCE_ONLY = ("mercurydpm",)
+
+
+def run(args, model, criterion, out, criterion_given=True):
     """The snippet of ``--for CODE`` for ``model`` and ``criterion``, or the comparison with the code's own
-    conversion where the code does not write the model."""
+    conversion where the code does not write the model (``criterion_given``: whether ``--criterion`` was typed;
+    a code that runs the criterion force only then takes it by default)."""
     p_stiffness = model.parameters[1]
     writer = call(target, args.code, model.name, rename={"for": "--for"})
     if model.name not in writer.models and writer.note:  # a version that writes other laws
@@ -39,7 +44,7 @@ def run(args, model, criterion, out):
             raise InputError(f"--eps-tol goes with --for {' or '.join(TIMESTEP_CODES)} (the codes and versions whose "
                              "integrator error is measured here)", name="--eps-tol")
         if writer.takes_criterion:
-            options["criterion"] = criterion
+            options["criterion"] = criterion if criterion_given or writer.code not in _FORCE_ONLY else Criterion.FORCE
         _dem(writer.writer, eps, g, mat, args.wall, friction, at, args.format, out, options, model)
         return
     hertz_stiffness(args, model, mat, given, p_stiffness)  # the same refusals as without --for
@@ -60,7 +65,7 @@ def _dem(write, eps, g, mat, wall, friction, at, fmt, out, options, model):
              rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
                      "radius": "--radius", "density": "--density"})
     if fmt == "json":
-        # the writers without a criterion option calibrate for the code's clipped force (MercuryDPM, Yade's vn)
+        # the writers without a criterion option calibrate for the code's clipped force (Yade's vn)
         head = {"model": model.as_dict(), "criterion": options.get("criterion", Criterion.FORCE)}
         json.dump(json_strings({**head, **p.as_dict()}), out)
         out.write("\n")

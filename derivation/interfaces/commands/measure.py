@@ -22,7 +22,7 @@ NAME = "measure"
 def add_parser(sub):
     """Add ``derivation measure`` to the subparsers ``sub`` (its options, help and limits); return its parser."""
     p = sub.add_parser(NAME, help=SUMMARIES[NAME])
-    p.add_argument("--for", dest="code", required=True, choices=tuple(RUNNERS), help="the DEM code to run")
+    p.add_argument("--for", dest="code", required=True, choices=tuple(RUNNERS), help="the DEM code to run (mercurydpm: a source build, named by the environment variable DERIVATION_MERCURYDPM, see the README)")
     p.add_argument("snippet", help="file with the code's input, one placeholder line where the box and the particles "
                                    "go (Kratos: the JSON with one \"...\": \"...\" member), as calibrate --for "
                                    "prints it; - reads standard input")
