@@ -140,21 +140,32 @@ def speed(v):
     return v[0] if geo["wall"] else v[1] - v[0]
 
 x, v = state()
-before = speed(v)
+before = last = speed(v)
+was = overlap(x)
 steps = contact = 0
+peak = jump = 0.0
+edges = [0.0, 0.0, 0.0, 0.0]
 while steps < job["max_steps"]:
     L.command("run 1 pre no post no")
     steps += 1
     x, v = state()
-    if overlap(x) > 0:
+    now, s = overlap(x), speed(v)
+    jump = max(jump, abs(s - last))
+    if now > 0:
+        if not contact:
+            edges[:2] = [was, now]
         contact += 1
+        peak = max(peak, now)
     elif contact:
+        edges[2:] = [was, now]
         break
     elif steps > 1000:
         raise SystemExit("the particles never touched: is the placeholder where the box and atoms go?")
+    was, last = now, s
 else:
     raise SystemExit("the contact did not end within %d steps" % job["max_steps"])
-print(json.dumps({"version": L.version(), "eps": -speed(v) / before, "steps": contact, "dt": dt}))
+print(json.dumps({"version": L.version(), "eps": -speed(v) / before, "steps": contact, "dt": dt, "peak": peak,
+                  "jump": jump, "edges": edges}))
 '''
 
 
@@ -195,7 +206,7 @@ def _lammps(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     if "No module named 'lammps'" in r.stderr:
         raise CodeUnavailable(f"lammps is not installed here ({_INSTALL['lammps']})")
     out = _last_json(r, "lammps")
-    return {"version": _lammps_version_text(out["version"]), "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+    return {**out, "version": _lammps_version_text(out["version"])}
 
 
 def _liggghts_input(snippet, geometry, densities, ntypes, gap, steps, out):
@@ -243,16 +254,26 @@ def _overlap(r, geometry):
 
 
 def _contact_of(rows, geometry):
-    """``(eps, steps in contact)`` from the printed positions and speeds, or None if the contact has not ended."""
+    """What the runners report of a contact (``eps``, ``steps`` in contact, the ``peak`` overlap, the largest
+    change of the relative speed in one step ``jump`` and the overlaps either side of the contact's start and end,
+    ``edges``) from the printed positions and speeds, or None if the contact has not ended."""
     def speed(r):
         return r[1] if geometry["wall"] else r[3] - r[1]
 
-    contact, before = 0, speed(rows[0])
+    contact, before, peak, jump, edges = 0, speed(rows[0]), 0.0, 0.0, [0.0, 0.0, 0.0, 0.0]
+    was, last = _overlap(rows[0], geometry), before
     for r in rows:
-        if _overlap(r, geometry) > 0:
+        now, s = _overlap(r, geometry), speed(r)
+        jump = max(jump, abs(s - last))
+        if now > 0:
+            if not contact:
+                edges[:2] = [was, now]
             contact += 1
+            peak = max(peak, now)
         elif contact:
-            return -speed(r) / before, contact
+            edges[2:] = [was, now]
+            return {"eps": -s / before, "steps": contact, "peak": peak, "jump": jump, "edges": edges}
+        was, last = now, s
     return None
 
 
@@ -280,7 +301,7 @@ def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
                                      "atoms go?", name="snippet")
             done = _contact_of(rows, geometry)
             if done is not None:
-                return {"version": _liggghts_version(), "eps": done[0], "steps": done[1], "dt": dt}
+                return {**done, "version": _liggghts_version(), "dt": dt}
             if steps >= max_steps:
                 raise InputError(f"snippet: the contact did not end within {steps} steps", name="snippet")
             steps *= 10
@@ -335,17 +356,26 @@ def speed():
     v = [O.bodies[i].state.vel[axis] for i in ids]
     return v[0] if geo["wall"] else v[1] - v[0]
 
-before, steps, contact = speed(), 0, 0
+before = last = speed()
+was, steps, contact, peak, jump, edges = overlap(), 0, 0, 0.0, 0.0, [0.0, 0.0, 0.0, 0.0]
 while steps < job["max_steps"]:
     O.step()
     steps += 1
-    if overlap() > 0:
+    now, s = overlap(), speed()
+    jump = max(jump, abs(s - last))
+    if now > 0:
+        if not contact:
+            edges[:2] = [was, now]
         contact += 1
+        peak = max(peak, now)
     elif contact:
+        edges[2:] = [was, now]
         break
     elif steps > 1000:
         raise SystemExit("the particles never touched: is the placeholder where the bodies go?")
-print("DERIVATION " + json.dumps({"version": version, "eps": -speed() / before, "steps": contact, "dt": O.dt}))
+    was, last = now, s
+print("DERIVATION " + json.dumps({"version": version, "eps": -speed() / before, "steps": contact, "dt": O.dt,
+                                  "peak": peak, "jump": jump, "edges": edges}))
 '''
 
 
@@ -367,8 +397,7 @@ def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
         r = _run(["yade", "-n", "-x", script], None, timeout, "yade")
     for line in reversed(r.stdout.splitlines()):
         if line.startswith("DERIVATION "):
-            out = json.loads(line.split(" ", 1)[1])
-            return {"version": out["version"], "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+            return json.loads(line.split(" ", 1)[1])
     lines = [x for x in (r.stderr + "\n" + r.stdout).splitlines() if x.strip()]
     errors = [x for x in lines if "Error" in x or "error" in x or "SystemExit" in x]
     tail = (errors or lines or ["no output"])[-1]
@@ -436,6 +465,9 @@ k = 2 if geo["wall"] else 0
 class Collision(DEMAnalysisStage):
     steps = contact = 0
     done = False
+    was = last = None
+    peak = jump = 0.0
+    edges = [0.0, 0.0, 0.0, 0.0]
 
     def state(self):
         nodes = [self.spheres_model_part.GetNode(n) for n in range(1, len(places) + 1)]
@@ -456,13 +488,22 @@ class Collision(DEMAnalysisStage):
         super().FinalizeSolutionStep()
         self.steps += 1
         x, v = self.state()
-        if self.overlap(x) > 0:
+        now, s = self.overlap(x), self.speed(v)
+        if self.was is None:  # the first step: before it the bodies were gap apart at the speed given
+            self.was, self.last = -gap, geo["before"]
+        self.jump = max(self.jump, abs(s - self.last))
+        if now > 0:
+            if not self.contact:
+                self.edges[:2] = [self.was, now]
             self.contact += 1
+            self.peak = max(self.peak, now)
         elif self.contact:
-            self.done, self.after = True, self.speed(v)
+            self.edges[2:] = [self.was, now]
+            self.done, self.after = True, s
             self.dt = self.spheres_model_part.ProcessInfo[K.DELTA_TIME]
         elif self.steps > 1000:
             raise SystemExit("the particles never touched")
+        self.was, self.last = now, s
 
     def PrintResultsForGid(self, time):
         pass
@@ -472,7 +513,8 @@ stage.Run()
 if not stage.done:
     raise SystemExit("the contact did not end within %d steps" % job["max_steps"])
 print(json.dumps({"version": importlib.metadata.version("KratosDEMApplication"),
-                  "eps": -stage.after / geo["before"], "steps": stage.contact, "dt": stage.dt}))
+                  "eps": -stage.after / geo["before"], "steps": stage.contact, "dt": stage.dt, "peak": stage.peak,
+                  "jump": stage.jump, "edges": stage.edges}))
 """
 
 
@@ -521,8 +563,7 @@ def _kratos(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
     if r.returncode:  # the driver's or Kratos's last word: the end of its traceback or its exit message
         tail = (r.stderr.strip().splitlines() or r.stdout.strip().splitlines() or ["no output"])[-1]
         raise InputError(f"snippet: kratos stopped with: {' '.join(tail.split())[:300]}", name="snippet")
-    out = _last_json(r, "kratos")
-    return {"version": out["version"], "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+    return _last_json(r, "kratos")
 
 
 # --- MercuryDPM: no package; the snippet (a whole driver file) is compiled against a source build, with its
@@ -560,9 +601,9 @@ _MERCURY_MEASURE = r"""
 class DerivationCollision final : public %(cls)s
 {
 public:
-    bool wall = false, done = false;
+    bool wall = false, done = false, started = false;
     long steps = 0, contact = 0, max_steps = 0;
-    double after = 0;
+    double after = 0, was = 0, last = 0, peak = 0, jump = 0, edges[4] = {0, 0, 0, 0};
 
     double overlap() const
     {
@@ -583,9 +624,24 @@ public:
     {
         %(cls)s::actionsAfterTimeStep();
         ++steps;
-        if (overlap() > 0) ++contact;
-        else if (contact) { done = true; after = speed(); }
+        const double now = overlap(), s = speed();
+        jump = std::max(jump, std::abs(s - last));
+        if (now > 0) {
+            if (!contact) { edges[0] = was; edges[1] = now; }
+            ++contact;
+            peak = std::max(peak, now);
+        }
+        else if (contact) { done = true; after = s; edges[2] = was; edges[3] = now; }
         else if (steps > 1000) { std::cerr << "the particles never touched" << std::endl; std::exit(3); }
+        was = now;
+        last = s;
+    }
+
+    void actionsBeforeTimeLoop() override
+    {
+        %(cls)s::actionsBeforeTimeLoop();
+        was = overlap();
+        last = speed();
     }
 
     bool continueSolve() const override { return !done && steps < max_steps; }
@@ -605,8 +661,10 @@ int main()
     problem.setTimeMax(1e300);
     problem.solve();
     if (!problem.done) { std::cerr << "the contact did not end within " << max_steps << " steps" << std::endl; return 4; }
-    std::printf("{\"eps\": %%.17g, \"steps\": %%ld, \"dt\": %%.17g, \"revision\": \"%%s\"}\n",
-                -problem.after / before, problem.contact, problem.getTimeStep(), getRevision().c_str());
+    std::printf("{\"eps\": %%.17g, \"steps\": %%ld, \"dt\": %%.17g, \"revision\": \"%%s\", \"peak\": %%.17g, "
+                "\"jump\": %%.17g, \"edges\": [%%.17g, %%.17g, %%.17g, %%.17g]}\n",
+                -problem.after / before, problem.contact, problem.getTimeStep(), getRevision().c_str(), problem.peak,
+                problem.jump, problem.edges[0], problem.edges[1], problem.edges[2], problem.edges[3]);
     return 0;
 }
 """
@@ -683,7 +741,7 @@ def _mercurydpm(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
         tail = (r.stderr.strip().splitlines() or r.stdout.strip().splitlines() or ["no output"])[-1]
         raise InputError(f"snippet: mercurydpm stopped with: {' '.join(tail.split())[:300]}", name="snippet")
     out = _last_json(r, "mercurydpm")
-    return {"version": f"revision {out['revision']}", "eps": out["eps"], "steps": out["steps"], "dt": out["dt"]}
+    return {**out, "version": f"revision {out['revision']}"}
 
 
 RUNNERS = {"lammps": _lammps, "liggghts": _liggghts, "yade": _yade, "kratos": _kratos,
@@ -753,7 +811,12 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
     Returns
     -------
     dict
-        ``code``, ``version``, ``eps``, ``duration``, ``steps_per_collision``.
+        ``code``, ``version``, ``eps``, ``duration`` (the steps with a positive overlap times the timestep),
+        ``steps_per_collision``, and for benchmarks: ``rebound_speed`` (``eps g``), ``contact_time`` (the time of
+        positive overlap with its two ends interpolated linearly between steps: good to the square of the step,
+        where ``duration`` is good to a step), ``max_overlap`` (the largest overlap at a step) and ``max_force``
+        (the largest change of the relative speed in one step times ``m_eff / dt``: the code's contact force,
+        averaged over a step, from its motion and not from its own force output).
     """
     if code not in RUNNERS:
         raise InputError(f"code must be one of {', '.join(RUNNERS)}, got {code!r}", name="code")
@@ -785,8 +848,21 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
     gap = phase * g * dt
     max_steps = 2 * 10**6  # the time limit ends a collision that does not
     out = RUNNERS[code](snippet, geometry, densities, ntypes, gap, max_steps, timeout)
+    masses = geometry["masses"]
+    m_eff = masses[0] if wall is not None else masses[0] * masses[1] / (masses[0] + masses[1])
     return {"code": code, "version": out["version"], "eps": out["eps"], "duration": out["steps"] * out["dt"],
-            "steps_per_collision": out["steps"]}
+            "steps_per_collision": out["steps"], "rebound_speed": out["eps"] * g,
+            "contact_time": _contact_time(out["steps"], out["edges"]) * out["dt"], "max_overlap": out["peak"],
+            "max_force": m_eff * out["jump"] / out["dt"]}
+
+
+def _contact_time(steps, edges):
+    """The time of positive overlap in steps, its start and end placed between the steps either side by linear
+    interpolation of the overlap (``edges``: before and at the first step in contact, at the last and after)."""
+    b0, a0, a1, b1 = edges
+    start = a0 / (a0 - b0) if a0 > b0 else 1.0
+    end = a1 / (a1 - b1) if a1 > b1 else 1.0
+    return steps - 1 + start + end
 
 
 def _timestep_of(snippet, code):

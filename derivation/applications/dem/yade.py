@@ -269,7 +269,8 @@ def thornton_text(p):
          f"frictionAngle={angle!r}))" for k in range(n)]
     matches = ", ".join(f"(mat{i + 1}, mat{j + 1}, {ens[i, j]!r})" for i, j in s.pairs if j is not None)
     lines += [
-        "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()]",
+        "geoms = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(hertzian=True)]  # hertzian: the wall's R_eff = R "
+        "(without it Yade takes R/2)",
         (f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={ens[0, 0]!r}))" if n == 1 and not s.wall
          else f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(matches=({matches},), algo='val', "
               f"val={ens[0, 0]!r}))"),
