@@ -31,7 +31,7 @@ extensions = [
 
 source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
 root_doc = "index"
-exclude_patterns = ["_build", "notebooks/figures", "notebooks/.ipynb_checkpoints", "**/.ipynb_checkpoints"]
+exclude_patterns = ["_build", "guides/chung-ooi-table.md", "notebooks/figures", "notebooks/.ipynb_checkpoints", "**/.ipynb_checkpoints"]
 nitpicky = False
 # quotes and ellipses only: with dashes on, "--model" in prose became an en dash and could not be pasted
 smartquotes_action = "qe"

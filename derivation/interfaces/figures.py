@@ -33,7 +33,7 @@ from ..stages.series import evaluate_x
 from ..stages.strong_damping import eps_exponent
 from .options import atomic_output
 
-__all__ = ["figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
+__all__ = ["figure_chung_ooi", "figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
            "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL",
            "plot_fits", "draw_fits", "figure_dem_measured", "figure_integrator_error", "AUDIT_MEASURED",
            "FIGURES", "figure_strong_damping", "figure_survey", "cooling_setup"]
@@ -525,6 +525,35 @@ def figure_survey(rows):
     ax.set_ylabel("b (damping exponent)")
     ax.set_title("Relations found by PSLQ (R_3 = e_3 minus the reversal form's)", fontsize=9)
     ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    return fig
+
+
+def figure_chung_ooi(doc):
+    """The Chung-Ooi test 3 (a sphere on a rigid plane at 3.9 m/s, e from 0.05 to 1): the rebound speed each code
+    gives over the exact one, its own conversion of e (open marks) and the project's calibrated input (filled),
+    for each material; ``doc`` as ``examples/chung_ooi.py`` stores it
+    (:func:`derivation.applications.chung_ooi.run_all`)."""
+    plt = _plt()
+    rows = [r for r in doc["rows"] if r["test"] == 3 and not r.get("note")]
+    materials = sorted({r["material"] for r in rows})
+    codes = [c for c in ("lammps", "liggghts", "yade", "kratos", "mercurydpm") if any(r["code"] == c for r in rows)]
+    fig, axes = plt.subplots(1, len(materials), figsize=(7.2, 3.6), sharey=True, squeeze=False)
+    for ax, material in zip(axes[0], materials, strict=True):
+        for n, code in enumerate(codes):
+            for variant, face in (("own", "none"), ("calibrated", f"C{n}")):
+                mine = sorted((r["e"], r["rebound_speed"] / r["exact_rebound_speed"] - 1) for r in rows
+                              if r["material"] == material and r["code"] == code and r["variant"] == variant)
+                if mine:
+                    e, dev = zip(*mine, strict=True)
+                    ax.plot(e, dev, "o-" if variant == "own" else "s:", ms=4, color=f"C{n}", mfc=face, lw=0.8,
+                            label=f"{code} ({'own e' if variant == 'own' else 'derivation'})")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_yscale("symlog", linthresh=1e-4)
+        ax.set_xlabel("target e")
+        ax.set_title(f"test 3, {material}", fontsize=9)
+    axes[0][0].set_ylabel("rebound speed / exact $-$ 1")
+    axes[0][-1].legend(fontsize=6)
     fig.tight_layout()
     return fig
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import io
 import json
+import math
 from dataclasses import asdict
 from fractions import Fraction
 
@@ -18,7 +19,7 @@ from .formatting import expr_latex, frac_latex, fraction_key, terms_latex, terms
 __all__ = ["paper_view", "json_strings", "calibration_json", "render_calibration", "comparison_json", "render_verification",
            "render_comparison", "render_comparison_mp", "render_family_comparison", "render_paper_fit",
            "fit_as_json", "render_fits", "render_audit_table", "render_code_comparison", "audit_table_cells",
-           "render_strong_damping", "render_coefficients", "render_series"]
+           "render_strong_damping", "render_coefficients", "render_series", "render_chung_ooi"]
 
 
 def paper_view(model):
@@ -599,3 +600,46 @@ def _family_series(s, fmt, out):
         _departure_lines(departure, out, latex=False)
     elif s.same_as_xi:
         out.write("\n# criterion force: a <= b, the force does not vanish before xi = 0: the same as xi\n")
+
+
+#: The quantities of the Chung-Ooi table: the key of a row of :func:`derivation.applications.chung_ooi.run` and the
+#: column's head.
+CHUNG_OOI_COLUMNS = (("rebound_speed", "rebound speed"), ("max_overlap", "max. overlap"), ("max_force", "max. force"),
+                     ("contact_time", "contact time"))
+
+
+def render_chung_ooi(doc):
+    """The Markdown tables of a Chung-Ooi run (:func:`derivation.applications.chung_ooi.run_all`, as
+    ``examples/chung_ooi.py`` stores it: ``{"versions": ..., "rows": [...]}``): per test, each code's value
+    relative to the exact one, ``(code - exact) / exact``, of the rebound speed, the maximum overlap, the maximum
+    force and (elastic tests) the contact time, both ways of setting e.
+
+    Examples
+    --------
+    >>> row = {"test": 3, "case": "3 alumina e=0.5", "code": "lammps", "variant": "own", "steps_per_collision": 3015,
+    ...        "rebound_speed": 2.146, "exact_rebound_speed": 1.95, "max_overlap": 1.0, "exact_max_overlap": 1.0,
+    ...        "max_force": 1.0, "exact_max_force": 1.0, "contact_time": 1.0, "exact_contact_time": float("nan")}
+    >>> print(render_chung_ooi({"versions": {"lammps": "22 Jul 2025"}, "rows": [row]}).splitlines()[-1])
+    | 3 alumina e=0.5 | lammps | own e | 3015 | +1.01e-01 | +0.00e+00 | +0.00e+00 | — |
+    """
+    out = []
+    for test in sorted({r["test"] for r in doc["rows"]}):
+        out += ["", f"**Test {test}**", "",
+                "| case | code | e set by | steps | " + " | ".join(h for _, h in CHUNG_OOI_COLUMNS) + " |",
+                "|---|---|---|---:|" + "---:|" * len(CHUNG_OOI_COLUMNS)]
+        notes = []
+        for r in doc["rows"]:
+            if r["test"] != test:
+                continue
+            cells = []
+            for key, _ in CHUNG_OOI_COLUMNS:
+                exact = r.get("exact_" + key)
+                cells.append("—" if exact is None or math.isnan(exact) else f"{(r[key] - exact) / exact:+.2e}")
+            how = "own e" if r["variant"] == "own" else ("e = 1" if r.get("e") == 1 else "derivation")
+            steps = r["steps_per_collision"]
+            if r.get("note"):
+                notes.append(r["note"])
+                steps = f"[{len(notes)}]"
+            out.append(f"| {r['case']} | {r['code']} | {how} | {steps} | " + " | ".join(cells) + " |")
+        out += [""] + [f"[{n}] not run: {note}" + ("  " if n < len(notes) else "") for n, note in enumerate(notes, 1)]
+    return "\n".join(x for x in out[1:]).rstrip("\n") + "\n"
