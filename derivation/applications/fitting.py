@@ -141,6 +141,9 @@ def _collector_paused():
 
 def _json_columns(text, source):
     """Entry numbers and the raw ``g``, ``eps`` (and ``sigma``) of a JSON table (None where a key is missing)."""
+    plain = _plain_json(text)
+    if plain is not None:
+        return plain
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as exc:
@@ -161,6 +164,65 @@ def _json_columns(text, source):
         raise InputError(f"{source}, entry {first}: sigma is missing (give it for every point or none)")
     keys = ("g", "eps") + (("sigma",) if has_sigma else ())
     return list(range(1, len(doc) + 1)), [list(map(dict.get, doc, itertools.repeat(k))) for k in keys], has_sigma
+
+
+#: The three keys a JSON table's objects may have, each replaced by one control character in :func:`_plain_json`.
+_JSON_KEYS = {"g": "\x01", "eps": "\x02", "sigma": "\x03"}
+#: What is left of a number when its characters are deleted (the skeleton of the table), and the key marks deleted.
+_NUMBER_CHARACTERS = str.maketrans("", "", "0123456789eE+-.")
+_KEY_MARKS = str.maketrans("", "", "\x01\x02\x03")
+
+
+def _json_numbers_only(cells):
+    """Whether every cell of ``",".join(cells)`` that float() reads is written as JSON writes a number: no leading
+    zero, no plus sign, a digit on both sides of a point, no negative zero (found by counting, not by a regular
+    expression: a million rows in a few hundredths of a second)."""
+    d = "," + cells + ","
+    if any(bad in d for bad in (",+", ",.", ".,", ".e", ".E", ",-.", ",-0,")):
+        return False
+    for zero in (",0", ",-0"):  # a zero that starts a cell (after its sign) is the whole integer part
+        n = d.count(zero)
+        if n and n != d.count(zero + ".") and n != sum(d.count(zero + after) for after in ".eE,"):
+            return False
+    return True
+
+
+def _plain_json(text):
+    """:func:`_json_columns` of the common JSON table in a few operations over the whole text: a list of objects
+    with the same keys (``g``, ``eps`` and optionally ``sigma``) in the same order, numbers as values, no white
+    space but json.dump's (after ``,`` and ``:``).  The structure is checked as one string (the table with its
+    numbers deleted against the one expected), each number as JSON writes numbers and by float(): a million rows
+    in about a second, where json.loads alone takes more.  None for any other text, which json.loads reads."""
+    t = text.strip()
+    if not (t.startswith('[{"') and t.endswith("}]")) or any(c in t for c in "\x00\x01\x02\x03"):
+        return None
+    # the separators of the first object (json.dump's ", " and ": ", or none) are those of every object
+    first = t[2:t.index("}")]
+    comma, colon = (", ", ": ") if '": ' in first else (",", ":")
+    names = [part.partition(colon)[0][1:-1] for part in first.split(comma)]
+    if len(set(names)) != len(names) or not {"g", "eps"} <= set(names) <= set(_JSON_KEYS):
+        return None
+    for name in names:
+        t = t.replace(f'"{name}"{colon}', _JSON_KEYS[name])
+    rows = t.count("{")
+    template = "{" + comma.join(_JSON_KEYS[name] for name in names) + "}"
+    if t.translate(_NUMBER_CHARACTERS) != "[" + comma.join([template] * rows) + "]":
+        return None  # (white space anywhere else, another key, order or value: not this table)
+    cells = t[2:-2].replace("}" + comma + "{", comma).translate(_KEY_MARKS)
+    if comma != ",":
+        cells = cells.replace(comma, ",")
+    if not _json_numbers_only(cells):
+        return None
+    try:
+        values = np.array(cells.split(","), dtype=float)
+    except ValueError:
+        return None
+    if not np.isfinite(values).all():  # beyond double range: json.loads reads it, the checks name it
+        return None
+    width = len(names)
+    has_sigma = "sigma" in names
+    columns = [values[names.index(k)::width] for k in ("g", "eps") + (("sigma",) if has_sigma else ())]
+    return list(range(1, rows + 1)), columns, has_sigma
 
 
 def _csv_columns(text, source):
@@ -223,6 +285,8 @@ _BLANK_LINE = re.compile(r"\n\s*\n")
 def _as_floats(column, fmt):
     """The column as floats, NaN where a cell is not a plain number (a string for CSV, an int or float for JSON:
     the rows with a NaN are checked one by one).  Converted in blocks: a block with a bad cell cell by cell."""
+    if isinstance(column, np.ndarray):  # read by _plain_json: floats already
+        return column
     plain = (int, float) if fmt == "json" else (str,)
     if fmt == "json" and set(map(type, column)) <= _NUMBERS:  # the common JSON table: numbers only, at once
         try:

@@ -176,3 +176,38 @@ def test_a_json_table_by_columns_keeps_the_checks_of_each_entry():
         parse_data('[{"g": 0.5, "eps": 0.9}, {"g": true, "eps": 0.8}, {"g": 1, "eps": 2}]')
     with pytest.raises(ValueError, match="entry 2: eps must be in"):
         parse_data('[{"g": 0.5, "eps": 0.9}, {"g": 1, "eps": 2}, {"g": true, "eps": 0.8}]')
+
+
+JSON_TABLES = ['[{"g": 1.0, "eps": 0.5}, {"g": 2, "eps": 0.25}]', '[{"eps": 0.5, "g": 1.0}]',
+               '[{"g": 1.0, "eps": 0.5, "sigma": 0.01}, {"g": 3e-1, "eps": 5E-1, "sigma": 1e-3}]',
+               '[{"g": 01, "eps": 0.5}]', '[{"g": +1, "eps": 0.5}]', '[{"g": .5, "eps": 0.5}]', '[{"g": 5., "eps": 0.5}]',
+               '[{"g": 1.e5, "eps": 0.5}]', '[{"g": 1_0, "eps": 0.5}]', '[{"g": 1 2, "eps": 0.5}]',
+               '[{"g": 1e400, "eps": 0.5}]', '[{"g": NaN, "eps": 0.5}]', '[{"g": 1, "eps": 0.5}, {"eps": 0.5, "g": 2}]',
+               '[{"g": 1, "eps": 0.5, "g": 3}]', '[{"g": 1, "eps": 0.5}, {"g": 2, "eps": 0.5, "sigma": 1}]',
+               '[{"g":1,"eps":0.5},{"g":,"eps":0.5}]', '[{"g": -0, "eps": 0.5}]', '[{"g": 1, "eps": 1.5}]',
+               '[{"g": 1, "eps": 0.5, "note": 2}]', '[{"g": true, "eps": 0.5}]', '[{"g": 2, "eps": 0.5}, 3]',
+               '[{"g": "2", "eps": 0.5}]', '[{"g": 1, "eps": 0.5}]\n', '[{"g": 1e5, "eps": 0.9},{"g": 2, "eps": 0.8}]',
+               '[{"g":1,"eps":0.5},{"g":2,"eps":0.25}]',
+               '[{"g": -1, "eps": 0.5}]', '[{"g": 2, "eps": -0.5}]', '[{"g": -01, "eps": 0.5}]', '[{"g": -.5, "eps": 0.5}]',
+               '[ {"g": 1, "eps": 0.5} ]', '[{"g": 1, "eps": 0.5},\n {"g": 2, "eps": 0.5}]', '[{"g": 0, "eps": 0.5}]',
+               '[{"g": 0e1, "eps": 0.5}]', '[{"g": 10, "eps": 0.05}]', '[{"g": 1, "eps": 0.5}, {"g": 2, "eps": 0.5 }]',
+               json.dumps([{"g": 0.1 * i + 0.05, "eps": 1 / (i + 2), "sigma": 0.01} for i in range(50)], indent=1),
+               json.dumps([{"g": 0.1 * i + 0.05, "eps": 1 / (i + 2)} for i in range(50)])]
+
+
+def _outcome(text):
+    try:
+        d = parse_data(text, "t.json", "json")
+    except ValueError as exc:
+        return str(exc)
+    return d.g.tolist(), d.eps.tolist(), None if d.sigma is None else d.sigma.tolist(), d.lines
+
+
+@pytest.mark.parametrize("text", JSON_TABLES)
+def test_the_fast_json_reading_gives_what_json_loads_gives(text, monkeypatch):
+    # the whole-text route for the common table against json.loads, the route it bypasses: one answer
+    from derivation.applications import fitting
+
+    fast = _outcome(text)
+    monkeypatch.setattr(fitting, "_plain_json", lambda text: None)
+    assert fast == _outcome(text)
