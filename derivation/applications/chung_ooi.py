@@ -228,9 +228,11 @@ def _writer_text(code):
 
 
 def snippet(case, code, variant="calibrated", eps_tol=1e-4):
-    """The input of ``code`` for ``case``: ``"calibrated"``, as ``derivation calibrate --for CODE --eps E --g G
-    --young 2E ... [--wall] --criterion force`` prints it; ``"own"``, the same with the code's own input set to
-    the test's e (the code converts it itself), or None where the code has no such input (MercuryDPM).
+    """The input of ``code`` for ``case``, calibrated or with the code's own conversion of e.
+
+    ``"calibrated"``: what ``derivation calibrate --for CODE --criterion force`` prints for the case (Young's
+    modulus 2E for a wall); ``"own"``: the same with the code's own input set to the test's e (the code converts
+    it itself), or None where the code has no such input (MercuryDPM).
 
     Examples
     --------
