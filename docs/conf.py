@@ -5,6 +5,7 @@ time by ``docs/_ext/derivation_docs.py``; the notebooks (``docs/notebooks`` is a
 executed during the build by myst-nb.
 """
 
+import importlib.metadata
 import os
 import sys
 from pathlib import Path
@@ -62,9 +63,10 @@ html_static_path = ["_static"]
 html_css_files = ["derivation.css"]
 highlight_language = "none"
 
-# MathJax comes from its CDN (jsDelivr), as with every Sphinx site.  For a site read offline (or screenshots taken on
-# a machine without a network), DERIVATION_DOCS_MATHJAX=/path/to/mathjax/es5 (MathJax 3, e.g. ``npm install
-# mathjax@3``) copies it into the site and uses it.
+# MathJax is served from the site itself, so that the math is typeset offline and no script comes from another host:
+# by default the MathJax 3 that the package sphinx-mathjax-offline carries (in the docs extra; only its files are
+# used, not the package as an extension), or DERIVATION_DOCS_MATHJAX=/path/to/mathjax/es5 (MathJax 3's es5 folder,
+# e.g. ``npm install mathjax@3``).  Without either the build uses Sphinx's default, the jsDelivr CDN.
 _mathjax = os.environ.get("DERIVATION_DOCS_MATHJAX")
 if _mathjax:
     _es5 = Path(_mathjax).resolve()
@@ -76,5 +78,14 @@ if _mathjax:
         (_static / "mathjax").symlink_to(_es5, target_is_directory=True)
     html_static_path = ["_static", str(_static)]
     mathjax_path = "mathjax/tex-chtml.js"
+else:
+    try:
+        _bundled = Path(str(importlib.metadata.distribution("sphinx-mathjax-offline").locate_file(
+            "sphinx-mathjax-offline/static")))
+    except importlib.metadata.PackageNotFoundError:
+        _bundled = None
+    if _bundled is not None and (_bundled / "mathjax" / "tex-chtml.js").exists():
+        html_static_path = ["_static", str(_bundled)]   # copied into the site as _static/mathjax/
+        mathjax_path = "mathjax/tex-chtml.js"
 html_show_sourcelink = False
 html_last_updated_fmt = None

@@ -200,6 +200,18 @@ def _ids(text):
 
 
 @pytest.mark.slow
+def test_the_site_loads_nothing_from_another_host(site):
+    # offline, the math must still be typeset: MathJax is copied into the site (docs/conf.py), no script, style
+    # sheet or image comes from a network address
+    pages = list(site.rglob("*.html"))
+    remote = {(p.relative_to(site).as_posix(), m) for p in pages
+              for m in re.findall(r'<(?:script|img|link)\b[^>]*(?:src|href)="((?:https?:)?//[^"]+)"', _read(p))}
+    assert not remote, sorted(remote)[:5]
+    assert (site / "_static" / "mathjax" / "tex-chtml.js").exists()
+    assert '_static/mathjax/tex-chtml.js' in _read(site / "notebooks" / "01_series.html")
+
+
+@pytest.mark.slow
 def test_every_public_name_has_its_entry_in_the_api_reference(site):
     ext = _extension()
     for module in ext.public_modules():
