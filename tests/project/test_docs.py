@@ -69,6 +69,25 @@ def test_readme_python_examples_print_what_they_say():
     assert runner.failures == 0, out.getvalue()
 
 
+#: The pages whose Python examples are doctests (``>>>`` in a ```python block): each page's run in one namespace.
+DOCTEST_PAGES = sorted(p for p in DOCS.rglob("*.md") if "_build" not in p.parts
+                       and re.search(r"^```python\n>>>", p.read_text(encoding="utf-8"), re.M))
+
+
+def test_some_pages_have_python_examples():
+    assert DOCS / "guides" / "python-dem.md" in DOCTEST_PAGES
+
+
+@pytest.mark.parametrize("page", DOCTEST_PAGES, ids=lambda p: p.relative_to(DOCS).as_posix())
+def test_the_python_examples_of_the_pages_print_what_they_say(page):
+    blocks = re.findall(r"^```python\n(.*?)^```", page.read_text(encoding="utf-8"), re.M | re.S)
+    test = doctest.DocTestParser().get_doctest("\n".join(blocks), {}, page.name, str(page), 0)
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    out = io.StringIO()
+    runner.run(test, out=out.write)
+    assert test.examples and runner.failures == 0, out.getvalue()
+
+
 def test_readme_command_examples_run(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     commands = [line for block in _blocks("sh")[2:] for line in block.splitlines() if line.startswith("derivation ")]
