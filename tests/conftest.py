@@ -54,3 +54,16 @@ def cli():
 @pytest.fixture
 def cli_process():
     return run_cli_process
+
+
+def pytest_collection_modifyitems(config, items):
+    """The tests that read the built site (fixture ``site`` of ``tests/project/test_docs.py``: the build executes the
+    notebooks, two minutes) go first and to one worker (``--dist loadgroup``, group ``site``): the build starts at
+    once, beside the rest of the suite, and runs once."""
+    site = [item for item in items if "site" in getattr(item, "fixturenames", ())]
+    if not site:
+        return
+    for item in site:
+        item.add_marker(pytest.mark.xdist_group("site"))
+    chosen = set(map(id, site))
+    items[:] = site + [item for item in items if id(item) not in chosen]

@@ -9,6 +9,7 @@ range of ``v``, fit ``eps = 1 - C_1 u + C_2 u^2`` (C_1, C_2 free) and
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -113,6 +114,7 @@ def series_values(u, terms, digits=20, criterion="xi", model=VISCOELASTIC):
     return eps, dur, float(r.T_0)
 
 
+@functools.lru_cache(maxsize=32)  # a pure function of its arguments, asked again by each comparison (seconds each)
 def radius_of_convergence(terms=40, digits=20, criterion="xi", model=VISCOELASTIC):
     """Radius of convergence of the u-series of eps, from its coefficients.
 

@@ -30,12 +30,13 @@ __all__ = ["DEFAULT_MODEL", "criterion_option", "model_option", "format_option",
            "write_file", "atomic_output", "material", "stiffness_from_material", "closed_form_text"]
 
 
-def criterion_option(p, default="xi"):
-    """Add ``--criterion xi|force`` (how the collision ends) to the parser ``p``."""
+def criterion_option(p, default="xi", note=""):
+    """Add ``--criterion xi|force`` (how the collision ends) to the parser ``p`` (``note``: what the command adds
+    to the help)."""
     p.add_argument("--criterion", choices=CRITERIA, default=None if default is None else criterion_from(default),
                    type=_criterion_type,
                    help="how the collision ends: xi (default, the paper: the compression returns to 0) or force "
-                        "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)")
+                        "(delayed recovery: the contact force first vanishes, as in codes that clip it at zero)" + note)
 
 
 def _criterion_type(text):

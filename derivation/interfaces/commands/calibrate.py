@@ -68,7 +68,8 @@ def add_parser(sub):
     p.add_argument("--k", dest="k", default=None,
                    help="other models: stiffness k per unit effective mass (for tsuji and linear eps does not depend "
                         "on g, and --g may be left out)")
-    criterion_option(p, default=None)  # None: xi, or both criteria for --data with --model all
+    criterion_option(p, default=None,  # None: xi, or both criteria for --data with --model all
+                     note="; with --for mercurydpm, kratos or yade (codes that clip the force) the default is force")
     model_option(p)
     p.add_argument("--for", dest="code", default=None,
                    help="print the input of a DEM code (needs the material data): lammps (viscoelastic, --model tsuji "

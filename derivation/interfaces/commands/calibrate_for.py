@@ -17,8 +17,9 @@ from .calibrate import hertz_stiffness, inputs
 __all__ = ["run"]
 
 
-#: The codes whose law fixes the criterion force, so that leaving ``--criterion`` out means it
-_FORCE_ONLY = ("mercurydpm",)
+#: The codes whose law fixes the criterion force (MercuryDPM, Kratos, Yade 2023.02a: the normal force clipped), so that
+#: leaving ``--criterion`` out means it
+_FORCE_ONLY = ("mercurydpm", "kratos", "yade")
 
 
 def run(args, model, criterion, out, criterion_given=True):
