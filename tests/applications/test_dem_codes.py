@@ -18,6 +18,10 @@ from derivation.applications.runners import available, measure, version
 from derivation.applications.timestep import measured_version
 from tests.conftest import run_cli
 
+#: Every test here runs a real DEM code (a process each, a second or more): the full suite runs them, the fast
+#: subset (-m "not slow") leaves them out
+pytestmark = pytest.mark.slow
+
 TOL = 1e-4
 
 

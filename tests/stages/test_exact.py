@@ -20,7 +20,8 @@ LAWS = ["viscoelastic", "tsuji", "hertz-dashpot", "linear", "hunt-crossley", "a=
         "a=1,b=1", "a=3,b=0", "a=1,b=2"]
 
 
-@pytest.mark.parametrize("law", LAWS)
+@pytest.mark.parametrize("law", [law if law in ("viscoelastic", "tsuji") else pytest.param(law, marks=pytest.mark.slow)
+                                 for law in LAWS])   # the fast subset: the paper's law and Tsuji's
 @pytest.mark.parametrize("criterion", ["xi", "force"])
 def test_every_exact_coefficient_is_its_computed_value(law, criterion):
     # route 1: the exact stages and closed forms; route 2: the mpmath stages (their own two-run check)
