@@ -37,8 +37,9 @@ Yade                   ``pkg/dem/HertzMindlin.cpp`` (bchareyre/yade-mpi @ 15182a
                        Mueller and Poeschel 2011 (``restitutionCoefficient``, c61292558/yade4deepin,
                        excerpt only: no line number) is inverted: the viscoelastic law, ``force``.
 MercuryDPM             ``Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc``
-                       (kuwt/MercuryDPM_fork @ 126c08fa): ``setElasticModulusAndRestitutionCoefficient``,
-                       line 111, ``dissipation = sqrt(5 ln^2 e / (ln^2 e + pi^2))``;
+                       (kuwt/MercuryDPM_fork @ fb0ebf1d, the source build run here):
+                       ``setEffectiveElasticModulusAndRestitutionCoefficient``, lines 109-134,
+                       ``dissipation = sqrt(5 ln^2 e / (ln^2 e + pi^2))``;
                        ``Kernel/Interactions/NormalForceInteractions/HertzianViscoelasticInteraction.cc``
                        ``computeNormalForce``: ``k_n = 4/3 E sqrt(R delta)``,
                        ``F = k_n delta - dissipation sqrt(m k_n) v_n``, not clipped (``xi``).
@@ -281,6 +282,22 @@ def _yade_input(e):
                       "law = Law2_ScGeom_MindlinPhys_Mindlin()", "# ... bodies ...", "O.dt = 5e-8"])
 
 
+def _mercurydpm_input(e):
+    # the audit's MercuryDPM input: a whole driver file, HertzianViscoelasticSpecies converting e itself
+    e_eff = AUDIT_RUN["young"] / (2 * (1 - AUDIT_RUN["poisson"] ** 2))
+    return "\n".join([
+        '#include "Mercury3D.h"', '#include "Particles/SphericalParticle.h"',
+        '#include "Species/HertzianViscoelasticSpecies.h"', "", "class Audit : public Mercury3D", "{", "public:",
+        "    void setupInitialConditions() override", "    {",
+        "        auto s = speciesHandler.copyAndAddObject(HertzianViscoelasticSpecies());",
+        f"        s->setDensity({AUDIT_RUN['density']!r});",
+        f"        s->setEffectiveElasticModulusAndRestitutionCoefficient({e_eff!r}, {e!r});",
+        "        setTimeStep(5e-8);", "        // ... the bodies ...", "    }", "};", "",
+        "int main()", "{", "    Audit problem;", "    problem.solve();", "    return 0;", "}"])
+
+
+#: The MercuryDPM source the audit rows hold for (a source build: no release or package)
+_MERCURYDPM = "revision fb0ebf1d"
 _LAMMPS_25 = "22 Jul 2025"
 _LAMMPS_26 = "source @07b704ca (2026)"
 _HERTZ = "hertz/material {young!r} {e!r} {poisson!r} tangential linear_nohistory 0.0 0.0 damping "
@@ -338,11 +355,13 @@ CONVERSIONS = (
                ":814-850 ModifySubProperties (installed 10.4.4); custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp",
                "10.4.4", _kratos_input),
     Conversion("MercuryDPM", "HertzianViscoelastic", "tsuji", "xi", _log_hertz,
-               "Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc:111 (kuwt/MercuryDPM_fork)",
-               "source (kuwt/MercuryDPM_fork), not packaged"),
+               "Kernel/Species/NormalForceSpecies/HertzianViscoelasticNormalSpecies.cc:109-134; "
+               "Interactions/NormalForceInteractions/HertzianViscoelasticInteraction.cc:117-131, not clipped "
+               "(kuwt/MercuryDPM_fork @fb0ebf1d)", _MERCURYDPM, _mercurydpm_input),
     Conversion("MercuryDPM", "HertzianBSHPViscoelastic", "viscoelastic", "force", None,
-               "HertzianBSHPViscoelasticInteraction.cc computeNormalForce (no conversion: refused)",
-               "source (kuwt/MercuryDPM_fork), not packaged"),
+               "HertzianBSHPViscoelasticNormalSpecies.cc:73-78 (a conversion of e refused), "
+               "HertzianBSHPViscoelasticInteraction.cc:131 (force clipped) (kuwt/MercuryDPM_fork @fb0ebf1d)",
+               _MERCURYDPM),
 )
 
 

@@ -284,10 +284,11 @@ def test_committed_measurements_agree_with_the_predictions_of_today():
     from derivation.interfaces.figures import AUDIT_MEASURED
 
     doc = json.loads(AUDIT_MEASURED.read_text(encoding="utf-8"))
-    assert doc["versions"] == {"lammps": "22 Jul 2025", "liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a"}
+    assert doc["versions"] == {"lammps": "22 Jul 2025", "liggghts": "LIGGGHTS-PUBLIC 3.8.0", "yade": "2023.02a",
+                               "kratos": "10.4.4", "mercurydpm": "revision fb0ebf1d"}
     now = {(r["code"], r["version"], r["setting"], r["target"]): r["predicted"]
            for r in audit(targets=sorted({r["target"] for r in doc["rows"]}))}
-    assert len(doc["rows"]) == 110
+    assert len(doc["rows"]) == 130
     for r in doc["rows"]:
         assert abs(now[r["code"], r["version"], r["setting"], r["target"]] - r["measured"]) < 2e-3, r
 
