@@ -228,6 +228,9 @@ def test_the_site_loads_nothing_from_another_host(site):
     assert not remote, sorted(remote)[:5]
     assert (site / "_static" / "mathjax" / "tex-chtml.js").exists()
     assert '_static/mathjax/tex-chtml.js' in _read(site / "notebooks" / "01_series.html")
+    # a browser tab shows the page title as plain text: no TeX in it
+    titles = [(p.name, t) for p in pages for t in re.findall(r"<title>([^<]*)</title>", _read(p))[:1]]
+    assert not [t for t in titles if "\\(" in t[1] or "$" in t[1]], titles
 
 
 @pytest.mark.slow
