@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib
+import inspect
 import io
 import json
 import os
@@ -98,11 +99,42 @@ def write_api_pages(app, config):
     for page in folder.glob("derivation*.rst"):
         if page.name not in wanted:
             page.unlink()
-    # the index's table of contents, in the order of the layers (docs/api/index.rst includes it)
+    # the index: the modules grouped by layer, each with the first line of its docstring, in the order of the
+    # layers (docs/api/index.rst includes it), and the table of contents (hidden: the groups are the index)
     toc = folder / "toctree.inc"
-    text = ".. toctree::\n   :maxdepth: 1\n\n" + "".join(f"   {name}\n" for name in modules)
+    text = ".. toctree::\n   :maxdepth: 1\n   :hidden:\n\n" + "".join(f"   {name}\n" for name in modules)
+    for heading, members in _groups(modules):
+        text += f"\n{heading}\n{'-' * len(heading)}\n\n.. list-table::\n   :widths: 30 70\n\n"
+        for name in members:
+            text += f"   * - :doc:`{name} <{name}>`\n     - {_summary(name)}\n"
     if not toc.exists() or toc.read_text(encoding="utf-8") != text:
         toc.write_text(text, encoding="utf-8")
+
+
+#: The groups of the API index: a heading per layer (:data:`LAYERS`), the ground first.
+GROUPS = (("The problem as data, checks and progress", ("derivation", "derivation.model", "derivation.checks",
+                                                       "derivation.version", "derivation.progress")),
+          ("The derivation, stage by stage", ("derivation.stages",)),
+          ("The arbiter: direct integration, comparisons, errata", ("derivation.arbiter",)),
+          ("Code generation: the shipped modules and the generated ones", ("derivation.codegen",)),
+          ("Applications: materials, calibration, the DEM codes, fitting, cooling", ("derivation.applications",)),
+          ("Interfaces: the command line, tables and figures", ("derivation.interfaces",)))
+
+
+def _groups(modules):
+    """``(heading, modules)`` for each of :data:`GROUPS`, the modules in their given order."""
+    out = []
+    for heading, roots in GROUPS:
+        members = [m for m in modules if any(m == r or (r != "derivation" and m.startswith(r + ".")) for r in roots)]
+        out.append((heading, members))
+    return out
+
+
+def _summary(name):
+    """The first sentence of a module's docstring, on one line (the API index's description of it)."""
+    doc = inspect.getdoc(importlib.import_module(name)) or ""
+    first = " ".join(doc.split("\n\n")[0].split())
+    return first.split(". ")[0].rstrip(".") + "." if first else ""
 
 
 def _api_page(name):
