@@ -16,6 +16,7 @@ Examples
 from __future__ import annotations
 
 import math
+import re
 
 from ..stages.closed_forms import c1 as c1_energy
 from ..stages.coefficients import coefficients, exact_coefficients
@@ -23,7 +24,34 @@ from ..stages.values import values_at_half_time
 from .integration import collide
 from .verification import paper_fit
 
-__all__ = ["ERRATA", "check", "check_all"]
+__all__ = ["ERRATA", "EQUATION_NUMBERS", "numbered", "check", "check_all"]
+
+#: The number each equation label of the paper's LaTeX source has in the article, as REVTeX numbers the source
+#: (one number per ``equation`` and per ``eqnarray`` row without ``\\nonumber``; the rows of a ``mathletters``
+#: block share one number with letters, 4a and 4b, and a label of the block is its number; a label in a row
+#: without a number gets the next numbered row's, as LaTeX gives it).  Read from the source by
+#: ``tests/arbiter/test_errata.py``, which numbers it again where the source is found; ``deltas`` stands after a
+#: row break, so it labels the row of ``sol2`` (35), as LaTeX prints it.
+EQUATION_NUMBERS = {"restitution": "1", "xitaylor": "2", "eps1": "6", "Tconst": "7", "T": "7", "Thetadef": "8",
+                    "initial": "12", "xtoeta": "17", "etaeq": "19", "etaseries": "20", "firstTermseta": "22",
+                    "firstTermsx": "23", "xkdef": "24", "reversal": "26", "xinv": "27", "tmp1": "29", "delta": "30",
+                    "xmax1": "32", "sol1": "33", "deltas": "35", "sol2": "35", "solvs": "40", "Cdef": "41",
+                    "epsfinal": "42", "Thetac": "44", "cool": "46"}
+
+
+def numbered(where):
+    """``where`` with the article's equation number beside each label of the LaTeX source it names.
+
+    Examples
+    --------
+    >>> numbered("eq. (Cdef), C_1; also the sentence after it")
+    'eq. (Cdef) [Eq. (41) of the article], C_1; also the sentence after it'
+    """
+    def one(m):
+        label = m.group(1)
+        return f"({label}) [Eq. ({EQUATION_NUMBERS[label]}) of the article]" if label in EQUATION_NUMBERS else m.group(0)
+
+    return re.sub(r"\(([A-Za-z]\w*)\)", one, where)
 
 
 def _cdef_sign():

@@ -444,7 +444,7 @@ class ErrataDirective(_GeneratedDirective):
     """``.. derivation-errata::`` -- every erratum of the paper, its correction and its check, run now."""
 
     def generate(self):
-        from derivation.arbiter.errata import ERRATA, check
+        from derivation.arbiter.errata import ERRATA, check, numbered
 
         lines = []
         for i, entry in enumerate(ERRATA, 1):
@@ -452,7 +452,7 @@ class ErrataDirective(_GeneratedDirective):
             status = {True: "confirmed by its check, run while this page was built",
                       False: "**not confirmed** by its check",
                       None: "a reading of the text; nothing to compute"}[evidence.get("confirmed")]
-            title = f"{i}. {entry['where']}"
+            title = f"{i}. {numbered(entry['where'])}"
             lines += [f".. _erratum-{entry['id']}:", "", title, "~" * len(title), "",
                       f"- **printed:** ``{entry['paper']}``",
                       f"- **corrected:** {_rst_escape(entry['corrected'])}"]
