@@ -9,8 +9,9 @@ so the eps a simulation produces is the exact ``eps(u)`` of that member and
 criterion, evaluated here on the shipped certified modules (or by direct
 integration where u is beyond their range).
 
-Sources were read in the stored copies of the codes (``search`` tool of the
-project's library); line numbers are those of the copy and commit named.
+Sources were read in public copies of the codes' repositories; line numbers are those of the copy and
+commit named (for an installed release, of the files it installs).  What a code does is decided by running it
+(``audit(run=True)``).
 
 =====================  ==========================================================================
 LAMMPS                 ``src/GRANULAR/gran_sub_mod_damping.cpp`` (lammps/lammps @ 07b704ca):

@@ -252,9 +252,11 @@ def _installed_rows(targets):
 def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
     rows = _installed_rows((0.5,))
     versions = {(r["code"], r["version"]) for r in rows}
+    # MercuryDPM's row is measured where a source build is named (DERIVATION_MERCURYDPM), as here
+    mercury = {("mercurydpm", "revision fb0ebf1d")} if available("mercurydpm") else set()
     assert versions == {("lammps", "22 Jul 2025"), ("liggghts", "LIGGGHTS-PUBLIC 3.8.0"), ("yade", "2023.02a"),
-                        ("kratos", "10.4.4")}
-    assert len(rows) == 12
+                        ("kratos", "10.4.4")} | mercury
+    assert len(rows) == 12 + len(mercury)
     for r in rows:
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r
     # the 2026 sources multiply Marshall's polynomial by sqrt 2; the installed 22 Jul 2025 release does not
