@@ -124,7 +124,7 @@ def figure_inverse(u=0.5):
 
 
 def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
-    """Figure 3: eps against impact velocity: truncated series, Padé continuation, direct integration."""
+    """Figure 3: eps against the relative normal impact speed: truncated series, Padé continuation, direct integration."""
     plt = _plt()
     mat = dict(STEEL, **(material or {}))
     rho = rho_identical(mat["Y"], mat["nu"], mat["sigma"] / 2, mat["density"])
@@ -149,7 +149,7 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     ax.text((radius / k) ** 5, 0.05, f" u = {radius:.2f}\n (radius)", fontsize=7)
     ax.set_xscale("log")
     ax.set_ylim(0, 1.02)
-    ax.set_xlabel("impact velocity g (m/s)")
+    ax.set_xlabel("relative normal impact speed g (m/s)")
     ax.set_ylabel(r"coefficient of restitution $\epsilon$")
     ax.set_title(f"Fig. 3: steel, d = {mat['sigma'] * 1e3:g} mm, A = {A:g} s")
     ax.legend(fontsize=7, loc="lower left")
@@ -482,7 +482,7 @@ def draw_fits(fig, fits, data, best=4):
     ax_r.axhline(0, color="k", lw=0.6)
     if yerr is not None:
         ax_r.errorbar(data.g, np.zeros_like(data.g), yerr=yerr, fmt="none", ecolor="0.6", capsize=2)
-    ax_r.set_xlabel("impact velocity g (m/s)")
+    ax_r.set_xlabel("relative normal impact speed g (m/s)")
     ax_r.set_ylabel("measured − fit")
     fig.tight_layout()
     return fig
