@@ -1,0 +1,176 @@
+r"""Direct integration of an adhesive collision: a constant attraction while the spheres overlap (DMT).
+
+The first piece of adhesive collisions: every law of the family with a constant adhesive force ``f`` per unit
+effective mass added while ``xi > 0`` (Derjaguin-Muller-Toporov: the attraction does not depend on the overlap),
+
+    xi'' + k xi^a + c xi^b xi' = f,   xi(0) = 0,  xi'(0) = g,
+
+the contact ending when ``xi`` returns to 0 (criterion ``xi``).  Undamped, the attraction is conservative inside
+the contact and eps = 1.  Damped, the spheres may not come back: the mechanical energy per unit mass
+
+    E = xi'^2 / 2 + k xi^(a+1) / (a+1) - f xi
+
+only falls (``dE/dt = -c xi^b xi'^2``), and at ``xi = 0`` it is ``xi'^2 / 2 >= 0``; so once ``E < 0`` the spheres
+can never part.  That is the certificate of sticking (:func:`collide_dmt`), and the sticking velocity ``g_s`` is
+the speed below which it is reached (:func:`sticking_velocity`, bisection on the integration).
+
+Scaled with the undamped maximum overlap ``X = (g^2/k)^(1/(a+1))`` and the time ``X/g``, eps depends on the
+model's ``u`` and on one adhesion group, ``w = f X / g^2`` (for Hertz, ``w = f k^(-2/5) g^(-6/5)``): large speeds
+are weak adhesion.
+
+Examples
+--------
+>>> r = collide_dmt(1.0, 0.0, 1.0, 0.3)      # undamped: the attraction gives back what it takes
+>>> round(r.eps, 9), r.stuck
+(1.0, False)
+>>> collide_dmt(0.05, 0.5, 1.0, 0.3).stuck    # damped, slow and sticky: the spheres stay together
+True
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..checks import InputError, nonnegative, positive
+from ..model import VISCOELASTIC
+from .integration import U_MAX
+
+__all__ = ["AdhesiveCollision", "collide_dmt", "sticking_velocity", "adhesion_group"]
+
+
+@dataclass(frozen=True)
+class AdhesiveCollision:
+    """One adhesive collision: ``eps`` (0 when stuck), the ``duration`` (inf when stuck), the maximum overlap,
+    whether the spheres ``stuck``, and the time the energy certificate ``E < 0`` was reached (None if never)."""
+    eps: float
+    duration: float
+    xi_max: float
+    stuck: bool
+    certified_at: float | None
+
+
+def adhesion_group(g, stiffness, adhesion, model=VISCOELASTIC):
+    """``w = f X / g^2`` with ``X = (g^2/k)^(1/(a+1))``: the adhesion relative to the impact (eps depends on u
+    and w alone).
+
+    Examples
+    --------
+    >>> round(adhesion_group(2.0, 1.0, 0.5), 12) == round(0.5 * 2.0 ** -1.2, 12)   # Hertz: f k^(-2/5) g^(-6/5)
+    True
+    """
+    a = float(model.a)
+    return adhesion * (g * g / stiffness) ** (1.0 / (a + 1.0)) / (g * g)
+
+
+def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12):
+    """Integrate one collision with the constant adhesion ``adhesion`` (``f``, per unit effective mass).
+
+    Parameters
+    ----------
+    g : float
+        Relative normal impact speed, positive.
+    damping, stiffness : float
+        The model's parameters (the paper's law: ``A`` and ``rho``; otherwise ``c`` and ``k``).
+    adhesion : float
+        The attraction per unit effective mass while the spheres overlap, non-negative (0: the law without it).
+    model : derivation.model.Model
+    rtol : float
+        Relative tolerance of DOP853.
+
+    Returns
+    -------
+    AdhesiveCollision
+
+    Examples
+    --------
+    >>> from derivation.arbiter.integration import collide
+    >>> round(collide_dmt(1.0, 0.2, 1.0, 0.0).eps - collide(1.0, 0.2, 1.0)[0], 9)   # no adhesion: today's law
+    0.0
+    """
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
+
+    g = positive(g, "g")
+    p0, p1 = model.parameters
+    damping = nonnegative(damping, p0)
+    k = positive(stiffness, p1)
+    f = nonnegative(adhesion, "adhesion")
+    c = model.damping(damping, k)
+    a, b = float(model.a), float(model.b)
+    X = (g * g / k) ** (1.0 / (a + 1.0))
+    T = X / g
+
+    def motion(t, y):
+        x = max(y[0], 0.0)
+        return [y[1], f - k * x**a - c * x**b * y[1]]
+
+    def apart(t, y):
+        return y[0] if t > 0 else 1.0
+
+    def energy(t, y):
+        x = max(y[0], 0.0)
+        return 0.5 * y[1] ** 2 + k * x ** (a + 1) / (a + 1) - f * x
+
+    def turning(t, y):
+        return y[1]
+
+    apart.terminal, apart.direction = True, -1
+    energy.terminal, energy.direction = True, -1
+    turning.terminal, turning.direction = False, -1
+    sol = solve_ivp(motion, (0.0, 1e8 * T), [0.0, g], method="DOP853", rtol=rtol, atol=[1e-15 * X, 1e-15 * g],
+                    events=(apart, energy, turning))
+    x_max = float(sol.y_events[2][0][0]) if sol.t_events[2].size else float(sol.y[0].max())
+    if sol.t_events[1].size and (not sol.t_events[0].size or sol.t_events[1][0] < sol.t_events[0][0]):
+        return AdhesiveCollision(0.0, math.inf, x_max, True, float(sol.t_events[1][0]))
+    if not sol.t_events[0].size:  # pragma: no cover - the energy certificate or the end is always reached
+        raise InputError("the collision neither ended nor stuck within 1e8 collision times")
+    return AdhesiveCollision(-float(sol.y_events[0][0][1]) / g, float(sol.t_events[0][0]), x_max, False, None)
+
+
+def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-10):
+    """The speed ``g_s`` below which the spheres stick (bisection on :func:`collide_dmt`, each stuck side
+    certified by the energy), to the relative tolerance ``rel``: the lowest speed above which they part.  A law
+    whose damping grows with the speed (the paper's: at strong damping the rebound speed saturates while the work
+    of adhesion grows with the overlap) may stick at every speed: then a ValueError names ``adhesion``.
+
+    Returns
+    -------
+    float
+        ``g_s`` (0.0 without adhesion or without damping: nothing sticks).
+
+    Examples
+    --------
+    >>> gs = sticking_velocity(0.5, 1.0, 0.3)
+    >>> collide_dmt(0.99 * gs, 0.5, 1.0, 0.3).stuck, collide_dmt(1.01 * gs, 0.5, 1.0, 0.3).stuck
+    (True, False)
+    """
+    p0, p1 = model.parameters
+    damping = nonnegative(damping, p0)
+    k = positive(stiffness, p1)
+    f = nonnegative(adhesion, "adhesion")
+    if f == 0 or damping == 0:
+        return 0.0
+    lo, hi = None, None
+    a = float(model.a)
+    g = (f * k ** (-1.0 / (a + 1.0))) ** ((a + 1.0) / (2.0 * a))   # where the adhesion group w is 1
+    for _ in range(200):  # bracket: stuck at lo, free at hi
+        if collide_dmt(g, damping, k, f, model).stuck:
+            lo, g = g, 2.0 * g
+            # where the damping grows with the speed (the paper's law: u ~ g^(1/5)) the rebound speed saturates
+            # while the work of adhesion grows with the overlap: such a law may stick at every speed
+            if not model.u(g, damping, k) <= U_MAX:
+                raise InputError(f"adhesion: the spheres stick at every speed tried, up to u = {model.u_formula} = "
+                                 f"{U_MAX:g} (g = {lo:.6g}): no sticking velocity below it", name="adhesion")
+        else:
+            hi, g = g, 0.5 * g
+        if lo is not None and hi is not None:
+            break
+    else:  # pragma: no cover
+        raise InputError("no sticking velocity found between the speeds tried")
+    while hi - lo > rel * hi:
+        mid = 0.5 * (lo + hi)
+        if collide_dmt(mid, damping, k, f, model).stuck:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
