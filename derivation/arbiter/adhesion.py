@@ -34,9 +34,13 @@ from dataclasses import dataclass
 
 from ..checks import InputError, nonnegative, positive
 from ..model import VISCOELASTIC
-from .integration import U_MAX
 
-__all__ = ["AdhesiveCollision", "collide_dmt", "sticking_velocity", "adhesion_group"]
+__all__ = ["AdhesiveCollision", "collide_dmt", "sticking_velocity", "adhesion_group", "U_STICK"]
+
+#: The largest u at which :func:`sticking_velocity` looks for the spheres to part: a law still stuck there (the
+#: paper's at strong damping, where eps ~ 5.2 u^-5) is taken to stick at every speed (the integration costs
+#: seconds a collision beyond it).
+U_STICK = 100.0
 
 
 @dataclass(frozen=True)
@@ -158,9 +162,9 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
             lo, g = g, 2.0 * g
             # where the damping grows with the speed (the paper's law: u ~ g^(1/5)) the rebound speed saturates
             # while the work of adhesion grows with the overlap: such a law may stick at every speed
-            if not model.u(g, damping, k) <= U_MAX:
+            if not model.u(g, damping, k) <= U_STICK:
                 raise InputError(f"adhesion: the spheres stick at every speed tried, up to u = {model.u_formula} = "
-                                 f"{U_MAX:g} (g = {lo:.6g}): no sticking velocity below it", name="adhesion")
+                                 f"{U_STICK:g} (g = {lo:.6g}): no sticking velocity below it", name="adhesion")
         else:
             hi, g = g, 0.5 * g
         if lo is not None and hi is not None:
