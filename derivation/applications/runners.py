@@ -253,15 +253,18 @@ def _overlap(r, geometry):
     return geometry["radii"][0] + geometry["radii"][1] - (r[2] - r[0])
 
 
-def _contact_of(rows, geometry):
+def _contact_of(rows, geometry, gap):
     """What the runners report of a contact (``eps``, ``steps`` in contact, the ``peak`` overlap, the largest
     change of the relative speed in one step ``jump`` and the overlaps either side of the contact's start and end,
-    ``edges``) from the printed positions and speeds, or None if the contact has not ended."""
+    ``edges``) from the printed positions and speeds, or None if the contact has not ended.  The rows start after
+    the first step: before it the bodies were ``gap`` apart at the speed given."""
     def speed(r):
         return r[1] if geometry["wall"] else r[3] - r[1]
 
-    contact, before, peak, jump, edges = 0, speed(rows[0]), 0.0, 0.0, [0.0, 0.0, 0.0, 0.0]
-    was, last = _overlap(rows[0], geometry), before
+    v = geometry["velocities"]
+    before = v[0] if geometry["wall"] else v[1] - v[0]
+    contact, peak, jump, edges = 0, 0.0, 0.0, [0.0, 0.0, 0.0, 0.0]
+    was, last = -gap, before
     for r in rows:
         now, s = _overlap(r, geometry), speed(r)
         jump = max(jump, abs(s - last))
@@ -299,7 +302,7 @@ def _liggghts(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
                 if steps >= max_steps:
                     raise InputError("snippet: the particles never touched: is the placeholder where the box and "
                                      "atoms go?", name="snippet")
-            done = _contact_of(rows, geometry)
+            done = _contact_of(rows, geometry, gap)
             if done is not None:
                 return {**done, "version": _liggghts_version(), "dt": dt}
             if steps >= max_steps:

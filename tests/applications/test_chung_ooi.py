@@ -131,13 +131,13 @@ def need(code):
 def test_each_code_meets_the_exact_values_with_the_calibrated_input(code):
     need(code)
     # the calibrated snippet: eps to its tolerance (1e-4); overlap and force to the sampling of a
-    # step (a few 1e-4); the elastic contact time, interpolated, to 1e-4 (LIGGGHTS: half a step longer, see the guide)
+    # step (a few 1e-4); the elastic contact time, interpolated, to 1e-4
     for case in (chung_ooi.cases(tests=(2,))[1], chung_ooi.cases(tests=(3,), e_values=(0.3,))[1]):
         r = chung_ooi.run(case, code)
         assert abs(r["rebound_speed"] - r["exact_rebound_speed"]) / case.speed < 1e-4, r   # eps to --eps-tol
         assert abs(r["max_overlap"] / r["exact_max_overlap"] - 1) < 5e-4, r
         assert abs(r["max_force"] / r["exact_max_force"] - 1) < 5e-4, r
-        if case.e == 1 and code != "liggghts":
+        if case.e == 1:
             assert abs(r["contact_time"] / r["exact_contact_time"] - 1) < 1e-4, r
 
 
