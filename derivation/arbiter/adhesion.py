@@ -115,20 +115,38 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
         x = max(y[0], 0.0)
         return 0.5 * y[1] ** 2 + k * x ** (a + 1) / (a + 1) - f * x
 
-    def turning(t, y):
+    def turning(t, y):  # the maximum: xi' from + to -
+        return y[1]
+
+    def back(t, y):     # xi' from - to +: the spheres turn back inside (stuck) or, past a missed exit, outside
         return y[1]
 
     apart.terminal, apart.direction = True, -1
     energy.terminal, energy.direction = True, -1
     turning.terminal, turning.direction = False, -1
+    back.terminal, back.direction = True, 1
+    # the right-hand side is continued smoothly beyond xi = 0 (the attraction on): a step may then cross xi = 0 and
+    # come back within itself, and the exit is missed by the sign test; the turn back (event "back") is not, and
+    # where it lies at xi < 0 the exit is the zero of xi before it, found on the dense output
     sol = solve_ivp(motion, (0.0, 1e8 * T), [0.0, g], method="DOP853", rtol=rtol, atol=[1e-15 * X, 1e-15 * g],
-                    events=(apart, energy, turning))
+                    events=(apart, energy, turning, back), dense_output=True)
     x_max = float(sol.y_events[2][0][0]) if sol.t_events[2].size else float(sol.y[0].max())
-    if sol.t_events[1].size and (not sol.t_events[0].size or sol.t_events[1][0] < sol.t_events[0][0]):
-        return AdhesiveCollision(0.0, math.inf, x_max, True, float(sol.t_events[1][0]))
-    if not sol.t_events[0].size:  # pragma: no cover - the energy certificate or the end is always reached
+    firsts = {name: float(sol.t_events[i][0]) for i, name in enumerate(("apart", "energy", "turning", "back"))
+              if sol.t_events[i].size}
+    firsts.pop("turning", None)
+    if not firsts:  # pragma: no cover - the energy certificate or the end is always reached
         raise InputError("the collision neither ended nor stuck within 1e8 collision times")
-    return AdhesiveCollision(-float(sol.y_events[0][0][1]) / g, float(sol.t_events[0][0]), x_max, False, None)
+    first = min(firsts, key=firsts.get)
+    if first == "apart":
+        return AdhesiveCollision(-float(sol.y_events[0][0][1]) / g, firsts["apart"], x_max, False, None)
+    if first == "back" and sol.y_events[3][0][0] < 0:  # out and back within a step: the exit before the turn
+        from scipy.optimize import brentq  # heavy: only here
+
+        t_turn = firsts["back"]
+        t_in = float(sol.t_events[2][0]) if sol.t_events[2].size else 0.0
+        t_exit = brentq(lambda t: sol.sol(t)[0], t_in, t_turn, xtol=1e-15 * T, rtol=1e-15)
+        return AdhesiveCollision(-float(sol.sol(t_exit)[1]) / g, t_exit, x_max, False, None)
+    return AdhesiveCollision(0.0, math.inf, x_max, True, firsts.get("energy", firsts.get("back")))
 
 
 def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-10):

@@ -1,0 +1,50 @@
+"""The adhesive calibration against the linear law's closed-form solution (a second route: no integration)."""
+
+import mpmath
+import pytest
+
+from derivation.applications.adhesion import calibrate_dmt, calibrate_dmt_from_sticking
+from derivation.arbiter.adhesion import sticking_velocity
+from derivation.model import model_from
+from tests.arbiter.test_adhesion import _linear_exact
+
+LINEAR = model_from("linear")
+
+
+def _exact_sticking(c, k, f):
+    # xi = f/k + exp(-c t/2) (p cos w t + q sin w t), xi' = exp(-c t/2) (A cos w t + B sin w t): the spheres stick
+    # when the minimum after the maximum (the second zero of xi') stays above 0; g_s is where it touches 0
+    with mpmath.workdps(30):
+        c, k, f = map(mpmath.mpf, (c, k, f))
+        w = mpmath.sqrt(k - c * c / 4)
+
+        def minimum(g):
+            p, q = -f / k, (g - c * f / (2 * k)) / w
+            A, B = q * w - c * p / 2, -p * w - c * q / 2
+            t1 = mpmath.atan2(-A, B) / w          # a zero of A cos w t + B sin w t; the first positive one is the maximum
+            while t1 <= 0:
+                t1 += mpmath.pi / w
+            t2 = t1 + mpmath.pi / w               # the next: the minimum
+            return f / k + mpmath.exp(-c * t2 / 2) * (p * mpmath.cos(w * t2) + q * mpmath.sin(w * t2))
+
+        return float(mpmath.findroot(minimum, mpmath.mpf(0.3)))
+
+
+@pytest.mark.parametrize("eps, g, k, f", [(0.5, 2.0, 1.0, 0.3), (0.8, 1.0, 4.0, 0.5), (0.2, 3.0, 1.0, 0.1)])
+def test_the_damping_gives_eps_by_the_closed_form(eps, g, k, f):
+    c = calibrate_dmt(eps, g, k, f, LINEAR)
+    assert _linear_exact(g, c, k, f)[0] == pytest.approx(eps, rel=1e-9)
+
+
+@pytest.mark.parametrize("c, k, f", [(0.4, 1.0, 0.15), (0.2, 2.0, 0.3)])
+def test_the_sticking_velocity_is_the_closed_forms(c, k, f):
+    assert sticking_velocity(c, k, f, LINEAR) == pytest.approx(_exact_sticking(c, k, f), rel=1e-8)
+
+
+@pytest.mark.slow
+def test_damping_and_adhesion_from_eps_and_the_sticking_velocity():
+    c, f = calibrate_dmt_from_sticking(0.5, 2.0, 0.4, 1.0, LINEAR, rel=1e-9)
+    assert _linear_exact(2.0, c, 1.0, f)[0] == pytest.approx(0.5, rel=1e-8)
+    assert _exact_sticking(c, 1.0, f) == pytest.approx(0.4, rel=1e-7)
+    with pytest.raises(ValueError, match="g_sticking"):
+        calibrate_dmt_from_sticking(0.5, 2.0, 3.0, 1.0, LINEAR)
