@@ -47,11 +47,17 @@ def main(argv=None):
     try:
         tests = tuple(int(t) for t in args.tests.split(","))
     except ValueError:
+        tests = ()
+    if not tests or not set(tests) <= {1, 2, 3}:
         print(f"chung_ooi: --tests must be numbers among 1,2,3, got {args.tests!r}", file=sys.stderr)
         return 2
     progress.enable()
     start = time.time()
-    rows = chung_ooi.run_all(codes, tests, progress=lambda jobs, n: progress.bar(jobs, total=n, desc="chung-ooi"))
+    try:
+        rows = chung_ooi.run_all(codes, tests, progress=lambda jobs, n: progress.bar(jobs, total=n, desc="chung-ooi"))
+    except ValueError as exc:  # a code that stopped (its message names it), or an argument refused
+        print(f"chung_ooi: {exc}", file=sys.stderr)
+        return 2
     doc = {"paper": "Y. C. Chung and J. Y. Ooi, Granular Matter 13, 643 (2011)",
            "versions": {c: version(c) for c in codes}, "rows": rows}
     DATA.write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")

@@ -18,13 +18,9 @@ from __future__ import annotations
 
 from ..arbiter.adhesion import collide_dmt, sticking_velocity
 from ..checks import InputError, interval, nonnegative, positive
-from ..model import Model, model_from
+from ..model import model_from
 
 __all__ = ["calibrate_dmt", "calibrate_dmt_from_sticking"]
-
-
-def _model(model):
-    return model if isinstance(model, Model) else model_from(model)
 
 
 def _eps(g, damping, k, f, model):
@@ -56,7 +52,7 @@ def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
     ValueError
         Naming ``eps`` for a target no damping reaches (the largest eps, undamped, is 1).
     """
-    model = _model(model)
+    model = model_from(model)
     eps = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
     k = positive(stiffness, model.parameters[1])
@@ -94,7 +90,7 @@ def calibrate_dmt_from_sticking(eps, g, g_sticking, stiffness, model="viscoelast
     >>> round(sticking_velocity(c, 1.0, f, model_from("linear"), rel=1e-6), 4)
     0.4
     """
-    model = _model(model)
+    model = model_from(model)
     eps = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
     gs = positive(g_sticking, "g_sticking")

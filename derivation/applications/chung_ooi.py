@@ -55,6 +55,7 @@ from dataclasses import dataclass
 from ..arbiter.integration import collide
 from ..checks import InputError
 from ..model import MODELS
+from ..stages.closed_forms import theta_c0
 from . import calibration
 from .contacts import Material, Pair, Wall
 from .dem import kratos, lammps, liggghts, mercurydpm, target, yade
@@ -63,8 +64,9 @@ from .runners import available, measure
 __all__ = ["Case", "TESTS", "E_VALUES", "CODES", "LAWS", "cases", "exact", "snippet", "run", "run_all", "VARIANTS",
            "THETA_C0"]
 
-#: The duration of the undamped Hertz collision in units of ``k^(-2/5) g^(-1/5)`` (the paper's Theta_c0).
-THETA_C0 = 3.2180654596677045
+#: The duration of the undamped Hertz collision in units of ``k^(-2/5) g^(-1/5)`` (the paper's Theta_c0, from its
+#: closed form :func:`derivation.stages.closed_forms.theta_c0`).
+THETA_C0 = float(theta_c0(17))
 #: The e of test 3 (Yade's grid, and 0.1 for strong damping).
 E_VALUES = (0.1, 0.2, 0.4, 0.6, 0.8, 1.0)
 #: The two ways a code is run: its own conversion of e, and the project's calibrated snippet.

@@ -553,8 +553,9 @@ def figure_chung_ooi(doc):
         ax.set_xlabel("target e")
         ax.set_title(f"test 3, {material}", fontsize=9)
     axes[0][0].set_ylabel("rebound speed / exact $-$ 1")
-    axes[0][-1].legend(fontsize=6)
-    fig.tight_layout()
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=6, loc="lower center", ncol=5)   # below the panels, not over the points
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     return fig
 
 

@@ -23,6 +23,7 @@ import io
 import json
 import os
 import pkgutil
+import re
 import shlex
 import tempfile
 import textwrap
@@ -134,7 +135,8 @@ def _summary(name):
     """The first sentence of a module's docstring, on one line (the API index's description of it)."""
     doc = inspect.getdoc(importlib.import_module(name)) or ""
     first = " ".join(doc.split("\n\n")[0].split())
-    return first.split(". ")[0].rstrip(".") + "." if first else ""
+    first = first.split(". ")[0].rstrip(".") + "." if first else ""
+    return re.sub(r"\\\((.*?)\\\)", r":math:`\1`", first)   # inline TeX of a docstring: typeset
 
 
 def _api_page(name):

@@ -46,8 +46,9 @@ def test_the_elastic_closed_forms_agree_with_direct_integration(case):
     k = case.contact.stiffness()
     eps, duration, x_max = collide(case.speed, 0.0, k)
     assert eps == pytest.approx(1.0, abs=1e-12)
-    assert x["duration"] == pytest.approx(duration, rel=1e-11)
-    assert x["max_overlap"] == pytest.approx(x_max, rel=1e-12)
+    # relative only (abs=0): durations of 1e-5 s and overlaps of 1e-4 m sit below pytest's default absolute slack
+    assert x["duration"] == pytest.approx(duration, rel=1e-12, abs=0)
+    assert x["max_overlap"] == pytest.approx(x_max, rel=1e-12, abs=0)
     assert x["max_force"] == pytest.approx(case.contact.mass * k * x_max**1.5, rel=1e-12)
 
 
@@ -88,7 +89,7 @@ def test_the_damped_values_agree_with_a_second_integration(model, e):
     c = law.damping(x["damping"], k)
     assert x["max_force"] / case.contact.mass == pytest.approx(_brute_peak(law, 3.9, c, k), rel=1e-8)
     eps, _, x_max = collide(3.9, x["damping"], k, criterion="force", model=law)
-    assert x["max_overlap"] == pytest.approx(x_max, rel=1e-12)
+    assert x["max_overlap"] == pytest.approx(x_max, rel=1e-12, abs=0)
 
 
 def test_own_sets_the_codes_input_to_e_and_calibrated_does_not():

@@ -18,7 +18,7 @@ def test_without_adhesion_it_is_todays_law(name):
         mine = collide_dmt(g, damping, 2.0, 0.0, model)
         eps, duration, x_max = collide(g, damping, 2.0, model=model)
         assert mine.eps == pytest.approx(eps, rel=1e-9) and mine.duration == pytest.approx(duration, rel=1e-9)
-        assert mine.xi_max == pytest.approx(x_max, rel=1e-6) and not mine.stuck
+        assert mine.xi_max == pytest.approx(x_max, rel=1e-9) and not mine.stuck
 
 
 def _linear_exact(g, c, k, f):

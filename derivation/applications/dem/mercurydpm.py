@@ -124,6 +124,15 @@ def _shear_modulus(t, i, j):
     return 1.0 / ((2 - t.nu[i]) / G[i] + (2 - t.nu[j]) / G[j])
 
 
+def _mixed_lines(mixed, c, comment, friction, t):
+    """The lines that set the mixed species ``mixed`` of the contact ``c`` (a pair of types or a type on the wall)."""
+    lines = [f"{mixed}->setEffectiveElasticModulus({c.E_eff!r});  // {comment}", f"{mixed}->setDissipation({c.A!r});"]
+    if friction is not None:
+        shear = _shear_modulus(t, c.i - 1, None if c.j is None else c.j - 1)
+        lines += [f"{mixed}->setSlidingFrictionCoefficient({friction!r});", f"{mixed}->setEffectiveShearModulus({shear!r});"]
+    return lines
+
+
 def text(p):
     """The driver file of the :class:`Viscoelastic` parameters ``p``: it compiles and runs as printed (with the
     user's particles at the placeholder line)."""
@@ -172,12 +181,8 @@ def text(p):
     if not t.single:
         for c in t.pairs:
             if c.i != c.j:
-                mixed = f"speciesHandler.getMixedObject(s{c.i}, s{c.j})"
-                body += [f"{mixed}->setEffectiveElasticModulus({c.E_eff!r});  // pair {c.label}",
-                         f"{mixed}->setDissipation({c.A!r});"]
-                if friction is not None:
-                    body += [f"{mixed}->setSlidingFrictionCoefficient({friction!r});",
-                             f"{mixed}->setEffectiveShearModulus({_shear_modulus(t, c.i - 1, c.j - 1)!r});"]
+                body += _mixed_lines(f"speciesHandler.getMixedObject(s{c.i}, s{c.j})", c, f"pair {c.label}",
+                                     friction, t)
     if t.walls:
         if t.single:
             body += ["// the wall z = 0 (the particles above it), of the species of the spheres",
@@ -189,12 +194,7 @@ def text(p):
                      f"auto w = speciesHandler.copyAndAddObject({species}());",
                      f"w->setDensity({t.density[0]!r});  // a wall does not move: its density does not count"]
             for c in t.walls:
-                mixed = f"speciesHandler.getMixedObject(s{c.i}, w)"
-                body += [f"{mixed}->setEffectiveElasticModulus({c.E_eff!r});  // {c.label}",
-                         f"{mixed}->setDissipation({c.A!r});"]
-                if friction is not None:
-                    body += [f"{mixed}->setSlidingFrictionCoefficient({friction!r});",
-                             f"{mixed}->setEffectiveShearModulus({_shear_modulus(t, c.i - 1, None)!r});"]
+                body += _mixed_lines(f"speciesHandler.getMixedObject(s{c.i}, w)", c, c.label, friction, t)
             body += ["InfiniteWall wall;", "wall.setSpecies(w);"]
         body += ["wall.set(Vec3D(0.0, 0.0, -1.0), Vec3D(0.0, 0.0, 0.0));", "wallHandler.copyAndAddObject(wall);"]
     body += [f"setTimeStep({p.timestep!r});",
