@@ -282,6 +282,10 @@ class Entry:
         The critical damping u_c of a trapping law to 30 digits, shot with mpmath's odefun (the test suite shoots
         again with :func:`derivation.arbiter.critical.critical_damping_mp`, a second route, to 28 digits; the
         double-precision bisection agrees to its 13 digits).
+    radius : dict or None
+        Per criterion, the radius of convergence of eps's u-series from 30 terms
+        (:func:`derivation.arbiter.verification.radius_of_convergence`, seconds each; the test suite computes them
+        again), which the comparisons with the integration check their velocities against.
     """
     model: Model | None
     summary: str
@@ -291,6 +295,7 @@ class Entry:
     certify_at: tuple = (1.3, 2.0)
     targets: tuple = ("c", "python")
     critical_digits: str | None = None
+    radius: dict | None = None
 
 
 #: The named models of CONVENTIONS.md, one entry each.  The schedules: the paper's law, beyond about 2 (xi) the
@@ -303,22 +308,27 @@ REGISTRY = {
         VISCOELASTIC, "the paper's law: Hertz's force and the viscoelastic damping (3/2) A rho xi^(1/2) xi' "
         "(Brilliantov et al. 1996)", notation="paper", shipped="viscoelastic",
         schedule={"xi": (2.0, ((1.0, 30), (1.5, 40), (2.0, 50))), "force": (4.0, ((2.0, 30), (4.0, 40)))},
-        certify_at=(1.0, 1.0)),
+        certify_at=(1.0, 1.0),
+        radius={"xi": 1.3967500693833454, "force": 1.1632949409112041}),
     "tsuji": Entry(
         Model("tsuji", Fraction(3, 2), Fraction(1, 4)), "Hertz's force and the damping c xi^(1/4) xi', proportional to "
         "sqrt(m k_n) (Tsuji, Tanaka and Ishida 1992)",
-        shipped="tsuji", schedule={"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))}),
+        shipped="tsuji", schedule={"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))},
+        radius={"xi": 2.1405326897189987, "force": 2.075987482901056}),
     "hertz-dashpot": Entry(
         Model("hertz-dashpot", Fraction(3, 2), Fraction(0)), "Hertz's force and a constant dashpot c xi'",
         shipped="hertz_dashpot", schedule={"xi": (1.5, ((0.7, 40),)), "force": (1.5, ((1.0, 30),))},
-        critical_digits="1.12798813552016921621316658002"),
+        critical_digits="1.12798813552016921621316658002",
+        radius={"xi": 1.5963751074052528, "force": 1.470419381893666}),
     "linear": Entry(
         Model("linear", Fraction(1), Fraction(0)), "the linear spring-dashpot k xi + c xi'", shipped="linear",
-        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))}),
+        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))},
+        radius={"xi": 1.9145506409088577, "force": 1.8568196528821777}),
     "hunt-crossley": Entry(
         Model("hunt-crossley", Fraction(3, 2), Fraction(3, 2)), "Hertz's force and the damping c xi^(3/2) xi', proportional to "
         "it (Hunt and Crossley 1975)", shipped="hunt_crossley",
-        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))}),
+        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))},
+        radius={"xi": 1.001200253805502, "force": 1.001200253805502}),
 }
 
 #: What a member ``a=P,b=Q`` without an entry of its own gets.

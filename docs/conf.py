@@ -32,7 +32,7 @@ extensions = [
 
 source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
 root_doc = "index"
-exclude_patterns = ["_build", "guides/chung-ooi-table.md", "notebooks/figures", "notebooks/.ipynb_checkpoints", "**/.ipynb_checkpoints"]
+exclude_patterns = ["_build", "_kernels", "guides/chung-ooi-table.md", "notebooks/figures", "notebooks/.ipynb_checkpoints", "**/.ipynb_checkpoints"]
 nitpicky = False
 # quotes and ellipses only: with dashes on, "--model" in prose became an en dash and could not be pasted
 smartquotes_action = "qe"
@@ -46,6 +46,12 @@ numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 add_module_names = False
+
+# the notebooks' kernel: ipykernel's own (jupyter_client puts this interpreter for "python"), its log at ERROR: on
+# every start it warns that it runs over TCP without encryption (a kernel of the build, on 127.0.0.1 only), one
+# warning a notebook in the build log that hid the real ones; the notebooks' own warnings are cell outputs
+os.environ["JUPYTER_PATH"] = os.pathsep.join(
+    filter(None, [str(Path(__file__).resolve().parent / "_kernels"), os.environ.get("JUPYTER_PATH")]))
 
 # the notebooks: executed at every build, a failing cell fails the build
 nb_execution_mode = "force"

@@ -56,10 +56,41 @@ def cli_process():
     return run_cli_process
 
 
+#: Docstring examples of seconds each (an mpmath integration, a bisection of integrations, a search over laws):
+#: run by the whole suite, left out of the fast subset (``-m "not slow"``) like the slow tests.
+SLOW_DOCTESTS = frozenset({
+    "derivation.arbiter.verification.compare_mp",
+    "derivation.arbiter.verification.radius_of_convergence",
+    "derivation.arbiter.integration.collide_scaled_mp",
+    "derivation.applications.adhesion.calibrate_dmt_from_sticking",
+    "derivation.stages.survey",
+    "derivation.stages.survey.survey",
+    "derivation.codegen.approximation.build",
+    "derivation.stages.closed_forms.search_closed_form",
+})
+
+
+#: How many cases of a parametrized test the fast subset runs (the first ones, in the order they are written):
+#: every test function runs there, the whole table of cases in the suite.
+FAST_CASES = 3
+
+
+@pytest.hookimpl(tryfirst=True)  # before -m deselects
 def pytest_collection_modifyitems(config, items):
-    """The tests that read the built site (fixture ``site`` of ``tests/project/test_docs.py``: the build executes the
+    """The slow docstring examples and the cases of a parametrized test beyond its first :data:`FAST_CASES` get the
+    mark ``slow`` (the fast subset ``-m "not slow"`` runs each test function, the suite every case).  The tests that read the built site (fixture ``site`` of ``tests/project/test_docs.py``: the build executes the
     notebooks, two minutes) go first and to one worker (``--dist loadgroup``, group ``site``): the build starts at
     once, beside the rest of the suite, and runs once."""
+    seen = {}
+    for item in items:
+        if isinstance(item, pytest.DoctestItem) and item.name in SLOW_DOCTESTS:
+            item.add_marker(pytest.mark.slow)
+        if getattr(item, "callspec", None) is not None and item.get_closest_marker("slow") is None:
+            # a parametrized test: its first FAST_CASES cases are in the fast subset, every case in the suite
+            key = (item.path, item.cls, item.originalname)
+            seen[key] = seen.get(key, 0) + 1
+            if seen[key] > FAST_CASES:
+                item.add_marker(pytest.mark.slow)
     site = [item for item in items if "site" in getattr(item, "fixturenames", ())]
     if not site:
         return

@@ -191,14 +191,25 @@ def _kratos_hertz(e):
 
 def _yade_pade(e):
     # Yade en + vn: v* with [3/6](v*) = e (Mueller and Poeschel 2011), u = v*^2
+    # bisection to the last bit, on plain floats (numpy's polyval costs microseconds a scalar; audits ask thousands)
+    num, den = YADE_PADE_3_6
+
+    def horner(c, x):
+        acc = 0.0
+        for coefficient in reversed(c):
+            acc = acc * x + coefficient
+        return acc
+
     lo, hi = 0.0, 4.0
-    for _ in range(200):
+    while True:
         mid = 0.5 * (lo + hi)
-        if float(rational_in_sqrt_u(YADE_PADE_3_6, mid)) > e:
+        if not lo < mid < hi:
+            return mid
+        s = math.sqrt(mid)
+        if horner(num, s) / horner(den, s) > e:
             lo = mid
         else:
             hi = mid
-    return 0.5 * (lo + hi)
 
 
 @dataclass(frozen=True)

@@ -17,12 +17,12 @@ import mpmath
 import numpy as np
 
 from ..checks import InputError
-from ..model import VISCOELASTIC
+from ..model import VISCOELASTIC, criterion_from, entry
 from ..progress import bar
 from ..stages.coefficients import coefficients, decimal, expansion
 from .integration import U_MAX, collide, collide_scaled_mp, physical_scales
 
-__all__ = ["series_values", "radius_of_convergence", "compare", "compare_mp", "default_velocities", "paper_fit",
+__all__ = ["series_values", "radius_of_convergence", "series_radius", "compare", "compare_mp", "default_velocities", "paper_fit",
            "PAPER_VALUES", "Comparison", "PreciseComparison"]
 
 @dataclass(frozen=True)
@@ -155,6 +155,21 @@ def radius_of_convergence(terms=40, digits=20, criterion="xi", model=VISCOELASTI
     return min(roots), roots[-1]
 
 
+def series_radius(criterion="xi", model=VISCOELASTIC):
+    """The radius of convergence of eps's u-series from :data:`_RADIUS_TERMS` terms: a named model's recorded
+    value (:attr:`derivation.model.Entry.radius`), else :func:`radius_of_convergence` (seconds).
+
+    Examples
+    --------
+    >>> round(series_radius(), 4), round(series_radius("force"), 4)
+    (1.3968, 1.1633)
+    """
+    record = entry(model)
+    if record.model == model and record.radius is not None:
+        return record.radius[criterion_from(criterion).value]
+    return radius_of_convergence(_RADIUS_TERMS, criterion=criterion, model=model)[0]
+
+
 def default_velocities(damping, stiffness, model=VISCOELASTIC):
     """Impact velocities at which ``u`` takes the values 0.01 ... 0.6 (one velocity, 1, where eps does not
     depend on g).
@@ -209,7 +224,7 @@ def compare(damping, stiffness, velocities, terms=30, criterion="xi", model=VISC
     for gi in g:  # and one that double precision integrates in physical units
         physical_scales(float(gi), stiffness, model)
     eps_s, f_s, theta = series_values(u, terms, criterion=criterion, model=model)
-    radius = radius_of_convergence(_RADIUS_TERMS, criterion=criterion, model=model)[0] if np.any(u > 1.0) else None
+    radius = series_radius(criterion, model) if np.any(u > 1.0) else None
     rows = []
     for gi, ui, es, fs in bar(list(zip(g, u, eps_s, f_s, strict=True)), desc="direct integration"):
         ed, td, _ = collide(gi, damping, stiffness, criterion=criterion, model=model)
@@ -243,7 +258,7 @@ def compare_mp(damping, stiffness, velocities, digits, terms=None, criterion="xi
     True
     """
     dps = digits + 10
-    radius = radius_of_convergence(_RADIUS_TERMS, criterion=criterion, model=model)[0]
+    radius = series_radius(criterion, model)
     rows = []
     with mpmath.workdps(dps):
         damping_, stiffness_ = mpmath.mpf(damping), mpmath.mpf(stiffness)

@@ -23,7 +23,7 @@ from ..applications.materials import rho_identical, sphere_mass
 from ..applications.timestep import MEASURED
 from ..arbiter.integration import collide, trajectory
 from ..arbiter.strong_damping import critical_damping
-from ..arbiter.verification import radius_of_convergence
+from ..arbiter.verification import series_radius
 from ..checks import InputError
 from ..codegen import default_module, model_module, shipped_models
 from ..model import MODELS, scaled_velocity
@@ -130,7 +130,7 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     rho = rho_identical(mat["Y"], mat["nu"], mat["sigma"] / 2, mat["density"])
     A = mat["A"]
     k = scaled_velocity(1.0, A, rho)  # u = k g^(1/5)
-    radius = radius_of_convergence(30)[0]
+    radius = series_radius()
     wide = default_module()
     g_max = (1.5 / k) ** 5
     g = np.geomspace(g_max * 1e-8, g_max, 300)
@@ -181,7 +181,9 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
     tau_v = tau_prime(p["T0"], p["n"], p["sigma"], p["m"], p["A"], p["rho"])
     times = np.linspace(0, span * tau_v, 300)
     full = solve_cooling(p["T0"], times, p["n"], p["sigma"], p["m"], eps)
-    ts, Ts = dsmc(N, span * tau_v, p["n"], p["sigma"], p["m"], p["T0"], eps, seed=seed)
+    # steps of 0.05 mean collision times (a particle collides in 1 step in 20): the curve is the one of 0.02 steps
+    # to within its statistical scatter, at 40 % of the cost
+    ts, Ts = dsmc(N, span * tau_v, p["n"], p["sigma"], p["m"], p["T0"], eps, resolution=0.05, seed=seed)
     eps0 = float(eps(np.array([np.sqrt(2 * p["T0"] / (p["m"] / 2))]))[0])
     tau0 = tau_haff(eps0, p["T0"], p["n"], p["sigma"], p["m"])
     fig, ax = plt.subplots(figsize=(6.4, 4.4))

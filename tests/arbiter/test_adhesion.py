@@ -81,6 +81,7 @@ def test_the_sticking_velocity_and_its_certificate():
     assert sticking_velocity(0.5, 1.0, 0.6) > gs and sticking_velocity(0.6, 1.0, 0.3) > gs
 
 
+@pytest.mark.slow
 def test_the_papers_law_can_stick_at_every_speed():
     # at strong damping the rebound speed saturates (eps ~ 5.2 u^-5, u ~ g^(1/5)) while the work of adhesion grows
     # with the overlap: stuck at every speed up to u = 100, said in one line naming the adhesion

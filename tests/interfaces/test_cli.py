@@ -129,6 +129,7 @@ def test_verify_high_precision(cli):
         assert r.returncode == 2 and r.stderr.count("\n") == 1
 
 
+@pytest.mark.slow
 def test_latex_output_parses_in_mathtext():
     # every formula line the CLI writes as LaTeX is valid math for matplotlib's mathtext parser (so for TeX)
     import io
@@ -176,6 +177,7 @@ def test_progress_bars_only_when_enabled_on_a_terminal(monkeypatch):
         progress.enable(False)
 
 
+@pytest.mark.slow
 def test_long_work_shows_progress_on_a_terminal():
     """An accepted request that takes more than 2 s shows that it works, on a terminal (here a pty that
     reports no width, where tqdm draws nothing: the heartbeat line does), and the line is erased at the end."""

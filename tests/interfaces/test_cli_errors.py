@@ -311,7 +311,8 @@ def test_ctrl_c_on_the_whole_process_group_prints_one_line(tmp_path):
     assert not (tmp_path / "m.py").exists()
 
 
-@pytest.mark.parametrize("code", ["lammps", "liggghts", "yade"])
+@pytest.mark.parametrize("code", ["lammps", pytest.param("liggghts", marks=pytest.mark.slow),
+                                  pytest.param("yade", marks=pytest.mark.slow)])
 def test_a_snippet_is_blamed_for_itself_and_hopeless_runs_are_refused_at_once(code, tmp_path):
     # what is wrong with the snippet names the snippet, not the numbers typed; a step that moves the spheres by
     # less than their positions resolve (timestep 1e-300, or g = 2.5e-324) and a NUL byte are refused before a run

@@ -30,7 +30,12 @@ def test_every_subcommand_every_model_both_criteria_are_recorded():
     assert sum("--format json" in c for c in commands) > 40
 
 
-@pytest.mark.parametrize("name", sorted(CASES))
+def _seconds(name):
+    """The cases that integrate collisions (verify, save the linear law's) or derive exact force series: slow."""
+    return (name.startswith("verify_") and "_model_linear_" not in name) or ("_exact_" in name and "force" in name)
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if _seconds(n) else n for n in sorted(CASES)])
 def test_output_is_byte_identical(name):
     expected = (_SCRIPT.parent / name).read_text(encoding="utf-8")
     got = golden.run(CASES[name])

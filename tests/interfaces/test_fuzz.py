@@ -127,7 +127,8 @@ def _data(case):
     return data
 
 
-@pytest.mark.parametrize("case", CASES, ids=[c["id"] for c in CASES])
+@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.slow) if c.get("slow") else c for c in CASES],
+                         ids=[c["id"] for c in CASES])
 def test_regression_cases(case):
     with tempfile.TemporaryDirectory() as folder:
         args, before = fuzz.prepare(case["args"], folder, _data(case))

@@ -207,6 +207,7 @@ def site(tmp_path_factory):
                           str(DOCS), str(out / "html")], capture_output=True, text=True, cwd=ROOT, env=env,
                          timeout=1500)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-6000:]
+    (out / "build.log").write_text(run.stdout + run.stderr, encoding="utf-8")
     return out / "html"
 
 
@@ -216,6 +217,25 @@ def _read(path):
 
 def _ids(text):
     return set(re.findall(r'\bid="([^"]+)"', text))
+
+
+@pytest.mark.slow
+def test_wide_blocks_scroll_inside_their_box(site):
+    # every page loads the project's style sheet, which keeps code, notebook outputs and tables within the page
+    css = _read(site / "_static" / "derivation.css")
+    for selector in ("div.highlight pre", "div.cell_output", "div.table-wrapper"):
+        rule = css[css.index(selector):].split("}")[0]
+        assert "overflow-x: auto" in rule, selector
+    pages = list(site.rglob("*.html"))
+    assert all("_static/derivation.css" in _read(p) for p in pages if "<body" in _read(p))
+
+
+@pytest.mark.slow
+def test_the_build_log_holds_no_warning(site):
+    # -W makes Sphinx's warnings errors; the notebooks' kernels log beside them (ipykernel warns at each start that
+    # it runs over TCP without encryption): nothing of the kind may stand in the log a user reads
+    log = _read(site.parent / "build.log")
+    assert not [line for line in log.splitlines() if "WARNING" in line.upper() or "Traceback" in line], log[-3000:]
 
 
 @pytest.mark.slow
@@ -375,3 +395,18 @@ def test_every_internal_link_and_image_resolves(site):
                 if unquote(parts.fragment) not in ids[where]:
                     broken.append(f"{page.relative_to(site)} -> {target} (no such anchor)")
     assert not broken, "\n".join(broken[:40])
+
+
+def test_the_slow_docstring_examples_exist():
+    # tests/conftest.py marks these doctests slow by name: a renamed function must not leave a dead name behind
+    import importlib
+
+    from tests.conftest import SLOW_DOCTESTS
+
+    for name in SLOW_DOCTESTS:
+        try:
+            obj = importlib.import_module(name)
+        except ImportError:
+            module, _, attr = name.rpartition(".")
+            obj = getattr(importlib.import_module(module), attr)
+        assert ">>>" in (obj.__doc__ or ""), name

@@ -124,6 +124,7 @@ PHYSICAL = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("A,rho,g", PHYSICAL)
 def test_against_direct_integration_physical_units(A, rho, g):
     u = 1.5 * A * rho**0.4 * g**0.2

@@ -63,6 +63,7 @@ def test_hunt_crossley_duration_is_rational():
             assert abs(num[Fraction(p)] - mpmath.mpf(v.p) / v.q) < mpmath.mpf(10) ** -38
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("law", ["linear", "tsuji", "a=2,b=1/2"])
 def test_scale_free_force_criterion_two_routes(law):
     # the separation stage on the exact series of xi against the Taylor series of the force closed form
