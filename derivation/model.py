@@ -284,8 +284,10 @@ class Entry:
         double-precision bisection agrees to its 13 digits).
     radius : dict or None
         Per criterion, the radius of convergence of eps's u-series from 30 terms
-        (:func:`derivation.arbiter.verification.radius_of_convergence`, seconds each; the test suite computes them
-        again), which the comparisons with the integration check their velocities against.
+        (:func:`derivation.arbiter.verification.radius_of_convergence`, 5 s each; the test suite computes them
+        again), which the comparisons with the integration and the figures check their velocities against:
+        recorded for the paper's law, which every figure, notebook and comparison asks for; computed (and kept for
+        the process) for the others.
     """
     model: Model | None
     summary: str
@@ -313,22 +315,18 @@ REGISTRY = {
     "tsuji": Entry(
         Model("tsuji", Fraction(3, 2), Fraction(1, 4)), "Hertz's force and the damping c xi^(1/4) xi', proportional to "
         "sqrt(m k_n) (Tsuji, Tanaka and Ishida 1992)",
-        shipped="tsuji", schedule={"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))},
-        radius={"xi": 2.1405326897189987, "force": 2.075987482901056}),
+        shipped="tsuji", schedule={"xi": (1.5, ((1.5, 40),)), "force": (1.5, ((1.0, 30),))}),
     "hertz-dashpot": Entry(
         Model("hertz-dashpot", Fraction(3, 2), Fraction(0)), "Hertz's force and a constant dashpot c xi'",
         shipped="hertz_dashpot", schedule={"xi": (1.5, ((0.7, 40),)), "force": (1.5, ((1.0, 30),))},
-        critical_digits="1.12798813552016921621316658002",
-        radius={"xi": 1.5963751074052528, "force": 1.470419381893666}),
+        critical_digits="1.12798813552016921621316658002"),
     "linear": Entry(
         Model("linear", Fraction(1), Fraction(0)), "the linear spring-dashpot k xi + c xi'", shipped="linear",
-        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))},
-        radius={"xi": 1.9145506409088577, "force": 1.8568196528821777}),
+        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.5, 40),))}),
     "hunt-crossley": Entry(
         Model("hunt-crossley", Fraction(3, 2), Fraction(3, 2)), "Hertz's force and the damping c xi^(3/2) xi', proportional to "
         "it (Hunt and Crossley 1975)", shipped="hunt_crossley",
-        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))},
-        radius={"xi": 1.001200253805502, "force": 1.001200253805502}),
+        schedule={"xi": (1.5, ((1.0, 30),)), "force": (1.5, ((1.0, 30),))}),
 }
 
 #: What a member ``a=P,b=Q`` without an entry of its own gets.

@@ -1,7 +1,7 @@
-r"""Calibration of an adhesive (DMT) contact from measurements: the damping for a measured eps at a known
-adhesion, and damping and adhesion together from a measured eps and a measured sticking velocity.
+r"""Calibration of an adhesive contact from measurements: the damping for a measured eps at a known adhesion (any
+adhesive law), and damping and DMT adhesion together from a measured eps and a measured sticking velocity.
 
-Both invert :func:`derivation.arbiter.adhesion.collide_dmt` (direct integration) by bracketing and bisection on a
+Both invert :func:`derivation.arbiter.adhesion.collide_adhesive` (direct integration) by bracketing and bisection on a
 monotone function: at fixed ``g`` and adhesion, eps falls as the damping grows; at fixed damping the sticking
 velocity grows with the adhesion.
 
@@ -16,21 +16,25 @@ Examples
 
 from __future__ import annotations
 
-from ..arbiter.adhesion import collide_dmt, sticking_velocity
-from ..checks import InputError, interval, nonnegative, positive
+from dataclasses import dataclass
+
+from ..adhesion import adhesion_from, adhesive_term
+from ..arbiter.adhesion import collide_adhesive, sticking_velocity
+from ..checks import InputError, interval, positive
 from ..model import model_from
 
-__all__ = ["calibrate_dmt", "calibrate_dmt_from_sticking"]
+__all__ = ["calibrate_adhesive", "calibrate_dmt", "calibrate_dmt_from_sticking", "calibrate_contact",
+           "AdhesiveCalibration"]
 
 
 def _eps(g, damping, k, f, model):
-    r = collide_dmt(g, damping, k, f, model)
+    r = collide_adhesive(g, damping, k, f, model)
     return 0.0 if r.stuck else r.eps
 
 
-def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
-    """The damping whose DMT collision at ``g`` with the adhesion ``adhesion`` (per unit effective mass) has the
-    coefficient of restitution ``eps``.
+def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
+    """The damping whose adhesive collision at ``g`` with the attraction ``adhesion`` has the coefficient of
+    restitution ``eps``.
 
     Parameters
     ----------
@@ -38,8 +42,11 @@ def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
         The measured eps, in (0, 1].
     g : float
         The relative normal impact speed it was measured at, positive.
-    stiffness, adhesion : float
-        ``k`` (the paper's ``rho``) and the attraction per unit effective mass, non-negative.
+    stiffness : float
+        ``k`` (the paper's ``rho``).
+    adhesion : float or derivation.adhesion.AdhesiveTerm
+        The attraction per unit effective mass: DMT's constant ``f`` (non-negative), or any adhesive law's term
+        (:func:`derivation.adhesion.adhesive_term`).
     model : str or Model
 
     Returns
@@ -56,7 +63,7 @@ def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
     eps = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
     k = positive(stiffness, model.parameters[1])
-    f = nonnegative(adhesion, "adhesion")
+    f = adhesion_from(adhesion)
     if eps == 1:
         return 0.0
     from scipy.optimize import brentq  # heavy: only here
@@ -70,6 +77,11 @@ def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
         raise InputError(f"eps: no damping gives {eps} at g = {g}", name="eps")
     # eps falls continuously with the damping (to 0 where the spheres stick): Brent's method on eps - target
     return brentq(lambda d: _eps(g, d, k, f, model) - eps, lo, hi, xtol=1e-300, rtol=max(rel, 1e-15))
+
+
+def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
+    """:func:`calibrate_adhesive` with DMT's constant attraction ``adhesion`` (per unit effective mass)."""
+    return calibrate_adhesive(eps, g, stiffness, adhesion_from(adhesion), model, rel)
 
 
 def calibrate_dmt_from_sticking(eps, g, g_sticking, stiffness, model="viscoelastic", rel=1e-9):
@@ -116,3 +128,95 @@ def calibrate_dmt_from_sticking(eps, g, g_sticking, stiffness, model="viscoelast
     # the sticking velocity grows continuously with the adhesion (the damping following it): Brent's method
     f = brentq(excess, lo, hi, xtol=1e-300, rtol=max(rel, 1e-15))
     return calibrate_dmt(eps, g, k, f, model, rel=rel), f
+
+
+@dataclass(frozen=True)
+class AdhesiveCalibration:
+    """The calibration of one adhesive contact in physical units (:func:`calibrate_contact`).
+
+    Attributes
+    ----------
+    model : derivation.model.Model
+    adhesion : str
+        The adhesive law (a name of :data:`derivation.adhesion.ADHESIONS`).
+    value : float
+        Its parameter: the surface energy (J/m^2) or the cohesion energy density (J/m^3).
+    eps, g : float
+        The target and the relative normal impact speed it holds at.
+    damping, stiffness : float
+        The model's two parameters (``A`` and ``rho`` for the paper's law; ``c`` and ``k``).
+    m_eff, R_eff : float
+        The contact's effective mass (kg) and radius (m).
+    pull : float
+        The attraction at contact, ``F_a(0+)`` per unit effective mass (m/s^2; 0 for sjkr and sjkr2, which grow from 0).
+    g_sticking : float
+        The speed below which the spheres stay together (eps = 0), m/s; 0 without adhesion.
+    eps_check : float
+        eps of a second integration at the result, with ten times the tolerance (the route's check).
+    """
+    model: object
+    adhesion: str
+    value: float
+    eps: float
+    g: float
+    damping: float
+    stiffness: float
+    m_eff: float
+    R_eff: float
+    pull: float
+    g_sticking: float
+    eps_check: float
+    wall: bool = False
+
+
+def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False):
+    """The damping that gives ``eps`` at ``g`` for two like spheres (or a sphere on a rigid wall) with the adhesive
+    law ``adhesion`` of parameter ``value``, and the sticking velocity that then follows.
+
+    Parameters
+    ----------
+    eps : float
+        Target coefficient of restitution, in (0, 1].
+    g : float
+        Relative normal impact speed (m/s).
+    Y, nu, radius, density : float
+        Young's modulus (Pa), Poisson ratio, sphere radius (m), density (kg/m^3): Hertz's stiffness.
+    adhesion : str
+        ``"dmt"`` (``value``: the surface energy gamma, J/m^2), ``"sjkr"`` or ``"sjkr2"`` (the cohesion energy
+        density, J/m^3).
+    value : float
+        Non-negative; 0 is the law without adhesion exactly.
+    model : str or Model
+        A law with Hertz's elastic force (``a = 3/2``): ``viscoelastic``, ``tsuji``, ``hertz-dashpot``, ...
+    wall : bool
+        A sphere on a rigid wall (``m_eff = m``, ``R_eff = R``).
+
+    Returns
+    -------
+    AdhesiveCalibration
+
+    Examples
+    --------
+    >>> r = calibrate_contact(0.8, 0.05, 7e10, 0.3, 5e-5, 2700.0, "dmt", 0.5)   # 100 um aluminium spheres
+    >>> r.g_sticking < 0.05, round(collide_adhesive(0.05, r.damping, r.stiffness,
+    ...     adhesive_term("dmt", 0.5, 5e-5, 5e-5).per_mass(r.m_eff)).eps, 9)
+    (True, 0.8)
+    """
+    from .materials import rho_identical, rho_wall, sphere_mass
+
+    model = model_from(model)
+    if not model.hertzian:
+        raise InputError(f"model: the material data give Hertz's stiffness (a = 3/2); the model {model.name} has "
+                         f"a = {model.a}", name="model")
+    term = adhesive_term(adhesion, value, radius, None if wall else radius)
+    eps = interval(eps, "eps", 0, 1, lo_open=True)
+    g = positive(g, "g")
+    m = sphere_mass(radius, density)
+    m_eff, R_eff = (m, radius) if wall else (m / 2, radius / 2)
+    k = (rho_wall if wall else rho_identical)(Y, nu, radius, density)
+    per = term.per_mass(m_eff)
+    damping = calibrate_adhesive(eps, g, k, per, model)
+    check = collide_adhesive(g, damping, k, per, model, rtol=1e-11).eps
+    gs = sticking_velocity(damping, k, per, model) if term.value > 0 else 0.0
+    return AdhesiveCalibration(model, adhesion, term.value, eps, g, damping, k, m_eff, R_eff, per.force(0.0) if
+                               adhesion == "dmt" else 0.0, gs, check, wall)

@@ -1,22 +1,22 @@
-r"""Direct integration of an adhesive collision: a constant attraction while the spheres overlap (DMT).
+r"""Direct integration of an adhesive collision: an attraction while the spheres overlap.
 
-The first piece of adhesive collisions: every law of the family with a constant adhesive force ``f`` per unit
-effective mass added while ``xi > 0`` (Derjaguin-Muller-Toporov: the attraction does not depend on the overlap),
+Every law of the family with an adhesive force ``f(xi)`` per unit effective mass added while ``xi > 0``
+(:mod:`derivation.adhesion`: DMT's constant, LIGGGHTS's sjkr and sjkr2; a number is DMT's ``f`` itself),
 
-    xi'' + k xi^a + c xi^b xi' = f,   xi(0) = 0,  xi'(0) = g,
+    xi'' + k xi^a + c xi^b xi' = f(xi),   xi(0) = 0,  xi'(0) = g,
 
 the contact ending when ``xi`` returns to 0 (criterion ``xi``).  Undamped, the attraction is conservative inside
 the contact and eps = 1.  Damped, the spheres may not come back: the mechanical energy per unit mass
 
-    E = xi'^2 / 2 + k xi^(a+1) / (a+1) - f xi
+    E = xi'^2 / 2 + k xi^(a+1) / (a+1) - W(xi),   W(xi) = integral_0^xi f
 
 only falls (``dE/dt = -c xi^b xi'^2``), and at ``xi = 0`` it is ``xi'^2 / 2 >= 0``; so once ``E < 0`` the spheres
 can never part.  That is the certificate of sticking (:func:`collide_dmt`), and the sticking velocity ``g_s`` is
 the speed below which it is reached (:func:`sticking_velocity`, bisection on the integration).
 
-Scaled with the undamped maximum overlap ``X = (g^2/k)^(1/(a+1))`` and the time ``X/g``, eps depends on the
-model's ``u`` and on one adhesion group, ``w = f X / g^2`` (for Hertz, ``w = f k^(-2/5) g^(-6/5)``): large speeds
-are weak adhesion.
+Scaled with the undamped maximum overlap ``X = (g^2/k)^(1/(a+1))`` and the time ``X/g``, the DMT eps depends on
+the model's ``u`` and on one adhesion group, ``w = f X / g^2`` (for Hertz, ``w = f k^(-2/5) g^(-6/5)``): large
+speeds are weak adhesion.
 
 Examples
 --------
@@ -32,10 +32,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..adhesion import adhesion_from
 from ..checks import InputError, nonnegative, positive
 from ..model import VISCOELASTIC
 
-__all__ = ["AdhesiveCollision", "collide_dmt", "sticking_velocity", "adhesion_group", "U_STICK"]
+__all__ = ["AdhesiveCollision", "collide_adhesive", "collide_dmt", "sticking_velocity", "adhesion_group",
+           "U_STICK"]
 
 #: The largest u at which :func:`sticking_velocity` looks for the spheres to part: a law still stuck there (the
 #: paper's at strong damping, where eps ~ 5.2 u^-5) is taken to stick at every speed (the integration costs
@@ -67,8 +69,8 @@ def adhesion_group(g, stiffness, adhesion, model=VISCOELASTIC):
     return adhesion * (g * g / stiffness) ** (1.0 / (a + 1.0)) / (g * g)
 
 
-def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12):
-    """Integrate one collision with the constant adhesion ``adhesion`` (``f``, per unit effective mass).
+def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12):
+    """Integrate one collision with the attraction ``adhesion`` while the spheres overlap.
 
     Parameters
     ----------
@@ -76,8 +78,9 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
         Relative normal impact speed, positive.
     damping, stiffness : float
         The model's parameters (the paper's law: ``A`` and ``rho``; otherwise ``c`` and ``k``).
-    adhesion : float
-        The attraction per unit effective mass while the spheres overlap, non-negative (0: the law without it).
+    adhesion : float or derivation.adhesion.AdhesiveTerm
+        The attraction per unit effective mass: a number is DMT's constant ``f`` (non-negative, 0: the law without
+        it); a term (:func:`derivation.adhesion.adhesive_term`, ``per_mass`` the effective mass) any adhesive law.
     model : derivation.model.Model
     rtol : float
         Relative tolerance of DOP853.
@@ -89,8 +92,12 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
     Examples
     --------
     >>> from derivation.arbiter.integration import collide
-    >>> round(collide_dmt(1.0, 0.2, 1.0, 0.0).eps - collide(1.0, 0.2, 1.0)[0], 9)   # no adhesion: today's law
+    >>> round(collide_adhesive(1.0, 0.2, 1.0, 0.0).eps - collide(1.0, 0.2, 1.0)[0], 9)   # no adhesion: today's law
     0.0
+    >>> from derivation.adhesion import adhesive_term
+    >>> sjkr = adhesive_term("sjkr", 1.0, 1.0)        # per unit mass: k = 1, a unit sphere on a wall
+    >>> round(collide_adhesive(1.0, 0.0, 1.0, sjkr).eps, 9)   # undamped: what the attraction takes it gives back
+    1.0
     """
     from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
 
@@ -98,22 +105,23 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
     p0, p1 = model.parameters
     damping = nonnegative(damping, p0)
     k = positive(stiffness, p1)
-    f = nonnegative(adhesion, "adhesion")
+    term = adhesion_from(adhesion)
     c = model.damping(damping, k)
     a, b = float(model.a), float(model.b)
     X = (g * g / k) ** (1.0 / (a + 1.0))
     T = X / g
+    force, work = term.force, term.work
 
     def motion(t, y):
         x = max(y[0], 0.0)
-        return [y[1], f - k * x**a - c * x**b * y[1]]
+        return [y[1], force(y[0]) - k * x**a - c * x**b * y[1]]
 
     def apart(t, y):
         return y[0] if t > 0 else 1.0
 
     def energy(t, y):
         x = max(y[0], 0.0)
-        return 0.5 * y[1] ** 2 + k * x ** (a + 1) / (a + 1) - f * x
+        return 0.5 * y[1] ** 2 + k * x ** (a + 1) / (a + 1) - work(x)
 
     def turning(t, y):  # the maximum: xi' from + to -
         return y[1]
@@ -125,9 +133,9 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
     energy.terminal, energy.direction = True, -1
     turning.terminal, turning.direction = False, -1
     back.terminal, back.direction = True, 1
-    # the right-hand side is continued smoothly beyond xi = 0 (the attraction on): a step may then cross xi = 0 and
-    # come back within itself, and the exit is missed by the sign test; the turn back (event "back") is not, and
-    # where it lies at xi < 0 the exit is the zero of xi before it, found on the dense output
+    # the right-hand side is continued smoothly beyond xi = 0 (DMT's attraction on): a step may then cross xi = 0
+    # and come back within itself, and the exit is missed by the sign test; the turn back (event "back") is not,
+    # and where it lies at xi < 0 the exit is the zero of xi before it, found on the dense output
     sol = solve_ivp(motion, (0.0, 1e8 * T), [0.0, g], method="DOP853", rtol=rtol, atol=[1e-15 * X, 1e-15 * g],
                     events=(apart, energy, turning, back), dense_output=True)
     x_max = float(sol.y_events[2][0][0]) if sol.t_events[2].size else float(sol.y[0].max())
@@ -149,8 +157,20 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
     return AdhesiveCollision(0.0, math.inf, x_max, True, firsts.get("energy", firsts.get("back")))
 
 
+def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12):
+    """:func:`collide_adhesive` with DMT's constant attraction ``adhesion`` (``f``, per unit effective mass).
+
+    Examples
+    --------
+    >>> r = collide_dmt(0.05, 0.5, 1.0, 0.3)
+    >>> r.stuck, r.eps, r.duration
+    (True, 0.0, inf)
+    """
+    return collide_adhesive(g, damping, stiffness, nonnegative(adhesion, "adhesion"), model, rtol)
+
+
 def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-10):
-    """The speed ``g_s`` below which the spheres stick (bisection on :func:`collide_dmt`, each stuck side
+    """The speed ``g_s`` below which the spheres stick (bisection on :func:`collide_adhesive`, each stuck side
     certified by the energy), to the relative tolerance ``rel``: the lowest speed above which they part.  A law
     whose damping grows with the speed (the paper's: at strong damping the rebound speed saturates while the work
     of adhesion grows with the overlap) may stick at every speed: then a ValueError names ``adhesion``.
@@ -169,14 +189,14 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
     p0, p1 = model.parameters
     damping = nonnegative(damping, p0)
     k = positive(stiffness, p1)
-    f = nonnegative(adhesion, "adhesion")
-    if f == 0 or damping == 0:
+    term = adhesion_from(adhesion)
+    if term.value == 0 or damping == 0:
         return 0.0
     lo, hi = None, None
     a = float(model.a)
-    g = (f * k ** (-1.0 / (a + 1.0))) ** ((a + 1.0) / (2.0 * a))   # where the adhesion group w is 1
+    g = _speed_scale(term, k, a)
     for _ in range(200):  # bracket: stuck at lo, free at hi
-        if collide_dmt(g, damping, k, f, model).stuck:
+        if collide_adhesive(g, damping, k, term, model).stuck:
             lo, g = g, 2.0 * g
             # where the damping grows with the speed (the paper's law: u ~ g^(1/5)) the rebound speed saturates
             # while the work of adhesion grows with the overlap: such a law may stick at every speed
@@ -191,8 +211,22 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
         raise InputError("no sticking velocity found between the speeds tried")
     while hi - lo > rel * hi:
         mid = 0.5 * (lo + hi)
-        if collide_dmt(mid, damping, k, f, model).stuck:
+        if collide_adhesive(mid, damping, k, term, model).stuck:
             lo = mid
         else:
             hi = mid
     return 0.5 * (lo + hi)
+
+
+def _speed_scale(term, k, a):
+    """A speed at which the attraction matters as much as the elastic force (where the bracket starts): DMT's
+    ``w = 1``; an attraction growing like ``kappa xi`` balances ``k xi^a`` at ``X = (kappa/k)^(1/(a-1))``."""
+    if term.kind in ("constant", "dmt"):
+        f = term.force(0.0)
+        return (f * k ** (-1.0 / (a + 1.0))) ** ((a + 1.0) / (2.0 * a))
+    h = 1e-9 * term.r1
+    kappa = term.force(h) / h
+    if a == 1.0 or kappa == 0:
+        return 1.0
+    X = (kappa / k) ** (1.0 / (a - 1.0))
+    return math.sqrt(2.0 * k * X ** (a + 1.0) / (a + 1.0))

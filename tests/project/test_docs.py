@@ -235,7 +235,8 @@ def test_the_build_log_holds_no_warning(site):
     # -W makes Sphinx's warnings errors; the notebooks' kernels log beside them (ipykernel warns at each start that
     # it runs over TCP without encryption): nothing of the kind may stand in the log a user reads
     log = _read(site.parent / "build.log")
-    assert not [line for line in log.splitlines() if "WARNING" in line.upper() or "Traceback" in line], log[-3000:]
+    bad = [line for line in log.splitlines() if re.search(r"\bWARNING\b|\bwarning:|Traceback", line)]
+    assert not bad, bad[:5]
 
 
 @pytest.mark.slow

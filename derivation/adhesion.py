@@ -1,0 +1,162 @@
+r"""Adhesion as data: the attractive force terms the DEM codes add to a contact law, one entry per named law.
+
+An adhesive law adds an attraction ``F_a(delta)`` (N, pulling the spheres together) while they overlap
+(``delta > 0``) to any law of the family (:mod:`derivation.model`), the contact ending at ``delta = 0``:
+
+* ``dmt`` -- Derjaguin-Muller-Toporov: ``F_a = 4 pi gamma R_eff``, whatever the overlap (``gamma``: the surface
+  energy, J/m^2, as LAMMPS's ``dmt``, Yade's Hertz-Mindlin ``includeAdhesion`` and Kratos's ``_DMT`` laws take it;
+  CONVENTIONS.md, "Adhesive collisions").
+* ``sjkr`` -- LIGGGHTS's ``cohesion sjkr``: ``F_a = K A`` with ``K`` the cohesion energy density (J/m^3) and ``A``
+  the area of the circle in which the two undeformed spheres intersect, ``pi a^2`` with
+  ``a^2 = ((S^2 - r^2)(r^2 - D^2)) / (4 r^2)``, ``r = S - delta`` the distance of the centres, ``S = r_1 + r_2``,
+  ``D = r_1 - r_2`` (computed as ``delta (2S - delta)(1 - D^2/r^2) / 4``); a sphere on a wall: ``A = pi (R^2 - (R - delta)^2)`` (LIGGGHTS-PUBLIC 3.8.0,
+  src/cohesion_model_sjkr.h:66-69).
+* ``sjkr2`` -- ``cohesion sjkr2``: ``A = 2 pi (2 r_1 r_2 / (r_1 + r_2)) delta`` for a pair and ``2 pi R delta`` on a
+  wall (src/cohesion_model_sjkr2.h:63-67): linear in the overlap.  For a pair it is ``4 pi R_eff delta``, twice the
+  geometric area ``2 pi R_eff delta`` that sjkr gives for small overlaps, while on a wall (``R_eff = R``) it is the
+  geometric one: a pair sticks as a wall contact of twice the cohesion would.
+
+Each has the work ``W(delta) = integral_0^delta F_a`` in closed form, which the energy certificate of sticking
+needs (:mod:`derivation.arbiter.adhesion`).  The zero-adhesion limit is the law without it exactly.
+
+Examples
+--------
+>>> a = adhesive_term("dmt", 0.05, 0.01, 0.01)        # gamma = 0.05 J/m^2, two spheres of 1 cm
+>>> round(a.force(1e-6), 12), round(a.work(2e-6) / a.force(0.0), 18)   # 4 pi gamma R_eff N; F delta J
+(0.003141592654, 2e-06)
+>>> b = adhesive_term("sjkr", 1e5, 0.01, 0.01)        # K = 1e5 J/m^3
+>>> round(b.force(1e-6) / (1e5 * 3.141592653589793 * 0.01 * 1e-6), 6)   # pi a^2 = pi (R delta - delta^2/4)
+0.999975
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .checks import InputError, nonnegative, positive
+
+__all__ = ["ADHESIONS", "AdhesionLaw", "AdhesiveTerm", "adhesive_term", "adhesion_from"]
+
+
+@dataclass(frozen=True)
+class AdhesionLaw:
+    """One named adhesive law: its name, what its parameter is, a one-line summary and where it is defined."""
+    name: str
+    parameter: str
+    unit: str
+    summary: str
+    source: str
+
+
+#: The adhesive laws, by name (what ``--adhesion`` takes).
+ADHESIONS = {
+    "dmt": AdhesionLaw("dmt", "surface energy", "J/m^2",
+                       "DMT: a constant attraction 4 pi gamma R_eff while the spheres overlap",
+                       "LAMMPS pair granular dmt (F_pulloff = 4 pi gamma R_eff), Yade includeAdhesion, Kratos _DMT"),
+    "sjkr": AdhesionLaw("sjkr", "cohesion energy density", "J/m^3",
+                        "LIGGGHTS cohesion sjkr: K times the area in which the undeformed spheres intersect",
+                        "LIGGGHTS-PUBLIC 3.8.0 src/cohesion_model_sjkr.h:66-69"),
+    "sjkr2": AdhesionLaw("sjkr2", "cohesion energy density", "J/m^3",
+                         "LIGGGHTS cohesion sjkr2: K times 2 pi (2 r1 r2/(r1 + r2)) delta (a wall: 2 pi R delta)",
+                         "LIGGGHTS-PUBLIC 3.8.0 src/cohesion_model_sjkr2.h:63-67"),
+}
+
+
+@dataclass(frozen=True)
+class AdhesiveTerm:
+    """The attraction of one contact: law ``kind`` (a name of :data:`ADHESIONS`, or ``"constant"``: a DMT attraction
+    given as ``value`` itself), its parameter ``value``, the radii ``r1``, ``r2`` (``r2`` None:
+    a sphere on a wall) and the ``mass`` it acts on (1: forces in N; the effective mass: per unit mass, the form
+    the integration takes).
+
+    :meth:`force` and :meth:`work` are the attraction and its work from ``delta = 0`` (for ``delta < 0``, outside
+    the contact, DMT's constant is continued, the others' 0, so that the integration's right-hand side is smooth
+    across the contact's end).
+    """
+    kind: str
+    value: float
+    r1: float
+    r2: float | None = None
+    mass: float = 1.0
+
+    @property
+    def r_eff(self):
+        """``r1 r2 / (r1 + r2)``, or ``r1`` on a wall."""
+        return self.r1 if self.r2 is None else self.r1 * self.r2 / (self.r1 + self.r2)
+
+    def per_mass(self, mass):
+        """The same attraction per unit of ``mass`` (the contact's effective mass)."""
+        return AdhesiveTerm(self.kind, self.value, self.r1, self.r2, self.mass * positive(mass, "mass"))
+
+    def force(self, delta):
+        """The attraction at the overlap ``delta`` (N, or per unit mass)."""
+        v, m = self.value, self.mass
+        if self.kind == "constant":
+            return v / m
+        if self.kind == "dmt":
+            return 4.0 * math.pi * v * self.r_eff / m
+        d = max(delta, 0.0)
+        if self.kind == "sjkr2":
+            return v * (4.0 * math.pi * self.r_eff if self.r2 is not None else 2.0 * math.pi * self.r1) * d / m
+        if self.r2 is None:  # the circle in which the sphere meets the wall's plane
+            return v * math.pi * d * (2.0 * self.r1 - d) / m
+        # pi a^2 = pi d (2S - d) (1 - D^2 / (S - d)^2) / 4, written so that no difference of near-equal numbers
+        # is taken (S^2 - r^2 at overlaps of 1e-9 R lost half the digits, and the integrator then crawled)
+        S, D = self.r1 + self.r2, self.r1 - self.r2
+        return v * math.pi * d * (2.0 * S - d) * (1.0 - (D / (S - d)) ** 2) / 4.0 / m
+
+    def work(self, delta):
+        """The work of the attraction from contact to the overlap ``delta >= 0`` (J, or per unit mass)."""
+        v, m, d = self.value, self.mass, max(delta, 0.0)
+        if self.kind in ("constant", "dmt"):
+            return self.force(d) * d
+        if self.kind == "sjkr2":
+            return 0.5 * self.force(d) * d
+        if self.r2 is None:
+            return v * math.pi * d * d * (self.r1 - d / 3.0) / m
+        # the integral of pi a^2 from 0 to d: pi (S d^2 - d^3/3 - D^2 d^2 / (S - d)) / 4
+        S, D = self.r1 + self.r2, self.r1 - self.r2
+        return v * math.pi * d * d * (S - d / 3.0 - D * D / (S - d)) / 4.0 / m
+
+
+def adhesive_term(kind, value, r1, r2=None, mass=1.0):
+    """The :class:`AdhesiveTerm` of the law ``kind`` (a name of :data:`ADHESIONS`) with its parameter ``value``
+    (surface energy or cohesion energy density, non-negative) between spheres of radii ``r1`` and ``r2`` (None:
+    ``r1`` on a wall), per unit ``mass``.
+
+    Raises
+    ------
+    derivation.checks.InputError
+        Naming ``adhesion`` for an unknown law, the law's parameter for a negative or non-finite value.
+
+    Examples
+    --------
+    >>> adhesive_term("jkr", 0.1, 0.01)
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: adhesion must be one of dmt, sjkr, sjkr2 (JKR is not derived yet), got 'jkr'
+    """
+    if kind not in ADHESIONS:
+        raise InputError(f"adhesion must be one of {', '.join(ADHESIONS)} (JKR is not derived yet), got {kind!r}",
+                         name="adhesion")
+    name = ADHESIONS[kind].parameter.replace(" ", "_")
+    value = nonnegative(value, name)
+    r1 = positive(r1, "radius")
+    r2 = None if r2 is None else positive(r2, "radius")
+    return AdhesiveTerm(kind, value, r1, r2, positive(mass, "mass"))
+
+
+def adhesion_from(adhesion):
+    """``adhesion`` as the attraction per unit mass the integration takes: an :class:`AdhesiveTerm`, or a number
+    ``f`` (a DMT attraction per unit effective mass, non-negative).
+
+    Examples
+    --------
+    >>> adhesion_from(0.5).force(0.0)
+    0.5
+    """
+    if isinstance(adhesion, AdhesiveTerm):
+        return adhesion
+    # a DMT attraction given as the force per unit mass itself (kind "constant")
+    return AdhesiveTerm("constant", nonnegative(adhesion, "adhesion"), 1.0, None, 1.0)

@@ -1,0 +1,126 @@
+"""The adhesive laws as data (derivation.adhesion) against the geometry and their own integrals, and the
+collisions they give against closed forms and an integration in physical units written here."""
+
+import math
+
+import mpmath
+import pytest
+
+from derivation.adhesion import ADHESIONS, adhesive_term
+from derivation.arbiter.adhesion import collide_adhesive, sticking_velocity
+from derivation.model import model_from
+
+GEOMETRIES = [(1e-2, 1e-2), (1e-2, 3e-3), (2e-5, 7e-5), (1e-2, None)]
+
+
+@pytest.mark.parametrize("r1, r2", GEOMETRIES)
+@pytest.mark.parametrize("kind", sorted(ADHESIONS))
+def test_the_work_is_the_integral_of_the_force(kind, r1, r2):
+    from scipy.integrate import quad
+
+    term = adhesive_term(kind, 2.5e4, r1, r2)
+    for fraction in (1e-9, 1e-4, 0.05):
+        d = fraction * min(r1, r2 or r1)
+        integral = quad(term.force, 0.0, d, epsabs=0, epsrel=1e-13)[0]
+        assert term.work(d) == pytest.approx(integral, rel=1e-11, abs=0), (kind, d)
+
+
+@pytest.mark.parametrize("r1, r2", GEOMETRIES)
+def test_sjkr_area_is_the_circle_in_which_the_spheres_intersect(r1, r2):
+    # the geometry, in 50 digits: the plane of the circle lies x = (r^2 + r1^2 - r2^2) / (2 r) from the first centre
+    # (a wall: the plane at the wall, x = R - delta), and a^2 = r1^2 - x^2
+    K = 3.0e5
+    term = adhesive_term("sjkr", K, r1, r2)
+    with mpmath.workdps(50):
+        for fraction in (1e-10, 1e-6, 1e-2, 0.2):
+            d = mpmath.mpf(fraction) * min(r1, r2 or r1)
+            R1 = mpmath.mpf(r1)
+            if r2 is None:
+                x = R1 - d
+            else:
+                R2 = mpmath.mpf(r2)
+                r = R1 + R2 - d
+                x = (r * r + R1 * R1 - R2 * R2) / (2 * r)
+            area = mpmath.pi * (R1 * R1 - x * x)
+            assert term.force(float(d)) == pytest.approx(float(K * area), rel=1e-12, abs=0)
+
+
+def test_sjkr2_is_linear_and_twice_the_geometric_area_for_a_pair():
+    # LIGGGHTS's sjkr2: 2 pi (2 r1 r2/(r1 + r2)) delta for a pair, 2 pi R delta on a wall; for small overlaps sjkr's
+    # geometric area is 2 pi R_eff delta: sjkr2 doubles it for a pair and not for a wall
+    K, d = 1e5, 1e-9
+    pair2, pair = adhesive_term("sjkr2", K, 1e-2, 3e-3), adhesive_term("sjkr", K, 1e-2, 3e-3)
+    wall2, wall = adhesive_term("sjkr2", K, 1e-2), adhesive_term("sjkr", K, 1e-2)
+    R_eff = 1e-2 * 3e-3 / 13e-3
+    assert pair2.force(d) == pytest.approx(K * 4 * math.pi * R_eff * d, rel=1e-14)
+    assert pair2.force(d) / pair.force(d) == pytest.approx(2.0, rel=1e-6)
+    assert wall2.force(d) / wall.force(d) == pytest.approx(1.0, rel=1e-6)
+
+
+def test_bad_adhesion_is_refused_by_name():
+    with pytest.raises(ValueError, match="surface_energy"):
+        adhesive_term("dmt", -1.0, 1e-2)
+    with pytest.raises(ValueError, match="cohesion_energy_density"):
+        adhesive_term("sjkr", float("nan"), 1e-2)
+    with pytest.raises(ValueError, match="adhesion must be one of"):
+        adhesive_term("jkr", 1.0, 1e-2)
+
+
+@pytest.mark.parametrize("u", [0.2, 0.8])
+def test_linear_law_with_linear_cohesion_is_a_softer_spring(u):
+    # xi'' + k xi + c xi' = kappa xi is the linear law with k - kappa: eps = exp(-pi u' / sqrt(4 - u'^2)),
+    # u' = c / sqrt(k - kappa), exactly (criterion xi)
+    linear = model_from("linear")
+    k, R = 1.0, 1.0
+    term = adhesive_term("sjkr2", 0.02, R)             # a wall: kappa = 2 pi R K = 0.04 pi
+    kappa = term.force(1.0)
+    c = u * math.sqrt(k)
+    up = c / math.sqrt(k - kappa)
+    exact = math.exp(-math.pi * up / math.sqrt(4 - up * up))
+    assert collide_adhesive(0.7, c, k, term, linear).eps == pytest.approx(exact, rel=1e-10)
+    assert collide_adhesive(0.7, c, k, adhesive_term("sjkr2", 0.0, R), linear).eps == pytest.approx(
+        math.exp(-math.pi * u / math.sqrt(4 - u * u)), rel=1e-10)
+
+
+@pytest.mark.parametrize("kind, value", [("sjkr", 3e5), ("sjkr2", 3e5), ("dmt", 0.05)])
+def test_sticking_velocity_of_each_law_separates_stuck_from_free(kind, value):
+    from derivation.applications.materials import rho_identical, sphere_mass
+
+    R, D = 5e-5, 2700.0
+    m_eff = sphere_mass(R, D) / 2
+    k = rho_identical(7e10, 0.3, R, D)
+    term = adhesive_term(kind, value, R, R).per_mass(m_eff)
+    A = 2e-7
+    gs = sticking_velocity(A, k, term, rel=1e-9)
+    below, above = collide_adhesive(0.999 * gs, A, k, term), collide_adhesive(1.001 * gs, A, k, term)
+    assert below.stuck and below.certified_at is not None
+    assert not above.stuck and 0 < above.eps < 0.2
+
+
+def test_a_dmt_calibration_in_physical_units():
+    # the calibrated A put into the force law in newtons, integrated here: m x'' = -K_n (x^(3/2) + (3/2) A
+    # sqrt(x) x') + 4 pi gamma R_eff, K_n = (4/3) E_eff sqrt(R_eff), E_eff = E / (2 (1 - nu^2)), until x = 0
+    from scipy.integrate import solve_ivp
+
+    from derivation.applications.adhesion import calibrate_contact
+
+    Y, nu, R, D, gamma, g, eps = 7e10, 0.3, 5e-5, 2700.0, 0.05, 0.05, 0.7
+    r = calibrate_contact(eps, g, Y, nu, R, D, "dmt", gamma)
+    m = 4 / 3 * math.pi * R**3 * D
+    m_eff, R_eff, E_eff = m / 2, R / 2, Y / (2 * (1 - nu * nu))
+    Kn = 4 / 3 * E_eff * math.sqrt(R_eff)
+    F0 = 4 * math.pi * gamma * R_eff
+
+    def motion(t, y):
+        x = max(y[0], 0.0)
+        return [y[1], (F0 - Kn * (x**1.5 + 1.5 * r.damping * math.sqrt(x) * y[1])) / m_eff]
+
+    def apart(t, y):
+        return y[0] if t > 0 else 1.0
+
+    apart.terminal, apart.direction = True, -1
+    X = (m_eff * g * g / Kn) ** 0.4
+    sol = solve_ivp(motion, (0, 1e3 * X / g), [0.0, g], method="LSODA", rtol=1e-11, atol=[1e-14 * X, 1e-14 * g],
+                    events=apart)
+    assert -sol.y_events[0][0][1] / g == pytest.approx(eps, rel=1e-7)
+    assert 0 < r.g_sticking < g
