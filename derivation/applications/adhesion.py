@@ -22,9 +22,10 @@ from ..adhesion import adhesion_from, adhesive_term
 from ..arbiter.adhesion import collide_adhesive, sticking_velocity
 from ..checks import InputError, interval, positive
 from ..model import model_from
+from .materials import rho_identical, rho_wall, sphere_mass
 
 __all__ = ["calibrate_adhesive", "calibrate_dmt", "calibrate_dmt_from_sticking", "calibrate_contact",
-           "AdhesiveCalibration"]
+           "AdhesiveCalibration", "predict_adhesive"]
 
 
 def _eps(g, damping, k, f, model):
@@ -153,6 +154,10 @@ class AdhesiveCalibration:
         The speed below which the spheres stay together (eps = 0), m/s; 0 without adhesion.
     eps_check : float
         eps of a second integration at the result, with ten times the tolerance (the route's check).
+    wall : bool
+        A sphere on a wall (else two like spheres).
+    radius : float
+        The spheres' radius (m).
     """
     model: object
     adhesion: str
@@ -167,6 +172,7 @@ class AdhesiveCalibration:
     g_sticking: float
     eps_check: float
     wall: bool = False
+    radius: float = 0.0
 
 
 def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False):
@@ -202,8 +208,6 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     ...     adhesive_term("dmt", 0.5, 5e-5, 5e-5).per_mass(r.m_eff)).eps, 9)
     (True, 0.8)
     """
-    from .materials import rho_identical, rho_wall, sphere_mass
-
     model = model_from(model)
     if not model.hertzian:
         raise InputError(f"model: the material data give Hertz's stiffness (a = 3/2); the model {model.name} has "
@@ -219,4 +223,23 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     check = collide_adhesive(g, damping, k, per, model, rtol=1e-11).eps
     gs = sticking_velocity(damping, k, per, model) if term.value > 0 else 0.0
     return AdhesiveCalibration(model, adhesion, term.value, eps, g, damping, k, m_eff, R_eff, per.force(0.0) if
-                               adhesion == "dmt" else 0.0, gs, check, wall)
+                               adhesion == "dmt" else 0.0, gs, check, wall, radius)
+
+
+def predict_adhesive(calibration, velocities):
+    """``[(g, eps, stuck), ...]``: what the calibrated contact gives at each relative normal impact speed (direct
+    integration with the attraction on).
+
+    Examples
+    --------
+    >>> r = calibrate_contact(0.8, 0.05, 7e10, 0.3, 5e-5, 2700.0, "dmt", 0.05)
+    >>> [(g, round(e, 6), s) for g, e, s in predict_adhesive(r, [0.001, 0.05])]
+    [(0.001, 0.0, True), (0.05, 0.8, False)]
+    """
+    r = calibration
+    term = adhesive_term(r.adhesion, r.value, r.radius, None if r.wall else r.radius).per_mass(r.m_eff)
+    rows = []
+    for v in velocities:
+        c = collide_adhesive(positive(v, "at"), r.damping, r.stiffness, term, r.model)
+        rows.append((v, c.eps, c.stuck))
+    return rows

@@ -790,7 +790,7 @@ def version(code):
     return None  # pragma: no cover - next step
 
 
-def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5, timeout=300):
+def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5, timeout=300, max_steps=2 * 10**6):
     """One head-on collision in a real DEM code with the settings of ``snippet``.
 
     Parameters
@@ -810,6 +810,9 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
     phase : float
         Where in its first step the contact starts, as a fraction of the step in [0, 1) (the bodies start
         ``phase g dt`` apart); the code's error in eps depends on it.
+    max_steps : int
+        The steps after which a contact that has not ended is reported as lasting (an adhesive contact below its
+        sticking velocity never ends): then ``stuck`` is True, ``eps`` 0 and the other figures None.
 
     Returns
     -------
@@ -849,11 +852,20 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
     if not 0 <= phase < 1:
         raise InputError(f"phase must lie in [0, 1), got {phase!r}")
     gap = phase * g * dt
-    max_steps = 2 * 10**6  # the time limit ends a collision that does not
-    out = RUNNERS[code](snippet, geometry, densities, ntypes, gap, max_steps, timeout)
+    if not (isinstance(max_steps, int) and max_steps >= 10):
+        raise InputError(f"max_steps must be an integer of at least 10, got {max_steps!r}", name="max_steps")
+    try:
+        out = RUNNERS[code](snippet, geometry, densities, ntypes, gap, max_steps, timeout)
+    except InputError as exc:
+        if "did not end within" not in str(exc):
+            raise
+        return {"code": code, "version": version(code), "eps": 0.0, "stuck": True, "duration": None,
+                "steps_per_collision": None, "rebound_speed": 0.0, "contact_time": None, "max_overlap": None,
+                "max_force": None}
     masses = geometry["masses"]
     m_eff = masses[0] if wall is not None else masses[0] * masses[1] / (masses[0] + masses[1])
-    return {"code": code, "version": out["version"], "eps": out["eps"], "duration": out["steps"] * out["dt"],
+    return {"code": code, "version": out["version"], "eps": out["eps"], "stuck": False,
+            "duration": out["steps"] * out["dt"],
             "steps_per_collision": out["steps"], "rebound_speed": out["eps"] * g,
             "contact_time": _contact_time(out["steps"], out["edges"]) * out["dt"], "max_overlap": out["peak"],
             "max_force": m_eff * out["jump"] / out["dt"]}

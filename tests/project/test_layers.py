@@ -14,7 +14,7 @@ PACKAGE = Path(__file__).resolve().parents[2] / "derivation"
 
 #: the package's layers, lowest first; the package face (``derivation/__init__.py``, ``__main__``) is on top
 LAYERS = ("ground", "stages", "arbiter", "codegen", "applications", "interfaces", "face")
-GROUND = {"checks", "model", "version", "progress"}
+GROUND = {"checks", "model", "adhesion", "version", "progress"}
 #: third-party modules that may be imported inside a function (their import costs time that most calls never need)
 HEAVY = {"sympy", "scipy", "matplotlib", "nbformat", "nbclient", "multiprocessing", "mpl_toolkits", "tqdm"}
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 from ...checks import InputError
 
-__all__ = ["CODES", "TARGETS", "TIMESTEP_CODES", "Target", "target"]
+__all__ = ["CODES", "TARGETS", "TIMESTEP_CODES", "Target", "target", "ADHESIVE_TARGETS", "adhesive_writer"]
 
 #: The codes, one module each.
 CODES = ("lammps", "liggghts", "mercurydpm", "yade", "kratos")
@@ -117,3 +117,43 @@ def target(spec, model=None):
     first = chosen[0]
     return Target(first.code, first.version, first.writer, tuple(m for t in chosen for m in t.models),
                   first.takes_criterion, first.note, first.default)
+
+
+def _collect_adhesive():
+    out = {}
+    for code in CODES:
+        module = importlib.import_module(f".{code}", __name__)
+        for law, (writer, model) in getattr(module, "ADHESIVE", {}).items():
+            out[code, law] = (writer, model)
+    return out
+
+
+#: The adhesive snippets, ``{(code, adhesion): (writer, model)}``: ``writer(eps, g, Y, nu, radii, density, value,
+#: velocities, wall=, friction=, eps_tol=)`` writes the code's law ``model`` with the adhesive law ``adhesion``.
+ADHESIVE_TARGETS = _collect_adhesive()
+
+
+def adhesive_writer(code, adhesion):
+    """``(writer, model)`` of :data:`ADHESIVE_TARGETS` for ``--for CODE --adhesion LAW``.
+
+    Raises
+    ------
+    derivation.checks.InputError
+        Naming ``for``, for a code (or version) without a snippet of this adhesive law.
+
+    Examples
+    --------
+    >>> adhesive_writer("lammps", "dmt")[1]
+    'viscoelastic'
+    >>> adhesive_writer("kratos", "dmt")
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: for: adhesive snippets are written for lammps (dmt), liggghts (sjkr, sjkr2); not for kratos with dmt
+    """
+    if (code, adhesion) in ADHESIVE_TARGETS:
+        return ADHESIVE_TARGETS[code, adhesion]
+    codes = {}
+    for c, law in ADHESIVE_TARGETS:
+        codes.setdefault(c, []).append(law)
+    listed = ", ".join(f"{c} ({', '.join(laws)})" for c, laws in codes.items())
+    raise InputError(f"for: adhesive snippets are written for {listed}; not for {code} with {adhesion}", name="for")

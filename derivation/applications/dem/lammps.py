@@ -16,7 +16,10 @@ import math
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from ...checks import interval, positive
+from ...adhesion import adhesive_term
+from ...arbiter.adhesion import collide_adhesive
+from ...checks import InputError, interval, positive
+from ..adhesion import calibrate_contact
 from ..conversions import CONVERSIONS
 from ..materials import effective_modulus
 from ..timestep import expected_error, measured_version, steps_per_collision
@@ -38,7 +41,8 @@ from .common import (
     types_of,
 )
 
-__all__ = ["lammps", "lammps_tsuji", "lammps_linear", "LAMMPS_LOG", "TARGETS", "LammpsContact", "Viscoelastic",
+__all__ = ["lammps", "lammps_tsuji", "lammps_linear", "lammps_dmt", "LAMMPS_LOG", "TARGETS", "ADHESIVE", "LammpsContact",
+           "Viscoelastic", "AdhesiveViscoelastic", "dmt_text",
            "Restitution", "viscoelastic_parameters", "viscoelastic_text", "restitution_parameters",
            "restitution_text"]
 
@@ -329,6 +333,121 @@ def _lammps_log(eps, g, Y, nu, radii, density, velocities, wall, friction, crite
 #: LAMMPS 22 Jul 2025's damping coeff_restitution (without, with limit_damping), by normal model and criterion
 LAMMPS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz", "hooke")
               if c.code == "LAMMPS" and "coeff_restitution" in c.setting and style in c.setting}
+
+
+@dataclass(frozen=True)
+class AdhesiveViscoelastic:
+    """The parameters of LAMMPS's DMT snippet (:func:`lammps_dmt`): the calibrated ``A`` (the damping that gives the
+    target with the attraction on), ``eta_n0 = 2 A E_eff / m_eff``, the ``E`` given to ``dmt``, the surface energy,
+    the sticking velocity, the timestep and the error LAMMPS's integrator is expected to add to eps there."""
+    timestep: float
+    expected_error: float
+    A: float
+    rho: float
+    eta_n0: float
+    E_lammps: float
+    nu: float
+    surface_energy: float
+    g_sticking: float
+    E_eff: float
+    m_eff: float
+    R_eff: float
+    collision_time: float
+    eps: float = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    radius: float = field(metadata=HIDDEN)
+    density: float = field(metadata=HIDDEN)
+    wall: bool = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
+    code: ClassVar[str] = "lammps"
+
+
+def lammps_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=False, friction=None, eps_tol=1e-4):
+    """LAMMPS input for the paper's law with DMT adhesion: ``pair_style granular`` with ``dmt E eta_n0 nu gamma``
+    and ``damping viscoelastic``, one particle type.
+
+    LAMMPS's ``dmt`` is ``hertz/material``'s force minus ``F_pulloff = 4 pi gamma R_eff`` while the spheres
+    overlap, and ``damping viscoelastic`` damps with ``eta_n0 m_eff a delta'``, ``a = sqrt(R_eff delta)``
+    (LAMMPS 22 Jul 2025, src/GRANULAR/gran_sub_mod_normal.cpp, GranSubModNormalDMT): the paper's law with the
+    constant attraction of :mod:`derivation.adhesion`, the contact ending at zero overlap (criterion xi).  The
+    damping is calibrated with the attraction on (:func:`derivation.applications.adhesion.calibrate_contact`);
+    LAMMPS refuses ``damping tsuji`` and ``coeff_restitution`` with a cohesive model (the audit runs it).  The
+    timestep: the measured error constant of LAMMPS's viscoelastic law at the target, over the collision with
+    the attraction (longer than without; the tests measure the error of the printed step in LAMMPS).
+
+    Returns
+    -------
+    Snippet
+        Its ``parameters`` (:class:`AdhesiveViscoelastic`) and its ``text``.
+
+    Examples
+    --------
+    >>> p = lammps_dmt(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    >>> [line.split()[:4] + line.split()[7:8] for line in p.text.splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1', 'dmt', '0.05']]
+    """
+    if len(radii) != 1:
+        raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
+    radius = radii[0]
+    r = calibrate_contact(eps, g, Y, nu, radius, density, "dmt", surface_energy, "viscoelastic", wall)
+    E_eff = effective_modulus(Y, nu)   # a wall has the sphere's material (as LAMMPS's wall/gran takes it)
+    E_lammps = Y
+    speeds = [g] + [positive(v, "at") for v in velocities]
+    per = adhesive_term("dmt", surface_energy, radius, None if wall else radius).per_mass(r.m_eff)
+    times = []
+    for v in speeds:
+        c = collide_adhesive(v, r.damping, r.stiffness, per)
+        if not c.stuck:
+            times.append((c.duration, c.eps))
+    if not times:
+        raise InputError(f"g: the spheres stick at every speed given (g_sticking = {r.g_sticking:.6g} m/s)", name="g")
+    dt = round_down(min(t / steps_per_collision("lammps", e, eps_tol, "xi") for t, e in times))
+    worst = max(expected_error("lammps", e, t / dt, "xi") for t, e in times)
+    friction = None if friction is None else interval(friction, "friction", 0, 10)
+    p = AdhesiveViscoelastic(dt, worst, r.damping, r.stiffness, 2 * r.damping * E_eff / r.m_eff, E_lammps, nu,
+                             r.value, r.g_sticking, E_eff, r.m_eff, r.R_eff, min(t for t, _ in times), eps, g, radius,
+                             density, wall, friction, eps_tol)
+    return Snippet(p, dmt_text(p))
+
+
+def dmt_text(p):
+    """The input lines of the :class:`AdhesiveViscoelastic` parameters ``p``."""
+    tangential = ("tangential linear_nohistory 0.0 0.0" if p.friction is None
+                  else f"tangential mindlin NULL 1.0 {p.friction!r}")
+    what = "one sphere on a wall" if p.wall else "two like spheres"
+    normal = f"dmt {p.E_lammps!r} {p.eta_n0!r} {p.nu!r} {p.surface_energy!r} {tangential} damping viscoelastic"
+    lines = [
+        f"# derivation calibrate --adhesion dmt: eps = {p.eps} at g = {p.g} m/s ({what}) with the surface energy "
+        f"gamma = {p.surface_energy!r} J/m^2: A = {p.A!r} s (criterion xi: the contact ends at zero overlap)",
+        f"# R = {p.radius!r} m, density = {p.density!r} kg/m^3; m_eff = {p.m_eff:.6g} kg, R_eff = {p.R_eff!r} m, "
+        f"pull-off force 4 pi gamma R_eff = {4 * math.pi * p.surface_energy * p.R_eff:.6g} N",
+        f"# eta_n0 = 2 A E_eff / m_eff; below g_sticking = {p.g_sticking:.6g} m/s the spheres stay together (eps = 0)",
+        "# LAMMPS refuses damping tsuji and coeff_restitution with a cohesive normal model: viscoelastic it is",
+        friction_text(p.friction, "#"),
+        f"# shortest collision at the speeds given: {p.collision_time:.4e} s -> timestep {p.timestep!r} s, "
+        f"expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"# run as printed in LAMMPS {measured_version('lammps')} (pip install \"lammps[mpi]\"); needs the GRANULAR "
+        "package",
+        "units si               # before the box is created",
+        "atom_style sphere",
+        "comm_modify vel yes    # ghost atoms carry velocities (needed by granular pair styles)",
+    ] + (["boundary p p f        # the wall z = 0 needs a non-periodic z (fix wall/gran refuses a periodic one)"]
+         if p.wall else []) + [
+        "# ... create the box and the atoms here (one atom type) ...",
+        "pair_style granular",
+        f"pair_coeff 1 1 {normal}",
+    ]
+    if p.wall:
+        lines += ["group type1 type 1",
+                  f"fix wall1 type1 wall/gran granular {normal} zplane 0.0 NULL   # the wall's plane: adapt"]
+    lines.append(f"timestep {p.timestep!r}")
+    return "\n".join(lines + _run_lines(p.radius))
+
+
+#: The adhesive snippets of this module: ``{adhesion: (writer, model)}`` (``derivation calibrate --adhesion ... --for
+#: lammps``).
+ADHESIVE = {"dmt": (lammps_dmt, "viscoelastic")}
 
 
 #: The snippets of this module: ``(version, writer, models, takes_criterion, note)``; the first is ``--for lammps``'s

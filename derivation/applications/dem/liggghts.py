@@ -8,16 +8,20 @@ LIGGGHTS has no viscoelastic damping; its ``hertz`` model is the Tsuji law with 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from ...checks import InputError, interval
+from ...adhesion import adhesive_term
+from ...arbiter.adhesion import collide_adhesive
+from ...checks import InputError, interval, positive
+from ..adhesion import calibrate_contact
 from ..conversions import CONVERSIONS, eps_of_u
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import HIDDEN, LogSetup, Snippet, cost_lines, friction_text, log_setup, round_down
 
-__all__ = ["liggghts", "liggghts_linear", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS", "Restitution",
-           "parameters", "text"]
+__all__ = ["liggghts", "liggghts_linear", "liggghts_cohesion", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS",
+           "ADHESIVE", "Restitution", "Cohesion", "parameters", "text", "cohesion_text"]
 
 
 #: The LIGGGHTS release whose input syntax the snippets use (the OS package ``liggghts``).
@@ -198,6 +202,146 @@ def _liggghts(eps, g, Y, nu, radii, density, velocities, wall, friction, criteri
 #: off, on)
 LIGGGHTS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz", "hooke")
                 if c.code == "LIGGGHTS" and style in c.setting}
+
+
+@dataclass(frozen=True)
+class Cohesion:
+    """The parameters of LIGGGHTS's cohesive snippet (:func:`liggghts_cohesion`): the ``coefficientRestitution``
+    whose damping gives the target with the cohesion on, the Tsuji law's ``u`` and ``c`` it stands for, the
+    cohesion energy density, the sticking velocity, the timestep and the expected error in eps there."""
+    coefficient_restitution: float
+    u: float
+    c: float
+    k: float
+    cohesion_energy_density: float
+    g_sticking: float
+    m_eff: float
+    R_eff: float
+    timestep: float
+    expected_error: float
+    collision_time: float
+    cohesion: str = field(metadata=HIDDEN)
+    eps: float = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    Y: float = field(metadata=HIDDEN)
+    nu: float = field(metadata=HIDDEN)
+    radius: float = field(metadata=HIDDEN)
+    density: float = field(metadata=HIDDEN)
+    wall: bool = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
+    code: ClassVar[str] = "liggghts"
+
+
+def liggghts_cohesion(eps, g, Y, nu, radii, density, cohesion_energy_density, velocities=(), wall=False,
+                      friction=None, eps_tol=1e-4, cohesion="sjkr"):
+    """LIGGGHTS input for the Tsuji law with ``cohesion sjkr`` (or ``sjkr2``), one particle type.
+
+    LIGGGHTS's ``hertz`` model damps as the Tsuji law with ``u = sqrt(5) |beta|`` whatever the cohesion
+    (src/normal_model_hertz.h:237; the cohesion model adds its force afterwards, src/cohesion_model_sjkr.h:66-72):
+    its ``coefficientRestitution`` is then not the eps it gives.  Printed here is the input whose ``u`` gives the
+    target with the cohesion on (:func:`derivation.applications.adhesion.calibrate_contact`, model tsuji), and
+    the sticking velocity.  The contact ends at zero overlap (``limitForce off``; criterion xi).
+
+    Returns
+    -------
+    Snippet
+        Its ``parameters`` (:class:`Cohesion`) and its ``text``.
+
+    Examples
+    --------
+    >>> p = liggghts_cohesion(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 3e5)
+    >>> [line.split()[:4] for line in p.text.splitlines() if line.startswith("fix m5")]
+    [['fix', 'm5', 'all', 'property/global']]
+    """
+    if len(radii) != 1:
+        raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
+    if cohesion not in ("sjkr", "sjkr2"):
+        raise InputError(f"cohesion must be sjkr or sjkr2, got {cohesion!r}", name="cohesion")
+    radius = radii[0]
+    r = calibrate_contact(eps, g, Y, nu, radius, density, cohesion, cohesion_energy_density, "tsuji", wall)
+    u = r.damping / math.sqrt(r.stiffness)           # the Tsuji law: u = c / sqrt(k)
+    beta = u / math.sqrt(5.0)
+    if not beta < 1:
+        raise InputError(f"eps: with this cohesion the target needs u = {u:.4g} >= sqrt(5), beyond any "
+                         "coefficientRestitution of LIGGGHTS's hertz model", name="eps")
+    e = math.exp(-math.pi * beta / math.sqrt(1.0 - beta * beta))
+    if not e > 0.05:
+        raise InputError(f"eps: {LIGGGHTS_VERSION} requires 0.05 < coefficientRestitution <= 1 "
+                         f"(src/global_properties.cpp:488); with this cohesion the target needs {e:.4g}", name="eps")
+    per = adhesive_term(cohesion, cohesion_energy_density, radius, None if wall else radius).per_mass(r.m_eff)
+    times = []
+    for v in [g] + [positive(x, "at") for x in velocities]:
+        c = collide_adhesive(v, r.damping, r.stiffness, per, r.model)
+        if not c.stuck:
+            times.append((c.duration, c.eps))
+    if not times:
+        raise InputError(f"g: the spheres stick at every speed given (g_sticking = {r.g_sticking:.6g} m/s)", name="g")
+    dt = round_down(min(t / steps_per_collision("liggghts", x, eps_tol, "xi") for t, x in times))
+    worst = max(expected_error("liggghts", x, t / dt, "xi") for t, x in times)
+    friction = None if friction is None else interval(friction, "friction", 0, 10)
+    p = Cohesion(e, u, r.damping, r.stiffness, r.value, r.g_sticking, r.m_eff, r.R_eff, dt, worst,
+                 min(t for t, _ in times), cohesion, eps, g, Y, nu, radius, density, wall, friction, eps_tol)
+    return Snippet(p, cohesion_text(p))
+
+
+def cohesion_text(p):
+    """The input lines of the :class:`Cohesion` parameters ``p``."""
+    types = 2 if p.wall else 1     # the wall is a material of its own (type 2), of the sphere's material
+    what = "one sphere on a wall" if p.wall else "two like spheres"
+    mu = 0.0 if p.friction is None else p.friction
+    lines = [
+        f"# derivation calibrate --adhesion {p.cohesion} --for liggghts: the Tsuji law (pair_style gran model hertz) "
+        f"with cohesion {p.cohesion}, criterion xi (limitForce off)",
+        f"# eps = {p.eps} at g = {p.g} m/s ({what}) with cohesionEnergyDensity = {p.cohesion_energy_density!r} "
+        f"J/m^3: LIGGGHTS's damping ignores the cohesion,",
+        f"# so coefficientRestitution = {p.coefficient_restitution!r} (u = {p.u!r}) is the input that gives the "
+        "target with it, not the target",
+        f"# R = {p.radius!r} m, Y = {p.Y!r} Pa, nu = {p.nu!r}, density = {p.density!r} kg/m^3; m_eff = {p.m_eff:.6g} "
+        f"kg; below g_sticking = {p.g_sticking:.6g} m/s the spheres stay together (eps = 0)",
+        friction_text(p.friction, "#"),
+        f"# shortest collision at the speeds given: {p.collision_time:.4e} s -> timestep {p.timestep!r} s, expected "
+        f"error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
+        "atom_style granular",
+        "atom_modify map array",
+        "communicate single vel yes",
+        "newton off",
+        "units si",
+        "hard_particles yes    # LIGGGHTS refuses Young's moduli above 1e9 Pa in SI units without it",
+        "# ... create the box and the atoms here (one atom type) ...",
+        f"neighbor {0.1 * p.radius!r} bin",
+        "neigh_modify delay 0 every 1 check yes   # lists rebuilt as soon as an atom may have moved half the skin",
+        "fix m1 all property/global youngsModulus peratomtype " + " ".join([repr(p.Y)] * types),
+        "fix m2 all property/global poissonsRatio peratomtype " + " ".join([repr(p.nu)] * types),
+        f"fix m3 all property/global coefficientRestitution peratomtypepair {types} "
+        + " ".join([repr(p.coefficient_restitution)] * types**2),
+        f"fix m4 all property/global coefficientFriction peratomtypepair {types} " + " ".join([repr(mu)] * types**2),
+        f"fix m5 all property/global cohesionEnergyDensity peratomtypepair {types} "
+        + " ".join([repr(p.cohesion_energy_density)] * types**2),
+        f"pair_style gran model hertz tangential history cohesion {p.cohesion}",
+        "pair_coeff * *",
+    ]
+    if p.wall:
+        lines += ["group type1 type 1",
+                  f"fix wall1 type1 wall/gran model hertz tangential history cohesion {p.cohesion} primitive type 2 "
+                  "zplane 0.0   # the wall's plane: adapt"]
+    lines += [f"timestep {p.timestep!r}",
+              "fix integrate all nve/sphere   # the integrator the timestep was measured with; one per atom, no other"]
+    return "\n".join(lines)
+
+
+def _cohesion_writer(cohesion):
+    def write(eps, g, Y, nu, radii, density, cohesion_energy_density, velocities=(), wall=False, friction=None,
+              eps_tol=1e-4):
+        return liggghts_cohesion(eps, g, Y, nu, radii, density, cohesion_energy_density, velocities, wall, friction,
+                                 eps_tol, cohesion)
+    write.__name__ = f"liggghts_{cohesion}"
+    return write
+
+
+#: The adhesive snippets of this module: ``{adhesion: (writer, model)}``.
+ADHESIVE = {"sjkr": (_cohesion_writer("sjkr"), "tsuji"), "sjkr2": (_cohesion_writer("sjkr2"), "tsuji")}
 
 
 #: The snippets of this module (see :data:`derivation.applications.dem.lammps.TARGETS`).

@@ -31,7 +31,7 @@ NAME = "calibrate"
 #: the stiffness flags of the two parameter conventions, and what to say when one is given to the other
 #: The parts of the command loaded only when asked for (``--data``: the fit; ``--for``: the DEM codes), so that
 #: one measurement loads neither
-_PARTS = {"data": "calibrate_data", "for": "calibrate_for"}
+_PARTS = {"data": "calibrate_data", "for": "calibrate_for", "adhesion": "calibrate_adhesion"}
 _FOREIGN = {"k": "--k belongs to the other models; the model viscoelastic takes --rho or the material data",
             "rho": "--rho belongs to the model viscoelastic; give --k for the model {name}"}
 
@@ -77,6 +77,16 @@ def add_parser(sub):
                         "mercurydpm, yade (the installed 2023.02a: --model tsuji --criterion force), yade@2024.02a "
                         "(vn: the viscoelastic law; not run here) or kratos (Kratos DEM 10.4.4: --model tsuji "
                         "--criterion force)")
+    p.add_argument("--adhesion", default=None,
+                   help="an adhesive contact (needs the material data and --g): dmt (a constant attraction 4 pi gamma "
+                        "R_eff while the spheres overlap; --surface-energy), sjkr or sjkr2 (LIGGGHTS's cohesion, "
+                        "proportional to the contact area; --cohesion-energy-density); prints the damping and the "
+                        "sticking velocity g_sticking below which the spheres stay together; with --for: lammps "
+                        "(dmt) or liggghts (sjkr, sjkr2, --model tsuji)")
+    p.add_argument("--surface-energy", default=None,
+                   help="with --adhesion dmt: the surface energy gamma (J/m^2, as LAMMPS's dmt takes it); 0: no adhesion")
+    p.add_argument("--cohesion-energy-density", default=None,
+                   help="with --adhesion sjkr or sjkr2: LIGGGHTS's cohesionEnergyDensity (J/m^3); 0: no adhesion")
     p.add_argument("--eps-tol", default=None,
                    help="with --for lammps, liggghts, yade, kratos or mercurydpm: the largest error in eps the code's integrator may add at "
                         "the printed timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured "
@@ -90,6 +100,11 @@ def run(args, out):
     """Run ``derivation calibrate`` with the parsed ``args``, writing its output to the stream ``out``."""
     criterion_given = args.criterion is not None
     criterion = criterion_from(args.criterion or "xi", "--criterion")
+    if any(getattr(args, n) is not None for n in ("adhesion", "surface_energy", "cohesion_energy_density")):
+        if args.eps is None:
+            raise InputError("calibrate --adhesion needs --eps (the measured coefficient of restitution)")
+        command(_PARTS["adhesion"]).run(args, model_of(args), criterion, out, criterion_given)
+        return
     if args.data is not None:
         command(_PARTS["data"]).run(args, criterion, criterion_given, out)
         return

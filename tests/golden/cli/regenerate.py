@@ -63,6 +63,17 @@ def commands():
             c.append(f"calibrate --model tsuji --eps 0.5 --k 1e5 --for {code} --format {fmt}")
             c.append(f"calibrate --model hertz-dashpot --eps 0.5 --k 1e9 --g 1 --criterion force --for {code} "
                      f"--format {fmt}")
+    # adhesive contacts (100 um aluminium spheres): the damping, g_sticking and the snippets
+    powder = "--young 7e10 --poisson 0.3 --radius 5e-5 --density 2700"
+    for fmt in ("text", "json"):
+        c.append(f"calibrate --eps 0.8 --g 0.05 {powder} --adhesion dmt --surface-energy 0.05 --at 0.001,1 "
+                 f"--format {fmt}")
+        c.append(f"calibrate --eps 0.8 --g 0.05 {powder} --adhesion sjkr2 --cohesion-energy-density 3e8 --model tsuji "
+                 f"--wall --format {fmt}")
+        c.append(f"calibrate --eps 0.8 --g 0.05 {powder} --adhesion dmt --surface-energy 0.05 --for lammps "
+                 f"--format {fmt}")
+        c.append(f"calibrate --eps 0.8 --g 0.05 {powder} --adhesion sjkr --cohesion-energy-density 3e8 --model tsuji "
+                 f"--for liggghts --format {fmt}")
     c += ["codegen", "codegen --target c", "codegen --model tsuji", "codegen --model hunt-crossley"]
     c += ["series --order 1e1", "series --order 5 --model kelvin", "coefficients --order 0",
           "coefficients --order 3 --digits 5000", "coefficients --order 3 --model tsuji --exact",

@@ -1,0 +1,91 @@
+"""The adhesive snippets run in the real codes (LAMMPS dmt, LIGGGHTS cohesion sjkr and sjkr2): eps within the
+tolerance of the printed timestep at materials the snippets were not written for, sticking below the predicted
+sticking velocity and not above it, and what each code does with its restitution input when adhesion is on."""
+
+import math
+
+import numpy as np
+import pytest
+
+from derivation.adhesion import adhesive_term
+from derivation.applications.dem.lammps import lammps_dmt
+from derivation.applications.dem.liggghts import liggghts_cohesion
+from derivation.applications.runners import measure
+from derivation.arbiter.adhesion import collide_adhesive
+from derivation.checks import InputError
+from derivation.model import MODELS
+from tests.applications.test_dem_codes import need
+
+pytestmark = pytest.mark.slow
+
+
+def _materials(seed):
+    # fine powders: 20-200 um, 1-100 GPa; adhesion strong enough to stick at centimetres per second
+    rng = np.random.default_rng(seed)
+    R = float(10 ** rng.uniform(-4.7, -3.7))
+    D = float(rng.uniform(1000, 8000))
+    Y = float(10 ** rng.uniform(9, 11))
+    nu = float(rng.uniform(0.2, 0.4))
+    return R, D, Y, nu
+
+
+CASES = [("lammps", "dmt", 0), ("lammps", "dmt", 1), ("liggghts", "sjkr", 2), ("liggghts", "sjkr2", 3)]
+
+
+def _snippet(code, law, eps, g, Y, nu, R, D, wall):
+    if code == "lammps":
+        gamma = 0.02 * Y / 7e10 * (R / 5e-5) ** 0.2    # stickiness of the order of the material's stiffness
+        return lammps_dmt(eps, g, Y, nu, [R], D, gamma, wall=wall), gamma
+    K = 3e8 * (Y / 7e10) ** 0.5
+    return liggghts_cohesion(eps, g, Y, nu, [R], D, K, wall=wall, cohesion=law), K
+
+
+@pytest.mark.parametrize("wall", [False, True], ids=["pair", "wall"])
+@pytest.mark.parametrize("code, law, seed", CASES, ids=[f"{c}-{a}-{s}" for c, a, s in CASES])
+def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, law, seed, wall):
+    need(code)
+    R, D, Y, nu = _materials(seed)
+    eps, g = 0.75, 0.1
+    snippet, value = _snippet(code, law, eps, g, Y, nu, R, D, wall)
+    p = snippet.parameters
+    where = {"wall": 1} if wall else {}
+    r = measure(code, snippet.text, g, [R], [D], **where)
+    assert not r["stuck"] and abs(r["eps"] - eps) < 1e-4, (r, p)
+    # the sticking velocity: the contact lasts (20 000 steps, tens of collision times) below it, ends above it with
+    # the eps that the integration predicts there (the integrator's error grows where eps is steep in g)
+    model = MODELS["viscoelastic" if code == "lammps" else "tsuji"]
+    damping = p.A if code == "lammps" else p.c
+    stiffness = p.rho if code == "lammps" else p.k
+    term = adhesive_term("dmt" if code == "lammps" else law, value, R, None if wall else R).per_mass(p.m_eff)
+    below = measure(code, snippet.text, 0.95 * p.g_sticking, [R], [D], max_steps=20000, **where)
+    assert below["stuck"], below
+    above = measure(code, snippet.text, 1.2 * p.g_sticking, [R], [D], max_steps=200000, **where)
+    predicted = collide_adhesive(1.2 * p.g_sticking, damping, stiffness, term, model).eps
+    assert not above["stuck"] and abs(above["eps"] - predicted) < 1e-3, (above, predicted)
+
+
+def test_lammps_refuses_its_restitution_inputs_with_dmt():
+    # LAMMPS 22 Jul 2025, src/GRANULAR/granular_model.cpp:271: "Cannot use ... model with a cohesive normal model"
+    need("lammps")
+    p = lammps_dmt(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    for damping in ("tsuji", "coeff_restitution"):
+        text = p.text.replace(f"{p.parameters.eta_n0!r} 0.3 0.05", "0.8 0.3 0.05").replace(
+            "damping viscoelastic", f"damping {damping}")
+        with pytest.raises(InputError, match=f"Cannot use {damping} model with a cohesive normal model"):
+            measure("lammps", text, 0.05, [5e-5], [2700.0])
+
+
+@pytest.mark.parametrize("law", ["sjkr", "sjkr2"])
+def test_liggghts_damping_ignores_the_cohesion(law):
+    # coefficientRestitution = the target with the cohesion on: LIGGGHTS's hertz damping is the Tsuji law's for that
+    # e, and the cohesion then takes more; what it gives is what the integration of that law with the cohesion gives
+    need("liggghts")
+    R, D, Y, nu, K, g, e = 5e-5, 2700.0, 7e10, 0.3, 3e7, 0.05, 0.8
+    q = liggghts_cohesion(0.9, g, Y, nu, [R], D, K, cohesion=law)
+    text = q.text.replace(f"peratomtypepair 1 {q.parameters.coefficient_restitution!r}", f"peratomtypepair 1 {e!r}")
+    measured = measure("liggghts", text, g, [R], [D])["eps"]
+    beta = math.log(e) / math.sqrt(math.log(e) ** 2 + math.pi**2)
+    c = math.sqrt(5.0) * abs(beta) * math.sqrt(q.parameters.k)
+    term = adhesive_term(law, K, R, R).per_mass(q.parameters.m_eff)
+    predicted = collide_adhesive(g, c, q.parameters.k, term, MODELS["tsuji"]).eps
+    assert abs(measured - predicted) < 1e-4 and predicted < e - 0.01, (measured, predicted)

@@ -1,0 +1,80 @@
+"""``derivation calibrate --adhesion``: the damping and the sticking velocity of an adhesive contact, its JSON, its
+snippets, and one clear line for every bad input, before any work."""
+
+import json
+
+import pytest
+
+from tests.conftest import run_cli
+
+MATERIAL = ["--young", "7e10", "--poisson", "0.3", "--radius", "5e-5", "--density", "2700"]
+
+
+def _json(*args):
+    r = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", *MATERIAL, *args, "--format", "json")
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    return json.loads(r.stdout)
+
+
+def test_json_names_the_adhesion_and_the_sticking_velocity():
+    d = _json("--adhesion", "dmt", "--surface-energy", "0.05", "--at", "0.001,1")
+    assert d["adhesion"] == {"name": "dmt", "surface_energy": "0.05"} and d["criterion"] == "xi"
+    assert 0 < float(d["g_sticking"]) < 0.05 and isinstance(d["g_sticking"], str)
+    assert [p["stuck"] for p in d["predictions"]] == [True, False]
+    assert abs(float(d["eps_direct_integration"]) - 0.8) < 1e-9
+
+
+def test_zero_surface_energy_is_the_law_without_adhesion():
+    # a second route: the calibration of the law without adhesion (the certified module, not an integration)
+    d = _json("--adhesion", "dmt", "--surface-energy", "0")
+    plain = json.loads(run_cli("calibrate", "--eps", "0.8", "--g", "0.05", *MATERIAL, "--format", "json").stdout)
+    assert d["g_sticking"] == "0.0"
+    assert float(d["A"]) == pytest.approx(float(plain["A"]), rel=1e-9)
+    assert float(d["rho"]) == pytest.approx(float(plain["rho"]), rel=1e-14)
+
+
+def test_the_cohesion_laws_and_the_tsuji_model():
+    a = _json("--adhesion", "sjkr", "--cohesion-energy-density", "3e8", "--model", "tsuji")
+    b = _json("--adhesion", "sjkr2", "--cohesion-energy-density", "3e8", "--model", "tsuji")
+    assert a["parameter"] == "c" and 0 < float(a["g_sticking"]) < float(b["g_sticking"]) < 0.05  # sjkr2: twice the area
+
+
+@pytest.mark.parametrize("code, law, flag, model", [("lammps", "dmt", "--surface-energy", "viscoelastic"),
+                                                    ("liggghts", "sjkr", "--cohesion-energy-density", "tsuji")])
+def test_snippets_for_the_codes(code, law, flag, model):
+    value = "0.05" if law == "dmt" else "3e8"
+    d = _json("--adhesion", law, flag, value, "--model", model, "--for", code)
+    assert d["adhesion"]["name"] == law and float(d["g_sticking"]) > 0 and "snippet" in d
+    text = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", *MATERIAL, "--adhesion", law, flag, value, "--model",
+                   model, "--for", code).stdout
+    assert ("dmt 70000000000.0" in text) if code == "lammps" else (f"cohesion {law}" in text)
+
+
+BAD = [
+    (["--adhesion", "jkr", "--surface-energy", "1"], "--adhesion"),
+    (["--adhesion", "dmt"], "--surface-energy"),
+    (["--surface-energy", "1"], "--surface-energy"),
+    (["--cohesion-energy-density", "1"], "--cohesion-energy-density"),
+    (["--adhesion", "dmt", "--surface-energy", "-1"], "--surface-energy"),
+    (["--adhesion", "dmt", "--surface-energy", "nan"], "--surface-energy"),
+    (["--adhesion", "dmt", "--surface-energy", "inf"], "--surface-energy"),
+    (["--adhesion", "sjkr", "--surface-energy", "1"], "--surface-energy"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--criterion", "force"], "--criterion"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "kratos"], "--for"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "liggghts"], "--for"),
+    (["--adhesion", "sjkr", "--cohesion-energy-density", "1", "--for", "liggghts"], "--model"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--model", "linear"], "--model"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--eps-tol", "1e-3"], "--eps-tol"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--data", "x.csv"], "--data"),
+]
+
+
+@pytest.mark.parametrize("args, flag", BAD, ids=[" ".join(a) for a, _ in BAD])
+def test_bad_adhesion_input_is_one_line_naming_the_flag(args, flag):
+    r = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", *MATERIAL, *args)
+    assert r.returncode == 2 and r.stdout == "" and r.stderr.count("\n") == 1 and flag in r.stderr, r.stderr
+
+
+def test_the_material_data_are_needed():
+    r = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", "--rho", "1e10", "--adhesion", "dmt", "--surface-energy", "1")
+    assert r.returncode == 2 and "--rho" in r.stderr and "material" in r.stderr
