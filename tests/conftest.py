@@ -67,6 +67,12 @@ SLOW_DOCTESTS = frozenset({
     "derivation.stages.survey.survey",
     "derivation.codegen.approximation.build",
     "derivation.stages.closed_forms.search_closed_form",
+    "derivation.arbiter.verification.series_values",
+    "derivation.applications.adhesion.calibrate_contact",
+    "derivation.applications.adhesion.predict_adhesive",
+    "derivation.applications.dem.lammps.lammps_dmt",
+    "derivation.applications.dem.kratos.kratos_dmt",
+    "derivation.applications.dem.liggghts.liggghts_cohesion",
 })
 
 

@@ -28,12 +28,12 @@ __all__ = ["calibrate_adhesive", "calibrate_dmt", "calibrate_dmt_from_sticking",
            "AdhesiveCalibration", "predict_adhesive"]
 
 
-def _eps(g, damping, k, f, model):
-    r = collide_adhesive(g, damping, k, f, model)
+def _eps(g, damping, k, f, model, clip=False):
+    r = collide_adhesive(g, damping, k, f, model, clip=clip)
     return 0.0 if r.stuck else r.eps
 
 
-def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
+def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12, clip=False):
     """The damping whose adhesive collision at ``g`` with the attraction ``adhesion`` has the coefficient of
     restitution ``eps``.
 
@@ -71,13 +71,13 @@ def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e
 
     lo, hi = 0.0, model.damping_for(1.0, g, k)   # u = 1 to start; doubled until eps falls below the target
     for _ in range(200):
-        if _eps(g, hi, k, f, model) < eps:
+        if _eps(g, hi, k, f, model, clip) < eps:
             break
         lo, hi = hi, 2.0 * hi
     else:  # pragma: no cover
         raise InputError(f"eps: no damping gives {eps} at g = {g}", name="eps")
     # eps falls continuously with the damping (to 0 where the spheres stick): Brent's method on eps - target
-    return brentq(lambda d: _eps(g, d, k, f, model) - eps, lo, hi, xtol=1e-300, rtol=max(rel, 1e-15))
+    return brentq(lambda d: _eps(g, d, k, f, model, clip) - eps, lo, hi, xtol=1e-300, rtol=max(rel, 1e-15))
 
 
 def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
@@ -158,6 +158,8 @@ class AdhesiveCalibration:
         A sphere on a wall (else two like spheres).
     radius : float
         The spheres' radius (m).
+    clip : bool
+        Whether the law's own force was clipped at zero (Kratos).
     """
     model: object
     adhesion: str
@@ -173,9 +175,10 @@ class AdhesiveCalibration:
     eps_check: float
     wall: bool = False
     radius: float = 0.0
+    clip: bool = False
 
 
-def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False):
+def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False, clip=False):
     """The damping that gives ``eps`` at ``g`` for two like spheres (or a sphere on a rigid wall) with the adhesive
     law ``adhesion`` of parameter ``value``, and the sticking velocity that then follows.
 
@@ -195,7 +198,9 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     model : str or Model
         A law with Hertz's elastic force (``a = 3/2``): ``viscoelastic``, ``tsuji``, ``hertz-dashpot``, ...
     wall : bool
-        A sphere on a rigid wall (``m_eff = m``, ``R_eff = R``).
+        A sphere on a wall of its own material (``m_eff = m``, ``R_eff = R``).
+    clip : bool
+        The law's own force clipped at zero, the attraction added after it (Kratos's DMT law).
 
     Returns
     -------
@@ -219,11 +224,11 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     m_eff, R_eff = (m, radius) if wall else (m / 2, radius / 2)
     k = (rho_wall if wall else rho_identical)(Y, nu, radius, density)
     per = term.per_mass(m_eff)
-    damping = calibrate_adhesive(eps, g, k, per, model)
-    check = collide_adhesive(g, damping, k, per, model, rtol=1e-11).eps
-    gs = sticking_velocity(damping, k, per, model) if term.value > 0 else 0.0
+    damping = calibrate_adhesive(eps, g, k, per, model, clip=clip)
+    check = collide_adhesive(g, damping, k, per, model, rtol=1e-11, clip=clip).eps
+    gs = sticking_velocity(damping, k, per, model, clip=clip) if term.value > 0 else 0.0
     return AdhesiveCalibration(model, adhesion, term.value, eps, g, damping, k, m_eff, R_eff, per.force(0.0) if
-                               adhesion == "dmt" else 0.0, gs, check, wall, radius)
+                               adhesion == "dmt" else 0.0, gs, check, wall, radius, clip)
 
 
 def predict_adhesive(calibration, velocities):
@@ -240,6 +245,6 @@ def predict_adhesive(calibration, velocities):
     term = adhesive_term(r.adhesion, r.value, r.radius, None if r.wall else r.radius).per_mass(r.m_eff)
     rows = []
     for v in velocities:
-        c = collide_adhesive(positive(v, "at"), r.damping, r.stiffness, term, r.model)
+        c = collide_adhesive(positive(v, "at"), r.damping, r.stiffness, term, r.model, clip=r.clip)
         rows.append((v, c.eps, c.stuck))
     return rows

@@ -69,7 +69,7 @@ def adhesion_group(g, stiffness, adhesion, model=VISCOELASTIC):
     return adhesion * (g * g / stiffness) ** (1.0 / (a + 1.0)) / (g * g)
 
 
-def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12):
+def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12, clip=False):
     """Integrate one collision with the attraction ``adhesion`` while the spheres overlap.
 
     Parameters
@@ -84,6 +84,10 @@ def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1
     model : derivation.model.Model
     rtol : float
         Relative tolerance of DOP853.
+    clip : bool
+        Whether the law's own force ``k xi^a + c xi^b xi'`` is clipped at zero (Kratos's DMT law: the damping may
+        not pull; the attraction is added after the clip).  The energy still only falls: where the clip acts the
+        spheres separate and the elastic force's power is negative.
 
     Returns
     -------
@@ -114,7 +118,8 @@ def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1
 
     def motion(t, y):
         x = max(y[0], 0.0)
-        return [y[1], force(y[0]) - k * x**a - c * x**b * y[1]]
+        own = k * x**a + c * x**b * y[1]
+        return [y[1], force(y[0]) - (max(own, 0.0) if clip else own)]
 
     def apart(t, y):
         return y[0] if t > 0 else 1.0
@@ -169,7 +174,7 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
     return collide_adhesive(g, damping, stiffness, nonnegative(adhesion, "adhesion"), model, rtol)
 
 
-def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-10):
+def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-10, clip=False):
     """The speed ``g_s`` below which the spheres stick (bisection on :func:`collide_adhesive`, each stuck side
     certified by the energy), to the relative tolerance ``rel``: the lowest speed above which they part.  A law
     whose damping grows with the speed (the paper's: at strong damping the rebound speed saturates while the work
@@ -196,7 +201,7 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
     a = float(model.a)
     g = _speed_scale(term, k, a)
     for _ in range(200):  # bracket: stuck at lo, free at hi
-        if collide_adhesive(g, damping, k, term, model).stuck:
+        if collide_adhesive(g, damping, k, term, model, clip=clip).stuck:
             lo, g = g, 2.0 * g
             # where the damping grows with the speed (the paper's law: u ~ g^(1/5)) the rebound speed saturates
             # while the work of adhesion grows with the overlap: such a law may stick at every speed
@@ -211,7 +216,7 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
         raise InputError("no sticking velocity found between the speeds tried")
     while hi - lo > rel * hi:
         mid = 0.5 * (lo + hi)
-        if collide_adhesive(mid, damping, k, term, model).stuck:
+        if collide_adhesive(mid, damping, k, term, model, clip=clip).stuck:
             lo = mid
         else:
             hi = mid

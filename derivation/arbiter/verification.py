@@ -253,9 +253,9 @@ def compare_mp(damping, stiffness, velocities, digits, terms=None, criterion="xi
 
     Examples
     --------
-    >>> row = compare_mp("0.1", "1", ["1"], 16)[0]
-    >>> abs(float(row.eps_error)) < 1e-16
-    True
+    >>> row = compare_mp("0.1", "1", ["0.01"], 12)[0]     # u = 0.06: 14 terms
+    >>> row.order, abs(float(row.eps_error)) < 1e-12
+    (14, True)
     """
     dps = digits + 10
     radius = series_radius(criterion, model)

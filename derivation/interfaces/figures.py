@@ -28,7 +28,6 @@ from ..checks import InputError
 from ..codegen import default_module, model_module, shipped_models
 from ..model import MODELS, scaled_velocity
 from ..progress import bar
-from ..stages.coefficients import coefficients
 from ..stages.series import evaluate_x
 from ..stages.strong_damping import eps_exponent
 from .options import atomic_output
@@ -135,8 +134,9 @@ def figure_restitution(material=None, term_counts=(1, 2, 5, 30)):
     g_max = (1.5 / k) ** 5
     g = np.geomspace(g_max * 1e-8, g_max, 300)
     u = k * g**0.2
-    r = coefficients(max(term_counts), 20)
-    C = np.array([float(c) for c in r.C])
+    # the shipped module's C_k (50 of them, each confirmed to 30 digits when it was generated; the release check
+    # derives them again): the figure draws the series, notebook 3 derives it
+    C = np.array(wide.C[:max(term_counts)])
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for K in term_counts:
         kk = np.arange(1, K + 1)

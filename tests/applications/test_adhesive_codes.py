@@ -1,4 +1,4 @@
-"""The adhesive snippets run in the real codes (LAMMPS dmt, LIGGGHTS cohesion sjkr and sjkr2): eps within the
+"""The adhesive snippets run in the real codes (LAMMPS dmt, Kratos DMT, LIGGGHTS cohesion sjkr and sjkr2): eps within the
 tolerance of the printed timestep at materials the snippets were not written for, sticking below the predicted
 sticking velocity and not above it, and what each code does with its restitution input when adhesion is on."""
 
@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from derivation.adhesion import adhesive_term
+from derivation.applications.dem.kratos import kratos_dmt
 from derivation.applications.dem.lammps import lammps_dmt
 from derivation.applications.dem.liggghts import liggghts_cohesion
 from derivation.applications.runners import measure
@@ -29,19 +30,22 @@ def _materials(seed):
     return R, D, Y, nu
 
 
-CASES = [("lammps", "dmt", 0), ("lammps", "dmt", 1), ("liggghts", "sjkr", 2), ("liggghts", "sjkr2", 3)]
+#: (code, adhesive law, seed of the material, a sphere on a wall): each code's pair and wall, each at its own powder
+CASES = [("lammps", "dmt", 0, False), ("lammps", "dmt", 1, True), ("kratos", "dmt", 4, False), ("kratos", "dmt", 5, True),
+         ("liggghts", "sjkr", 2, False), ("liggghts", "sjkr2", 3, True)]
 
 
 def _snippet(code, law, eps, g, Y, nu, R, D, wall):
-    if code == "lammps":
+    if code in ("lammps", "kratos"):
         gamma = 0.02 * Y / 7e10 * (R / 5e-5) ** 0.2    # stickiness of the order of the material's stiffness
-        return lammps_dmt(eps, g, Y, nu, [R], D, gamma, wall=wall), gamma
+        write = lammps_dmt if code == "lammps" else kratos_dmt
+        return write(eps, g, Y, nu, [R], D, gamma, wall=wall), gamma
     K = 3e8 * (Y / 7e10) ** 0.5
     return liggghts_cohesion(eps, g, Y, nu, [R], D, K, wall=wall, cohesion=law), K
 
 
-@pytest.mark.parametrize("wall", [False, True], ids=["pair", "wall"])
-@pytest.mark.parametrize("code, law, seed", CASES, ids=[f"{c}-{a}-{s}" for c, a, s in CASES])
+@pytest.mark.parametrize("code, law, seed, wall", CASES,
+                         ids=[f"{c}-{a}-{s}-{'wall' if w else 'pair'}" for c, a, s, w in CASES])
 def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, law, seed, wall):
     need(code)
     R, D, Y, nu = _materials(seed)
@@ -54,14 +58,27 @@ def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, 
     # the sticking velocity: the contact lasts (20 000 steps, tens of collision times) below it, ends above it with
     # the eps that the integration predicts there (the integrator's error grows where eps is steep in g)
     model = MODELS["viscoelastic" if code == "lammps" else "tsuji"]
-    damping = p.A if code == "lammps" else p.c
-    stiffness = p.rho if code == "lammps" else p.k
-    term = adhesive_term("dmt" if code == "lammps" else law, value, R, None if wall else R).per_mass(p.m_eff)
+    damping, stiffness = (p.A, p.rho) if code == "lammps" else (p.c, p.k)
+    term = adhesive_term("dmt" if code != "liggghts" else law, value, R, None if wall else R).per_mass(p.m_eff)
     below = measure(code, snippet.text, 0.95 * p.g_sticking, [R], [D], max_steps=20000, **where)
     assert below["stuck"], below
     above = measure(code, snippet.text, 1.2 * p.g_sticking, [R], [D], max_steps=200000, **where)
-    predicted = collide_adhesive(1.2 * p.g_sticking, damping, stiffness, term, model).eps
+    predicted = collide_adhesive(1.2 * p.g_sticking, damping, stiffness, term, model, clip=code == "kratos").eps
     assert not above["stuck"] and abs(above["eps"] - predicted) < 1e-3, (above, predicted)
+
+
+def test_kratos_cohesion_is_twice_the_surface_energy():
+    # Kratos 10.4.4's DMT force is 2 pi PARTICLE_COHESION R_eff (DEM_D_DMT_cohesive_law.cpp, whose comment calls
+    # PARTICLE_COHESION the surface energy): with PARTICLE_COHESION = gamma the attraction is half LAMMPS's
+    # 4 pi gamma R_eff and eps misses the target by 1e-2; the snippet's 2 gamma meets it
+    import json
+
+    need("kratos")
+    p = kratos_dmt(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    doc = json.loads(p.text)
+    doc["MaterialsDEM.json"]["material_relations"][0]["Variables"]["PARTICLE_COHESION"] = 0.05
+    assert abs(measure("kratos", p.text, 0.05, [5e-5], [2700.0])["eps"] - 0.8) < 1e-4
+    assert abs(measure("kratos", json.dumps(doc), 0.05, [5e-5], [2700.0])["eps"] - 0.8) > 5e-3
 
 
 def test_lammps_refuses_its_restitution_inputs_with_dmt():

@@ -265,7 +265,7 @@ def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("target", [0.15, 0.97])  # the ends of the range; 0.5 above
+@pytest.mark.parametrize("target", [0.97])  # beyond the committed rows (0.1 to 0.95, checked without a run); 0.5 above
 def test_audit_predictions_hold_at_other_targets(target):
     for r in _installed_rows((target,)):
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r

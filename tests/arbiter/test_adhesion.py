@@ -69,6 +69,7 @@ def test_eps_depends_on_u_and_the_adhesion_group_alone():
         assert collide_dmt(g2, c2, k2, f2, tsuji).eps == pytest.approx(collide_dmt(g1, c1, k1, f1, tsuji).eps, rel=1e-9)
 
 
+@pytest.mark.slow
 def test_the_sticking_velocity_and_its_certificate():
     gs = sticking_velocity(0.5, 1.0, 0.3)
     below, above = collide_dmt(0.999 * gs, 0.5, 1.0, 0.3), collide_dmt(1.001 * gs, 0.5, 1.0, 0.3)

@@ -82,6 +82,7 @@ def test_linear_law_with_linear_cohesion_is_a_softer_spring(u):
         math.exp(-math.pi * u / math.sqrt(4 - u * u)), rel=1e-10)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind, value", [("sjkr", 3e5), ("sjkr2", 3e5), ("dmt", 0.05)])
 def test_sticking_velocity_of_each_law_separates_stuck_from_free(kind, value):
     from derivation.applications.materials import rho_identical, sphere_mass

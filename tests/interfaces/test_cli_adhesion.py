@@ -33,21 +33,24 @@ def test_zero_surface_energy_is_the_law_without_adhesion():
     assert float(d["rho"]) == pytest.approx(float(plain["rho"]), rel=1e-14)
 
 
+@pytest.mark.slow
 def test_the_cohesion_laws_and_the_tsuji_model():
     a = _json("--adhesion", "sjkr", "--cohesion-energy-density", "3e8", "--model", "tsuji")
     b = _json("--adhesion", "sjkr2", "--cohesion-energy-density", "3e8", "--model", "tsuji")
     assert a["parameter"] == "c" and 0 < float(a["g_sticking"]) < float(b["g_sticking"]) < 0.05  # sjkr2: twice the area
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("code, law, flag, model", [("lammps", "dmt", "--surface-energy", "viscoelastic"),
-                                                    ("liggghts", "sjkr", "--cohesion-energy-density", "tsuji")])
+                                                    ("liggghts", "sjkr", "--cohesion-energy-density", "tsuji"),
+                                                    ("kratos", "dmt", "--surface-energy", "tsuji")])
 def test_snippets_for_the_codes(code, law, flag, model):
     value = "0.05" if law == "dmt" else "3e8"
     d = _json("--adhesion", law, flag, value, "--model", model, "--for", code)
     assert d["adhesion"]["name"] == law and float(d["g_sticking"]) > 0 and "snippet" in d
     text = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", *MATERIAL, "--adhesion", law, flag, value, "--model",
                    model, "--for", code).stdout
-    assert ("dmt 70000000000.0" in text) if code == "lammps" else (f"cohesion {law}" in text)
+    assert {"lammps": "dmt 70000000000.0", "liggghts": f"cohesion {law}", "kratos": "_DMT"}[code] in text
 
 
 BAD = [
@@ -60,7 +63,8 @@ BAD = [
     (["--adhesion", "dmt", "--surface-energy", "inf"], "--surface-energy"),
     (["--adhesion", "sjkr", "--surface-energy", "1"], "--surface-energy"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--criterion", "force"], "--criterion"),
-    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "kratos"], "--for"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "yade"], "--for"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "kratos"], "--model"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "liggghts"], "--for"),
     (["--adhesion", "sjkr", "--cohesion-energy-density", "1", "--for", "liggghts"], "--model"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--model", "linear"], "--model"),

@@ -31,8 +31,10 @@ def test_every_subcommand_every_model_both_criteria_are_recorded():
 
 
 def _seconds(name):
-    """The cases that integrate collisions (verify, save the linear law's) or derive exact force series: slow."""
-    return (name.startswith("verify_") and "_model_linear_" not in name) or ("_exact_" in name and "force" in name)
+    """The cases that integrate collisions (verify, save the linear law's; adhesive calibrations) or derive exact
+    force series: slow."""
+    return ((name.startswith("verify_") and "_model_linear_" not in name) or ("_exact_" in name and "force" in name)
+            or "_adhesion_" in name)
 
 
 @pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if _seconds(n) else n for n in sorted(CASES)])

@@ -28,18 +28,25 @@ import math
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from ...checks import InputError, interval
+from ...adhesion import adhesive_term
+from ...arbiter.adhesion import collide_adhesive
+from ...checks import InputError, interval, positive
 from ...model import MODELS
+from ..adhesion import calibrate_contact
 from ..conversions import CONVERSIONS, KRATOS_E_RANGE, eps_of_u, exact_u, thornton_betan, thornton_input
 from ..timestep import expected_error, steps_per_collision
 from .common import HIDDEN, LogSetup, Snippet, cost_lines, label, log_setup, round_down
 
-__all__ = ["kratos", "KRATOS_VERSION", "KRATOS_LAW", "Restitution", "parameters", "text", "TARGETS"]
+__all__ = ["kratos", "kratos_dmt", "KRATOS_VERSION", "KRATOS_LAW", "KRATOS_DMT_LAW", "Restitution", "AdhesiveRestitution",
+           "parameters", "text", "dmt_text", "TARGETS", "ADHESIVE"]
 
 #: The Kratos DEM release the snippets are written for and run in (the package index's).
 KRATOS_VERSION = "10.4.4"
 #: The constitutive law the snippets name (the Tsuji law, force clipped).
 KRATOS_LAW = "DEM_D_Hertz_viscous_Coulomb"
+#: Its DMT form: the same clipped force, then the cohesive force ``2 pi PARTICLE_COHESION R_eff`` subtracted
+#: (custom_constitutive/DEM_D_DMT_cohesive_law.cpp, CalculateCohesiveNormalForce).
+KRATOS_DMT_LAW = "DEM_D_Hertz_viscous_Coulomb_DMT"
 
 
 @dataclass(frozen=True)
@@ -173,6 +180,115 @@ def kratos(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
     """
     p = parameters(eps, g, Y, nu, radii, density, velocities, wall, friction, criterion, eps_tol)
     return Snippet(p, text(p))
+
+
+@dataclass(frozen=True)
+class AdhesiveRestitution:
+    """The parameters of Kratos's DMT snippet (:func:`kratos_dmt`): the ``COEFFICIENT_OF_RESTITUTION`` whose Kratos
+    damping gives the target with the attraction on, the ``PARTICLE_COHESION`` (twice the surface energy: Kratos's
+    cohesive force is ``2 pi PARTICLE_COHESION R_eff``), the sticking velocity and the time step."""
+    coefficient_restitution: float
+    particle_cohesion: float
+    u: float
+    c: float
+    k: float
+    g_sticking: float
+    m_eff: float
+    R_eff: float
+    timestep: float
+    expected_error: float
+    collision_time: float
+    surface_energy: float = field(metadata=HIDDEN)
+    eps: float = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    Y: float = field(metadata=HIDDEN)
+    nu: float = field(metadata=HIDDEN)
+    radius: float = field(metadata=HIDDEN)
+    density: float = field(metadata=HIDDEN)
+    wall: bool = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
+    code: ClassVar[str] = "kratos"
+
+
+def kratos_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=False, friction=None, eps_tol=1e-4):
+    """Kratos DEM input for the Tsuji law with DMT adhesion, ``DEM_D_Hertz_viscous_Coulomb_DMT``, one particle type.
+
+    Kratos computes the Hertz force and its damping, clips their sum at zero, and subtracts the cohesive force
+    ``2 pi PARTICLE_COHESION R_eff`` (custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp, CalculateForces;
+    DEM_D_DMT_cohesive_law.cpp): the Tsuji law clipped, plus the constant attraction, while the spheres overlap.
+    Its damping comes from ``COEFFICIENT_OF_RESTITUTION`` by Thornton's fit, as without adhesion (the cohesion is
+    not taken into account): the snippet prints the input whose damping gives the target with it, and
+    ``PARTICLE_COHESION = 2 gamma`` so that the attraction is ``4 pi gamma R_eff`` as in LAMMPS.
+
+    Examples
+    --------
+    >>> p = kratos_dmt(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    >>> json.loads(p.text)["MaterialsDEM.json"]["material_relations"][0]["Variables"]["PARTICLE_COHESION"]
+    0.1
+    """
+    if len(radii) != 1:
+        raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
+    radius = radii[0]
+    r = calibrate_contact(eps, g, Y, nu, radius, density, "dmt", surface_energy, "tsuji", wall, clip=True)
+    u = r.damping / math.sqrt(r.stiffness)
+    e = thornton_input(u, e_max=KRATOS_E_RANGE[1])
+    if e is None or e < KRATOS_E_RANGE[0]:
+        raise InputError(f"eps: with this adhesion the target needs u = {u:.4g}, beyond what Kratos's "
+                         "COEFFICIENT_OF_RESTITUTION (0.001 to 0.999) gives", name="eps")
+    per = adhesive_term("dmt", surface_energy, radius, None if wall else radius).per_mass(r.m_eff)
+    times = []
+    for v in [g] + [positive(x, "at") for x in velocities]:
+        c = collide_adhesive(v, r.damping, r.stiffness, per, r.model, clip=True)
+        if not c.stuck:
+            times.append((c.duration, c.eps))
+    if not times:
+        raise InputError(f"g: the spheres stick at every speed given (g_sticking = {r.g_sticking:.6g} m/s)", name="g")
+    key = "kratos/wall" if wall else "kratos"
+    dt = round_down(min(t / steps_per_collision(key, x, eps_tol, "force") for t, x in times))
+    worst = max(expected_error(key, x, t / dt, "force") for t, x in times)
+    friction = None if friction is None else interval(friction, "friction", 0, 10)
+    p = AdhesiveRestitution(e, 2.0 * r.value, u, r.damping, r.stiffness, r.g_sticking, r.m_eff, r.R_eff, dt, worst, min(t for t, _ in times),
+                            r.value, eps, g, Y, nu, radius, density, wall, friction, eps_tol)
+    return Snippet(p, dmt_text(p))
+
+
+def dmt_text(p):
+    """The snippet of the :class:`AdhesiveRestitution` parameters ``p`` (JSON, as :func:`text`)."""
+    mu = 0.0 if p.friction is None else p.friction
+    materials = [{"material_name": "type1", "material_id": 1, "Variables": {
+        "PARTICLE_DENSITY": p.density, "YOUNG_MODULUS": p.Y, "POISSON_RATIO": p.nu}}]
+    if p.wall:
+        materials.append({"material_name": "wall1", "material_id": 2, "Variables": {
+            "YOUNG_MODULUS": p.Y, "POISSON_RATIO": p.nu, "COMPUTE_WEAR": False}})
+    names, ids = (["type1", "wall1"], [1, 2]) if p.wall else (["type1", "type1"], [1, 1])
+    relations = [{"material_names_list": names, "material_ids_list": ids, "Variables": {
+        "COEFFICIENT_OF_RESTITUTION": p.coefficient_restitution, "PARTICLE_COHESION": p.particle_cohesion,
+        "STATIC_FRICTION": mu, "DYNAMIC_FRICTION": mu, "FRICTION_DECAY": 500.0, "ROLLING_FRICTION": 0.0,
+        "ROLLING_FRICTION_WITH_WALLS": 0.0, "DEM_DISCONTINUUM_CONSTITUTIVE_LAW_NAME": KRATOS_DMT_LAW}}]
+    notes = [
+        f"derivation calibrate --adhesion dmt --for kratos (Kratos DEM {KRATOS_VERSION}): {KRATOS_DMT_LAW}, the Tsuji "
+        "law with its force clipped at zero and the attraction 2 pi PARTICLE_COHESION R_eff added after the clip",
+        f"target eps = {p.eps} at g = {p.g} m/s ({'one sphere on a wall' if p.wall else 'two like spheres'}) with the "
+        f"surface energy gamma = {p.surface_energy!r} J/m^2: PARTICLE_COHESION = 2 gamma = {p.particle_cohesion!r}",
+        f"COEFFICIENT_OF_RESTITUTION = {p.coefficient_restitution!r} is the input whose Kratos damping (Thornton's fit, "
+        f"u = sqrt(6) gamma = {p.u!r}) gives the target with the attraction on, not the target",
+        f"R = {p.radius!r} m, Y = {p.Y!r} Pa, nu = {p.nu!r}, density = {p.density!r} kg/m^3; below g_sticking = "
+        f"{p.g_sticking:.6g} m/s the spheres stay together (eps = 0)",
+        f"shortest collision at the speeds given: {p.collision_time:.4e} s -> MaxTimeStep {p.timestep!r} s, expected "
+        f"error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"run as printed in Kratos DEM {KRATOS_VERSION} (pip install KratosMultiphysics KratosDEMApplication)",
+    ]
+    doc = {"derivation": notes,
+           "MaterialsDEM.json": {"materials": materials, "material_relations": relations},
+           "ProjectParameters.json": {"MaxTimeStep": p.timestep, "NeighbourSearchFrequency": 1,
+                                      "TranslationalIntegrationScheme": "Symplectic_Euler"},
+           "...": "..."}
+    return json.dumps(doc, indent=2)
+
+
+#: The adhesive snippets of this module: ``{adhesion: (writer, model)}``.
+ADHESIVE = {"dmt": (kratos_dmt, "tsuji")}
 
 
 #: The snippets of this module (see :data:`derivation.applications.dem.lammps.TARGETS`).

@@ -82,7 +82,7 @@ def add_parser(sub):
                         "R_eff while the spheres overlap; --surface-energy), sjkr or sjkr2 (LIGGGHTS's cohesion, "
                         "proportional to the contact area; --cohesion-energy-density); prints the damping and the "
                         "sticking velocity g_sticking below which the spheres stay together; with --for: lammps "
-                        "(dmt) or liggghts (sjkr, sjkr2, --model tsuji)")
+                        "(dmt), kratos (dmt, --model tsuji) or liggghts (sjkr, sjkr2, --model tsuji)")
     p.add_argument("--surface-energy", default=None,
                    help="with --adhesion dmt: the surface energy gamma (J/m^2, as LAMMPS's dmt takes it); 0: no adhesion")
     p.add_argument("--cohesion-energy-density", default=None,

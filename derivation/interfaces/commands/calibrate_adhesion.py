@@ -17,8 +17,6 @@ __all__ = ["run", "FLAGS"]
 
 #: The flag of each adhesive law's parameter.
 FLAGS = {"dmt": "--surface-energy", "sjkr": "--cohesion-energy-density", "sjkr2": "--cohesion-energy-density"}
-#: The adhesive snippets: ``(code, adhesion) -> (module, the model it writes)``.
-_SNIPPETS = {("lammps", "dmt"): "viscoelastic", ("liggghts", "sjkr"): "tsuji", ("liggghts", "sjkr2"): "tsuji"}
 
 
 def _law_and_value(args):
