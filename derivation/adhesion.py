@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 from .checks import InputError, nonnegative, positive
 
-__all__ = ["ADHESIONS", "AdhesionLaw", "AdhesiveTerm", "adhesive_term", "adhesion_from"]
+__all__ = ["ADHESIONS", "TERMS", "AdhesionLaw", "AdhesiveTerm", "JKRContact", "adhesive_term", "adhesion_from", "jkr_contact"]
 
 
 @dataclass(frozen=True)
@@ -54,6 +54,10 @@ ADHESIONS = {
     "dmt": AdhesionLaw("dmt", "surface energy", "J/m^2",
                        "DMT: a constant attraction 4 pi gamma R_eff while the spheres overlap",
                        "LAMMPS pair granular dmt (F_pulloff = 4 pi gamma R_eff), Yade includeAdhesion, Kratos _DMT"),
+    "jkr": AdhesionLaw("jkr", "surface energy", "J/m^2",
+                       "JKR: Hertz's contact with the surface energy, the contact radius a(delta) as variable, the "
+                       "contact lasting to the pull-off distance",
+                       "LAMMPS pair granular jkr (src/GRANULAR/gran_sub_mod_normal.cpp, GranSubModNormalJKR)"),
     "sjkr": AdhesionLaw("sjkr", "cohesion energy density", "J/m^3",
                         "LIGGGHTS cohesion sjkr: K times the area in which the undeformed spheres intersect",
                         "LIGGGHTS-PUBLIC 3.8.0 src/cohesion_model_sjkr.h:66-69"),
@@ -61,6 +65,10 @@ ADHESIONS = {
                          "LIGGGHTS cohesion sjkr2: K times 2 pi (2 r1 r2/(r1 + r2)) delta (a wall: 2 pi R delta)",
                          "LIGGGHTS-PUBLIC 3.8.0 src/cohesion_model_sjkr2.h:63-67"),
 }
+
+
+#: The laws that add an attraction to the law's own force (JKR replaces the contact: :class:`JKRContact`).
+TERMS = ("dmt", "sjkr", "sjkr2")
 
 
 @dataclass(frozen=True)
@@ -135,10 +143,11 @@ def adhesive_term(kind, value, r1, r2=None, mass=1.0):
     >>> adhesive_term("jkr", 0.1, 0.01)
     Traceback (most recent call last):
     ...
-    derivation.checks.InputError: adhesion must be one of dmt, sjkr, sjkr2 (JKR is not derived yet), got 'jkr'
+    derivation.checks.InputError: adhesion: an added attraction is one of dmt, sjkr, sjkr2, got 'jkr' (JKR changes the contact itself: jkr_contact)
     """
-    if kind not in ADHESIONS:
-        raise InputError(f"adhesion must be one of {', '.join(ADHESIONS)} (JKR is not derived yet), got {kind!r}",
+    if kind not in TERMS:
+        extra = " (JKR changes the contact itself: jkr_contact)" if kind == "jkr" else ""
+        raise InputError(f"adhesion: an added attraction is one of {', '.join(TERMS)}, got {kind!r}{extra}",
                          name="adhesion")
     name = ADHESIONS[kind].parameter.replace(" ", "_")
     value = nonnegative(value, name)
@@ -160,3 +169,94 @@ def adhesion_from(adhesion):
         return adhesion
     # a DMT attraction given as the force per unit mass itself (kind "constant")
     return AdhesiveTerm("constant", nonnegative(adhesion, "adhesion"), 1.0, None, 1.0)
+
+
+@dataclass(frozen=True)
+class JKRContact:
+    r"""A JKR contact (Johnson, Kendall and Roberts 1971) as LAMMPS's ``jkr`` takes it: effective modulus ``E``
+    (``E_eff``, Pa), effective radius ``R`` (m), surface energy ``gamma`` (J/m^2; the work of adhesion is
+    ``w = 2 gamma``) and the ``mass`` its forces act on (1: newtons; the effective mass: per unit mass).
+
+    The overlap ``delta`` and the contact radius ``a`` are tied by ``delta = a^2/R - sqrt(2 pi w a / E)``; the
+    force (positive: repulsive) is ``F = 4 E a^3 / (3 R) - sqrt(8 pi w E a^3)``.  The contact forms at ``delta = 0``
+    (the spheres snap in with ``a = (2 pi w R^2 / E)^(1/3)``) and ends at the pull-off distance ``delta_f =
+    (3 pi^2 gamma^2 R / (16 E^2))^(1/3)`` beyond it, where the force is ``-3 pi gamma R`` and ``a =
+    (9 pi w R^2 / (8 E))^(1/3)`` (LAMMPS 22 Jul 2025: gran_normal_jkr_force, gran_normal_jkr_pulloff_distance; the
+    point of the largest pull of the JKR curve, where Thornton and Ning (1998) let a contact break).
+    :meth:`potential` is the work to bring the contact from there to ``delta``, in closed form in ``a``.
+
+    Examples
+    --------
+    >>> c = JKRContact(1e10, 1e-5, 0.1)
+    >>> round(c.force(-c.pull_off) / (-3 * math.pi * 0.1 * 1e-5), 9)        # the pull-off force
+    1.0
+    >>> round(c.potential(-c.pull_off), 18), c.potential(0.0) < 0, c.potential(1e-7) > 0
+    (0.0, True, True)
+    """
+    E: float
+    R: float
+    gamma: float
+    mass: float = 1.0
+
+    @property
+    def _C(self):
+        return math.sqrt(4.0 * math.pi * self.gamma / self.E)      # sqrt(2 pi w / E), w = 2 gamma
+
+    @property
+    def pull_off(self):
+        """The distance beyond contact at which the spheres part (positive), LAMMPS's pull-off distance."""
+        return (3.0 * math.pi**2 * self.gamma**2 * self.R / (16.0 * self.E**2)) ** (1.0 / 3.0)
+
+    @property
+    def a_end(self):
+        """The contact radius at the pull-off distance, ``(9 pi w R^2 / (8 E))^(1/3)``."""
+        return (9.0 * math.pi * 2.0 * self.gamma * self.R**2 / (8.0 * self.E)) ** (1.0 / 3.0)
+
+    def radius(self, delta):
+        """The contact radius ``a`` at the overlap ``delta >= -pull_off`` (the branch the contact follows; below
+        the pull-off distance the value there)."""
+        C, R = self._C, self.R
+        if C == 0:
+            return math.sqrt(R * max(delta, 0.0))
+        delta = max(delta, -self.pull_off)
+        # s = sqrt(a): s^4 / R - C s = delta, the largest root; Newton from above converges monotonically (convex)
+        s = max(math.sqrt(self.a_end), (R * abs(delta)) ** 0.25, (C * R) ** (1.0 / 3.0)) * 2.0
+        for _ in range(100):
+            f = s**4 / R - C * s - delta
+            step = f / (4.0 * s**3 / R - C)
+            s -= step
+            if abs(step) <= 1e-15 * s:
+                break
+        return s * s
+
+    def force(self, delta):
+        """The contact force at ``delta`` (positive: repulsive), per unit :attr:`mass`."""
+        a = self.radius(delta)
+        return (4.0 * self.E * a**3 / (3.0 * self.R) - 2.0 * self.E * self._C * a**1.5) / self.mass
+
+    def _V(self, a):
+        E, R, C = self.E, self.R, self._C
+        return 8.0 * E * a**5 / (15.0 * R * R) - 4.0 * E * C * a**3.5 / (3.0 * R) + E * C * C * a * a / 2.0
+
+    def potential(self, delta):
+        """The work of the contact force from the pull-off point to ``delta``: ``integral F d delta``, per unit
+        :attr:`mass` (0 at ``-pull_off``)."""
+        return (self._V(self.radius(delta)) - self._V(self.a_end)) / self.mass
+
+    def per_mass(self, mass):
+        """The same contact per unit of ``mass``."""
+        return JKRContact(self.E, self.R, self.gamma, self.mass * positive(mass, "mass"))
+
+
+def jkr_contact(E_eff, R_eff, surface_energy, mass=1.0):
+    """A checked :class:`JKRContact` (the surface energy non-negative; 0 is Hertz's contact).
+
+    Examples
+    --------
+    >>> jkr_contact(1e10, 1e-5, -1.0)
+    Traceback (most recent call last):
+    ...
+    derivation.checks.InputError: surface_energy must be non-negative and finite, got -1.0
+    """
+    return JKRContact(positive(E_eff, "E_eff"), positive(R_eff, "R_eff"), nonnegative(surface_energy, "surface_energy"),
+                      positive(mass, "mass"))

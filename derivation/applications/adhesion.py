@@ -16,13 +16,14 @@ Examples
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
-from ..adhesion import adhesion_from, adhesive_term
-from ..arbiter.adhesion import collide_adhesive, sticking_velocity
+from ..adhesion import JKRContact, adhesion_from, adhesive_term, jkr_contact
+from ..arbiter.adhesion import collide_adhesive, collide_jkr, jkr_sticking_velocity, sticking_velocity
 from ..checks import InputError, interval, positive
 from ..model import model_from
-from .materials import rho_identical, rho_wall, sphere_mass
+from .materials import effective_modulus, rho_identical, rho_wall, sphere_mass
 
 __all__ = ["calibrate_adhesive", "calibrate_dmt", "calibrate_dmt_from_sticking", "calibrate_contact",
            "AdhesiveCalibration", "predict_adhesive"]
@@ -67,17 +68,28 @@ def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e
     f = adhesion_from(adhesion)
     if eps == 1:
         return 0.0
+    return _damping_for(lambda d: _eps(g, d, k, f, model, clip), eps, g, k, model, rel)
+
+
+def _damping_for(eps_of, eps, g, k, model, rel):
+    """The damping at which ``eps_of(damping)``, falling continuously from its undamped value, is ``eps``."""
     from scipy.optimize import brentq  # heavy: only here
 
+    top = eps_of(0.0)
+    if eps > top:
+        raise InputError(f"eps: {eps} lies above what the contact gives without any damping at g = {g} ({top:.10g}: "
+                         "the adhesion's own loss)", name="eps")
+    if eps == top:
+        return 0.0
     lo, hi = 0.0, model.damping_for(1.0, g, k)   # u = 1 to start; doubled until eps falls below the target
     for _ in range(200):
-        if _eps(g, hi, k, f, model, clip) < eps:
+        if eps_of(hi) < eps:
             break
         lo, hi = hi, 2.0 * hi
     else:  # pragma: no cover
         raise InputError(f"eps: no damping gives {eps} at g = {g}", name="eps")
     # eps falls continuously with the damping (to 0 where the spheres stick): Brent's method on eps - target
-    return brentq(lambda d: _eps(g, d, k, f, model, clip) - eps, lo, hi, xtol=1e-300, rtol=max(rel, 1e-15))
+    return brentq(lambda d: eps_of(d) - eps, lo, hi, xtol=1e-300, rtol=max(rel, 1e-15))
 
 
 def calibrate_dmt(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12):
@@ -160,6 +172,8 @@ class AdhesiveCalibration:
         The spheres' radius (m).
     clip : bool
         Whether the law's own force was clipped at zero (Kratos).
+    E_eff : float
+        The contact's effective modulus (Pa).
     """
     model: object
     adhesion: str
@@ -176,6 +190,7 @@ class AdhesiveCalibration:
     wall: bool = False
     radius: float = 0.0
     clip: bool = False
+    E_eff: float = 0.0
 
 
 def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False, clip=False):
@@ -191,8 +206,8 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     Y, nu, radius, density : float
         Young's modulus (Pa), Poisson ratio, sphere radius (m), density (kg/m^3): Hertz's stiffness.
     adhesion : str
-        ``"dmt"`` (``value``: the surface energy gamma, J/m^2), ``"sjkr"`` or ``"sjkr2"`` (the cohesion energy
-        density, J/m^3).
+        ``"dmt"`` or ``"jkr"`` (``value``: the surface energy gamma, J/m^2), ``"sjkr"`` or ``"sjkr2"`` (the
+        cohesion energy density, J/m^3).
     value : float
         Non-negative; 0 is the law without adhesion exactly.
     model : str or Model
@@ -217,6 +232,8 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     if not model.hertzian:
         raise InputError(f"model: the material data give Hertz's stiffness (a = 3/2); the model {model.name} has "
                          f"a = {model.a}", name="model")
+    if adhesion == "jkr":
+        return _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall)
     term = adhesive_term(adhesion, value, radius, None if wall else radius)
     eps = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
@@ -228,7 +245,28 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     check = collide_adhesive(g, damping, k, per, model, rtol=1e-11, clip=clip).eps
     gs = sticking_velocity(damping, k, per, model, clip=clip) if term.value > 0 else 0.0
     return AdhesiveCalibration(model, adhesion, term.value, eps, g, damping, k, m_eff, R_eff, per.force(0.0) if
-                               adhesion == "dmt" else 0.0, gs, check, wall, radius, clip)
+                               adhesion == "dmt" else 0.0, gs, check, wall, radius, clip, effective_modulus(Y, nu))
+
+
+def _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall):
+    contact = jkr_contact(effective_modulus(Y, nu), radius if wall else radius / 2, value)
+    eps = interval(eps, "eps", 0, 1, lo_open=True)
+    g = positive(g, "g")
+    m = sphere_mass(radius, density)
+    m_eff = m if wall else m / 2
+    k = (rho_wall if wall else rho_identical)(Y, nu, radius, density)
+    per = contact.per_mass(m_eff)
+
+    def eps_of(d):
+        r = collide_jkr(g, d, k, per, model)
+        return 0.0 if r.stuck else r.eps
+
+    damping = _damping_for(eps_of, eps, g, k, model, 1e-12)
+    check = collide_jkr(g, damping, k, per, model, rtol=1e-11).eps
+    gs = jkr_sticking_velocity(damping, k, per, model) if contact.gamma > 0 else 0.0
+    return AdhesiveCalibration(model, "jkr", contact.gamma, eps, g, damping, k, m_eff, contact.R,
+                               3.0 * math.pi * contact.gamma * contact.R / m_eff, gs, check, wall, radius, False,
+                               contact.E)
 
 
 def predict_adhesive(calibration, velocities):
@@ -242,9 +280,18 @@ def predict_adhesive(calibration, velocities):
     [(0.001, 0.0, True), (0.05, 0.8, False)]
     """
     r = calibration
-    term = adhesive_term(r.adhesion, r.value, r.radius, None if r.wall else r.radius).per_mass(r.m_eff)
+    if r.adhesion == "jkr":
+        contact = JKRContact(r.E_eff, r.R_eff, r.value, r.m_eff)
+
+        def collide(v):
+            return collide_jkr(v, r.damping, r.stiffness, contact, r.model)
+    else:
+        term = adhesive_term(r.adhesion, r.value, r.radius, None if r.wall else r.radius).per_mass(r.m_eff)
+
+        def collide(v):
+            return collide_adhesive(v, r.damping, r.stiffness, term, r.model, clip=r.clip)
     rows = []
     for v in velocities:
-        c = collide_adhesive(positive(v, "at"), r.damping, r.stiffness, term, r.model, clip=r.clip)
+        c = collide(positive(v, "at"))
         rows.append((v, c.eps, c.stuck))
     return rows

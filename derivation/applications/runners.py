@@ -143,6 +143,7 @@ x, v = state()
 before = last = speed(v)
 was = overlap(x)
 steps = contact = 0
+ended = False
 peak = jump = 0.0
 edges = [0.0, 0.0, 0.0, 0.0]
 while steps < job["max_steps"]:
@@ -157,8 +158,13 @@ while steps < job["max_steps"]:
         contact += 1
         peak = max(peak, now)
     elif contact:
-        edges[2:] = [was, now]
-        break
+        if not ended:
+            edges[2:] = [was, now]
+            ended = True
+        # apart: the speed is final once no force acts (at once for a contact that ends at zero overlap; a JKR
+        # contact pulls on to its pull-off distance beyond it)
+        if s == last:
+            break
     elif steps > 1000:
         raise SystemExit("the particles never touched: is the placeholder where the box and atoms go?")
     was, last = now, s

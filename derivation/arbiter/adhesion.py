@@ -36,8 +36,8 @@ from ..adhesion import adhesion_from
 from ..checks import InputError, nonnegative, positive
 from ..model import VISCOELASTIC
 
-__all__ = ["AdhesiveCollision", "collide_adhesive", "collide_dmt", "sticking_velocity", "adhesion_group",
-           "U_STICK"]
+__all__ = ["AdhesiveCollision", "collide_adhesive", "collide_dmt", "collide_jkr", "sticking_velocity",
+           "jkr_sticking_velocity", "adhesion_group", "U_STICK"]
 
 #: The largest u at which :func:`sticking_velocity` looks for the spheres to part: a law still stuck there (the
 #: paper's at strong damping, where eps ~ 5.2 u^-5) is taken to stick at every speed (the integration costs
@@ -197,16 +197,22 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
     term = adhesion_from(adhesion)
     if term.value == 0 or damping == 0:
         return 0.0
-    lo, hi = None, None
     a = float(model.a)
-    g = _speed_scale(term, k, a)
+    return _bisect(lambda g: collide_adhesive(g, damping, k, term, model, clip=clip).stuck, _speed_scale(term, k, a),
+                   lambda g: model.u(g, damping, k), model.u_formula, rel)
+
+
+def _bisect(stuck, g, u_of, u_text, rel):
+    """The speed between stuck and free (``stuck(g)``), from the start ``g``, to the relative tolerance ``rel``;
+    a law still stuck at ``u = U_STICK`` is refused (it may stick at every speed)."""
+    lo, hi = None, None
     for _ in range(200):  # bracket: stuck at lo, free at hi
-        if collide_adhesive(g, damping, k, term, model, clip=clip).stuck:
+        if stuck(g):
             lo, g = g, 2.0 * g
             # where the damping grows with the speed (the paper's law: u ~ g^(1/5)) the rebound speed saturates
             # while the work of adhesion grows with the overlap: such a law may stick at every speed
-            if not model.u(g, damping, k) <= U_STICK:
-                raise InputError(f"adhesion: the spheres stick at every speed tried, up to u = {model.u_formula} = "
+            if not u_of(g) <= U_STICK:
+                raise InputError(f"adhesion: the spheres stick at every speed tried, up to u = {u_text} = "
                                  f"{U_STICK:g} (g = {lo:.6g}): no sticking velocity below it", name="adhesion")
         else:
             hi, g = g, 0.5 * g
@@ -216,11 +222,112 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
         raise InputError("no sticking velocity found between the speeds tried")
     while hi - lo > rel * hi:
         mid = 0.5 * (lo + hi)
-        if collide_adhesive(mid, damping, k, term, model, clip=clip).stuck:
+        if stuck(mid):
             lo = mid
         else:
             hi = mid
     return 0.5 * (lo + hi)
+
+
+def collide_jkr(g, damping, stiffness, contact, model=VISCOELASTIC, rtol=1e-12):
+    """Integrate one JKR collision (:class:`derivation.adhesion.JKRContact`, per unit effective mass) with the
+    damping of ``model`` written in the contact radius: ``c (a^2/R)^b delta'`` (for Hertz ``a^2 = R delta``: the
+    law's own ``c xi^b xi'``; the paper's law is LAMMPS's ``damping viscoelastic``, ``eta_n0 m_eff a delta'``).
+
+    ``stiffness`` is the model's (the paper's ``rho``), used for the damping's units and the scales; the elastic
+    force is the contact's.  The spheres snap in at ``delta = 0`` and part at ``-contact.pull_off``; stuck is
+    certified by the energy ``delta'^2/2 + potential(delta) < 0``: the work needed to reach the pull-off point
+    exceeds what is left.
+
+    Returns
+    -------
+    AdhesiveCollision
+        ``eps`` the relative speed at the pull-off point over ``g`` (0 when stuck).
+
+    Examples
+    --------
+    >>> from derivation.adhesion import JKRContact
+    >>> from derivation.arbiter.integration import collide
+    >>> hertz = JKRContact(0.75, 1.0, 0.0)          # (4/3) E sqrt(R) = 1: k = 1 per unit mass, no adhesion
+    >>> round(collide_jkr(1.0, 0.2, 1.0, hertz).eps - collide(1.0, 0.2, 1.0)[0], 9)
+    0.0
+
+    Undamped, the energy of the snap-in is lost at the snap-off (JKR's hysteresis): ``eps^2 = 1 + 2 U(0)/g^2``
+    with ``U(0) = potential(0) < 0``, and below ``sqrt(-2 U(0))`` the spheres stick without any damping:
+
+    >>> c = JKRContact(0.75, 1.0, 0.01)
+    >>> round(collide_jkr(1.0, 0.0, 1.0, c).eps - math.sqrt(1 + 2 * c.potential(0.0)), 10)
+    0.0
+    """
+    from scipy.integrate import solve_ivp  # heavy: scipy's import costs more than most calls
+
+    g = positive(g, "g")
+    p0, p1 = model.parameters
+    damping = nonnegative(damping, p0)
+    k = positive(stiffness, p1)
+    c = model.damping(damping, k)
+    b = float(model.b)
+    R, end = contact.R, contact.pull_off
+    X = (g * g / k) ** (1.0 / (float(model.a) + 1.0))
+    T = X / g
+
+    def motion(t, y):
+        a = contact.radius(y[0])
+        return [y[1], -contact.force(y[0]) - c * (a * a / R) ** b * y[1]]
+
+    def apart(t, y):
+        return y[0] + end if t > 0 else 1.0
+
+    def energy(t, y):
+        return 0.5 * y[1] ** 2 + contact.potential(y[0])
+
+    def back(t, y):
+        return y[1]
+
+    apart.terminal, apart.direction = True, -1
+    energy.terminal, energy.direction = True, -1
+    back.terminal, back.direction = True, 1
+    scale = X + end
+    sol = solve_ivp(motion, (0.0, 1e8 * T), [0.0, g], method="DOP853", rtol=rtol, atol=[1e-15 * scale, 1e-15 * g],
+                    events=(apart, energy, back), dense_output=True)
+    firsts = {name: float(sol.t_events[i][0]) for i, name in enumerate(("apart", "energy", "back"))
+              if sol.t_events[i].size}
+    x_max = float(sol.y[0].max())
+    if not firsts:  # pragma: no cover
+        raise InputError("the collision neither ended nor stuck within 1e8 collision times")
+    first = min(firsts, key=firsts.get)
+    if first == "apart":
+        return AdhesiveCollision(-float(sol.y_events[0][0][1]) / g, firsts["apart"], x_max, False, None)
+    if first == "back" and sol.y_events[2][0][0] < -end:  # out beyond the pull-off point and back within a step
+        from scipy.optimize import brentq  # heavy: only here
+
+        t_exit = brentq(lambda t: sol.sol(t)[0] + end, 0.0 if sol.t.size < 3 else sol.t[1], firsts["back"],
+                        xtol=1e-15 * T, rtol=1e-15)
+        return AdhesiveCollision(-float(sol.sol(t_exit)[1]) / g, t_exit, x_max, False, None)
+    return AdhesiveCollision(0.0, math.inf, x_max, True, firsts.get("energy", firsts.get("back")))
+
+
+def jkr_sticking_velocity(damping, stiffness, contact, model=VISCOELASTIC, rel=1e-10):
+    """The speed below which a JKR contact sticks (bisection on :func:`collide_jkr`, stuck sides certified by the
+    energy); undamped it is ``sqrt(-2 potential(0))`` exactly (the elastic JKR limit).
+
+    Examples
+    --------
+    >>> from derivation.adhesion import JKRContact
+    >>> c = JKRContact(0.75, 1.0, 0.01)
+    >>> gs = jkr_sticking_velocity(0.5, 1.0, c, rel=1e-6)
+    >>> collide_jkr(0.99 * gs, 0.5, 1.0, c).stuck, collide_jkr(1.01 * gs, 0.5, 1.0, c).stuck
+    (True, False)
+    """
+    p0, p1 = model.parameters
+    damping = nonnegative(damping, p0)
+    k = positive(stiffness, p1)
+    if contact.gamma == 0:
+        return 0.0
+    # start where the snap-in energy, about the pull-off work, matches the kinetic energy
+    g0 = math.sqrt(max(-2.0 * contact.potential(0.0), 1e-300))
+    return _bisect(lambda g: collide_jkr(g, damping, k, contact, model).stuck, g0, lambda g: model.u(g, damping, k),
+                   model.u_formula, rel)
 
 
 def _speed_scale(term, k, a):

@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from derivation.adhesion import adhesive_term
+from derivation.adhesion import JKRContact, adhesive_term
 from derivation.applications.dem.kratos import kratos_dmt
-from derivation.applications.dem.lammps import lammps_dmt
+from derivation.applications.dem.lammps import lammps_dmt, lammps_jkr
 from derivation.applications.dem.liggghts import liggghts_cohesion
 from derivation.applications.runners import measure
-from derivation.arbiter.adhesion import collide_adhesive
+from derivation.arbiter.adhesion import collide_adhesive, collide_jkr
 from derivation.checks import InputError
 from derivation.model import MODELS
 from tests.applications.test_dem_codes import need
@@ -31,14 +31,15 @@ def _materials(seed):
 
 
 #: (code, adhesive law, seed of the material, a sphere on a wall): each code's pair and wall, each at its own powder
-CASES = [("lammps", "dmt", 0, False), ("lammps", "dmt", 1, True), ("kratos", "dmt", 4, False), ("kratos", "dmt", 5, True),
+CASES = [("lammps", "dmt", 0, False), ("lammps", "dmt", 1, True), ("lammps", "jkr", 6, False), ("lammps", "jkr", 7, True),
+         ("kratos", "dmt", 4, False), ("kratos", "dmt", 5, True),
          ("liggghts", "sjkr", 2, False), ("liggghts", "sjkr2", 3, True)]
 
 
 def _snippet(code, law, eps, g, Y, nu, R, D, wall):
     if code in ("lammps", "kratos"):
         gamma = 0.02 * Y / 7e10 * (R / 5e-5) ** 0.2    # stickiness of the order of the material's stiffness
-        write = lammps_dmt if code == "lammps" else kratos_dmt
+        write = {"dmt": lammps_dmt, "jkr": lammps_jkr}[law] if code == "lammps" else kratos_dmt
         return write(eps, g, Y, nu, [R], D, gamma, wall=wall), gamma
     K = 3e8 * (Y / 7e10) ** 0.5
     return liggghts_cohesion(eps, g, Y, nu, [R], D, K, wall=wall, cohesion=law), K
@@ -59,11 +60,21 @@ def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, 
     # the eps that the integration predicts there (the integrator's error grows where eps is steep in g)
     model = MODELS["viscoelastic" if code == "lammps" else "tsuji"]
     damping, stiffness = (p.A, p.rho) if code == "lammps" else (p.c, p.k)
-    term = adhesive_term("dmt" if code != "liggghts" else law, value, R, None if wall else R).per_mass(p.m_eff)
-    below = measure(code, snippet.text, 0.95 * p.g_sticking, [R], [D], max_steps=20000, **where)
+    if law == "jkr":
+        contact = JKRContact(p.E_eff, p.R_eff, value, p.m_eff)
+
+        def predict(v):
+            return collide_jkr(v, damping, stiffness, contact, model).eps
+    else:
+        term = adhesive_term("dmt" if code != "liggghts" else law, value, R, None if wall else R).per_mass(p.m_eff)
+
+        def predict(v):
+            return collide_adhesive(v, damping, stiffness, term, model, clip=code == "kratos").eps
+    below = measure(code, snippet.text, 0.95 * p.g_sticking, [R], [D], max_steps=20000 * (8 if law == "jkr" else 1),
+                    **where)
     assert below["stuck"], below
-    above = measure(code, snippet.text, 1.2 * p.g_sticking, [R], [D], max_steps=200000, **where)
-    predicted = collide_adhesive(1.2 * p.g_sticking, damping, stiffness, term, model, clip=code == "kratos").eps
+    above = measure(code, snippet.text, 1.2 * p.g_sticking, [R], [D], max_steps=2000000, **where)
+    predicted = predict(1.2 * p.g_sticking)
     assert not above["stuck"] and abs(above["eps"] - predicted) < 1e-3, (above, predicted)
 
 

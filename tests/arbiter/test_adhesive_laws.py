@@ -6,7 +6,7 @@ import math
 import mpmath
 import pytest
 
-from derivation.adhesion import ADHESIONS, adhesive_term
+from derivation.adhesion import TERMS, adhesive_term
 from derivation.arbiter.adhesion import collide_adhesive, sticking_velocity
 from derivation.model import model_from
 
@@ -14,7 +14,7 @@ GEOMETRIES = [(1e-2, 1e-2), (1e-2, 3e-3), (2e-5, 7e-5), (1e-2, None)]
 
 
 @pytest.mark.parametrize("r1, r2", GEOMETRIES)
-@pytest.mark.parametrize("kind", sorted(ADHESIONS))
+@pytest.mark.parametrize("kind", TERMS)
 def test_the_work_is_the_integral_of_the_force(kind, r1, r2):
     from scipy.integrate import quad
 
@@ -62,7 +62,7 @@ def test_bad_adhesion_is_refused_by_name():
         adhesive_term("dmt", -1.0, 1e-2)
     with pytest.raises(ValueError, match="cohesion_energy_density"):
         adhesive_term("sjkr", float("nan"), 1e-2)
-    with pytest.raises(ValueError, match="adhesion must be one of"):
+    with pytest.raises(ValueError, match="an added attraction is one of"):
         adhesive_term("jkr", 1.0, 1e-2)
 
 
@@ -122,6 +122,84 @@ def test_a_dmt_calibration_in_physical_units():
     apart.terminal, apart.direction = True, -1
     X = (m_eff * g * g / Kn) ** 0.4
     sol = solve_ivp(motion, (0, 1e3 * X / g), [0.0, g], method="LSODA", rtol=1e-11, atol=[1e-14 * X, 1e-14 * g],
+                    events=apart)
+    assert -sol.y_events[0][0][1] / g == pytest.approx(eps, rel=1e-7)
+    assert 0 < r.g_sticking < g
+
+
+# --- JKR: the contact radius, the force, its potential, and whole collisions ---------------------------------------
+
+JKR_CASES = [(3.8e10, 2.5e-5, 0.05), (1e9, 1e-4, 0.5), (2e11, 5e-6, 0.01)]
+
+
+def _radius_by_roots(c, delta):
+    # a second route to a(delta): the largest real root s of s^4 / R - sqrt(4 pi gamma / E) s - delta = 0, a = s^2
+    import numpy as np
+
+    C = math.sqrt(4 * math.pi * c.gamma / c.E)
+    roots = np.roots([1.0 / c.R, 0.0, 0.0, -C, -delta])
+    return max(r.real for r in roots if abs(r.imag) < 1e-9 * abs(r)) ** 2
+
+
+@pytest.mark.parametrize("E, R, gamma", JKR_CASES)
+def test_jkr_radius_force_and_potential(E, R, gamma):
+    from scipy.integrate import quad
+
+    from derivation.adhesion import JKRContact
+
+    c = JKRContact(E, R, gamma)
+    for delta in (-c.pull_off, -0.5 * c.pull_off, 0.0, c.pull_off, 30 * c.pull_off):
+        assert c.radius(delta) == pytest.approx(_radius_by_roots(c, delta), rel=1e-9)
+    # the pull-off force 3 pi gamma R (LAMMPS's F_pulloff) at the pull-off distance, the snap-in force at contact
+    assert c.force(-c.pull_off) == pytest.approx(-3 * math.pi * gamma * R, rel=1e-9)
+    assert c.force(0.0) == pytest.approx(-8 / 3 * math.pi * gamma * R, rel=1e-9)
+    # the pull-off point is the largest pull of the curve (dF/d delta = 0 there)
+    h = 1e-4 * c.pull_off
+    assert abs(c.force(-c.pull_off + h) - c.force(-c.pull_off)) < 1e-6 * abs(c.force(-c.pull_off))
+    for delta in (0.0, 5 * c.pull_off):
+        integral = quad(c.force, -c.pull_off, delta, epsabs=0, epsrel=1e-12, limit=200)[0]
+        assert c.potential(delta) == pytest.approx(integral, rel=1e-9)
+
+
+@pytest.mark.parametrize("g", [0.3, 1.0, 3.0])
+def test_undamped_jkr_loses_the_snap_in_energy(g):
+    # no damping: eps^2 = 1 + 2 U(0) / g^2 (the energy gained at the snap-in is lost beyond it at the snap-off), and
+    # below sqrt(-2 U(0)) the spheres stick: the elastic JKR limit
+    from derivation.adhesion import JKRContact
+    from derivation.arbiter.adhesion import collide_jkr, jkr_sticking_velocity
+
+    c = JKRContact(0.75, 1.0, 0.01)
+    U0 = c.potential(0.0)
+    assert collide_jkr(g, 0.0, 1.0, c).eps == pytest.approx(math.sqrt(1 + 2 * U0 / g**2), rel=1e-10)
+    if g == 1.0:
+        assert jkr_sticking_velocity(0.0, 1.0, c, rel=1e-10) == pytest.approx(math.sqrt(-2 * U0), rel=1e-8)
+
+
+def test_a_jkr_calibration_in_physical_units():
+    # the calibrated A in LAMMPS's JKR law in newtons, integrated here with a(delta) from the quartic's roots:
+    # m x'' = -(4 E a^3 / (3 R) - 4 sqrt(pi gamma E) a^(3/2)) - 2 A E a x', from contact to the pull-off distance
+    from scipy.integrate import solve_ivp
+
+    from derivation.adhesion import JKRContact
+    from derivation.applications.adhesion import calibrate_contact
+
+    Y, nu, R, D, gamma, g, eps = 7e10, 0.3, 5e-5, 2700.0, 0.05, 0.05, 0.7
+    r = calibrate_contact(eps, g, Y, nu, R, D, "jkr", gamma)
+    m_eff, R_eff, E = 4 / 3 * math.pi * R**3 * D / 2, R / 2, Y / (2 * (1 - nu * nu))
+    c = JKRContact(E, R_eff, gamma)
+    end = (3 * math.pi**2 * gamma**2 * R_eff / (16 * E**2)) ** (1 / 3)
+
+    def motion(t, y):
+        a = _radius_by_roots(c, max(y[0], -end))
+        F = 4 * E * a**3 / (3 * R_eff) - 4 * math.sqrt(math.pi * gamma * E) * a**1.5
+        return [y[1], (-F - 2 * r.damping * E * a * y[1]) / m_eff]
+
+    def apart(t, y):
+        return y[0] + end if t > 0 else 1.0
+
+    apart.terminal, apart.direction = True, -1
+    X = (m_eff * g * g / (4 / 3 * E * math.sqrt(R_eff))) ** 0.4
+    sol = solve_ivp(motion, (0, 1e3 * X / g), [0.0, g], method="LSODA", rtol=1e-11, atol=[1e-15 * X, 1e-14 * g],
                     events=apart)
     assert -sol.y_events[0][0][1] / g == pytest.approx(eps, rel=1e-7)
     assert 0 < r.g_sticking < g

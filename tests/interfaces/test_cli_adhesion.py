@@ -24,6 +24,12 @@ def test_json_names_the_adhesion_and_the_sticking_velocity():
     assert abs(float(d["eps_direct_integration"]) - 0.8) < 1e-9
 
 
+def test_jkr_json():
+    d = _json("--adhesion", "jkr", "--surface-energy", "0.05")
+    assert d["adhesion"] == {"name": "jkr", "surface_energy": "0.05"} and 0 < float(d["g_sticking"]) < 0.05
+    assert abs(float(d["eps_direct_integration"]) - 0.8) < 1e-9
+
+
 def test_zero_surface_energy_is_the_law_without_adhesion():
     # a second route: the calibration of the law without adhesion (the certified module, not an integration)
     d = _json("--adhesion", "dmt", "--surface-energy", "0")
@@ -54,7 +60,8 @@ def test_snippets_for_the_codes(code, law, flag, model):
 
 
 BAD = [
-    (["--adhesion", "jkr", "--surface-energy", "1"], "--adhesion"),
+    (["--adhesion", "bradley", "--surface-energy", "1"], "--adhesion"),
+    (["--adhesion", "jkr", "--surface-energy", "0.05", "--for", "liggghts", "--model", "tsuji"], "--for"),
     (["--adhesion", "dmt"], "--surface-energy"),
     (["--surface-energy", "1"], "--surface-energy"),
     (["--cohesion-energy-density", "1"], "--cohesion-energy-density"),

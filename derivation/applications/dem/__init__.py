@@ -148,7 +148,7 @@ def adhesive_writer(code, adhesion):
     >>> adhesive_writer("yade", "dmt")
     Traceback (most recent call last):
     ...
-    derivation.checks.InputError: for: adhesive snippets are written for lammps (dmt), liggghts (sjkr, sjkr2), kratos (dmt); not for yade with dmt
+    derivation.checks.InputError: for: adhesive snippets are written for lammps (dmt, jkr), liggghts (sjkr, sjkr2), kratos (dmt); not for yade with dmt
     """
     if (code, adhesion) in ADHESIVE_TARGETS:
         return ADHESIVE_TARGETS[code, adhesion]

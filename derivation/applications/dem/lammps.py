@@ -16,8 +16,8 @@ import math
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from ...adhesion import adhesive_term
-from ...arbiter.adhesion import collide_adhesive
+from ...adhesion import adhesive_term, jkr_contact
+from ...arbiter.adhesion import collide_adhesive, collide_jkr
 from ...checks import InputError, interval, positive
 from ..adhesion import calibrate_contact
 from ..conversions import CONVERSIONS
@@ -41,7 +41,7 @@ from .common import (
     types_of,
 )
 
-__all__ = ["lammps", "lammps_tsuji", "lammps_linear", "lammps_dmt", "LAMMPS_LOG", "TARGETS", "ADHESIVE", "LammpsContact",
+__all__ = ["lammps", "lammps_tsuji", "lammps_linear", "lammps_dmt", "lammps_jkr", "LAMMPS_LOG", "TARGETS", "ADHESIVE", "LammpsContact",
            "Viscoelastic", "AdhesiveViscoelastic", "dmt_text",
            "Restitution", "viscoelastic_parameters", "viscoelastic_text", "restitution_parameters",
            "restitution_text"]
@@ -353,6 +353,7 @@ class AdhesiveViscoelastic:
     m_eff: float
     R_eff: float
     collision_time: float
+    pull_off: float
     eps: float = field(metadata=HIDDEN)
     g: float = field(metadata=HIDDEN)
     radius: float = field(metadata=HIDDEN)
@@ -360,10 +361,12 @@ class AdhesiveViscoelastic:
     wall: bool = field(metadata=HIDDEN)
     friction: float | None = field(metadata=HIDDEN)
     eps_tol: float = field(metadata=HIDDEN)
+    law: str = field(default="dmt", metadata=HIDDEN)
     code: ClassVar[str] = "lammps"
 
 
-def lammps_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=False, friction=None, eps_tol=1e-4):
+def lammps_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=False, friction=None, eps_tol=1e-4,
+               law="dmt"):
     """LAMMPS input for the paper's law with DMT adhesion: ``pair_style granular`` with ``dmt E eta_n0 nu gamma``
     and ``damping viscoelastic``, one particle type.
 
@@ -390,25 +393,41 @@ def lammps_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wal
     if len(radii) != 1:
         raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
     radius = radii[0]
-    r = calibrate_contact(eps, g, Y, nu, radius, density, "dmt", surface_energy, "viscoelastic", wall)
+    if law not in ("dmt", "jkr"):
+        raise InputError(f"law must be dmt or jkr, got {law!r}", name="law")
+    r = calibrate_contact(eps, g, Y, nu, radius, density, law, surface_energy, "viscoelastic", wall)
     E_eff = effective_modulus(Y, nu)   # a wall has the sphere's material (as LAMMPS's wall/gran takes it)
     E_lammps = Y
     speeds = [g] + [positive(v, "at") for v in velocities]
-    per = adhesive_term("dmt", surface_energy, radius, None if wall else radius).per_mass(r.m_eff)
-    times = []
-    for v in speeds:
-        c = collide_adhesive(v, r.damping, r.stiffness, per)
-        if not c.stuck:
-            times.append((c.duration, c.eps))
+    times = [(c.duration, c.eps) for c in map(_collision(r, law, radius, wall, surface_energy), speeds) if not c.stuck]
     if not times:
         raise InputError(f"g: the spheres stick at every speed given (g_sticking = {r.g_sticking:.6g} m/s)", name="g")
     dt = round_down(min(t / steps_per_collision("lammps", e, eps_tol, "xi") for t, e in times))
     worst = max(expected_error("lammps", e, t / dt, "xi") for t, e in times)
+    if law == "jkr":
+        # the snap-in (a jump of the force by (8/3) pi gamma R_eff at zero overlap) and the snap-off (3 pi gamma
+        # R_eff at the pull-off distance) fall inside a step: an error of first order, at most the jumps' impulse
+        # over a step relative to g m_eff (measured in LAMMPS 22 Jul 2025: 0.46 of it at most over the phases)
+        slow = min(v for v in speeds if not _collision(r, law, radius, wall, surface_energy)(v).stuck)
+        jumps = 17.0 / 3.0 * math.pi * surface_energy * r.R_eff / r.m_eff
+        rate = max(expected_error("lammps", e, 1.0, "xi") / t for t, e in times)   # K(eps) / t_c: error per dt
+        dt = min(dt, round_down(eps_tol / (rate + jumps / slow)))
+        worst = max(expected_error("lammps", e, t / dt, "xi") for t, e in times) + jumps * dt / slow
     friction = None if friction is None else interval(friction, "friction", 0, 10)
     p = AdhesiveViscoelastic(dt, worst, r.damping, r.stiffness, 2 * r.damping * E_eff / r.m_eff, E_lammps, nu,
-                             r.value, r.g_sticking, E_eff, r.m_eff, r.R_eff, min(t for t, _ in times), eps, g, radius,
-                             density, wall, friction, eps_tol)
+                             r.value, r.g_sticking, E_eff, r.m_eff, r.R_eff, min(t for t, _ in times),
+                             jkr_contact(E_eff, r.R_eff, surface_energy).pull_off if law == "jkr" else 0.0, eps, g,
+                             radius, density, wall, friction, eps_tol, law)
     return Snippet(p, dmt_text(p))
+
+
+def _collision(r, law, radius, wall, surface_energy):
+    """One collision of the calibrated contact ``r`` at a speed (the attraction of ``law`` on)."""
+    if law == "jkr":
+        contact = jkr_contact(r.E_eff, r.R_eff, surface_energy).per_mass(r.m_eff)
+        return lambda v: collide_jkr(v, r.damping, r.stiffness, contact)
+    per = adhesive_term("dmt", surface_energy, radius, None if wall else radius).per_mass(r.m_eff)
+    return lambda v: collide_adhesive(v, r.damping, r.stiffness, per)
 
 
 def dmt_text(p):
@@ -416,12 +435,16 @@ def dmt_text(p):
     tangential = ("tangential linear_nohistory 0.0 0.0" if p.friction is None
                   else f"tangential mindlin NULL 1.0 {p.friction!r}")
     what = "one sphere on a wall" if p.wall else "two like spheres"
-    normal = f"dmt {p.E_lammps!r} {p.eta_n0!r} {p.nu!r} {p.surface_energy!r} {tangential} damping viscoelastic"
+    normal = f"{p.law} {p.E_lammps!r} {p.eta_n0!r} {p.nu!r} {p.surface_energy!r} {tangential} damping viscoelastic"
+    ends = ("the contact ends at zero overlap" if p.law == "dmt" else
+            f"the contact forms at zero overlap and ends at the pull-off distance {p.pull_off:.6g} m beyond it")
+    pull = (f"pull-off force 4 pi gamma R_eff = {4 * math.pi * p.surface_energy * p.R_eff:.6g} N" if p.law == "dmt"
+            else f"pull-off force 3 pi gamma R_eff = {3 * math.pi * p.surface_energy * p.R_eff:.6g} N")
     lines = [
-        f"# derivation calibrate --adhesion dmt: eps = {p.eps} at g = {p.g} m/s ({what}) with the surface energy "
-        f"gamma = {p.surface_energy!r} J/m^2: A = {p.A!r} s (criterion xi: the contact ends at zero overlap)",
+        f"# derivation calibrate --adhesion {p.law}: eps = {p.eps} at g = {p.g} m/s ({what}) with the surface energy "
+        f"gamma = {p.surface_energy!r} J/m^2: A = {p.A!r} s ({ends})",
         f"# R = {p.radius!r} m, density = {p.density!r} kg/m^3; m_eff = {p.m_eff:.6g} kg, R_eff = {p.R_eff!r} m, "
-        f"pull-off force 4 pi gamma R_eff = {4 * math.pi * p.surface_energy * p.R_eff:.6g} N",
+        + pull,
         f"# eta_n0 = 2 A E_eff / m_eff; below g_sticking = {p.g_sticking:.6g} m/s the spheres stay together (eps = 0)",
         "# LAMMPS refuses damping tsuji and coeff_restitution with a cohesive normal model: viscoelastic it is",
         friction_text(p.friction, "#"),
@@ -447,7 +470,22 @@ def dmt_text(p):
 
 #: The adhesive snippets of this module: ``{adhesion: (writer, model)}`` (``derivation calibrate --adhesion ... --for
 #: lammps``).
-ADHESIVE = {"dmt": (lammps_dmt, "viscoelastic")}
+def lammps_jkr(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=False, friction=None, eps_tol=1e-4):
+    """LAMMPS input for the paper's law with JKR adhesion: ``jkr E eta_n0 nu gamma`` with ``damping viscoelastic``
+    (the damping ``eta_n0 m_eff a delta'`` with JKR's contact radius ``a``), one particle type; as
+    :func:`lammps_dmt` otherwise.  The contact lasts to LAMMPS's pull-off distance
+    (:class:`derivation.adhesion.JKRContact`).
+
+    Examples
+    --------
+    >>> p = lammps_jkr(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    >>> [line.split()[:4] for line in p.text.splitlines() if line.startswith("pair_coeff")]
+    [['pair_coeff', '1', '1', 'jkr']]
+    """
+    return lammps_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities, wall, friction, eps_tol, law="jkr")
+
+
+ADHESIVE = {"dmt": (lammps_dmt, "viscoelastic"), "jkr": (lammps_jkr, "viscoelastic")}
 
 
 #: The snippets of this module: ``(version, writer, models, takes_criterion, note)``; the first is ``--for lammps``'s

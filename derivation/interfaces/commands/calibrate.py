@@ -79,12 +79,14 @@ def add_parser(sub):
                         "--criterion force)")
     p.add_argument("--adhesion", default=None,
                    help="an adhesive contact (needs the material data and --g): dmt (a constant attraction 4 pi gamma "
-                        "R_eff while the spheres overlap; --surface-energy), sjkr or sjkr2 (LIGGGHTS's cohesion, "
+                        "R_eff while the spheres overlap; --surface-energy), jkr (JKR's contact, lasting to the "
+                        "pull-off distance; --surface-energy), sjkr or sjkr2 (LIGGGHTS's cohesion, "
                         "proportional to the contact area; --cohesion-energy-density); prints the damping and the "
                         "sticking velocity g_sticking below which the spheres stay together; with --for: lammps "
-                        "(dmt), kratos (dmt, --model tsuji) or liggghts (sjkr, sjkr2, --model tsuji)")
+                        "(dmt, jkr), kratos (dmt, --model tsuji) or liggghts (sjkr, sjkr2, --model tsuji)")
     p.add_argument("--surface-energy", default=None,
-                   help="with --adhesion dmt: the surface energy gamma (J/m^2, as LAMMPS's dmt takes it); 0: no adhesion")
+                   help="with --adhesion dmt or jkr: the surface energy gamma (J/m^2, as LAMMPS's dmt and jkr take "
+                        "it); 0: no adhesion")
     p.add_argument("--cohesion-energy-density", default=None,
                    help="with --adhesion sjkr or sjkr2: LIGGGHTS's cohesionEnergyDensity (J/m^3); 0: no adhesion")
     p.add_argument("--eps-tol", default=None,

@@ -16,18 +16,18 @@ from ..tables import json_strings
 __all__ = ["run", "FLAGS"]
 
 #: The flag of each adhesive law's parameter.
-FLAGS = {"dmt": "--surface-energy", "sjkr": "--cohesion-energy-density", "sjkr2": "--cohesion-energy-density"}
+FLAGS = {"dmt": "--surface-energy", "jkr": "--surface-energy", "sjkr": "--cohesion-energy-density",
+         "sjkr2": "--cohesion-energy-density"}
 
 
 def _law_and_value(args):
     law = args.adhesion
     if law is None:
         flag = "--surface-energy" if args.surface_energy is not None else "--cohesion-energy-density"
-        raise InputError(f"{flag} goes with --adhesion (dmt takes --surface-energy; sjkr and sjkr2 take "
+        raise InputError(f"{flag} goes with --adhesion (dmt and jkr take --surface-energy; sjkr and sjkr2 take "
                          "--cohesion-energy-density)", name=flag)
     if law not in ADHESIONS:
-        raise InputError(f"--adhesion must be one of {', '.join(ADHESIONS)} (JKR is not derived yet), got {law!r}",
-                         name="--adhesion")
+        raise InputError(f"--adhesion must be one of {', '.join(ADHESIONS)}, got {law!r}", name="--adhesion")
     flag = FLAGS[law]
     other = "--cohesion-energy-density" if flag == "--surface-energy" else "--surface-energy"
     if getattr(args, other[2:].replace("-", "_")) is not None:

@@ -72,6 +72,8 @@ def commands():
                  f"--wall --format {fmt}")
         c.append(f"calibrate --eps 0.8 --g 0.05 {powder} --adhesion dmt --surface-energy 0.05 --for lammps "
                  f"--format {fmt}")
+        c.append(f"calibrate --eps 0.8 --g 0.05 {powder} --adhesion jkr --surface-energy 0.05 --for lammps "
+                 f"--format {fmt}")
         c.append(f"calibrate --eps 0.8 --g 0.05 {powder} --adhesion sjkr --cohesion-energy-density 3e8 --model tsuji "
                  f"--for liggghts --format {fmt}")
     c += ["codegen", "codegen --target c", "codegen --model tsuji", "codegen --model hunt-crossley"]
