@@ -32,7 +32,7 @@ from ..stages.series import evaluate_x
 from ..stages.strong_damping import eps_exponent
 from .options import atomic_output
 
-__all__ = ["figure_chung_ooi", "figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
+__all__ = ["chosen", "figure_chung_ooi", "figure_trajectory", "figure_inverse", "figure_restitution", "figure_cooling", "figure_delayed_recovery",
            "figure_criteria", "figure_pade_anchors", "figure_models", "figure_conversions", "figure_fit", "save_all", "STEEL",
            "plot_fits", "draw_fits", "figure_dem_measured", "figure_integrator_error", "AUDIT_MEASURED",
            "FIGURES", "figure_strong_damping", "figure_survey", "cooling_setup"]
@@ -201,18 +201,43 @@ def figure_cooling(N=20000, span=30.0, seed=1, module=None):
     return fig
 
 
-def save_all(directory):
-    """Write ``fig1_trajectory.png`` ... ``fig12_strong_damping.png`` into ``directory``; returns the paths."""
+def chosen(only):
+    """The :data:`FIGURES` that ``only`` names (comma-separated numbers or names; None: all of them).
+
+    Examples
+    --------
+    >>> [name for name, _ in chosen("3,fig12_strong_damping")]
+    ['fig3_restitution', 'fig12_strong_damping']
+    """
+    if only is None:
+        return FIGURES
+    names = {name: (name, f) for name, f in FIGURES}
+    numbers = {name.split("_")[0][3:]: (name, f) for name, f in FIGURES}
+    picked = []
+    for word in (w.strip() for w in str(only).split(",")):
+        hit = names.get(word) or numbers.get(word) or numbers.get(word[3:] if word.startswith("fig") else None)
+        if hit is None:
+            raise InputError(f"--only: no figure {word!r}; the figures are 1 to {len(FIGURES)} "
+                             f"({', '.join(names)})", name="--only")
+        if hit not in picked:
+            picked.append(hit)
+    return tuple(picked)
+
+
+def save_all(directory, only=None):
+    """Write ``fig1_trajectory.png`` ... ``fig12_strong_damping.png`` into ``directory`` (``only``: the ones
+    :func:`chosen` names); returns the paths."""
+    figures = chosen(only)
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
-    for name, _ in FIGURES:  # every target checked before the first figure is computed
+    for name, _ in figures:  # every target checked before the first figure is computed
         target = out / f"{name}.png"
         if target.exists() and not target.is_file():
             raise InputError(f"-o: {target} exists and is not a file", name="-o")
     plt = _plt()
     paths = []
 
-    for name, function in bar(FIGURES, desc="figures"):
+    for name, function in bar(figures, desc="figures"):
         fig = function()
         path = out / f"{name}.png"
         with atomic_output(str(path), "-o") as tmp:

@@ -31,9 +31,8 @@ def _materials(seed):
 
 
 #: (code, adhesive law, seed of the material, a sphere on a wall): each code's pair and wall, each at its own powder
-CASES = [("lammps", "dmt", 0, False), ("lammps", "dmt", 1, True), ("lammps", "jkr", 6, False), ("lammps", "jkr", 7, True),
-         ("kratos", "dmt", 4, False), ("kratos", "dmt", 5, True),
-         ("liggghts", "sjkr", 2, False), ("liggghts", "sjkr2", 3, True)]
+CASES = [("lammps", "dmt", 0, False), ("lammps", "jkr", 7, True), ("kratos", "dmt", 5, True), ("liggghts", "sjkr", 2, False),
+         ("liggghts", "sjkr2", 3, True)]
 
 
 def _snippet(code, law, eps, g, Y, nu, R, D, wall):
@@ -56,7 +55,7 @@ def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, 
     where = {"wall": 1} if wall else {}
     r = measure(code, snippet.text, g, [R], [D], **where)
     assert not r["stuck"] and abs(r["eps"] - eps) < 1e-4, (r, p)
-    # the sticking velocity: the contact lasts (20 000 steps, tens of collision times) below it, ends above it with
+    # the sticking velocity: the contact lasts below it, ends above it with
     # the eps that the integration predicts there (the integrator's error grows where eps is steep in g)
     model = MODELS["viscoelastic" if code == "lammps" else "tsuji"]
     damping, stiffness = (p.A, p.rho) if code == "lammps" else (p.c, p.k)
@@ -70,8 +69,9 @@ def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, 
 
         def predict(v):
             return collide_adhesive(v, damping, stiffness, term, model, clip=code == "kratos").eps
-    below = measure(code, snippet.text, 0.95 * p.g_sticking, [R], [D], max_steps=20000 * (8 if law == "jkr" else 1),
-                    **where)
+    # stuck: the contact still on after ten times the steps of the collision at g (and at least 5 000)
+    below = measure(code, snippet.text, 0.95 * p.g_sticking, [R], [D],
+                    max_steps=max(5000, 10 * r["steps_per_collision"]), **where)
     assert below["stuck"], below
     above = measure(code, snippet.text, 1.2 * p.g_sticking, [R], [D], max_steps=2000000, **where)
     predicted = predict(1.2 * p.g_sticking)

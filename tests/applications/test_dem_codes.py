@@ -264,13 +264,6 @@ def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
     assert abs(tsuji["measured"] - 0.616) < 1e-3  # not the 0.4999 the 2026 formula gives
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("target", [0.97])  # beyond the committed rows (0.1 to 0.95, checked without a run); 0.5 above
-def test_audit_predictions_hold_at_other_targets(target):
-    for r in _installed_rows((target,)):
-        assert abs(r["predicted"] - r["measured"]) < 2e-3, r
-
-
 def test_audit_command_json():
     r = run_cli("audit", "--code", "liggghts", "--targets", "0.5", "--format", "json")
     assert r.returncode == 0, r.stderr

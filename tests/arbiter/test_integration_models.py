@@ -63,6 +63,7 @@ def test_hunt_crossley_at_high_precision():
 
 @pytest.mark.parametrize("g", [3.7037037037037037e-05, 0.0002962962962962963, 0.004629629629629629])
 @pytest.mark.slow
+@pytest.mark.xdist_group("a=2,b=1 force series")   # one worker: the 30-term series (10 s) is computed once, kept
 def test_force_criterion_of_a_law_whose_force_vanishes_with_xi(g):
     # a=2, b=1: the force xi (k xi + c xi') also vanishes at xi = 0, so a step of phase 3 may span both zeros; the
     # separation must still be found (not the end at xi = 0, the xi criterion's eps, 1e-6 away at u = 0.02).

@@ -8,6 +8,7 @@ import io
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -304,7 +305,12 @@ def test_ctrl_c_on_the_whole_process_group_prints_one_line(tmp_path):
     p = subprocess.Popen([sys.executable, "-m", "derivation", "codegen", "--recompute", "--model", "linear", "-o",
                           str(tmp_path / "m.py")], stderr=subprocess.PIPE, start_new_session=True,
                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    time.sleep(8)
+    # once its workers are running (Linux lists a process's children in /proc), not a fixed guess of seconds
+    children = Path(f"/proc/{p.pid}/task/{p.pid}/children")
+    start = time.monotonic()
+    while time.monotonic() - start < 30 and not (children.exists() and children.read_text().split()):
+        time.sleep(0.05)
+    time.sleep(2.0)   # their signal handlers set
     os.killpg(p.pid, signal.SIGINT)
     err = p.communicate(timeout=60)[1].decode()
     assert p.returncode == 130 and err == "derivation: interrupted\n", err

@@ -23,9 +23,9 @@ from derivation.stages.strong_damping import (
 )
 
 
-def integrated(model, u, criterion, g=1.0, k=1.0):
+def integrated(model, u, criterion, g=1.0, k=1.0, rtol=1e-13):
     m = model_from(model)
-    return collide(g, m.damping_for(u, g, k), k, rtol=1e-13, criterion=criterion, model=m)
+    return collide(g, m.damping_for(u, g, k), k, rtol=rtol, criterion=criterion, model=m)
 
 
 @pytest.mark.parametrize("model", ["linear", "tsuji", "a=2,b=1/2", "a=5/2,b=3/4"])
@@ -141,8 +141,9 @@ def test_asymptotic_exponents_are_the_integration_s(model, criterion):
     # the local slope d ln eps / d ln u between u = 300 and 600 against the derived exponent
     model = model_from(model)
     p = float(eps_exponent(model, criterion))
-    e1, t1, _ = integrated(model, 300.0, criterion)
-    e2, t2, _ = integrated(model, 600.0, criterion)
+    # slopes to 3 % need no 13 digits: 1e-11 is a third of the cost
+    e1, t1, _ = integrated(model, 300.0, criterion, rtol=1e-11)
+    e2, t2, _ = integrated(model, 600.0, criterion, rtol=1e-11)
     slope = math.log(e1 / e2) / math.log(2.0)
     assert abs(slope - p) < 0.03 * p, (slope, p)
     r, log = duration_exponent(model, criterion)

@@ -13,7 +13,7 @@ SUMMARIES = {
     "coefficients": "C_1..C_K and T_1..T_K to D significant digits",
     "verify": "compare the series with direct integration in physical units",
     "codegen": "write a generated numeric module (numpy only, or a C header)",
-    "figures": "write the figures (PNG) of the notebooks; needs matplotlib (about 30 s)",
+    "figures": "write the figures (PNG) of the notebooks; needs matplotlib (about 15 s for all twelve)",
     "calibrate": "the dissipative constant A for which epsilon(G) = E",
     "measure": "run one head-on collision in a real DEM code (LAMMPS, LIGGGHTS, Yade, Kratos) with a snippet's settings and report the eps it gives",
     "audit": "the eps each DEM code's own conversion gives, predicted and (--measure) run in the installed codes, with the version every row holds for",
@@ -36,8 +36,8 @@ DESCRIPTIONS = {
     "codegen": "Writes a self-contained numeric module (numpy only, or a C header) that evaluates eps and the "
                "collision time of a model at double precision over every damping, certified against direct "
                "integration; by default the shipped one, precomputed, at once (--recompute computes it afresh).",
-    "figures": "Writes the figures of the notebooks as PNG files into a folder (needs matplotlib: pip install "
-               "'.[notebooks]'; about 30 s).",
+    "figures": "Writes the figures of the notebooks as PNG files into a folder, all twelve or those --only names "
+               "(needs matplotlib: pip install '.[notebooks]'; about 15 s for all).",
     "calibrate": "From one measured coefficient of restitution E at the relative normal impact speed G, the "
                  "model's dissipative constant (A for the paper's law, c for the others) and its eps and collision "
                  "time at other speeds (--at); with the material data and --for, the input of a DEM code that "
@@ -59,7 +59,7 @@ EXAMPLES = {
     "verify": ["derivation verify --A 1e-6 --rho 6.3e11 --g 0.1,1,10 --order 12",
                "derivation verify --model hertz-dashpot --c 300 --k 1e9 --g 0.5,1 --criterion force --order 12"],
     "codegen": ["derivation codegen -o restitution.py", "derivation codegen --target c -o restitution.h"],
-    "figures": ["derivation figures -o figures"],
+    "figures": ["derivation figures -o figures --only 3,12"],
     "calibrate": ["derivation calibrate --eps 0.9 --g 1 --rho 6.3e11 --at 0.1,10",
                   "derivation calibrate --eps 0.7 --g 0.5 --young 63e9 --poisson 0.24 --radius 0.001 "
                   "--density 2500 --for lammps"],
