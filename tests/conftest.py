@@ -103,4 +103,7 @@ def pytest_collection_modifyitems(config, items):
     for item in site:
         item.add_marker(pytest.mark.xdist_group("site"))
     chosen = set(map(id, site))
-    items[:] = site + [item for item in items if id(item) not in chosen]
+    rest = [item for item in items if id(item) not in chosen]
+    # then the slow tests, then the quick ones: the workers share out the long ones first and end on small ones
+    # together, instead of one waiting for the other's last long test
+    items[:] = site + [i for i in rest if i.get_closest_marker("slow")] + [i for i in rest if not i.get_closest_marker("slow")]

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ...arbiter.integration import collide
 from ...checks import InputError, interval, positive
@@ -34,7 +34,7 @@ from ..timestep import expected_error, steps_per_collision
 
 __all__ = ["HIDDEN", "TypeContact", "Types", "LogSetup", "Snippet", "listed", "types_of", "type_lines", "measurement_lines",
            "durations", "measured_timestep", "timestep_of", "cost_lines", "runs_of", "friction_text", "round_down", "hooke_stiffness",
-           "log_setup", "label", "as_dict"]
+           "log_setup", "label", "as_dict", "one_radius", "adhesive_step", "AdhesiveSetup"]
 
 
 #: The metadata of a parameters field the text states and the JSON leaves out (:func:`as_dict`).
@@ -363,6 +363,51 @@ def friction_text(friction, comment):
     if friction is None:
         return f"{comment} friction: none given (--friction MU), so the contacts are frictionless (mu = 0)"
     return f"{comment} friction coefficient mu = {friction!r} (--friction)"
+
+
+@dataclass(frozen=True)
+class AdhesiveSetup:
+    """What an adhesive snippet was written for (its text states it, its JSON leaves it out): the target ``eps`` at
+    ``g``, the one particle type's ``radius`` and ``density``, a ``wall`` or a pair, the ``friction`` and the
+    tolerance ``eps_tol`` of the step.  The parameters of each code's adhesive snippet extend it."""
+    eps: float = field(metadata=HIDDEN)
+    g: float = field(metadata=HIDDEN)
+    radius: float = field(metadata=HIDDEN)
+    density: float = field(metadata=HIDDEN)
+    wall: bool = field(metadata=HIDDEN)
+    friction: float | None = field(metadata=HIDDEN)
+    eps_tol: float = field(metadata=HIDDEN)
+
+
+def one_radius(radii):
+    """The one radius of an adhesive snippet (they are written for one particle type)."""
+    if len(radii) != 1:
+        raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
+    return radii[0]
+
+
+def adhesive_step(key, collide, speeds, g_sticking, eps_tol, criterion="xi", jumps=0.0):
+    """``(timestep, expected error, shortest collision)`` of an adhesive snippet: the code's measured error constant
+    ``key`` at each speed where the spheres part (``collide(v)``: an
+    :class:`~derivation.arbiter.adhesion.AdhesiveCollision`), and, where the force jumps (JKR's snap-in and
+    snap-off, ``jumps`` the sum of the jumps per unit mass), the jumps' impulse over a step relative to the
+    slowest speed, a first-order error.
+
+    Raises
+    ------
+    derivation.checks.InputError
+        Naming ``g`` where the spheres stick at every speed given.
+    """
+    runs = [(v, c.duration, c.eps) for v, c in ((v, collide(v)) for v in speeds) if not c.stuck]
+    if not runs:
+        raise InputError(f"g: the spheres stick at every speed given (g_sticking = {g_sticking:.6g} m/s)", name="g")
+    dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for _, t, e in runs))
+    slow = min(v for v, _, _ in runs)
+    if jumps:
+        rate = max(expected_error(key, e, 1.0, criterion) / t for _, t, e in runs)   # K(eps) / t_c: error per dt
+        dt = min(dt, round_down(eps_tol / (rate + jumps / slow)))
+    worst = max(expected_error(key, e, t / dt, criterion) for _, t, e in runs) + jumps * dt / slow
+    return dt, worst, min(t for _, t, _ in runs)
 
 
 def round_down(dt):

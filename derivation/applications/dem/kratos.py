@@ -35,7 +35,18 @@ from ...model import MODELS
 from ..adhesion import calibrate_contact
 from ..conversions import CONVERSIONS, KRATOS_E_RANGE, eps_of_u, exact_u, thornton_betan, thornton_input
 from ..timestep import expected_error, steps_per_collision
-from .common import HIDDEN, LogSetup, Snippet, cost_lines, label, log_setup, round_down
+from .common import (
+    HIDDEN,
+    AdhesiveSetup,
+    LogSetup,
+    Snippet,
+    adhesive_step,
+    cost_lines,
+    label,
+    log_setup,
+    one_radius,
+    round_down,
+)
 
 __all__ = ["kratos", "kratos_dmt", "KRATOS_VERSION", "KRATOS_LAW", "KRATOS_DMT_LAW", "Restitution", "AdhesiveRestitution",
            "parameters", "text", "dmt_text", "TARGETS", "ADHESIVE"]
@@ -183,7 +194,7 @@ def kratos(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
 
 
 @dataclass(frozen=True)
-class AdhesiveRestitution:
+class AdhesiveRestitution(AdhesiveSetup):
     """The parameters of Kratos's DMT snippet (:func:`kratos_dmt`): the ``COEFFICIENT_OF_RESTITUTION`` whose Kratos
     damping gives the target with the attraction on, the ``PARTICLE_COHESION`` (twice the surface energy: Kratos's
     cohesive force is ``2 pi PARTICLE_COHESION R_eff``), the sticking velocity and the time step."""
@@ -199,15 +210,8 @@ class AdhesiveRestitution:
     expected_error: float
     collision_time: float
     surface_energy: float = field(metadata=HIDDEN)
-    eps: float = field(metadata=HIDDEN)
-    g: float = field(metadata=HIDDEN)
     Y: float = field(metadata=HIDDEN)
     nu: float = field(metadata=HIDDEN)
-    radius: float = field(metadata=HIDDEN)
-    density: float = field(metadata=HIDDEN)
-    wall: bool = field(metadata=HIDDEN)
-    friction: float | None = field(metadata=HIDDEN)
-    eps_tol: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "kratos"
 
 
@@ -227,9 +231,7 @@ def kratos_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wal
     >>> json.loads(p.text)["MaterialsDEM.json"]["material_relations"][0]["Variables"]["PARTICLE_COHESION"]
     0.1
     """
-    if len(radii) != 1:
-        raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
-    radius = radii[0]
+    radius = one_radius(radii)
     r = calibrate_contact(eps, g, Y, nu, radius, density, "dmt", surface_energy, "tsuji", wall, clip=True)
     u = r.damping / math.sqrt(r.stiffness)
     e = thornton_input(u, e_max=KRATOS_E_RANGE[1])
@@ -237,19 +239,12 @@ def kratos_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wal
         raise InputError(f"eps: with this adhesion the target needs u = {u:.4g}, beyond what Kratos's "
                          "COEFFICIENT_OF_RESTITUTION (0.001 to 0.999) gives", name="eps")
     per = adhesive_term("dmt", surface_energy, radius, None if wall else radius).per_mass(r.m_eff)
-    times = []
-    for v in [g] + [positive(x, "at") for x in velocities]:
-        c = collide_adhesive(v, r.damping, r.stiffness, per, r.model, clip=True)
-        if not c.stuck:
-            times.append((c.duration, c.eps))
-    if not times:
-        raise InputError(f"g: the spheres stick at every speed given (g_sticking = {r.g_sticking:.6g} m/s)", name="g")
-    key = "kratos/wall" if wall else "kratos"
-    dt = round_down(min(t / steps_per_collision(key, x, eps_tol, "force") for t, x in times))
-    worst = max(expected_error(key, x, t / dt, "force") for t, x in times)
+    dt, worst, shortest = adhesive_step("kratos/wall" if wall else "kratos",
+                                        lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model, clip=True),
+                                        [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "force")
     friction = None if friction is None else interval(friction, "friction", 0, 10)
-    p = AdhesiveRestitution(e, 2.0 * r.value, u, r.damping, r.stiffness, r.g_sticking, r.m_eff, r.R_eff, dt, worst, min(t for t, _ in times),
-                            r.value, eps, g, Y, nu, radius, density, wall, friction, eps_tol)
+    p = AdhesiveRestitution(eps, g, radius, density, wall, friction, eps_tol, e, 2.0 * r.value, u, r.damping, r.stiffness,
+                            r.g_sticking, r.m_eff, r.R_eff, dt, worst, shortest, r.value, Y, nu)
     return Snippet(p, dmt_text(p))
 
 

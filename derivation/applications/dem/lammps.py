@@ -25,16 +25,19 @@ from ..materials import effective_modulus
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
     HIDDEN,
+    AdhesiveSetup,
     LogSetup,
     Snippet,
     TypeContact,
     Types,
+    adhesive_step,
     cost_lines,
     friction_text,
     label,
     log_setup,
     measured_timestep,
     measurement_lines,
+    one_radius,
     round_down,
     runs_of,
     type_lines,
@@ -336,7 +339,7 @@ LAMMPS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz"
 
 
 @dataclass(frozen=True)
-class AdhesiveViscoelastic:
+class AdhesiveViscoelastic(AdhesiveSetup):
     """The parameters of LAMMPS's DMT snippet (:func:`lammps_dmt`): the calibrated ``A`` (the damping that gives the
     target with the attraction on), ``eta_n0 = 2 A E_eff / m_eff``, the ``E`` given to ``dmt``, the surface energy,
     the sticking velocity, the timestep and the error LAMMPS's integrator is expected to add to eps there."""
@@ -354,13 +357,6 @@ class AdhesiveViscoelastic:
     R_eff: float
     collision_time: float
     pull_off: float
-    eps: float = field(metadata=HIDDEN)
-    g: float = field(metadata=HIDDEN)
-    radius: float = field(metadata=HIDDEN)
-    density: float = field(metadata=HIDDEN)
-    wall: bool = field(metadata=HIDDEN)
-    friction: float | None = field(metadata=HIDDEN)
-    eps_tol: float = field(metadata=HIDDEN)
     law: str = field(default="dmt", metadata=HIDDEN)
     code: ClassVar[str] = "lammps"
 
@@ -390,34 +386,24 @@ def lammps_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wal
     >>> [line.split()[:4] + line.split()[7:8] for line in p.text.splitlines() if line.startswith("pair_coeff")]
     [['pair_coeff', '1', '1', 'dmt', '0.05']]
     """
-    if len(radii) != 1:
-        raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
-    radius = radii[0]
+    radius = one_radius(radii)
     if law not in ("dmt", "jkr"):
         raise InputError(f"law must be dmt or jkr, got {law!r}", name="law")
     r = calibrate_contact(eps, g, Y, nu, radius, density, law, surface_energy, "viscoelastic", wall)
     E_eff = effective_modulus(Y, nu)   # a wall has the sphere's material (as LAMMPS's wall/gran takes it)
     E_lammps = Y
     speeds = [g] + [positive(v, "at") for v in velocities]
-    times = [(c.duration, c.eps) for c in map(_collision(r, law, radius, wall, surface_energy), speeds) if not c.stuck]
-    if not times:
-        raise InputError(f"g: the spheres stick at every speed given (g_sticking = {r.g_sticking:.6g} m/s)", name="g")
-    dt = round_down(min(t / steps_per_collision("lammps", e, eps_tol, "xi") for t, e in times))
-    worst = max(expected_error("lammps", e, t / dt, "xi") for t, e in times)
-    if law == "jkr":
-        # the snap-in (a jump of the force by (8/3) pi gamma R_eff at zero overlap) and the snap-off (3 pi gamma
-        # R_eff at the pull-off distance) fall inside a step: an error of first order, at most the jumps' impulse
-        # over a step relative to g m_eff (measured in LAMMPS 22 Jul 2025: 0.46 of it at most over the phases)
-        slow = min(v for v in speeds if not _collision(r, law, radius, wall, surface_energy)(v).stuck)
-        jumps = 17.0 / 3.0 * math.pi * surface_energy * r.R_eff / r.m_eff
-        rate = max(expected_error("lammps", e, 1.0, "xi") / t for t, e in times)   # K(eps) / t_c: error per dt
-        dt = min(dt, round_down(eps_tol / (rate + jumps / slow)))
-        worst = max(expected_error("lammps", e, t / dt, "xi") for t, e in times) + jumps * dt / slow
+    # JKR: the snap-in (a jump of the force by (8/3) pi gamma R_eff at zero overlap) and the snap-off (3 pi gamma
+    # R_eff at the pull-off distance) fall inside a step: an error of first order, at most the jumps' impulse over a
+    # step relative to g m_eff (measured in LAMMPS 22 Jul 2025: 0.46 of it at most over the phases)
+    jumps = 17.0 / 3.0 * math.pi * surface_energy * r.R_eff / r.m_eff if law == "jkr" else 0.0
+    dt, worst, shortest = adhesive_step("lammps", _collision(r, law, radius, wall, surface_energy), speeds,
+                                        r.g_sticking, eps_tol, jumps=jumps)
     friction = None if friction is None else interval(friction, "friction", 0, 10)
-    p = AdhesiveViscoelastic(dt, worst, r.damping, r.stiffness, 2 * r.damping * E_eff / r.m_eff, E_lammps, nu,
-                             r.value, r.g_sticking, E_eff, r.m_eff, r.R_eff, min(t for t, _ in times),
-                             jkr_contact(E_eff, r.R_eff, surface_energy).pull_off if law == "jkr" else 0.0, eps, g,
-                             radius, density, wall, friction, eps_tol, law)
+    p = AdhesiveViscoelastic(eps, g, radius, density, wall, friction, eps_tol, dt, worst, r.damping, r.stiffness,
+                             2 * r.damping * E_eff / r.m_eff, E_lammps, nu, r.value, r.g_sticking, E_eff, r.m_eff,
+                             r.R_eff, shortest,
+                             jkr_contact(E_eff, r.R_eff, surface_energy).pull_off if law == "jkr" else 0.0, law)
     return Snippet(p, dmt_text(p))
 
 

@@ -18,7 +18,18 @@ from ...checks import InputError, interval, positive
 from ..adhesion import calibrate_contact
 from ..conversions import CONVERSIONS, eps_of_u
 from ..timestep import expected_error, measured_version, steps_per_collision
-from .common import HIDDEN, LogSetup, Snippet, cost_lines, friction_text, log_setup, round_down
+from .common import (
+    HIDDEN,
+    AdhesiveSetup,
+    LogSetup,
+    Snippet,
+    adhesive_step,
+    cost_lines,
+    friction_text,
+    log_setup,
+    one_radius,
+    round_down,
+)
 
 __all__ = ["liggghts", "liggghts_linear", "liggghts_cohesion", "LIGGGHTS_VERSION", "LIGGGHTS_LOG", "TARGETS",
            "ADHESIVE", "Restitution", "Cohesion", "parameters", "text", "cohesion_text"]
@@ -26,6 +37,18 @@ __all__ = ["liggghts", "liggghts_linear", "liggghts_cohesion", "LIGGGHTS_VERSION
 
 #: The LIGGGHTS release whose input syntax the snippets use (the OS package ``liggghts``).
 LIGGGHTS_VERSION = "LIGGGHTS-PUBLIC 3.8.0"
+
+
+#: The lines every snippet starts its input with (before the box and the atoms).
+_PREAMBLE = [
+    f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
+    "atom_style granular",
+    "atom_modify map array",
+    "communicate single vel yes",
+    "newton off",
+    "units si",
+    "hard_particles yes    # LIGGGHTS refuses Young's moduli above 1e9 Pa in SI units without it",
+]
 
 
 def liggghts(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=None, criterion="xi", eps_tol=1e-4):
@@ -165,13 +188,7 @@ def text(p):
         f"# the error of the integrator of {measured_version(p.key)} (fix nve/sphere) in eps measured as K(eps)/N; "
         f"expected error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
     ] + cost_lines("#", s.runs(), p.timestep) + [
-        f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
-        "atom_style granular",
-        "atom_modify map array",
-        "communicate single vel yes",
-        "newton off",
-        "units si",
-        "hard_particles yes    # LIGGGHTS refuses Young's moduli above 1e9 Pa in SI units without it",
+    ] + _PREAMBLE + [
         "# ... create the box and the atoms here (one atom type per entry above) ...",
         f"neighbor {0.1 * min(rs)!r} bin",
         "neigh_modify delay 0 every 1 check yes   # lists rebuilt as soon as an atom may have moved half the skin",
@@ -205,7 +222,7 @@ LIGGGHTS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hert
 
 
 @dataclass(frozen=True)
-class Cohesion:
+class Cohesion(AdhesiveSetup):
     """The parameters of LIGGGHTS's cohesive snippet (:func:`liggghts_cohesion`): the ``coefficientRestitution``
     whose damping gives the target with the cohesion on, the Tsuji law's ``u`` and ``c`` it stands for, the
     cohesion energy density, the sticking velocity, the timestep and the expected error in eps there."""
@@ -221,15 +238,8 @@ class Cohesion:
     expected_error: float
     collision_time: float
     cohesion: str = field(metadata=HIDDEN)
-    eps: float = field(metadata=HIDDEN)
-    g: float = field(metadata=HIDDEN)
     Y: float = field(metadata=HIDDEN)
     nu: float = field(metadata=HIDDEN)
-    radius: float = field(metadata=HIDDEN)
-    density: float = field(metadata=HIDDEN)
-    wall: bool = field(metadata=HIDDEN)
-    friction: float | None = field(metadata=HIDDEN)
-    eps_tol: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "liggghts"
 
 
@@ -254,11 +264,9 @@ def liggghts_cohesion(eps, g, Y, nu, radii, density, cohesion_energy_density, ve
     >>> [line.split()[:4] for line in p.text.splitlines() if line.startswith("fix m5")]
     [['fix', 'm5', 'all', 'property/global']]
     """
-    if len(radii) != 1:
-        raise InputError("radius: adhesive snippets are written for one particle type (one --radius)", name="radius")
+    radius = one_radius(radii)
     if cohesion not in ("sjkr", "sjkr2"):
         raise InputError(f"cohesion must be sjkr or sjkr2, got {cohesion!r}", name="cohesion")
-    radius = radii[0]
     r = calibrate_contact(eps, g, Y, nu, radius, density, cohesion, cohesion_energy_density, "tsuji", wall)
     u = r.damping / math.sqrt(r.stiffness)           # the Tsuji law: u = c / sqrt(k)
     beta = u / math.sqrt(5.0)
@@ -270,18 +278,11 @@ def liggghts_cohesion(eps, g, Y, nu, radii, density, cohesion_energy_density, ve
         raise InputError(f"eps: {LIGGGHTS_VERSION} requires 0.05 < coefficientRestitution <= 1 "
                          f"(src/global_properties.cpp:488); with this cohesion the target needs {e:.4g}", name="eps")
     per = adhesive_term(cohesion, cohesion_energy_density, radius, None if wall else radius).per_mass(r.m_eff)
-    times = []
-    for v in [g] + [positive(x, "at") for x in velocities]:
-        c = collide_adhesive(v, r.damping, r.stiffness, per, r.model)
-        if not c.stuck:
-            times.append((c.duration, c.eps))
-    if not times:
-        raise InputError(f"g: the spheres stick at every speed given (g_sticking = {r.g_sticking:.6g} m/s)", name="g")
-    dt = round_down(min(t / steps_per_collision("liggghts", x, eps_tol, "xi") for t, x in times))
-    worst = max(expected_error("liggghts", x, t / dt, "xi") for t, x in times)
+    dt, worst, shortest = adhesive_step("liggghts", lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model),
+                                        [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol)
     friction = None if friction is None else interval(friction, "friction", 0, 10)
-    p = Cohesion(e, u, r.damping, r.stiffness, r.value, r.g_sticking, r.m_eff, r.R_eff, dt, worst,
-                 min(t for t, _ in times), cohesion, eps, g, Y, nu, radius, density, wall, friction, eps_tol)
+    p = Cohesion(eps, g, radius, density, wall, friction, eps_tol, e, u, r.damping, r.stiffness, r.value, r.g_sticking,
+                 r.m_eff, r.R_eff, dt, worst, shortest, cohesion, Y, nu)
     return Snippet(p, cohesion_text(p))
 
 
@@ -302,13 +303,7 @@ def cohesion_text(p):
         friction_text(p.friction, "#"),
         f"# shortest collision at the speeds given: {p.collision_time:.4e} s -> timestep {p.timestep!r} s, expected "
         f"error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
-        f"# run as printed in {LIGGGHTS_VERSION} (apt-get install liggghts)",
-        "atom_style granular",
-        "atom_modify map array",
-        "communicate single vel yes",
-        "newton off",
-        "units si",
-        "hard_particles yes    # LIGGGHTS refuses Young's moduli above 1e9 Pa in SI units without it",
+    ] + _PREAMBLE + [
         "# ... create the box and the atoms here (one atom type) ...",
         f"neighbor {0.1 * p.radius!r} bin",
         "neigh_modify delay 0 every 1 check yes   # lists rebuilt as soon as an atom may have moved half the skin",
