@@ -71,6 +71,6 @@ def test_force_criterion_of_a_law_whose_force_vanishes_with_xi(g):
     from derivation.arbiter.verification import compare
 
     model = model_from("a=2,b=1")
-    row = compare(0.3, 1.0, [g], 30, "force", model)[0]
+    row = compare(0.3, 1.0, [g], 16, "force", model)[0]   # u = 0.3 g^(1/3) <= 0.05: 16 terms reach 1e-20
     assert abs(row.eps_rel_error) < 1e-13 and abs(row.tc_relative_error) < 1e-12, row
     assert row.eps_direct > collide(g, 0.3, 1.0, criterion="xi", model=model)[0] + 1e-8  # the two criteria differ

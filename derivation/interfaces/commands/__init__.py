@@ -65,7 +65,7 @@ EXAMPLES = {
                   "--density 2500 --for lammps"],
     "measure": ["derivation calibrate --eps 0.8 --g 1 --young 7e10 --poisson 0.3 --radius 0.01 --density 2700 "
                 "--for lammps | derivation measure - --for lammps --g 1 --radius 0.01 --density 2700"],
-    "audit": ["derivation audit --targets 0.5,0.9", "derivation audit --code lammps --measure"],
+    "audit": ["derivation audit --targets 0.5,0.9", "derivation audit --code lammps --measure --targets 0.9"],
 }
 
 __all__ = ["DESCRIPTIONS", "EXAMPLES", "SUMMARIES", "command"]
