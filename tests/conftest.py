@@ -1,7 +1,9 @@
 import io
+import os
 import re
 import subprocess
 import sys
+from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
@@ -54,6 +56,52 @@ def cli():
 @pytest.fixture
 def cli_process():
     return run_cli_process
+
+
+def _wants_site(config):
+    """Whether this run will read the built site: the whole suite or test_docs.py, slow tests not left out."""
+    import importlib.util
+
+    from tests.project.site_build import ROOT
+
+    option = config.option
+    if getattr(option, "collectonly", False) or "not slow" in (option.markexpr or "") or option.keyword:
+        return False
+    if any(importlib.util.find_spec(name) is None for name in ("sphinx", "myst_nb")):
+        return False
+    target = ROOT / "tests" / "project" / "test_docs.py"
+    paths = [Path(str(a).split("::")[0]).resolve() for a in (config.args or [])] or [ROOT]
+    return any(p == target or p in target.parents for p in paths)
+
+
+def pytest_configure(config):
+    """Start the site build for the run in the controlling process, before the workers exist: it then runs beside
+    them (tests/project/site_build.py), and the workers inherit where it goes."""
+    if hasattr(config, "workerinput") or not _wants_site(config):
+        return
+    import tempfile
+
+    from tests.project import site_build
+
+    out = Path(tempfile.mkdtemp(prefix="derivation-site-"))
+    config.stash[_SITE] = (site_build.start(out), out)
+    os.environ[site_build.ENV] = str(out)
+
+
+def pytest_unconfigure(config):
+    started = config.stash.get(_SITE, None)
+    if started is not None:
+        import shutil
+
+        from tests.project import site_build
+
+        process, out = started
+        site_build.stop(process)
+        os.environ.pop(site_build.ENV, None)
+        shutil.rmtree(out, ignore_errors=True)
+
+
+_SITE = pytest.StashKey()
 
 
 #: Docstring examples of seconds each (an mpmath integration, a bisection of integrations, a search over laws):

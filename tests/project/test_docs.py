@@ -15,7 +15,6 @@ import io
 import os
 import re
 import shlex
-import subprocess
 import sys
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
@@ -23,6 +22,7 @@ from urllib.parse import unquote, urlsplit
 import pytest
 
 from derivation.interfaces.cli import main, parser
+from tests.project import site_build
 
 ROOT = Path(__file__).resolve().parents[2]
 DOCS = ROOT / "docs"
@@ -199,15 +199,12 @@ def site(tmp_path_factory):
         if os.environ.get("CI"):
             pytest.fail(f"the docs extra is not installed (missing {', '.join(missing)}): pip install '.[docs]'")
         pytest.skip(f"the docs extra is not installed: {', '.join(missing)}")
-    out = tmp_path_factory.mktemp("site")
-    env = dict(os.environ, PYTHONWARNINGS="")
-    # -j auto: the notebooks execute in parallel once the suite's other worker is done (4.6 min instead of about 7
-    # here); each is executed here only, once per run
-    run = subprocess.run([sys.executable, "-m", "sphinx", "-W", "-E", "-j", "auto", "-b", "html", "-d", str(out / "doctrees"),
-                          str(DOCS), str(out / "html")], capture_output=True, text=True, cwd=ROOT, env=env,
-                         timeout=1500)
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-6000:]
-    (out / "build.log").write_text(run.stdout + run.stderr, encoding="utf-8")
+    # the notebooks are executed here only, once per run; the build was started for the whole run by
+    # tests/conftest.py where it can be (beside the workers), else it is made now
+    started = os.environ.get(site_build.ENV)
+    out = Path(started) if started else tmp_path_factory.mktemp("site")
+    status, log = site_build.wait(out) if started else site_build.build(out)
+    assert status == 0, log[-9000:]
     return out / "html"
 
 
@@ -234,7 +231,7 @@ def test_wide_blocks_scroll_inside_their_box(site):
 def test_the_build_log_holds_no_warning(site):
     # -W makes Sphinx's warnings errors; the notebooks' kernels log beside them (ipykernel warns at each start that
     # it runs over TCP without encryption): nothing of the kind may stand in the log a user reads
-    log = _read(site.parent / "build.log")
+    log = (site.parent / "build.log").read_text(encoding="utf-8", errors="replace")
     bad = [line for line in log.splitlines() if re.search(r"\bWARNING\b|\bwarning:|Traceback", line)]
     assert not bad, bad[:5]
 
