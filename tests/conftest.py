@@ -132,9 +132,10 @@ FAST_CASES = 3
 @pytest.hookimpl(tryfirst=True)  # before -m deselects
 def pytest_collection_modifyitems(config, items):
     """The slow docstring examples and the cases of a parametrized test beyond its first :data:`FAST_CASES` get the
-    mark ``slow`` (the fast subset ``-m "not slow"`` runs each test function, the suite every case).  The tests that read the built site (fixture ``site`` of ``tests/project/test_docs.py``: the build executes the
-    notebooks, two minutes) go first and to one worker (``--dist loadgroup``, group ``site``): the build starts at
-    once, beside the rest of the suite, and runs once."""
+    mark ``slow`` (the fast subset ``-m "not slow"`` runs each test function, the suite every case).  The slow tests
+    run first.  The tests that read the built site (fixture ``site`` of ``tests/project/test_docs.py``: the build
+    executes the notebooks, two minutes) go to one worker (``--dist loadgroup``, group ``site``): last where the
+    build was started for the run (:func:`pytest_configure`), first where the fixture makes it."""
     seen = {}
     for item in items:
         if isinstance(item, pytest.DoctestItem) and item.name in SLOW_DOCTESTS:
@@ -154,4 +155,9 @@ def pytest_collection_modifyitems(config, items):
     rest = [item for item in items if id(item) not in chosen]
     # then the slow tests, then the quick ones: the workers share out the long ones first and end on small ones
     # together, instead of one waiting for the other's last long test
-    items[:] = site + [i for i in rest if i.get_closest_marker("slow")] + [i for i in rest if not i.get_closest_marker("slow")]
+    ordered = [i for i in rest if i.get_closest_marker("slow")] + [i for i in rest if not i.get_closest_marker("slow")]
+    # a build started for the run (pytest_configure) goes on beside the workers: its readers come last, when it is
+    # done; one the fixture makes itself goes first, on its own worker, beside the rest
+    from tests.project.site_build import ENV
+
+    items[:] = ordered + site if os.environ.get(ENV) else site + ordered
