@@ -134,8 +134,7 @@ def pytest_collection_modifyitems(config, items):
     """The slow docstring examples and the cases of a parametrized test beyond its first :data:`FAST_CASES` get the
     mark ``slow`` (the fast subset ``-m "not slow"`` runs each test function, the suite every case).  The slow tests
     run first.  The tests that read the built site (fixture ``site`` of ``tests/project/test_docs.py``: the build
-    executes the notebooks, two minutes) go to one worker (``--dist loadgroup``, group ``site``): last where the
-    build was started for the run (:func:`pytest_configure`), first where the fixture makes it."""
+    executes the notebooks, two minutes) go first and to one worker (``--dist loadgroup``, group ``site``)."""
     seen = {}
     for item in items:
         if isinstance(item, pytest.DoctestItem) and item.name in SLOW_DOCTESTS:
@@ -155,9 +154,7 @@ def pytest_collection_modifyitems(config, items):
     rest = [item for item in items if id(item) not in chosen]
     # then the slow tests, then the quick ones: the workers share out the long ones first and end on small ones
     # together, instead of one waiting for the other's last long test
-    ordered = [i for i in rest if i.get_closest_marker("slow")] + [i for i in rest if not i.get_closest_marker("slow")]
-    # a build started for the run (pytest_configure) goes on beside the workers: its readers come last, when it is
-    # done; one the fixture makes itself goes first, on its own worker, beside the rest
-    from tests.project.site_build import ENV
-
-    items[:] = ordered + site if os.environ.get(ENV) else site + ordered
+    # the site's readers first, on one worker (measured: 6:16 for the suite; with the readers last, while the
+    # build started for the run went on beside both workers, 7:07: three busy processes on two cores cost 13 % more
+    # CPU time); then the slow tests, then the quick ones
+    items[:] = site + [i for i in rest if i.get_closest_marker("slow")] + [i for i in rest if not i.get_closest_marker("slow")]
