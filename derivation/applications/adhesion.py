@@ -68,7 +68,28 @@ def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e
     f = adhesion_from(adhesion)
     if eps == 1:
         return 0.0
+    # an added attraction is conservative: undamped, eps is 1; where the integration misses that, the attraction
+    # dwarfs the impact (the energy inside the contact is many orders above g^2/2) and no eps it gives is resolved
+    free = _eps(g, 0.0, k, f, model, clip)
+    if not abs(free - 1.0) <= _RESOLVED:
+        raise InputError(f"adhesion: at g = {g:.6g} the attraction dwarfs the impact: undamped, where eps is 1, the "
+                         f"integration in double precision gives {free:.6g}; a larger speed or less adhesion",
+                         name="adhesion")
     return _damping_for(lambda d: _eps(g, d, k, f, model, clip), eps, g, k, model, rel)
+
+
+#: How close two routes (two tolerances, or the integration and a closed form) must agree for an eps to be given.
+_RESOLVED = 1e-7
+
+
+def _resolved(eps, check, g):
+    """Refuse a calibration whose eps the integration does not resolve: ``check`` (the same collision at ten times
+    the tolerance) must agree with the target."""
+    if not abs(check - eps) <= _RESOLVED:
+        raise InputError(f"eps: {eps} at g = {g:.6g} is not resolved by double-precision integration here (at "
+                         f"ten times the tolerance the damping found gives {check:.6g}): eps changes faster with the "
+                         "damping than the integration follows (next to the sticking velocity, or with an attraction "
+                         "far above the impact's energy)", name="eps")
 
 
 def _damping_for(eps_of, eps, g, k, model, rel):
@@ -243,6 +264,7 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     per = term.per_mass(m_eff)
     damping = calibrate_adhesive(eps, g, k, per, model, clip=clip)
     check = collide_adhesive(g, damping, k, per, model, rtol=1e-11, clip=clip).eps
+    _resolved(eps, check, g)
     gs = sticking_velocity(damping, k, per, model, clip=clip) if term.value > 0 else 0.0
     return AdhesiveCalibration(model, adhesion, term.value, eps, g, damping, k, m_eff, R_eff, per.force(0.0) if
                                adhesion == "dmt" else 0.0, gs, check, wall, radius, clip, effective_modulus(Y, nu))
@@ -261,8 +283,17 @@ def _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall):
         r = collide_jkr(g, d, k, per, model)
         return 0.0 if r.stuck else r.eps
 
+    # undamped, JKR's eps is sqrt(1 + 2 U(0)/g^2) exactly: the integration must give it (else the attraction dwarfs
+    # the impact and nothing it gives is resolved)
+    closed = 1.0 + 2.0 * per.potential(0.0) / (g * g)
+    free = eps_of(0.0)
+    if not abs(free - math.sqrt(max(closed, 0.0))) <= _RESOLVED:
+        raise InputError(f"surface_energy: at g = {g:.6g} the adhesion dwarfs the impact: undamped the integration "
+                         f"gives eps = {free:.6g}, the closed form {math.sqrt(max(closed, 0.0)):.6g}; a larger speed "
+                         "or less adhesion", name="surface_energy")
     damping = _damping_for(eps_of, eps, g, k, model, 1e-12)
     check = collide_jkr(g, damping, k, per, model, rtol=1e-11).eps
+    _resolved(eps, check, g)
     gs = jkr_sticking_velocity(damping, k, per, model) if contact.gamma > 0 else 0.0
     return AdhesiveCalibration(model, "jkr", contact.gamma, eps, g, damping, k, m_eff, contact.R,
                                3.0 * math.pi * contact.gamma * contact.R / m_eff, gs, check, wall, radius, False,

@@ -89,3 +89,14 @@ def test_bad_adhesion_input_is_one_line_naming_the_flag(args, flag):
 def test_the_material_data_are_needed():
     r = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", "--rho", "1e10", "--adhesion", "dmt", "--surface-energy", "1")
     assert r.returncode == 2 and "--rho" in r.stderr and "material" in r.stderr
+
+
+@pytest.mark.parametrize("args, flag", [
+    (["--eps", "0.8", "--adhesion", "dmt", "--surface-energy", "1e6"], "--surface-energy"),   # w far above 1
+    (["--eps", "1e-9", "--adhesion", "dmt", "--surface-energy", "0.05"], "--eps"),   # eps steeper than resolved
+])
+def test_an_eps_the_integration_does_not_resolve_is_refused(args, flag):
+    # two routes must agree (the undamped eps 1 of a conservative attraction; the damping found at ten times the
+    # tolerance): where they do not, one line naming the flag instead of a number that is not what it says
+    r = run_cli("calibrate", "--g", "0.05", *MATERIAL, *args)
+    assert r.returncode == 2 and r.stdout == "" and r.stderr.count("\n") == 1 and flag in r.stderr, r.stderr

@@ -73,7 +73,7 @@ def run(args, model, criterion, out, criterion_given):
     Y, nu, (R,), D = mat
     rename = {"eps": "--eps", "g": "--g", "Y": "--young", "nu": "--poisson", "radius": "--radius",
               "density": "--density", "surface_energy": "--surface-energy",
-              "cohesion_energy_density": "--cohesion-energy-density"}
+              "cohesion_energy_density": "--cohesion-energy-density", "adhesion": FLAGS[law]}
     r = call(calibrate_contact, eps, g, Y, nu, R, D, law, value, model, args.wall, rename=rename)
     rows = predict_adhesive(r, at)
     if args.format == "json":
@@ -98,7 +98,8 @@ def _snippet(args, law, value, model, eps, g, at, mat, out):
     p = call(writer, eps, g, one(Y), one(nu), radii, one(D), value, at, wall=args.wall, friction=friction, **options,
              rename={"eps": "--eps", "g": "--g", "at": "--at", "young": "--young", "poisson": "--poisson",
                      "radius": "--radius", "density": "--density", "surface_energy": FLAGS[law],
-                     "cohesion_energy_density": FLAGS[law], "friction": "--friction", "eps_tol": "--eps-tol"})
+                     "cohesion_energy_density": FLAGS[law], "adhesion": FLAGS[law], "friction": "--friction",
+                     "eps_tol": "--eps-tol"})
     if args.format == "json":
         head = {"model": model.as_dict(), "criterion": "xi", "adhesion": {"name": law, _key(law): repr(value)}}
         json.dump(json_strings({**head, **p.as_dict()}), out)
@@ -126,7 +127,9 @@ def _text(r, rows):
     what = "a sphere on a wall" if r.wall else "two like spheres"
     unit = " s" if p == "A" else ""
     lines = [f"# adhesion {r.adhesion} ({law.summary}), {law.parameter} {r.value!r} {law.unit}; {what}, "
-             f"m_eff = {r.m_eff:.6g} kg, R_eff = {r.R_eff!r} m; criterion xi (the contact ends at zero overlap)",
+             f"m_eff = {r.m_eff:.6g} kg, R_eff = {r.R_eff!r} m; "
+             + ("the contact lasts to the pull-off distance beyond zero overlap" if r.adhesion == "jkr"
+                else "criterion xi (the contact ends at zero overlap)"),
              f"{p} = {r.damping!r}{unit}   (model {r.model.name}: eps = {r.eps} at g = {r.g!r} m/s with the adhesion)",
              f"{q} = {r.stiffness!r}",
              f"g_sticking = {r.g_sticking!r} m/s   (below it the spheres stay together: eps = 0)",
