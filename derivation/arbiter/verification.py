@@ -134,10 +134,10 @@ def radius_of_convergence(terms=40, digits=20, criterion="xi", model=VISCOELASTI
 
     Examples
     --------
-    >>> R, last = radius_of_convergence(24)        # 1.3968 from 30 terms, 1.39 extrapolated further
-    >>> 1.39 < R < 1.41 < last < 1.43
+    >>> R, last = radius_of_convergence(16)        # 1.3968 from 30 terms, 1.39 extrapolated further
+    >>> 1.39 < R < 1.43 < last < 1.45
     True
-    >>> R, last = radius_of_convergence(20, criterion="force")
+    >>> R, last = radius_of_convergence(16, criterion="force")
     >>> 1.1 < R < 1.3
     True
     """

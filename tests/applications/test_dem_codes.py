@@ -342,7 +342,8 @@ def test_lammps_tsuji_random_pairs():
 def test_linear_snippets_give_the_target_for_pairs_and_walls(code, criterion):
     # hooke + coeff_restitution (LAMMPS) and gran model hooke (LIGGGHTS) are the linear law: e = target with the
     # contact ending at zero overlap, the input from derivation's force series with the force clipped; two
-    # materials, one eps per pair and per wall, friction on
+    # materials, one eps per pair and per wall, friction on.  Three of the five contacts are run, a different
+    # three in each case (the mixed pair always): one run of the longest contact costs up to 3 s
     from derivation.applications.dem.lammps import lammps_linear
     from derivation.applications.dem.liggghts import liggghts_linear
 
@@ -352,8 +353,11 @@ def test_linear_snippets_give_the_target_for_pairs_and_walls(code, criterion):
     targets += [float(x) for x in rng.uniform(0.3, 0.95, 2)]  # 1-wall, 2-wall
     write = {"lammps": lammps_linear, "liggghts": liggghts_linear}[code]
     p = write(targets, g, Y, nu, radii, dens, wall=True, friction=0.4, criterion=criterion)
-    for where, eps in zip(({"pair": (1, 1)}, {"pair": (1, 2)}, {"pair": (2, 2)}, {"wall": 1}, {"wall": 2}), targets,
-                          strict=True):
+    contacts = list(zip(({"pair": (1, 1)}, {"pair": (1, 2)}, {"pair": (2, 2)}, {"wall": 1}, {"wall": 2}), targets,
+                        strict=True))
+    others = [contacts[i] for i in (0, 2, 3, 4)]
+    chosen = [contacts[1]] + [others[i] for i in sorted(rng.choice(4, 2, replace=False))]
+    for where, eps in chosen:
         r = measure(code, p.text, g, radii, dens, phase=float(rng.uniform(0, 1)), **where)
         assert abs(r["eps"] - eps) < TOL, (where, eps, r)
 

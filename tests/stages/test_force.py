@@ -50,8 +50,10 @@ def test_departure_series_against_integration_of_the_inverse_collision():
         assert abs(mpmath.sqrt(P) - F_series) < mpmath.mpf(10) ** -9
 
 
-# each about 5 s (mpmath integration at 30 digits): the slow set; the fast one checks the same route in physical units
-@pytest.mark.parametrize("u", [pytest.param(u, marks=pytest.mark.slow) for u in ("0.03", "0.1", "0.25")])
+# each about 7 s (mpmath integration at 30 digits): the slow set; the fast one checks the same route in physical
+# units.  At 0.03 the truncation is below 1e-30 (the coefficients to 27 digits), at 0.25 the bound is the truncation's
+@pytest.mark.parametrize("u", [pytest.param(u, marks=pytest.mark.slow) for u in ("0.03", "0.25")])
+@pytest.mark.xdist_group("force-expansion-20-30")   # one expansion for both
 def test_series_against_mpmath_integration(u):
     r = expansion(20, 30, "force")
     with mpmath.workdps(32):
@@ -66,6 +68,7 @@ def test_series_against_mpmath_integration(u):
 
 @pytest.mark.parametrize("g,A,rho", [(1.0, 1e-6, 6.3e11), (30.0, 2e-6, 6.3e11), (0.3, 4e-5, 2e9)])
 @pytest.mark.slow
+@pytest.mark.xdist_group("force-expansion-30-20")   # one expansion (5 s) for the three
 def test_series_against_integration_in_physical_units(g, A, rho):
     r = expansion(30, 20, "force")
     u = 1.5 * A * rho**0.4 * g**0.2

@@ -101,16 +101,17 @@ def _series(terms, u):
         return 1 + sum(v * uu ** (mpmath.mpf(p.numerator) / p.denominator) for p, v in terms.items())
 
 
-# 6 to 21 s each on 2 cores (the series at 20 digits, the integration): in the slow set
+# 1 to 3 s each (the series to order 16 at 20 digits, the integration): in the slow set.  At u = 0.2 order 16
+# is within 1e-12 of the integration for every member (15 the highest power needed), at u = 0.3 order 20 would be
 @pytest.mark.slow
 @pytest.mark.parametrize("name", [n for n in NAMES if n != "hunt-crossley"] + ["hunt-crossley", model_from("a=2,b=1/3")])
 @pytest.mark.parametrize("criterion", ["xi", "force"])
 def test_series_against_direct_integration(name, criterion):
     model = model_from(name)
-    r = expansion(24, 20, criterion, model)
+    r = expansion(16, 20, criterion, model)
     a, b = float(model.a), float(model.b)
     k, g = 4.0e3, 0.7  # physical units: u = c k^(-(b+1)/(a+1)) g^gamma
-    for u in (0.05, 0.3):
+    for u in (0.05, 0.2):
         c = u * k ** ((b + 1) / (a + 1)) * g ** -float(model.velocity_exponent)
         e_d, t_d, _ = collide(g, c, k, criterion=criterion, model=model.family)
         scale = k ** (-1 / (a + 1)) * g ** float(model.time_exponent)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from derivation.arbiter.integration import collide
-from derivation.arbiter.strong_damping import _critical, critical_damping, known_digits, returns
+from derivation.arbiter.strong_damping import _bracket, _critical, critical_damping, known_digits, returns
 from derivation.model import model_from
 from derivation.stages.strong_damping import (
     collision_closed,
@@ -97,9 +97,11 @@ def test_scale_free_critical_damping_is_two_sqrt_one_plus_b():
     assert str(critical_damping_exact(model_from("tsuji"))) == "sqrt(5)" and critical_damping_exact(model_from("linear")) == 2
     assert critical_damping_exact(model_from("viscoelastic")) is None
     # the bisection on the return certificate, a second route to the exact value: from below, and only within
-    # 5e-3 (eps vanishes faster than any power of u_c - u: the paths that still return do so 1e-150 below X_m)
-    for (a, b), exact in ((("1", "0"), 2.0), (("3/2", "1/4"), math.sqrt(5.0))):
-        assert 0 < exact - _critical(a, b, known=False) < 5e-3 * exact
+    # 5e-3 (eps vanishes faster than any power of u_c - u: the paths that still return do so 1e-150 below X_m);
+    # bracketed to 1e-4 (the library's bisection goes on to 1e-13, three times the work, for the same check)
+    for model, exact in ((model_from("linear"), 2.0), (model_from("tsuji"), math.sqrt(5.0))):
+        lo, hi = _bracket(model, 1e-4)
+        assert 0 < exact - lo < 5e-3 * exact and hi <= exact
 
 
 @pytest.mark.slow
@@ -141,9 +143,9 @@ def test_asymptotic_exponents_are_the_integration_s(model, criterion):
     # the local slope d ln eps / d ln u between u = 300 and 600 against the derived exponent
     model = model_from(model)
     p = float(eps_exponent(model, criterion))
-    # slopes to 3 % need no 13 digits: 1e-11 is a third of the cost
-    e1, t1, _ = integrated(model, 300.0, criterion, rtol=1e-11)
-    e2, t2, _ = integrated(model, 600.0, criterion, rtol=1e-11)
+    # slopes to 3 % need no 13 digits: at 1e-9 the slopes are still right to 1e-10 (a=2,b=3/4: 4.7 s, 8.8 at 1e-11)
+    e1, t1, _ = integrated(model, 300.0, criterion, rtol=1e-9)
+    e2, t2, _ = integrated(model, 600.0, criterion, rtol=1e-9)
     slope = math.log(e1 / e2) / math.log(2.0)
     assert abs(slope - p) < 0.03 * p, (slope, p)
     r, log = duration_exponent(model, criterion)

@@ -54,7 +54,7 @@ DESCRIPTIONS = {
 #: (``tests/interfaces/test_cli.py`` runs them, in a temporary folder).
 EXAMPLES = {
     "series": ["derivation series --order 4", "derivation series --order 3 --model hertz-dashpot --criterion force"],
-    "coefficients": ["derivation coefficients --order 20 --digits 50",
+    "coefficients": ["derivation coefficients --order 12 --digits 40",
                      "derivation coefficients --order 4 --exact --model tsuji"],
     "verify": ["derivation verify --A 1e-6 --rho 6.3e11 --g 0.1,1,10 --order 12",
                "derivation verify --model hertz-dashpot --c 300 --k 1e9 --g 0.5,1 --criterion force --order 12"],
