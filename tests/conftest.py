@@ -111,6 +111,7 @@ SLOW_DOCTESTS = frozenset({
     "derivation.arbiter.verification.radius_of_convergence",
     "derivation.arbiter.integration.collide_scaled_mp",
     "derivation.applications.adhesion.calibrate_dmt_from_sticking",
+    "derivation.applications.adhesion.calibrate_contact_from_sticking",
     "derivation.stages.survey",
     "derivation.stages.survey.survey",
     "derivation.codegen.approximation.build",

@@ -26,7 +26,7 @@ from ..model import model_from
 from .materials import effective_modulus, rho_identical, rho_wall, sphere_mass
 
 __all__ = ["calibrate_adhesive", "calibrate_dmt", "calibrate_dmt_from_sticking", "calibrate_contact",
-           "AdhesiveCalibration", "predict_adhesive"]
+           "calibrate_contact_from_sticking", "AdhesiveCalibration", "predict_adhesive"]
 
 
 def _eps(g, damping, k, f, model, clip=False):
@@ -214,7 +214,8 @@ class AdhesiveCalibration:
     E_eff: float = 0.0
 
 
-def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False, clip=False):
+def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False, clip=False,
+                      rel=1e-10):
     """The damping that gives ``eps`` at ``g`` for two like spheres (or a sphere on a rigid wall) with the adhesive
     law ``adhesion`` of parameter ``value``, and the sticking velocity that then follows.
 
@@ -237,6 +238,8 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
         A sphere on a wall of its own material (``m_eff = m``, ``R_eff = R``).
     clip : bool
         The law's own force clipped at zero, the attraction added after it (Kratos's DMT law).
+    rel : float
+        Relative tolerance of the sticking velocity (bisection on the integration).
 
     Returns
     -------
@@ -253,8 +256,9 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     if not model.hertzian:
         raise InputError(f"model: the material data give Hertz's stiffness (a = 3/2); the model {model.name} has "
                          f"a = {model.a}", name="model")
+    rel = interval(rel, "rel", 1e-13, 1e-3)
     if adhesion == "jkr":
-        return _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall)
+        return _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall, rel)
     term = adhesive_term(adhesion, value, radius, None if wall else radius)
     eps = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
@@ -265,12 +269,127 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     damping = calibrate_adhesive(eps, g, k, per, model, clip=clip)
     check = collide_adhesive(g, damping, k, per, model, rtol=1e-11, clip=clip).eps
     _resolved(eps, check, g)
-    gs = sticking_velocity(damping, k, per, model, clip=clip) if term.value > 0 else 0.0
+    gs = sticking_velocity(damping, k, per, model, rel=rel, clip=clip) if term.value > 0 else 0.0
     return AdhesiveCalibration(model, adhesion, term.value, eps, g, damping, k, m_eff, R_eff, per.force(0.0) if
                                adhesion == "dmt" else 0.0, gs, check, wall, radius, clip, effective_modulus(Y, nu))
 
 
-def _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall):
+def calibrate_contact_from_sticking(eps, g, g_sticking, Y, nu, radius, density, adhesion, model="viscoelastic",
+                                   wall=False, clip=False, rel=1e-6):
+    """Damping and adhesion together from two measurements: ``eps`` at the relative normal impact speed ``g`` and
+    the sticking velocity ``g_sticking`` (the speed below which the spheres stay together), for the adhesive law
+    ``adhesion`` of :func:`calibrate_contact`.
+
+    For each value of the law's parameter (surface energy or cohesion energy density) :func:`calibrate_contact`
+    gives the damping that holds eps at ``g`` and the sticking velocity that follows; that velocity grows with the
+    parameter, and Brent's method on its logarithm finds the parameter whose sticking velocity is the measured one.
+
+    Parameters
+    ----------
+    eps, g : float
+        The measured eps (in (0, 1)) and its speed (m/s).
+    g_sticking : float
+        The measured sticking velocity (m/s), positive and below ``g``.
+    Y, nu, radius, density, adhesion, model, wall, clip
+        As for :func:`calibrate_contact`.
+    rel : float
+        Relative tolerance on the sticking velocity matched (1e-12 to 1e-3; default 1e-6, below what a sticking
+        velocity is measured to).
+
+    Returns
+    -------
+    AdhesiveCalibration
+        The calibration at the parameter found (``value``); its ``g_sticking`` is the measured one within ``rel``.
+
+    Raises
+    ------
+    ValueError
+        Naming ``g_sticking`` where no value of the parameter gives it with this eps (at or above ``g``, or beyond
+        where the law sticks at every speed), ``eps`` for eps = 1 (nothing sticks without damping).
+
+    Examples
+    --------
+    >>> r = calibrate_contact_from_sticking(0.8, 0.05, 0.01, 7e10, 0.3, 5e-5, 2700.0, "dmt")   # 100 um aluminium
+    >>> round(r.g_sticking, 6), round(r.eps_check, 9), 0 < r.value < 1
+    (0.01, 0.8, True)
+    """
+    eps = interval(eps, "eps", 0, 1, lo_open=True)
+    g = positive(g, "g")
+    gs = positive(g_sticking, "g_sticking")
+    rel = interval(rel, "rel", 1e-12, 1e-3)
+    if not gs < g:
+        raise InputError(f"g_sticking must lie below g (the spheres part at g = {g}), got {gs}", name="g_sticking")
+    if eps == 1:
+        raise InputError("eps: with eps = 1 (no damping) nothing sticks: no sticking velocity to match", name="eps")
+    if adhesion not in ("dmt", "jkr", "sjkr", "sjkr2"):
+        adhesion_from(adhesion)   # the registry's own error  # pragma: no cover
+    r_eff = radius if wall else radius / 2
+    m_eff = sphere_mass(radius, density) / (1 if wall else 2)
+
+    seen = {}
+
+    def calibrated(x, tol):   # x: the logarithm of the parameter; tol: the sticking velocity's tolerance
+        if (x, tol) not in seen:
+            try:
+                seen[x, tol] = calibrate_contact(eps, g, Y, nu, radius, density, adhesion, math.exp(x), model, wall,
+                                                 clip, rel=tol)
+            except InputError as exc:  # no damping gives eps there (the adhesion's own loss), or it always sticks
+                seen[x, tol] = exc
+        return seen[x, tol]
+
+    def miss(x, tol):   # log g_s(x) - log g_sticking: rising with x; +inf where no calibration exists
+        r = calibrated(x, tol)
+        return math.inf if isinstance(r, InputError) else math.log(r.g_sticking / gs) if r.g_sticking > 0 else -math.inf
+
+    # the start: the parameter whose attraction does the work m_eff g_s^2/2 over a hundredth of R_eff of overlap
+    # (DMT: 4 pi gamma R_eff delta; sjkr, sjkr2: K pi R_eff delta^2 / 2); g_s grows about as the parameter, so a
+    # safeguarded secant in log-log converges in a few steps, each a calibration (about half a second) whose
+    # sticking velocity is found only as finely as the distance to the target asks
+    delta = r_eff / 100
+    work = m_eff * gs * gs / 2
+    x = math.log(work / (4 * math.pi * r_eff * delta) if adhesion in ("dmt", "jkr") else
+                 2 * work / (math.pi * r_eff * delta * delta))
+    top = x + 60
+    fine = rel / 10
+    tol = 1e-3
+    lo = hi = None          # (x, miss) either side of the root
+    prev = None
+    for _ in range(80):
+        y = miss(x, tol)
+        if tol > fine and not abs(y) > 10 * tol:   # near the target: the sticking velocity to full accuracy
+            tol = fine
+            continue
+        if abs(y) <= rel / 4:
+            return calibrated(x, tol)
+        if y < 0:
+            lo = (x, y) if lo is None or x > lo[0] else lo
+        else:
+            hi = (x, y) if hi is None or x < hi[0] else hi
+        if lo is not None and hi is not None and hi[0] - lo[0] <= rel / 4:
+            break
+        tol = min(tol, max(abs(y) / 100, fine))
+        # the next x: a secant step (slope from the last two finite points, else 1), kept inside the bracket
+        slope = 1.0
+        if prev is not None and math.isfinite(y) and math.isfinite(prev[1]) and x != prev[0]:
+            slope = max((y - prev[1]) / (x - prev[0]), 0.05)
+        step = -y / slope if math.isfinite(y) else (-3.0 if y > 0 else 3.0)
+        if math.isfinite(y):
+            prev = (x, y)
+        nxt = x + max(min(step, 3.0), -3.0)
+        if lo is not None and hi is not None and not lo[0] < nxt < hi[0]:
+            nxt = 0.5 * (lo[0] + hi[0])
+        x = nxt
+        if x > top:
+            break
+    if hi is not None and math.isinf(hi[1]):
+        raise InputError(f"g_sticking: {gs} m/s is beyond what the {adhesion} law gives with eps = {eps} at "
+                         f"g = {g}: a larger parameter sticks at every speed or leaves no damping for eps",
+                         name="g_sticking")
+    raise InputError(f"g_sticking: no {adhesion} parameter gives a sticking velocity of {gs} m/s with eps = {eps} "
+                     f"at g = {g}", name="g_sticking")
+
+
+def _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall, rel):
     contact = jkr_contact(effective_modulus(Y, nu), radius if wall else radius / 2, value)
     eps = interval(eps, "eps", 0, 1, lo_open=True)
     g = positive(g, "g")
@@ -294,7 +413,7 @@ def _calibrate_jkr(eps, g, Y, nu, radius, density, value, model, wall):
     damping = _damping_for(eps_of, eps, g, k, model, 1e-12)
     check = collide_jkr(g, damping, k, per, model, rtol=1e-11).eps
     _resolved(eps, check, g)
-    gs = jkr_sticking_velocity(damping, k, per, model) if contact.gamma > 0 else 0.0
+    gs = jkr_sticking_velocity(damping, k, per, model, rel=rel) if contact.gamma > 0 else 0.0
     return AdhesiveCalibration(model, "jkr", contact.gamma, eps, g, damping, k, m_eff, contact.R,
                                3.0 * math.pi * contact.gamma * contact.R / m_eff, gs, check, wall, radius, False,
                                contact.E)

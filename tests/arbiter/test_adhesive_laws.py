@@ -98,15 +98,13 @@ def test_sticking_velocity_of_each_law_separates_stuck_from_free(kind, value):
     assert not above.stuck and 0 < above.eps < 0.2
 
 
-def test_a_dmt_calibration_in_physical_units():
-    # the calibrated A put into the force law in newtons, integrated here: m x'' = -K_n (x^(3/2) + (3/2) A
-    # sqrt(x) x') + 4 pi gamma R_eff, K_n = (4/3) E_eff sqrt(R_eff), E_eff = E / (2 (1 - nu^2)), until x = 0
+def _dmt_in_newtons(g, A, gamma, Y=7e10, nu=0.3, R=5e-5, D=2700.0):
+    """eps of two like spheres under the paper's law plus DMT's attraction, integrated here in newtons:
+    m_eff x'' = -K_n (x^(3/2) + (3/2) A sqrt(x) x') + 4 pi gamma R_eff, K_n = (4/3) E_eff sqrt(R_eff),
+    E_eff = E / (2 (1 - nu^2)), until x = 0; 0.0 where the energy left, m v^2/2 + (2/5) K_n x^(5/2) - F0 x, is
+    negative after the turning point (the spheres can no longer part)."""
     from scipy.integrate import solve_ivp
 
-    from derivation.applications.adhesion import calibrate_contact
-
-    Y, nu, R, D, gamma, g, eps = 7e10, 0.3, 5e-5, 2700.0, 0.05, 0.05, 0.7
-    r = calibrate_contact(eps, g, Y, nu, R, D, "dmt", gamma)
     m = 4 / 3 * math.pi * R**3 * D
     m_eff, R_eff, E_eff = m / 2, R / 2, Y / (2 * (1 - nu * nu))
     Kn = 4 / 3 * E_eff * math.sqrt(R_eff)
@@ -114,17 +112,31 @@ def test_a_dmt_calibration_in_physical_units():
 
     def motion(t, y):
         x = max(y[0], 0.0)
-        return [y[1], (F0 - Kn * (x**1.5 + 1.5 * r.damping * math.sqrt(x) * y[1])) / m_eff]
+        return [y[1], (F0 - Kn * (x**1.5 + 1.5 * A * math.sqrt(x) * y[1])) / m_eff]
 
     def apart(t, y):
         return y[0] if t > 0 else 1.0
 
+    def trapped(t, y):
+        x = max(y[0], 0.0)
+        return 1.0 if y[1] > 0 else m_eff * y[1] ** 2 / 2 + 0.4 * Kn * x**2.5 - F0 * x
+
     apart.terminal, apart.direction = True, -1
+    trapped.terminal, trapped.direction = True, -1
     X = (m_eff * g * g / Kn) ** 0.4
     sol = solve_ivp(motion, (0, 1e3 * X / g), [0.0, g], method="LSODA", rtol=1e-11, atol=[1e-14 * X, 1e-14 * g],
-                    events=apart)
-    assert -sol.y_events[0][0][1] / g == pytest.approx(eps, rel=1e-7)
-    assert 0 < r.g_sticking < g
+                    events=(apart, trapped))
+    if len(sol.t_events[1]):
+        return 0.0
+    return -sol.y_events[0][0][1] / g
+
+
+def test_a_dmt_calibration_in_physical_units():
+    from derivation.applications.adhesion import calibrate_contact
+
+    r = calibrate_contact(0.7, 0.05, 7e10, 0.3, 5e-5, 2700.0, "dmt", 0.05)
+    assert _dmt_in_newtons(0.05, r.damping, 0.05) == pytest.approx(0.7, rel=1e-7)
+    assert 0 < r.g_sticking < 0.05
 
 
 # --- JKR: the contact radius, the force, its potential, and whole collisions ---------------------------------------

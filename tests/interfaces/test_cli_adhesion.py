@@ -77,6 +77,11 @@ BAD = [
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--model", "linear"], "--model"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--eps-tol", "1e-3"], "--eps-tol"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--data", "x.csv"], "--data"),
+    (["--g-sticking", "0.01"], "--g-sticking"),
+    (["--adhesion", "dmt", "--g-sticking", "0.01", "--surface-energy", "0.05"], "--g-sticking"),
+    (["--adhesion", "dmt", "--g-sticking", "-0.01"], "--g-sticking"),
+    (["--adhesion", "dmt", "--g-sticking", "0.06"], "--g-sticking"),   # above --g: nothing to match
+    (["--adhesion", "dmt", "--g-sticking", "0.01", "--radius", "5e-5,6e-5", "--for", "lammps"], "--g-sticking"),
 ]
 
 
@@ -100,3 +105,21 @@ def test_an_eps_the_integration_does_not_resolve_is_refused(args, flag):
     # tolerance): where they do not, one line naming the flag instead of a number that is not what it says
     r = run_cli("calibrate", "--g", "0.05", *MATERIAL, *args)
     assert r.returncode == 2 and r.stdout == "" and r.stderr.count("\n") == 1 and flag in r.stderr, r.stderr
+
+
+@pytest.mark.slow
+def test_damping_and_surface_energy_from_eps_and_the_sticking_velocity():
+    # two measurements (eps 0.7 at 5 cm/s, sticking below 1 cm/s) give A and gamma; the integration in newtons
+    # written in tests/arbiter/test_adhesive_laws.py, with both: eps at g, stuck just below g_s, parting above
+    import re
+
+    from tests.arbiter.test_adhesive_laws import _dmt_in_newtons
+
+    r = run_cli("calibrate", "--eps", "0.7", "--g", "0.05", *MATERIAL, "--adhesion", "dmt", "--g-sticking", "0.01")
+    assert r.returncode == 0, r.stderr
+    value = {k: float(v) for k, v in re.findall(r"^(A|g_sticking|surface energy) = (\S+)", r.stdout, re.M)}
+    A, gamma = value["A"], value["surface energy"]
+    assert "found with the damping" in r.stdout
+    assert value["g_sticking"] == pytest.approx(0.01, rel=1e-6)
+    assert _dmt_in_newtons(0.05, A, gamma) == pytest.approx(0.7, rel=1e-7)
+    assert _dmt_in_newtons(0.01 * (1 - 1e-4), A, gamma) == 0.0 < _dmt_in_newtons(0.01 * (1 + 1e-4), A, gamma)

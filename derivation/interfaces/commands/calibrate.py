@@ -89,6 +89,10 @@ def add_parser(sub):
                         "it); 0: no adhesion")
     p.add_argument("--cohesion-energy-density", default=None,
                    help="with --adhesion sjkr or sjkr2: LIGGGHTS's cohesionEnergyDensity (J/m^3); 0: no adhesion")
+    p.add_argument("--g-sticking", default=None,
+                   help="with --adhesion, instead of --surface-energy or --cohesion-energy-density: the measured "
+                        "sticking velocity (m/s, below --g); the adhesion's parameter is found with the damping, so "
+                        "that both measurements hold")
     p.add_argument("--eps-tol", default=None,
                    help="with --for lammps, liggghts, yade, kratos or mercurydpm: the largest error in eps the code's integrator may add at "
                         "the printed timestep, 1e-7 to 1e-2 (default 1e-4; the timestep follows from the error measured "
@@ -102,7 +106,8 @@ def run(args, out):
     """Run ``derivation calibrate`` with the parsed ``args``, writing its output to the stream ``out``."""
     criterion_given = args.criterion is not None
     criterion = criterion_from(args.criterion or "xi", "--criterion")
-    if any(getattr(args, n) is not None for n in ("adhesion", "surface_energy", "cohesion_energy_density")):
+    if any(getattr(args, n) is not None for n in ("adhesion", "surface_energy", "cohesion_energy_density",
+                                                 "g_sticking")):
         if args.eps is None:
             raise InputError("calibrate --adhesion needs --eps (the measured coefficient of restitution)")
         command(_PARTS["adhesion"]).run(args, model_of(args), criterion, out, criterion_given)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 
 from ...adhesion import ADHESIONS
-from ...applications.adhesion import calibrate_contact, predict_adhesive
+from ...applications.adhesion import calibrate_contact, calibrate_contact_from_sticking, predict_adhesive
 from ...applications.dem import adhesive_writer
 from ...checks import InputError, interval, nonnegative, number_list, positive
 from ..options import call, material
@@ -23,7 +23,8 @@ FLAGS = {"dmt": "--surface-energy", "jkr": "--surface-energy", "sjkr": "--cohesi
 def _law_and_value(args):
     law = args.adhesion
     if law is None:
-        flag = "--surface-energy" if args.surface_energy is not None else "--cohesion-energy-density"
+        flag = ("--surface-energy" if args.surface_energy is not None else "--cohesion-energy-density"
+                if args.cohesion_energy_density is not None else "--g-sticking")
         raise InputError(f"{flag} goes with --adhesion (dmt and jkr take --surface-energy; sjkr and sjkr2 take "
                          "--cohesion-energy-density)", name=flag)
     if law not in ADHESIONS:
@@ -34,9 +35,15 @@ def _law_and_value(args):
         raise InputError(f"{other} does not go with --adhesion {law}, which takes {flag} "
                          f"({ADHESIONS[law].parameter}, {ADHESIONS[law].unit})", name=other)
     text = getattr(args, flag[2:].replace("-", "_"))
+    if args.g_sticking is not None:
+        if text is not None:
+            raise InputError(f"--g-sticking finds {ADHESIONS[law].parameter} from the measured sticking velocity: "
+                             f"give it or {flag}, not both", name="--g-sticking")
+        return law, None
     if text is None:
         raise InputError(f"--adhesion {law} needs {flag} ({ADHESIONS[law].parameter}, {ADHESIONS[law].unit}; "
-                         "0: the law without adhesion)", name=flag)
+                         "0: the law without adhesion) or --g-sticking (the measured sticking velocity, from which "
+                         "it is found)", name=flag)
     return law, nonnegative(text, flag)
 
 
@@ -64,6 +71,8 @@ def run(args, model, criterion, out, criterion_given):
     if not model.hertzian:
         raise InputError(f"--model: with --adhesion the law needs Hertz's force (a = 3/2: the material data give its "
                          f"stiffness); the model {model.name} has a = {model.a}", name="--model")
+    if value is None:   # --g-sticking: the parameter from the measured sticking velocity
+        value = _from_sticking(args, law, model, eps, g, mat)
     if args.code is not None:
         _snippet(args, law, value, model, eps, g, at, mat, out)
         return
@@ -80,7 +89,27 @@ def run(args, model, criterion, out, criterion_given):
         json.dump(_json(r, rows), out)
         out.write("\n")
     else:
-        out.write(_text(r, rows))
+        out.write(_text(r, rows, args.g_sticking is not None))
+
+
+def _from_sticking(args, law, model, eps, g, mat):
+    """The law's parameter whose sticking velocity is ``--g-sticking`` with eps at g (one material only)."""
+    gs = positive(args.g_sticking, "--g-sticking")
+    Y, nu, R, D = mat
+    if any(isinstance(v, list) and len(v) > 1 for v in (Y, nu, R, D)):
+        raise InputError("--g-sticking calibrates one contact: give one material (one value per flag)",
+                         name="--g-sticking")
+
+    def one(v):
+        return v[0] if isinstance(v, list) else v
+
+    clip = args.code == "kratos"   # Kratos clips its force at zero and adds the attraction after it
+    r = call(calibrate_contact_from_sticking, eps, g, gs, one(Y), one(nu), one(R), one(D), law, model, args.wall,
+             clip, rename={"eps": "--eps", "g": "--g", "g_sticking": "--g-sticking", "Y": "--young",
+                           "nu": "--poisson", "radius": "--radius", "density": "--density",
+                           "surface_energy": FLAGS[law], "cohesion_energy_density": FLAGS[law],
+                           "adhesion": "--g-sticking"})
+    return r.value
 
 
 def _snippet(args, law, value, model, eps, g, at, mat, out):
@@ -121,7 +150,7 @@ def _json(r, rows):
             "predictions": [{"g": repr(v), "eps": repr(e), "stuck": s} for v, e, s in rows]}
 
 
-def _text(r, rows):
+def _text(r, rows, found=False):
     p, q = r.model.parameters
     law = ADHESIONS[r.adhesion]
     what = "a sphere on a wall" if r.wall else "two like spheres"
@@ -133,6 +162,8 @@ def _text(r, rows):
              f"{p} = {r.damping!r}{unit}   (model {r.model.name}: eps = {r.eps} at g = {r.g!r} m/s with the adhesion)",
              f"{q} = {r.stiffness!r}",
              f"g_sticking = {r.g_sticking!r} m/s   (below it the spheres stay together: eps = 0)",
+             *([f"{law.parameter} = {r.value!r} {law.unit}   (found with the damping: eps at g and this "
+                "g_sticking both hold)"] if found else []),
              f"check by direct integration: eps = {r.eps_check:.12f} (target {r.eps})"]
     for v, e, s in rows:
         lines.append(f"at g = {v!r} m/s: " + ("the spheres stick (eps = 0)" if s else f"eps = {e:.12f}"))
