@@ -259,6 +259,10 @@ def test_audit_rows_of_the_installed_releases_are_measured_and_agree():
     assert len(rows) == 12 + len(mercury)
     for r in rows:
         assert abs(r["predicted"] - r["measured"]) < 2e-3, r
+    # Kratos's own conversion of e = 0.5 (Thornton's fit): the Tsuji law with the force clipped at u = sqrt(6)
+    # gamma(e), 0.5000114, not 0.5; Kratos gives it to its integrator's error (8e-6 at this step)
+    kratos = next(r for r in rows if r["code"] == "kratos")
+    assert abs(kratos["predicted"] - 0.5000114) < 1e-7 and abs(kratos["measured"] - kratos["predicted"]) < 2e-5, kratos
     # the 2026 sources multiply Marshall's polynomial by sqrt 2; the installed 22 Jul 2025 release does not
     tsuji = {(r["version"], r["setting"]): r for r in rows if r["code"] == "lammps"}["22 Jul 2025", "hertz + damping tsuji"]
     assert abs(tsuji["measured"] - 0.616) < 1e-3  # not the 0.4999 the 2026 formula gives
@@ -430,19 +434,6 @@ def test_kratos_snippet_gives_the_target(wall):
     r = measure("kratos", p.text, 1.5, [0.005], [2500.0], wall=1 if wall else None, phase=0.3)
     assert abs(r["eps"] - 0.6) < TOL, r
     assert r["version"] == "10.4.4"
-
-
-def test_kratos_gives_what_the_audit_predicts():
-    # Kratos's own conversion of e = 0.9 (Thornton's fit): the Tsuji law with the force clipped at u = sqrt(6)
-    # gamma(e), 0.899920, not 0.9
-    need("kratos")
-    from derivation.applications.conversions import CONVERSIONS, audit_row
-
-    c = next(c for c in CONVERSIONS if c.code == "Kratos")
-    row = audit_row(c, 0.9)
-    r = measure("kratos", c.snippet(0.9), 1.0, [0.01], [7800.0])
-    assert abs(r["eps"] - row["eps_produced"]) < 2e-5, (r, row)
-    assert abs(row["eps_produced"] - 0.89992) < 1e-5
 
 
 @pytest.mark.slow

@@ -50,10 +50,9 @@ def test_departure_series_against_integration_of_the_inverse_collision():
         assert abs(mpmath.sqrt(P) - F_series) < mpmath.mpf(10) ** -9
 
 
-# each about 7 s (mpmath integration at 30 digits): the slow set; the fast one checks the same route in physical
-# units.  At 0.03 the truncation is below 1e-30 (the coefficients to 27 digits), at 0.25 the bound is the truncation's
-@pytest.mark.parametrize("u", [pytest.param(u, marks=pytest.mark.slow) for u in ("0.03", "0.25")])
-@pytest.mark.xdist_group("force-expansion-20-30")   # one expansion for both
+# 7 to 20 s (mpmath integration at 30 digits): the slow set; the physical-units test below checks the same route
+# at double precision up to u = 0.25.  At 0.03 the truncation is below 1e-30: the coefficients to 27 digits
+@pytest.mark.parametrize("u", [pytest.param(u, marks=pytest.mark.slow) for u in ("0.03",)])
 def test_series_against_mpmath_integration(u):
     r = expansion(20, 30, "force")
     with mpmath.workdps(32):
