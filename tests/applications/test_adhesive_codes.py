@@ -2,7 +2,6 @@
 tolerance of the printed timestep at materials the snippets were not written for, sticking below the predicted
 sticking velocity and not above it, and what each code does with its restitution input when adhesion is on."""
 
-import math
 
 import numpy as np
 import pytest
@@ -13,7 +12,6 @@ from derivation.applications.dem.lammps import lammps_dmt, lammps_jkr
 from derivation.applications.dem.liggghts import liggghts_cohesion
 from derivation.applications.runners import measure
 from derivation.arbiter.adhesion import collide_adhesive, collide_jkr
-from derivation.checks import InputError
 from derivation.model import MODELS
 from tests.applications.test_dem_codes import need
 
@@ -92,28 +90,19 @@ def test_kratos_cohesion_is_twice_the_surface_energy():
     assert abs(measure("kratos", json.dumps(doc), 0.05, [5e-5], [2700.0])["eps"] - 0.8) > 5e-3
 
 
-def test_lammps_refuses_its_restitution_inputs_with_dmt():
-    # LAMMPS 22 Jul 2025, src/GRANULAR/granular_model.cpp:271: "Cannot use ... model with a cohesive normal model"
-    need("lammps")
-    p = lammps_dmt(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
-    for damping in ("tsuji", "coeff_restitution"):
-        text = p.text.replace(f"{p.parameters.eta_n0!r} 0.3 0.05", "0.8 0.3 0.05").replace(
-            "damping viscoelastic", f"damping {damping}")
-        with pytest.raises(InputError, match=f"Cannot use {damping} model with a cohesive normal model"):
-            measure("lammps", text, 0.05, [5e-5], [2700.0])
+def test_the_adhesive_audit_rows_are_what_the_installed_codes_do():
+    # each code's restitution input with adhesion on, at an input the committed file does not hold: LAMMPS refuses
+    # (src/GRANULAR/granular_model.cpp:271), LIGGGHTS's damping ignores the cohesion (eps below e, as the
+    # integration of the Tsuji law of e with the cohesion predicts), Kratos applies its non-adhesive conversion;
+    # within 1e-3: the snippets' steps are set for their own calibrated input, not for this one
+    from derivation.applications.adhesive_audit import adhesive_audit
 
-
-@pytest.mark.parametrize("law", ["sjkr", "sjkr2"])
-def test_liggghts_damping_ignores_the_cohesion(law):
-    # coefficientRestitution = the target with the cohesion on: LIGGGHTS's hertz damping is the Tsuji law's for that
-    # e, and the cohesion then takes more; what it gives is what the integration of that law with the cohesion gives
-    need("liggghts")
-    R, D, Y, nu, K, g, e = 5e-5, 2700.0, 7e10, 0.3, 3e7, 0.05, 0.8
-    q = liggghts_cohesion(0.9, g, Y, nu, [R], D, K, cohesion=law)
-    text = q.text.replace(f"peratomtypepair 1 {q.parameters.coefficient_restitution!r}", f"peratomtypepair 1 {e!r}")
-    measured = measure("liggghts", text, g, [R], [D])["eps"]
-    beta = math.log(e) / math.sqrt(math.log(e) ** 2 + math.pi**2)
-    c = math.sqrt(5.0) * abs(beta) * math.sqrt(q.parameters.k)
-    term = adhesive_term(law, K, R, R).per_mass(q.parameters.m_eff)
-    predicted = collide_adhesive(g, c, q.parameters.k, term, MODELS["tsuji"]).eps
-    assert abs(measured - predicted) < 1e-4 and predicted < e - 0.01, (measured, predicted)
+    for code in ("lammps", "liggghts", "kratos"):
+        need(code)
+    rows = adhesive_audit(targets=(0.6,), run=True)
+    assert {r["code"] for r in rows} == {"lammps", "liggghts", "kratos"} and len(rows) == 7
+    for r in rows:
+        if r["code"] == "lammps":
+            assert r["predicted"] is None and r["measured"].startswith("refused: ") and "Cannot use" in r["measured"], r
+        else:
+            assert abs(r["measured"] - r["predicted"]) < 1e-3 and r["predicted"] < 0.6 - 0.01, r

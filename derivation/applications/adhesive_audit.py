@@ -1,0 +1,219 @@
+"""The adhesive audit: what each DEM code does with its restitution input when adhesion is on, and the eps it then
+produces (CONVENTIONS.md, "Adhesive collisions (project rules)").
+
+Each row is one code's setting with an adhesive law: the code's own conversion of its restitution input ``e`` to a
+damping (the one it applies without adhesion), the law it then simulates with the attraction on, and where that is
+written in its source. :func:`adhesive_audit` predicts the eps each row gives at input ``e = target`` by direct
+integration of that law with the attraction (:func:`derivation.arbiter.adhesion.collide_adhesive`), and with
+``run=True`` runs the installed code at the same input (one head-on collision of two 100 um aluminium spheres at
+5 cm/s, :data:`ADHESIVE_RUN`). What the rows show:
+
+- LAMMPS 22 Jul 2025 refuses its restitution inputs (``damping tsuji``, ``coeff_restitution``) with a cohesive
+  normal model (``dmt``, ``jkr``): the run stops with "Cannot use ... model with a cohesive normal model";
+- LIGGGHTS-PUBLIC 3.8.0 ignores the cohesion in its damping (``coefficientRestitution`` gives the Tsuji damping of
+  ``e``, the cohesion then takes more: eps below ``e``);
+- Kratos DEM 10.4.4 applies its non-adhesive conversion (Thornton's fit) and adds the DMT attraction after clipping
+  the force at zero.
+
+``tests/cases/measure_adhesive_audit.py`` writes the measured rows to ``derivation/data/adhesive_audit_measured.json``
+with the versions; the suite checks them against today's predictions.
+
+Examples
+--------
+>>> rows = adhesive_audit(code="liggghts", targets=(0.9,))
+>>> [(r["setting"], r["target"], round(r["predicted"], 4)) for r in rows]
+[('hertz + cohesion sjkr, coefficientRestitution e', 0.9, 0.8855), ('hertz + cohesion sjkr2, coefficientRestitution e', 0.9, 0.8652)]
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+
+from ..adhesion import adhesive_term
+from ..arbiter.adhesion import collide_adhesive
+from ..checks import InputError, interval
+from ..model import MODELS
+from .conversions import CONVERSIONS
+from .dem.kratos import kratos_dmt
+from .dem.lammps import lammps_dmt, lammps_jkr
+from .dem.liggghts import liggghts_cohesion
+from .materials import rho_identical, sphere_mass
+from .runners import measure, version
+
+__all__ = ["ADHESIVE_RUN", "ADHESIVE_TARGETS", "ADHESIVE_AUDIT", "AdhesiveAuditRow", "adhesive_audit"]
+
+#: The runs of the audit: two like aluminium spheres of 100 um at 5 cm/s, gamma = 0.05 J/m^2 (DMT, JKR) or
+#: K = 3e7 J/m^3 (LIGGGHTS's cohesion); a contact eps changes with all of them, unlike without adhesion.
+ADHESIVE_RUN = {"g": 0.05, "radius": 5e-5, "density": 2700.0, "young": 7e10, "poisson": 0.3, "surface_energy": 0.05,
+                "cohesion_energy_density": 3e7}
+#: The input restitution coefficients of ``derivation audit --adhesion`` by default.
+ADHESIVE_TARGETS = (0.7, 0.9)
+
+
+@dataclass(frozen=True)
+class AdhesiveAuditRow:
+    """One code's restitution input with an adhesive law.
+
+    Attributes
+    ----------
+    code, version, setting : str
+        The code, the release the row holds for, the setting in the code's own keywords.
+    adhesion : str
+        The adhesive law (a name of :data:`derivation.adhesion.ADHESIONS`).
+    behaviour : str
+        What the code does with the restitution input when the adhesion is on.
+    source : str
+        Where the code does it (file and line, or "run": what the installed release did).
+    model : str or None
+        The law it then simulates (None: the code refuses the input).
+    u_of : callable or None
+        ``u_of(e)``: the code's own conversion of its input to the law's scaled damping.
+    clip : bool
+        The force clipped at zero before the attraction is added (Kratos).
+    snippet : callable
+        ``snippet(e)``: the code's input with ``e`` as its restitution input, as :func:`measure` runs it.
+    """
+    code: str
+    version: str
+    setting: str
+    adhesion: str
+    behaviour: str
+    source: str
+    model: str | None
+    u_of: object
+    clip: bool
+    snippet: object
+
+
+def _value(adhesion):
+    return ADHESIVE_RUN["cohesion_energy_density" if adhesion.startswith("sjkr") else "surface_energy"]
+
+
+def _common():
+    r = ADHESIVE_RUN
+    return r["g"], r["young"], r["poisson"], [r["radius"]], r["density"]
+
+
+def _lammps_refused(normal, damping):
+    def snippet(e):
+        write = {"dmt": lammps_dmt, "jkr": lammps_jkr}[normal]
+        p = write(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
+        text = p.text.replace(f"{p.parameters.eta_n0!r} 0.3 ", f"{e!r} 0.3 ", 1)
+        if text == p.text:  # pragma: no cover - the writer's damping line changed
+            raise InputError("the LAMMPS snippet's damping coefficient was not found", name="snippet")
+        return text.replace("damping viscoelastic", f"damping {damping}")
+    return snippet
+
+
+def _liggghts(law):
+    def snippet(e):
+        q = liggghts_cohesion(0.9, *_common(), ADHESIVE_RUN["cohesion_energy_density"], cohesion=law)
+        old = f"peratomtypepair 1 {q.parameters.coefficient_restitution!r}"
+        if old not in q.text:  # pragma: no cover - the writer's restitution line changed
+            raise InputError("the LIGGGHTS snippet's coefficientRestitution was not found", name="snippet")
+        return q.text.replace(old, f"peratomtypepair 1 {e!r}")
+    return snippet
+
+
+def _kratos_snippet(e):
+    p = kratos_dmt(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
+    doc = json.loads(p.text)
+    doc["MaterialsDEM.json"]["material_relations"][0]["Variables"]["COEFFICIENT_OF_RESTITUTION"] = e
+    return json.dumps(doc, indent=1)
+
+
+def _log_hertz(e):
+    L = math.log(e)
+    return -math.sqrt(5.0) * L / math.sqrt(math.pi**2 + L * L)
+
+
+def _kratos_u(e):
+    return next(c for c in CONVERSIONS if c.code == "Kratos").formula(e)
+
+
+_REFUSED = "refuses it: the run stops with 'Cannot use {damping} model with a cohesive normal model, {normal}'"
+_LAMMPS_SOURCE = "src/GRANULAR/granular_model.cpp:271 (22 Jul 2025); run"
+
+#: Every adhesive row, by code.
+ADHESIVE_AUDIT = tuple(
+    [AdhesiveAuditRow("lammps", "22 Jul 2025", f"{normal} + damping {damping}", normal,
+                      _REFUSED.format(damping=damping, normal=normal), _LAMMPS_SOURCE, None, None, False,
+                      _lammps_refused(normal, damping))
+     for normal in ("dmt", "jkr") for damping in ("tsuji", "coeff_restitution")]
+    + [AdhesiveAuditRow("liggghts", "LIGGGHTS-PUBLIC 3.8.0", f"hertz + cohesion {law}, coefficientRestitution e", law,
+                        "ignores the cohesion: the Tsuji damping of e as without adhesion (u = sqrt(5) |ln e| / "
+                        "sqrt(ln^2 e + pi^2)), the cohesion then takes more", "src/normal_model_hertz.h:111-112 "
+                        "(@25fc3965: gamman from betaeff, which coefficientRestitution alone sets); "
+                        f"src/cohesion_model_{law}.h adds its force after; run", "tsuji", _log_hertz,
+                        False, _liggghts(law))
+       for law in ("sjkr", "sjkr2")]
+    + [AdhesiveAuditRow("kratos", "10.4.4", "DEM_D_Hertz_viscous_Coulomb_DMT, COEFFICIENT_OF_RESTITUTION e", "dmt",
+                        "applies its non-adhesive conversion (Thornton's fit), clips the Hertz force and its damping "
+                        "at zero and adds the attraction 2 pi PARTICLE_COHESION R_eff after the clip (PARTICLE_COHESION "
+                        "= 2 gamma, the work of adhesion)",
+                        "DEMApplication/sphere_strategy.py:617-637 GammaForHertzThornton (10.4.4); "
+                        "custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp, DEM_D_DMT_cohesive_law.cpp; run", "tsuji", _kratos_u, True,
+                        _kratos_snippet)])
+
+
+def _predict(row, e):
+    if row.model is None:
+        return None
+    r = ADHESIVE_RUN
+    model = MODELS[row.model]
+    R, D = r["radius"], r["density"]
+    k = rho_identical(r["young"], r["poisson"], R, D)
+    per = adhesive_term(row.adhesion, _value(row.adhesion), R, R).per_mass(sphere_mass(R, D) / 2)
+    c = collide_adhesive(r["g"], model.damping_for(row.u_of(e), r["g"], k), k, per, model, clip=row.clip)
+    return 0.0 if c.stuck else c.eps
+
+
+def adhesive_audit(code=None, targets=ADHESIVE_TARGETS, run=False):
+    """Every adhesive row at each input ``e`` of ``targets``: what the project predicts the code gives (None where
+    the code refuses the input) and, with ``run``, what the installed code gives (``measured``: the eps, 0.0 where
+    the spheres stuck, or the string ``"refused: ..."`` with the code's own message; None for a release that is
+    not installed).
+
+    Parameters
+    ----------
+    code : str, optional
+        One code only: ``lammps``, ``liggghts`` or ``kratos``.
+    targets : sequence of float
+        The restitution inputs, in (0, 1).
+    run : bool
+        Run each row in the installed code (a few seconds a row).
+
+    Returns
+    -------
+    list of dict
+        ``code``, ``version``, ``setting``, ``adhesion``, ``behaviour``, ``target``, ``predicted``, ``measured``,
+        ``source``.
+    """
+    codes = sorted({r.code for r in ADHESIVE_AUDIT})
+    if code is not None and code.lower() not in codes:
+        raise InputError(f"code must be one of {', '.join(codes)} for the adhesive audit, got {code!r}", name="code")
+    targets = [interval(t, "targets", 0, 1, lo_open=True, hi_open=True) for t in targets]
+    installed = {}
+    rows = []
+    for row in ADHESIVE_AUDIT:
+        if code is not None and row.code != code.lower():
+            continue
+        if run and row.code not in installed:
+            installed[row.code] = version(row.code)
+        for t in targets:
+            measured = None
+            if run and installed.get(row.code) == row.version:
+                try:
+                    r = measure(row.code, row.snippet(t), ADHESIVE_RUN["g"], [ADHESIVE_RUN["radius"]],
+                                [ADHESIVE_RUN["density"]], phase=0.37, max_steps=10**6)
+                    measured = 0.0 if r["stuck"] else r["eps"]
+                except InputError as exc:
+                    if row.model is not None:
+                        raise
+                    measured = "refused: " + str(exc).splitlines()[0]
+            rows.append({"code": row.code, "version": row.version, "setting": row.setting, "adhesion": row.adhesion,
+                         "behaviour": row.behaviour, "target": t, "predicted": _predict(row, t),
+                         "measured": measured, "source": row.source})
+    return rows
