@@ -112,6 +112,7 @@ SLOW_DOCTESTS = frozenset({
     "derivation.arbiter.integration.collide_scaled_mp",
     "derivation.applications.adhesion.calibrate_dmt_from_sticking",
     "derivation.applications.adhesion.calibrate_contact_from_sticking",
+    "derivation.applications.adhesion.eps_curve",
     "derivation.stages.survey",
     "derivation.stages.survey.survey",
     "derivation.codegen.approximation.build",

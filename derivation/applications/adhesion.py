@@ -19,6 +19,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..adhesion import JKRContact, adhesion_from, adhesive_term, jkr_contact
 from ..arbiter.adhesion import collide_adhesive, collide_jkr, jkr_sticking_velocity, sticking_velocity
 from ..checks import InputError, interval, positive
@@ -26,7 +28,7 @@ from ..model import model_from
 from .materials import effective_modulus, rho_identical, rho_wall, sphere_mass
 
 __all__ = ["calibrate_adhesive", "calibrate_dmt", "calibrate_dmt_from_sticking", "calibrate_contact",
-           "calibrate_contact_from_sticking", "AdhesiveCalibration", "predict_adhesive"]
+           "calibrate_contact_from_sticking", "AdhesiveCalibration", "predict_adhesive", "AdhesiveCurve", "eps_curve"]
 
 
 def _eps(g, damping, k, f, model, clip=False):
@@ -429,19 +431,163 @@ def predict_adhesive(calibration, velocities):
     >>> [(g, round(e, 6), s) for g, e, s in predict_adhesive(r, [0.001, 0.05])]
     [(0.001, 0.0, True), (0.05, 0.8, False)]
     """
-    r = calibration
-    if r.adhesion == "jkr":
-        contact = JKRContact(r.E_eff, r.R_eff, r.value, r.m_eff)
-
-        def collide(v):
-            return collide_jkr(v, r.damping, r.stiffness, contact, r.model)
-    else:
-        term = adhesive_term(r.adhesion, r.value, r.radius, None if r.wall else r.radius).per_mass(r.m_eff)
-
-        def collide(v):
-            return collide_adhesive(v, r.damping, r.stiffness, term, r.model, clip=r.clip)
+    collide = _collider(calibration)
     rows = []
     for v in velocities:
         c = collide(positive(v, "at"))
         rows.append((v, c.eps, c.stuck))
     return rows
+
+
+@dataclass(frozen=True)
+class AdhesiveCurve:
+    """eps(g) of one calibrated adhesive contact at double precision, evaluated in microseconds (:func:`eps_curve`).
+
+    Built from direct integration and certified against it: with ``v = sqrt(g^2 - g_s^2)`` the rebound speed
+    ``eps g`` is ``v r(v)``, ``r`` smooth down to the sticking velocity (eps rises from 0 there like ``v``, the
+    energy left at the exit growing as ``g^2 - g_s^2``); ``r`` is held as Chebyshev pieces in ``ln v`` from
+    ``v = 1e-3 g_s`` (``g = g_s (1 + 5e-7)``, eps about 1e-3) to ``g_max``: closer to ``g_s`` the integration
+    resolves eps only to 1e-8 or worse (the remnant of the impact's energy is small), and ``r`` is not smooth in
+    ``v`` for every law (LIGGGHTS's sjkr: nearly ``a + b ln v``).  Below ``v = 1e-3 g_s`` the curve takes
+    ``r(1e-3 g_s)``: eps there is below 1e-3 and off by at most 1e-6, checked.  Below ``g_sticking`` eps is 0.
+
+    Attributes
+    ----------
+    g_sticking, g_max : float
+        The sticking velocity and the largest speed covered (m/s).
+    pieces : tuple
+        ``(ln v_lo, ln v_hi, coefficients)`` of each piece.
+    error : float
+        The largest ``|eps - eps_integrated|`` at the check points between the nodes of every piece.
+    near_error : float
+        The same at ``v = 1e-4 g_s`` and ``3e-4 g_s``, below the pieces, less the integration's own error there
+        (the difference of two tolerances); at most 1e-6.
+    checks : int
+        How many integrations the check compared with.
+    """
+    g_sticking: float
+    g_max: float
+    pieces: tuple
+    error: float
+    checks: int
+    near_error: float = 0.0
+
+    def __call__(self, g):
+        """eps at the relative normal impact speeds ``g`` (m/s; a number or an array, each in [0, g_max])."""
+        arr = np.asarray(g, dtype=float)
+        if not np.all(np.isfinite(arr)) or np.any(arr < 0) or np.any(arr > self.g_max):
+            raise InputError(f"g must lie in [0, {self.g_max!r}] m/s (the range the curve was built and certified "
+                             "over)", name="g")
+        gs = self.g_sticking
+        v = np.sqrt(np.maximum(arr * arr - gs * gs, 0.0))
+        logv = np.log(np.maximum(v, 1e-300))
+        r = np.zeros_like(v)
+        for i, (lo, hi, c) in enumerate(self.pieces):
+            inside = (logv <= hi) & ((logv >= lo) | (i == 0))   # the first piece goes on below v = 1e-3 g_s
+            x = np.maximum(logv, lo)
+            r[inside] = np.polynomial.chebyshev.chebval((2 * x[inside] - lo - hi) / (hi - lo), c)
+        out = np.where(arr > gs, r * v / np.where(arr > 0, arr, 1.0), 0.0)
+        return float(out) if out.ndim == 0 else out
+
+
+def eps_curve(calibration, g_max, tol=1e-8, degree=16):
+    """The fast evaluator of a calibrated adhesive contact's eps(g) on ``[0, g_max]`` (:class:`AdhesiveCurve`).
+
+    Parameters
+    ----------
+    calibration : AdhesiveCalibration
+        With adhesion and damping (``g_sticking > 0``).
+    g_max : float
+        The largest relative normal impact speed to cover (m/s), above ``g_sticking``.
+    tol : float
+        The largest error in eps allowed at the check points (1e-12 to 1e-3); a piece whose last Chebyshev
+        coefficients or checks exceed it is halved.
+    degree : int
+        The Chebyshev degree of each piece (4 to 40).
+
+    Returns
+    -------
+    AdhesiveCurve
+
+    Examples
+    --------
+    >>> r = calibrate_contact(0.8, 0.05, 7e10, 0.3, 5e-5, 2700.0, "dmt", 0.05)
+    >>> curve = eps_curve(r, 1.0)
+    >>> round(float(curve(0.05)), 8), float(curve(0.001)), curve.error < 1e-8
+    (0.8, 0.0, True)
+    """
+    r = calibration
+    gs = r.g_sticking
+    if not gs > 0:
+        raise InputError("calibration: no sticking velocity (no adhesion, or no damping): eps(g) is then the law's "
+                         "own without the attraction (derivation.codegen.model_module)", name="calibration")
+    g_max = positive(g_max, "g_max")
+    if not g_max > 1.01 * gs:
+        raise InputError(f"g_max must lie above the sticking velocity {gs!r} m/s, got {g_max!r}", name="g_max")
+    tol = interval(tol, "tol", 1e-12, 1e-3)
+    if not (isinstance(degree, int) and 4 <= degree <= 40):
+        raise InputError(f"degree must be an integer from 4 to 40, got {degree!r}", name="degree")
+    collide = _collider(r)
+
+    def ratio(v):   # r(v) = eps g / v at g = sqrt(v^2 + g_s^2)
+        g = math.sqrt(v * v + gs * gs)
+        c = collide(g)
+        if c.stuck:   # pragma: no cover - the nodes lie 1e-8 g_s or more above g_s, found to 1e-10
+            raise InputError(f"calibration: stuck at g = {g!r} m/s above the sticking velocity {gs!r}",
+                             name="calibration")
+        return c.eps * g / v
+
+    nodes = np.cos(np.pi * (np.arange(degree + 1) + 0.5) / (degree + 1))
+    edges = np.linspace(math.log(1e-3 * gs), math.log(math.sqrt(g_max * g_max - gs * gs)), 4)
+    todo = [(float(lo), float(hi)) for lo, hi in zip(edges[:-1], edges[1:], strict=True)][::-1]
+    pieces, checks, worst = [], 0, 0.0
+    while todo:
+        lo, hi = todo.pop()
+        xs = 0.5 * (lo + hi) + 0.5 * (hi - lo) * nodes
+        c = np.polynomial.chebyshev.chebfit(nodes, [ratio(math.exp(x)) for x in xs], degree)
+        top = math.exp(hi)
+        tail = float(np.max(np.abs(c[-2:]))) * top / math.sqrt(top * top + gs * gs)   # in eps
+        err = 0.0
+        for t in 0.5 * (nodes[:-1] + nodes[1:])[:: max(1, degree // 4)]:   # between the nodes, in eps
+            v = math.exp(0.5 * (lo + hi) + 0.5 * (hi - lo) * t)
+            err = max(err, abs(float(np.polynomial.chebyshev.chebval(t, c)) - ratio(v)) * v / math.sqrt(v * v + gs * gs))
+            checks += 1
+        wide = hi - lo > 0.02
+        if (tail > tol / 3 or err > tol) and wide:
+            mid = 0.5 * (lo + hi)
+            todo += [(mid, hi), (lo, mid)]
+            continue
+        if err > tol:  # pragma: no cover - a piece a thousandth wide still misses: the integration's own noise
+            raise InputError(f"tol: {tol:g} is below what the integration resolves here ({err:.2g})", name="tol")
+        pieces.append((lo, hi, tuple(float(x) for x in c)))
+        worst = max(worst, err)
+    pieces.sort()
+    curve = AdhesiveCurve(gs, g_max, tuple(pieces), worst, checks)
+    # below the pieces r is held at r(1e-3 g_s): checked against the integration at two tolerances, whose
+    # difference is the reference's own error there
+    precise = _collider(r, rtol=1e-13)
+    near = 0.0
+    for f in (1e-4, 3e-4):
+        g = gs * math.sqrt(1 + f * f)
+        e12, e13 = collide(g).eps, precise(g).eps
+        near = max(near, abs(curve(g) - e13) - 3 * abs(e12 - e13))
+        checks += 1
+    if near > 1e-6:  # pragma: no cover - not seen for the four laws
+        raise InputError(f"calibration: next to the sticking velocity the curve misses the integration by {near:.2g}",
+                         name="calibration")
+    return AdhesiveCurve(gs, g_max, tuple(pieces), worst, checks, max(near, 0.0))
+
+
+def _collider(r, rtol=1e-12):
+    """The integration of the calibrated contact ``r`` at one speed (JKR's contact or an added attraction)."""
+    if r.adhesion == "jkr":
+        contact = JKRContact(r.E_eff, r.R_eff, r.value, r.m_eff)
+
+        def collide(v):
+            return collide_jkr(v, r.damping, r.stiffness, contact, r.model, rtol=rtol)
+    else:
+        term = adhesive_term(r.adhesion, r.value, r.radius, None if r.wall else r.radius).per_mass(r.m_eff)
+
+        def collide(v):
+            return collide_adhesive(v, r.damping, r.stiffness, term, r.model, rtol=rtol, clip=r.clip)
+    return collide

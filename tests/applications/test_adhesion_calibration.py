@@ -48,3 +48,34 @@ def test_damping_and_adhesion_from_eps_and_the_sticking_velocity():
     assert _exact_sticking(c, 1.0, f) == pytest.approx(0.4, rel=1e-7)
     with pytest.raises(ValueError, match="g_sticking"):
         calibrate_dmt_from_sticking(0.5, 2.0, 3.0, 1.0, LINEAR)
+
+
+@pytest.mark.slow
+def test_the_fast_curve_is_the_integration_in_newtons():
+    # the curve of a calibrated DMT contact against the integration in newtons written in
+    # tests/arbiter/test_adhesive_laws.py, at random speeds from just above the sticking velocity to 1 m/s
+    import numpy as np
+
+    from derivation.applications.adhesion import calibrate_contact, eps_curve
+    from tests.arbiter.test_adhesive_laws import _dmt_in_newtons
+
+    r = calibrate_contact(0.8, 0.05, 7e10, 0.3, 5e-5, 2700.0, "dmt", 0.05)
+    curve = eps_curve(r, 1.0)
+    assert curve.error < 1e-8 and curve.near_error < 1e-6
+    rng = np.random.default_rng(34)
+    speeds = list(rng.uniform(r.g_sticking, 1.0, 4)) + list(r.g_sticking * (1 + 10 ** rng.uniform(-5, -1, 3)))
+    for g in speeds:
+        assert abs(curve(g) - _dmt_in_newtons(g, r.damping, 0.05)) < 2e-8, g
+    assert curve(0.999 * r.g_sticking) == 0.0 == _dmt_in_newtons(0.999 * r.g_sticking, r.damping, 0.05)
+    assert curve(np.array([0.0, 0.05])).tolist() == [0.0, pytest.approx(0.8, abs=1e-8)]
+    for bad in (1.5, -0.1, float("nan")):
+        with pytest.raises(ValueError, match="^g must"):
+            curve(bad)
+
+
+def test_the_curve_needs_a_sticking_velocity():
+    from derivation.applications.adhesion import calibrate_contact, eps_curve
+
+    r = calibrate_contact(0.8, 0.05, 7e10, 0.3, 5e-5, 2700.0, "dmt", 0.0)
+    with pytest.raises(ValueError, match="^calibration"):
+        eps_curve(r, 1.0)
