@@ -25,6 +25,7 @@ from fractions import Fraction
 
 import mpmath
 
+from ..checks import InputError
 from . import powerseries as ps
 
 __all__ = [
@@ -38,6 +39,8 @@ __all__ = [
     "t2",
     "half_duration",
     "first_order_loss",
+    "adhesive_first_order_loss",
+    "adhesive_loss_series",
     "hunt_crossley_eps",
     "closed_form_basis",
     "search_closed_form",
@@ -225,6 +228,95 @@ def first_order_loss(model, dps=15):
         xm = (a1 / 2) ** (1 / a1)
         value = 2 * xm**b1 * mpmath.beta(b1 / a1, mpmath.mpf(3) / 2) / a1
     return value
+
+
+def adhesive_first_order_loss(model, w, dps=15):
+    r"""``C_1(w)``: the first-order coefficient of eps in u with DMT's constant attraction, at any adhesion group
+    ``w = f X / g^2`` (:func:`derivation.arbiter.adhesion.adhesion_group`): eps = 1 - C_1(w) u + O(u^2).
+
+    The undamped collision with the attraction conserves ``X'^2/2 + X^(a+1)/(a+1) - w X = 1/2`` (it gives back
+    what it takes); to first order in u the damping's work along it is the loss, as without adhesion:
+
+        C_1(w) = 2 int_0^{X_m} X^b sqrt(1 + 2 w X - 2 X^(a+1)/(a+1)) dX,
+
+    ``X_m`` the positive root of the radicand (deeper than without attraction).  ``C_1(0)`` is
+    :func:`first_order_loss`; the linear law has ``C_1(w) = pi R^2/2 + w + R^2 asin(w/R)``, ``R^2 = 1 + w^2``.
+
+    Parameters
+    ----------
+    model : derivation.model.Model
+    w : number
+        The adhesion group, at least 0 (mpmath numbers and strings are taken as they are).
+    dps : int
+        Digits.
+
+    Returns
+    -------
+    mpmath.mpf
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> with mpmath.workdps(30):
+    ...     w = mpmath.mpf("0.3"); R = mpmath.sqrt(1 + w * w)
+    ...     abs(adhesive_first_order_loss(MODELS["linear"], w, 30) - (mpmath.pi * R**2 / 2 + w + R**2 * mpmath.asin(w / R))) < 1e-28
+    True
+    """
+    with mpmath.workdps(dps + 10):
+        w = mpmath.mpf(w)
+        if not w >= 0:
+            raise InputError(f"w must be non-negative (an attraction), got {mpmath.nstr(w, 8)}", name="w")
+        return _adhesive_loss(model, w)
+
+
+def _adhesive_loss(model, w):
+    a1, b = _mp(model.a + 1), _mp(model.b)
+    x0 = (a1 / 2) ** (1 / a1)
+
+    def radicand(x):
+        return 1 + 2 * w * x - 2 * x**a1 / a1
+
+    if w == 0:
+        xm = x0
+    else:   # the radicand is >= 0 at x0 and < 0 beyond 2 max(x0, (a+1) w)^(1/a): the root between, bracketed
+        hi = 2 * max(x0, (a1 * abs(w)) ** (1 / (a1 - 1)))
+        xm = mpmath.findroot(radicand, (x0 if w > 0 else 0, hi), solver="anderson")
+    return 2 * xm ** (b + 1) * mpmath.quad(lambda y: y**b * mpmath.sqrt(radicand(xm * y)), [0, 1])
+
+
+def adhesive_loss_series(model, order, dps=15):
+    r"""The Taylor coefficients of :func:`adhesive_first_order_loss` in ``w`` at 0: ``C_1(w) = sum_k c_k w^k``
+    (large impact speeds, where the attraction is a small perturbation), to ``w^order``.
+
+    ``c_0 = C_1`` of the law without adhesion; ``c_1 = 2 int_0^{X_m} X^(b+1) / sqrt(1 - 2 X^(a+1)/(a+1)) dX
+    = 2 X_m^(b+2) B((b+2)/(a+1), 1/2)/(a+1)`` (the derivative under the integral; the end point adds nothing),
+    which is exactly 2 where ``b = a - 1`` (the paper's law, the linear one): there the attraction's first-order
+    effect on the loss is ``2 w u`` whatever the law.  The higher ones by mpmath's numerical differentiation of the
+    quadrature at ``dps + 20 + 3 order`` digits (about 4 s to order 6).
+
+    Returns
+    -------
+    list of mpmath.mpf
+        ``[c_0, ..., c_order]``, to ``dps`` digits.
+
+    Examples
+    --------
+    >>> from derivation.model import MODELS
+    >>> [mpmath.nstr(c, 10) for c in adhesive_loss_series(MODELS["linear"], 3, 20)]   # pi/2 + 2w + pi/2 w^2 + 2/3 w^3
+    ['1.570796327', '2.0', '1.570796327', '0.6666666667']
+    """
+    if not (isinstance(order, int) and 0 <= order <= 12):
+        raise InputError(f"order must be an integer from 0 to 12, got {order!r}", name="order")
+    with mpmath.workdps(dps + 20 + 3 * order):
+        coefficients = mpmath.taylor(lambda w: _adhesive_loss(model, w), 0, order) if order > 1 else [0, 0][:order + 1]
+        a1, b = _mp(model.a + 1), _mp(model.b)
+        xm = (a1 / 2) ** (1 / a1)
+        coefficients[0] = first_order_loss(model, dps + 20)
+        if order >= 1:
+            coefficients[1] = 2 * xm ** (b + 2) * mpmath.beta((b + 2) / a1, mpmath.mpf(1) / 2) / a1
+    with mpmath.workdps(dps):
+        return [+c for c in coefficients]
+
 
 
 def hunt_crossley_eps(terms):
