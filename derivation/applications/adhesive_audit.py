@@ -13,7 +13,9 @@ integration of that law with the attraction (:func:`derivation.arbiter.adhesion.
 - LIGGGHTS-PUBLIC 3.8.0 ignores the cohesion in its damping (``coefficientRestitution`` gives the Tsuji damping of
   ``e``, the cohesion then takes more: eps below ``e``);
 - Kratos DEM 10.4.4 applies its non-adhesive conversion (Thornton's fit) and adds the DMT attraction after clipping
-  the force at zero.
+  the force at zero;
+- Yade 2023.02a applies its non-adhesive conversion too (Thornton's fit) and, with the attraction on, limits the
+  viscous force to it where the total force is tensile (instead of clipping the force at zero).
 
 ``tests/cases/measure_adhesive_audit.py`` writes the measured rows to ``derivation/data/adhesive_audit_measured.json``
 with the versions; the suite checks them against today's predictions.
@@ -72,6 +74,8 @@ class AdhesiveAuditRow:
         ``u_of(e)``: the code's own conversion of its input to the law's scaled damping.
     clip : bool
         The force clipped at zero before the attraction is added (Kratos).
+    cap : bool
+        The damping force limited to the attraction where the total is tensile (Yade).
     snippet : callable
         ``snippet(e)``: the code's input with ``e`` as its restitution input, as :func:`measure` runs it.
     """
@@ -85,6 +89,7 @@ class AdhesiveAuditRow:
     u_of: object
     clip: bool
     snippet: object
+    cap: bool = False
 
 
 def _value(adhesion):
@@ -124,6 +129,25 @@ def _kratos_snippet(e):
     return json.dumps(doc, indent=1)
 
 
+def _yade_snippet(e):
+    r = ADHESIVE_RUN
+    # the step: a five-thousandth of the collision without damping at the run's speed (Hertz's duration)
+    e_eff = r["young"] / (2 * (1 - r["poisson"] ** 2))
+    R, m = r["radius"] / 2, sphere_mass(r["radius"], r["density"]) / 2
+    k_n = 4 / 3 * e_eff * math.sqrt(R)
+    t_c = 3.2181 * (m / k_n) ** 0.4 * r["g"] ** -0.2
+    return "\n".join([
+        f"mat1 = O.materials.append(FrictMat(young={r['young']!r}, poisson={r['poisson']!r}, density={r['density']!r}, "
+        "frictionAngle=0.0))", "geoms = [Ig2_Sphere_Sphere_ScGeom()]",
+        f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={e!r}), gamma={r['surface_energy']!r})",
+        "law = Law2_ScGeom_MindlinPhys_Mindlin(includeAdhesion=True)", "# ... bodies ...",
+        f"O.dt = {t_c / 5000:.4g}"])
+
+
+def _yade_u(e):
+    return next(c for c in CONVERSIONS if c.code == "Yade" and "Thornton" in c.setting).formula(e)
+
+
 def _log_hertz(e):
     L = math.log(e)
     return -math.sqrt(5.0) * L / math.sqrt(math.pi**2 + L * L)
@@ -155,7 +179,13 @@ ADHESIVE_AUDIT = tuple(
                         "= 2 gamma, the work of adhesion)",
                         "DEMApplication/sphere_strategy.py:617-637 GammaForHertzThornton (10.4.4); "
                         "custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp, DEM_D_DMT_cohesive_law.cpp; run", "tsuji", _kratos_u, True,
-                        _kratos_snippet)])
+                        _kratos_snippet)]
+    + [AdhesiveAuditRow("yade", "2023.02a", "Mindlin en, gamma, includeAdhesion=True", "dmt",
+                        "applies its non-adhesive conversion (Thornton's fit), adds the attraction 4 pi gamma R_eff and, "
+                        "where the total force is tensile, limits the viscous force to the attraction (no clip)",
+                        "pkg/dem/HertzMindlin.cpp (yade4deepin @d99fdd05): Ip2_FrictMat_FrictMat_MindlinPhys::go "
+                        "(Adhesion = 4 pi R gamma), Law2_ScGeom_MindlinPhys_Mindlin::go (limit viscous component to the "
+                        "max adhesive force); run", "tsuji", _yade_u, False, _yade_snippet, cap=True)])
 
 
 def _predict(row, e):
@@ -166,7 +196,7 @@ def _predict(row, e):
     R, D = r["radius"], r["density"]
     k = rho_identical(r["young"], r["poisson"], R, D)
     per = adhesive_term(row.adhesion, _value(row.adhesion), R, R).per_mass(sphere_mass(R, D) / 2)
-    c = collide_adhesive(r["g"], model.damping_for(row.u_of(e), r["g"], k), k, per, model, clip=row.clip)
+    c = collide_adhesive(r["g"], model.damping_for(row.u_of(e), r["g"], k), k, per, model, clip=row.clip, cap=row.cap)
     return 0.0 if c.stuck else c.eps
 
 
@@ -179,7 +209,7 @@ def adhesive_audit(code=None, targets=ADHESIVE_TARGETS, run=False):
     Parameters
     ----------
     code : str, optional
-        One code only: ``lammps``, ``liggghts`` or ``kratos``.
+        One code only: ``lammps``, ``liggghts``, ``kratos`` or ``yade``.
     targets : sequence of float
         The restitution inputs, in (0, 1).
     run : bool

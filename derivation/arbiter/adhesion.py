@@ -69,7 +69,7 @@ def adhesion_group(g, stiffness, adhesion, model=VISCOELASTIC):
     return adhesion * (g * g / stiffness) ** (1.0 / (a + 1.0)) / (g * g)
 
 
-def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12, clip=False):
+def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12, clip=False, cap=False):
     """Integrate one collision with the attraction ``adhesion`` while the spheres overlap.
 
     Parameters
@@ -88,6 +88,9 @@ def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1
         Whether the law's own force ``k xi^a + c xi^b xi'`` is clipped at zero (Kratos's DMT law: the damping may
         not pull; the attraction is added after the clip).  The energy still only falls: where the clip acts the
         spheres separate and the elastic force's power is negative.
+    cap : bool
+        Yade's cap (``Law2_ScGeom_MindlinPhys_Mindlin`` with ``includeAdhesion``): where the total force is
+        tensile, the damping force is limited to the attraction ``F_a(xi)`` in magnitude.  Still dissipative.
 
     Returns
     -------
@@ -118,6 +121,11 @@ def collide_adhesive(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1
 
     def motion(t, y):
         x = max(y[0], 0.0)
+        if cap:
+            pull, damp = force(y[0]), c * x**b * y[1]
+            if k * x**a + damp - pull < 0 and abs(damp) > pull:
+                damp = math.copysign(pull, damp)
+            return [y[1], pull - k * x**a - damp]
         own = k * x**a + c * x**b * y[1]
         return [y[1], force(y[0]) - (max(own, 0.0) if clip else own)]
 

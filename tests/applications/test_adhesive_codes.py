@@ -93,14 +93,15 @@ def test_kratos_cohesion_is_twice_the_surface_energy():
 def test_the_adhesive_audit_rows_are_what_the_installed_codes_do():
     # each code's restitution input with adhesion on, at an input the committed file does not hold: LAMMPS refuses
     # (src/GRANULAR/granular_model.cpp:271), LIGGGHTS's damping ignores the cohesion (eps below e, as the
-    # integration of the Tsuji law of e with the cohesion predicts), Kratos applies its non-adhesive conversion;
+    # integration of the Tsuji law of e with the cohesion predicts), Kratos applies its non-adhesive conversion,
+    # Yade too and caps the viscous force at the attraction in tension (without the cap: 0.10 lower at e = 0.5);
     # within 1e-3: the snippets' steps are set for their own calibrated input, not for this one
     from derivation.applications.adhesive_audit import adhesive_audit
 
-    for code in ("lammps", "liggghts", "kratos"):
+    for code in ("lammps", "liggghts", "kratos", "yade"):
         need(code)
     rows = adhesive_audit(targets=(0.6,), run=True)
-    assert {r["code"] for r in rows} == {"lammps", "liggghts", "kratos"} and len(rows) == 7
+    assert {r["code"] for r in rows} == {"lammps", "liggghts", "kratos", "yade"} and len(rows) == 8
     for r in rows:
         if r["code"] == "lammps":
             assert r["predicted"] is None and r["measured"].startswith("refused: ") and "Cannot use" in r["measured"], r

@@ -3,7 +3,7 @@
 Writes ``derivation/data/adhesive_audit_measured.json`` (the versions, the run's material, and for every row at
 the inputs 0.5, 0.7, 0.8, 0.9 and 0.95 what the project predicts and what the code gave, or the code's refusal);
 ``tests/applications/test_adhesive_codes.py`` checks the file against today's predictions and measures again at
-another input.  About a minute; needs LAMMPS, LIGGGHTS and Kratos.
+another input.  About a minute; needs LAMMPS, LIGGGHTS, Kratos and Yade.
 """
 
 import json

@@ -30,7 +30,7 @@ def add_parser(sub):
                    help="run every row of an installed release in that code (about a second a row)")
     p.add_argument("--adhesion", action="store_true",
                    help="the adhesive rows instead: what each code does with its restitution input when adhesion is "
-                        "on (LAMMPS dmt, jkr; LIGGGHTS cohesion sjkr, sjkr2; Kratos DMT), for two 100 um aluminium "
+                        "on (LAMMPS dmt, jkr; LIGGGHTS cohesion sjkr, sjkr2; Kratos DMT; Yade's DMT), for two 100 um aluminium "
                         "spheres at 5 cm/s with gamma = 0.05 J/m^2 or K = 3e7 J/m^3")
     format_option(p, ("text", "json"))
     return p
