@@ -31,12 +31,12 @@ __all__ = ["calibrate_adhesive", "calibrate_dmt", "calibrate_dmt_from_sticking",
            "calibrate_contact_from_sticking", "AdhesiveCalibration", "predict_adhesive", "AdhesiveCurve", "eps_curve"]
 
 
-def _eps(g, damping, k, f, model, clip=False):
-    r = collide_adhesive(g, damping, k, f, model, clip=clip)
+def _eps(g, damping, k, f, model, clip=False, cap=False):
+    r = collide_adhesive(g, damping, k, f, model, clip=clip, cap=cap)
     return 0.0 if r.stuck else r.eps
 
 
-def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12, clip=False):
+def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e-12, clip=False, cap=False):
     """The damping whose adhesive collision at ``g`` with the attraction ``adhesion`` has the coefficient of
     restitution ``eps``.
 
@@ -72,12 +72,12 @@ def calibrate_adhesive(eps, g, stiffness, adhesion, model="viscoelastic", rel=1e
         return 0.0
     # an added attraction is conservative: undamped, eps is 1; where the integration misses that, the attraction
     # dwarfs the impact (the energy inside the contact is many orders above g^2/2) and no eps it gives is resolved
-    free = _eps(g, 0.0, k, f, model, clip)
+    free = _eps(g, 0.0, k, f, model, clip, cap)
     if not abs(free - 1.0) <= _RESOLVED:
         raise InputError(f"adhesion: at g = {g:.6g} the attraction dwarfs the impact: undamped, where eps is 1, the "
                          f"integration in double precision gives {free:.6g}; a larger speed or less adhesion",
                          name="adhesion")
-    return _damping_for(lambda d: _eps(g, d, k, f, model, clip), eps, g, k, model, rel)
+    return _damping_for(lambda d: _eps(g, d, k, f, model, clip, cap), eps, g, k, model, rel)
 
 
 #: How close two routes (two tolerances, or the integration and a closed form) must agree for an eps to be given.
@@ -195,6 +195,8 @@ class AdhesiveCalibration:
         The spheres' radius (m).
     clip : bool
         Whether the law's own force was clipped at zero (Kratos).
+    cap : bool
+        Whether the damping force was limited to the attraction where the total is tensile (Yade).
     E_eff : float
         The contact's effective modulus (Pa).
     """
@@ -214,10 +216,11 @@ class AdhesiveCalibration:
     radius: float = 0.0
     clip: bool = False
     E_eff: float = 0.0
+    cap: bool = False
 
 
 def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="viscoelastic", wall=False, clip=False,
-                      rel=1e-10):
+                      rel=1e-10, cap=False):
     """The damping that gives ``eps`` at ``g`` for two like spheres (or a sphere on a rigid wall) with the adhesive
     law ``adhesion`` of parameter ``value``, and the sticking velocity that then follows.
 
@@ -240,6 +243,8 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
         A sphere on a wall of its own material (``m_eff = m``, ``R_eff = R``).
     clip : bool
         The law's own force clipped at zero, the attraction added after it (Kratos's DMT law).
+    cap : bool
+        The damping force limited to the attraction where the total force is tensile (Yade's DMT law).
     rel : float
         Relative tolerance of the sticking velocity (bisection on the integration).
 
@@ -268,16 +273,16 @@ def calibrate_contact(eps, g, Y, nu, radius, density, adhesion, value, model="vi
     m_eff, R_eff = (m, radius) if wall else (m / 2, radius / 2)
     k = (rho_wall if wall else rho_identical)(Y, nu, radius, density)
     per = term.per_mass(m_eff)
-    damping = calibrate_adhesive(eps, g, k, per, model, clip=clip)
-    check = collide_adhesive(g, damping, k, per, model, rtol=1e-11, clip=clip).eps
+    damping = calibrate_adhesive(eps, g, k, per, model, clip=clip, cap=cap)
+    check = collide_adhesive(g, damping, k, per, model, rtol=1e-11, clip=clip, cap=cap).eps
     _resolved(eps, check, g)
-    gs = sticking_velocity(damping, k, per, model, rel=rel, clip=clip) if term.value > 0 else 0.0
+    gs = sticking_velocity(damping, k, per, model, rel=rel, clip=clip, cap=cap) if term.value > 0 else 0.0
     return AdhesiveCalibration(model, adhesion, term.value, eps, g, damping, k, m_eff, R_eff, per.force(0.0) if
-                               adhesion == "dmt" else 0.0, gs, check, wall, radius, clip, effective_modulus(Y, nu))
+                               adhesion == "dmt" else 0.0, gs, check, wall, radius, clip, effective_modulus(Y, nu), cap)
 
 
 def calibrate_contact_from_sticking(eps, g, g_sticking, Y, nu, radius, density, adhesion, model="viscoelastic",
-                                   wall=False, clip=False, rel=1e-6):
+                                   wall=False, clip=False, rel=1e-6, cap=False):
     """Damping and adhesion together from two measurements: ``eps`` at the relative normal impact speed ``g`` and
     the sticking velocity ``g_sticking`` (the speed below which the spheres stay together), for the adhesive law
     ``adhesion`` of :func:`calibrate_contact`.
@@ -292,7 +297,7 @@ def calibrate_contact_from_sticking(eps, g, g_sticking, Y, nu, radius, density, 
         The measured eps (in (0, 1)) and its speed (m/s).
     g_sticking : float
         The measured sticking velocity (m/s), positive and below ``g``.
-    Y, nu, radius, density, adhesion, model, wall, clip
+    Y, nu, radius, density, adhesion, model, wall, clip, cap
         As for :func:`calibrate_contact`.
     rel : float
         Relative tolerance on the sticking velocity matched (1e-12 to 1e-3; default 1e-6, below what a sticking
@@ -334,7 +339,7 @@ def calibrate_contact_from_sticking(eps, g, g_sticking, Y, nu, radius, density, 
         if (x, tol) not in seen:
             try:
                 seen[x, tol] = calibrate_contact(eps, g, Y, nu, radius, density, adhesion, math.exp(x), model, wall,
-                                                 clip, rel=tol)
+                                                 clip, rel=tol, cap=cap)
             except InputError as exc:  # no damping gives eps there (the adhesion's own loss), or it always sticks
                 seen[x, tol] = exc
         return seen[x, tol]
@@ -589,5 +594,5 @@ def _collider(r, rtol=1e-12):
         term = adhesive_term(r.adhesion, r.value, r.radius, None if r.wall else r.radius).per_mass(r.m_eff)
 
         def collide(v):
-            return collide_adhesive(v, r.damping, r.stiffness, term, r.model, rtol=rtol, clip=r.clip)
+            return collide_adhesive(v, r.damping, r.stiffness, term, r.model, rtol=rtol, clip=r.clip, cap=r.cap)
     return collide

@@ -383,6 +383,8 @@ while steps < job["max_steps"]:
     elif steps > 1000:
         raise SystemExit("the particles never touched: is the placeholder where the bodies go?")
     was, last = now, s
+else:  # an adhesive contact that lasts: reported as stuck by measure()
+    raise SystemExit("the contact did not end within %d steps" % job["max_steps"])
 print("DERIVATION " + json.dumps({"version": version, "eps": -speed() / before, "steps": contact, "dt": O.dt,
                                   "peak": peak, "jump": jump, "edges": edges}))
 '''
@@ -408,7 +410,9 @@ def _yade(snippet, geometry, densities, ntypes, gap, max_steps, timeout):
         if line.startswith("DERIVATION "):
             return json.loads(line.split(" ", 1)[1])
     lines = [x for x in (r.stderr + "\n" + r.stdout).splitlines() if x.strip()]
-    errors = [x for x in lines if "Error" in x or "error" in x or "SystemExit" in x]
+    # the driver's own exits (SystemExit prints its message alone) first, then Python's errors
+    own = [x for x in lines if "did not end within" in x or "never touched" in x]
+    errors = own or [x for x in lines if "Error" in x or "error" in x or "SystemExit" in x]
     tail = (errors or lines or ["no output"])[-1]
     raise InputError(f"snippet: yade stopped with: {' '.join(tail.split())[:300]}", name="snippet")
 

@@ -182,7 +182,7 @@ def collide_dmt(g, damping, stiffness, adhesion, model=VISCOELASTIC, rtol=1e-12)
     return collide_adhesive(g, damping, stiffness, nonnegative(adhesion, "adhesion"), model, rtol)
 
 
-def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-10, clip=False):
+def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-10, clip=False, cap=False):
     """The speed ``g_s`` below which the spheres stick (bisection on :func:`collide_adhesive`, each stuck side
     certified by the energy), to the relative tolerance ``rel``: the lowest speed above which they part.  A law
     whose damping grows with the speed (the paper's: at strong damping the rebound speed saturates while the work
@@ -206,7 +206,8 @@ def sticking_velocity(damping, stiffness, adhesion, model=VISCOELASTIC, rel=1e-1
     if term.value == 0 or damping == 0:
         return 0.0
     a = float(model.a)
-    return _bisect(lambda g: collide_adhesive(g, damping, k, term, model, clip=clip).stuck, _speed_scale(term, k, a),
+    return _bisect(lambda g: collide_adhesive(g, damping, k, term, model, clip=clip, cap=cap).stuck,
+                   _speed_scale(term, k, a),
                    lambda g: model.u(g, damping, k), model.u_formula, rel)
 
 

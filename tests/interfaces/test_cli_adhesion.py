@@ -49,14 +49,16 @@ def test_the_cohesion_laws_and_the_tsuji_model():
 @pytest.mark.slow
 @pytest.mark.parametrize("code, law, flag, model", [("lammps", "dmt", "--surface-energy", "viscoelastic"),
                                                     ("liggghts", "sjkr", "--cohesion-energy-density", "tsuji"),
-                                                    ("kratos", "dmt", "--surface-energy", "tsuji")])
+                                                    ("kratos", "dmt", "--surface-energy", "tsuji"),
+                                                    ("yade", "dmt", "--surface-energy", "tsuji")])
 def test_snippets_for_the_codes(code, law, flag, model):
     value = "0.05" if law == "dmt" else "3e8"
     d = _json("--adhesion", law, flag, value, "--model", model, "--for", code)
     assert d["adhesion"]["name"] == law and float(d["g_sticking"]) > 0 and "snippet" in d
     text = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", *MATERIAL, "--adhesion", law, flag, value, "--model",
                    model, "--for", code).stdout
-    assert {"lammps": "dmt 70000000000.0", "liggghts": f"cohesion {law}", "kratos": "_DMT"}[code] in text
+    assert {"lammps": "dmt 70000000000.0", "liggghts": f"cohesion {law}", "kratos": "_DMT",
+            "yade": "includeAdhesion=True"}[code] in text
 
 
 BAD = [
@@ -70,7 +72,8 @@ BAD = [
     (["--adhesion", "dmt", "--surface-energy", "inf"], "--surface-energy"),
     (["--adhesion", "sjkr", "--surface-energy", "1"], "--surface-energy"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--criterion", "force"], "--criterion"),
-    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "yade"], "--for"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "yade"], "--model"),
+    (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "mercurydpm"], "--for"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "kratos"], "--model"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "liggghts"], "--for"),
     (["--adhesion", "sjkr", "--cohesion-energy-density", "1", "--for", "liggghts"], "--model"),

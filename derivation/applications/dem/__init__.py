@@ -145,10 +145,10 @@ def adhesive_writer(code, adhesion):
     --------
     >>> adhesive_writer("lammps", "dmt")[1]
     'viscoelastic'
-    >>> adhesive_writer("yade", "dmt")
+    >>> adhesive_writer("mercurydpm", "dmt")
     Traceback (most recent call last):
     ...
-    derivation.checks.InputError: for: adhesive snippets are written for lammps (dmt, jkr), liggghts (sjkr, sjkr2), kratos (dmt); not for yade with dmt
+    derivation.checks.InputError: for: adhesive snippets are written for lammps (dmt, jkr), liggghts (sjkr, sjkr2), yade (dmt), kratos (dmt); not for mercurydpm with dmt
     """
     if (code, adhesion) in ADHESIVE_TARGETS:
         return ADHESIVE_TARGETS[code, adhesion]

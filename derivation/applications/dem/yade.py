@@ -17,22 +17,28 @@ import math
 from dataclasses import dataclass, field
 from typing import ClassVar
 
+from ...adhesion import adhesive_term
+from ...arbiter.adhesion import collide_adhesive
 from ...arbiter.integration import collide
 from ...checks import InputError, interval, positive
 from ...model import MODELS, VISCOELASTIC, scaled_velocity
+from ..adhesion import calibrate_contact
 from ..conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, thornton_betan, thornton_input
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
     HIDDEN,
+    AdhesiveSetup,
     LogSetup,
     Snippet,
     TypeContact,
     Types,
+    adhesive_step,
     cost_lines,
     friction_text,
     label,
     log_setup,
     measurement_lines,
+    one_radius,
     round_down,
     timestep_of,
     type_lines,
@@ -40,7 +46,8 @@ from .common import (
 )
 
 __all__ = ["yade", "yade_2023", "yade_restitution", "YADE_INSTALLED", "YADE_VN", "TARGETS", "YadeContact", "Vn",
-           "Thornton", "vn_parameters", "vn_text", "thornton_parameters", "thornton_text"]
+           "Thornton", "vn_parameters", "vn_text", "thornton_parameters", "thornton_text", "YadeAdhesive", "yade_dmt",
+           "yade_dmt_text", "ADHESIVE"]
 
 
 
@@ -294,3 +301,94 @@ TARGETS = (
 )
 #: The version ``--for yade`` means without ``@VERSION``.
 DEFAULT_VERSION = YADE_INSTALLED
+
+
+@dataclass(frozen=True)
+class YadeAdhesive(AdhesiveSetup):
+    """The parameters of Yade's DMT snippet (:func:`yade_dmt`): the ``en`` whose Thornton damping gives the target
+    with the attraction on and Yade's cap of the viscous force, the surface energy ``gamma``, the sticking velocity
+    and the time step."""
+    en: float
+    gamma: float
+    u: float
+    c: float
+    k: float
+    g_sticking: float
+    m_eff: float
+    R_eff: float
+    timestep: float
+    expected_error: float
+    collision_time: float
+    Y: float = field(metadata=HIDDEN)
+    nu: float = field(metadata=HIDDEN)
+    code: ClassVar[str] = "yade"
+
+
+def yade_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=False, friction=None, eps_tol=1e-4):
+    """Yade 2023.02a input for the Tsuji law with DMT adhesion: ``Ip2_FrictMat_FrictMat_MindlinPhys(en=..., gamma=...)``
+    and ``Law2_ScGeom_MindlinPhys_Mindlin(includeAdhesion=True)``, two like spheres of one type.
+
+    Yade adds the attraction ``4 pi gamma R_eff`` (``Ip2_FrictMat_FrictMat_MindlinPhys::go``), takes its damping
+    from ``en`` by Thornton's fit as without adhesion, and, where the total normal force is tensile, limits the
+    viscous force to the attraction instead of clipping the force at zero (``Law2_ScGeom_MindlinPhys_Mindlin::go``,
+    pkg/dem/HertzMindlin.cpp): the Tsuji law with that cap
+    (:func:`derivation.arbiter.adhesion.collide_adhesive` with ``cap``), calibrated here; the printed ``en`` is
+    the input whose damping gives the target with it.
+
+    Examples
+    --------
+    >>> p = yade_dmt(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    >>> round(p.parameters.en, 4), "includeAdhesion=True" in p.text
+    (0.8281, True)
+    """
+    radius = one_radius(radii)
+    if wall:
+        raise InputError("wall: the Yade adhesive snippet is written for two like spheres (Yade's R_eff of a "
+                         "sphere-wall contact with adhesion was not measured here)", name="wall")
+    r = calibrate_contact(eps, g, Y, nu, radius, density, "dmt", surface_energy, "tsuji", False, cap=True)
+    u = r.damping / math.sqrt(r.stiffness)
+    en = thornton_input(u)
+    if en is None:
+        raise InputError(f"eps: with this adhesion the target needs u = {u:.4g}, below what Yade's en < 1 gives",
+                         name="eps")
+    per = adhesive_term("dmt", surface_energy, radius, radius).per_mass(r.m_eff)
+    dt, worst, shortest = adhesive_step("yade", lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model,
+                                                                           cap=True),
+                                        [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "force",
+                                        jumps=4.0 * per.force(0.0))   # the attraction on and off within a step (measured: 2 was short by 40 %)
+    friction = None if friction is None else interval(friction, "friction", 0, 10)
+    p = YadeAdhesive(eps, g, radius, density, False, friction, eps_tol, en, r.value, u, r.damping, r.stiffness,
+                     r.g_sticking, r.m_eff, r.R_eff, dt, worst, shortest, Y, nu)
+    return Snippet(p, yade_dmt_text(p))
+
+
+def yade_dmt_text(p):
+    """The Python lines of the :class:`YadeAdhesive` parameters ``p``."""
+    mu = 0.0 if p.friction is None else p.friction
+    angle = math.atan(mu)
+    lines = [
+        f"# derivation calibrate --adhesion dmt --for yade (Yade {YADE_INSTALLED}): the Tsuji law with DMT's attraction "
+        "4 pi gamma R_eff; where the total normal",
+        "# force is tensile Yade limits the viscous force to the attraction (no clip at zero)",
+        f"# target eps = {p.eps} at g = {p.g} m/s (two like spheres) with gamma = {p.gamma!r} J/m^2; en = {p.en!r} is "
+        "the input whose damping (Thornton's fit,",
+        f"# u = sqrt(6) betan = {p.u!r}) gives the target with the attraction on, not the target; below g_sticking = "
+        f"{p.g_sticking:.6g} m/s the spheres stay together",
+        f"# R = {p.radius!r} m, Y = {p.Y!r} Pa, nu = {p.nu!r}, density = {p.density!r} kg/m^3",
+        friction_text(p.friction, "#") + (f": frictionAngle = atan(mu) = {angle!r}" if p.friction is not None else ""),
+        f"# shortest collision at the speeds given: {p.collision_time:.4e} s -> O.dt = {p.timestep!r} s, expected "
+        f"error in eps at most {p.expected_error:.1e} (tolerance {p.eps_tol:g}, --eps-tol)",
+        f"# run as printed in Yade {YADE_INSTALLED} (apt-get install yade)",
+        f"mat1 = O.materials.append(FrictMat(young={p.Y!r}, poisson={p.nu!r}, density={p.density!r}, "
+        f"frictionAngle={angle!r}))",
+        "geoms = [Ig2_Sphere_Sphere_ScGeom()]",
+        f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={p.en!r}), gamma={p.gamma!r})",
+        "law = Law2_ScGeom_MindlinPhys_Mindlin(includeAdhesion=True)",
+        "# ... create the bodies here ...",
+        f"O.dt = {p.timestep!r}",
+    ]
+    return "\n".join(lines)
+
+
+#: The adhesive snippets of this module (:data:`derivation.applications.dem.ADHESIVE_TARGETS`).
+ADHESIVE = {"dmt": (yade_dmt, "tsuji")}

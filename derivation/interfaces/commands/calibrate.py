@@ -83,7 +83,8 @@ def add_parser(sub):
                         "pull-off distance; --surface-energy), sjkr or sjkr2 (LIGGGHTS's cohesion, "
                         "proportional to the contact area; --cohesion-energy-density); prints the damping and the "
                         "sticking velocity g_sticking below which the spheres stay together; with --for: lammps "
-                        "(dmt, jkr), kratos (dmt, --model tsuji) or liggghts (sjkr, sjkr2, --model tsuji)")
+                        "(dmt, jkr), kratos (dmt, --model tsuji), yade (dmt, --model tsuji: 2023.02a) or liggghts "
+                        "(sjkr, sjkr2, --model tsuji)")
     p.add_argument("--surface-energy", default=None,
                    help="with --adhesion dmt or jkr: the surface energy gamma (J/m^2, as LAMMPS's dmt and jkr take "
                         "it); 0: no adhesion")

@@ -104,8 +104,9 @@ def _from_sticking(args, law, model, eps, g, mat):
         return v[0] if isinstance(v, list) else v
 
     clip = args.code == "kratos"   # Kratos clips its force at zero and adds the attraction after it
+    cap = args.code == "yade"      # Yade limits the viscous force to the attraction in tension
     r = call(calibrate_contact_from_sticking, eps, g, gs, one(Y), one(nu), one(R), one(D), law, model, args.wall,
-             clip, rename={"eps": "--eps", "g": "--g", "g_sticking": "--g-sticking", "Y": "--young",
+             clip, cap=cap, rename={"eps": "--eps", "g": "--g", "g_sticking": "--g-sticking", "Y": "--young",
                            "nu": "--poisson", "radius": "--radius", "density": "--density",
                            "surface_energy": FLAGS[law], "cohesion_energy_density": FLAGS[law],
                            "adhesion": "--g-sticking"})
