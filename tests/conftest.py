@@ -113,6 +113,7 @@ SLOW_DOCTESTS = frozenset({
     "derivation.applications.adhesion.calibrate_dmt_from_sticking",
     "derivation.applications.adhesion.calibrate_contact_from_sticking",
     "derivation.applications.adhesion.eps_curve",
+    "derivation.applications.dem.yade.yade_dmt",
     "derivation.stages.survey",
     "derivation.stages.survey.survey",
     "derivation.codegen.approximation.build",

@@ -78,7 +78,12 @@ def test_some_pages_have_python_examples():
     assert DOCS / "guides" / "python-dem.md" in DOCTEST_PAGES
 
 
-@pytest.mark.parametrize("page", DOCTEST_PAGES, ids=lambda p: p.relative_to(DOCS).as_posix())
+#: pages whose examples integrate for seconds (the adhesion guide builds a fast curve): run by the whole suite
+_SLOW_PAGES = {DOCS / "guides" / "adhesion.md"}
+
+
+@pytest.mark.parametrize("page", [pytest.param(p, marks=pytest.mark.slow) if p in _SLOW_PAGES else p
+                                  for p in DOCTEST_PAGES], ids=lambda p: p.relative_to(DOCS).as_posix())
 def test_the_python_examples_of_the_pages_print_what_they_say(page):
     blocks = re.findall(r"^```python\n(.*?)^```", page.read_text(encoding="utf-8"), re.M | re.S)
     test = doctest.DocTestParser().get_doctest("\n".join(blocks), {}, page.name, str(page), 0)
