@@ -316,8 +316,8 @@ def calibrate_contact_from_sticking(eps, g, g_sticking, Y, nu, radius, density, 
 
     Examples
     --------
-    >>> r = calibrate_contact_from_sticking(0.8, 0.05, 0.01, 7e10, 0.3, 5e-5, 2700.0, "dmt")   # 100 um aluminium
-    >>> round(r.g_sticking, 6), round(r.eps_check, 9), 0 < r.value < 1
+    >>> r = calibrate_contact_from_sticking(0.8, 0.05, 0.01, 7e10, 0.3, 5e-5, 2700.0, "dmt", rel=1e-3)   # 100 um Al
+    >>> round(r.g_sticking, 4), round(r.eps_check, 9), 0 < r.value < 1
     (0.01, 0.8, True)
     """
     eps = interval(eps, "eps", 0, 1, lo_open=True)

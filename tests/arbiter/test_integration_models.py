@@ -52,13 +52,14 @@ def test_hunt_crossley_implicit_relation(u):
 
 @pytest.mark.slow
 def test_hunt_crossley_at_high_precision():
-    # the mpmath integrator (which confirms itself by a second run) against the implicit relation, 20 digits
+    # the mpmath integrator (which confirms itself by a second run) against the implicit relation, 17 digits
+    # (beyond double precision, where the other routes stop; at 20 digits the integration took 7-10 s, here 2)
     with mpmath.workdps(30):
         u = mpmath.mpf("0.5")
         rhs = 1 - mpmath.log(1 + u) / u
         exact = mpmath.findroot(lambda e: -e - mpmath.log(1 - u * e) / u - rhs, 0.75)
-        e_mp, _ = collide_scaled_mp("0.5", 20, model=model_from("hunt-crossley"))
-        assert abs(e_mp - exact) < mpmath.mpf(10) ** -18
+        e_mp, _ = collide_scaled_mp("0.5", 17, model=model_from("hunt-crossley"))
+        assert abs(e_mp - exact) < mpmath.mpf(10) ** -15
 
 
 @pytest.mark.parametrize("g", [3.7037037037037037e-05, 0.0002962962962962963, 0.004629629629629629])

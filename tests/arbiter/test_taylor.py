@@ -56,9 +56,9 @@ def test_a_whole_collision_of_a_fractional_law_against_odefun_s():
     model = model_from("a=5/2,b=1/3")  # m = 6: z = X^(1/6) at both ends
     with mpmath.workdps(25):
         got = collide_taylor(model, "0.9", dps=25)
-        other = collide_scaled_mp("0.9", 20, "xi", model)
+        other = collide_scaled_mp("0.9", 17, "xi", model)   # 17 digits: beyond double precision, 7 s (14 s at 20)
         for g, o in zip(got, other, strict=True):
-            assert abs(g / o - 1) < mpmath.mpf(10) ** -18
+            assert abs(g / o - 1) < mpmath.mpf(10) ** -15
 
 
 @pytest.mark.slow

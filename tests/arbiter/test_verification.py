@@ -9,6 +9,7 @@ from derivation.model import CRITERIA, REGISTRY, model_from
 @pytest.mark.slow
 @pytest.mark.parametrize("criterion", [c.value for c in CRITERIA])
 @pytest.mark.parametrize("name", sorted(n for n, e in REGISTRY.items() if e.radius is not None))
+@pytest.mark.xdist_group("force-expansion-30-20")   # expansion(30, 20, "force"): shared with tests/stages/test_force.py
 def test_the_recorded_radius_is_the_coefficients(name, criterion):
     record = REGISTRY[name]
     computed = radius_of_convergence(_RADIUS_TERMS, criterion=criterion, model=record.model)[0]
