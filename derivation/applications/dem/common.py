@@ -34,7 +34,7 @@ from ..timestep import expected_error, steps_per_collision
 
 __all__ = ["HIDDEN", "TypeContact", "Types", "LogSetup", "Snippet", "listed", "types_of", "type_lines", "measurement_lines",
            "durations", "measured_timestep", "timestep_of", "cost_lines", "runs_of", "friction_text", "round_down", "hooke_stiffness",
-           "log_setup", "label", "as_dict", "one_radius", "adhesive_step", "AdhesiveSetup"]
+           "log_setup", "label", "as_dict", "one_radius", "adhesive_step", "AdhesiveSetup", "AdhesiveStep"]
 
 
 #: The metadata of a parameters field the text states and the JSON leaves out (:func:`as_dict`).
@@ -377,6 +377,19 @@ class AdhesiveSetup:
     wall: bool = field(metadata=HIDDEN)
     friction: float | None = field(metadata=HIDDEN)
     eps_tol: float = field(metadata=HIDDEN)
+
+
+@dataclass(frozen=True)
+class AdhesiveStep(AdhesiveSetup):
+    """What every adhesive snippet prints besides its code's own input: the sticking velocity (m/s), the contact's
+    effective mass (kg) and radius (m), the timestep (s), the error in eps the code's integrator is expected to add
+    there, and the shortest collision at the speeds given (s)."""
+    g_sticking: float
+    m_eff: float
+    R_eff: float
+    timestep: float
+    expected_error: float
+    collision_time: float
 
 
 def one_radius(radii):

@@ -37,7 +37,7 @@ from ..conversions import CONVERSIONS, KRATOS_E_RANGE, eps_of_u, exact_u, thornt
 from ..timestep import expected_error, steps_per_collision
 from .common import (
     HIDDEN,
-    AdhesiveSetup,
+    AdhesiveStep,
     LogSetup,
     Snippet,
     adhesive_step,
@@ -194,7 +194,7 @@ def kratos(eps, g, Y, nu, radii, density, velocities=(), wall=False, friction=No
 
 
 @dataclass(frozen=True)
-class AdhesiveRestitution(AdhesiveSetup):
+class AdhesiveRestitution(AdhesiveStep):
     """The parameters of Kratos's DMT snippet (:func:`kratos_dmt`): the ``COEFFICIENT_OF_RESTITUTION`` whose Kratos
     damping gives the target with the attraction on, the ``PARTICLE_COHESION`` (twice the surface energy: Kratos's
     cohesive force is ``2 pi PARTICLE_COHESION R_eff``), the sticking velocity and the time step."""
@@ -203,12 +203,6 @@ class AdhesiveRestitution(AdhesiveSetup):
     u: float
     c: float
     k: float
-    g_sticking: float
-    m_eff: float
-    R_eff: float
-    timestep: float
-    expected_error: float
-    collision_time: float
     surface_energy: float = field(metadata=HIDDEN)
     Y: float = field(metadata=HIDDEN)
     nu: float = field(metadata=HIDDEN)
@@ -243,8 +237,10 @@ def kratos_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wal
                                         lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model, clip=True),
                                         [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "force")
     friction = None if friction is None else interval(friction, "friction", 0, 10)
-    p = AdhesiveRestitution(eps, g, radius, density, wall, friction, eps_tol, e, 2.0 * r.value, u, r.damping, r.stiffness,
-                            r.g_sticking, r.m_eff, r.R_eff, dt, worst, shortest, r.value, Y, nu)
+    p = AdhesiveRestitution(eps, g, radius, density, wall, friction, eps_tol, g_sticking=r.g_sticking, m_eff=r.m_eff,
+                            R_eff=r.R_eff, timestep=dt, expected_error=worst, collision_time=shortest,
+                            coefficient_restitution=e, particle_cohesion=2.0 * r.value, u=u, c=r.damping,
+                            k=r.stiffness, surface_energy=r.value, Y=Y, nu=nu)
     return Snippet(p, dmt_text(p))
 
 

@@ -25,7 +25,7 @@ from ..materials import effective_modulus
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
     HIDDEN,
-    AdhesiveSetup,
+    AdhesiveStep,
     LogSetup,
     Snippet,
     TypeContact,
@@ -339,23 +339,17 @@ LAMMPS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hertz"
 
 
 @dataclass(frozen=True)
-class AdhesiveViscoelastic(AdhesiveSetup):
+class AdhesiveViscoelastic(AdhesiveStep):
     """The parameters of LAMMPS's DMT snippet (:func:`lammps_dmt`): the calibrated ``A`` (the damping that gives the
     target with the attraction on), ``eta_n0 = 2 A E_eff / m_eff``, the ``E`` given to ``dmt``, the surface energy,
     the sticking velocity, the timestep and the error LAMMPS's integrator is expected to add to eps there."""
-    timestep: float
-    expected_error: float
     A: float
     rho: float
     eta_n0: float
     E_lammps: float
     nu: float
     surface_energy: float
-    g_sticking: float
     E_eff: float
-    m_eff: float
-    R_eff: float
-    collision_time: float
     pull_off: float
     law: str = field(default="dmt", metadata=HIDDEN)
     code: ClassVar[str] = "lammps"
@@ -400,10 +394,12 @@ def lammps_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wal
     dt, worst, shortest = adhesive_step("lammps", _collision(r, law, radius, wall, surface_energy), speeds,
                                         r.g_sticking, eps_tol, jumps=jumps)
     friction = None if friction is None else interval(friction, "friction", 0, 10)
-    p = AdhesiveViscoelastic(eps, g, radius, density, wall, friction, eps_tol, dt, worst, r.damping, r.stiffness,
-                             2 * r.damping * E_eff / r.m_eff, E_lammps, nu, r.value, r.g_sticking, E_eff, r.m_eff,
-                             r.R_eff, shortest,
-                             jkr_contact(E_eff, r.R_eff, surface_energy).pull_off if law == "jkr" else 0.0, law)
+    p = AdhesiveViscoelastic(eps, g, radius, density, wall, friction, eps_tol, g_sticking=r.g_sticking, m_eff=r.m_eff,
+                             R_eff=r.R_eff, timestep=dt, expected_error=worst, collision_time=shortest, A=r.damping,
+                             rho=r.stiffness, eta_n0=2 * r.damping * E_eff / r.m_eff, E_lammps=E_lammps, nu=nu,
+                             surface_energy=r.value, E_eff=E_eff,
+                             pull_off=jkr_contact(E_eff, r.R_eff, surface_energy).pull_off if law == "jkr" else 0.0,
+                             law=law)
     return Snippet(p, dmt_text(p))
 
 

@@ -20,7 +20,7 @@ from ..conversions import CONVERSIONS, eps_of_u
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
     HIDDEN,
-    AdhesiveSetup,
+    AdhesiveStep,
     LogSetup,
     Snippet,
     adhesive_step,
@@ -222,7 +222,7 @@ LIGGGHTS_LOG = {(style, c.criterion): c for c in CONVERSIONS for style in ("hert
 
 
 @dataclass(frozen=True)
-class Cohesion(AdhesiveSetup):
+class Cohesion(AdhesiveStep):
     """The parameters of LIGGGHTS's cohesive snippet (:func:`liggghts_cohesion`): the ``coefficientRestitution``
     whose damping gives the target with the cohesion on, the Tsuji law's ``u`` and ``c`` it stands for, the
     cohesion energy density, the sticking velocity, the timestep and the expected error in eps there."""
@@ -231,12 +231,6 @@ class Cohesion(AdhesiveSetup):
     c: float
     k: float
     cohesion_energy_density: float
-    g_sticking: float
-    m_eff: float
-    R_eff: float
-    timestep: float
-    expected_error: float
-    collision_time: float
     cohesion: str = field(metadata=HIDDEN)
     Y: float = field(metadata=HIDDEN)
     nu: float = field(metadata=HIDDEN)
@@ -281,8 +275,9 @@ def liggghts_cohesion(eps, g, Y, nu, radii, density, cohesion_energy_density, ve
     dt, worst, shortest = adhesive_step("liggghts", lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model),
                                         [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol)
     friction = None if friction is None else interval(friction, "friction", 0, 10)
-    p = Cohesion(eps, g, radius, density, wall, friction, eps_tol, e, u, r.damping, r.stiffness, r.value, r.g_sticking,
-                 r.m_eff, r.R_eff, dt, worst, shortest, cohesion, Y, nu)
+    p = Cohesion(eps, g, radius, density, wall, friction, eps_tol, g_sticking=r.g_sticking, m_eff=r.m_eff,
+                 R_eff=r.R_eff, timestep=dt, expected_error=worst, collision_time=shortest, coefficient_restitution=e,
+                 u=u, c=r.damping, k=r.stiffness, cohesion_energy_density=r.value, cohesion=cohesion, Y=Y, nu=nu)
     return Snippet(p, cohesion_text(p))
 
 

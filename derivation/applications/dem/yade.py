@@ -27,7 +27,7 @@ from ..conversions import CONVERSIONS, YADE_PADE_3_6, eps_of_u, exact_u, thornto
 from ..timestep import expected_error, measured_version, steps_per_collision
 from .common import (
     HIDDEN,
-    AdhesiveSetup,
+    AdhesiveStep,
     LogSetup,
     Snippet,
     TypeContact,
@@ -304,7 +304,7 @@ DEFAULT_VERSION = YADE_INSTALLED
 
 
 @dataclass(frozen=True)
-class YadeAdhesive(AdhesiveSetup):
+class YadeAdhesive(AdhesiveStep):
     """The parameters of Yade's DMT snippet (:func:`yade_dmt`): the ``en`` whose Thornton damping gives the target
     with the attraction on and Yade's cap of the viscous force, the surface energy ``gamma``, the sticking velocity
     and the time step."""
@@ -313,12 +313,6 @@ class YadeAdhesive(AdhesiveSetup):
     u: float
     c: float
     k: float
-    g_sticking: float
-    m_eff: float
-    R_eff: float
-    timestep: float
-    expected_error: float
-    collision_time: float
     Y: float = field(metadata=HIDDEN)
     nu: float = field(metadata=HIDDEN)
     code: ClassVar[str] = "yade"
@@ -357,8 +351,9 @@ def yade_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=
                                         [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "force",
                                         jumps=4.0 * per.force(0.0))   # the attraction on and off within a step (measured: 2 was short by 40 %)
     friction = None if friction is None else interval(friction, "friction", 0, 10)
-    p = YadeAdhesive(eps, g, radius, density, False, friction, eps_tol, en, r.value, u, r.damping, r.stiffness,
-                     r.g_sticking, r.m_eff, r.R_eff, dt, worst, shortest, Y, nu)
+    p = YadeAdhesive(eps, g, radius, density, False, friction, eps_tol, g_sticking=r.g_sticking, m_eff=r.m_eff,
+                     R_eff=r.R_eff, timestep=dt, expected_error=worst, collision_time=shortest, en=en, gamma=r.value,
+                     u=u, c=r.damping, k=r.stiffness, Y=Y, nu=nu)
     return Snippet(p, yade_dmt_text(p))
 
 
