@@ -328,8 +328,6 @@ def calibrate_contact_from_sticking(eps, g, g_sticking, Y, nu, radius, density, 
         raise InputError(f"g_sticking must lie below g (the spheres part at g = {g}), got {gs}", name="g_sticking")
     if eps == 1:
         raise InputError("eps: with eps = 1 (no damping) nothing sticks: no sticking velocity to match", name="eps")
-    if adhesion not in ("dmt", "jkr", "sjkr", "sjkr2"):
-        adhesion_from(adhesion)   # the registry's own error  # pragma: no cover
     r_eff = radius if wall else radius / 2
     m_eff = sphere_mass(radius, density) / (1 if wall else 2)
 

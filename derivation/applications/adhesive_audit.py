@@ -30,7 +30,6 @@ Examples
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass
 
 from ..adhesion import adhesive_term
@@ -41,6 +40,7 @@ from .conversions import CONVERSIONS
 from .dem.kratos import kratos_dmt
 from .dem.lammps import lammps_dmt, lammps_jkr
 from .dem.liggghts import liggghts_cohesion
+from .dem.yade import yade_dmt
 from .materials import rho_identical, sphere_mass
 from .runners import measure, version
 
@@ -130,31 +130,17 @@ def _kratos_snippet(e):
 
 
 def _yade_snippet(e):
-    r = ADHESIVE_RUN
-    # the step: a five-thousandth of the collision without damping at the run's speed (Hertz's duration)
-    e_eff = r["young"] / (2 * (1 - r["poisson"] ** 2))
-    R, m = r["radius"] / 2, sphere_mass(r["radius"], r["density"]) / 2
-    k_n = 4 / 3 * e_eff * math.sqrt(R)
-    t_c = 3.2181 * (m / k_n) ** 0.4 * r["g"] ** -0.2
-    return "\n".join([
-        f"mat1 = O.materials.append(FrictMat(young={r['young']!r}, poisson={r['poisson']!r}, density={r['density']!r}, "
-        "frictionAngle=0.0))", "geoms = [Ig2_Sphere_Sphere_ScGeom()]",
-        f"ip2 = Ip2_FrictMat_FrictMat_MindlinPhys(en=MatchMaker(algo='val', val={e!r}), gamma={r['surface_energy']!r})",
-        "law = Law2_ScGeom_MindlinPhys_Mindlin(includeAdhesion=True)", "# ... bodies ...",
-        f"O.dt = {t_c / 5000:.4g}"])
+    p = yade_dmt(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
+    old = f"val={p.parameters.en!r})"
+    if old not in p.text:  # pragma: no cover - the writer's en line changed
+        raise InputError("the Yade snippet's en was not found", name="snippet")
+    return p.text.replace(old, f"val={e!r})")
 
 
-def _yade_u(e):
-    return next(c for c in CONVERSIONS if c.code == "Yade" and "Thornton" in c.setting).formula(e)
-
-
-def _log_hertz(e):
-    L = math.log(e)
-    return -math.sqrt(5.0) * L / math.sqrt(math.pi**2 + L * L)
-
-
-def _kratos_u(e):
-    return next(c for c in CONVERSIONS if c.code == "Kratos").formula(e)
+def _formula(code, setting):
+    """The code's own conversion of its restitution input to the law's u: its row of the non-adhesive audit."""
+    row = next(c for c in CONVERSIONS if c.code == code and setting in c.setting)
+    return row.formula
 
 
 _REFUSED = "refuses it: the run stops with 'Cannot use {damping} model with a cohesive normal model, {normal}'"
@@ -170,7 +156,8 @@ ADHESIVE_AUDIT = tuple(
                         "ignores the cohesion: the Tsuji damping of e as without adhesion (u = sqrt(5) |ln e| / "
                         "sqrt(ln^2 e + pi^2)), the cohesion then takes more", "src/normal_model_hertz.h:111-112 "
                         "(@25fc3965: gamman from betaeff, which coefficientRestitution alone sets); "
-                        f"src/cohesion_model_{law}.h adds its force after; run", "tsuji", _log_hertz,
+                        f"src/cohesion_model_{law}.h adds its force after; run", "tsuji",
+                        _formula("LIGGGHTS", "hertz (limitForce off)"),
                         False, _liggghts(law))
        for law in ("sjkr", "sjkr2")]
     + [AdhesiveAuditRow("kratos", "10.4.4", "DEM_D_Hertz_viscous_Coulomb_DMT, COEFFICIENT_OF_RESTITUTION e", "dmt",
@@ -178,14 +165,16 @@ ADHESIVE_AUDIT = tuple(
                         "at zero and adds the attraction 2 pi PARTICLE_COHESION R_eff after the clip (PARTICLE_COHESION "
                         "= 2 gamma, the work of adhesion)",
                         "DEMApplication/sphere_strategy.py:617-637 GammaForHertzThornton (10.4.4); "
-                        "custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp, DEM_D_DMT_cohesive_law.cpp; run", "tsuji", _kratos_u, True,
+                        "custom_constitutive/DEM_D_Hertz_viscous_Coulomb_CL.cpp, DEM_D_DMT_cohesive_law.cpp; run", "tsuji",
+                        _formula("Kratos", "Thornton"), True,
                         _kratos_snippet)]
     + [AdhesiveAuditRow("yade", "2023.02a", "Mindlin en, gamma, includeAdhesion=True", "dmt",
                         "applies its non-adhesive conversion (Thornton's fit), adds the attraction 4 pi gamma R_eff and, "
                         "where the total force is tensile, limits the viscous force to the attraction (no clip)",
                         "pkg/dem/HertzMindlin.cpp (yade4deepin @d99fdd05): Ip2_FrictMat_FrictMat_MindlinPhys::go "
                         "(Adhesion = 4 pi R gamma), Law2_ScGeom_MindlinPhys_Mindlin::go (limit viscous component to the "
-                        "max adhesive force); run", "tsuji", _yade_u, False, _yade_snippet, cap=True)])
+                        "max adhesive force); run", "tsuji",
+                        _formula("Yade", "Thornton"), False, _yade_snippet, cap=True)])
 
 
 def _predict(row, e):

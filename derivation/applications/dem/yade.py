@@ -349,7 +349,8 @@ def yade_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=
     dt, worst, shortest = adhesive_step("yade", lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model,
                                                                            cap=True),
                                         [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "force",
-                                        jumps=4.0 * per.force(0.0))   # the attraction on and off within a step (measured: 2 was short by 40 %)
+                                        jumps=4.0 * per.force(0.0))   # the attraction on and off within a step; 4 F_a: with 2 F_a
+                                        # Yade 2023.02a's error reached 1.4e-4 at tolerance 1e-4
     friction = None if friction is None else interval(friction, "friction", 0, 10)
     p = YadeAdhesive(eps, g, radius, density, False, friction, eps_tol, g_sticking=r.g_sticking, m_eff=r.m_eff,
                      R_eff=r.R_eff, timestep=dt, expected_error=worst, collision_time=shortest, en=en, gamma=r.value,
