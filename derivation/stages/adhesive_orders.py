@@ -46,7 +46,8 @@ import mpmath
 from ..checks import InputError
 from . import powerseries as ps
 
-__all__ = ["adhesive_eps_coefficients", "adhesive_eps_double_series", "MAX_ORDER"]
+__all__ = ["adhesive_eps_coefficients", "adhesive_eps_double_series", "jkr_eps_coefficients", "jkr_units",
+           "jkr_groups", "jkr_elastic_group", "MAX_ORDER"]
 
 #: The largest order in u: the cost grows as its square (about 6 s at 12, 30 digits).
 MAX_ORDER = 24
@@ -452,3 +453,214 @@ def adhesive_eps_double_series(model, order, order_w, w=0, dps=30, power=0):
     with mpmath.workdps(dps):
         rows = [[(-1) ** n * flat[n * (order_w + 1) + k] for k in range(order_w + 1)] for n in range(order + 1)]
         return [[+x if abs(x) > mpmath.mpf(10) ** (-dps) * 100 else mpmath.mpf(0) for x in row] for row in rows]
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# JKR: eps in powers of the damping at a fixed impact speed
+
+
+def jkr_units(contact):
+    r"""The units of a JKR collision (:class:`derivation.adhesion.JKRContact`, per unit effective mass): the
+    length ``L = a_0^2 / R`` (``a_0 = (2 pi w R^2 / E)^(1/3)`` the contact radius at the snap-in, ``w = 2 gamma``),
+    the acceleration ``F_0 = E C^2 R / m`` (``C = sqrt(2 pi w / E)``), the time ``T = sqrt(L / F_0)`` and the speed
+    ``V = L / T``.
+
+    In them, with ``sigma = sqrt(a / a_0)``, the overlap is ``Delta = sigma^4 - sigma``, the force
+    ``4 sigma^6/3 - 2 sigma^3``, and the collision is ``Delta'' = -(4/3 sigma^6 - 2 sigma^3) - beta sigma^(4b) Delta'``
+    from ``sigma = 1`` (the snap-in: ``Delta = 0``, ``Delta' = G``) to ``sigma^3 = 3/4`` (the pull-off point,
+    ``Delta = -sigma/4``).  The impact speed ``G = g / V`` and the damping group ``beta = c T L^b``
+    (:func:`jkr_groups`) are all there is.
+
+    Returns
+    -------
+    tuple of float
+        ``(L, T, V)``.
+
+    Examples
+    --------
+    >>> from derivation.adhesion import JKRContact
+    >>> c = JKRContact(1e9, 1e-5, 0.05, 4e-12)
+    >>> L, T, V = jkr_units(c)
+    >>> round(-c.pull_off / L / (-(0.75 ** (1 / 3)) / 4), 12)         # the pull-off point in these units
+    1.0
+    """
+    C = math.sqrt(4.0 * math.pi * contact.gamma / contact.E)
+    s0 = (C * contact.R) ** (1.0 / 3.0)
+    L = s0**4 / contact.R
+    F0 = contact.E * C * C * contact.R / contact.mass
+    T = math.sqrt(L / F0)
+    return L, T, L / T
+
+
+def jkr_groups(g, damping, stiffness, contact, model):
+    """``(G, beta)``: the impact speed and the damping of a JKR collision in :func:`jkr_units` (the damping
+    :func:`derivation.arbiter.adhesion.collide_jkr` applies, ``c (a^2/R)^b delta'``, ``c`` from the model's two
+    parameters).
+
+    Examples
+    --------
+    >>> from derivation.adhesion import JKRContact
+    >>> from derivation.model import VISCOELASTIC
+    >>> G, beta = jkr_groups(0.1, 0.0, 1e10, JKRContact(1e9, 1e-5, 0.05, 4e-12), VISCOELASTIC)
+    >>> beta
+    0.0
+    """
+    from .sticking import _constants
+
+    g = float(g)
+    _, c = _constants(model, damping, stiffness)
+    L, T, V = jkr_units(contact)
+    return g / V, c * T * L ** float(model.b)
+
+
+def jkr_elastic_group():
+    r"""``G_0 = 2^(-1/3) sqrt(kappa) = 0.5722``: the impact speed (in :func:`jkr_units`) below which an undamped JKR
+    collision sticks, ``G_0^2 = 2 (U(sigma_e) - U(1))`` with ``U(sigma) = 8 sigma^10/15 - 4 sigma^7/3 + sigma^4/2``
+    the potential in these units, ``sigma_e^3 = 3/4`` (``kappa``: :func:`derivation.stages.sticking.jkr_kappa`;
+    ``V^2 = 2^(5/3) (pi w)^(5/3) R^(4/3) E^(-2/3) / m``).
+
+    Examples
+    --------
+    >>> from derivation.adhesion import JKRContact
+    >>> from derivation.stages.sticking import jkr_elastic_sticking_velocity
+    >>> c = JKRContact(1e9, 1e-5, 0.05, 4e-12)
+    >>> round(jkr_elastic_group() * jkr_units(c)[2] / jkr_elastic_sticking_velocity(c), 10)
+    1.0
+    """
+    return float(mpmath.sqrt(2 * (_jkr_potential(mpmath.cbrt(mpmath.mpf(3) / 4)) - _jkr_potential(1))))
+
+
+def _jkr_potential(s):
+    """The work of the scaled JKR force along the overlap ``s^4 - s``, up to a constant."""
+    return 8 * s**10 / 15 - 4 * s**7 / 3 + s**4 / 2
+
+
+class _JKRCollision(_Collision):
+    """The scaled JKR collision (:func:`jkr_units`) at the impact speed ``G``, order ``K`` in ``beta``: a
+    Taylor method in time on ``sigma`` (the overlap's and the force's polynomials in it, the division by
+    ``d Delta / d sigma = 4 sigma^3 - 1``, which stays above 2 on the path) from the snap-in to the pull-off point,
+    where the time's shift with ``beta`` is found as :meth:`_speed_at_x_s` finds it."""
+
+    def __init__(self, model, G, K, dps, guard=0):
+        self.b4 = 4 * Fraction(model.b)
+        self.S = S = _Series(K, int((dps + 10) * 3.33) + 8 + guard)
+        self.order = max(16, int(1.1 * dps) + 8)
+        self.tol = 10.0 ** (-dps - 2)
+        self.G = S.of(G)
+        self.x_s = S.of(mpmath.cbrt(mpmath.mpf(3) / 4))   # the pull-off point's sigma
+
+    def _time_step(self, X, V, h):
+        S, N = self.S, self.order
+        xs, vs = [X], [V]
+        s2, s3, s6, d, k, kd, v2, q = [], [], [], [], [], [], [], []
+        x_inv = S.inv(X)
+        p_, q_ = self.b4.numerator, self.b4.denominator
+        for n in range(N):
+            s2.append(S.dot(xs[:n + 1], xs[n::-1]))
+            s3.append(S.dot(s2[:n + 1], xs[n::-1]))
+            s6.append(S.dot(s3[:n + 1], s3[n::-1]))
+            d.append(S.sub(S.ratio(s3[n], 4), S.const(S.one)) if n == 0 else S.ratio(s3[n], 4))
+            if not self.b4:
+                k.append(S.const(S.one) if n == 0 else S.const(0))
+            elif n == 0:
+                k.append(S.pow(X, self.b4))
+            else:   # (X^e)' = e X' X^e, as in _Collision._time_step
+                weighted = [[x * ((p_ + q_) * j - q_ * n) for x in xs[j]] for j in range(1, n + 1)]
+                k.append(S.mul([v // (q_ * n) for v in S.dot(weighted, k[n - 1::-1])], x_inv))
+            kd.append(S.dot(k[:n + 1], d[n::-1]))
+            kdv = S.dot(kd[:n + 1], vs[n::-1])
+            v2.append(S.dot(vs[:n + 1], vs[n::-1]))
+            s2v2 = S.dot(s2[:n + 1], v2[n::-1])
+            numerator = S.sub(S.sub(S.ratio(s3[n], 2), S.ratio(s6[n], Fraction(4, 3))),
+                              S.add(S.shift(kdv), S.ratio(s2v2, 12)))
+            if n:
+                numerator = S.sub(numerator, S.dot(d[1:n + 1], q[n - 1::-1]))
+            if n == 0:
+                d_inv = S.inv(d[0])
+            q.append(S.mul(numerator, d_inv))
+            xs.append([v // (n + 1) for v in S.scale(vs[n], h)])
+            vs.append([v // (n + 1) for v in S.scale(q[n], h)])
+        return xs, vs
+
+    def eps(self):
+        """The series of eps in beta, as mpf: ``-Delta'`` at the pull-off point (``2 sigma'`` there) over ``G``."""
+        S = self.S
+        X, V, after = S.const(S.one), S.const(self.G // 3), False
+        h = S.of(mpmath.mpf(1) / 8) if not V[0] else (S.one << S.bits) // (8 * V[0])
+        for _ in range(10000):
+            xs, vs = self._time_step(X, V, h)
+            factor = self._accept([xs, vs], 3)
+            if factor < 1:
+                (xs, vs), h = self._shrunk([xs, vs], h, factor)
+            X_end, V_end = S.add(*xs), S.add(*vs)
+            after = after or V_end[0] < 0
+            if after and X_end[0] <= self.x_s:
+                speed = self._speed_at_x_s(xs, vs)
+                return [S.mpf(-2 * (v << S.bits) // self.G) for v in speed]
+            if after and V_end[0] > 0:
+                raise InputError("G must exceed the elastic sticking speed jkr_elastic_group(): the undamped "
+                                 "collision turns back before the pull-off point", name="G")
+            X, V, h = X_end, V_end, 2 * h
+        raise ArithmeticError("the path did not reach the pull-off point within 10000 steps")
+
+
+def jkr_eps_coefficients(G, order, model, dps=30):
+    r"""``[e_0, e_1, ..., e_order]`` of a JKR collision's ``eps = e_0 + e_1 beta + e_2 beta^2 + ...`` in the
+    damping group ``beta`` at the impact speed ``G`` (both in :func:`jkr_units`; :func:`jkr_groups` from a
+    contact), to about ``dps`` digits.
+
+    The collision is integrated in time with every number a truncated series in ``beta`` (as
+    :func:`adhesive_eps_coefficients` does in u), from the snap-in to the pull-off point; its digits are confirmed
+    by a second run with more bits.  ``e_0 = sqrt(1 - (G_0/G)^2)`` (:func:`jkr_elastic_group`, JKR's elastic
+    loss), ``e_1`` is :func:`derivation.stages.sticking.jkr_eps_first_order`'s slope (a quadrature along the
+    undamped path); the series holds up to the damping at which the spheres stick at ``G``.
+
+    Parameters
+    ----------
+    G : number
+        The impact speed over :func:`jkr_units`'s ``V``, above :func:`jkr_elastic_group` (1.41): below it the
+        spheres stick without damping.
+    order : int
+        The last power of beta, 1 to 16.
+    model : derivation.model.Model
+        Gives the damping's exponent ``b`` (``c (a^2/R)^b delta'``).
+    dps : int
+        Digits, 10 to 60.
+
+    Returns
+    -------
+    list of mpmath.mpf
+
+    Examples
+    --------
+    >>> from derivation.model import VISCOELASTIC
+    >>> e = jkr_eps_coefficients(3, 2, VISCOELASTIC, dps=15)
+    >>> abs(e[0] - mpmath.sqrt(1 - (jkr_elastic_group() / 3) ** 2)) < 1e-14
+    True
+    >>> [mpmath.nstr(x, 8) for x in e]
+    ['0.98164081', '-2.4098791', '1.9515749']
+    """
+    _check_order(order, "order", 16)
+    _check_order(dps, "dps", 60, 10)
+    try:
+        G = mpmath.mpf(G)
+    except (TypeError, ValueError):
+        raise InputError(f"G must be a number, got {G!r}", name="G") from None
+    G0 = jkr_elastic_group()
+    if not (mpmath.isfinite(G) and G > G0 * (1 + 1e-6)):
+        raise InputError(f"G must be finite and above the elastic sticking speed {G0:.6g} (below it the undamped "
+                         f"JKR collision sticks), got {mpmath.nstr(G, 8)}", name="G")
+    with mpmath.workdps(dps + 10):
+        guard = int(3.33 * order) + 16
+        lower = _JKRCollision(model, G, order, dps + 5, guard).eps()
+        for _ in range(5):
+            guard = 2 * guard
+            upper = _JKRCollision(model, G, order, dps + 5, guard).eps()
+            if all(abs(x - y) <= mpmath.mpf(10) ** (-dps - 2) * max(1, abs(y)) for x, y in zip(lower, upper,
+                                                                                            strict=True)):
+                break
+            lower = upper
+        else:
+            raise ArithmeticError(f"the coefficients did not settle with {guard} guard bits")
+    with mpmath.workdps(dps):
+        return [+x for x in upper]

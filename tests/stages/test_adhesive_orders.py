@@ -213,3 +213,82 @@ def test_the_codes_attractions_against_the_integration(kind, power):
         total += (-1) ** n * c * u**n
         sums.append(abs(eps - total))
     assert sums[1] > 1e-7 and sums[5] < 1e-3 * sums[1] and sums[3] < 0.05 * sums[1], (w, sums)
+
+
+# JKR: eps in powers of the damping at a fixed impact speed (jkr_eps_coefficients)
+
+from derivation.adhesion import JKRContact  # noqa: E402
+from derivation.arbiter.adhesion import collide_jkr  # noqa: E402
+from derivation.stages.adhesive_orders import jkr_elastic_group, jkr_eps_coefficients, jkr_units  # noqa: E402
+from derivation.stages.sticking import _jkr_damping_work, jkr_kappa  # noqa: E402
+
+_JKR = JKRContact(1e9, 1e-5, 0.05, 4e-12)   # 10 um spheres of 1 GPa at 0.05 J/m^2
+
+
+def _beta_to_damping(beta, m, rho=1e10):
+    """The model's damping parameter for the damping group ``beta`` of the contact ``_JKR``."""
+    L, T, _ = jkr_units(_JKR)
+    return beta / (T * L ** float(m.b)) / m.damping(1.0, rho), rho
+
+
+@pytest.mark.parametrize("name", ["viscoelastic", pytest.param("tsuji", marks=pytest.mark.slow),
+                                  pytest.param("linear", marks=pytest.mark.slow)])
+def test_jkr_first_two_coefficients_by_their_own_routes(name):
+    # e_0: JKR's elastic loss in closed form, G_0 = 2^(-1/3) sqrt(kappa) (kappa from sympy's integral); e_1: the
+    # damping work along the undamped orbit by quadrature in the contact radius (sticking._jkr_damping_work)
+    m, G = MODELS[name], mpmath.mpf(2)
+    e = jkr_eps_coefficients(G, 2, m, dps=20)
+    L, T, V = (mpmath.mpf(x) for x in jkr_units(_JKR))
+    with mpmath.workdps(25):
+        G0 = mpmath.sqrt(jkr_kappa(25)) / mpmath.cbrt(2)
+        assert abs(G0 - jkr_elastic_group()) < 1e-15
+        e0 = mpmath.sqrt(1 - (G0 / G) ** 2)
+        g = G * V
+        work, _ = _jkr_damping_work(_JKR, m, g * g / 2 + mpmath.mpf(_JKR.potential(0.0)), 25)
+        e1 = -work / (g * g * e0) / (T * L ** mpmath.mpf(float(m.b)))
+    assert abs(e[0] - e0) < mpmath.mpf(10) ** -19
+    assert abs(e[1] / e1 - 1) < 1e-13     # the contact's float constants (L, T, V) bound the agreement
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["viscoelastic", "linear"])
+def test_jkr_partial_sums_approach_the_integration(name):
+    # the physical collision (collide_jkr, scipy's DOP853 at rtol 1e-12, whose eps scatters by some 5e-10 with
+    # rtol): each further order takes a factor of about beta / beta_s off the error (beta_s = 0.317 and 0.427 at
+    # G = 2, the test below)
+    m = MODELS[name]
+    e = [float(x) for x in jkr_eps_coefficients(2, 6, m, dps=15)]
+    V = jkr_units(_JKR)[2]
+    beta = 0.03
+    eps = collide_jkr(2 * V, *_beta_to_damping(beta, m), _JKR, m).eps
+    errors = [abs(sum(e[k] * beta**k for k in range(n + 1)) - eps) for n in range(7)]
+    assert errors[6] < 2e-9
+    assert all(errors[n + 2] < 0.1 * errors[n] for n in range(5))
+
+
+@pytest.mark.slow
+@pytest.mark.release
+def test_jkr_series_converges_up_to_the_sticking_damping():
+    # eps vanishes as sqrt(beta_s - beta) at the damping beta_s at which G = 2 sticks, so e_n / e_(n+1) tends to
+    # beta_s (n + 1)/(n - 1/2): at n = 12 against bisection on the integration (the next terms: 1/n^2, 0.5 %)
+    m = MODELS["viscoelastic"]
+    e = jkr_eps_coefficients(2, 13, m, dps=15)
+    n = 12
+    estimate = float(e[n] / e[n + 1]) * (n - 0.5) / (n + 1)
+    lo, hi = 0.0, 1.0
+    for _ in range(30):
+        mid = (lo + hi) / 2
+        lo, hi = (lo, mid) if collide_jkr(2 * jkr_units(_JKR)[2], *_beta_to_damping(mid, m), _JKR, m).stuck else (mid, hi)
+    assert abs(estimate / lo - 1) < 1e-2
+
+
+@pytest.mark.parametrize("args, name", [
+    ({"G": 0.5, "order": 2}, "G"),          # below G_0 = 0.572: stuck without damping
+    ({"G": "nan", "order": 2}, "G"),
+    ({"G": "x", "order": 2}, "G"),
+    ({"G": 2, "order": 17}, "order"),
+    ({"G": 2, "order": 2, "dps": 5}, "dps"),
+])
+def test_jkr_bad_input_is_named(args, name):
+    with pytest.raises(ValueError, match=name):
+        jkr_eps_coefficients(model=MODELS["viscoelastic"], **args)
