@@ -26,6 +26,10 @@ the exact coefficients of :mod:`derivation.stages.coefficients` (the tests: to 2
 :func:`derivation.stages.closed_forms.adhesive_second_order`; for the linear law, whose adhesive path is a damped
 oscillation about ``X = w``, they are the Taylor coefficients of its exact eps.
 
+JKR's contact has no such closed form in the overlap, but in the scaled contact radius ``sigma`` its overlap and
+force are polynomials: :func:`jkr_eps_coefficients` integrates a JKR collision the same way, in time only, and
+gives eps in powers of the damping at a fixed impact speed (:func:`jkr_units` for the scales).
+
 Examples
 --------
 The paper's law without attraction: ``C_1 = 1.15345``, ``C_2 = (3/5) C_1^2``:
