@@ -21,6 +21,12 @@ An adhesive law adds an attraction ``F_a(delta)`` (N, pulling the spheres togeth
   JKR's attractive term, but with Hertz's contact radius ``a = sqrt(R_eff delta)`` and only while ``delta > 0``
   (``w`` = ``PARTICLE_COHESION``, twice the surface energy ``gamma``: ``--adhesion jkr --for kratos``).  Not JKR's
   contact (:class:`JKRContact`): no snap-in, no neck beyond contact.
+* ``jkr-mercurydpm`` -- MercuryDPM's ``JKRAdhesiveSpecies`` (kuwt/MercuryDPM_fork @fb0ebf1d:
+  Kernel/Interactions/AdhesiveForceInteractions/JKRAdhesiveInteraction.cc:94-104): a constant pull, JKR's pull-off
+  force ``(3/2) pi w R_eff = 3 pi gamma R_eff`` (``w`` = MercuryDPM's ``surfaceEnergy``, twice ``gamma``), while the
+  spheres overlap.  Its linear tail beyond contact (lines 101-102) is never reached: the species sets no interaction
+  distance (JKRAdhesiveSpecies.cc:100-111, commented out), so MercuryDPM computes the interaction only while the
+  spheres overlap (run: the adhesion stiffness does not change eps).  DMT's law with 3/4 of the pull.
 
 Each has the work ``W(delta) = integral_0^delta F_a`` in closed form, which the energy certificate of sticking
 needs (:mod:`derivation.arbiter.adhesion`).  The zero-adhesion limit is the law without it exactly.
@@ -76,8 +82,8 @@ ADHESIONS = {
 #: The laws that add an attraction to the law's own force (JKR replaces the contact: :class:`JKRContact`).
 TERMS = ("dmt", "sjkr", "sjkr2")
 #: Attractions of one code's own law, chosen by ``--adhesion NAME --for CODE`` (its surface energy as ``value``):
-#: Kratos's JKR attraction on Hertz's contact.
-CODE_TERMS = ("jkr-kratos",)
+#: Kratos's JKR attraction on Hertz's contact, MercuryDPM's JKR species' constant pull.
+CODE_TERMS = ("jkr-kratos", "jkr-mercurydpm")
 
 
 @dataclass(frozen=True)
@@ -100,6 +106,11 @@ class AdhesiveTerm:
     modulus: float = 0.0
 
     @property
+    def constant(self):
+        """Whether the attraction is the same at every overlap (DMT's, MercuryDPM's JKR species')."""
+        return self.kind in ("constant", "dmt", "jkr-mercurydpm")
+
+    @property
     def r_eff(self):
         """``r1 r2 / (r1 + r2)``, or ``r1`` on a wall."""
         return self.r1 if self.r2 is None else self.r1 * self.r2 / (self.r1 + self.r2)
@@ -115,6 +126,8 @@ class AdhesiveTerm:
             return v / m
         if self.kind == "dmt":
             return 4.0 * math.pi * v * self.r_eff / m
+        if self.kind == "jkr-mercurydpm":   # (3/2) pi w R_eff, w = 2 gamma: continued as DMT's
+            return 3.0 * math.pi * v * self.r_eff / m
         d = max(delta, 0.0)
         if self.kind == "jkr-kratos":   # sqrt(8 pi w E a^3), a = sqrt(R_eff d), w = 2 gamma
             return math.sqrt(16.0 * math.pi * v * self.modulus) * (self.r_eff * d) ** 0.75 / m
@@ -130,7 +143,7 @@ class AdhesiveTerm:
     def work(self, delta):
         """The work of the attraction from contact to the overlap ``delta >= 0`` (J, or per unit mass)."""
         v, m, d = self.value, self.mass, max(delta, 0.0)
-        if self.kind in ("constant", "dmt"):
+        if self.constant:
             return self.force(d) * d
         if self.kind == "sjkr2":
             return 0.5 * self.force(d) * d

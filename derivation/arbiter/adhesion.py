@@ -342,7 +342,7 @@ def jkr_sticking_velocity(damping, stiffness, contact, model=VISCOELASTIC, rel=1
 def _speed_scale(term, k, a):
     """A speed at which the attraction matters as much as the elastic force (where the bracket starts): DMT's
     ``w = 1``; an attraction growing like ``kappa xi`` balances ``k xi^a`` at ``X = (kappa/k)^(1/(a-1))``."""
-    if term.kind in ("constant", "dmt"):
+    if term.constant:
         f = term.force(0.0)
         return (f * k ** (-1.0 / (a + 1.0))) ** ((a + 1.0) / (2.0 * a))
     h = 1e-9 * term.r1

@@ -131,7 +131,7 @@ def dmt_sticking_velocity_weak(damping, stiffness, adhesion, model=VISCOELASTIC)
     """
     k, c = _constants(model, damping, stiffness)
     term = adhesion_from(adhesion)
-    if term.kind not in ("constant", "dmt"):
+    if not term.constant:
         raise InputError(f"adhesion: the weak-damping law is DMT's (a constant attraction), got {term.kind}",
                          name="adhesion")
     f = term.force(0.0)

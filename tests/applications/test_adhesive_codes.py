@@ -11,11 +11,12 @@ from derivation.adhesion import JKRContact, adhesive_term
 from derivation.applications.dem.kratos import kratos_dmt, kratos_jkr
 from derivation.applications.dem.lammps import lammps_dmt, lammps_jkr
 from derivation.applications.dem.liggghts import liggghts_cohesion
-from derivation.applications.dem.mercurydpm import far_eps, mercurydpm_dmt
+from derivation.applications.dem.mercurydpm import far_eps, mercurydpm_dmt, mercurydpm_jkr
 from derivation.applications.dem.yade import yade_dmt
 from derivation.applications.materials import effective_modulus
 from derivation.applications.runners import measure
 from derivation.arbiter.adhesion import collide_adhesive, collide_jkr
+from derivation.arbiter.integration import collide
 from derivation.model import MODELS
 from tests.applications.test_dem_codes import need, need_mercurydpm
 
@@ -36,14 +37,16 @@ def _materials(seed):
 #: (Yade's pair runs in the adhesive audit's rows, its wall here)
 CASES = [("lammps", "dmt", 0, False), ("lammps", "jkr", 7, True), ("kratos", "dmt", 5, True), ("kratos", "jkr", 6, False),
          ("liggghts", "sjkr", 2, False), ("liggghts", "sjkr2", 3, True), ("yade", "dmt", 4, True),
-         ("mercurydpm", "dmt", 8, False), ("mercurydpm", "dmt", 9, True)]
+         ("mercurydpm", "dmt", 8, False), ("mercurydpm", "dmt", 9, True), ("mercurydpm", "jkr", 10, False),
+         ("mercurydpm", "jkr", 11, True)]
 
 
 def _snippet(code, law, eps, g, Y, nu, R, D, wall):
     if code in ("lammps", "kratos", "yade", "mercurydpm"):
         gamma = 0.02 * Y / 7e10 * (R / 5e-5) ** 0.2    # stickiness of the order of the material's stiffness
         write = {"dmt": lammps_dmt, "jkr": lammps_jkr}[law] if code == "lammps" else \
-            {"kratos": {"dmt": kratos_dmt, "jkr": kratos_jkr}[law], "yade": yade_dmt, "mercurydpm": mercurydpm_dmt}[code]
+            {"kratos": {"dmt": kratos_dmt, "jkr": kratos_jkr}[law], "yade": yade_dmt,
+             "mercurydpm": {"dmt": mercurydpm_dmt, "jkr": mercurydpm_jkr}[law]}[code]
         return write(eps, g, Y, nu, [R], D, gamma, wall=wall), gamma
     K = 3e8 * (Y / 7e10) ** 0.5
     return liggghts_cohesion(eps, g, Y, nu, [R], D, K, wall=wall, cohesion=law), K
@@ -62,7 +65,8 @@ def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, 
     assert not r["stuck"] and abs(r["eps"] - eps) < 1e-4, (r, p)
     # the sticking velocity: the contact lasts below it, ends above it with
     # the eps that the integration predicts there (the integrator's error grows where eps is steep in g)
-    model = MODELS["viscoelastic" if code == "lammps" else "tsuji"]
+    model = MODELS["viscoelastic" if code == "lammps" else "linear" if code == "mercurydpm" and law == "jkr" else
+                   "tsuji"]
     damping, stiffness = (p.A, p.rho) if code == "lammps" else (p.c, p.k)
     if law == "jkr" and code == "lammps":
         contact = JKRContact(p.E_eff, p.R_eff, value, p.m_eff)
@@ -70,11 +74,12 @@ def test_the_printed_snippet_gives_the_target_and_sticks_below_g_sticking(code, 
         def predict(v):
             return collide_jkr(v, damping, stiffness, contact, model).eps
     else:
-        kind = law if code == "liggghts" else "jkr-kratos" if law == "jkr" else "dmt"   # Kratos's JKR: its own law
+        # Kratos's and MercuryDPM's JKR: their own laws
+        kind = law if code == "liggghts" else f"jkr-{code}" if law == "jkr" else "dmt"
         term = adhesive_term(kind, value, R, None if wall else R, modulus=effective_modulus(Y, nu)).per_mass(p.m_eff)
 
         def predict(v):
-            if code == "mercurydpm":   # eps outside MercuryDPM's tail, the contact met at sqrt(v^2 + T)
+            if code == "mercurydpm" and law == "dmt":   # eps outside MercuryDPM's tail, met at sqrt(v^2 + T)
                 return far_eps(lambda w: collide_adhesive(w, damping, stiffness, term, model), v, p.tail_energy)
             return collide_adhesive(v, damping, stiffness, term, model, clip=code == "kratos", cap=code == "yade").eps
     # stuck: the contact still on after ten times the steps of the collision at g (and at least 5 000)
@@ -93,6 +98,33 @@ def test_mercurydpm_without_adhesion_is_the_tsuji_law():
     p = mercurydpm_dmt(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.0)
     assert p.parameters.reach == 0.0 and p.parameters.g_sticking == 0.0
     assert abs(measure("mercurydpm", p.text, 0.05, [5e-5], [2700.0])["eps"] - 0.8) < 1e-4
+
+
+def test_mercurydpm_jkr_species_pulls_with_jkr_s_pull_off_force_and_no_tail():
+    # JKRAdhesiveSpecies' pull is (3/2) pi surfaceEnergy R_eff while the spheres overlap (JKRAdhesiveInteraction.cc:
+    # 97-100): with surfaceEnergy = gamma instead of 2 gamma eps misses the target; its tail beyond contact
+    # (lines 101-102) is never reached (no interaction distance set): any adhesion stiffness gives the same eps
+    need_mercurydpm()
+    p = mercurydpm_jkr(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    base = measure("mercurydpm", p.text, 0.05, [5e-5], [2700.0])["eps"]
+    assert abs(base - 0.8) < 1e-4
+    line = f"s1->setSurfaceEnergy({p.parameters.mercury_surface_energy!r});"
+    assert line in p.text
+    for k_a in (1.0, 1e4):
+        tail = p.text.replace(line, line + f" s1->setAdhesionStiffness({k_a!r});")
+        assert measure("mercurydpm", tail, 0.05, [5e-5], [2700.0])["eps"] == base
+    half = p.text.replace(line, f"s1->setSurfaceEnergy({p.parameters.surface_energy!r});")
+    assert measure("mercurydpm", half, 0.05, [5e-5], [2700.0])["eps"] - 0.8 > 5e-3
+    # JKRAdhesiveSpecies::mix leaves the mixed species' surface energy 0 (JKRAdhesiveSpecies.cc:93-97): two like
+    # types of this species collide as the linear law without the pull (hence one type per snippet)
+    species = [x.strip() for x in p.text.splitlines() if x.strip().startswith(("auto s1", "s1->"))]
+    q = p.parameters
+    mixed = p.text.replace(line, line + "\n" + "\n".join(x.replace("s1", "s2") for x in species)
+                           + f"\nspeciesHandler.getMixedObject(s1, s2)->setStiffness({q.stiffness!r});"
+                           + f"\nspeciesHandler.getMixedObject(s1, s2)->setDissipation({q.dissipation!r});")
+    without = collide(0.05, q.c, q.k, model=MODELS["linear"])[0]
+    pair = measure("mercurydpm", mixed, 0.05, [5e-5, 5e-5], [2700.0, 2700.0], pair=(1, 2))["eps"]
+    assert abs(pair - without) < 1e-4 and without - 0.8 > 1e-2
 
 
 def test_kratos_cohesion_is_twice_the_surface_energy():

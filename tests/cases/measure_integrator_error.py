@@ -77,10 +77,21 @@ SETTINGS = {
                                    "with DMT's pull and the reversible tail), a sphere on a wall (InfiniteWall)",
                                    lambda e: mercurydpm_module.mercurydpm_dmt(e, *ADHESIVE_MATERIAL,
                                                                               wall=True).parameters)},
+    # MercuryDPM's JKR species with the linear law, measured without its pull: the pull switches on and off within
+    # a step, a first-order error the snippet bounds apart (mercurydpm_jkr)
+    "mercurydpm/jkr": {"xi": ("LinearViscoelasticFrictionJKRAdhesiveSpecies, velocity Verlet (the linear law, its "
+                              "pull off), a pair",
+                              lambda e: mercurydpm_module.mercurydpm_jkr(e, *JKR_MATERIAL).parameters)},
+    "mercurydpm/jkr-wall": {"xi": ("LinearViscoelasticFrictionJKRAdhesiveSpecies, velocity Verlet (the linear law, "
+                                   "its pull off), a sphere on a wall (InfiniteWall)",
+                                   lambda e: mercurydpm_module.mercurydpm_jkr(e, *JKR_MATERIAL,
+                                                                              wall=True).parameters)},
 }
 #: The adhesive measurements' powder: g (m/s), Y, nu, [R], density, surface energy (J/m^2): 100 um aluminium
 #: spheres sticking below about 1 cm/s
 ADHESIVE_MATERIAL = (0.1, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+#: MercuryDPM's JKR species measured on the same powder without the pull
+JKR_MATERIAL = ADHESIVE_MATERIAL[:5] + (0.0,)
 #: The adhesive snippets' targets (with this attraction no damping reaches much lower at g)
 ADHESIVE_TARGETS = (0.3, 0.45, 0.6, 0.75, 0.9, 0.95, 0.99)
 #: The codes whose parameters are rendered by their module's ``text`` with the time step of each N
@@ -95,6 +106,8 @@ def rows_of(code, snippet_of, targets):
             p = snippet_of(target)
             if isinstance(p, mercurydpm_module.ReversibleAdhesive):   # one contact, its own text
                 t_c, render = p.collision_time, mercurydpm_module.dmt_text
+            elif isinstance(p, mercurydpm_module.JKRAdhesive):
+                t_c, render = p.collision_time, mercurydpm_module.jkr_text
             else:   # the contact measured: a wall snippet also holds the (shorter) pair
                 t_c = p.collision_time_min if module is kratos_module else max(
                     r["collision_time"] for r in p.predictions
@@ -111,7 +124,7 @@ def rows_of(code, snippet_of, targets):
         for n in texts:
             text = texts[n]
             g, radius, density = (ADHESIVE_MATERIAL[0], ADHESIVE_MATERIAL[3][0], ADHESIVE_MATERIAL[4]) \
-                if "/dmt" in code else (G, R, DENSITY)
+                if "/dmt" in code or "/jkr" in code else (G, R, DENSITY)
             for phase in PHASES:
                 r = measure(code.split("/")[0], text, g, [radius], [density], phase=phase,
                             wall=1 if code.endswith("wall") else None)
@@ -132,6 +145,10 @@ if __name__ == "__main__":
         # a code measured for the first time: its snippets name the version measured
         timestep_module.MEASURED.setdefault(code.split("/")[0], {"version": entry["version"]})
         for criterion, (setting, snippet_of) in SETTINGS[code].items():
+            # a setting measured for the first time: a provisional constant, so that its snippet can be written
+            # (the time step is replaced for each N)
+            timestep_module.MEASURED.setdefault(code, {"version": entry["version"],
+                                                       criterion: {"K": {"0.01": 1.0, "1.0": 1.0}}})
             # the Tsuji law with the force clipped reaches eps down to about 0.2 only
             # (and in Yade 2023.02a up to 0.98454)
             targets = TARGETS if criterion == "xi" else tuple(t for t in TARGETS if t >= 0.25) + (0.25,)
@@ -143,8 +160,8 @@ if __name__ == "__main__":
                 targets = ADHESIVE_TARGETS
             targets = tuple(sorted(set(targets)))
             rows = rows_of(code, snippet_of, targets)
-            g, young, poisson, (radius,), density, gamma = ADHESIVE_MATERIAL if "/dmt" in code else (
-                G, Y, NU, (R,), DENSITY, None)
+            g, young, poisson, (radius,), density, gamma = ADHESIVE_MATERIAL if "/dmt" in code else \
+                JKR_MATERIAL if "/jkr" in code else (G, Y, NU, (R,), DENSITY, None)
             material = {"g": g, "radius": radius, "density": density, "young": young, "poisson": poisson}
             if gamma is not None:
                 material["surface_energy"] = gamma

@@ -51,13 +51,15 @@ def test_the_cohesion_laws_and_the_tsuji_model():
                                                     ("liggghts", "sjkr", "--cohesion-energy-density", "tsuji"),
                                                     ("kratos", "dmt", "--surface-energy", "tsuji"),
                                                     ("yade", "dmt", "--surface-energy", "tsuji"),
-                                                    ("mercurydpm", "dmt", "--surface-energy", "tsuji")])
+                                                    ("mercurydpm", "dmt", "--surface-energy", "tsuji"),
+                                                    ("mercurydpm", "jkr", "--surface-energy", "linear")])
 def test_snippets_for_the_codes(code, law, flag, model):
-    value = "0.05" if law == "dmt" else "3e8"
+    value = "3e8" if law.startswith("sjkr") else "0.05"
     d = _json("--adhesion", law, flag, value, "--model", model, "--for", code)
     assert d["adhesion"]["name"] == law and float(d["g_sticking"]) > 0 and "snippet" in d
     assert {"lammps": "dmt 70000000000.0", "liggghts": f"cohesion {law}", "kratos": "_DMT",
-            "yade": "includeAdhesion=True", "mercurydpm": "setAdhesionForceMax"}[code] in d["snippet"]
+            "yade": "includeAdhesion=True",
+            "mercurydpm": "setAdhesionForceMax" if law == "dmt" else "setSurfaceEnergy(0.1)"}[code] in d["snippet"]
     if code == "lammps":   # the text output prints the same snippet
         text = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", *MATERIAL, "--adhesion", law, flag, value,
                        "--model", model, "--for", code).stdout
@@ -76,7 +78,11 @@ BAD = [
     (["--adhesion", "sjkr", "--surface-energy", "1"], "--surface-energy"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--criterion", "force"], "--criterion"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "yade"], "--model"),
-    (["--adhesion", "jkr", "--surface-energy", "0.05", "--for", "mercurydpm", "--model", "tsuji"], "--for"),
+    (["--adhesion", "jkr", "--surface-energy", "0.05", "--for", "mercurydpm", "--model", "tsuji"], "--model"),
+    (["--adhesion", "jkr", "--surface-energy", "0.05", "--for", "yade", "--model", "tsuji"], "--for"),
+    (["--adhesion", "jkr", "--g-sticking", "0.01", "--for", "mercurydpm", "--model", "linear"], "--g-sticking"),
+    (["--adhesion", "jkr", "--surface-energy", "0.05", "--for", "mercurydpm", "--model", "linear", "--friction",
+      "0.3"], "--friction"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "mercurydpm"], "--model"),
     (["--adhesion", "dmt", "--surface-energy", "0.05", "--for", "mercurydpm", "--model", "tsuji", "--friction",
       "0.3"], "--friction"),

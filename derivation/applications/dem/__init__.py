@@ -145,10 +145,10 @@ def adhesive_writer(code, adhesion):
     --------
     >>> adhesive_writer("lammps", "dmt")[1]
     'viscoelastic'
-    >>> adhesive_writer("mercurydpm", "jkr")
+    >>> adhesive_writer("yade", "jkr")
     Traceback (most recent call last):
     ...
-    derivation.checks.InputError: for: adhesive snippets are written for lammps (dmt, jkr), liggghts (sjkr, sjkr2), mercurydpm (dmt), yade (dmt), kratos (dmt, jkr); not for mercurydpm with jkr
+    derivation.checks.InputError: for: adhesive snippets are written for lammps (dmt, jkr), liggghts (sjkr, sjkr2), mercurydpm (dmt, jkr), yade (dmt), kratos (dmt, jkr); not for yade with jkr
     """
     if (code, adhesion) in ADHESIVE_TARGETS:
         return ADHESIVE_TARGETS[code, adhesion]

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 from ...adhesion import adhesive_term
-from ...arbiter.adhesion import collide_adhesive
+from ...arbiter.adhesion import collide_adhesive, sticking_velocity
 from ...checks import InputError, interval, positive
 from ...model import MODELS
 from ..adhesion import calibrate_adhesive, check_resolved
@@ -36,6 +36,7 @@ from .common import (
     Types,
     adhesive_step,
     cost_lines,
+    hooke_stiffness,
     measurement_lines,
     one_radius,
     round_down,
@@ -43,8 +44,9 @@ from .common import (
     types_of,
 )
 
-__all__ = ["mercurydpm", "mercurydpm_dmt", "TARGETS", "ADHESIVE", "Viscoelastic", "ReversibleAdhesive", "parameters",
-           "text", "dmt_text", "far_eps", "tail_of", "MERCURYDPM_SOURCE", "CLIP_LINES", "REVERSIBLE_LINES", "TAIL_FRACTION"]
+__all__ = ["mercurydpm", "mercurydpm_dmt", "mercurydpm_jkr", "TARGETS", "ADHESIVE", "Viscoelastic", "ReversibleAdhesive",
+           "JKRAdhesive", "parameters", "text", "dmt_text", "jkr_text", "far_eps", "tail_of", "MERCURYDPM_SOURCE",
+           "CLIP_LINES", "REVERSIBLE_LINES", "JKR_LINES", "TAIL_FRACTION"]
 
 #: The MercuryDPM source the snippets are written from and run in (a public mirror; built by the project's tool)
 MERCURYDPM_SOURCE = "kuwt/MercuryDPM_fork @fb0ebf1d"
@@ -419,8 +421,126 @@ def dmt_text(p):
     return _driver(lines, body)
 
 
+#: Where MercuryDPM's JKR adhesive force is (JKR's pull-off force while the spheres overlap; the tail beyond contact
+#: unreached, the species setting no interaction distance) and its linear viscoelastic normal force (not clipped)
+JKR_LINES = ("Kernel/Interactions/AdhesiveForceInteractions/JKRAdhesiveInteraction.cc:94-104; "
+             "Kernel/Species/AdhesiveForceSpecies/JKRAdhesiveSpecies.cc:100-111; "
+             "Kernel/Interactions/NormalForceInteractions/LinearViscoelasticInteraction.cc:112-117")
+
+
+@dataclass(frozen=True)
+class JKRAdhesive(AdhesiveStep):
+    """The parameters of MercuryDPM's JKR-species snippet (:func:`mercurydpm_jkr`): the linear spring
+    ``stiffness`` (N/m) and the ``dissipation`` (kg/s) that give the target with the attraction, MercuryDPM's
+    ``surfaceEnergy`` (``2 gamma``, J/m^2), the ``pull`` 3 pi gamma R_eff (N) it gives, ``c`` and ``k`` of the
+    linear law per unit effective mass, the surface energy gamma."""
+    stiffness: float
+    dissipation: float
+    mercury_surface_energy: float
+    pull: float
+    c: float
+    k: float
+    surface_energy: float
+    code: ClassVar[str] = "mercurydpm"
+
+
+def mercurydpm_jkr(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=False, friction=None,
+                   eps_tol=1e-4):
+    """A MercuryDPM driver file with ``LinearViscoelasticFrictionJKRAdhesiveSpecies``: the linear law with the pull
+    of MercuryDPM's JKR species, one particle type.
+
+    MercuryDPM's linear viscoelastic force is ``k delta + dissipation delta'`` while the spheres overlap (not
+    clipped: the linear law, criterion xi), and its JKR adhesive force (despite the name, not JKR's contact) is the
+    constant ``(3/2) pi surfaceEnergy R_eff`` while they overlap, with a tail beyond contact that the species never
+    reaches ({lines}; run: the adhesion stiffness does not change eps).  With ``surfaceEnergy = 2 gamma`` (JKR's
+    work of adhesion) the pull is JKR's pull-off force ``3 pi gamma R_eff``: DMT's law with 3/4 of DMT's pull
+    (:data:`derivation.adhesion.CODE_TERMS`' ``jkr-mercurydpm``).  The spring is LIGGGHTS's ``hooke`` rule at
+    ``g`` (:func:`~derivation.applications.dem.common.hooke_stiffness`: Hertz's maximum overlap), the dissipation is
+    calibrated on the integration of this law with the attraction.  The pull switches on and off at contact within
+    a step, an error of first order (at most the two jumps' impulse over a step relative to ``m_eff g``, 0.43 of it
+    measured), which with MercuryDPM's measured velocity-Verlet error sets the time step.
+
+    Examples
+    --------
+    >>> p = mercurydpm_jkr(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, 0.05)
+    >>> "LinearViscoelasticFrictionJKRAdhesiveSpecies" in p.text, 0 < p.parameters.g_sticking < 0.05
+    (True, True)
+    """
+    if friction is not None:
+        raise InputError("friction: MercuryDPM's friction species need a sliding stiffness that derivation does not "
+                         "calibrate; leave --friction out", name="friction")
+    radius = one_radius(radii)
+    eps = interval(eps, "eps", 0, 1, lo_open=True)
+    g = positive(g, "g")
+    m = sphere_mass(radius, density)
+    m_eff = m if wall else m / 2
+    k_n = hooke_stiffness(Y, nu, radius, m, g) if wall else hooke_stiffness(Y, nu, radius, m, g, radius, m)
+    model, k = MODELS["linear"], k_n / m_eff
+    term = adhesive_term("jkr-mercurydpm", surface_energy, radius, None if wall else radius)
+    per = term.per_mass(m_eff)
+    damping = calibrate_adhesive(eps, g, k, per, model)
+    check_resolved(eps, collide_adhesive(g, damping, k, per, model, rtol=1e-11).eps, g)
+    g_s = sticking_velocity(damping, k, per, model) if term.value > 0 else 0.0
+    speeds = [g] + [positive(x, "at") for x in velocities]
+    dt, worst, shortest = adhesive_step("mercurydpm/jkr-wall" if wall else "mercurydpm/jkr",
+                                        lambda v: collide_adhesive(v, damping, k, per, model), speeds, g_s, eps_tol,
+                                        "xi", jumps=2.0 * per.force(0.0))
+    p = JKRAdhesive(eps, g, radius, density, wall, None, eps_tol, g_sticking=g_s, m_eff=m_eff,
+                    R_eff=radius if wall else radius / 2, timestep=dt, expected_error=worst, collision_time=shortest,
+                    stiffness=k_n, dissipation=damping * m_eff, mercury_surface_energy=2.0 * term.value,
+                    pull=term.force(0.0), c=damping, k=k, surface_energy=term.value)
+    return Snippet(p, jkr_text(p))
+
+
+mercurydpm_jkr.__doc__ = mercurydpm_jkr.__doc__.format(lines=JKR_LINES)
+
+
+def jkr_text(p):
+    """The driver file of the :class:`JKRAdhesive` parameters ``p``: it compiles and runs as printed (with the
+    user's particles at the placeholder line)."""
+    species = "LinearViscoelasticFrictionJKRAdhesiveSpecies"
+    version = measured_version("mercurydpm")
+    where = "one sphere on the wall z = 0" if p.wall else "two like spheres"
+    lines = [
+        f"// derivation calibrate --adhesion jkr --for mercurydpm --model linear: target eps = {p.eps} at g = {p.g} m/s",
+        f"// ({where}), R = {p.radius!r} m, density = {p.density!r} kg/m^3, surface energy gamma = "
+        f"{p.surface_energy!r} J/m^2",
+        f"// {species}: the linear law (MercuryDPM's linear viscoelastic",
+        "// force, not clipped: the contact ends at zero overlap) with the pull (3/2) pi surfaceEnergy R_eff while the",
+        f"// spheres overlap; surfaceEnergy = 2 gamma, so the pull is JKR's pull-off force 3 pi gamma R_eff = {p.pull:.6g} N",
+        "// (not JKR's contact: no snap-in, no neck; the species' tail beyond contact is never reached:",
+        f"// {JKR_LINES.split(';')[1].strip()})",
+        "// the stiffness is LIGGGHTS's hooke rule at g (Hertz's maximum overlap); the dissipation is calibrated for",
+        "// the target with the pull on, on derivation's integration",
+        f"// below g_sticking = {p.g_sticking:.6g} m/s the spheres stay together (eps = 0)",
+        f"// time step {p.timestep!r} s: the error of MercuryDPM's integrator (velocity Verlet, {version}) and of the",
+        f"// pull's switching within a step stay below the tolerance {p.eps_tol:g} in eps (--eps-tol; at most "
+        f"{p.expected_error:.1e} expected);",
+        f"// shortest collision at the speeds given {p.collision_time:.4e} s",
+        f"// written from MercuryDPM's source ({MERCURYDPM_SOURCE}) and run in a build of it; compile it as a driver",
+        "// of your build or by hand:",
+        "//   g++ -std=c++17 -O2 -DUNIX -I$SRC/Kernel -I$BUILD/Kernel calibrated.cpp $BUILD/Kernel/libMercuryBase.a "
+        "-llapack -lblas",
+        "#include \"Mercury3D.h\"",
+        "#include \"Particles/SphericalParticle.h\"",
+        f"#include \"Species/{species}.h\"",
+    ] + (["#include \"Walls/InfiniteWall.h\""] if p.wall else [])
+    body = [f"auto s1 = speciesHandler.copyAndAddObject({species}());" + ("  // the sphere and the wall" if p.wall
+                                                                         else ""),
+            f"s1->setDensity({p.density!r});",
+            f"s1->setStiffness({p.stiffness!r});  // k_n (N/m)",
+            f"s1->setDissipation({p.dissipation!r});  // (kg/s), with the pull on",
+            f"s1->setSurfaceEnergy({p.mercury_surface_energy!r});  // 2 gamma (J/m^2): JKR's work of adhesion"]
+    if p.wall:
+        body += ["InfiniteWall wall;", "wall.setSpecies(s1);",
+                 "wall.set(Vec3D(0.0, 0.0, -1.0), Vec3D(0.0, 0.0, 0.0));", "wallHandler.copyAndAddObject(wall);"]
+    body += [f"setTimeStep({p.timestep!r});",
+             "// ... your domain (setMin, setMax), gravity, particles (species s1) and setTimeMax here"]
+    return _driver(lines, body)
+
+
 #: The snippets of this module (see :data:`derivation.applications.dem.lammps.TARGETS`).
 TARGETS = ((None, mercurydpm, ("viscoelastic",), True, None),)
 
 #: The adhesive snippets of this module: ``{adhesion: (writer, model)}``.
-ADHESIVE = {"dmt": (mercurydpm_dmt, "tsuji")}
+ADHESIVE = {"dmt": (mercurydpm_dmt, "tsuji"), "jkr": (mercurydpm_jkr, "linear")}

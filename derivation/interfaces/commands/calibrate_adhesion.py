@@ -68,10 +68,17 @@ def run(args, model, criterion, out, criterion_given):
     eps = interval(args.eps, "--eps", 0, 1, lo_open=True)
     g = positive(args.g, "--g")
     at = [positive(x, "--at") for x in number_list(args.at, "--at")] if args.at is not None else []
-    if not model.hertzian:
+    # a code's own adhesive law may be another than Hertz's (MercuryDPM's JKR species: the linear law, its spring
+    # from the material data by LIGGGHTS's hooke rule)
+    own = args.code is not None and call(adhesive_writer, args.code, law, rename={"for": "--for"})[1] == model.name
+    if not model.hertzian and not own:
         raise InputError(f"--model: with --adhesion the law needs Hertz's force (a = 3/2: the material data give its "
                          f"stiffness); the model {model.name} has a = {model.a}", name="--model")
     if value is None:   # --g-sticking: the parameter from the measured sticking velocity
+        if not model.hertzian:
+            raise InputError(f"--g-sticking: the surface energy is found from a sticking velocity with Hertz's laws; "
+                             f"for --for {args.code} --adhesion {law} (the {model.name} law) give --surface-energy",
+                             name="--g-sticking")
         value = _from_sticking(args, law, model, eps, g, mat)
     if args.code is not None:
         _snippet(args, law, value, model, eps, g, at, mat, out)
