@@ -19,7 +19,7 @@ integration of that law with the attraction (:func:`derivation.arbiter.adhesion.
 - MercuryDPM (a source build, kuwt/MercuryDPM_fork @fb0ebf1d) applies its non-adhesive conversion
   (``setEffectiveElasticModulusAndRestitutionCoefficient``: the Tsuji damping of e) with its reversible adhesion,
   whose pull and tail beyond contact then take more (eps far from the contact, :func:`~derivation.applications.dem.
-  mercurydpm.far_eps`).
+  mercurydpm.far_eps`), and its exact linear conversion with its JKR species, whose pull then takes more.
 
 ``tests/cases/measure_adhesive_audit.py`` writes the measured rows to ``derivation/data/adhesive_audit_measured.json``
 with the versions; the suite checks them against today's predictions.
@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 from dataclasses import dataclass
 
 from ..adhesion import adhesive_term
@@ -45,7 +46,7 @@ from .conversions import CONVERSIONS
 from .dem.kratos import kratos_dmt, kratos_jkr
 from .dem.lammps import lammps_dmt, lammps_jkr
 from .dem.liggghts import liggghts_cohesion
-from .dem.mercurydpm import far_eps, mercurydpm_dmt, tail_of
+from .dem.mercurydpm import far_eps, mercurydpm_dmt, mercurydpm_jkr, tail_of
 from .dem.yade import yade_dmt
 from .materials import effective_modulus, rho_identical, sphere_mass
 from .runners import measure, version
@@ -87,6 +88,9 @@ class AdhesiveAuditRow:
     tail : callable or None
         ``tail()``: the energy per unit mass of an attraction that reaches beyond contact (MercuryDPM's reversible
         adhesion; eps is then taken outside it), None where the attraction ends at contact.
+    stiffness : callable or None
+        ``stiffness()``: the law's ``k`` per unit effective mass where it is not Hertz's of the run's material
+        (MercuryDPM's linear spring), None for Hertz's.
     """
     code: str
     version: str
@@ -100,6 +104,7 @@ class AdhesiveAuditRow:
     snippet: object
     cap: bool = False
     tail: object = None
+    stiffness: object = None
 
 
 def _value(adhesion):
@@ -168,6 +173,30 @@ def _mercurydpm_snippet(e):
     return p.text.replace(old, f"s1->setEffectiveElasticModulusAndRestitutionCoefficient({q.E_eff!r}, {e!r});")
 
 
+@functools.lru_cache(maxsize=1)
+def _mercurydpm_jkr_written():
+    """MercuryDPM's JKR-species snippet at the audit's run (its spring, its species lines)."""
+    return mercurydpm_jkr(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
+
+
+def _mercurydpm_jkr_snippet(e):
+    p = _mercurydpm_jkr_written()
+    q = p.parameters
+    old = (f"s1->setStiffness({q.stiffness!r});  // k_n (N/m)\n"
+           f"        s1->setDissipation({q.dissipation!r});  // (kg/s), with the pull on")
+    if old not in p.text:  # pragma: no cover - the writer's species lines changed
+        raise InputError("the MercuryDPM snippet's stiffness and dissipation lines were not found", name="snippet")
+    mass = 2 * q.m_eff   # the harmonic mean 2/(1/m1 + 1/m2) the conversion takes: the particle's mass
+    return p.text.replace(old, f"s1->setStiffnessAndRestitutionCoefficient({q.stiffness!r}, {e!r}, {mass!r});")
+
+
+def _linear_log(e):
+    """MercuryDPM's linear conversion, ``dissipation = -sqrt(2 m k / (pi^2 + ln^2 e)) ln e`` with ``m`` twice the
+    effective mass: the linear law's exact u of e, ``-2 ln e / sqrt(pi^2 + ln^2 e)``."""
+    L = math.log(e)
+    return -2.0 * L / math.sqrt(math.pi**2 + L * L)
+
+
 def _formula(code, setting):
     """The code's own conversion of its restitution input to the law's u: its row of the non-adhesive audit."""
     row = next(c for c in CONVERSIONS if c.code == code and setting in c.setting)
@@ -224,7 +253,16 @@ ADHESIVE_AUDIT = tuple(
                         "(kuwt/MercuryDPM_fork @fb0ebf1d); run", "tsuji",
                         _formula("MercuryDPM", "HertzianViscoelastic"), False, _mercurydpm_snippet,
                         tail=lambda: tail_of(*(ADHESIVE_RUN[key] for key in ("g", "young", "poisson", "radius",
-                                                                            "density", "surface_energy")))[2])])
+                                                                            "density", "surface_energy")))[2]),
+       AdhesiveAuditRow("mercurydpm", "revision fb0ebf1d", "LinearViscoelasticFrictionJKRAdhesiveSpecies, "
+                        "setStiffnessAndRestitutionCoefficient(k, e, m)", "jkr-mercurydpm",
+                        "applies its non-adhesive conversion (the linear law's exact damping of e, dissipation = "
+                        "-sqrt(2 m k / (pi^2 + ln^2 e)) ln e, m the particle's mass); the JKR species' pull (3/2) pi "
+                        "surfaceEnergy R_eff while the spheres overlap then takes more",
+                        "Kernel/Species/NormalForceSpecies/LinearViscoelasticNormalSpecies.cc:186-210; "
+                        "Kernel/Interactions/AdhesiveForceInteractions/JKRAdhesiveInteraction.cc:94-104 "
+                        "(kuwt/MercuryDPM_fork @fb0ebf1d); run", "linear", _linear_log, False,
+                        _mercurydpm_jkr_snippet, stiffness=lambda: _mercurydpm_jkr_written().parameters.k)])
 
 
 def _predict(row, e):
@@ -233,7 +271,7 @@ def _predict(row, e):
     r = ADHESIVE_RUN
     model = MODELS[row.model]
     R, D = r["radius"], r["density"]
-    k = rho_identical(r["young"], r["poisson"], R, D)
+    k = row.stiffness() if row.stiffness is not None else rho_identical(r["young"], r["poisson"], R, D)
     per = adhesive_term(row.adhesion, _value(row.adhesion), R, R,
                         modulus=effective_modulus(r["young"], r["poisson"])).per_mass(sphere_mass(R, D) / 2)
     damping = model.damping_for(row.u_of(e), r["g"], k)
