@@ -43,7 +43,7 @@ import subprocess
 import sys
 import tempfile
 
-from ..checks import InputError, positive
+from ..checks import InputError, nonnegative, positive
 
 __all__ = ["RUNNERS", "measure", "version", "available", "placeholder", "CodeUnavailable", "kratos_document"]
 
@@ -869,8 +869,9 @@ def measure(code, snippet, g, radii, densities, pair=None, wall=None, phase=0.5,
         raise InputError(f"g and the timestep move the spheres by g dt = {g * dt:.3g} m a step, below the resolution "
                          f"of their positions (1e-15 of the radius, {1e-15 * min(radii):.3g} m): no collision can be "
                          "followed; a larger timestep or speed", name="g")
-    if not 0 <= phase < 1:
-        raise InputError(f"phase must lie in [0, 1), got {phase!r}")
+    phase = nonnegative(phase, "phase")   # a float: numpy's scalars print as np.float64(...) in an input file
+    if not phase < 1:
+        raise InputError(f"phase must lie in [0, 1), got {phase!r}", name="phase")
     gap = phase * g * dt
     if not (isinstance(max_steps, int) and max_steps >= 10):
         raise InputError(f"max_steps must be an integer of at least 10, got {max_steps!r}", name="max_steps")

@@ -47,7 +47,7 @@ from fractions import Fraction
 
 import mpmath
 
-from ..checks import InputError
+from ..checks import InputError, nonnegative, positive
 from . import powerseries as ps
 
 __all__ = ["adhesive_eps_coefficients", "adhesive_eps_double_series", "jkr_eps_coefficients", "jkr_units",
@@ -509,10 +509,9 @@ def jkr_groups(g, damping, stiffness, contact, model):
     >>> beta
     0.0
     """
-    from .sticking import _constants
-
-    g = float(g)
-    _, c = _constants(model, damping, stiffness)
+    p0, p1 = model.parameters
+    g = positive(g, "g")
+    c = model.damping(nonnegative(damping, p0), positive(stiffness, p1))
     L, T, V = jkr_units(contact)
     return g / V, c * T * L ** float(model.b)
 

@@ -399,12 +399,15 @@ def one_radius(radii):
     return radii[0]
 
 
-def adhesive_step(key, collide, speeds, g_sticking, eps_tol, criterion="xi", jumps=0.0):
+def adhesive_step(key, collide, speeds, g_sticking, eps_tol, criterion="xi", jumps=0.0, damping_end=0.0):
     """``(timestep, expected error, shortest collision)`` of an adhesive snippet: the code's measured error constant
     ``key`` at each speed where the spheres part (``collide(v)``: an
     :class:`~derivation.arbiter.adhesion.AdhesiveCollision`), and, where the force jumps (JKR's snap-in and
     snap-off, ``jumps`` the sum of the jumps per unit mass), the jumps' impulse over a step relative to the
-    slowest speed, a first-order error.
+    slowest speed, a first-order error.  ``damping_end``: the damping constant per unit mass of a law whose damping
+    force does not vanish at the contact's end (the linear law's ``c delta'``), which then switches off within a
+    step: an error up to ``c eps dt`` (measured in MercuryDPM: the error steps by ``c eps dt`` as the end crosses a
+    step, at phases the four of the error measurement can miss).
 
     Raises
     ------
@@ -416,10 +419,11 @@ def adhesive_step(key, collide, speeds, g_sticking, eps_tol, criterion="xi", jum
         raise InputError(f"g: the spheres stick at every speed given (g_sticking = {g_sticking:.6g} m/s)", name="g")
     dt = round_down(min(t / steps_per_collision(key, e, eps_tol, criterion) for _, t, e in runs))
     slow = min(v for v, _, _ in runs)
-    if jumps:
+    end = damping_end * max(e for _, _, e in runs)
+    if jumps or end:
         rate = max(expected_error(key, e, 1.0, criterion) / t for _, t, e in runs)   # K(eps) / t_c: error per dt
-        dt = min(dt, round_down(eps_tol / (rate + jumps / slow)))
-    worst = max(expected_error(key, e, t / dt, criterion) for _, t, e in runs) + jumps * dt / slow
+        dt = min(dt, round_down(eps_tol / (rate + jumps / slow + end)))
+    worst = max(expected_error(key, e, t / dt, criterion) for _, t, e in runs) + (jumps / slow + end) * dt
     return dt, worst, min(t for _, t, _ in runs)
 
 

@@ -458,7 +458,8 @@ def mercurydpm_jkr(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
     ``g`` (:func:`~derivation.applications.dem.common.hooke_stiffness`: Hertz's maximum overlap), the dissipation is
     calibrated on the integration of this law with the attraction.  The pull switches on and off at contact within
     a step, an error of first order (at most the two jumps' impulse over a step relative to ``m_eff g``, 0.43 of it
-    measured), which with MercuryDPM's measured velocity-Verlet error sets the time step.
+    measured), and so does the damping force ``c eps g`` at the contact's end (an error up to ``c eps dt``,
+    measured); with MercuryDPM's measured velocity-Verlet error they set the time step.
 
     Examples
     --------
@@ -484,7 +485,7 @@ def mercurydpm_jkr(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
     speeds = [g] + [positive(x, "at") for x in velocities]
     dt, worst, shortest = adhesive_step("mercurydpm/jkr-wall" if wall else "mercurydpm/jkr",
                                         lambda v: collide_adhesive(v, damping, k, per, model), speeds, g_s, eps_tol,
-                                        "xi", jumps=2.0 * per.force(0.0))
+                                        "xi", jumps=2.0 * per.force(0.0), damping_end=damping)
     p = JKRAdhesive(eps, g, radius, density, wall, None, eps_tol, g_sticking=g_s, m_eff=m_eff,
                     R_eff=radius if wall else radius / 2, timestep=dt, expected_error=worst, collision_time=shortest,
                     stiffness=k_n, dissipation=damping * m_eff, mercury_surface_energy=2.0 * term.value,
@@ -513,9 +514,9 @@ def jkr_text(p):
         "// the stiffness is LIGGGHTS's hooke rule at g (Hertz's maximum overlap); the dissipation is calibrated for",
         "// the target with the pull on, on derivation's integration",
         f"// below g_sticking = {p.g_sticking:.6g} m/s the spheres stay together (eps = 0)",
-        f"// time step {p.timestep!r} s: the error of MercuryDPM's integrator (velocity Verlet, {version}) and of the",
-        f"// pull's switching within a step stay below the tolerance {p.eps_tol:g} in eps (--eps-tol; at most "
-        f"{p.expected_error:.1e} expected);",
+        f"// time step {p.timestep!r} s: the error of MercuryDPM's integrator (velocity Verlet, {version}), of the",
+        "// pull's switching within a step and of the damping force's at the contact's end stay below the tolerance",
+        f"// {p.eps_tol:g} in eps (--eps-tol; at most {p.expected_error:.1e} expected);",
         f"// shortest collision at the speeds given {p.collision_time:.4e} s",
         f"// written from MercuryDPM's source ({MERCURYDPM_SOURCE}) and run in a build of it; compile it as a driver",
         "// of your build or by hand:",
