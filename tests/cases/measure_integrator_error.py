@@ -21,13 +21,16 @@ from derivation.applications.dem import kratos as kratos_module
 from derivation.applications.dem import mercurydpm as mercurydpm_module
 from derivation.applications.dem.lammps import lammps, lammps_linear, lammps_tsuji
 from derivation.applications.dem.liggghts import liggghts, liggghts_linear
-from derivation.applications.dem.yade import yade_2023
+from derivation.applications.dem.yade import yade_2023, yade_dmt
 from derivation.applications.runners import measure, version
 
 OUT = Path(__file__).resolve().parents[2] / "derivation" / "data" / "integrator_error.json"
 TARGETS = (0.1, 0.2, 0.3, 0.45, 0.6, 0.75, 0.9, 0.95, 0.99)
 STEPS = (100, 200, 400, 800, 1600)
 PHASES = (0.0, 0.25, 0.5, 0.75)
+#: Yade's adhesive law: its error moves with the phase by more than the four above see (measured: 2e-4 at a
+#: fifth phase where the four gave 1e-4), so eight
+PHASES_DENSE = tuple(k / 8 for k in range(8))
 #: Kratos starts a process of a few seconds for every collision: three step counts (its error is first order there)
 STEPS_KRATOS = (100, 400, 1600)
 G, R, DENSITY, Y, NU = 2.0, 0.01, 7800.0, 2e11, 0.3
@@ -77,6 +80,14 @@ SETTINGS = {
                                    "with DMT's pull and the reversible tail), a sphere on a wall (InfiniteWall)",
                                    lambda e: mercurydpm_module.mercurydpm_dmt(e, *ADHESIVE_MATERIAL,
                                                                               wall=True).parameters)},
+    # Yade's DMT law (includeAdhesion: the Tsuji law not clipped, the viscous force capped at the attraction in
+    # tension, the contact ending at zero overlap): its own error, three times the clipped law's at eps = 0.84
+    "yade/dmt": {"xi": ("Ip2_FrictMat_FrictMat_MindlinPhys(en, gamma) + Law2_ScGeom_MindlinPhys_Mindlin("
+                        "includeAdhesion=True), NewtonIntegrator, a pair",
+                        lambda e: yade_dmt(e, *ADHESIVE_MATERIAL).text)},
+    "yade/dmt-wall": {"xi": ("Ip2_FrictMat_FrictMat_MindlinPhys(en, gamma) + Law2_ScGeom_MindlinPhys_Mindlin("
+                             "includeAdhesion=True), NewtonIntegrator, a sphere on a wall (Ig2_Wall_Sphere_ScGeom("
+                             "hertzian=True))", lambda e: yade_dmt(e, *ADHESIVE_MATERIAL, wall=True).text)},
     # MercuryDPM's JKR species with the linear law, measured without its pull: the pull switches on and off within
     # a step, a first-order error the snippet bounds apart (mercurydpm_jkr)
     "mercurydpm/jkr": {"xi": ("LinearViscoelasticFrictionJKRAdhesiveSpecies, velocity Verlet (the linear law, its "
@@ -117,7 +128,7 @@ def rows_of(code, snippet_of, targets):
             texts = {n: render(dataclasses.replace(p, timestep=t_c / n)) for n in steps}
         else:
             snippet = snippet_of(target)
-            t_c = float(re.search(r"shortest collision at the velocities given: (\S+) s", snippet).group(1))
+            t_c = float(re.search(r"shortest collision at the (?:velocities|speeds) given: (\S+) s", snippet).group(1))
             texts = {n: re.sub(r"^O.dt = \S+", f"O.dt = {t_c / n!r}",
                                re.sub(r"^timestep \S+", f"timestep {t_c / n!r}", snippet, flags=re.M), flags=re.M)
                      for n in STEPS}
@@ -125,7 +136,7 @@ def rows_of(code, snippet_of, targets):
             text = texts[n]
             g, radius, density = (ADHESIVE_MATERIAL[0], ADHESIVE_MATERIAL[3][0], ADHESIVE_MATERIAL[4]) \
                 if "/dmt" in code or "/jkr" in code else (G, R, DENSITY)
-            for phase in PHASES:
+            for phase in PHASES_DENSE if code.startswith("yade/") else PHASES:
                 r = measure(code.split("/")[0], text, g, [radius], [density], phase=phase,
                             wall=1 if code.endswith("wall") else None)
                 rows.append({"target": target, "N": n, "phase": phase, "error": r["eps"] - target,
@@ -156,8 +167,8 @@ if __name__ == "__main__":
                 targets = TARGETS
             if code == "yade" or code.startswith("kratos"):  # Thornton's fit: eps up to 0.98454 (Kratos 0.98407)
                 targets = tuple(t for t in targets if t < 0.98) + (0.98,)
-            if "/dmt" in code:
-                targets = ADHESIVE_TARGETS
+            if "/dmt" in code:   # (Yade's en reaches eps up to 0.98454 without adhesion)
+                targets = tuple(t for t in ADHESIVE_TARGETS if t < 0.98 or not code.startswith("yade"))
             targets = tuple(sorted(set(targets)))
             rows = rows_of(code, snippet_of, targets)
             g, young, poisson, (radius,), density, gamma = ADHESIVE_MATERIAL if "/dmt" in code else \

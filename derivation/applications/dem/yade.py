@@ -343,11 +343,13 @@ def yade_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=
         raise InputError(f"eps: with this adhesion the target needs u = {u:.4g}, below what Yade's en < 1 gives",
                          name="eps")
     per = adhesive_term("dmt", surface_energy, radius, None if wall else radius).per_mass(r.m_eff)
-    dt, worst, shortest = adhesive_step("yade", lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model,
-                                                                           cap=True),
-                                        [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "force",
-                                        jumps=4.0 * per.force(0.0))   # the attraction on and off within a step; 4 F_a: with 2 F_a
-                                        # Yade 2023.02a's error reached 1.4e-4 at tolerance 1e-4
+    # Yade's error with this law, measured in Yade 2023.02a at eight phases (tests/cases/measure_integrator_error.py:
+    # three times the clipped law's at eps = 0.84), and the attraction on and off within a step (4 F_a: with 2 F_a
+    # and the clipped law's constant the error reached 1.4e-4 at tolerance 1e-4)
+    dt, worst, shortest = adhesive_step("yade/dmt-wall" if wall else "yade/dmt",
+                                        lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model, cap=True),
+                                        [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "xi",
+                                        jumps=4.0 * per.force(0.0))
     friction = None if friction is None else interval(friction, "friction", 0, 10)
     p = YadeAdhesive(eps, g, radius, density, wall, friction, eps_tol, g_sticking=r.g_sticking, m_eff=r.m_eff,
                      R_eff=r.R_eff, timestep=dt, expected_error=worst, collision_time=shortest, en=en, gamma=r.value,
