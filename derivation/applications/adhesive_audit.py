@@ -116,13 +116,18 @@ def _common():
     return r["g"], r["young"], r["poisson"], [r["radius"]], r["density"]
 
 
+def _swap(text, old, new, what):
+    """``text`` with its one ``old`` line replaced by ``new`` (``what`` names it where a writer changed it)."""
+    if old not in text:  # pragma: no cover - the writer's line changed
+        raise InputError(f"the {what} was not found", name="snippet")
+    return text.replace(old, new, 1)
+
+
 def _lammps_refused(normal, damping):
     def snippet(e):
         write = {"dmt": lammps_dmt, "jkr": lammps_jkr}[normal]
         p = write(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
-        text = p.text.replace(f"{p.parameters.eta_n0!r} 0.3 ", f"{e!r} 0.3 ", 1)
-        if text == p.text:  # pragma: no cover - the writer's damping line changed
-            raise InputError("the LAMMPS snippet's damping coefficient was not found", name="snippet")
+        text = _swap(p.text, f"{p.parameters.eta_n0!r} 0.3 ", f"{e!r} 0.3 ", "LAMMPS snippet's damping coefficient")
         return text.replace("damping viscoelastic", f"damping {damping}")
     return snippet
 
@@ -130,10 +135,8 @@ def _lammps_refused(normal, damping):
 def _liggghts(law):
     def snippet(e):
         q = liggghts_cohesion(0.9, *_common(), ADHESIVE_RUN["cohesion_energy_density"], cohesion=law)
-        old = f"peratomtypepair 1 {q.parameters.coefficient_restitution!r}"
-        if old not in q.text:  # pragma: no cover - the writer's restitution line changed
-            raise InputError("the LIGGGHTS snippet's coefficientRestitution was not found", name="snippet")
-        return q.text.replace(old, f"peratomtypepair 1 {e!r}")
+        return _swap(q.text, f"peratomtypepair 1 {q.parameters.coefficient_restitution!r}", f"peratomtypepair 1 {e!r}",
+                     "LIGGGHTS snippet's coefficientRestitution")
     return snippet
 
 
@@ -151,43 +154,32 @@ def _kratos(write):
 
 def _yade_snippet(e):
     p = yade_dmt(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
-    old = f"val={p.parameters.en!r})"
-    if old not in p.text:  # pragma: no cover - the writer's en line changed
-        raise InputError("the Yade snippet's en was not found", name="snippet")
-    return p.text.replace(old, f"val={e!r})")
+    return _swap(p.text, f"val={p.parameters.en!r})", f"val={e!r})", "Yade snippet's en")
 
 
-@functools.lru_cache(maxsize=1)
-def _mercurydpm_written():
-    """MercuryDPM's DMT snippet at the audit's run (its tail, its species lines)."""
-    return mercurydpm_dmt(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
+@functools.lru_cache(maxsize=2)
+def _mercurydpm_written(write):
+    """A MercuryDPM adhesive snippet at the audit's run (its tail or its spring, its species lines)."""
+    return write(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
 
 
 def _mercurydpm_snippet(e):
-    p = _mercurydpm_written()
+    p = _mercurydpm_written(mercurydpm_dmt)
     q = p.parameters
-    old = (f"s1->setEffectiveElasticModulus({q.E_eff!r});  // E* of like pairs: Y / (2 (1 - nu^2))\n"
-           f"        s1->setDissipation({q.dissipation!r});  // the Tsuji law's u, with the attraction on")
-    if old not in p.text:  # pragma: no cover - the writer's species lines changed
-        raise InputError("the MercuryDPM snippet's modulus and dissipation lines were not found", name="snippet")
-    return p.text.replace(old, f"s1->setEffectiveElasticModulusAndRestitutionCoefficient({q.E_eff!r}, {e!r});")
-
-
-@functools.lru_cache(maxsize=1)
-def _mercurydpm_jkr_written():
-    """MercuryDPM's JKR-species snippet at the audit's run (its spring, its species lines)."""
-    return mercurydpm_jkr(0.9, *_common(), ADHESIVE_RUN["surface_energy"])
+    return _swap(p.text, f"s1->setEffectiveElasticModulus({q.E_eff!r});  // E* of like pairs: Y / (2 (1 - nu^2))\n"
+                 f"        s1->setDissipation({q.dissipation!r});  // the Tsuji law's u, with the attraction on",
+                 f"s1->setEffectiveElasticModulusAndRestitutionCoefficient({q.E_eff!r}, {e!r});",
+                 "MercuryDPM snippet's modulus and dissipation lines")
 
 
 def _mercurydpm_jkr_snippet(e):
-    p = _mercurydpm_jkr_written()
+    p = _mercurydpm_written(mercurydpm_jkr)
     q = p.parameters
-    old = (f"s1->setStiffness({q.stiffness!r});  // k_n (N/m)\n"
-           f"        s1->setDissipation({q.dissipation!r});  // (kg/s), with the pull on")
-    if old not in p.text:  # pragma: no cover - the writer's species lines changed
-        raise InputError("the MercuryDPM snippet's stiffness and dissipation lines were not found", name="snippet")
     mass = 2 * q.m_eff   # the harmonic mean 2/(1/m1 + 1/m2) the conversion takes: the particle's mass
-    return p.text.replace(old, f"s1->setStiffnessAndRestitutionCoefficient({q.stiffness!r}, {e!r}, {mass!r});")
+    return _swap(p.text, f"s1->setStiffness({q.stiffness!r});  // k_n (N/m)\n"
+                 f"        s1->setDissipation({q.dissipation!r});  // (kg/s), with the pull on",
+                 f"s1->setStiffnessAndRestitutionCoefficient({q.stiffness!r}, {e!r}, {mass!r});",
+                 "MercuryDPM snippet's stiffness and dissipation lines")
 
 
 def _linear_log(e):
@@ -262,7 +254,7 @@ ADHESIVE_AUDIT = tuple(
                         "Kernel/Species/NormalForceSpecies/LinearViscoelasticNormalSpecies.cc:186-210; "
                         "Kernel/Interactions/AdhesiveForceInteractions/JKRAdhesiveInteraction.cc:94-104 "
                         "(kuwt/MercuryDPM_fork @fb0ebf1d); run", "linear", _linear_log, False,
-                        _mercurydpm_jkr_snippet, stiffness=lambda: _mercurydpm_jkr_written().parameters.k)])
+                        _mercurydpm_jkr_snippet, stiffness=lambda: _mercurydpm_written(mercurydpm_jkr).parameters.k)])
 
 
 def _predict(row, e):

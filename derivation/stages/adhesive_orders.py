@@ -274,8 +274,15 @@ class _Collision:
     def time_phase(self, V):
         """From ``X = x_s`` with speed ``V`` through the maximum back down to ``x_s``: the speed there (a series)."""
         S = self.S
-        X, after = S.const(self.x_s), False
-        h = (self.x_s << S.bits) // (4 * V[0])
+        speed = self._to_x_s(S.const(self.x_s), V, (self.x_s << S.bits) // (4 * V[0]))
+        if speed is None:   # pragma: no cover - the undamped adhesive path conserves its energy and comes back
+            raise ArithmeticError("the path turned back before it came down to x_s")
+        return speed
+
+    def _to_x_s(self, X, V, h):
+        """Taylor steps in time from ``(X, V)`` (the first of length ``h``) through the maximum and down to
+        ``x_s``: the speed there (a series), or None where the path turns back up before it gets there."""
+        S, after = self.S, False
         for _ in range(10000):
             xs, vs = self._time_step(X, V, h)
             factor = self._accept([xs, vs], 3)
@@ -285,6 +292,8 @@ class _Collision:
             after = after or V_end[0] < 0
             if after and X_end[0] <= self.x_s:
                 return self._speed_at_x_s(xs, vs)
+            if after and V_end[0] > 0:
+                return None
             X, V, h = X_end, V_end, 2 * h
         raise ArithmeticError("the path did not come back within 10000 steps")
 
@@ -588,23 +597,12 @@ class _JKRCollision(_Collision):
     def eps(self):
         """The series of eps in beta, as mpf: ``-Delta'`` at the pull-off point (``2 sigma'`` there) over ``G``."""
         S = self.S
-        X, V, after = S.const(S.one), S.const(self.G // 3), False
-        h = S.of(mpmath.mpf(1) / 8) if not V[0] else (S.one << S.bits) // (8 * V[0])
-        for _ in range(10000):
-            xs, vs = self._time_step(X, V, h)
-            factor = self._accept([xs, vs], 3)
-            if factor < 1:
-                (xs, vs), h = self._shrunk([xs, vs], h, factor)
-            X_end, V_end = S.add(*xs), S.add(*vs)
-            after = after or V_end[0] < 0
-            if after and X_end[0] <= self.x_s:
-                speed = self._speed_at_x_s(xs, vs)
-                return [S.mpf(-2 * (v << S.bits) // self.G) for v in speed]
-            if after and V_end[0] > 0:
-                raise InputError("G must exceed the elastic sticking speed jkr_elastic_group(): the undamped "
-                                 "collision turns back before the pull-off point", name="G")
-            X, V, h = X_end, V_end, 2 * h
-        raise ArithmeticError("the path did not reach the pull-off point within 10000 steps")
+        V = S.const(self.G // 3)
+        speed = self._to_x_s(S.const(S.one), V, (S.one << S.bits) // (8 * V[0]))
+        if speed is None:
+            raise InputError("G must exceed the elastic sticking speed jkr_elastic_group(): the undamped "
+                             "collision turns back before the pull-off point", name="G")
+        return [S.mpf(-2 * (v << S.bits) // self.G) for v in speed]
 
 
 def jkr_eps_coefficients(G, order, model, dps=30):

@@ -305,12 +305,7 @@ def mercurydpm_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
     >>> "HertzianViscoelasticReversibleAdhesiveSpecies" in p.text, 0 < p.parameters.g_sticking < 0.05
     (True, True)
     """
-    if friction is not None:
-        raise InputError("friction: MercuryDPM's adhesive Hertzian species with friction need a sliding stiffness "
-                         "that derivation does not calibrate; leave --friction out", name="friction")
-    radius = one_radius(radii)
-    eps = interval(eps, "eps", 0, 1, lo_open=True)
-    g = positive(g, "g")
+    eps, g, radius = _adhesive_inputs(eps, g, radii, friction)
     term = adhesive_term("dmt", surface_energy, radius, None if wall else radius)
     f_max, reach, tail = tail_of(g, Y, nu, radius, density, surface_energy, wall)
     m_eff = sphere_mass(radius, density) if wall else sphere_mass(radius, density) / 2
@@ -343,6 +338,15 @@ def mercurydpm_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
 
 
 mercurydpm_dmt.__doc__ = mercurydpm_dmt.__doc__.format(lines=REVERSIBLE_LINES)
+
+
+def _adhesive_inputs(eps, g, radii, friction):
+    """``(eps, g, radius)`` of an adhesive snippet, checked (friction refused: MercuryDPM's friction species need a
+    sliding stiffness that derivation does not calibrate)."""
+    if friction is not None:
+        raise InputError("friction: MercuryDPM's adhesive species with friction need a sliding stiffness that "
+                         "derivation does not calibrate; leave --friction out", name="friction")
+    return interval(eps, "eps", 0, 1, lo_open=True), positive(g, "g"), one_radius(radii)
 
 
 def tail_of(g, Y, nu, radius, density, surface_energy, wall=False):
@@ -397,6 +401,19 @@ def dmt_text(p):
         f"// time step {p.timestep!r} s: the error of MercuryDPM's integrator (velocity Verlet, {version}) in eps",
         f"// stays below the tolerance {p.eps_tol:g} (--eps-tol; at most {p.expected_error:.1e} expected); shortest",
         f"// collision at the speeds given {p.collision_time:.4e} s",
+    ]
+    return _one_species_driver(p, species, lines, [
+        f"s1->setEffectiveElasticModulus({p.E_eff!r});  // E* of like pairs: Y / (2 (1 - nu^2))",
+        f"s1->setDissipation({p.dissipation!r});  // the Tsuji law's u, with the attraction on",
+        f"s1->setAdhesionStiffness({p.adhesion_stiffness!r});  // k_a (N/m): the tail's slope",
+        f"s1->setAdhesionForceMax({p.adhesion_force_max!r});  // 4 pi gamma R_eff (N)"])
+
+
+def _one_species_driver(p, species, comments, settings):
+    """The driver file of an adhesive snippet ``p`` of one species (one particle type; the wall of it with
+    ``p.wall``): the ``comments``, how to compile it, the includes, and the species' ``settings`` lines after its
+    density."""
+    head = comments + [
         f"// written from MercuryDPM's source ({MERCURYDPM_SOURCE}) and run in a build of it; compile it as a driver",
         "// of your build or by hand:",
         "//   g++ -std=c++17 -O2 -DUNIX -I$SRC/Kernel -I$BUILD/Kernel calibrated.cpp $BUILD/Kernel/libMercuryBase.a "
@@ -404,21 +421,16 @@ def dmt_text(p):
         "#include \"Mercury3D.h\"",
         "#include \"Particles/SphericalParticle.h\"",
         f"#include \"Species/{species}.h\"",
-    ] + (["#include \"Walls/InfiniteWall.h\""] if p.wall else []) + [
-    ]
+    ] + (["#include \"Walls/InfiniteWall.h\""] if p.wall else [])
     body = [f"auto s1 = speciesHandler.copyAndAddObject({species}());" + ("  // the sphere and the wall" if p.wall
                                                                          else ""),
-            f"s1->setDensity({p.density!r});",
-            f"s1->setEffectiveElasticModulus({p.E_eff!r});  // E* of like pairs: Y / (2 (1 - nu^2))",
-            f"s1->setDissipation({p.dissipation!r});  // the Tsuji law's u, with the attraction on",
-            f"s1->setAdhesionStiffness({p.adhesion_stiffness!r});  // k_a (N/m): the tail's slope",
-            f"s1->setAdhesionForceMax({p.adhesion_force_max!r});  // 4 pi gamma R_eff (N)"]
+            f"s1->setDensity({p.density!r});"] + settings
     if p.wall:
         body += ["InfiniteWall wall;", "wall.setSpecies(s1);",
                  "wall.set(Vec3D(0.0, 0.0, -1.0), Vec3D(0.0, 0.0, 0.0));", "wallHandler.copyAndAddObject(wall);"]
     body += [f"setTimeStep({p.timestep!r});",
              "// ... your domain (setMin, setMax), gravity, particles (species s1) and setTimeMax here"]
-    return _driver(lines, body)
+    return _driver(head, body)
 
 
 #: Where MercuryDPM's JKR adhesive force is (JKR's pull-off force while the spheres overlap; the tail beyond contact
@@ -467,12 +479,7 @@ def mercurydpm_jkr(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
     >>> "LinearViscoelasticFrictionJKRAdhesiveSpecies" in p.text, 0 < p.parameters.g_sticking < 0.05
     (True, True)
     """
-    if friction is not None:
-        raise InputError("friction: MercuryDPM's friction species need a sliding stiffness that derivation does not "
-                         "calibrate; leave --friction out", name="friction")
-    radius = one_radius(radii)
-    eps = interval(eps, "eps", 0, 1, lo_open=True)
-    g = positive(g, "g")
+    eps, g, radius = _adhesive_inputs(eps, g, radii, friction)
     m = sphere_mass(radius, density)
     m_eff = m if wall else m / 2
     k_n = hooke_stiffness(Y, nu, radius, m, g) if wall else hooke_stiffness(Y, nu, radius, m, g, radius, m)
@@ -518,26 +525,11 @@ def jkr_text(p):
         "// pull's switching within a step and of the damping force's at the contact's end stay below the tolerance",
         f"// {p.eps_tol:g} in eps (--eps-tol; at most {p.expected_error:.1e} expected);",
         f"// shortest collision at the speeds given {p.collision_time:.4e} s",
-        f"// written from MercuryDPM's source ({MERCURYDPM_SOURCE}) and run in a build of it; compile it as a driver",
-        "// of your build or by hand:",
-        "//   g++ -std=c++17 -O2 -DUNIX -I$SRC/Kernel -I$BUILD/Kernel calibrated.cpp $BUILD/Kernel/libMercuryBase.a "
-        "-llapack -lblas",
-        "#include \"Mercury3D.h\"",
-        "#include \"Particles/SphericalParticle.h\"",
-        f"#include \"Species/{species}.h\"",
-    ] + (["#include \"Walls/InfiniteWall.h\""] if p.wall else [])
-    body = [f"auto s1 = speciesHandler.copyAndAddObject({species}());" + ("  // the sphere and the wall" if p.wall
-                                                                         else ""),
-            f"s1->setDensity({p.density!r});",
-            f"s1->setStiffness({p.stiffness!r});  // k_n (N/m)",
-            f"s1->setDissipation({p.dissipation!r});  // (kg/s), with the pull on",
-            f"s1->setSurfaceEnergy({p.mercury_surface_energy!r});  // 2 gamma (J/m^2): JKR's work of adhesion"]
-    if p.wall:
-        body += ["InfiniteWall wall;", "wall.setSpecies(s1);",
-                 "wall.set(Vec3D(0.0, 0.0, -1.0), Vec3D(0.0, 0.0, 0.0));", "wallHandler.copyAndAddObject(wall);"]
-    body += [f"setTimeStep({p.timestep!r});",
-             "// ... your domain (setMin, setMax), gravity, particles (species s1) and setTimeMax here"]
-    return _driver(lines, body)
+    ]
+    return _one_species_driver(p, species, lines, [
+        f"s1->setStiffness({p.stiffness!r});  // k_n (N/m)",
+        f"s1->setDissipation({p.dissipation!r});  // (kg/s), with the pull on",
+        f"s1->setSurfaceEnergy({p.mercury_surface_energy!r});  // 2 gamma (J/m^2): JKR's work of adhesion"])
 
 
 #: The snippets of this module (see :data:`derivation.applications.dem.lammps.TARGETS`).
