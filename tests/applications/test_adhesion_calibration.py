@@ -79,3 +79,26 @@ def test_the_curve_needs_a_sticking_velocity():
     r = calibrate_contact(0.8, 0.05, 7e10, 0.3, 5e-5, 2700.0, "dmt", 0.0)
     with pytest.raises(ValueError, match="^calibration"):
         eps_curve(r, 1.0)
+
+
+@pytest.mark.parametrize("gamma, wall", [(0.05, False), pytest.param(0.2, True, marks=pytest.mark.slow), (0.0, False)])
+def test_mercurydpm_jkr_snippet_against_the_closed_form(gamma, wall):
+    # MercuryDPM's JKR species is the linear law with the constant pull 3 pi gamma R_eff while the spheres overlap
+    # (JKRAdhesiveInteraction.cc:97-100; its tail never reached): the printed stiffness, dissipation and pull per
+    # unit effective mass give the target and the sticking velocity by the linear law's closed forms (scaled to
+    # k = 1, g = 1: the law has no other scale); without adhesion the dissipation is the linear law's exact one
+    import math
+
+    from derivation.applications.dem.mercurydpm import mercurydpm_jkr
+
+    g = 0.05
+    p = mercurydpm_jkr(0.7, g, 7e10, 0.3, [5e-5], 2700.0, gamma, wall=wall).parameters
+    assert p.pull == pytest.approx(3 * math.pi * gamma * p.R_eff, rel=1e-15)
+    k, c, f = p.stiffness / p.m_eff, p.dissipation / p.m_eff, p.pull / p.m_eff
+    C, F = c / math.sqrt(k), f / (math.sqrt(k) * g)
+    assert _linear_exact(1.0, C, 1.0, F)[0] == pytest.approx(0.7, rel=1e-9)
+    if gamma:
+        assert _exact_sticking(C, 1.0, F) == pytest.approx(p.g_sticking / g, rel=1e-7)
+    else:
+        L = math.log(0.7)
+        assert p.g_sticking == 0 and C == pytest.approx(-2 * L / math.sqrt(math.pi**2 + L * L), rel=1e-9)
