@@ -102,3 +102,21 @@ def test_mercurydpm_jkr_snippet_against_the_closed_form(gamma, wall):
     else:
         L = math.log(0.7)
         assert p.g_sticking == 0 and C == pytest.approx(-2 * L / math.sqrt(math.pi**2 + L * L), rel=1e-9)
+
+
+@pytest.mark.slow
+def test_mercurydpm_jkr_surface_energy_from_a_sticking_velocity_by_the_closed_form():
+    # the surface energy found from eps at g and a measured g_s (Brent's method on calibrations by integration):
+    # the snippet it writes sticks below that g_s by the linear law's closed form
+    import math
+
+    from derivation.applications.dem.mercurydpm import mercurydpm_jkr, surface_energy_from_sticking
+
+    gamma = surface_energy_from_sticking("jkr", 0.6, 0.05, 0.01, 7e10, 0.3, [5e-5], 2700.0, wall=True)
+    p = mercurydpm_jkr(0.6, 0.05, 7e10, 0.3, [5e-5], 2700.0, gamma, wall=True).parameters
+    k, c, f = p.stiffness / p.m_eff, p.dissipation / p.m_eff, p.pull / p.m_eff
+    C, F = c / math.sqrt(k), f / (math.sqrt(k) * 0.05)
+    assert _linear_exact(1.0, C, 1.0, F)[0] == pytest.approx(0.6, rel=1e-9)
+    assert _exact_sticking(C, 1.0, F) * 0.05 == pytest.approx(0.01, rel=1e-6)
+    with pytest.raises(ValueError, match="g_sticking"):
+        surface_energy_from_sticking("jkr", 0.6, 0.05, 0.06, 7e10, 0.3, [5e-5], 2700.0)

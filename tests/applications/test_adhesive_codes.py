@@ -127,6 +127,27 @@ def test_mercurydpm_jkr_species_pulls_with_jkr_s_pull_off_force_and_no_tail():
     assert abs(pair - without) < 1e-4 and without - 0.8 > 1e-2
 
 
+@pytest.mark.parametrize("law, model", [("dmt", "tsuji"), ("jkr", "linear")])
+def test_mercurydpm_surface_energy_from_a_measured_sticking_velocity(law, model):
+    # calibrate --g-sticking G --for mercurydpm: the snippet's spheres stick in the build just below G and part
+    # just above it (for DMT G is the speed outside MercuryDPM's tail: the contact's own g_s would be 11 % off)
+    import json
+
+    from tests.conftest import run_cli
+
+    need_mercurydpm()
+    r = run_cli("calibrate", "--eps", "0.8", "--g", "0.05", "--young", "7e10", "--poisson", "0.3", "--radius", "5e-5",
+                "--density", "2700", "--adhesion", law, "--g-sticking", "0.01", "--for", "mercurydpm", "--model", model,
+                "--format", "json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert float(d["g_sticking"]) == pytest.approx(0.01, rel=1e-6)
+    text = d["snippet"]
+    assert measure("mercurydpm", text, 0.05, [5e-5], [2700.0])["eps"] == pytest.approx(0.8, abs=1e-4)
+    assert measure("mercurydpm", text, 0.0098, [5e-5], [2700.0], max_steps=400000)["stuck"]
+    assert not measure("mercurydpm", text, 0.0102, [5e-5], [2700.0])["stuck"]
+
+
 def test_kratos_cohesion_is_twice_the_surface_energy():
     # Kratos 10.4.4's DMT force is 2 pi PARTICLE_COHESION R_eff (DEM_D_DMT_cohesive_law.cpp, whose comment calls
     # PARTICLE_COHESION the surface energy): with PARTICLE_COHESION = gamma the attraction is half LAMMPS's

@@ -26,7 +26,8 @@ from dataclasses import dataclass
 
 from ...checks import InputError
 
-__all__ = ["CODES", "TARGETS", "TIMESTEP_CODES", "Target", "target", "ADHESIVE_TARGETS", "adhesive_writer"]
+__all__ = ["CODES", "TARGETS", "TIMESTEP_CODES", "Target", "target", "ADHESIVE_TARGETS", "adhesive_writer",
+           "sticking_finder"]
 
 #: The codes, one module each.
 CODES = ("lammps", "liggghts", "mercurydpm", "yade", "kratos")
@@ -157,3 +158,19 @@ def adhesive_writer(code, adhesion):
         codes.setdefault(c, []).append(law)
     listed = ", ".join(f"{c} ({', '.join(laws)})" for c, laws in codes.items())
     raise InputError(f"for: adhesive snippets are written for {listed}; not for {code} with {adhesion}", name="for")
+
+
+def sticking_finder(code, adhesion):
+    """The function with which the module of ``code`` finds its adhesive snippet's surface energy from a measured
+    sticking velocity (its ``FROM_STICKING``: ``finder(eps, g, g_sticking, Y, nu, radii, density, wall=)``), or
+    None where the generic search on Hertz's laws serves
+    (:func:`derivation.applications.adhesion.calibrate_contact_from_sticking`).
+
+    Examples
+    --------
+    >>> sticking_finder("lammps", "dmt") is None, sticking_finder("mercurydpm", "jkr") is not None
+    (True, True)
+    """
+    if code not in CODES:
+        return None
+    return getattr(importlib.import_module(f".{code}", __name__), "FROM_STICKING", {}).get(adhesion)

@@ -17,6 +17,7 @@ error of MercuryDPM's integrator (velocity Verlet; first order in the step, meas
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import ClassVar
@@ -44,7 +45,8 @@ from .common import (
     types_of,
 )
 
-__all__ = ["mercurydpm", "mercurydpm_dmt", "mercurydpm_jkr", "TARGETS", "ADHESIVE", "Viscoelastic", "ReversibleAdhesive",
+__all__ = ["mercurydpm", "mercurydpm_dmt", "mercurydpm_jkr", "surface_energy_from_sticking", "TARGETS", "ADHESIVE",
+           "FROM_STICKING", "Viscoelastic", "ReversibleAdhesive",
            "JKRAdhesive", "parameters", "text", "dmt_text", "jkr_text", "far_eps", "tail_of", "MERCURYDPM_SOURCE",
            "CLIP_LINES", "REVERSIBLE_LINES", "JKR_LINES", "TAIL_FRACTION"]
 
@@ -306,21 +308,8 @@ def mercurydpm_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
     (True, True)
     """
     eps, g, radius = _adhesive_inputs(eps, g, radii, friction)
-    term = adhesive_term("dmt", surface_energy, radius, None if wall else radius)
-    f_max, reach, tail = tail_of(g, Y, nu, radius, density, surface_energy, wall)
-    m_eff = sphere_mass(radius, density) if wall else sphere_mass(radius, density) / 2
-    g0 = math.sqrt(g * g + tail)
-    # the damping of the DMT contact met at g0 (the contact's own sticking velocity is not needed: the far one is)
-    model, per = MODELS["tsuji"], term.per_mass(m_eff)
-    k = (rho_wall if wall else rho_identical)(Y, nu, radius, density)
-    eps0 = math.sqrt(eps * eps * g * g + tail) / g0
-    damping = calibrate_adhesive(eps0, g0, k, per, model)
-    check_resolved(eps0, collide_adhesive(g0, damping, k, per, model, rtol=1e-11).eps, g0)
-
-    def collide(v):
-        return collide_adhesive(v, damping, k, per, model)
-
-    g_s = _far_sticking(collide, g, tail) if f_max > 0 else 0.0
+    term, f_max, reach, tail, m_eff, k, damping, collide, g_s = _dmt_contact(eps, g, Y, nu, radius, density,
+                                                                            surface_energy, wall)
     speeds = [g] + [positive(x, "at") for x in velocities]
     # the integrator's error measured for this law in the build (tests/cases/measure_integrator_error.py: about
     # twice the viscoelastic law's at eps = 0.75, the attraction's kinks at contact and at the tail's end)
@@ -338,6 +327,27 @@ def mercurydpm_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
 
 
 mercurydpm_dmt.__doc__ = mercurydpm_dmt.__doc__.format(lines=REVERSIBLE_LINES)
+
+
+def _dmt_contact(eps, g, Y, nu, radius, density, surface_energy, wall, rel=1e-10):
+    """The calibrated contact of :func:`mercurydpm_dmt`: ``(term, f_max, reach, T, m_eff, k, damping, collide,
+    g_s)``, the sticking velocity outside the tail to ``rel``."""
+    term = adhesive_term("dmt", surface_energy, radius, None if wall else radius)
+    f_max, reach, tail = tail_of(g, Y, nu, radius, density, surface_energy, wall)
+    m_eff = sphere_mass(radius, density) if wall else sphere_mass(radius, density) / 2
+    g0 = math.sqrt(g * g + tail)
+    # the damping of the DMT contact met at g0 (the contact's own sticking velocity is not needed: the far one is)
+    model, per = MODELS["tsuji"], term.per_mass(m_eff)
+    k = (rho_wall if wall else rho_identical)(Y, nu, radius, density)
+    eps0 = math.sqrt(eps * eps * g * g + tail) / g0
+    damping = calibrate_adhesive(eps0, g0, k, per, model)
+    check_resolved(eps0, collide_adhesive(g0, damping, k, per, model, rtol=1e-11).eps, g0)
+
+    def collide(v):
+        return collide_adhesive(v, damping, k, per, model)
+
+    g_s = _far_sticking(collide, g, tail, rel) if f_max > 0 else 0.0
+    return term, f_max, reach, tail, m_eff, k, damping, collide, g_s
 
 
 def _adhesive_inputs(eps, g, radii, friction):
@@ -480,15 +490,8 @@ def mercurydpm_jkr(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
     (True, True)
     """
     eps, g, radius = _adhesive_inputs(eps, g, radii, friction)
-    m = sphere_mass(radius, density)
-    m_eff = m if wall else m / 2
-    k_n = hooke_stiffness(Y, nu, radius, m, g) if wall else hooke_stiffness(Y, nu, radius, m, g, radius, m)
-    model, k = MODELS["linear"], k_n / m_eff
-    term = adhesive_term("jkr-mercurydpm", surface_energy, radius, None if wall else radius)
-    per = term.per_mass(m_eff)
-    damping = calibrate_adhesive(eps, g, k, per, model)
-    check_resolved(eps, collide_adhesive(g, damping, k, per, model, rtol=1e-11).eps, g)
-    g_s = sticking_velocity(damping, k, per, model) if term.value > 0 else 0.0
+    term, per, m_eff, k_n, k, damping, g_s = _jkr_contact(eps, g, Y, nu, radius, density, surface_energy, wall)
+    model = MODELS["linear"]
     speeds = [g] + [positive(x, "at") for x in velocities]
     dt, worst, shortest = adhesive_step("mercurydpm/jkr-wall" if wall else "mercurydpm/jkr",
                                         lambda v: collide_adhesive(v, damping, k, per, model), speeds, g_s, eps_tol,
@@ -501,6 +504,88 @@ def mercurydpm_jkr(eps, g, Y, nu, radii, density, surface_energy, velocities=(),
 
 
 mercurydpm_jkr.__doc__ = mercurydpm_jkr.__doc__.format(lines=JKR_LINES)
+
+
+def _jkr_contact(eps, g, Y, nu, radius, density, surface_energy, wall, rel=1e-10):
+    """The calibrated contact of :func:`mercurydpm_jkr`: ``(term, per, m_eff, k_n, k, damping, g_s)``."""
+    m = sphere_mass(radius, density)
+    m_eff = m if wall else m / 2
+    k_n = hooke_stiffness(Y, nu, radius, m, g) if wall else hooke_stiffness(Y, nu, radius, m, g, radius, m)
+    model, k = MODELS["linear"], k_n / m_eff
+    term = adhesive_term("jkr-mercurydpm", surface_energy, radius, None if wall else radius)
+    per = term.per_mass(m_eff)
+    damping = calibrate_adhesive(eps, g, k, per, model)
+    check_resolved(eps, collide_adhesive(g, damping, k, per, model, rtol=1e-11).eps, g)
+    g_s = sticking_velocity(damping, k, per, model, rel=rel) if term.value > 0 else 0.0
+    return term, per, m_eff, k_n, k, damping, g_s
+
+
+def surface_energy_from_sticking(adhesion, eps, g, g_sticking, Y, nu, radii, density, wall=False, rel=1e-7):
+    """The surface energy gamma (J/m^2) with which the contact of MercuryDPM's snippet for ``adhesion`` (``dmt``:
+    :func:`mercurydpm_dmt`, the sticking velocity outside its tail; ``jkr``: :func:`mercurydpm_jkr`), its damping
+    calibrated to ``eps`` at ``g``, sticks below the measured ``g_sticking``: Brent's method on ``ln gamma``
+    (``g_s`` grows with gamma), each step a calibration and a sticking velocity on the integration.
+
+    Raises
+    ------
+    derivation.checks.InputError
+        Naming ``g_sticking`` at or above ``g`` or where no surface energy gives it with this eps; ``eps`` for
+        eps = 1 (nothing sticks without damping).
+
+    Examples
+    --------
+    >>> gamma = surface_energy_from_sticking("jkr", 0.8, 0.05, 0.003, 7e10, 0.3, [5e-5], 2700.0)
+    >>> round(mercurydpm_jkr(0.8, 0.05, 7e10, 0.3, [5e-5], 2700.0, gamma).parameters.g_sticking, 9)
+    0.003
+    """
+    from scipy.optimize import brentq  # heavy: only here
+
+    contact = {"dmt": lambda v: _dmt_contact(eps, g, Y, nu, radius, density, v, wall, rel / 10)[-1],
+               "jkr": lambda v: _jkr_contact(eps, g, Y, nu, radius, density, v, wall, rel / 10)[-1]}
+    if adhesion not in contact:
+        raise InputError(f"adhesion must be one of {', '.join(contact)}, got {adhesion!r}", name="adhesion")
+    eps, g, radius = _adhesive_inputs(eps, g, radii, None)
+    gs = positive(g_sticking, "g_sticking")
+    if not gs < g:
+        raise InputError(f"g_sticking must lie below g (the spheres part at g = {g}), got {gs}", name="g_sticking")
+    if eps == 1:
+        raise InputError("eps: with eps = 1 (no damping) nothing sticks: no sticking velocity to match", name="eps")
+    seen = {}
+
+    def miss(x):   # ln(g_s / g_sticking) at gamma = e^x; 50 where no damping gives eps (the pull takes more)
+        if x not in seen:
+            try:
+                seen[x] = math.log(contact[adhesion](math.exp(x)) / gs)
+            except InputError:
+                seen[x] = 50.0
+        return seen[x]
+
+    # the start: the pull that does the work m_eff g_s^2 / 2 over a hundredth of R_eff; then out by factors of 4
+    # until the miss changes sign
+    r_eff = radius if wall else radius / 2
+    m_eff = sphere_mass(radius, density) / (1 if wall else 2)
+    lo = hi = math.log(m_eff * gs * gs / 2 / (4 * math.pi * r_eff * r_eff / 100))
+    for _ in range(40):
+        if miss(lo) < 0:
+            break
+        lo -= math.log(4)
+    for _ in range(40):
+        if miss(hi) > 0:
+            break
+        lo, hi = max(lo, hi), hi + math.log(4)
+    if not miss(lo) < 0 < miss(hi):   # pragma: no cover - 4^40 either way
+        raise InputError(f"g_sticking: no surface energy gives g_s = {gs} with eps = {eps} at g = {g}", name="g_sticking")
+    # beyond the largest surface energy that still gives eps no calibration exists (the miss is 50 there): bisect
+    # towards that edge until a finite miss above 0 closes the bracket, or the edge shows that g_s stays below
+    for _ in range(24):
+        if miss(hi) < 50:
+            break
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if miss(mid) < 0 else (lo, mid)
+    else:
+        raise InputError(f"g_sticking: no surface energy gives g_s = {gs} with eps = {eps} at g = {g} (at the "
+                         "largest that still gives eps the spheres stick below a smaller speed)", name="g_sticking")
+    return math.exp(brentq(miss, lo, hi, xtol=rel / 10, rtol=1e-15))
 
 
 def jkr_text(p):
@@ -537,3 +622,7 @@ TARGETS = ((None, mercurydpm, ("viscoelastic",), True, None),)
 
 #: The adhesive snippets of this module: ``{adhesion: (writer, model)}``.
 ADHESIVE = {"dmt": (mercurydpm_dmt, "tsuji"), "jkr": (mercurydpm_jkr, "linear")}
+#: The adhesive snippets whose surface energy this module finds from a measured sticking velocity itself (its DMT
+#: snippet's g_s is the one outside MercuryDPM's tail, its JKR species' law is the linear one): ``{adhesion:
+#: finder(eps, g, g_sticking, Y, nu, radii, density, wall=)}``.
+FROM_STICKING = {law: functools.partial(surface_energy_from_sticking, law) for law in ("dmt", "jkr")}

@@ -8,7 +8,7 @@ import json
 
 from ...adhesion import ADHESIONS
 from ...applications.adhesion import calibrate_contact, calibrate_contact_from_sticking, predict_adhesive
-from ...applications.dem import adhesive_writer
+from ...applications.dem import adhesive_writer, sticking_finder
 from ...checks import InputError, interval, nonnegative, number_list, positive
 from ..options import call, material
 from ..tables import json_strings
@@ -68,18 +68,21 @@ def run(args, model, criterion, out, criterion_given):
     eps = interval(args.eps, "--eps", 0, 1, lo_open=True)
     g = positive(args.g, "--g")
     at = [positive(x, "--at") for x in number_list(args.at, "--at")] if args.at is not None else []
-    # a code's own adhesive law may be another than Hertz's (MercuryDPM's JKR species: the linear law, its spring
-    # from the material data by LIGGGHTS's hooke rule)
-    own = args.code is not None and call(adhesive_writer, args.code, law, rename={"for": "--for"})[1] == model.name
+    # the code's adhesive snippet writes one law, checked before any work; it may be another than Hertz's
+    # (MercuryDPM's JKR species: the linear law, its spring from the material data by LIGGGHTS's hooke rule)
+    own = args.code is not None
+    if own:
+        wanted = call(adhesive_writer, args.code, law, rename={"for": "--for"})[1]
+        if model.name != wanted:
+            raise InputError(f"--for {args.code} --adhesion {law} writes the model {wanted} (the code's law with "
+                             f"this adhesion): give --model {wanted}", name="--model")
     if not model.hertzian and not own:
         raise InputError(f"--model: with --adhesion the law needs Hertz's force (a = 3/2: the material data give its "
                          f"stiffness); the model {model.name} has a = {model.a}", name="--model")
     if value is None:   # --g-sticking: the parameter from the measured sticking velocity
-        if not model.hertzian:
-            raise InputError(f"--g-sticking: the surface energy is found from a sticking velocity with Hertz's laws; "
-                             f"for --for {args.code} --adhesion {law} (the {model.name} law) give --surface-energy",
-                             name="--g-sticking")
-        value = _from_sticking(args, law, model, eps, g, mat)
+        finder = sticking_finder(args.code, law) if own else None
+        value = (_from_sticking_of(finder, args, eps, g, mat) if finder is not None
+                 else _from_sticking(args, law, model, eps, g, mat))
     if args.code is not None:
         _snippet(args, law, value, model, eps, g, at, mat, out)
         return
@@ -97,6 +100,24 @@ def run(args, model, criterion, out, criterion_given):
         out.write("\n")
     else:
         out.write(_text(r, rows, args.g_sticking is not None))
+
+
+def _from_sticking_of(finder, args, eps, g, mat):
+    """The surface energy a code's own search finds (MercuryDPM's snippets: the sticking velocity outside its tail,
+    its JKR species' linear law)."""
+    Y, nu, R, D = mat
+    return call(finder, eps, g, positive(args.g_sticking, "--g-sticking"), _one(Y, "--young"), _one(nu, "--poisson"),
+                R, _one(D, "--density"), wall=args.wall,
+                rename={"eps": "--eps", "g": "--g", "g_sticking": "--g-sticking", "radius": "--radius"})
+
+
+def _one(v, flag):
+    if isinstance(v, list):
+        if len(v) > 1:
+            raise InputError(f"--g-sticking calibrates one contact: give one material (one value of {flag})",
+                             name="--g-sticking")
+        return v[0]
+    return v
 
 
 def _from_sticking(args, law, model, eps, g, mat):
@@ -122,10 +143,7 @@ def _from_sticking(args, law, model, eps, g, mat):
 
 
 def _snippet(args, law, value, model, eps, g, at, mat, out):
-    writer, wanted = call(adhesive_writer, args.code, law, rename={"for": "--for"})
-    if model.name != wanted:
-        raise InputError(f"--for {args.code} --adhesion {law} writes the model {wanted} (the code's law with this "
-                         f"adhesion): give --model {wanted}", name="--model")
+    writer, _ = call(adhesive_writer, args.code, law, rename={"for": "--for"})   # its model checked in run
     friction = interval(args.friction, "--friction", 0, 10) if args.friction is not None else None
     options = {} if args.eps_tol is None else {"eps_tol": interval(args.eps_tol, "--eps-tol", 1e-7, 1e-2)}
     Y, nu, radii, D = mat
