@@ -292,8 +292,12 @@ class _Collision:
             after = after or V_end[0] < 0
             if after and X_end[0] <= self.x_s:
                 return self._speed_at_x_s(xs, vs)
-            if after and V_end[0] > 0:
-                return None
+            if after and V_end[0] > 0:   # turned back up within the step: above x_s, or through it and back?
+                lead = [S.mpf(c[0]) for c in xs][::-1]
+                if min(mpmath.polyval(lead, mpmath.mpf(j) / 64) for j in range(65)) > S.mpf(self.x_s):
+                    return None
+                h //= 2   # it went down through x_s and came back within the step: a shorter one
+                continue
             X, V, h = X_end, V_end, 2 * h
         raise ArithmeticError("the path did not come back within 10000 steps")
 
@@ -619,7 +623,7 @@ def jkr_eps_coefficients(G, order, model, dps=30):
     Parameters
     ----------
     G : number
-        The impact speed over :func:`jkr_units`'s ``V``, above :func:`jkr_elastic_group` (1.41): below it the
+        The impact speed over :func:`jkr_units`'s ``V``, above :func:`jkr_elastic_group` (0.5722): below it the
         spheres stick without damping.
     order : int
         The last power of beta, 1 to 16.

@@ -238,6 +238,13 @@ def test_jkr_first_two_coefficients_by_their_own_routes(name):
     # damping work along the undamped orbit by quadrature in the contact radius (sticking._jkr_damping_work)
     m, G = MODELS[name], mpmath.mpf(2)
     e = jkr_eps_coefficients(G, 2, m, dps=20)
+    e0, e1 = _jkr_first_two(G, m)
+    assert abs(e[0] - e0) < mpmath.mpf(10) ** -19
+    assert abs(e[1] / e1 - 1) < 1e-13     # the contact's float constants (L, T, V) bound the agreement
+
+
+def _jkr_first_two(G, m):
+    """e_0 in closed form (kappa from sympy's integral) and e_1 by quadrature, at the impact speed G."""
     L, T, V = (mpmath.mpf(x) for x in jkr_units(_JKR))
     with mpmath.workdps(25):
         G0 = mpmath.sqrt(jkr_kappa(25)) / mpmath.cbrt(2)
@@ -245,9 +252,7 @@ def test_jkr_first_two_coefficients_by_their_own_routes(name):
         e0 = mpmath.sqrt(1 - (G0 / G) ** 2)
         g = G * V
         work, _ = _jkr_damping_work(_JKR, m, g * g / 2 + mpmath.mpf(_JKR.potential(0.0)), 25)
-        e1 = -work / (g * g * e0) / (T * L ** mpmath.mpf(float(m.b)))
-    assert abs(e[0] - e0) < mpmath.mpf(10) ** -19
-    assert abs(e[1] / e1 - 1) < 1e-13     # the contact's float constants (L, T, V) bound the agreement
+        return e0, -work / (g * g * e0) / (T * L ** mpmath.mpf(float(m.b)))
 
 
 @pytest.mark.slow
@@ -280,6 +285,15 @@ def test_jkr_series_converges_up_to_the_sticking_damping():
         mid = (lo + hi) / 2
         lo, hi = (lo, mid) if collide_jkr(2 * jkr_units(_JKR)[2], *_beta_to_damping(mid, m), _JKR, m).stuck else (mid, hi)
     assert abs(estimate / lo - 1) < 1e-2
+
+
+def test_jkr_next_to_the_elastic_sticking_speed():
+    # at 1.001 G_0 the undamped path leaves the pull-off point at a twentieth of G: the steps that went down through
+    # it and back up within one step (taken for sticking) are shortened; e_0 is the elastic loss there
+    G = mpmath.mpf(jkr_elastic_group()) * mpmath.mpf("1.001")
+    e = jkr_eps_coefficients(G, 1, MODELS["viscoelastic"], dps=15)
+    e0, e1 = _jkr_first_two(G, MODELS["viscoelastic"])
+    assert abs(e[0] / e0 - 1) < 1e-12 and abs(e[1] / e1 - 1) < 1e-9
 
 
 @pytest.mark.parametrize("args, name", [
