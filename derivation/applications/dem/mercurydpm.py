@@ -334,7 +334,7 @@ def _dmt_contact(eps, g, Y, nu, radius, density, surface_energy, wall, rel=1e-10
     g_s)``, the sticking velocity outside the tail to ``rel``."""
     term = adhesive_term("dmt", surface_energy, radius, None if wall else radius)
     f_max, reach, tail = tail_of(g, Y, nu, radius, density, surface_energy, wall)
-    m_eff = sphere_mass(radius, density) if wall else sphere_mass(radius, density) / 2
+    m_eff = _m_eff(radius, density, wall)
     g0 = math.sqrt(g * g + tail)
     # the damping of the DMT contact met at g0 (the contact's own sticking velocity is not needed: the far one is)
     model, per = MODELS["tsuji"], term.per_mass(m_eff)
@@ -348,6 +348,11 @@ def _dmt_contact(eps, g, Y, nu, radius, density, surface_energy, wall, rel=1e-10
 
     g_s = _far_sticking(collide, g, tail, rel) if f_max > 0 else 0.0
     return term, f_max, reach, tail, m_eff, k, damping, collide, g_s
+
+
+def _m_eff(radius, density, wall):
+    """The effective mass of two like spheres (half a sphere's) or of a sphere on a wall (its own)."""
+    return sphere_mass(radius, density) * (1.0 if wall else 0.5)
 
 
 def _adhesive_inputs(eps, g, radii, friction):
@@ -371,7 +376,7 @@ def tail_of(g, Y, nu, radius, density, surface_energy, wall=False):
     (1.0, 0.008374)
     """
     k = (rho_wall if wall else rho_identical)(Y, nu, radius, density)
-    m_eff = sphere_mass(radius, density) * (1.0 if wall else 0.5)
+    m_eff = _m_eff(radius, density, wall)
     f_max = adhesive_term("dmt", surface_energy, radius, None if wall else radius).force(0.0)
     reach = TAIL_FRACTION * (5 * g * g / (4 * k)) ** 0.4
     return f_max, reach, f_max * reach / m_eff
@@ -508,8 +513,7 @@ mercurydpm_jkr.__doc__ = mercurydpm_jkr.__doc__.format(lines=JKR_LINES)
 
 def _jkr_contact(eps, g, Y, nu, radius, density, surface_energy, wall, rel=1e-10):
     """The calibrated contact of :func:`mercurydpm_jkr`: ``(term, per, m_eff, k_n, k, damping, g_s)``."""
-    m = sphere_mass(radius, density)
-    m_eff = m if wall else m / 2
+    m, m_eff = sphere_mass(radius, density), _m_eff(radius, density, wall)
     k_n = hooke_stiffness(Y, nu, radius, m, g) if wall else hooke_stiffness(Y, nu, radius, m, g, radius, m)
     model, k = MODELS["linear"], k_n / m_eff
     term = adhesive_term("jkr-mercurydpm", surface_energy, radius, None if wall else radius)
@@ -540,11 +544,10 @@ def surface_energy_from_sticking(adhesion, eps, g, g_sticking, Y, nu, radii, den
     """
     from scipy.optimize import brentq  # heavy: only here
 
-    contact = {"dmt": lambda v: _dmt_contact(eps, g, Y, nu, radius, density, v, wall, rel / 10)[-1],
-               "jkr": lambda v: _jkr_contact(eps, g, Y, nu, radius, density, v, wall, rel / 10)[-1]}
-    if adhesion not in contact:
-        raise InputError(f"adhesion must be one of {', '.join(contact)}, got {adhesion!r}", name="adhesion")
+    if adhesion not in ("dmt", "jkr"):
+        raise InputError(f"adhesion must be dmt or jkr, got {adhesion!r}", name="adhesion")
     eps, g, radius = _adhesive_inputs(eps, g, radii, None)
+    contact = _dmt_contact if adhesion == "dmt" else _jkr_contact
     gs = positive(g_sticking, "g_sticking")
     if not gs < g:
         raise InputError(f"g_sticking must lie below g (the spheres part at g = {g}), got {gs}", name="g_sticking")
@@ -555,7 +558,8 @@ def surface_energy_from_sticking(adhesion, eps, g, g_sticking, Y, nu, radii, den
     def miss(x):   # ln(g_s / g_sticking) at gamma = e^x; 50 where no damping gives eps (the pull takes more)
         if x not in seen:
             try:
-                seen[x] = math.log(contact[adhesion](math.exp(x)) / gs)
+                g_s = contact(eps, g, Y, nu, radius, density, math.exp(x), wall, rel / 10)[-1]
+                seen[x] = math.log(g_s / gs)
             except InputError:
                 seen[x] = 50.0
         return seen[x]
@@ -563,8 +567,7 @@ def surface_energy_from_sticking(adhesion, eps, g, g_sticking, Y, nu, radii, den
     # the start: the pull that does the work m_eff g_s^2 / 2 over a hundredth of R_eff; then out by factors of 4
     # until the miss changes sign
     r_eff = radius if wall else radius / 2
-    m_eff = sphere_mass(radius, density) / (1 if wall else 2)
-    lo = hi = math.log(m_eff * gs * gs / 2 / (4 * math.pi * r_eff * r_eff / 100))
+    lo = hi = math.log(_m_eff(radius, density, wall) * gs * gs / 2 / (4 * math.pi * r_eff * r_eff / 100))
     for _ in range(40):
         if miss(lo) < 0:
             break

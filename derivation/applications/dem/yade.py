@@ -344,8 +344,8 @@ def yade_dmt(eps, g, Y, nu, radii, density, surface_energy, velocities=(), wall=
                          name="eps")
     per = adhesive_term("dmt", surface_energy, radius, None if wall else radius).per_mass(r.m_eff)
     # Yade's error with this law, measured in Yade 2023.02a at eight phases (tests/cases/measure_integrator_error.py:
-    # three times the clipped law's at eps = 0.84), and the attraction on and off within a step (4 F_a: with 2 F_a
-    # and the clipped law's constant the error reached 1.4e-4 at tolerance 1e-4)
+    # four to seven times the clipped law's), and the attraction on and off within a step (4 F_a: with 2 F_a and the
+    # clipped law's constant the error reached 1.4e-4 at tolerance 1e-4)
     dt, worst, shortest = adhesive_step("yade/dmt-wall" if wall else "yade/dmt",
                                         lambda v: collide_adhesive(v, r.damping, r.stiffness, per, r.model, cap=True),
                                         [g] + [positive(x, "at") for x in velocities], r.g_sticking, eps_tol, "xi",

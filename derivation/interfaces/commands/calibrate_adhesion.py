@@ -102,39 +102,30 @@ def run(args, model, criterion, out, criterion_given):
         out.write(_text(r, rows, args.g_sticking is not None))
 
 
+def _one_material(mat):
+    """``(Y, nu, R, D)`` of the one material ``--g-sticking`` calibrates (one value per flag)."""
+    if any(isinstance(v, list) and len(v) > 1 for v in mat):
+        raise InputError("--g-sticking calibrates one contact: give one material (one value per flag)",
+                         name="--g-sticking")
+    return tuple(v[0] if isinstance(v, list) else v for v in mat)
+
+
 def _from_sticking_of(finder, args, eps, g, mat):
     """The surface energy a code's own search finds (MercuryDPM's snippets: the sticking velocity outside its tail,
     its JKR species' linear law)."""
-    Y, nu, R, D = mat
-    return call(finder, eps, g, positive(args.g_sticking, "--g-sticking"), _one(Y, "--young"), _one(nu, "--poisson"),
-                R, _one(D, "--density"), wall=args.wall,
+    Y, nu, R, D = _one_material(mat)
+    return call(finder, eps, g, positive(args.g_sticking, "--g-sticking"), Y, nu, [R], D, wall=args.wall,
                 rename={"eps": "--eps", "g": "--g", "g_sticking": "--g-sticking", "radius": "--radius"})
-
-
-def _one(v, flag):
-    if isinstance(v, list):
-        if len(v) > 1:
-            raise InputError(f"--g-sticking calibrates one contact: give one material (one value of {flag})",
-                             name="--g-sticking")
-        return v[0]
-    return v
 
 
 def _from_sticking(args, law, model, eps, g, mat):
     """The law's parameter whose sticking velocity is ``--g-sticking`` with eps at g (one material only)."""
     gs = positive(args.g_sticking, "--g-sticking")
-    Y, nu, R, D = mat
-    if any(isinstance(v, list) and len(v) > 1 for v in (Y, nu, R, D)):
-        raise InputError("--g-sticking calibrates one contact: give one material (one value per flag)",
-                         name="--g-sticking")
-
-    def one(v):
-        return v[0] if isinstance(v, list) else v
-
+    Y, nu, R, D = _one_material(mat)
     clip = args.code == "kratos"   # Kratos clips its force at zero and adds the attraction after it
     cap = args.code == "yade"      # Yade limits the viscous force to the attraction in tension
     kind = "jkr-kratos" if clip and law == "jkr" else law   # Kratos's JKR: its own attraction on Hertz's contact
-    r = call(calibrate_contact_from_sticking, eps, g, gs, one(Y), one(nu), one(R), one(D), kind, model, args.wall,
+    r = call(calibrate_contact_from_sticking, eps, g, gs, Y, nu, R, D, kind, model, args.wall,
              clip, cap=cap, rename={"eps": "--eps", "g": "--g", "g_sticking": "--g-sticking", "Y": "--young",
                            "nu": "--poisson", "radius": "--radius", "density": "--density",
                            "surface_energy": FLAGS[law], "cohesion_energy_density": FLAGS[law],
