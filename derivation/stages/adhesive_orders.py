@@ -615,10 +615,12 @@ def jkr_eps_coefficients(G, order, model, dps=30):
     contact), to about ``dps`` digits.
 
     The collision is integrated in time with every number a truncated series in ``beta`` (as
-    :func:`adhesive_eps_coefficients` does in u), from the snap-in to the pull-off point; its digits are confirmed
+    :func:`adhesive_eps_coefficients` does in u), from the snap-in to the pull-off point; its rounding is confirmed
     by a second run with more bits.  ``e_0 = sqrt(1 - (G_0/G)^2)`` (:func:`jkr_elastic_group`, JKR's elastic
     loss), ``e_1`` is :func:`derivation.stages.sticking.jkr_eps_first_order`'s slope (a quadrature along the
-    undamped path); the series holds up to the damping at which the spheres stick at ``G``.
+    undamped path): the tests check these two to 1e-19 and 1e-13, the higher ones by the partial sums against the
+    direct integration (to its 1e-9) and through the same integrator, which gives the exact coefficients of the
+    laws without adhesion to 25 digits.  The series holds up to the damping at which the spheres stick at ``G``.
 
     Parameters
     ----------

@@ -1,5 +1,6 @@
-"""eps in powers of u with DMT's attraction to any order (derivation.stages.adhesive_orders), by other routes: the
-exact coefficients without attraction, the linear law's exact adhesive eps, the first two orders' own routes, and
+"""eps in powers of u with DMT's attraction, and JKR's eps in powers of the damping, to any order
+(derivation.stages.adhesive_orders), by other routes: the exact coefficients without attraction, the linear law's
+exact adhesive eps, the first two orders' own routes (JKR's: its elastic loss in closed form and a quadrature), and
 the direct integration of the adhesive collision in physical units."""
 
 import mpmath
